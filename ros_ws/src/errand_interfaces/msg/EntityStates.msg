@@ -1,0 +1,3 @@
+# Ground truth of every entity, map frame.
+std_msgs/Header header
+EntityState[] entities

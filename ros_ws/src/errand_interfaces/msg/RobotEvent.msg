@@ -1,0 +1,19 @@
+# Something that happened to the robot, for a command or on its own.
+uint8 DONE=0
+uint8 FAILED=1
+uint8 TIMED_OUT=2
+uint8 PICKED_UP=3
+uint8 DELIVERED=4
+uint8 STARTED=5
+std_msgs/Header header
+uint32 command_id
+uint8 command_type
+uint8 type
+string region
+string object_id
+string person_id
+uint32 task_id
+# Why, for FAILED and TIMED_OUT; empty otherwise.
+string reason
+# Sim seconds from the command's start to this event.
+float64 elapsed_s

@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.16)
+project(tf2_msgs)
+
+find_package(ament_cmake REQUIRED)
+find_package(rosidl_default_generators REQUIRED)
+find_package(builtin_interfaces REQUIRED)
+find_package(std_msgs REQUIRED)
+find_package(geometry_msgs REQUIRED)
+find_package(service_msgs REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development NumPy)
+
+# The PyPI ROS wheels export <pkg>::<pkg>__rosidl_generator_py targets whose include directories
+# point at the machine that built the wheels (/opt/python/...). Point them at this interpreter.
+# See NOTES.md, "Custom interfaces with colcon".
+foreach(dep builtin_interfaces std_msgs geometry_msgs service_msgs)
+  if(TARGET ${dep}::${dep}__rosidl_generator_py)
+    set_target_properties(${dep}::${dep}__rosidl_generator_py PROPERTIES
+      INTERFACE_INCLUDE_DIRECTORIES "${Python3_INCLUDE_DIRS};${Python3_NumPy_INCLUDE_DIRS}")
+  endif()
+endforeach()
+
+set(msg_files msg/TFMessage.msg)
+
+rosidl_generate_interfaces(${PROJECT_NAME}
+  ${msg_files}
+
+  DEPENDENCIES geometry_msgs
+)
+
+ament_export_dependencies(rosidl_default_runtime)
+ament_package()

@@ -1,0 +1,163 @@
+"""Scenarios: which office, which people and objects, where they start, the tasks, and the seed.
+
+A scenario file (``config/scenarios/*.yaml``)::
+
+    office: default             # a name under config/offices/ or a path to an office file
+    seed: 7
+    people: [alice, bob]        # optional; default every person of the office
+    objects: [mug, book]        # optional; default every object
+    initial_regions: {alice: lab_desk}   # optional; the rest are drawn from their priors
+    robot_start: [12.5, 1.0, 0.0]        # optional; default the office's
+    tasks:
+      - {object: mug, person: alice, priority: 5}
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from .office import Office, OfficeError
+
+
+@dataclass(frozen=True)
+class TaskSpec:
+    object_id: str
+    person_id: str
+    priority: float
+
+
+@dataclass(frozen=True)
+class Scenario:
+    office: str = "default"
+    seed: int = 0
+    people: tuple[str, ...] | None = None
+    objects: tuple[str, ...] | None = None
+    initial_regions: dict = field(default_factory=dict)
+    robot_start: tuple[float, float, float] | None = None
+    tasks: tuple[TaskSpec, ...] = ()
+    source: str = "<scenario>"
+
+
+def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
+    """Check the shape of a scenario mapping. Names are checked against the office by
+    :func:`apply_scenario`."""
+    if not isinstance(data, dict):
+        raise OfficeError(source, "<top>", "expected a mapping")
+    known = {"office", "seed", "people", "objects", "initial_regions", "robot_start", "tasks"}
+    for k in data:
+        if k not in known:
+            raise OfficeError(source, k, f"unknown key (known: {', '.join(sorted(known))})")
+    seed = data.get("seed", 0)
+    if not isinstance(seed, int) or seed < 0:
+        raise OfficeError(source, "seed", f"must be an integer >= 0, got {seed!r}")
+    tasks = []
+    for i, t in enumerate(data.get("tasks") or []):
+        if not isinstance(t, dict) or "object" not in t or "person" not in t:
+            raise OfficeError(source, f"tasks[{i}]", "expected {object, person, priority}")
+        prio = t.get("priority", 1.0)
+        if not isinstance(prio, (int, float)) or not prio > 0:
+            raise OfficeError(source, f"tasks[{i}].priority", f"must be > 0, got {prio!r}")
+        tasks.append(TaskSpec(str(t["object"]), str(t["person"]), float(prio)))
+    start = data.get("robot_start")
+    if start is not None:
+        if not isinstance(start, list) or len(start) != 3:
+            raise OfficeError(source, "robot_start", "expected [x, y, theta]")
+        start = tuple(float(v) for v in start)
+    ppl = data.get("people")
+    objs = data.get("objects")
+    init = data.get("initial_regions") or {}
+    if not isinstance(init, dict):
+        raise OfficeError(source, "initial_regions", "expected a mapping {entity: region}")
+    return Scenario(office=str(data.get("office", "default")), seed=seed,
+                    people=tuple(ppl) if ppl is not None else None,
+                    objects=tuple(objs) if objs is not None else None,
+                    initial_regions=dict(init), robot_start=start, tasks=tuple(tasks),
+                    source=source)
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    path = Path(path)
+    try:
+        data = yaml.safe_load(path.read_text())
+    except FileNotFoundError:
+        raise OfficeError(str(path), "<file>", "no such file") from None
+    except yaml.YAMLError as exc:
+        raise OfficeError(str(path), "<yaml>", f"not valid YAML: {exc}") from None
+    return parse_scenario(data, str(path))
+
+
+def apply_scenario(office: Office, scenario: Scenario) -> Office:
+    """The office restricted to the scenario's people and objects, every name checked."""
+    src = scenario.source
+    keep = []
+    for kind_key, wanted, pool in (("people", scenario.people, office.people),
+                                   ("objects", scenario.objects, office.objects)):
+        pool_ids = [e.id for e in pool]
+        if wanted is None:
+            keep += list(pool)
+            continue
+        for w in wanted:
+            if w not in pool_ids:
+                what = "object" if kind_key == "objects" else "person"
+                raise OfficeError(src, kind_key, f"unknown {what} '{w}' in office '{office.name}' "
+                                  f"(known: {', '.join(pool_ids)})")
+        keep += [e for e in pool if e.id in wanted]
+    kept = {e.id for e in keep}
+    for eid, region in scenario.initial_regions.items():
+        if eid not in kept:
+            raise OfficeError(src, f"initial_regions.{eid}",
+                              f"unknown entity '{eid}' (known: {', '.join(sorted(kept))})")
+        if region not in office.region_index:
+            raise OfficeError(src, f"initial_regions.{eid}",
+                              f"unknown region '{region}' (known: {', '.join(office.region_index)})")
+    people = {e.id for e in keep if e.kind == 1}
+    objects = {e.id for e in keep if e.kind == 2}
+    for i, t in enumerate(scenario.tasks):
+        if t.object_id not in objects:
+            raise OfficeError(src, f"tasks[{i}].object",
+                              f"unknown object '{t.object_id}' (known: {', '.join(sorted(objects))})")
+        if t.person_id not in people:
+            raise OfficeError(src, f"tasks[{i}].person",
+                              f"unknown person '{t.person_id}' (known: {', '.join(sorted(people))})")
+    start = np.asarray(scenario.robot_start) if scenario.robot_start is not None else office.robot_start
+    return replace(office, entities=tuple(keep), robot_start=start)
+
+
+def generate_scenario(office: Office, seed: int, num_tasks: int = 3,
+                      priority_range: tuple[float, float] = (1.0, 10.0)) -> Scenario:
+    """A random scenario on ``office``: every entity, initial regions from the priors, and
+    ``num_tasks`` tasks for distinct objects with random people and integer priorities."""
+    rng = np.random.default_rng(seed)
+    people = [e.id for e in office.people]
+    objects = [e.id for e in office.objects]
+    if num_tasks > len(objects):
+        raise ValueError(f"num_tasks={num_tasks} exceeds the {len(objects)} objects of '{office.name}'")
+    if not people:
+        raise ValueError(f"office '{office.name}' has no people")
+    names = [r.name for r in office.regions]
+    init = {e.id: names[rng.choice(len(names), p=e.prior)] for e in office.entities}
+    chosen = rng.choice(len(objects), size=num_tasks, replace=False)
+    lo, hi = priority_range
+    tasks = tuple(TaskSpec(objects[int(i)], people[int(rng.integers(len(people)))],
+                           float(rng.integers(int(lo), int(hi) + 1))) for i in chosen)
+    return Scenario(office=office.name, seed=seed, initial_regions=init, tasks=tasks,
+                    source=f"<generated seed={seed}>")
+
+
+def scenario_to_dict(s: Scenario) -> dict:
+    out = {"office": s.office, "seed": s.seed}
+    if s.people is not None:
+        out["people"] = list(s.people)
+    if s.objects is not None:
+        out["objects"] = list(s.objects)
+    if s.initial_regions:
+        out["initial_regions"] = dict(s.initial_regions)
+    if s.robot_start is not None:
+        out["robot_start"] = list(s.robot_start)
+    out["tasks"] = [{"object": t.object_id, "person": t.person_id, "priority": t.priority}
+                    for t in s.tasks]
+    return out
