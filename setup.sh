@@ -64,7 +64,6 @@ echo "setup.sh: colcon build of ros_ws"
   export AMENT_PREFIX_PATH="$VENV" CMAKE_PREFIX_PATH="$VENV" PATH="$VENV/bin:$PATH"
   export VIRTUAL_ENV="$VENV"
   "$VENV/bin/colcon" --log-base log build --symlink-install \
-    --packages-skip errand \
     --event-handlers console_cohesion- status- \
     --cmake-args -DPython3_EXECUTABLE="$VENV/bin/python" -DBUILD_TESTING=OFF \
     > "$ROOT/ros_ws/colcon-build.log" 2>&1 || {

@@ -278,6 +278,19 @@ class World:
                                    bool(self.object_held[i]), bool(self.object_delivered[i])))
         return out
 
+    def region_graph(self) -> list[tuple[int, int, float]]:
+        """Edges (a, b, path length m) between regions in the same room or in rooms joined by a door."""
+        linked = {frozenset(d.rooms) for d in self.office.doors}
+        edges = []
+        for a, ra in enumerate(self.regions):
+            for b in range(a + 1, len(self.regions)):
+                rb = self.regions[b]
+                if ra.room == rb.room or frozenset((ra.room, rb.room)) in linked:
+                    d = self.planner.distance(ra.mean, rb.mean, key=b)
+                    if np.isfinite(d):
+                        edges.append((a, b, d))
+        return edges
+
     def busy(self) -> bool:
         return self._cmd is not None
 

@@ -1,0 +1,100 @@
+"""observation_node: entity detections and the field of view from the depth camera (thesis 7.3)."""
+
+from __future__ import annotations
+
+from collections import deque
+
+import numpy as np
+import rclpy.qos as qos
+from errand_interfaces.msg import EntityObservations, OfficeMap
+from nav_msgs.msg import Odometry
+from rclpy.node import Node
+from sensor_msgs.msg import LaserScan
+from tf2_msgs.msg import TFMessage
+
+from errand.observation import ObservationModel, detect
+from errand_ros import conversions as cv
+from errand_ros.params import Param, declare, spin_node
+
+PARAMS = [
+    Param("sigma_along_m", 0.15, "detection error std along the ray, m", (0.0001, 5.0)),
+    Param("sigma_across_m", 0.08, "detection error std across the ray, m", (0.0001, 5.0)),
+    Param("miss_probability", 0.1, "chance an entity in view is not detected", (0.0, 0.99)),
+    Param("false_positive_rate", 0.02, "expected false detections per scan", (0.0, 10.0)),
+    Param("seed", 0, "seed of the detector's random draws", (0, 2**31 - 1)),
+    Param("odom_buffer", 200, "odometry messages kept to match scan stamps", (2, 100000)),
+]
+
+
+class ObservationNode(Node):
+    """Turns each labelled depth scan into /observations: detections with rotated Gaussian error
+    and the unoccluded field of view.
+
+    ROS Parameters: see ``PARAMS`` (read-only).
+    Subscribers: /office (transient local), /odom, /tf_static (base_link -> camera_link), /depth/scan.
+    Publishers: /observations.
+    """
+
+    def __init__(self):
+        super().__init__("observation")
+        p = declare(self, PARAMS)
+        self.model = ObservationModel(p["sigma_along_m"], p["sigma_across_m"], p["miss_probability"],
+                                      p["false_positive_rate"])
+        self.rng = np.random.default_rng(p["seed"])
+        self._entities = None
+        self._camera_offset = None
+        self._odom = deque(maxlen=p["odom_buffer"])  # (stamp_ns, pose)
+        self.dropped_no_pose = 0
+        latched = qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.RELIABLE,
+                                 durability=qos.DurabilityPolicy.TRANSIENT_LOCAL)
+        sensor = qos.qos_profile_sensor_data
+        self._pub = self.create_publisher(EntityObservations, "/observations", 10)
+        self.create_subscription(OfficeMap, "/office", self._on_office, latched)
+        self.create_subscription(TFMessage, "/tf_static", self._on_tf_static, latched)
+        self.create_subscription(Odometry, "/odom", self._on_odom, sensor)
+        self.create_subscription(LaserScan, "/depth/scan", self._on_depth, sensor)
+
+    def _on_office(self, msg: OfficeMap):
+        self._entities = cv.entity_infos(msg)
+
+    def _on_tf_static(self, msg: TFMessage):
+        for tf in msg.transforms:
+            if tf.header.frame_id == cv.BASE_FRAME and tf.child_frame_id == cv.CAMERA_FRAME:
+                t = tf.transform
+                self._camera_offset = np.array([t.translation.x, t.translation.y,
+                                                cv.quaternion_yaw(t.rotation)])
+
+    def _on_odom(self, msg: Odometry):
+        p = msg.pose.pose
+        self._odom.append((cv.to_ns(msg.header.stamp),
+                           np.array([p.position.x, p.position.y, cv.quaternion_yaw(p.orientation)])))
+
+    def _pose_at(self, stamp_ns: int):
+        """The odometry pose at the scan's stamp: exact match, else the latest one before it."""
+        best = None
+        for t, pose in reversed(self._odom):
+            if t <= stamp_ns:
+                best = pose
+                break
+        return best
+
+    def _on_depth(self, msg: LaserScan):
+        if self._entities is None or self._camera_offset is None:
+            return
+        pose = self._pose_at(cv.to_ns(msg.header.stamp))
+        if pose is None:
+            self.dropped_no_pose += 1
+            return
+        sensor = cv.compose(pose, self._camera_offset)
+        dets, fov = detect(np.asarray(msg.ranges), np.asarray(msg.intensities), sensor, msg.angle_min,
+                           msg.angle_increment, msg.range_max, self._entities, self.model, self.rng)
+        self._pub.publish(cv.observations_msg(dets, fov, pose, msg.range_max, self.model,
+                                              msg.header.stamp))
+
+
+def main(args=None):
+    raise SystemExit(spin_node(ObservationNode, args))
+
+
+if __name__ == "__main__":
+    main()

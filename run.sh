@@ -1,0 +1,128 @@
+#!/usr/bin/env bash
+# Run the errand node graph, one process per node, on the default office (or the one you name).
+#
+#   ./run.sh [--office NAME] [--scenario FILE] [--seed N] [--rtf X] [--duration S] [--run-dir DIR]
+#
+#   --office NAME     office under config/offices (default: default)
+#   --scenario FILE   scenario YAML (default: a random scenario on the office from the seed)
+#   --seed N          seed of the simulator and the nodes (default: the scenario's, 0 if generated)
+#   --rtf X           real-time factor; 0 = as fast as possible (default 1)
+#   --duration S      stop cleanly after S sim seconds (default: run until Ctrl-C)
+#   --run-dir DIR     where the node logs go (default: runs/<date-time>)
+#
+# Exit status: 0 when every node stopped cleanly; otherwise non-zero, naming the node that died.
+set -uo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+cd "$ROOT"
+
+OFFICE=default SCENARIO="" SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR=""
+usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; }
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --office) OFFICE="$2"; shift 2 ;;
+    --scenario) SCENARIO="$(realpath "$2")"; shift 2 ;;
+    --seed) SEED="$2"; shift 2 ;;
+    --rtf) RTF="$2"; shift 2 ;;
+    --duration) DURATION="$2"; shift 2 ;;
+    --run-dir) RUN_DIR="$2"; shift 2 ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "run.sh: unknown option '$1'" >&2; usage >&2; exit 2 ;;
+  esac
+done
+num() { [[ "$2" =~ ^-?[0-9]+([.][0-9]+)?$ ]] || { echo "run.sh: $1 must be a number, got '$2'" >&2; exit 2; }; }
+num --seed "$SEED"; num --rtf "$RTF"; num --duration "$DURATION"
+[[ "$SEED" =~ ^-?[0-9]+$ ]] || { echo "run.sh: --seed must be an integer, got '$SEED'" >&2; exit 2; }
+float() { [[ "$1" == *.* ]] && echo "$1" || echo "$1.0"; }
+
+./setup.sh || exit 1
+# shellcheck disable=SC1091
+source scripts/env.sh
+export ROS_AUTOMATIC_DISCOVERY_RANGE="${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}"
+
+RUN_DIR="${RUN_DIR:-runs/$(date +%Y%m%d-%H%M%S)}"
+mkdir -p "$RUN_DIR"
+echo "run.sh: logs in $RUN_DIR (ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-0})"
+LIB="$ROOT/ros_ws/install/errand_ros/lib/errand_ros"
+
+declare -A PIDS=()
+start() {  # start NAME EXECUTABLE ARGS...
+  local name="$1"; shift
+  "$@" > "$RUN_DIR/$name.log" 2>&1 &
+  PIDS[$name]=$!
+  echo "run.sh: started $name (pid ${PIDS[$name]})"
+}
+
+stop_all() {
+  for name in "${!PIDS[@]}"; do kill -INT "${PIDS[$name]}" 2>/dev/null; done
+  local deadline=$((SECONDS + 10))
+  for name in "${!PIDS[@]}"; do
+    while kill -0 "${PIDS[$name]}" 2>/dev/null && (( SECONDS < deadline )); do sleep 0.1; done
+    if kill -0 "${PIDS[$name]}" 2>/dev/null; then
+      echo "run.sh: $name did not stop within 10 s; killing it" >&2
+      kill -KILL "${PIDS[$name]}" 2>/dev/null
+    fi
+  done
+}
+
+STATUS=0
+finish() {  # collect every exit status; a non-zero one names its node
+  for name in "${!PIDS[@]}"; do
+    wait "${PIDS[$name]}" 2>/dev/null; local rc=$?
+    # 130 / 143: the node died of the signal we sent before it could clean up.
+    if [[ $rc -ne 0 ]]; then
+      echo "run.sh: node '$name' exited with status $rc (log: $RUN_DIR/$name.log)" >&2
+      tail -5 "$RUN_DIR/$name.log" >&2
+      STATUS=1
+    fi
+  done
+}
+
+on_signal() {
+  echo "run.sh: stopping every node"
+  stop_all; finish
+  echo "run.sh: stopped (status $STATUS)"
+  exit $STATUS
+}
+trap on_signal INT TERM
+
+# Command-line settings as node-specific parameter files (a bare -p rule would lose to the
+# node-specific entries of config/params/*.yaml). They also record how this run was started.
+NODE_SEED=$([[ $SEED -ge 0 ]] && echo "$SEED" || echo 0)
+cat > "$RUN_DIR/overrides.yaml" <<YAML
+sim:
+  ros__parameters:
+    office: "$OFFICE"
+    scenario: "$SCENARIO"
+    seed: $SEED
+    real_time_factor: $(float "$RTF")
+    duration_s: $(float "$DURATION")
+observation:
+  ros__parameters:
+    seed: $NODE_SEED
+YAML
+params() { echo --params-file "config/params/$1.yaml" --params-file "$RUN_DIR/overrides.yaml"; }
+
+start sim "$LIB/sim_node" --ros-args $(params sim)
+start observation "$LIB/observation_node" --ros-args $(params observation)
+
+# Wait until some node exits. The sim exiting 0 means the duration was reached: stop the rest.
+while true; do
+  for name in "${!PIDS[@]}"; do
+    if ! kill -0 "${PIDS[$name]}" 2>/dev/null; then
+      wait "${PIDS[$name]}"; rc=$?
+      unset "PIDS[$name]"
+      if [[ $name == sim && $rc -eq 0 ]]; then
+        echo "run.sh: sim finished its duration; stopping the other nodes"
+        stop_all; finish
+        echo "run.sh: done (status $STATUS)"
+        exit $STATUS
+      fi
+      echo "run.sh: node '$name' died with status $rc (log: $RUN_DIR/$name.log)" >&2
+      tail -5 "$RUN_DIR/$name.log" >&2
+      stop_all; finish
+      exit 1
+    fi
+  done
+  sleep 0.2 &
+  wait $! 2>/dev/null
+done
