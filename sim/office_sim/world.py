@@ -278,6 +278,33 @@ class World:
                                    bool(self.object_held[i]), bool(self.object_delivered[i])))
         return out
 
+    def set_robot_pose(self, pose) -> None:
+        """Teleport the robot to (x, y, theta), at rest (scenario set-up and tests)."""
+        for b in (self.robot, self.control):
+            b.position = (float(pose[0]), float(pose[1]))
+            b.angle = float(pose[2])
+            b.velocity = (0.0, 0.0)
+            b.angular_velocity = 0.0
+
+    def place_entity(self, entity_id: str, xy, region: str | None = None) -> None:
+        """Move a person or an object to ``xy`` (and into ``region``, if given), at rest."""
+        ids = [p.id for p in self.people]
+        xy = np.asarray(xy, dtype=float)
+        if entity_id in ids:
+            i = ids.index(entity_id)
+            self.person_pos[i] = xy
+            self.person_goal[i] = xy
+            self.person_path[i] = None
+            if region is not None:
+                self.person_region[i] = self.office.region_index[region]
+        else:
+            i = [o.id for o in self.objects].index(entity_id)
+            self.object_pos[i] = xy
+            if region is not None:
+                self.object_region[i] = self.office.region_index[region]
+        for k, pos in enumerate(list(self.person_pos) + list(self.object_pos)):
+            self._bodies[k].position = (float(pos[0]), float(pos[1]))
+
     def region_graph(self) -> list[tuple[int, int, float]]:
         """Edges (a, b, path length m) between regions in the same room or in rooms joined by a door."""
         linked = {frozenset(d.rooms) for d in self.office.doors}

@@ -35,8 +35,8 @@ class ObservationNode(Node):
     Publishers: /observations.
     """
 
-    def __init__(self):
-        super().__init__("observation")
+    def __init__(self, **kwargs):
+        super().__init__("observation", **kwargs)
         p = declare(self, PARAMS)
         self.model = ObservationModel(p["sigma_along_m"], p["sigma_across_m"], p["miss_probability"],
                                       p["false_positive_rate"])

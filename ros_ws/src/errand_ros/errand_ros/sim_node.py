@@ -69,8 +69,8 @@ class SimNode(Node):
     Subscribers: /robot/command.
     """
 
-    def __init__(self):
-        super().__init__("sim")
+    def __init__(self, **kwargs):
+        super().__init__("sim", **kwargs)
         p = declare(self, PARAMS)
         self._rate_steps = {k: period_steps(p, k) for k in
                             ("laser_rate_hz", "depth_rate_hz", "odom_rate_hz", "ground_truth_rate_hz")}

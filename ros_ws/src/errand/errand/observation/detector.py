@@ -2,7 +2,7 @@
 
 The depth camera reports, per beam, a range and the label of the entity it hit (0 = wall or
 nothing). For each label seen, the detector takes the middle of the beams that hit it as the bearing
-and the range there plus the entity's radius as the distance to its centre, then adds the model's
+and the middle beam's range plus the entity's radius as the distance to its centre, then adds the model's
 error along and across that ray. It drops each true detection with the miss probability and adds
 Poisson false positives uniform over the field of view.
 """
@@ -69,7 +69,9 @@ def detect(ranges: np.ndarray, labels: np.ndarray, sensor_pose: np.ndarray, angl
             continue
         beams = np.flatnonzero((labels == lab) & np.isfinite(ranges))
         mid = 0.5 * (bearings[beams[0]] + bearings[beams[-1]])
-        centre_range = float(np.median(ranges[beams])) + info.radius_m
+        # The middle beam of the arc passes nearest the centre: its range + radius (the median of
+        # the arc would be biased long, since off-centre beams hit the rim farther away).
+        centre_range = float(ranges[beams[len(beams) // 2]]) + info.radius_m
         true_xy = np.array([ox + centre_range * np.cos(mid), oy + centre_range * np.sin(mid)])
         out.append(_noisy(info, true_xy, ox, oy, model, rng))
     n_fp = rng.poisson(model.false_positive_rate) if entities else 0
@@ -88,5 +90,7 @@ def _noisy(info: EntityInfo, xy: np.ndarray, ox: float, oy: float, model: Observ
     c, s = np.cos(theta), np.sin(theta)
     # z = x + R(theta) [e_along, e_across]
     z = xy + np.array([c * e_along - s * e_across, s * e_along + c * e_across])
-    return Detection(info.id, info.label, float(z[0]), float(z[1]), model.covariance(theta),
-                     float(np.hypot(z[0] - ox, z[1] - oy)), float(np.arctan2(z[1] - oy, z[0] - ox)))
+    # Reported: range, bearing and Sigma_obs at the measured bearing (all a receiver can know).
+    bearing = float(np.arctan2(z[1] - oy, z[0] - ox))
+    return Detection(info.id, info.label, float(z[0]), float(z[1]), model.covariance(bearing),
+                     float(np.hypot(z[0] - ox, z[1] - oy)), bearing)
