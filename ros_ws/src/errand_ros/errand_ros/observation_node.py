@@ -44,6 +44,7 @@ class ObservationNode(Node):
         self._entities = None
         self._camera_offset = None
         self._odom = deque(maxlen=p["odom_buffer"])  # (stamp_ns, pose)
+        self._pending = deque(maxlen=20)  # scans waiting for the odometry at their stamp
         self.dropped_no_pose = 0
         latched = qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.RELIABLE,
                                  durability=qos.DurabilityPolicy.TRANSIENT_LOCAL)
@@ -68,22 +69,29 @@ class ObservationNode(Node):
         p = msg.pose.pose
         self._odom.append((cv.to_ns(msg.header.stamp),
                            np.array([p.position.x, p.position.y, cv.quaternion_yaw(p.orientation)])))
+        # Scans that arrived before the odometry of their instant can be processed now.
+        while self._pending and cv.to_ns(self._pending[0].header.stamp) <= self._odom[-1][0]:
+            self._process(self._pending.popleft())
 
     def _pose_at(self, stamp_ns: int):
         """The odometry pose at the scan's stamp: exact match, else the latest one before it."""
-        best = None
         for t, pose in reversed(self._odom):
             if t <= stamp_ns:
-                best = pose
-                break
-        return best
+                return pose
+        return None
 
     def _on_depth(self, msg: LaserScan):
         if self._entities is None or self._camera_offset is None:
             return
+        if not self._odom or self._odom[-1][0] < cv.to_ns(msg.header.stamp):
+            self._pending.append(msg)  # /odom for this instant has not arrived yet
+            return
+        self._process(msg)
+
+    def _process(self, msg: LaserScan):
         pose = self._pose_at(cv.to_ns(msg.header.stamp))
         if pose is None:
-            self.dropped_no_pose += 1
+            self.dropped_no_pose += 1  # scan older than every odometry message kept
             return
         sensor = cv.compose(pose, self._camera_offset)
         dets, fov = detect(np.asarray(msg.ranges), np.asarray(msg.intensities), sensor, msg.angle_min,

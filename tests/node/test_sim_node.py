@@ -1,0 +1,135 @@
+"""sim_node in-process: topics and their fields, commands, parameter validation."""
+
+import math
+
+import numpy as np
+import pytest
+import rclpy.qos as qos
+from errand_interfaces.msg import EntityStates, OfficeMap, RobotCommand, RobotEvent
+from nav_msgs.msg import OccupancyGrid, Odometry
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import LaserScan
+from tf2_msgs.msg import TFMessage
+
+from errand_ros.params import ParameterError
+from errand_ros.sim_node import SimNode
+
+LATCHED = qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.RELIABLE,
+                         durability=qos.DurabilityPolicy.TRANSIENT_LOCAL)
+SENSOR = qos.qos_profile_sensor_data
+FAST = [Parameter("real_time_factor", value=0.0), Parameter("seed", value=4)]
+
+
+class Recorder(Node):
+    def __init__(self, context, topics):
+        super().__init__("recorder", context=context)
+        self.msgs = {name: [] for name, _, _ in topics}
+        for name, typ, profile in topics:
+            self.create_subscription(typ, name, lambda m, n=name: self.msgs[n].append(m), profile)
+
+
+def stamp_s(h):
+    return h.stamp.sec + h.stamp.nanosec * 1e-9
+
+
+def test_sim_node_publishes_every_sensor_topic_with_filled_fields(harness):
+    sim = harness.add(SimNode(context=harness.context, parameter_overrides=FAST))
+    # Joining late: /map, /office and /tf_static must still arrive (transient local).
+    harness.spin_until(lambda: sim.world.t > 1.0)
+    rec = harness.add(Recorder(harness.context, [
+        ("/map", OccupancyGrid, LATCHED), ("/office", OfficeMap, LATCHED),
+        ("/tf_static", TFMessage, LATCHED), ("/scan", LaserScan, SENSOR),
+        ("/depth/scan", LaserScan, SENSOR), ("/odom", Odometry, SENSOR), ("/tf", TFMessage, 100),
+        ("/clock", Clock, qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.BEST_EFFORT)),
+        ("/ground_truth/entities", EntityStates, 10)]))
+    assert harness.spin_until(lambda: all(rec.msgs.values()), 30.0), \
+        [k for k, v in rec.msgs.items() if not v]
+
+    scan = rec.msgs["/scan"][-1]
+    n = len(scan.ranges)
+    assert n == 360 and len(scan.intensities) == n
+    assert scan.header.frame_id == "laser_link"
+    assert scan.angle_min == pytest.approx(-math.pi)
+    assert scan.angle_increment == pytest.approx(2 * math.pi / 360)
+    assert scan.angle_max == pytest.approx(scan.angle_min + (n - 1) * scan.angle_increment, abs=1e-5)
+    assert 0 < scan.range_min < scan.range_max == pytest.approx(10.0)
+    assert scan.scan_time == pytest.approx(0.1) and scan.time_increment == 0.0
+    r = np.asarray(scan.ranges)
+    assert np.all(np.isinf(r) | ((r >= scan.range_min) & (r <= scan.range_max)))
+
+    depth = rec.msgs["/depth/scan"][-1]
+    assert depth.header.frame_id == "camera_link" and len(depth.ranges) == 64
+    assert depth.angle_max - depth.angle_min == pytest.approx(math.radians(60), abs=1e-5)
+    labels = {e.label for e in rec.msgs["/office"][0].entities}
+    assert set(np.asarray(depth.intensities, dtype=int)) <= labels | {0}
+
+    # Stamps are sim time: multiples of the sensor period, not the wall clock.
+    for topic, period in (("/scan", 0.1), ("/depth/scan", 0.5), ("/odom", 0.05)):
+        t = stamp_s(rec.msgs[topic][-1].header)
+        assert t < 1e5 and abs(t / period - round(t / period)) < 1e-6, (topic, t)
+    clock = rec.msgs["/clock"][-1].clock
+    assert clock.sec + clock.nanosec * 1e-9 < 1e5
+
+    grid = rec.msgs["/map"][0]
+    assert grid.header.frame_id == "map" and grid.info.resolution == pytest.approx(0.05)
+    assert len(grid.data) == grid.info.width * grid.info.height
+    assert set(grid.data) == {0, 100}
+
+    office = rec.msgs["/office"][0]
+    assert office.name == "default" and len(office.regions) == 13 and len(office.rooms) == 6
+    nr = len(office.regions)
+    for e in office.entities:
+        assert sum(e.region_prior) == pytest.approx(1.0)
+        np.testing.assert_allclose(np.reshape(e.transition_matrix, (nr, nr)).sum(axis=1), 1.0)
+    assert office.region_graph and all(edge.distance_m > 0 for edge in office.region_graph)
+
+    odom = rec.msgs["/odom"][-1]
+    assert (odom.header.frame_id, odom.child_frame_id) == ("odom", "base_link")
+    frames = {(t.header.frame_id, t.child_frame_id) for m in rec.msgs["/tf"] for t in m.transforms}
+    assert frames == {("map", "odom"), ("odom", "base_link")}
+    static = {(t.header.frame_id, t.child_frame_id) for t in rec.msgs["/tf_static"][0].transforms}
+    assert static == {("base_link", "laser_link"), ("base_link", "camera_link")}
+    truth = rec.msgs["/ground_truth/entities"][-1]
+    assert len(truth.entities) == 9
+
+
+def test_commands_over_the_topic_give_events_and_bad_ones_fail_with_a_reason(harness):
+    sim = harness.add(SimNode(context=harness.context, parameter_overrides=FAST))
+    rec = harness.add(Recorder(harness.context, [("/robot/events", RobotEvent, 100)]))
+    pub = rec.create_publisher(RobotCommand, "/robot/command", 10)
+    harness.spin_until(lambda: pub.get_subscription_count() > 0, 10.0)
+
+    pub.publish(RobotCommand(command_id=7, type=RobotCommand.MOVE_TO, region="attic", duration_s=5.0))
+    assert harness.spin_until(lambda: rec.msgs["/robot/events"], 10.0)
+    ev = rec.msgs["/robot/events"][0]
+    assert ev.type == RobotEvent.FAILED and ev.command_id == 7 and "unknown region 'attic'" in ev.reason
+    t = sim.world.t
+    assert harness.spin_until(lambda: sim.world.t > t + 5.0, 10.0)  # the sim keeps running
+
+    pub.publish(RobotCommand(command_id=8, type=RobotCommand.MOVE_TO, region="corridor_east",
+                             duration_s=3.0))
+    assert harness.spin_until(lambda: any(e.command_id == 8 and e.type == RobotEvent.TIMED_OUT
+                                          for e in rec.msgs["/robot/events"]), 20.0)
+    types = [e.type for e in rec.msgs["/robot/events"] if e.command_id == 8]
+    assert types == [RobotEvent.STARTED, RobotEvent.TIMED_OUT]
+
+
+@pytest.mark.parametrize("name,value,expected", [
+    ("physics_dt", 0.5, "parameter 'physics_dt' = 0.5 is out of range [0.001, 0.1]"),
+    ("real_time_factor", -1.0, "parameter 'real_time_factor' = -1.0 is out of range [0.0, 1000.0]"),
+    ("laser_beams", 2, "parameter 'laser_beams' = 2 is out of range [8, 4096]"),
+    ("laser_rate_hz", 7.0, "parameter 'laser_rate_hz' = 7.0: its period must be a whole number"),
+])
+def test_out_of_range_parameters_are_refused_at_start(context, name, value, expected):
+    with pytest.raises(ParameterError) as err:
+        SimNode(context=context, parameter_overrides=[Parameter(name, value=value)])
+    assert expected in str(err.value)
+
+
+def test_malformed_office_is_refused_at_start(context, tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: x\nwalls: [[0, 0, 1, 0]]\nrooms: []\nregions: []\n")
+    with pytest.raises(ValueError, match=r"bad.yaml: rooms: at least one room"):
+        SimNode(context=context, parameter_overrides=[Parameter("office", value=str(bad))])
