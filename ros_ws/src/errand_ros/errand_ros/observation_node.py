@@ -54,9 +54,15 @@ class ObservationNode(Node):
         self.create_subscription(TFMessage, "/tf_static", self._on_tf_static, latched)
         self.create_subscription(Odometry, "/odom", self._on_odom, sensor)
         self.create_subscription(LaserScan, "/depth/scan", self._on_depth, sensor)
+        self.published = 0
+        self.get_logger().info(
+            f"observation model: sigma along {self.model.sigma_along_m} m, across "
+            f"{self.model.sigma_across_m} m, miss {self.model.miss_probability}, "
+            f"false positives {self.model.false_positive_rate}/scan; waiting for /office")
 
     def _on_office(self, msg: OfficeMap):
         self._entities = cv.entity_infos(msg)
+        self.get_logger().info(f"office '{msg.name}': {len(self._entities)} entities")
 
     def _on_tf_static(self, msg: TFMessage):
         for tf in msg.transforms:
@@ -98,6 +104,9 @@ class ObservationNode(Node):
                            msg.angle_increment, msg.range_max, self._entities, self.model, self.rng)
         self._pub.publish(cv.observations_msg(dets, fov, pose, msg.range_max, self.model,
                                               msg.header.stamp))
+        self.published += 1
+        if self.published == 1:
+            self.get_logger().info(f"first /observations at sim t={cv.to_sec(msg.header.stamp):.2f} s")
 
 
 def main(args=None):

@@ -1,0 +1,114 @@
+"""The node graph as a user runs it: ./run.sh, an outside rclpy client, signals, failures."""
+
+import json
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from conftest import ROOT, alive
+
+pytestmark = pytest.mark.graph
+
+EXPECTED = {  # topic: (type, rate in sim-time Hz; None = once / on event)
+    "/clock": ("rosgraph_msgs/msg/Clock", 100.0),
+    "/scan": ("sensor_msgs/msg/LaserScan", 10.0),
+    "/depth/scan": ("sensor_msgs/msg/LaserScan", 2.0),
+    "/odom": ("nav_msgs/msg/Odometry", 20.0),
+    "/tf": ("tf2_msgs/msg/TFMessage", 20.0),
+    "/ground_truth/entities": ("errand_interfaces/msg/EntityStates", 2.0),
+    "/observations": ("errand_interfaces/msg/EntityObservations", 2.0),
+    "/map": ("nav_msgs/msg/OccupancyGrid", None),
+    "/office": ("errand_interfaces/msg/OfficeMap", None),
+    "/tf_static": ("tf2_msgs/msg/TFMessage", None),
+    "/robot/events": ("errand_interfaces/msg/RobotEvent", None),
+    "/robot/command": ("errand_interfaces/msg/RobotCommand", None),
+}
+
+
+def test_run_sh_duration_60_serves_every_topic_at_its_rate_to_an_outside_client(
+        run_sh, domain_env, tmp_path):
+    probe = tmp_path / "outside" / "probe.py"
+    probe.parent.mkdir()
+    shutil.copy(Path(__file__).with_name("probe.py"), probe)
+    run = run_sh("--duration", "60", "--run-dir", str(tmp_path / "logs"))
+    client = subprocess.Popen([sys.executable, str(probe), "--t0", "5", "--t1", "55",
+                               "--out", str(tmp_path / "seen.json"), "--timeout", "150"],
+                              cwd=probe.parent, env=domain_env, stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT, text=True)
+    assert run.proc.wait(timeout=150) == 0, run.output()
+    out, _ = client.communicate(timeout=60)
+    assert client.returncode == 0, out
+    seen = json.loads((tmp_path / "seen.json").read_text())
+    assert "sim finished its duration" in run.output()
+    for node in ("sim", "observation"):
+        assert (tmp_path / "logs" / f"{node}.log").stat().st_size > 0
+
+    problems = []
+    for topic, (typ, rate) in EXPECTED.items():
+        types = seen["graph_types"].get(topic, [])
+        if types != [typ]:
+            problems.append(f"{topic}: types {types}, expected {typ}")
+        if topic == "/robot/command":
+            continue
+        t = seen["topics"][topic]
+        if rate is not None and abs(t["rate_hz"] - rate) > 0.2 * rate:
+            problems.append(f"{topic}: {t['rate_hz']:.2f} Hz, expected {rate} Hz +- 20 %")
+        if topic in ("/map", "/office", "/tf_static") and t["received"] < 1:
+            problems.append(f"{topic}: never received")
+        if t["stamp_max"] is not None and not (0 <= t["stamp_min"] and t["stamp_max"] <= 61.0):
+            problems.append(f"{topic}: stamps {t['stamp_min']}..{t['stamp_max']} are not sim time")
+    assert not problems, problems
+    # The probe's MOVE_TO was executed: started, then ended by reaching the region or by time.
+    mine = [e["type"] for e in seen["events"] if e["command_id"] == 4242]
+    assert mine[:1] == [5] and mine[1] in (0, 2), seen["events"]
+
+
+def test_sigterm_stops_every_node_cleanly(run_sh, tmp_path):
+    run = run_sh("--run-dir", str(tmp_path / "logs"))
+    run.wait_for(r"started observation")
+    time.sleep(4.0)
+    pids = run.pids()
+    assert set(pids) == {"sim", "observation"}
+    run.proc.send_signal(signal.SIGTERM)
+    assert run.proc.wait(timeout=20) == 0, run.output()
+    assert "stopped (status 0)" in run.output()
+    assert not any(alive(p) for p in pids.values())
+
+
+def test_a_node_that_dies_is_named_and_the_rest_are_stopped(run_sh, tmp_path):
+    run = run_sh("--run-dir", str(tmp_path / "logs"))
+    run.wait_for(r"started observation")
+    time.sleep(3.0)
+    pids = run.pids()
+    subprocess.run(["kill", "-KILL", str(pids["observation"])], check=True)
+    rc = run.proc.wait(timeout=20)
+    assert rc != 0
+    assert "node 'observation' died" in run.output()
+    assert not alive(pids["sim"])
+
+
+def test_a_malformed_scenario_stops_the_run_with_the_reason(run_sh, tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("office: default\ntasks:\n  - {object: unicorn, person: alice, priority: 3}\n")
+    run = run_sh("--scenario", str(bad), "--run-dir", str(tmp_path / "logs"))
+    rc = run.proc.wait(timeout=60)
+    assert rc != 0
+    out = run.output()
+    assert "node 'sim'" in out and "tasks[0].object" in out and "unknown object 'unicorn'" in out
+
+
+def test_out_of_range_parameter_exits_2_naming_it(domain_env):
+    exe = ROOT / "ros_ws" / "install" / "errand_ros" / "lib" / "errand_ros" / "sim_node"
+    out = subprocess.run([str(exe), "--ros-args", "-p", "physics_dt:=0.5"], env=domain_env,
+                         capture_output=True, text=True, timeout=60)
+    assert out.returncode == 2
+    assert "parameter 'physics_dt' = 0.5 is out of range [0.001, 0.1]" in out.stderr
+
+
+def test_run_sh_rejects_bad_options():
+    out = subprocess.run([str(ROOT / "run.sh"), "--rtf", "fast"], capture_output=True, text=True)
+    assert out.returncode == 2 and "--rtf must be a number" in out.stderr
