@@ -1,0 +1,47 @@
+"""Scenario files and the seeded random scenario generator."""
+
+import pytest
+from conftest import CONFIG
+
+from office_sim import OfficeError, generate_scenario, load_office, make_world
+from office_sim.scenario import load_scenario, parse_scenario, scenario_to_dict
+
+
+@pytest.mark.parametrize("path", sorted((CONFIG / "scenarios").glob("*.yaml")), ids=lambda p: p.name)
+def test_shipped_scenarios_build_worlds(path):
+    s = load_scenario(path)
+    w = make_world("default", s, config_dir=CONFIG)
+    assert w.office.name == s.office and len(w.tasks) == len(s.tasks)
+    for eid, region in s.initial_regions.items():
+        assert {e.id: e.region for e in w.ground_truth()}[eid] == region
+
+
+def test_generator_is_seeded_and_valid():
+    office = load_office(CONFIG / "offices" / "default.yaml")
+    a, b, c = (generate_scenario(office, seed, num_tasks=4) for seed in (5, 5, 6))
+    assert scenario_to_dict(a) == scenario_to_dict(b) != scenario_to_dict(c)
+    assert len({t.object_id for t in a.tasks}) == 4
+    assert all(1 <= t.priority <= 10 for t in a.tasks)
+    # Initial regions lie in each entity's prior support.
+    for e in office.entities:
+        assert e.prior[office.region_index[a.initial_regions[e.id]]] > 0
+    # Same seed, same world.
+    w1, w2 = make_world("default", seed=5), make_world("default", seed=5)
+    w1.run(20.0)
+    w2.run(20.0)
+    assert w1.ground_truth() == w2.ground_truth()
+
+
+@pytest.mark.parametrize("data,key,reason", [
+    ({"tasks": [{"object": "unicorn", "person": "alice"}]}, "tasks[0].object", "unknown object 'unicorn'"),
+    ({"tasks": [{"object": "mug", "person": "zed"}]}, "tasks[0].person", "unknown person 'zed'"),
+    ({"tasks": [{"object": "mug", "person": "alice", "priority": 0}]}, "tasks[0].priority", "must be > 0"),
+    ({"people": ["alice", "ghost"]}, "people", "unknown person 'ghost'"),
+    ({"initial_regions": {"alice": "roof"}}, "initial_regions.alice", "unknown region 'roof'"),
+    ({"seed": -3}, "seed", "integer >= 0"),
+    ({"speed": 3}, "speed", "unknown key"),
+])
+def test_bad_scenarios_name_key_and_reason(data, key, reason):
+    with pytest.raises(OfficeError) as err:
+        make_world("default", parse_scenario(dict(office="default", **data), "s.yaml"), config_dir=CONFIG)
+    assert err.value.key == key and reason in str(err.value) and "s.yaml" in str(err.value)
