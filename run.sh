@@ -53,7 +53,8 @@ start() {  # start NAME EXECUTABLE ARGS...
 }
 
 stop_all() {
-  for name in "${!PIDS[@]}"; do kill -INT "${PIDS[$name]}" 2>/dev/null; done
+  # SIGTERM: background children of a non-interactive script ignore SIGINT by default.
+  for name in "${!PIDS[@]}"; do kill -TERM "${PIDS[$name]}" 2>/dev/null; done
   local deadline=$((SECONDS + 10))
   for name in "${!PIDS[@]}"; do
     while kill -0 "${PIDS[$name]}" 2>/dev/null && (( SECONDS < deadline )); do sleep 0.1; done

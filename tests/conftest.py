@@ -1,6 +1,5 @@
-"""Shared fixtures: small offices built in code, so tests state their geometry."""
+"""Shared set-up: the pure packages on sys.path (also without the editable installs), fixtures."""
 
-import copy
 import sys
 from pathlib import Path
 
@@ -8,39 +7,9 @@ import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-CONFIG = ROOT / "config"
 for p in (ROOT / "sim", ROOT / "ros_ws" / "src" / "errand"):
     if str(p) not in sys.path:
         sys.path.insert(0, str(p))
-
-from office_sim.office import parse_office  # noqa: E402
-from office_sim.scenario import Scenario, apply_scenario  # noqa: E402
-from office_sim.world import SimConfig, World  # noqa: E402
-
-#: A 6 m x 6 m room with two regions, one person (alice) and two objects (cup, pen).
-BOX = {
-    "name": "box",
-    "walls": [[0, 0, 6, 0], [6, 0, 6, 6], [6, 6, 0, 6], [0, 6, 0, 0]],
-    "rooms": [{"name": "room", "polygon": [[0, 0], [6, 0], [6, 6], [0, 6]]}],
-    "regions": [
-        {"name": "west", "room": "room", "mean": [1.5, 3.0], "covariance": [[0.04, 0], [0, 0.04]]},
-        {"name": "east", "room": "room", "mean": [4.5, 3.0], "covariance": [[0.04, 0], [0, 0.04]]},
-    ],
-    "people": [{"id": "alice", "prior": {"east": 1.0}}],
-    "objects": [{"id": "cup", "prior": {"west": 1.0}}, {"id": "pen", "prior": {"west": 1.0}}],
-    "robot": {"start": [3.0, 3.0, 0.0]},
-}
-
-
-@pytest.fixture
-def box_data():
-    return copy.deepcopy(BOX)
-
-
-def make_box_world(data=None, tasks=(), seed=0, **config):
-    office = parse_office(copy.deepcopy(data or BOX), "<box>")
-    scenario = Scenario(office="box", seed=seed, tasks=tuple(tasks))
-    return World(apply_scenario(office, scenario), scenario, SimConfig(**config))
 
 
 @pytest.fixture

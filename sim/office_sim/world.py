@@ -6,7 +6,8 @@ Description
 the robot as a dynamic disc driven through a kinematic control body (top-down friction by a pivot
 and a gear joint, as in pymunk's tank example), and people and objects as kinematic discs that the
 laser and the depth camera see. ``world.step()`` advances ``config.physics_dt`` seconds
-(``config.substeps`` pymunk sub-steps) and returns the :class:`Event` s that happened. Time is
+(``config.substeps`` pymunk sub-steps), ``world.step(dt)`` a multiple of it, and both return the
+:class:`Event` s that happened; sensors are read on demand (``laser_scan()``, ``depth_scan()``). Time is
 ``step_count * physics_dt``, never the wall clock; all randomness comes from the scenario seed.
 
 Commands (thesis 7.5)
@@ -409,8 +410,15 @@ class World:
         self.tasks.append(_Task(task_id, object_id, person_id, priority))
 
     # ------------------------------------------------------------------ stepping
-    def step(self) -> list[Event]:
-        """Advance one physics step. Returns the events of this step."""
+    def step(self, dt: float | None = None) -> list[Event]:
+        """Advance one physics step, or ``dt`` seconds (a whole number of physics steps).
+        Returns the events that happened."""
+        if dt is not None:
+            n = dt / self.config.physics_dt
+            if abs(n - round(n)) > 1e-6 or round(n) < 1:
+                raise ValueError(f"dt={dt} is not a whole number of physics_dt="
+                                 f"{self.config.physics_dt} steps")
+            return [e for _ in range(int(round(n))) for e in self.step()]
         c = self.config
         events = []
         if self._cmd is not None:

@@ -1,7 +1,7 @@
 """People motion (thesis 7.2.2) over long seeded runs, with statistical tolerances."""
 
 import numpy as np
-from conftest import CONFIG, make_box_world
+from simworld import CONFIG, make_box_world
 
 from office_sim import make_world
 

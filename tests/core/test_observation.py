@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from conftest import make_box_world
+from simworld import make_box_world
 
 from errand.observation import (EntityInfo, FieldOfView, ObservationModel, detect, fov_mass,
                                 log_likelihood_not_observed, log_likelihood_observed,

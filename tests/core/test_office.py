@@ -5,7 +5,7 @@ import copy
 import numpy as np
 import pytest
 import yaml
-from conftest import BOX, CONFIG, make_box_world
+from simworld import BOX, CONFIG, make_box_world
 
 from office_sim import OfficeError, load_office, make_world
 from office_sim.office import parse_office

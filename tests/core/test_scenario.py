@@ -1,7 +1,7 @@
 """Scenario files and the seeded random scenario generator."""
 
 import pytest
-from conftest import CONFIG
+from simworld import CONFIG
 
 from office_sim import OfficeError, generate_scenario, load_office, make_world
 from office_sim.scenario import load_scenario, parse_scenario, scenario_to_dict

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from conftest import make_box_world
+from simworld import make_box_world
 
 from office_sim.sensors import cast, depth_config, laser_config, scan
 

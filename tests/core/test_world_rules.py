@@ -1,7 +1,7 @@
 """Command rules of the simulator: MOVE_TO, PICK_UP and DELIVER succeed and fail as DESIGN says."""
 
 import pytest
-from conftest import make_box_world
+from simworld import make_box_world
 
 from office_sim.scenario import TaskSpec
 from office_sim.world import (DELIVER, DELIVERED, DONE, FAILED, MOVE_TO, PICK_UP, PICKED_UP, STARTED,
@@ -144,3 +144,11 @@ def test_a_new_command_preempts_the_running_one_and_stop_stands_still():
     pose = w.robot_pose()
     w.run(1.0)
     assert abs(w.robot_pose()[0] - pose[0]) < 1e-3
+
+
+def test_step_dt_advances_whole_physics_steps():
+    w = world_with()
+    w.step(0.25)
+    assert w.step_count == 25
+    with pytest.raises(ValueError, match="not a whole number"):
+        w.step(0.015)

@@ -9,7 +9,7 @@ import time
 from pathlib import Path
 
 import pytest
-from conftest import ROOT, alive
+from graphutil import ROOT, alive
 
 pytestmark = pytest.mark.graph
 
@@ -67,13 +67,14 @@ def test_run_sh_duration_60_serves_every_topic_at_its_rate_to_an_outside_client(
     assert mine[:1] == [5] and mine[1] in (0, 2), seen["events"]
 
 
-def test_sigterm_stops_every_node_cleanly(run_sh, tmp_path):
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
+def test_a_signal_stops_every_node_cleanly(run_sh, tmp_path, sig):
     run = run_sh("--run-dir", str(tmp_path / "logs"))
     run.wait_for(r"started observation")
     time.sleep(4.0)
     pids = run.pids()
     assert set(pids) == {"sim", "observation"}
-    run.proc.send_signal(signal.SIGTERM)
+    run.proc.send_signal(sig)
     assert run.proc.wait(timeout=20) == 0, run.output()
     assert "stopped (status 0)" in run.output()
     assert not any(alive(p) for p in pids.values())

@@ -10,7 +10,7 @@ from rclpy.parameter import Parameter
 from errand_ros.observation_node import ObservationNode
 from errand_ros.params import ParameterError
 from errand_ros.sim_node import SimNode
-from test_sim_node import Recorder
+from nodeutil import Recorder
 
 
 def test_observations_follow_the_depth_scans_with_fov_and_detections(harness):

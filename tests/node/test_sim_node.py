@@ -7,7 +7,6 @@ import pytest
 import rclpy.qos as qos
 from errand_interfaces.msg import EntityStates, OfficeMap, RobotCommand, RobotEvent
 from nav_msgs.msg import OccupancyGrid, Odometry
-from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
@@ -15,19 +14,12 @@ from tf2_msgs.msg import TFMessage
 
 from errand_ros.params import ParameterError
 from errand_ros.sim_node import SimNode
+from nodeutil import Recorder
 
 LATCHED = qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.RELIABLE,
                          durability=qos.DurabilityPolicy.TRANSIENT_LOCAL)
 SENSOR = qos.qos_profile_sensor_data
 FAST = [Parameter("real_time_factor", value=0.0), Parameter("seed", value=4)]
-
-
-class Recorder(Node):
-    def __init__(self, context, topics):
-        super().__init__("recorder", context=context)
-        self.msgs = {name: [] for name, _, _ in topics}
-        for name, typ, profile in topics:
-            self.create_subscription(typ, name, lambda m, n=name: self.msgs[n].append(m), profile)
 
 
 def stamp_s(h):

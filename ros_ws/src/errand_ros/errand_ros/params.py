@@ -97,6 +97,12 @@ def spin_node(node_factory, args=None) -> int:
         code = 2
     except SystemExit as exc:  # a node asking to stop (e.g. duration reached)
         code = int(exc.code or 0)
+    except Exception:
+        # A signal shuts the context down; if that lands between two executor iterations, rclpy
+        # raises RCLError ("context is not valid") instead of ExternalShutdownException. That is
+        # the same clean stop. Anything else is a real error.
+        if rclpy.ok():
+            raise
     finally:
         if node is not None:
             node.destroy_node()

@@ -1,0 +1,79 @@
+"""What the tracker knows about the office and the entities: regions and per-entity priors and
+region transition models (from /office, errand_interfaces/OfficeMap), in plain arrays."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import fractional_matrix_power
+
+
+@dataclass(frozen=True)
+class RegionSet:
+    """The office's regions as 2-D Gaussians: names (R,), means (R, 2), covariances (R, 2, 2)."""
+
+    names: tuple[str, ...]
+    means: np.ndarray
+    covariances: np.ndarray
+
+    def __post_init__(self):
+        r = len(self.names)
+        if self.means.shape != (r, 2) or self.covariances.shape != (r, 2, 2):
+            raise ValueError("region arrays must be (R, 2) and (R, 2, 2)")
+        if np.any(np.linalg.eigvalsh(self.covariances) <= 0):
+            raise ValueError("region covariances must be positive definite")
+
+    @property
+    def size(self) -> int:
+        return len(self.names)
+
+    @property
+    def chol(self) -> np.ndarray:
+        return np.linalg.cholesky(self.covariances)
+
+    def log_density(self, xy: np.ndarray) -> np.ndarray:
+        """log N(x; mu_r, Sigma_r) for points (..., 2) against every region: (..., R)."""
+        d = xy[..., None, :] - self.means  # (..., R, 2)
+        inv = np.linalg.inv(self.covariances)
+        maha = np.einsum("...ri,rij,...rj->...r", d, inv, d)
+        logdet = np.log(np.linalg.det(self.covariances))
+        return -0.5 * (maha + logdet) - np.log(2 * np.pi)
+
+    def region_of(self, xy: np.ndarray) -> np.ndarray:
+        """The region each point most likely belongs to (max Gaussian density): (...,) int."""
+        return np.argmax(self.log_density(xy), axis=-1)
+
+
+@dataclass(frozen=True)
+class EntityPrior:
+    """One person or object: its prior over regions (R,) and its region transition matrix (R, R)
+    over ``period_s`` seconds (identity for objects)."""
+
+    id: str
+    prior: np.ndarray
+    transition: np.ndarray
+    period_s: float
+
+    def __post_init__(self):
+        if not np.all(np.isfinite(self.prior)) or abs(self.prior.sum() - 1) > 1e-6 or self.prior.min() < 0:
+            raise ValueError(f"entity '{self.id}': region_prior must be a distribution")
+        if not np.allclose(self.transition.sum(axis=1), 1.0, atol=1e-6) or self.transition.min() < 0:
+            raise ValueError(f"entity '{self.id}': transition_matrix rows must be distributions")
+        if not self.period_s > 0:
+            raise ValueError(f"entity '{self.id}': transition_period_s must be > 0")
+
+    def transition_for(self, dt: float) -> np.ndarray:
+        """P(region at t + dt | region at t) = P^(dt / period), rows renormalised.
+
+        For the near-identity matrices of people (rare moves) the fractional power is a proper
+        stochastic matrix to rounding; tiny negative entries are clipped."""
+        if dt <= 0:
+            return np.eye(len(self.prior))
+        n = dt / self.period_s
+        if abs(n - round(n)) < 1e-9:
+            p = np.linalg.matrix_power(self.transition, int(round(n)))
+        else:
+            p = np.real(fractional_matrix_power(self.transition, n))
+        p = np.clip(p, 0.0, None)
+        return p / p.sum(axis=1, keepdims=True)
