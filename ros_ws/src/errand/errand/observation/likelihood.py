@@ -118,4 +118,5 @@ def log_likelihood_not_observed(particles: np.ndarray, fov: FieldOfView,
                                 model: ObservationModel) -> np.ndarray:
     """log L_not(x) = log(1 - (1 - p_miss) m(x)) of Eq. 7.1; particles (N, 2) -> (N,)."""
     m = fov_mass(particles, fov, model)
-    return np.log(np.maximum(1.0 - (1.0 - model.miss_probability) * m, 1e-300))
+    with np.errstate(divide="ignore"):  # p_miss = 0 and m = 1: impossible, -inf
+        return np.log(np.clip(1.0 - (1.0 - model.miss_probability) * m, 0.0, 1.0))

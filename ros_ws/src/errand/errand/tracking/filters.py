@@ -50,6 +50,11 @@ from .resampling import effective_sample_size, systematic_rows
 
 FILTER_TYPES = ("region", "bootstrap")
 
+#: An entity whose every particle has a likelihood below exp(LOG_IMPOSSIBLE) ~ 1e-300 got evidence
+#: that is impossible under all of them (a filter in linear weights would see every weight
+#: underflow to 0): it is re-seeded from its prior instead.
+LOG_IMPOSSIBLE = -690.0
+
 
 @dataclass(frozen=True)
 class FilterConfig:
@@ -167,7 +172,7 @@ class BeliefFilter(ABC):
     @abstractmethod
     def update(self, evidence: Evidence) -> list[int]:
         """Weight by the evidence and resample. Returns the entities re-seeded from their priors
-        because every weight underflowed (the evidence was impossible under all particles)."""
+        because the evidence was impossible under all their particles (see LOG_IMPOSSIBLE)."""
 
     @abstractmethod
     def region_probabilities(self) -> np.ndarray:
@@ -279,7 +284,9 @@ class RegionFilter(BeliefFilter):
         ll = self.log_likelihood(self.xy.reshape(e_count, r * n, 2), evidence).reshape(e_count, r, n)
         logw = self.logw + ll
         z = logsumexp(logw.reshape(e_count, -1), axis=1)
-        bad = ~np.isfinite(z)
+        alive = np.isfinite(self.logw)
+        best = np.where(alive, ll, -np.inf).reshape(e_count, -1).max(axis=1)
+        bad = ~np.isfinite(z) | (best < LOG_IMPOSSIBLE)
         self.logw = logw - np.where(bad, 0.0, z)[:, None, None]
         reseeded = [int(e) for e in np.flatnonzero(bad)]
         for e in reseeded:
@@ -368,9 +375,10 @@ class BootstrapFilter(BeliefFilter):
         self.hist[0] = reg
 
     def update(self, evidence: Evidence) -> list[int]:
-        logw = self.logw + self.log_likelihood(self.xy, evidence)
+        ll = self.log_likelihood(self.xy, evidence)
+        logw = self.logw + ll
         z = logsumexp(logw, axis=1)
-        bad = ~np.isfinite(z)
+        bad = ~np.isfinite(z) | (ll.max(axis=1) < LOG_IMPOSSIBLE)
         self.logw = logw - np.where(bad, 0.0, z)[:, None]
         reseeded = [int(e) for e in np.flatnonzero(bad)]
         for e in reseeded:

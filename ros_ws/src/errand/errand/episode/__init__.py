@@ -1,0 +1,7 @@
+"""errand.episode: headless runners that compose the simulator and the core objects, the same ones
+the nodes use. They take the world as an argument (duck-typed: ``step``, ``depth_scan``,
+``camera_pose``, ``ground_truth``, ``config``), so errand never imports the simulator."""
+
+from .tracking import TrackingRecord, run_tracking, tracking_models
+
+__all__ = ["TrackingRecord", "run_tracking", "tracking_models"]

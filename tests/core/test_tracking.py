@@ -1,0 +1,238 @@
+"""errand.tracking: per-region resampling, propagation, detections, negative information,
+smoothing, bad input. Interface tests run on both filter types."""
+
+import numpy as np
+import pytest
+from simworld import CONFIG
+
+from errand.episode import run_tracking, tracking_models
+from errand.episode.tracking import log_loss
+from errand.observation import FieldOfView, ObservationModel
+from errand.tracking import (BootstrapFilter, EntityPrior, Evidence, FilterConfig, RegionFilter,
+                             RegionSet, Tracker, TrackerObservation, make_filter, systematic_rows)
+from office_sim import make_world
+from office_sim.world import MOVE_TO, Command
+
+KINDS = ["region", "bootstrap"]
+#: How much livelier than the default office people are in the smoothing runs (P^POWER).
+POWER = 2
+REGIONS = RegionSet(("a", "b", "c"), np.array([[1.0, 1.0], [5.0, 1.0], [3.0, 5.0]]),
+                    np.array([np.diag([0.1, 0.1]), np.diag([0.2, 0.05]), np.diag([0.05, 0.2])]))
+P = np.array([[0.90, 0.07, 0.03], [0.05, 0.90, 0.05], [0.10, 0.10, 0.80]])
+MODEL = ObservationModel(0.15, 0.08, 0.1, 0.0)
+
+
+def entity(prior=(1 / 3, 1 / 3, 1 / 3), transition=P, eid="p"):
+    return EntityPrior(eid, np.array(prior, dtype=float), np.array(transition, dtype=float), 1.0)
+
+
+def blind_fov():
+    """A field of view that sees nothing (no negative information)."""
+    return FieldOfView(0.0, 0.0, 0.0, -0.5, 1.0 / 63, np.zeros(64))
+
+
+def looking_at(xy, heading, reach=4.0):
+    return FieldOfView(float(xy[0]), float(xy[1]), heading, -np.pi / 6, np.pi / 3 / 63, np.full(64, reach))
+
+
+def test_systematic_resampling_draws_each_index_floor_or_ceil_of_n_w(rng):
+    w = rng.dirichlet(np.ones(50), size=4)
+    idx = systematic_rows(w, rng)
+    for row, ws in zip(idx, w):
+        counts = np.bincount(row, minlength=50)
+        assert np.all(np.abs(counts - 50 * ws) < 1.0 + 1e-9)
+
+
+def test_per_region_resampling_leaves_every_region_total_weight_unchanged(rng):
+    f = RegionFilter(REGIONS, [entity(), entity((0.2, 0.5, 0.3))],
+                     FilterConfig(600, resample_threshold=1.0), rng)
+    f.logw = np.log(rng.dirichlet(np.ones(f.logw[0].size), size=2).reshape(f.logw.shape))
+    before = f.region_probabilities().copy()
+    f._resample()
+    np.testing.assert_allclose(f.region_probabilities(), before, rtol=1e-12)
+    # Resampled blocks are equally weighted within the block.
+    w = np.exp(f.logw)
+    np.testing.assert_allclose(w, w[:, :, :1].repeat(w.shape[2], axis=2), rtol=1e-12)
+
+
+def test_resampling_happens_only_where_the_region_weight_variance_calls_for_it(rng):
+    f = RegionFilter(REGIONS, [entity()], FilterConfig(300, resample_threshold=0.5), rng)
+    n = f.n
+    logw = np.full((1, 3, n), np.log(1 / (3 * n)))
+    logw[0, 1, 0] += 8.0  # region b degenerate, a and c uniform
+    f.logw = logw - np.log(np.exp(logw).sum())
+    xy_a, xy_b = f.xy[0, 0].copy(), f.xy[0, 1].copy()
+    f._resample()
+    np.testing.assert_array_equal(f.xy[0, 0], xy_a)  # a untouched
+    heavy = xy_b[0]
+    copies = np.all(f.xy[0, 1] == heavy, axis=1).sum()
+    share = np.exp(8.0) / (np.exp(8.0) + n - 1)
+    assert abs(copies - n * share) < 1.0  # b resampled: the heavy particle n * w times
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_without_observations_region_marginals_follow_the_transition_model(kind, rng):
+    prior = np.array([0.7, 0.2, 0.1])
+    f = make_filter(kind, REGIONS, [entity(prior)], FilterConfig(6000), rng)
+    expected = prior.copy()
+    p_half = entity().transition_for(0.5)
+    for _ in range(12):
+        f.predict(0.5)
+        f.update(Evidence(blind_fov(), MODEL))
+        expected = expected @ p_half
+    got = f.region_probabilities()[0]
+    if kind == "region":
+        np.testing.assert_allclose(got, expected, atol=1e-12)  # exact propagation
+    else:
+        np.testing.assert_allclose(got, expected, atol=4 * np.sqrt(0.25 / 6000) + 0.01)
+    np.testing.assert_allclose(expected, prior @ np.linalg.matrix_power(P, 6), atol=1e-9)
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_without_observations_positions_relax_to_the_region_gaussians(kind, rng):
+    ident = np.eye(3)
+    f = make_filter(kind, REGIONS, [entity((1.0, 0.0, 0.0), ident)],
+                    FilterConfig(3000, relaxation_s=2.0), rng)
+    xy, reg, w = f.particles()
+    a = reg[0] == 0
+    xy[0, a] += np.array([0.6, -0.4])  # displaced from the region
+    for _ in range(40):
+        f.predict(0.5)
+        f.update(Evidence(blind_fov(), MODEL))
+    xy, reg, w = f.particles()
+    sel = (reg[0] == 0) & (w[0] > 0)
+    pts, ws = xy[0, sel], w[0, sel] / w[0, sel].sum()
+    mean = ws @ pts
+    cov = (pts - mean).T @ ((pts - mean) * ws[:, None])
+    np.testing.assert_allclose(mean, REGIONS.means[0], atol=0.03)
+    np.testing.assert_allclose(cov, REGIONS.covariances[0], atol=0.02)
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_a_detection_concentrates_mass_on_the_right_region(kind, rng):
+    tr = Tracker(REGIONS, [entity(transition=np.eye(3))], kind, FilterConfig(900), rng)
+    z = REGIONS.means[1] + [0.05, -0.02]
+    res = tr.process(TrackerObservation(0.0, looking_at([5.0, 4.0], -np.pi / 2), MODEL,
+                                        (("p", z[0], z[1], -np.pi / 2),)))
+    assert res.probabilities[0, 1] > 0.97
+    assert tr.last_seen[0] == 0.0
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_a_long_look_at_an_empty_region_drains_it(kind, rng):
+    tr = Tracker(REGIONS, [entity((0.5, 0.5, 0.0), np.eye(3))], kind, FilterConfig(900), rng)
+    fov = looking_at([1.0, 3.5], -np.pi / 2)  # looking down at region a from 2.5 m
+    history = []
+    for i in range(20):
+        history.append(tr.process(TrackerObservation(0.5 * i, fov, MODEL)).probabilities[0, 0])
+    assert history[0] < 0.15 and history[-1] < 1e-6
+    assert np.all(np.diff(history) <= 1e-12)
+    assert tr.filter.region_probabilities()[0, 1] > 1 - 1e-6
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_smoothed_and_subsampled_outputs_have_the_interface_shape(kind, rng):
+    f = make_filter(kind, REGIONS, [entity(), entity((0, 1, 0))], FilterConfig(300, lag=4), rng)
+    for _ in range(5):
+        f.predict(0.5)
+        f.update(Evidence(blind_fov(), MODEL))
+    for k in range(1, 5):
+        sm = f.smoothed(k)
+        assert sm.shape == (2, 3) and np.allclose(sm.sum(axis=1), 1.0)
+    with pytest.raises(ValueError, match="lag k=5 is out of range"):
+        f.smoothed(5)
+    xy, reg, w = f.subsample(50)
+    assert xy.shape == (2, 50, 2) and reg.shape == (2, 50) and np.allclose(w.sum(axis=1), 1.0)
+    assert f.region_probabilities().shape == (2, 3)
+
+
+def sim_records(seed, duration_s, kinds=KINDS, particles=300, lags=(2, 4)):
+    w = make_world("default", seed=seed, config_dir=CONFIG)
+    # Livelier people, so that regions change during the run.
+    w._transition = np.array([np.linalg.matrix_power(p.transition, POWER) for p in w.people])
+    regions, priors, infos = tracking_models(w.office)
+    for i, p in enumerate(priors):
+        if i < len(w.people):
+            priors[i] = EntityPrior(p.id, p.prior, w._transition[i], p.period_s)
+    rng = np.random.default_rng(seed)
+    trackers = {k: Tracker(regions, priors, k, FilterConfig(particles, lag=max(lags)),
+                           np.random.default_rng(seed + 100)) for k in kinds}
+    names = w.region_names
+    state = {"i": 0}
+
+    def patrol(world):
+        state["i"] += 1
+        world.command(Command(MOVE_TO, state["i"], region=names[rng.integers(len(names))],
+                              duration_s=40.0))
+
+    return run_tracking(w, trackers, infos, ObservationModel(), rng, duration_s, on_idle=patrol,
+                        lags=lags)
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_smoothed_marginals_beat_filtered_ones_on_log_loss_over_seeded_runs(kind):
+    gains = {2: [], 4: []}
+    for seed in (1, 2, 3):
+        rec = sim_records(seed, 300.0, kinds=[kind])
+        for k in gains:
+            sm = rec.smoothed[kind][k][k:]  # about update i - k
+            fl = rec.filtered[kind][:-k]  # filtered at update i - k
+            truth = rec.truth[:-k]
+            gains[k].append(log_loss(fl, truth).mean() - log_loss(sm, truth).mean())
+    for k, g in gains.items():
+        assert np.mean(g) > 0, (k, g)
+
+
+def test_an_unknown_entity_is_ignored_with_one_warning(rng):
+    tr = Tracker(REGIONS, [entity()], "region", FilterConfig(300), rng)
+    r1 = tr.process(TrackerObservation(0.0, blind_fov(), MODEL, (("ghost", 1.0, 1.0, 0.0),)))
+    r2 = tr.process(TrackerObservation(0.5, blind_fov(), MODEL, (("ghost", 1.0, 1.0, 0.0),)))
+    assert r1.warnings == ["ignoring detections of unknown entity 'ghost'"] and r2.warnings == []
+    np.testing.assert_allclose(r2.probabilities[0], np.array([1 / 3] * 3) @ entity().transition_for(0.5),
+                               atol=1e-12)
+
+
+def test_an_observation_older_than_the_last_is_dropped_and_counted(rng):
+    tr = Tracker(REGIONS, [entity()], "region", FilterConfig(300), rng)
+    tr.process(TrackerObservation(2.0, blind_fov(), MODEL))
+    assert tr.process(TrackerObservation(1.5, blind_fov(), MODEL)) is None
+    assert tr.process(TrackerObservation(2.0, blind_fov(), MODEL)) is None
+    assert tr.stale_dropped == 2 and tr.last_t == 2.0
+
+
+@pytest.mark.parametrize("bad,reason", [
+    (dict(t=np.nan), "time is not finite"),
+    (dict(detections=(("p", np.inf, 1.0, 0.0),)), "detection of 'p' is not finite"),
+    (dict(fov=FieldOfView(0.0, np.nan, 0.0, -0.5, 0.01, np.ones(64))), "sensor pose"),
+    (dict(fov=FieldOfView(0.0, 0.0, 0.0, -0.5, 0.01, np.full(64, np.nan))), "visible ranges"),
+])
+def test_nan_or_infinite_values_are_rejected(rng, bad, reason):
+    tr = Tracker(REGIONS, [entity()], "region", FilterConfig(300), rng)
+    before = tr.filter.region_probabilities().copy()
+    obs = dict(t=1.0, fov=blind_fov(), model=MODEL, detections=())
+    obs.update(bad)
+    with pytest.raises(ValueError, match=reason):
+        tr.process(TrackerObservation(**obs))
+    assert tr.rejected == 1 and tr.last_t is None
+    np.testing.assert_array_equal(tr.filter.region_probabilities(), before)
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_when_every_weight_underflows_the_filter_reseeds_from_the_prior(kind, rng):
+    model = ObservationModel(0.05, 0.05, 0.0, 0.0)  # no false positives: nothing explains a far detection
+    prior = (0.6, 0.4, 0.0)
+    tr = Tracker(REGIONS, [entity(prior, np.eye(3))], kind, FilterConfig(300), rng)
+    res = tr.process(TrackerObservation(0.0, blind_fov(), model, (("p", 40.0, -30.0, 0.0),)))
+    assert res.reseeded == ["p"] and "re-seeded from its prior" in res.warnings[0]
+    assert np.all(np.isfinite(res.probabilities))
+    np.testing.assert_allclose(res.probabilities[0], prior, atol=0.08)
+
+
+def test_filter_types_and_config_are_validated(rng):
+    with pytest.raises(ValueError, match="filter type 'kalman' is not one of region, bootstrap"):
+        make_filter("kalman", REGIONS, [entity()], FilterConfig(), rng)
+    with pytest.raises(ValueError, match="particles_per_entity=5 is out of range"):
+        FilterConfig(5)
+    with pytest.raises(ValueError, match="transition_matrix rows must be distributions"):
+        EntityPrior("x", np.array([1.0, 0, 0]), np.ones((3, 3)), 1.0)
+    assert isinstance(make_filter("bootstrap", REGIONS, [entity()], FilterConfig(), rng), BootstrapFilter)
