@@ -8,6 +8,7 @@
 #   --seed N          seed of the simulator and the nodes (default: the scenario's, 0 if generated)
 #   --rtf X           real-time factor; 0 = as fast as possible (default 1)
 #   --duration S      stop cleanly after S sim seconds (default: run until Ctrl-C)
+#   --filter TYPE     tracker filter: region (default) or bootstrap
 #   --run-dir DIR     where the node logs go (default: runs/<date-time>)
 #
 # Exit status: 0 when every node stopped cleanly; otherwise non-zero, naming the node that died.
@@ -15,8 +16,8 @@ set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$ROOT"
 
-OFFICE=default SCENARIO="" SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR=""
-usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; }
+OFFICE=default SCENARIO="" SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region
+usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --office) OFFICE="$2"; shift 2 ;;
@@ -25,6 +26,7 @@ while [[ $# -gt 0 ]]; do
     --rtf) RTF="$2"; shift 2 ;;
     --duration) DURATION="$2"; shift 2 ;;
     --run-dir) RUN_DIR="$2"; shift 2 ;;
+    --filter) FILTER="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run.sh: unknown option '$1'" >&2; usage >&2; exit 2 ;;
   esac
@@ -100,11 +102,16 @@ sim:
 observation:
   ros__parameters:
     seed: $NODE_SEED
+tracker:
+  ros__parameters:
+    seed: $NODE_SEED
+    filter_type: "$FILTER"
 YAML
 params() { echo --params-file "config/params/$1.yaml" --params-file "$RUN_DIR/overrides.yaml"; }
 
 start sim "$LIB/sim_node" --ros-args $(params sim)
 start observation "$LIB/observation_node" --ros-args $(params observation)
+start tracker "$LIB/tracker_node" --ros-args $(params tracker)
 
 # Wait until some node exits. The sim exiting 0 means the duration was reached: stop the rest.
 while true; do

@@ -56,7 +56,8 @@ echo "setup.sh: installing requirements.txt"
 "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check -r requirements.txt
 echo "setup.sh: installing the pure packages (office_sim, errand)"
 "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation \
-  -e sim -e ros_ws/src/errand
+  -e sim -e ros_ws/src/errand > "$VENV/.errand-pip-editable.log" 2>&1 || {
+    cat "$VENV/.errand-pip-editable.log" >&2; exit 1; }
 
 echo "setup.sh: colcon build of ros_ws"
 (

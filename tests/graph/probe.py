@@ -11,8 +11,8 @@ import time
 
 import rclpy
 import rclpy.qos as qos
-from errand_interfaces.msg import (EntityObservations, EntityStates, OfficeMap, RobotCommand,
-                                   RobotEvent)
+from errand_interfaces.msg import (BeliefArray, EntityObservations, EntityStates, OfficeMap,
+                                   RobotCommand, RobotEvent)
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -37,6 +37,8 @@ TOPICS = {
     "/ground_truth/entities": (EntityStates, RELIABLE),
     "/observations": (EntityObservations, RELIABLE),
     "/robot/events": (RobotEvent, RELIABLE),
+    "/beliefs": (BeliefArray, RELIABLE),
+    "/beliefs/smoothed": (BeliefArray, RELIABLE),
 }
 
 

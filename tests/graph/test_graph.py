@@ -21,6 +21,8 @@ EXPECTED = {  # topic: (type, rate in sim-time Hz; None = once / on event)
     "/tf": ("tf2_msgs/msg/TFMessage", 20.0),
     "/ground_truth/entities": ("errand_interfaces/msg/EntityStates", 2.0),
     "/observations": ("errand_interfaces/msg/EntityObservations", 2.0),
+    "/beliefs": ("errand_interfaces/msg/BeliefArray", 2.0),
+    "/beliefs/smoothed": ("errand_interfaces/msg/BeliefArray", 2.0),
     "/map": ("nav_msgs/msg/OccupancyGrid", None),
     "/office": ("errand_interfaces/msg/OfficeMap", None),
     "/tf_static": ("tf2_msgs/msg/TFMessage", None),
@@ -44,7 +46,7 @@ def test_run_sh_duration_60_serves_every_topic_at_its_rate_to_an_outside_client(
     assert client.returncode == 0, out
     seen = json.loads((tmp_path / "seen.json").read_text())
     assert "sim finished its duration" in run.output()
-    for node in ("sim", "observation"):
+    for node in ("sim", "observation", "tracker"):
         assert (tmp_path / "logs" / f"{node}.log").stat().st_size > 0
 
     problems = []
@@ -70,10 +72,10 @@ def test_run_sh_duration_60_serves_every_topic_at_its_rate_to_an_outside_client(
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
 def test_a_signal_stops_every_node_cleanly(run_sh, tmp_path, sig):
     run = run_sh("--run-dir", str(tmp_path / "logs"))
-    run.wait_for(r"started observation")
+    run.wait_for(r"started tracker")
     time.sleep(4.0)
     pids = run.pids()
-    assert set(pids) == {"sim", "observation"}
+    assert set(pids) == {"sim", "observation", "tracker"}
     run.proc.send_signal(sig)
     assert run.proc.wait(timeout=20) == 0, run.output()
     assert "stopped (status 0)" in run.output()
@@ -82,7 +84,7 @@ def test_a_signal_stops_every_node_cleanly(run_sh, tmp_path, sig):
 
 def test_a_node_that_dies_is_named_and_the_rest_are_stopped(run_sh, tmp_path):
     run = run_sh("--run-dir", str(tmp_path / "logs"))
-    run.wait_for(r"started observation")
+    run.wait_for(r"started tracker")
     time.sleep(3.0)
     pids = run.pids()
     subprocess.run(["kill", "-KILL", str(pids["observation"])], check=True)

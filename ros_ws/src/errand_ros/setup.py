@@ -20,6 +20,7 @@ setup(
         "console_scripts": [
             "sim_node = errand_ros.sim_node:main",
             "observation_node = errand_ros.observation_node:main",
+            "tracker_node = errand_ros.tracker_node:main",
         ],
     },
 )

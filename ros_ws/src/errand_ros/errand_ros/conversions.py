@@ -6,9 +6,9 @@ import math
 
 import numpy as np
 from builtin_interfaces.msg import Time
-from errand_interfaces.msg import (Detection as DetectionMsg, Door, EntityModel, EntityObservations,
-                                   EntityState, EntityStates, OfficeMap, Region, RegionEdge,
-                                   RobotCommand, RobotEvent, Room, WallSegment)
+from errand_interfaces.msg import (Belief, BeliefArray, Detection as DetectionMsg, Door, EntityModel,
+                                   EntityObservations, EntityState, EntityStates, OfficeMap, Region,
+                                   RegionEdge, RobotCommand, RobotEvent, Room, WallSegment)
 from geometry_msgs.msg import Point, Point32, Pose2D, Quaternion, TransformStamped
 from nav_msgs.msg import OccupancyGrid, Odometry
 from sensor_msgs.msg import LaserScan
@@ -214,3 +214,63 @@ def fov_from_msg(msg: EntityObservations) -> FieldOfView:
 def model_from_msg(msg: EntityObservations) -> ObservationModel:
     return ObservationModel(msg.sigma_along_m, msg.sigma_across_m, msg.miss_probability,
                             msg.false_positive_rate)
+
+
+# ---------------------------------------------------------------- tracker
+def tracking_models_from_msg(office: OfficeMap):
+    """OfficeMap -> (RegionSet, [EntityPrior]) for errand.tracking."""
+    from errand.tracking import EntityPrior, RegionSet
+
+    n = len(office.regions)
+    regions = RegionSet(tuple(r.name for r in office.regions),
+                        np.array([[r.mean_x, r.mean_y] for r in office.regions], dtype=float).reshape(n, 2),
+                        np.array([np.reshape(r.covariance, (2, 2)) for r in office.regions],
+                                 dtype=float).reshape(n, 2, 2))
+    priors = [EntityPrior(e.id, np.asarray(e.region_prior, dtype=float),
+                          np.asarray(e.transition_matrix, dtype=float).reshape(n, n),
+                          float(e.transition_period_s)) for e in office.entities]
+    return regions, priors
+
+
+def tracker_observation(msg: EntityObservations):
+    """EntityObservations -> errand.tracking.TrackerObservation."""
+    from errand.tracking import TrackerObservation
+
+    return TrackerObservation(to_sec(msg.header.stamp), fov_from_msg(msg), _model_or_nan(msg),
+                              tuple((d.entity_id, d.x, d.y, d.bearing_rad) for d in msg.detections))
+
+
+def _model_or_nan(msg: EntityObservations) -> ObservationModel:
+    """The message's observation model; ValueError (with the values) when out of range or NaN."""
+    try:
+        return model_from_msg(msg)
+    except ValueError as exc:
+        raise ValueError(f"observation model rejected: {exc}") from None
+
+
+def belief_array_msg(stamp: Time, newest: Time, lag: int, ids, names, probabilities,
+                     subsample=None, last_seen=None) -> BeliefArray:
+    """Beliefs of every entity: probabilities (E, R); subsample = (xy (E, n, 2), region (E, n),
+    weight (E, n)) or None; last_seen (E,) seconds, NaN = never."""
+    msg = BeliefArray()
+    msg.header.stamp = stamp
+    msg.header.frame_id = MAP_FRAME
+    msg.lag = int(lag)
+    msg.observation_stamp = newest
+    for e, eid in enumerate(ids):
+        b = Belief()
+        b.entity_id = eid
+        p = np.asarray(probabilities[e], dtype=float)
+        b.region_probabilities = p.tolist()
+        b.most_likely_region_index = int(np.argmax(p))
+        b.most_likely_region = names[b.most_likely_region_index]
+        if subsample is not None:
+            xy, reg, w = subsample
+            b.particle_x = xy[e, :, 0].astype(np.float32).tolist()
+            b.particle_y = xy[e, :, 1].astype(np.float32).tolist()
+            b.particle_region = reg[e].astype(np.uint32).tolist()
+            b.particle_weight = w[e].astype(np.float32).tolist()
+        if last_seen is not None and np.isfinite(last_seen[e]):
+            b.last_seen = to_time(float(last_seen[e]))
+        msg.beliefs.append(b)
+    return msg

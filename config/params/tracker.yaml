@@ -1,0 +1,11 @@
+# Parameters of tracker_node (errand_ros/tracker_node.py lists each with its range).
+tracker:
+  ros__parameters:
+    use_sim_time: true
+    filter_type: region
+    particles_per_entity: 1000
+    lag: 5
+    resample_threshold: 0.5
+    relaxation_s: 5.0
+    particle_subsample: 100
+    seed: 0

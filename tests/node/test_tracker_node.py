@@ -1,0 +1,79 @@
+"""tracker_node in-process, fed by sim_node and observation_node: /beliefs and /beliefs/smoothed."""
+
+import numpy as np
+import pytest
+from errand_interfaces.msg import BeliefArray, EntityObservations
+from nodeutil import Recorder
+from rclpy.parameter import Parameter
+
+from errand_ros.observation_node import ObservationNode
+from errand_ros.params import ParameterError
+from errand_ros.sim_node import SimNode
+from errand_ros.tracker_node import TrackerNode
+
+
+@pytest.mark.parametrize("kind", ["region", "bootstrap"])
+def test_beliefs_follow_each_observation_and_smoothed_ones_lag_k_updates(harness, kind):
+    sim = harness.add(SimNode(context=harness.context, parameter_overrides=[
+        Parameter("real_time_factor", value=20.0), Parameter("seed", value=2)]))
+    harness.add(ObservationNode(context=harness.context))
+    tracker = harness.add(TrackerNode(context=harness.context, parameter_overrides=[
+        Parameter("filter_type", value=kind), Parameter("particles_per_entity", value=300),
+        Parameter("lag", value=3), Parameter("particle_subsample", value=20)]))
+    rec = harness.add(Recorder(harness.context, [("/beliefs", BeliefArray, 50),
+                                                 ("/beliefs/smoothed", BeliefArray, 50),
+                                                 ("/observations", EntityObservations, 50)]))
+    x, y, th = sim.world.robot_pose()
+    sim.world.place_entity("bob", [x + 2.0 * np.cos(th), y + 2.0 * np.sin(th)])
+    assert harness.spin_until(lambda: len(rec.msgs["/beliefs/smoothed"]) >= 4, 40.0)
+    ids = [e.id for e in sim.world.office.entities]
+    obs_stamps = {(m.header.stamp.sec, m.header.stamp.nanosec) for m in rec.msgs["/observations"]}
+    for m in rec.msgs["/beliefs"]:
+        assert m.lag == 0 and m.header.frame_id == "map"
+        assert (m.header.stamp.sec, m.header.stamp.nanosec) in obs_stamps or not obs_stamps
+        assert [b.entity_id for b in m.beliefs] == ids
+        for b in m.beliefs:
+            p = np.asarray(b.region_probabilities)
+            assert len(p) == 13 and p.sum() == pytest.approx(1.0) and p.min() >= 0
+            assert b.most_likely_region == sim.world.region_names[int(np.argmax(p))]
+            assert len(b.particle_x) == len(b.particle_region) == 20
+    for m in rec.msgs["/beliefs/smoothed"]:
+        t = m.header.stamp.sec + m.header.stamp.nanosec * 1e-9
+        newest = m.observation_stamp.sec + m.observation_stamp.nanosec * 1e-9
+        assert m.lag == 3 and newest - t == pytest.approx(1.5)  # three 0.5 s updates back
+    bob = rec.msgs["/beliefs"][-1].beliefs[ids.index("bob")]
+    assert bob.last_seen.sec + bob.last_seen.nanosec > 0  # bob was seen in front of the camera
+    assert tracker.tracker.filter.kind == kind
+
+
+def test_tracker_refuses_an_unknown_filter_type(context):
+    with pytest.raises(ParameterError, match=r"'filter_type' = 'kalman' is not one of \{region, bootstrap\}"):
+        TrackerNode(context=context, parameter_overrides=[Parameter("filter_type", value="kalman")])
+
+
+def test_tracker_warns_and_survives_bad_observations(harness):
+    from errand_interfaces.msg import Detection, OfficeMap
+    from errand_ros import conversions as cv
+    from office_sim import make_world
+    w = make_world("default", seed=0)
+    tracker = harness.add(TrackerNode(context=harness.context, parameter_overrides=[
+        Parameter("particles_per_entity", value=100)]))
+    tracker._on_office(cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0)))
+    assert isinstance(cv.office_msg(w.office, [], cv.to_time(0.0)), OfficeMap)
+
+    def obs(t, x=1.0):
+        m = EntityObservations()
+        m.header.stamp = cv.to_time(t)
+        m.angle_min, m.angle_increment, m.range_max_m = -0.5, 0.016, 4.0
+        m.visible_ranges = [2.0] * 64
+        m.sigma_along_m, m.sigma_across_m, m.miss_probability = 0.15, 0.08, 0.1
+        m.detections = [Detection(entity_id="bob", x=x, y=1.0, bearing_rad=0.0),
+                        Detection(entity_id="nobody", x=1.0, y=1.0, bearing_rad=0.0)]
+        return m
+
+    tracker._on_observations(obs(1.0))
+    tracker._on_observations(obs(0.5))  # older: dropped and counted
+    tracker._on_observations(obs(1.5, x=float("nan")))  # rejected with the reason
+    tracker._on_observations(obs(2.0))
+    assert tracker.tracker.stale_dropped == 1 and tracker.tracker.rejected == 1
+    assert tracker.tracker.last_t == 2.0
