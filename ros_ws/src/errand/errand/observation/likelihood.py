@@ -95,23 +95,50 @@ def fov_mass(particles: np.ndarray, fov: FieldOfView, model: ObservationModel) -
     idx = np.flatnonzero(near)
     if idx.size == 0:
         return out
-    rc, tc = r[idx, None], theta[idx, None]  # (M, 1)
-    # Bearing of each beam centre relative to the particle's ray, in [-pi, pi); its wedge spans
-    # +-inc/2 about it. Wedge edges at or beyond +-pi/2 (behind the sensor) go to +-inf.
-    rel = np.mod(fov.beam_bearings()[None, :] - tc + np.pi, 2 * np.pi) - np.pi  # (M, B)
+    nb = fov.num_beams
+    first = fov.heading + fov.angle_min  # bearing of beam 0
+    # Beams farther than 5 sigma_across from a particle's ray carry no mass (< 1e-6): evaluate only a
+    # window of beams around each particle's own bearing, its width set by the nearest particle of
+    # each range band.
+    for lo, hi in ((0.0, 1.0), (1.0, 2.0), (2.0, np.inf)):
+        band = idx[(r[idx] >= lo) & (r[idx] < hi)]
+        if band.size == 0:
+            continue
+        half = int(np.ceil(np.arctan2(5 * sc, max(lo, 1e-3)) / max(inc, 1e-12))) + 1
+        half = min(half, (nb - 1) // 2 if full_circle else nb)  # each beam at most once
+        out[band] = _windowed_mass(r[band], theta[band], fov, first, inc, nb, half, sa, sc,
+                                   full_circle)
+    return out
+
+
+def _windowed_mass(r, theta, fov, first, inc, nb, half, sa, sc, full_circle):
+    """m(x) for particles at range r (M,), bearing theta (M,) over the 2 * half + 1 beams around
+    each one's nearest beam."""
+    rc = r[:, None]
+    rel0 = np.mod(theta - first + np.pi, 2 * np.pi) - np.pi  # particle bearing relative to beam 0
+    k0 = np.rint(rel0 / inc).astype(int) if inc > 0 else np.zeros(len(r), dtype=int)
+    ks = k0[:, None] + np.arange(-half, half + 1)[None, :]  # (M, W)
+    if full_circle:
+        valid = np.ones(ks.shape, dtype=bool)
+        ks = np.mod(ks, nb)
+    else:
+        valid = (ks >= 0) & (ks < nb)
+    # Bearing of each beam centre relative to the particle's ray, in [-pi, pi).
+    rel = np.mod(first + inc * ks - theta[:, None] + np.pi, 2 * np.pi) - np.pi
+    # Each beam's wedge spans +-inc/2 about its centre; edges at or beyond +-pi/2 (behind the
+    # sensor) go to +-inf. (Edges are not shared between neighbours: a window may wrap past pi.)
 
     def offset(angle):
         u = rc * np.tan(np.clip(angle, -np.pi / 2 + 1e-9, np.pi / 2 - 1e-9))
         return np.where(angle >= np.pi / 2, np.inf, np.where(angle <= -np.pi / 2, -np.inf, u))
 
-    u_lo, u_hi = offset(rel - 0.5 * inc), offset(rel + 0.5 * inc)
-    w_across = ndtr(u_hi / sc) - ndtr(u_lo / sc)  # (M, B) across-ray mass of each wedge
+    w_across = ndtr(offset(rel + 0.5 * inc) / sc) - ndtr(offset(rel - 0.5 * inc) / sc)  # (M, W)
     u_mid = np.clip(rc * np.tan(np.clip(rel, -1.5, 1.5)), -5 * sc, 5 * sc)
     rho = np.sqrt(rc * rc + u_mid * u_mid)
-    reach = fov.visible[None, :]
-    p_along = ndtr((reach - rho) / sa) - ndtr(-rho / sa)
-    out[idx] = np.einsum("mb,mb->m", w_across, p_along)
-    return out
+    reach = np.where(valid, fov.visible[np.clip(ks, 0, nb - 1)], 0.0)
+    near_tail = ndtr(-r / sa)[:, None]  # P(along-ray coordinate < 0); ~0 beyond a metre
+    p_along = np.where(reach > 0, ndtr((reach - rho) / sa) - near_tail, 0.0)
+    return np.einsum("mw,mw->m", w_across, p_along)
 
 
 def log_likelihood_not_observed(particles: np.ndarray, fov: FieldOfView,

@@ -41,8 +41,6 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.special import logsumexp
-
 from ..observation import (FieldOfView, ObservationModel, log_likelihood_not_observed,
                            log_likelihood_observed)
 from .models import EntityPrior, RegionSet
@@ -90,6 +88,22 @@ class Evidence:
     fov: FieldOfView
     model: ObservationModel
     detections: dict[int, list[tuple[float, float, float]]] = field(default_factory=dict)
+
+
+def logsumexp(x: np.ndarray, axis: int) -> np.ndarray:
+    """log sum exp along ``axis``; -inf where every entry is -inf."""
+    m = np.max(x, axis=axis, keepdims=True)
+    m = np.where(np.isfinite(m), m, 0.0)
+    with np.errstate(divide="ignore"):
+        return np.log(np.sum(np.exp(x - m), axis=axis)) + np.squeeze(m, axis=axis)
+
+
+def region_sums(region: np.ndarray, weights: np.ndarray, num_regions: int) -> np.ndarray:
+    """Per-entity sums of ``weights`` (E, M) by ``region`` index (E, M): (E, R)."""
+    e_count = region.shape[0]
+    flat = (np.arange(e_count)[:, None] * num_regions + region).ravel()
+    return np.bincount(flat, weights=weights.ravel(), minlength=e_count * num_regions).reshape(
+        e_count, num_regions)
 
 
 def reachable(prior: np.ndarray, transition: np.ndarray) -> np.ndarray:
@@ -316,10 +330,7 @@ class RegionFilter(BeliefFilter):
         self._check_k(k)
         e_count, r, n = self.logw.shape
         w = np.exp(self.logw).reshape(e_count, -1)
-        anc = self.hist[k - 1].reshape(e_count, -1).astype(int)
-        out = np.zeros((e_count, r))
-        np.add.at(out, (np.arange(e_count)[:, None], anc), w)
-        return out
+        return region_sums(self.hist[k - 1].reshape(e_count, -1).astype(int), w, r)
 
     def particles(self):
         e_count, r, n = self.logw.shape
@@ -358,12 +369,15 @@ class BootstrapFilter(BeliefFilter):
         reg = self.rng.choice(self.regions.size, size=self.m, p=prior)
         self.xy[e] = self._draw(reg)
         self.logw[e] = -np.log(self.m)
-        self.hist[:, e] = self.regions_of(self.xy[e][None])[0]
+        if not hasattr(self, "_reg"):
+            self._reg = np.zeros((self.num_entities, self.m), dtype=int)
+        self._reg[e] = self.regions_of(self.xy[e][None])[0]
+        self.hist[:, e] = self._reg[e]
 
     def predict(self, dt: float) -> None:
         e_count, m = self.logw.shape
         p = self.transition(dt)
-        reg = self.regions_of(self.xy)  # (E, M)
+        reg = self._reg  # (E, M) read off the current positions
         rows = p[np.arange(e_count)[:, None], reg]  # (E, M, R)
         u = self.rng.uniform(size=(e_count, m, 1))
         nxt = (np.cumsum(rows, axis=2) < u).sum(axis=2).clip(0, self.regions.size - 1)
@@ -373,6 +387,7 @@ class BootstrapFilter(BeliefFilter):
         self.xy = np.where(moved[..., None], drawn, relaxed)
         self.hist[1:] = self.hist[:-1].copy()
         self.hist[0] = reg
+        self._reg = self.regions_of(self.xy)
 
     def update(self, evidence: Evidence) -> list[int]:
         ll = self.log_likelihood(self.xy, evidence)
@@ -389,26 +404,21 @@ class BootstrapFilter(BeliefFilter):
             de = np.flatnonzero(due)
             idx = systematic_rows(w[de], self.rng)
             self.xy[de] = self.xy[de[:, None], idx]
+            self._reg[de] = self._reg[de[:, None], idx]
             self.hist[:, de] = self.hist[:, de[:, None], idx]
             self.logw[de] = -np.log(self.m)
         self.updates += 1
         return reseeded
 
     def region_probabilities(self) -> np.ndarray:
-        e_count = self.num_entities
-        out = np.zeros((e_count, self.regions.size))
-        np.add.at(out, (np.arange(e_count)[:, None], self.regions_of(self.xy)), np.exp(self.logw))
-        return out
+        return region_sums(self._reg, np.exp(self.logw), self.regions.size)
 
     def smoothed(self, k: int) -> np.ndarray:
         self._check_k(k)
-        e_count = self.num_entities
-        out = np.zeros((e_count, self.regions.size))
-        np.add.at(out, (np.arange(e_count)[:, None], self.hist[k - 1].astype(int)), np.exp(self.logw))
-        return out
+        return region_sums(self.hist[k - 1].astype(int), np.exp(self.logw), self.regions.size)
 
     def particles(self):
-        return self.xy, self.regions_of(self.xy), np.exp(self.logw)
+        return self.xy, self._reg, np.exp(self.logw)
 
 
 def make_filter(kind: str, regions: RegionSet, entities: list[EntityPrior], config: FilterConfig,

@@ -34,9 +34,10 @@ class RegionSet:
 
     def log_density(self, xy: np.ndarray) -> np.ndarray:
         """log N(x; mu_r, Sigma_r) for points (..., 2) against every region: (..., R)."""
-        d = xy[..., None, :] - self.means  # (..., R, 2)
-        inv = np.linalg.inv(self.covariances)
-        maha = np.einsum("...ri,rij,...rj->...r", d, inv, d)
+        inv = np.linalg.inv(self.covariances)  # (R, 2, 2), symmetric
+        dx = xy[..., 0, None] - self.means[:, 0]  # (..., R)
+        dy = xy[..., 1, None] - self.means[:, 1]
+        maha = inv[:, 0, 0] * dx * dx + 2 * inv[:, 0, 1] * dx * dy + inv[:, 1, 1] * dy * dy
         logdet = np.log(np.linalg.det(self.covariances))
         return -0.5 * (maha + logdet) - np.log(2 * np.pi)
 
