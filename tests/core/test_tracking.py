@@ -50,22 +50,26 @@ def test_per_region_resampling_leaves_every_region_total_weight_unchanged(rng):
     before = f.region_probabilities().copy()
     f._resample()
     np.testing.assert_allclose(f.region_probabilities(), before, rtol=1e-12)
-    # Resampled blocks are equally weighted within the block.
+    # Every region's particles are now equally weighted.
     w = np.exp(f.logw)
-    np.testing.assert_allclose(w, w[:, :, :1].repeat(w.shape[2], axis=2), rtol=1e-12)
+    for e in range(2):
+        for r in range(3):
+            seg = w[e, f.region[e] == r]
+            np.testing.assert_allclose(seg, seg[0], rtol=1e-12)
 
 
 def test_resampling_happens_only_where_the_region_weight_variance_calls_for_it(rng):
     f = RegionFilter(REGIONS, [entity()], FilterConfig(300, resample_threshold=0.5), rng)
-    n = f.n
-    logw = np.full((1, 3, n), np.log(1 / (3 * n)))
-    logw[0, 1, 0] += 8.0  # region b degenerate, a and c uniform
+    a, b = f.region[0] == 0, f.region[0] == 1
+    n = int(b.sum())
+    logw = np.full((1, 300), np.log(1 / 300))
+    heavy = np.flatnonzero(b)[0]
+    logw[0, heavy] += 8.0  # region b degenerate, a and c uniform
     f.logw = logw - np.log(np.exp(logw).sum())
-    xy_a, xy_b = f.xy[0, 0].copy(), f.xy[0, 1].copy()
+    xy_a, xy_heavy = f.xy[0, a].copy(), f.xy[0, heavy].copy()
     f._resample()
-    np.testing.assert_array_equal(f.xy[0, 0], xy_a)  # a untouched
-    heavy = xy_b[0]
-    copies = np.all(f.xy[0, 1] == heavy, axis=1).sum()
+    np.testing.assert_array_equal(f.xy[0, a], xy_a)  # a untouched
+    copies = np.all(f.xy[0, b] == xy_heavy, axis=1).sum()
     share = np.exp(8.0) / (np.exp(8.0) + n - 1)
     assert abs(copies - n * share) < 1.0  # b resampled: the heavy particle n * w times
 
@@ -236,3 +240,13 @@ def test_filter_types_and_config_are_validated(rng):
     with pytest.raises(ValueError, match="transition_matrix rows must be distributions"):
         EntityPrior("x", np.array([1.0, 0, 0]), np.ones((3, 3)), 1.0)
     assert isinstance(make_filter("bootstrap", REGIONS, [entity()], FilterConfig(), rng), BootstrapFilter)
+
+
+def test_region_filter_spends_its_particles_on_reachable_regions_only(rng):
+    ident = np.eye(3)
+    f = RegionFilter(REGIONS, [entity((0.5, 0.5, 0.0), ident), entity((0.0, 0.0, 1.0), P)],
+                     FilterConfig(301), rng)
+    assert f.particles()[0].shape == (2, 301, 2)
+    assert sorted(set(f.region[0])) == [0, 1]  # c is unreachable for the first entity
+    assert sorted(set(f.region[1])) == [0, 1, 2]
+    assert np.bincount(f.region[1]).tolist() == [101, 100, 100]

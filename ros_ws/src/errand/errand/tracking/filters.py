@@ -15,11 +15,12 @@ Each entity e (person or object) is tracked independently given the robot's path
 Two filters behind one interface, batched over entities (arrays (E, ...); no Python loop over
 particles):
 
-:class:`RegionFilter` (the thesis' region-based filter). Every region holds a fixed block of n
-particles, so no region ever loses its representation. The region masses W_r propagate exactly,
-W' = W P(dt); the mass a region receives from others, W'_r - P_rr W_r, is carried by fresh particles
-drawn from the region's Gaussian that replace the block's k lowest-weight ones (k = ceil(n *
-incoming / W'_r)), whose mass goes to the rest. Resampling is per region, only where the region's
+:class:`RegionFilter` (the thesis' region-based filter). Each entity's particles are split over
+the regions it can reach (from its prior, under its transitions) into fixed segments, so no such
+region ever loses its representation. The region masses W_r propagate exactly, W' = W P(dt); the
+mass a region receives from others, W'_r - P_rr W_r, is carried by fresh particles drawn from the
+region's Gaussian, which take k = ceil(n_r * incoming / W'_r) of the segment's n_r slots (from a
+random offset), the replaced particles' mass going to the rest. Resampling is per region, only where the region's
 effective sample size falls below ``resample_threshold * n``, by systematic resampling, keeping the
 region's mass.
 
@@ -218,90 +219,137 @@ class BeliefFilter(ABC):
 
 
 class RegionFilter(BeliefFilter):
-    """The region-based particle filter (thesis 7.4). See the module docstring."""
+    """The region-based particle filter (thesis 7.4). See the module docstring.
+
+    Layout: each entity's M particles are split over its reachable regions into contiguous segments
+    of fixed size (a particle's region never changes; its position and weight do). Per-region
+    operations are segment operations: sums by ``np.bincount`` over segment ids, and draws within a
+    segment by one ``searchsorted`` over the global cumulative weight.
+    """
 
     kind = "region"
 
     def __init__(self, regions, entities, config, rng):
         super().__init__(regions, entities, config, rng)
-        r = regions.size
-        self.n = max(1, config.particles_per_entity // r)
-        e_count = self.num_entities
-        self._region = np.broadcast_to(np.arange(r)[None, :, None], (e_count, r, self.n))
-        self.xy = np.zeros((e_count, r, self.n, 2))
-        self.logw = np.zeros((e_count, r, self.n))
-        self.hist = np.zeros((config.lag, e_count, r, self.n), dtype=np.int16)
+        e_count, r, m = self.num_entities, regions.size, config.particles_per_entity
+        self.m = m
+        self.region = np.zeros((e_count, m), dtype=int)
+        for e in range(e_count):
+            support = np.flatnonzero(self._support[e])
+            if len(support) > m:
+                raise ValueError(f"entity '{entities[e].id}' can be in {len(support)} regions: "
+                                 f"particles_per_entity must be at least that")
+            sizes = np.full(len(support), m // len(support))
+            sizes[: m % len(support)] += 1
+            self.region[e] = np.repeat(support, sizes)
+        self.seg = np.arange(e_count)[:, None] * r + self.region  # (E, M) segment id
+        self.seg_size = np.bincount(self.seg.ravel(), minlength=e_count * r).reshape(e_count, r)
+        start = np.concatenate([[0], np.cumsum(self.seg_size.ravel())[:-1]]).reshape(e_count, r)
+        self.seg_start = start - np.arange(e_count)[:, None] * m  # first index of each segment
+        self.pos = np.arange(m)[None, :] - np.take_along_axis(self.seg_start, self.region, axis=1)
+        self.xy = np.zeros((e_count, m, 2))
+        self.logw = np.zeros((e_count, m))
+        self.hist = np.zeros((config.lag, e_count, m), dtype=np.int16)
         for e in range(e_count):
             self.reseed(e)
 
     @property
     def num_particles(self) -> int:
-        return self.regions.size * self.n
+        return self.m
 
     def reseed(self, e: int) -> None:
-        r = self.regions.size
-        self.xy[e] = self._draw(np.repeat(np.arange(r)[:, None], self.n, axis=1))
+        self.xy[e] = self._draw(self.region[e])
+        size = self.seg_size[e][self.region[e]]
         with np.errstate(divide="ignore"):
-            self.logw[e] = np.log(self.entities[e].prior)[:, None] - np.log(self.n)
-        self.hist[:, e] = np.arange(r)[None, :, None]
+            self.logw[e] = np.log(self.entities[e].prior[self.region[e]]) - np.log(size)
+        self.hist[:, e] = self.region[e]
 
-    def _mass(self) -> np.ndarray:
-        return np.exp(logsumexp(self.logw, axis=2))  # (E, R)
+    def _seg_sum(self, values: np.ndarray) -> np.ndarray:
+        """Sums of values (E, M) over each (entity, region) segment: (E, R)."""
+        e_count, r = self.seg_size.shape
+        return np.bincount(self.seg.ravel(), weights=values.ravel(), minlength=e_count * r).reshape(e_count, r)
+
+    def _per_particle(self, seg_values: np.ndarray) -> np.ndarray:
+        """Broadcast (E, R) segment values to the particles (E, M)."""
+        return np.take_along_axis(seg_values, self.region, axis=1)
+
+    def _draw_in_segments(self, targets: np.ndarray, seg_rows: np.ndarray, w: np.ndarray) -> np.ndarray:
+        """Indices of the particles whose cumulative weight within segment (entity, region) first
+        exceeds ``targets`` in [0, 1) of that segment's mass. targets (K,), seg_rows (K, 2) as
+        (entity, region); w (E, M) weights. Returns (K,) particle indices within the entity."""
+        e_count, m = w.shape
+        cum = np.cumsum(w, axis=1)  # per entity
+        base = np.concatenate([np.zeros((e_count, 1)), cum[:, :-1]], axis=1)
+        e, r = seg_rows[:, 0], seg_rows[:, 1]
+        first = self.seg_start[e, r]
+        lo = base[e, first]
+        mass = cum[e, first + self.seg_size[e, r] - 1] - lo
+        # Offset each entity's cumulative sums so that one searchsorted serves every entity.
+        total = cum[:, -1:] + 1.0
+        offs = np.concatenate([[0.0], np.cumsum(total[:, 0])[:-1]])
+        flat = (cum + offs[:, None]).ravel()
+        idx = np.searchsorted(flat, offs[e] + lo + targets * mass, side="right") - e * m
+        return np.clip(idx, first, first + self.seg_size[e, r] - 1)
 
     def predict(self, dt: float) -> None:
-        e_count, r, n = self.logw.shape
+        e_count, m = self.logw.shape
         p = self.transition(dt)  # (E, R, R)
-        w_old = self._mass()
+        w_prev = np.exp(self.logw)
+        w_old = self._seg_sum(w_prev)  # (E, R) region masses
         w_new = np.einsum("es,esr->er", w_old, p)  # W' = W P(dt): exact region propagation
         stay = w_old * np.diagonal(p, axis1=1, axis2=2)
-        incoming = np.clip(w_new - stay, 0.0, None)
+        incoming = np.clip(w_new - stay, 0.0, None) * (self.seg_size > 0)
         with np.errstate(invalid="ignore", divide="ignore"):
             frac = np.where(w_new > 0, incoming / w_new, 0.0)
-        k = np.where(incoming > 1e-300, np.ceil(frac * n - 1e-9).clip(1, n), 0).astype(int)
+        k = np.where(incoming > 1e-300, np.ceil(frac * self.seg_size - 1e-9).clip(1, None), 0)
+        k = np.minimum(k, self.seg_size).astype(int)
 
-        # Within-region motion of every particle.
-        self.xy = self._relax(self.xy, self._region, dt)
+        # Within-region motion of every particle; ancestry shifts one update back.
+        self.xy = self._relax(self.xy, self.region, dt)
         hist_old = self.hist
         self.hist = np.empty_like(hist_old)
         self.hist[1:] = hist_old[:-1]
-        self.hist[0] = self._region
+        self.hist[0] = self.region
 
-        # Fresh particles carry the incoming mass: they replace each block's k lowest weights.
-        logw_prev = self.logw
-        rank = np.argsort(np.argsort(self.logw, axis=2), axis=2)
-        fresh = rank < k[:, :, None]  # (E, R, n)
+        # Fresh particles carry the incoming mass. They take k slots of the segment from a random
+        # offset (slot order is unrelated to weight, so the replaced ones are a fair sample); the
+        # mass of the replaced particles goes to the rest in proportion.
+        size = self._per_particle(self.seg_size)
+        off = self.rng.integers(0, np.maximum(self.seg_size, 1))
+        fresh = np.mod(self.pos - self._per_particle(off), size) < self._per_particle(k)
+        kept = self._seg_sum(np.where(fresh, 0.0, w_prev))
         with np.errstate(divide="ignore", invalid="ignore"):
-            kept = logsumexp(np.where(fresh, -np.inf, self.logw), axis=2)  # log old mass kept
-            scale = np.log(stay) - kept
-            self.logw = np.where(fresh, (np.log(incoming) - np.log(np.maximum(k, 1)))[:, :, None],
-                                 self.logw + np.where(np.isfinite(scale), scale, -np.inf)[:, :, None])
+            scale = np.where(kept > 0, stay / kept, 0.0)
+            inc_each = np.where(k > 0, incoming / np.maximum(k, 1), 0.0)
+            self.logw = np.where(fresh, np.log(self._per_particle(inc_each)),
+                                 self.logw + np.log(self._per_particle(scale)))
         if fresh.any():
-            fe, fr, fi = np.nonzero(fresh)
-            self.xy[fe, fr, fi] = self._draw(fr)
-            # Ancestry: a source region s with probability W_s P_sr (s != r), then a particle of s by
-            # weight; the fresh particle inherits that particle's history.
+            fe, fi = np.nonzero(fresh)
+            fr = self.region[fe, fi]
+            self.xy[fe, fi] = self._draw(fr)
+            # Ancestry: a source region s with probability W_s P_sr (s != r), then a particle of
+            # s by weight; the fresh particle inherits that particle's history.
             src = w_old[fe] * p[fe, :, fr]  # (F, R)
             src[np.arange(len(fr)), fr] = 0.0
             src_cdf = np.cumsum(src, axis=1)
             u = self.rng.uniform(size=len(fr)) * src_cdf[:, -1]
-            s = (src_cdf < u[:, None]).sum(axis=1).clip(0, r - 1)
-            row_w = np.exp(logw_prev[fe, s])
-            row_cdf = np.cumsum(row_w, axis=1)
-            u2 = self.rng.uniform(size=len(fr)) * row_cdf[:, -1]
-            j = (row_cdf < u2[:, None]).sum(axis=1).clip(0, n - 1)
-            self.hist[0, fe, fr, fi] = s
+            s = (src_cdf < u[:, None]).sum(axis=1).clip(0, self.regions.size - 1)
+            ok = self.seg_size[fe, s] > 0
+            j = np.zeros(len(fr), dtype=int)
+            if ok.any():
+                j[ok] = self._draw_in_segments(self.rng.uniform(size=int(ok.sum())),
+                                               np.stack([fe[ok], s[ok]], 1), w_prev)
+            self.hist[0, fe, fi] = s
             if self.config.lag > 1:
-                self.hist[1:, fe, fr, fi] = hist_old[:-1, fe, s, j]
+                self.hist[1:, fe, fi] = np.where(ok, hist_old[:-1, fe, j], s)
 
     def update(self, evidence: Evidence) -> list[int]:
-        e_count, r, n = self.logw.shape
-        ll = self.log_likelihood(self.xy.reshape(e_count, r * n, 2), evidence).reshape(e_count, r, n)
+        ll = self.log_likelihood(self.xy, evidence)
         logw = self.logw + ll
-        z = logsumexp(logw.reshape(e_count, -1), axis=1)
-        alive = np.isfinite(self.logw)
-        best = np.where(alive, ll, -np.inf).reshape(e_count, -1).max(axis=1)
+        z = logsumexp(logw, axis=1)
+        best = np.where(np.isfinite(self.logw), ll, -np.inf).max(axis=1)
         bad = ~np.isfinite(z) | (best < LOG_IMPOSSIBLE)
-        self.logw = logw - np.where(bad, 0.0, z)[:, None, None]
+        self.logw = logw - np.where(bad, 0.0, z)[:, None]
         reseeded = [int(e) for e in np.flatnonzero(bad)]
         for e in reseeded:
             self.reseed(e)
@@ -310,32 +358,32 @@ class RegionFilter(BeliefFilter):
         return reseeded
 
     def _resample(self) -> None:
-        e_count, r, n = self.logw.shape
+        """Per-region systematic resampling where the region's ESS < threshold * its particles."""
         w = np.exp(self.logw)
-        mass = w.sum(axis=2)
-        ess = effective_sample_size(w, axis=2)
-        due = (mass > 0) & (ess < self.config.resample_threshold * n)
+        mass = self._seg_sum(w)
+        ess = np.where(mass > 0, mass ** 2 / np.maximum(self._seg_sum(w * w), 1e-300), 0.0)
+        due = (mass > 0) & (ess < self.config.resample_threshold * self.seg_size)
         if not due.any():
             return
-        de, dr = np.nonzero(due)
-        idx = systematic_rows(w[de, dr], self.rng)  # (S, n)
-        self.xy[de, dr] = self.xy[de[:, None], dr[:, None], idx]
-        self.hist[:, de, dr] = self.hist[:, de[:, None], dr[:, None], idx]
-        self.logw[de, dr] = (np.log(mass[de, dr]) - np.log(n))[:, None]  # the region keeps its mass
+        sel = self._per_particle(due)
+        pe, pi = np.nonzero(sel)
+        pr = self.region[pe, pi]
+        u = self.rng.uniform(size=due.shape)  # one uniform per segment: systematic
+        targets = (self._per_particle(u)[pe, pi] + self.pos[pe, pi]) / self.seg_size[pe, pr]
+        j = self._draw_in_segments(targets, np.stack([pe, pr], 1), w)
+        self.xy[pe, pi] = self.xy[pe, j]
+        self.hist[:, pe, pi] = self.hist[:, pe, j]
+        self.logw[pe, pi] = np.log(mass[pe, pr] / self.seg_size[pe, pr])  # the region keeps its mass
 
     def region_probabilities(self) -> np.ndarray:
-        return self._mass()
+        return self._seg_sum(np.exp(self.logw))
 
     def smoothed(self, k: int) -> np.ndarray:
         self._check_k(k)
-        e_count, r, n = self.logw.shape
-        w = np.exp(self.logw).reshape(e_count, -1)
-        return region_sums(self.hist[k - 1].reshape(e_count, -1).astype(int), w, r)
+        return region_sums(self.hist[k - 1].astype(int), np.exp(self.logw), self.regions.size)
 
     def particles(self):
-        e_count, r, n = self.logw.shape
-        return (self.xy.reshape(e_count, r * n, 2), np.asarray(self._region).reshape(e_count, r * n),
-                np.exp(self.logw).reshape(e_count, r * n))
+        return self.xy, self.region, np.exp(self.logw)
 
 
 class BootstrapFilter(BeliefFilter):

@@ -1,0 +1,248 @@
+"""Tracker benchmark: speed, node latency, and accuracy against ground truth.
+
+- speed: particle updates per second on one core, observation likelihoods included, 10 entities at
+  1000 particles each, on observations recorded from a seeded simulator run;
+- latency: /observations -> /beliefs of tracker_node in the running graph (./run.sh), wall time
+  between the two arrivals at an outside subscriber;
+- accuracy: seeded runs of the simulator (default office, people twice as lively as shipped, the
+  robot driving to random regions), both filters at 100, 300 and 1000 particles fed the same
+  observations: mean log loss of the true region (probabilities floored at 1e-6) and top-1
+  accuracy, overall and by time since the entity was last seen.
+
+    python bench/tracker.py [--quick]     (writes bench/results/tracker.json and .png)
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import time
+from multiprocessing import Pool
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "bench" / "results"
+COUNTS = (100, 300, 1000)
+KINDS = ("region", "bootstrap")
+BINS = [0.0, 5.0, 30.0, 60.0, 120.0, 300.0, np.inf]
+LIVELY = 2  # people's transition matrices P^LIVELY: region changes every one to three minutes
+
+
+def lively_world(seed: int):
+    from office_sim import make_world
+    w = make_world("default", seed=seed)
+    w._transition = np.array([np.linalg.matrix_power(p.transition, LIVELY) for p in w.people])
+    return w
+
+
+def models(world):
+    from errand.episode import tracking_models
+    from errand.tracking import EntityPrior
+    regions, priors, infos = tracking_models(world.office)
+    for i in range(len(world.people)):
+        p = priors[i]
+        priors[i] = EntityPrior(p.id, p.prior, world._transition[i], p.period_s)
+    return regions, priors, infos
+
+
+def patrol_driver(rng, names):
+    from office_sim.world import MOVE_TO, Command
+    state = {"i": 0}
+
+    def drive(world):
+        state["i"] += 1
+        world.command(Command(MOVE_TO, state["i"], region=names[rng.integers(len(names))],
+                              duration_s=40.0))
+    return drive
+
+
+# ---------------------------------------------------------------- speed
+def speed(updates: int) -> dict:
+    from errand.observation import ObservationModel, detect
+    from errand.tracking import EntityPrior, FilterConfig, Tracker, TrackerObservation
+
+    os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
+    w = lively_world(1)
+    regions, priors, infos = models(w)
+    # Ten entities: the office's nine and a second alice.
+    priors = priors + [EntityPrior("alice_2", priors[0].prior, priors[0].transition, 1.0)]
+    model, rng = ObservationModel(), np.random.default_rng(0)
+    drive = patrol_driver(rng, w.region_names)
+    cfg = w.config.depth
+    obs = []
+    for _ in range(updates):
+        for _ in range(w.config.steps(0.5)):
+            if not w.busy():
+                drive(w)
+            w.step()
+        r, lab = w.depth_scan()
+        dets, fov = detect(r, lab, w.camera_pose(), cfg.angle_min_rad, cfg.angle_increment_rad,
+                           cfg.range_max_m, infos, model, rng)
+        obs.append(TrackerObservation(w.t, fov, model, tuple((d.entity_id, d.x, d.y, d.bearing_rad)
+                                                             for d in dets)))
+    out = {}
+    for kind in KINDS:
+        tr = Tracker(regions, priors, kind, FilterConfig(1000), np.random.default_rng(1))
+        t0 = time.perf_counter()
+        for o in obs:
+            tr.process(o)
+        wall = time.perf_counter() - t0
+        m = tr.filter.num_particles
+        out[kind] = {"entities": len(priors), "particles_per_entity": m, "updates": len(obs),
+                     "wall_s": wall, "ms_per_update": 1e3 * wall / len(obs),
+                     "particle_updates_per_s": len(obs) * len(priors) * m / wall}
+    return out
+
+
+# ---------------------------------------------------------------- latency
+def latency(sim_s: float, domain: int) -> dict:
+    import rclpy
+    from errand_interfaces.msg import BeliefArray, EntityObservations
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.node import Node
+
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx, domain_id=domain)
+    node = Node("latency_probe", context=ctx)
+    obs_at, bel_at = {}, {}
+    key = (lambda m: (m.header.stamp.sec, m.header.stamp.nanosec))
+    node.create_subscription(EntityObservations, "/observations",
+                             lambda m: obs_at.setdefault(key(m), time.monotonic()), 100)
+    node.create_subscription(BeliefArray, "/beliefs",
+                             lambda m: bel_at.setdefault(key(m), time.monotonic()), 100)
+    ex = SingleThreadedExecutor(context=ctx)
+    ex.add_node(node)
+    proc = subprocess.Popen([str(ROOT / "run.sh"), "--duration", str(sim_s), "--run-dir",
+                             f"/tmp/errand-bench-tracker-{os.getpid()}"], cwd=ROOT, env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    while proc.poll() is None:
+        ex.spin_once(timeout_sec=0.005)
+    ex.shutdown()
+    node.destroy_node()
+    rclpy.try_shutdown(context=ctx)
+    lat = np.array([bel_at[k] - obs_at[k] for k in obs_at if k in bel_at]) * 1e3
+    return {"sim_s": sim_s, "pairs": int(len(lat)), "observations": len(obs_at),
+            "median_ms": float(np.median(lat)), "p95_ms": float(np.percentile(lat, 95)),
+            "max_ms": float(lat.max()), "exit_code": proc.returncode}
+
+
+# ---------------------------------------------------------------- accuracy
+def accuracy_run(args) -> dict:
+    seed, duration = args
+    from errand.episode import run_tracking
+    from errand.episode.tracking import log_loss
+    from errand.observation import ObservationModel
+    from errand.tracking import FilterConfig, Tracker
+
+    w = lively_world(seed)
+    regions, priors, infos = models(w)
+    trackers = {f"{k}_{n}": Tracker(regions, priors, k, FilterConfig(n), np.random.default_rng(seed + 7))
+                for k in KINDS for n in COUNTS}
+    rng = np.random.default_rng(seed)
+    rec = run_tracking(w, trackers, infos, ObservationModel(), rng, duration,
+                       on_idle=patrol_driver(rng, w.region_names))
+    since = rec.since_seen()
+    out = {"seed": seed, "updates": len(rec.t), "entities": len(infos),
+           "per_tracker": {}}
+    for name, probs in rec.filtered.items():
+        ll = log_loss(probs, rec.truth)
+        top1 = (np.argmax(probs, axis=-1) == rec.truth)
+        out["per_tracker"][name] = {"ll": ll.ravel().tolist(), "top1": top1.ravel().astype(int).tolist()}
+    out["since"] = since.ravel().tolist()
+    return out
+
+
+def summarise(runs: list[dict]) -> dict:
+    since = np.concatenate([r["since"] for r in runs])
+    res = {}
+    for name in runs[0]["per_tracker"]:
+        ll = np.concatenate([r["per_tracker"][name]["ll"] for r in runs])
+        top1 = np.concatenate([r["per_tracker"][name]["top1"] for r in runs])
+        bins = []
+        for lo, hi in zip(BINS[:-1], BINS[1:]):
+            sel = (since >= lo) & (since < hi)
+            bins.append({"since_s": [lo, hi if np.isfinite(hi) else None], "n": int(sel.sum()),
+                         "log_loss": float(ll[sel].mean()) if sel.any() else None,
+                         "top1": float(top1[sel].mean()) if sel.any() else None})
+        never = ~np.isfinite(since)
+        res[name] = {"log_loss": float(ll.mean()), "top1": float(top1.mean()), "by_since_seen": bins,
+                     "never_seen": {"n": int(never.sum()),
+                                    "log_loss": float(ll[never].mean()) if never.any() else None,
+                                    "top1": float(top1[never].mean()) if never.any() else None}}
+    return res
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="short runs (a smoke test)")
+    ap.add_argument("--out", default=str(RESULTS / "tracker.json"))
+    a = ap.parse_args()
+    RESULTS.mkdir(parents=True, exist_ok=True)
+
+    sp = speed(60 if a.quick else 400)
+    for k, v in sp.items():
+        print(f"speed {k:>9}: {v['particle_updates_per_s'] / 1e6:.2f} M particle updates/s "
+              f"({v['entities']} entities x {v['particles_per_entity']}, {v['ms_per_update']:.2f} ms/update)")
+    lat = latency(20.0 if a.quick else 120.0, domain=171)
+    print(f"latency /observations -> /beliefs: median {lat['median_ms']:.1f} ms, p95 {lat['p95_ms']:.1f} ms, "
+          f"max {lat['max_ms']:.1f} ms over {lat['pairs']} observations")
+
+    seeds = (1, 2) if a.quick else (1, 2, 3, 4, 5, 6)
+    duration = 120.0 if a.quick else 900.0
+    with Pool(2) as pool:
+        runs = pool.map(accuracy_run, [(s, duration) for s in seeds])
+    acc = summarise(runs)
+    for name, v in acc.items():
+        long = v["by_since_seen"][-1]
+        print(f"accuracy {name:>14}: log loss {v['log_loss']:.3f}, top-1 {v['top1']:.3f}; "
+              f"unseen > 300 s: log loss {long['log_loss'] if long['log_loss'] is None else round(long['log_loss'], 3)}, "
+              f"top-1 {long['top1'] if long['top1'] is None else round(long['top1'], 3)} (n={long['n']})")
+    out = {"benchmark": "tracker", "date": time.strftime("%Y-%m-%d"),
+           "machine": {"cpus": os.cpu_count(), "python": platform.python_version()},
+           "speed": sp, "latency": lat,
+           "accuracy": {"seeds": list(seeds), "duration_s": duration, "lively_power": LIVELY,
+                        "updates_per_run": runs[0]["updates"], "entities": runs[0]["entities"],
+                        "trackers": acc},
+           "targets": {"particle_updates_per_s": 2e6}}
+    Path(a.out).write_text(json.dumps(out, indent=1))
+    plot(out, Path(a.out).with_suffix(".png"))
+    print(f"wrote {a.out}")
+
+
+def plot(out, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    acc = out["accuracy"]["trackers"]
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.6))
+    labels = ["0-5", "5-30", "30-60", "60-120", "120-300", ">300"]
+    colors = {"region": "tab:blue", "bootstrap": "tab:orange"}
+    styles = {100: ":", 300: "--", 1000: "-"}
+    for name, v in acc.items():
+        kind, n = name.rsplit("_", 1)
+        xs = [i for i, b in enumerate(v["by_since_seen"]) if b["n"]]
+        for ax, key in ((axes[0], "log_loss"), (axes[1], "top1")):
+            ax.plot(xs, [v["by_since_seen"][i][key] for i in xs], styles[int(n)], color=colors[kind],
+                    marker="o", ms=3, label=f"{kind} {n}")
+    for ax, title in ((axes[0], "mean log loss of the true region"), (axes[1], "top-1 accuracy")):
+        ax.set_xticks(range(len(labels)), labels)
+        ax.set(xlabel="seconds since last seen", title=title)
+    axes[0].legend(fontsize=7)
+    sp = out["speed"]
+    axes[2].bar(list(sp), [v["particle_updates_per_s"] / 1e6 for v in sp.values()],
+                color=[colors[k] for k in sp])
+    axes[2].axhline(2.0, color="k", ls="--", lw=1, label="target 2 M")
+    axes[2].set(title="speed, one core, 10 x 1000", ylabel="M particle updates / s")
+    axes[2].legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=80)
+
+
+if __name__ == "__main__":
+    main()
