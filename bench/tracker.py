@@ -158,24 +158,80 @@ def accuracy_run(args) -> dict:
     return out
 
 
+def _stats(values_per_seed: list[float]) -> dict:
+    v = np.array([x for x in values_per_seed if x is not None], dtype=float)
+    if len(v) == 0:
+        return {"mean": None, "se": None}
+    return {"mean": float(v.mean()), "se": float(v.std(ddof=1) / np.sqrt(len(v))) if len(v) > 1 else None}
+
+
 def summarise(runs: list[dict]) -> dict:
-    since = np.concatenate([r["since"] for r in runs])
+    """Pooled means, and across-seed mean +- standard error (seeds are the independent unit: one
+    run's samples are strongly correlated in time)."""
     res = {}
     for name in runs[0]["per_tracker"]:
-        ll = np.concatenate([r["per_tracker"][name]["ll"] for r in runs])
-        top1 = np.concatenate([r["per_tracker"][name]["top1"] for r in runs])
-        bins = []
-        for lo, hi in zip(BINS[:-1], BINS[1:]):
-            sel = (since >= lo) & (since < hi)
-            bins.append({"since_s": [lo, hi if np.isfinite(hi) else None], "n": int(sel.sum()),
-                         "log_loss": float(ll[sel].mean()) if sel.any() else None,
-                         "top1": float(top1[sel].mean()) if sel.any() else None})
-        never = ~np.isfinite(since)
-        res[name] = {"log_loss": float(ll.mean()), "top1": float(top1.mean()), "by_since_seen": bins,
-                     "never_seen": {"n": int(never.sum()),
-                                    "log_loss": float(ll[never].mean()) if never.any() else None,
-                                    "top1": float(top1[never].mean()) if never.any() else None}}
+        per_seed = []
+        for r in runs:
+            since = np.array(r["since"])
+            ll = np.array(r["per_tracker"][name]["ll"])
+            top1 = np.array(r["per_tracker"][name]["top1"])
+            bins = []
+            for lo, hi in zip(BINS[:-1], BINS[1:]):
+                sel = (since >= lo) & (since < hi)
+                bins.append((int(sel.sum()), ll[sel].mean() if sel.any() else None,
+                             top1[sel].mean() if sel.any() else None))
+            never = ~np.isfinite(since)
+            per_seed.append({"ll": ll.mean(), "top1": top1.mean(), "bins": bins,
+                             "never": (int(never.sum()), ll[never].mean() if never.any() else None,
+                                       top1[never].mean() if never.any() else None)})
+        by_bin = []
+        for i, (lo, hi) in enumerate(zip(BINS[:-1], BINS[1:])):
+            by_bin.append({"since_s": [lo, hi if np.isfinite(hi) else None],
+                           "n": int(sum(p["bins"][i][0] for p in per_seed)),
+                           "log_loss": _stats([p["bins"][i][1] for p in per_seed]),
+                           "top1": _stats([p["bins"][i][2] for p in per_seed])})
+        res[name] = {"log_loss": _stats([p["ll"] for p in per_seed]),
+                     "top1": _stats([p["top1"] for p in per_seed]),
+                     "by_since_seen": by_bin,
+                     "never_seen": {"n": int(sum(p["never"][0] for p in per_seed)),
+                                    "log_loss": _stats([p["never"][1] for p in per_seed]),
+                                    "top1": _stats([p["never"][2] for p in per_seed])}}
     return res
+
+
+def paired(runs: list[dict]) -> dict:
+    """Region minus bootstrap at equal particle counts, per seed (both saw the same observations),
+    as mean +- standard error over seeds: overall and per since-seen bin; negative log loss and
+    positive top-1 differences favour the region filter."""
+    out = {}
+    for n in COUNTS:
+        a, b = f"region_{n}", f"bootstrap_{n}"
+        d_ll, d_top = [], []
+        bins = [[] for _ in BINS[:-1]]
+        bins_top = [[] for _ in BINS[:-1]]
+        for r in runs:
+            since = np.array(r["since"])
+            la, lb = np.array(r["per_tracker"][a]["ll"]), np.array(r["per_tracker"][b]["ll"])
+            ta, tb = np.array(r["per_tracker"][a]["top1"]), np.array(r["per_tracker"][b]["top1"])
+            d_ll.append((la - lb).mean())
+            d_top.append((ta - tb).mean())
+            for i, (lo, hi) in enumerate(zip(BINS[:-1], BINS[1:])):
+                sel = (since >= lo) & (since < hi)
+                if sel.any():
+                    bins[i].append((la - lb)[sel].mean())
+                    bins_top[i].append((ta - tb)[sel].mean())
+        out[str(n)] = {"log_loss": _stats(d_ll), "top1": _stats(d_top),
+                       "by_since_seen": [{"since_s": [lo, hi if np.isfinite(hi) else None],
+                                          "log_loss": _stats(bl), "top1": _stats(bt)}
+                                         for (lo, hi), bl, bt in zip(zip(BINS[:-1], BINS[1:]), bins,
+                                                                    bins_top)]}
+    return out
+
+
+def fmt(st: dict) -> str:
+    if st["mean"] is None:
+        return "-"
+    return f"{st['mean']:.3f}" + (f" +- {st['se']:.3f}" if st["se"] is not None else "")
 
 
 def main():
@@ -198,17 +254,22 @@ def main():
     with Pool(2) as pool:
         runs = pool.map(accuracy_run, [(s, duration) for s in seeds])
     acc = summarise(runs)
+    diff = paired(runs)
     for name, v in acc.items():
         long = v["by_since_seen"][-1]
-        print(f"accuracy {name:>14}: log loss {v['log_loss']:.3f}, top-1 {v['top1']:.3f}; "
-              f"unseen > 300 s: log loss {long['log_loss'] if long['log_loss'] is None else round(long['log_loss'], 3)}, "
-              f"top-1 {long['top1'] if long['top1'] is None else round(long['top1'], 3)} (n={long['n']})")
+        print(f"accuracy {name:>14}: log loss {fmt(v['log_loss'])}, top-1 {fmt(v['top1'])}; "
+              f"unseen > 300 s: log loss {fmt(long['log_loss'])}, top-1 {fmt(long['top1'])} "
+              f"(n={long['n']}); never seen: log loss {fmt(v['never_seen']['log_loss'])}")
+    for n, v in diff.items():
+        long = v["by_since_seen"][-1]
+        print(f"region - bootstrap at {n:>4}: log loss {fmt(v['log_loss'])}, top-1 {fmt(v['top1'])}; "
+              f"unseen > 300 s: log loss {fmt(long['log_loss'])}, top-1 {fmt(long['top1'])}")
     out = {"benchmark": "tracker", "date": time.strftime("%Y-%m-%d"),
            "machine": {"cpus": os.cpu_count(), "python": platform.python_version()},
            "speed": sp, "latency": lat,
            "accuracy": {"seeds": list(seeds), "duration_s": duration, "lively_power": LIVELY,
                         "updates_per_run": runs[0]["updates"], "entities": runs[0]["entities"],
-                        "trackers": acc},
+                        "trackers": acc, "region_minus_bootstrap": diff},
            "targets": {"particle_updates_per_s": 2e6}}
     Path(a.out).write_text(json.dumps(out, indent=1))
     plot(out, Path(a.out).with_suffix(".png"))
@@ -228,9 +289,13 @@ def plot(out, path):
         kind, n = name.rsplit("_", 1)
         xs = [i for i, b in enumerate(v["by_since_seen"]) if b["n"]]
         for ax, key in ((axes[0], "log_loss"), (axes[1], "top1")):
-            ax.plot(xs, [v["by_since_seen"][i][key] for i in xs], styles[int(n)], color=colors[kind],
-                    marker="o", ms=3, label=f"{kind} {n}")
-    for ax, title in ((axes[0], "mean log loss of the true region"), (axes[1], "top-1 accuracy")):
+            ys = [v["by_since_seen"][i][key]["mean"] for i in xs]
+            es = [v["by_since_seen"][i][key]["se"] or 0.0 for i in xs]
+            ax.errorbar(np.array(xs) + (0.06 if kind == "bootstrap" else -0.06), ys, yerr=es,
+                        fmt=styles[int(n)], color=colors[kind], marker="o", ms=3, capsize=2,
+                        label=f"{kind} {n}")
+    for ax, title in ((axes[0], "log loss of the true region (+- s.e. over seeds)"),
+                      (axes[1], "top-1 accuracy (+- s.e. over seeds)")):
         ax.set_xticks(range(len(labels)), labels)
         ax.set(xlabel="seconds since last seen", title=title)
     axes[0].legend(fontsize=7)
