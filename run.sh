@@ -9,6 +9,9 @@
 #   --rtf X           real-time factor; 0 = as fast as possible (default 1)
 #   --duration S      stop cleanly after S sim seconds (default: run until Ctrl-C)
 #   --filter TYPE     tracker filter: region (default) or bootstrap
+#   --record NAME     also record every graph topic into bags/NAME (rosbag2 MCAP)
+#   --replay BAG      replay a recorded run's sensing (sim topics and /observations) from BAG,
+#                     with the downstream nodes (the tracker) live; stops at the end of the bag
 #   --run-dir DIR     where the node logs go (default: runs/<date-time>)
 #
 # Exit status: 0 when every node stopped cleanly; otherwise non-zero, naming the node that died.
@@ -16,8 +19,8 @@ set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$ROOT"
 
-OFFICE=default SCENARIO="" SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region
-usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; }
+OFFICE=default SCENARIO="" SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY=""
+usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --office) OFFICE="$2"; shift 2 ;;
@@ -27,6 +30,8 @@ while [[ $# -gt 0 ]]; do
     --duration) DURATION="$2"; shift 2 ;;
     --run-dir) RUN_DIR="$2"; shift 2 ;;
     --filter) FILTER="$2"; shift 2 ;;
+    --record) RECORD="$2"; shift 2 ;;
+    --replay) REPLAY="$(realpath "$2")"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run.sh: unknown option '$1'" >&2; usage >&2; exit 2 ;;
   esac
@@ -56,7 +61,14 @@ start() {  # start NAME EXECUTABLE ARGS...
 
 stop_all() {
   # SIGTERM: background children of a non-interactive script ignore SIGINT by default.
-  for name in "${!PIDS[@]}"; do kill -TERM "${PIDS[$name]}" 2>/dev/null; done
+  # The recorder stops last, a second after the others, so it drains what they sent.
+  for name in "${!PIDS[@]}"; do
+    [[ $name == recorder ]] || kill -TERM "${PIDS[$name]}" 2>/dev/null
+  done
+  if [[ -n "${PIDS[recorder]:-}" ]]; then
+    sleep 1
+    kill -TERM "${PIDS[recorder]}" 2>/dev/null
+  fi
   local deadline=$((SECONDS + 10))
   for name in "${!PIDS[@]}"; do
     while kill -0 "${PIDS[$name]}" 2>/dev/null && (( SECONDS < deadline )); do sleep 0.1; done
@@ -88,6 +100,24 @@ on_signal() {
 }
 trap on_signal INT TERM
 
+if [[ -n "$RECORD" && -n "$REPLAY" ]]; then
+  echo "run.sh: --record and --replay together are not supported yet" >&2; exit 2
+fi
+if [[ -n "$RECORD" ]]; then
+  [[ "$RECORD" =~ ^[A-Za-z0-9._-]+$ ]] || { echo "run.sh: --record NAME must be a plain name, got '$RECORD'" >&2; exit 2; }
+  BAG="$ROOT/bags/$RECORD"
+  [[ -e "$BAG" ]] && { echo "run.sh: bags/$RECORD exists already; choose another name" >&2; exit 2; }
+fi
+if [[ -n "$REPLAY" ]]; then
+  ./errand bag info "$REPLAY" > "$RUN_DIR/replay-bag-info.txt" 2>&1 || {
+    echo "run.sh: --replay $REPLAY: the bag has problems:" >&2; cat "$RUN_DIR/replay-bag-info.txt" >&2
+    grep -q "^  /" "$RUN_DIR/replay-bag-info.txt" || exit 2; }
+  # Play the recorded sensing the bag holds; the downstream nodes run live.
+  SENSING="/clock|/map|/office|/scan|/depth/scan|/odom|/tf|/tf_static|/ground_truth/entities|/robot/events|/observations"
+  PLAYER_TOPICS=$(grep -oE "^  /[^ ]+" "$RUN_DIR/replay-bag-info.txt" | tr -d ' ' | grep -xE "$SENSING" \
+                  | sed "s/.*/'&'/" | paste -sd, -)
+fi
+
 # Command-line settings as node-specific parameter files (a bare -p rule would lose to the
 # node-specific entries of config/params/*.yaml). They also record how this run was started.
 NODE_SEED=$([[ $SEED -ge 0 ]] && echo "$SEED" || echo 0)
@@ -99,6 +129,7 @@ sim:
     seed: $SEED
     real_time_factor: $(float "$RTF")
     duration_s: $(float "$DURATION")
+    wait_for_subscribers: $([[ -n "$RECORD" ]] && echo 1 || echo 0)
 observation:
   ros__parameters:
     seed: $NODE_SEED
@@ -106,11 +137,31 @@ tracker:
   ros__parameters:
     seed: $NODE_SEED
     filter_type: "$FILTER"
+recorder:
+  ros__parameters:
+    use_sim_time: true
+    bag: "${BAG:-}"
+player:
+  ros__parameters:
+    bag: "$REPLAY"
+    rate: $(float "$RTF")
+    topics: [${PLAYER_TOPICS:-"all"}]
 YAML
 params() { echo --params-file "config/params/$1.yaml" --params-file "$RUN_DIR/overrides.yaml"; }
 
-start sim "$LIB/sim_node" --ros-args $(params sim)
-start observation "$LIB/observation_node" --ros-args $(params observation)
+if [[ -n "$RECORD" ]]; then
+  start recorder "$LIB/recorder_node" --ros-args --params-file "$RUN_DIR/overrides.yaml"
+  echo "run.sh: recording into bags/$RECORD"
+fi
+if [[ -n "$REPLAY" ]]; then
+  # The bag's /clock drives sim time.
+  start player "$LIB/player_node" --ros-args --params-file "$RUN_DIR/overrides.yaml"
+  CLOCK_NODE=player
+else
+  start sim "$LIB/sim_node" --ros-args $(params sim)
+  start observation "$LIB/observation_node" --ros-args $(params observation)
+  CLOCK_NODE=sim
+fi
 start tracker "$LIB/tracker_node" --ros-args $(params tracker)
 
 # Wait until some node exits. The sim exiting 0 means the duration was reached: stop the rest.
@@ -119,8 +170,8 @@ while true; do
     if ! kill -0 "${PIDS[$name]}" 2>/dev/null; then
       wait "${PIDS[$name]}"; rc=$?
       unset "PIDS[$name]"
-      if [[ $name == sim && $rc -eq 0 ]]; then
-        echo "run.sh: sim finished its duration; stopping the other nodes"
+      if [[ $name == "$CLOCK_NODE" && $rc -eq 0 ]]; then
+        echo "run.sh: $name finished (duration or end of bag); stopping the other nodes"
         stop_all; finish
         echo "run.sh: done (status $STATUS)"
         exit $STATUS

@@ -45,7 +45,7 @@ def test_run_sh_duration_60_serves_every_topic_at_its_rate_to_an_outside_client(
     out, _ = client.communicate(timeout=60)
     assert client.returncode == 0, out
     seen = json.loads((tmp_path / "seen.json").read_text())
-    assert "sim finished its duration" in run.output()
+    assert "sim finished (duration or end of bag)" in run.output()
     for node in ("sim", "observation", "tracker"):
         assert (tmp_path / "logs" / f"{node}.log").stat().st_size > 0
 

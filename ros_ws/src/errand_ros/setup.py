@@ -21,6 +21,9 @@ setup(
             "sim_node = errand_ros.sim_node:main",
             "observation_node = errand_ros.observation_node:main",
             "tracker_node = errand_ros.tracker_node:main",
+            "recorder_node = errand_ros.recorder_node:main",
+            "player_node = errand_ros.player_node:main",
+            "errand = errand_ros.cli:main",
         ],
     },
 )

@@ -14,7 +14,7 @@ from tf2_msgs.msg import TFMessage
 
 from errand.observation import ObservationModel, detect
 from errand_ros import conversions as cv
-from errand_ros.params import Param, declare, spin_node
+from errand_ros.params import Param, counted, declare, spin_node
 
 PARAMS = [
     Param("sigma_along_m", 0.15, "detection error std along the ray, m", (0.0001, 5.0)),
@@ -49,7 +49,7 @@ class ObservationNode(Node):
         latched = qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.RELIABLE,
                                  durability=qos.DurabilityPolicy.TRANSIENT_LOCAL)
         sensor = qos.qos_profile_sensor_data
-        self._pub = self.create_publisher(EntityObservations, "/observations", 10)
+        self._pub = counted(self, EntityObservations, "/observations", 10)
         self.create_subscription(OfficeMap, "/office", self._on_office, latched)
         self.create_subscription(TFMessage, "/tf_static", self._on_tf_static, latched)
         self.create_subscription(Odometry, "/odom", self._on_odom, sensor)

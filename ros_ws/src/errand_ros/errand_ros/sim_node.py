@@ -14,7 +14,7 @@ from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
 
 from errand_ros import conversions as cv
-from errand_ros.params import Param, ParameterError, declare, spin_node
+from errand_ros.params import Param, ParameterError, counted, declare, spin_node
 from office_sim import CONFIG_DIR, make_world
 from office_sim.sensors import depth_config, laser_config
 from office_sim.world import SimConfig
@@ -46,6 +46,8 @@ PARAMS = [
     Param("reach_m", 1.0, "pick-up and hand-over reach, m", (0.1, 5.0)),
     Param("manipulation_time_s", 1.0, "duration of PICK_UP and DELIVER, s", (0.0, 60.0)),
     Param("carry_capacity", 1, "objects the robot can hold at once", (1, 10)),
+    Param("wait_for_subscribers", 0, "before stepping, wait (at most 30 wall s) until every sensor "
+          "topic has this many subscribers (a recorder: 1)", (0, 100)),
     Param("rtf_log_period_s", 10.0, "log the achieved real-time factor every this many sim s", (1.0, 3600.0)),
 ]
 
@@ -89,17 +91,17 @@ class SimNode(Node):
         latched = qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.RELIABLE,
                                  durability=qos.DurabilityPolicy.TRANSIENT_LOCAL)
         sensor = qos.qos_profile_sensor_data
-        self._pub_clock = self.create_publisher(ClockMsg, "/clock", qos.QoSProfile(
+        self._pub_clock = counted(self, ClockMsg, "/clock", qos.QoSProfile(
             depth=1, reliability=qos.ReliabilityPolicy.BEST_EFFORT))
-        self._pub_map = self.create_publisher(OccupancyGrid, "/map", latched)
-        self._pub_office = self.create_publisher(OfficeMap, "/office", latched)
-        self._pub_scan = self.create_publisher(LaserScan, "/scan", sensor)
-        self._pub_depth = self.create_publisher(LaserScan, "/depth/scan", sensor)
-        self._pub_odom = self.create_publisher(Odometry, "/odom", sensor)
-        self._pub_tf = self.create_publisher(TFMessage, "/tf", 100)
-        self._pub_tf_static = self.create_publisher(TFMessage, "/tf_static", latched)
-        self._pub_truth = self.create_publisher(EntityStates, "/ground_truth/entities", 10)
-        self._pub_events = self.create_publisher(RobotEvent, "/robot/events", 100)
+        self._pub_map = counted(self, OccupancyGrid, "/map", latched)
+        self._pub_office = counted(self, OfficeMap, "/office", latched)
+        self._pub_scan = counted(self, LaserScan, "/scan", sensor)
+        self._pub_depth = counted(self, LaserScan, "/depth/scan", sensor)
+        self._pub_odom = counted(self, Odometry, "/odom", sensor)
+        self._pub_tf = counted(self, TFMessage, "/tf", 100)
+        self._pub_tf_static = counted(self, TFMessage, "/tf_static", latched)
+        self._pub_truth = counted(self, EntityStates, "/ground_truth/entities", 10)
+        self._pub_events = counted(self, RobotEvent, "/robot/events", 100)
         self.create_subscription(RobotCommand, "/robot/command", self._on_command, 10)
 
         stamp = cv.to_time(self.world.t)
@@ -112,12 +114,30 @@ class SimNode(Node):
         self._steps0 = 0
         self._log_wall, self._log_t = self._wall0, 0.0
         self._log_steps = max(1, int(round(p["rtf_log_period_s"] / p["physics_dt"])))
+        self._waiting = p["wait_for_subscribers"] > 0
         self.create_timer(0.002, self._tick, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.get_logger().info(
             f"office '{self.world.office.name}', {len(self.world.office.entities)} entities, "
             f"{len(self.world.tasks)} tasks, real_time_factor {p['real_time_factor']}")
 
+    def _subscribers_ready(self) -> bool:
+        pubs = (self._pub_clock, self._pub_scan, self._pub_depth, self._pub_odom, self._pub_tf,
+                self._pub_truth, self._pub_events)
+        need = self._p["wait_for_subscribers"]
+        if all(p.get_subscription_count() >= need for p in pubs):
+            self.get_logger().info(f"every sensor topic has {need} subscriber(s); starting")
+            return True
+        if time.monotonic() - self._wall0 > 30.0:
+            self.get_logger().warn("waited 30 s for subscribers; starting anyway")
+            return True
+        return False
+
     def _tick(self):
+        if self._waiting:
+            if not self._subscribers_ready():
+                return
+            self._waiting = False
+            self._wall0 = time.monotonic()
         rtf, dt = self._p["real_time_factor"], self._p["physics_dt"]
         start = time.monotonic()
         if rtf > 0:

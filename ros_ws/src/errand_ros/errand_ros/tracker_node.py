@@ -9,7 +9,7 @@ from rclpy.node import Node
 
 from errand.tracking import FILTER_TYPES, FilterConfig, Tracker
 from errand_ros import conversions as cv
-from errand_ros.params import Param, ParameterError, declare, spin_node
+from errand_ros.params import Param, ParameterError, counted, declare, spin_node
 
 PARAMS = [
     Param("filter_type", "region", "region (thesis 7.4) or bootstrap (the Fig. 7.5 baseline)",
@@ -45,8 +45,8 @@ class TrackerNode(Node):
         self.waiting_for_office = 0
         latched = qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.RELIABLE,
                                  durability=qos.DurabilityPolicy.TRANSIENT_LOCAL)
-        self._pub = self.create_publisher(BeliefArray, "/beliefs", 10)
-        self._pub_smoothed = self.create_publisher(BeliefArray, "/beliefs/smoothed", 10)
+        self._pub = counted(self, BeliefArray, "/beliefs", 10)
+        self._pub_smoothed = counted(self, BeliefArray, "/beliefs/smoothed", 10)
         self.create_subscription(OfficeMap, "/office", self._on_office, latched)
         self.create_subscription(EntityObservations, "/observations", self._on_observations, 50)
         self.get_logger().info(f"{p['filter_type']} filter, {p['particles_per_entity']} particles per "

@@ -1,0 +1,105 @@
+"""errand: the command line.
+
+    errand bag record BAG [--topics T ...] [--chunk-kib N]   record the graph (Ctrl-C finalises)
+    errand bag info BAG                                       topics, counts, duration, problems
+    errand bag recover BAG [--out DIR]                        a cut-off recording -> a valid bag
+    errand bag play BAG [--rate X] [--start S] [--topics T ...] [--loop]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from errand.bags import BagError, bag_info, recover
+
+
+def _ros_args(params: dict) -> list[str]:
+    out = ["--ros-args"]
+    for k, v in params.items():
+        if isinstance(v, list):
+            v = "[" + ",".join(f"'{x}'" for x in v) + "]"
+        elif isinstance(v, bool):
+            v = "true" if v else "false"
+        out += ["-p", f"{k}:={v}"]
+    return out
+
+
+def cmd_info(a) -> int:
+    info = bag_info(a.bag)
+    print(f"bag:       {info.path}")
+    if info.mcap:
+        print(f"file:      {info.mcap.name} ({info.mcap.stat().st_size / 1e6:.2f} MB)")
+    print(f"duration:  {info.duration_s:.3f} s   messages: {info.message_count}")
+    if info.topics:
+        width = max(len(t) for t in info.topics)
+        for t in sorted(info.topics.values(), key=lambda t: t.name):
+            print(f"  {t.name:<{width}}  {t.count:>8}  {t.type}")
+    for p in info.problems:
+        print(f"problem:   {p}")
+    return 0 if info.ok else 1
+
+
+def cmd_recover(a) -> int:
+    try:
+        dst, n, stop = recover(a.bag, a.out)
+    except BagError as exc:
+        print(f"errand bag recover: {exc}", file=sys.stderr)
+        return 1
+    print(f"recovered {n} complete messages into {dst}" + (f" (the scan stopped at: {stop})" if stop else ""))
+    return 0
+
+
+def cmd_record(a) -> int:
+    from errand_ros.params import spin_node
+    from errand_ros.recorder_node import RecorderNode
+    params = {"bag": a.bag, "topics": a.topics or ["graph"], "chunk_size_kib": a.chunk_kib,
+              "use_sim_time": True}
+    return spin_node(RecorderNode, _ros_args(params))
+
+
+def cmd_play(a) -> int:
+    info = bag_info(a.bag)
+    if not info.topics:
+        print(f"errand bag play: {'; '.join(info.problems) or 'no messages'}", file=sys.stderr)
+        return 1
+    from errand_ros.params import spin_node
+    from errand_ros.player_node import PlayerNode
+    params = {"bag": a.bag, "rate": float(a.rate), "start_offset_s": float(a.start),
+              "topics": a.topics or ["all"], "loop": a.loop}
+    if a.stats:
+        params["stats_file"] = a.stats
+    return spin_node(PlayerNode, _ros_args(params))
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="errand", description="errand command line")
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    bag = sub.add_parser("bag", help="record, inspect, recover and play bags").add_subparsers(
+        dest="verb", required=True)
+    p = bag.add_parser("info", help="topics, counts, duration and problems of a bag")
+    p.add_argument("bag")
+    p.set_defaults(fn=cmd_info)
+    p = bag.add_parser("recover", help="make a cut-off recording a valid bag")
+    p.add_argument("bag")
+    p.add_argument("--out", help="directory of the recovered bag (default BAG_recovered)")
+    p.set_defaults(fn=cmd_recover)
+    p = bag.add_parser("record", help="record the graph's topics")
+    p.add_argument("bag")
+    p.add_argument("--topics", nargs="+", help="'graph' (default), 'all', or topic names")
+    p.add_argument("--chunk-kib", type=int, default=64)
+    p.set_defaults(fn=cmd_record)
+    p = bag.add_parser("play", help="replay a bag with its recorded timing")
+    p.add_argument("bag")
+    p.add_argument("--rate", type=float, default=1.0)
+    p.add_argument("--start", type=float, default=0.0, help="start offset, recorded seconds")
+    p.add_argument("--topics", nargs="+")
+    p.add_argument("--loop", action="store_true")
+    p.add_argument("--stats", help="write playback timing statistics (JSON) here")
+    p.set_defaults(fn=cmd_play)
+    a = ap.parse_args(argv)
+    return a.fn(a)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
