@@ -9,7 +9,8 @@
 #   --rtf X           real-time factor; 0 = as fast as possible (default 1)
 #   --duration S      stop cleanly after S sim seconds (default: run until Ctrl-C)
 #   --filter TYPE     tracker filter: region (default) or bootstrap
-#   --record NAME     also record every graph topic into bags/NAME (rosbag2 MCAP)
+#   --record NAME     also record every graph topic into bags/NAME (rosbag2 MCAP); a path with a
+#                     '/' records there instead
 #   --replay BAG      replay a recorded run's sensing (sim topics and /observations) from BAG,
 #                     with the downstream nodes (the tracker) live; stops at the end of the bag
 #   --run-dir DIR     where the node logs go (default: runs/<date-time>)
@@ -104,9 +105,8 @@ if [[ -n "$RECORD" && -n "$REPLAY" ]]; then
   echo "run.sh: --record and --replay together are not supported yet" >&2; exit 2
 fi
 if [[ -n "$RECORD" ]]; then
-  [[ "$RECORD" =~ ^[A-Za-z0-9._-]+$ ]] || { echo "run.sh: --record NAME must be a plain name, got '$RECORD'" >&2; exit 2; }
-  BAG="$ROOT/bags/$RECORD"
-  [[ -e "$BAG" ]] && { echo "run.sh: bags/$RECORD exists already; choose another name" >&2; exit 2; }
+  if [[ "$RECORD" == */* ]]; then BAG="$(realpath -m "$RECORD")"; else BAG="$ROOT/bags/$RECORD"; fi
+  [[ -e "$BAG" ]] && { echo "run.sh: $BAG exists already; choose another name" >&2; exit 2; }
 fi
 if [[ -n "$REPLAY" ]]; then
   ./errand bag info "$REPLAY" > "$RUN_DIR/replay-bag-info.txt" 2>&1 || {
@@ -151,7 +151,7 @@ params() { echo --params-file "config/params/$1.yaml" --params-file "$RUN_DIR/ov
 
 if [[ -n "$RECORD" ]]; then
   start recorder "$LIB/recorder_node" --ros-args --params-file "$RUN_DIR/overrides.yaml"
-  echo "run.sh: recording into bags/$RECORD"
+  echo "run.sh: recording into $BAG"
 fi
 if [[ -n "$REPLAY" ]]; then
   # The bag's /clock drives sim time.

@@ -11,7 +11,7 @@ STAMP="$VENV/.errand-setup-stamp"
 # of errand_ros are installed editable / symlinked, so editing them needs no re-run.
 fingerprint() {
   {
-    echo "v2"
+    echo "v3"
     cat requirements.txt
     find sim ros_ws/src -type f \( -name 'package.xml' -o -name 'setup.py' -o -name 'setup.cfg' \
       -o -name 'pyproject.toml' -o -name 'CMakeLists.txt' -o -name '*.msg' -o -name '*.srv' \) \
@@ -73,5 +73,7 @@ echo "setup.sh: colcon build of ros_ws"
       exit 1
     }
 )
+# Rerun's viewer asks to send usage analytics; this project opts out (no network here anyway).
+"$VENV/bin/rerun" analytics disable > /dev/null 2>&1 || true
 fingerprint > "$STAMP"
 echo "setup.sh: done"

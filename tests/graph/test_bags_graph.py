@@ -1,0 +1,145 @@
+"""Recording and replaying the running graph: counts, readers, determinism, crash recovery."""
+
+import json
+import re
+import subprocess
+import time
+
+import numpy as np
+import pytest
+import rclpy
+import yaml
+from graphutil import ROOT
+from rclpy.parameter import Parameter
+from rclpy.serialization import deserialize_message
+from rosbags.highlevel import AnyReader
+
+from errand.bags import bag_info, iter_messages
+from errand_ros.recorder_node import message_class
+
+pytestmark = pytest.mark.graph
+
+
+def published_counts(log_dir):
+    counts = {}
+    for log in log_dir.glob("*.log"):
+        for m in re.finditer(r"published (\{.*\})", log.read_text()):
+            counts.update(json.loads(m.group(1)))
+    return counts
+
+
+def test_a_five_minute_recording_at_rtf_10_holds_every_message_sent(run_sh, tmp_path):
+    bag, logs = tmp_path / "rec", tmp_path / "logs"
+    run = run_sh("--rtf", "10", "--duration", "300", "--record", str(bag), "--run-dir", str(logs))
+    assert run.proc.wait(timeout=240) == 0, run.output()
+    info = bag_info(bag)
+    assert info.ok, info.problems
+    sent = published_counts(logs)
+    assert sent["/clock"] == 30000 and sent["/scan"] == 3000
+    for topic, n in sent.items():
+        got = info.topics[topic].count if topic in info.topics else 0
+        assert got == n, f"{topic}: {got} recorded, {n} published"
+    # rosbags opens it; rerun checks it; rclpy decodes every message.
+    with AnyReader([bag]) as reader:
+        assert {c.topic: c.msgcount for c in reader.connections if c.msgcount} == \
+            {t: n for t, n in sent.items() if n}
+    mcap = bag / "rec_0.mcap"
+    check = subprocess.run([str(ROOT / ".venv" / "bin" / "rerun"), "mcap", "check", str(mcap)],
+                           capture_output=True, text=True, timeout=300)
+    assert check.returncode == 0, check.stdout[-2000:]
+    classes = {}
+    decoded = 0
+    for topic, type_name, data, _, _ in iter_messages(bag):
+        cls = classes.setdefault(type_name, message_class(type_name))
+        deserialize_message(data, cls)
+        decoded += 1
+    assert decoded == info.message_count == sum(sent.values())
+
+    # Replaying the recorded /observations into a fresh tracker with the same seed and
+    # parameters gives the recorded /beliefs, exactly.
+    replay_tracker_and_compare(bag)
+
+
+def replay_tracker_and_compare(bag):
+    from errand_interfaces.msg import BeliefArray, EntityObservations, OfficeMap
+
+    from errand_ros.tracker_node import TrackerNode
+    params = yaml.safe_load((ROOT / "config" / "params" / "tracker.yaml").read_text())
+    overrides = [Parameter(k, value=v) for k, v in params["tracker"]["ros__parameters"].items()]
+    recorded = {}
+    for _, _, data, _, _ in iter_messages(bag, {"/beliefs"}):
+        b = deserialize_message(data, BeliefArray)
+        recorded[(b.header.stamp.sec, b.header.stamp.nanosec)] = b
+    first = min(recorded)
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    try:
+        node = TrackerNode(context=ctx, parameter_overrides=overrides)
+        out = []
+        node._pub.publish = out.append  # capture instead of sending
+        node._pub_smoothed.publish = lambda m: None
+        for topic, _, data, _, _ in iter_messages(bag, {"/office", "/observations"}):
+            if topic == "/office":
+                node._on_office(deserialize_message(data, OfficeMap))
+                continue
+            obs = deserialize_message(data, EntityObservations)
+            if (obs.header.stamp.sec, obs.header.stamp.nanosec) >= first:
+                node._on_observations(obs)
+        node.destroy_node()
+    finally:
+        rclpy.try_shutdown(context=ctx)
+    assert len(out) == len(recorded) > 100
+    for b in out:
+        rec = recorded[(b.header.stamp.sec, b.header.stamp.nanosec)]
+        for mine, theirs in zip(b.beliefs, rec.beliefs):
+            assert mine.entity_id == theirs.entity_id
+            np.testing.assert_array_equal(mine.region_probabilities, theirs.region_probabilities)
+            np.testing.assert_array_equal(mine.particle_x, theirs.particle_x)
+
+
+def test_a_recording_killed_with_sigkill_is_recovered(run_sh, tmp_path):
+    bag, logs = tmp_path / "crash", tmp_path / "logs"
+    run = run_sh("--rtf", "10", "--record", str(bag), "--run-dir", str(logs))
+    run.wait_for(r"started tracker")
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        sim_log = (logs / "sim.log").read_text() if (logs / "sim.log").exists() else ""
+        if "sim t=20.0 s" in sim_log:
+            break
+        time.sleep(0.05)
+    else:
+        raise AssertionError("the sim never reached t=20 s")
+    subprocess.run(["kill", "-KILL", str(run.pids()["recorder"])], check=True)
+    assert run.proc.wait(timeout=30) != 0
+    assert "node 'recorder' died" in run.output()
+
+    info = subprocess.run([str(ROOT / "errand"), "bag", "info", str(bag)], capture_output=True, text=True)
+    assert info.returncode == 1 and "Traceback" not in info.stdout + info.stderr
+    assert "no metadata.yaml" in info.stdout
+    rec = subprocess.run([str(ROOT / "errand"), "bag", "recover", str(bag)], capture_output=True, text=True)
+    assert rec.returncode == 0, rec.stderr
+    fixed = tmp_path / "crash_recovered"
+    got = bag_info(fixed)
+    assert got.ok, got.problems
+    with AnyReader([fixed]) as reader:
+        assert sum(1 for _ in reader.messages()) == got.message_count
+    # Every scan up to the cut is there, without a gap; only the open chunk (about a sim second
+    # at this message rate) is lost.
+    from sensor_msgs.msg import LaserScan
+    stamps = [deserialize_message(d, LaserScan).header.stamp for _, _, d, _, _ in iter_messages(fixed, {"/scan"})]
+    tenths = [round((s.sec + s.nanosec * 1e-9) * 10) for s in stamps]
+    assert tenths == list(range(tenths[0], tenths[0] + len(tenths)))
+    assert tenths[-1] / 10 >= 17.0
+
+
+def test_replay_runs_the_tracker_live_on_recorded_sensing(run_sh, tmp_path):
+    bag = tmp_path / "short"
+    rec = run_sh("--rtf", "10", "--duration", "40", "--record", str(bag), "--run-dir", str(tmp_path / "l1"))
+    assert rec.proc.wait(timeout=120) == 0, rec.output()
+    n_obs = bag_info(bag).topics["/observations"].count
+    play = run_sh("--replay", str(bag), "--rtf", "5", "--run-dir", str(tmp_path / "l2"))
+    assert play.proc.wait(timeout=120) == 0, play.output()
+    assert "player finished" in play.output()
+    assert set(play.pids()) == {"player", "tracker"}
+    sent = published_counts(tmp_path / "l2")
+    assert sent["/beliefs"] == n_obs
