@@ -13,6 +13,9 @@
 #                     '/' records there instead
 #   --replay BAG      replay a recorded run's sensing (sim topics and /observations) from BAG,
 #                     with the downstream nodes (the tracker) live; stops at the end of the bag
+#   --rerun           show the run live in the Rerun viewer (spawns it; needs a display)
+#   --rerun-save FILE write the run to a Rerun recording FILE.rrd
+#   --rerun-web       serve the Rerun web viewer on http://127.0.0.1:9090 (loopback only)
 #   --run-dir DIR     where the node logs go (default: runs/<date-time>)
 #
 # Exit status: 0 when every node stopped cleanly; otherwise non-zero, naming the node that died.
@@ -20,8 +23,9 @@ set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$ROOT"
 
-OFFICE=default SCENARIO="" SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY=""
-usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
+OFFICE=default SCENARIO="" SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY="" RERUN=""
+RERUN_FILE=""
+usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --office) OFFICE="$2"; shift 2 ;;
@@ -33,6 +37,9 @@ while [[ $# -gt 0 ]]; do
     --filter) FILTER="$2"; shift 2 ;;
     --record) RECORD="$2"; shift 2 ;;
     --replay) REPLAY="$(realpath "$2")"; shift 2 ;;
+    --rerun) RERUN=viewer; shift ;;
+    --rerun-save) RERUN=save; RERUN_FILE="$(realpath -m "$2")"; shift 2 ;;
+    --rerun-web) RERUN=connect; shift ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run.sh: unknown option '$1'" >&2; usage >&2; exit 2 ;;
   esac
@@ -61,22 +68,31 @@ start() {  # start NAME EXECUTABLE ARGS...
 }
 
 stop_all() {
-  # SIGTERM: background children of a non-interactive script ignore SIGINT by default.
-  # The recorder stops last, a second after the others, so it drains what they sent.
-  for name in "${!PIDS[@]}"; do
-    [[ $name == recorder ]] || kill -TERM "${PIDS[$name]}" 2>/dev/null
-  done
-  if [[ -n "${PIDS[recorder]:-}" ]]; then
-    sleep 1
-    kill -TERM "${PIDS[recorder]}" 2>/dev/null
-  fi
-  local deadline=$((SECONDS + 10))
-  for name in "${!PIDS[@]}"; do
-    while kill -0 "${PIDS[$name]}" 2>/dev/null && (( SECONDS < deadline )); do sleep 0.1; done
-    if kill -0 "${PIDS[$name]}" 2>/dev/null; then
-      echo "run.sh: $name did not stop within 10 s; killing it" >&2
-      kill -KILL "${PIDS[$name]}" 2>/dev/null
-    fi
+  # SIGTERM (background children of a non-interactive script ignore SIGINT). In stages: the nodes,
+  # then the recorder a second later (so it drains what they sent), then the Rerun web server (so
+  # the bridge can flush to it).
+  local stage name deadline
+  for stage in nodes recorder rerun_web; do
+    local group=()
+    for name in "${!PIDS[@]}"; do
+      case "$stage:$name" in
+        nodes:recorder|nodes:rerun_web|recorder:*|rerun_web:*) ;;
+        *) group+=("$name") ;;
+      esac
+      [[ $stage == recorder && $name == recorder ]] && group+=("$name")
+      [[ $stage == rerun_web && $name == rerun_web ]] && group+=("$name")
+    done
+    [[ ${#group[@]} -eq 0 ]] && continue
+    [[ $stage == recorder ]] && sleep 1
+    for name in "${group[@]}"; do kill -TERM "${PIDS[$name]}" 2>/dev/null; done
+    deadline=$((SECONDS + 10))
+    for name in "${group[@]}"; do
+      while kill -0 "${PIDS[$name]}" 2>/dev/null && (( SECONDS < deadline )); do sleep 0.1; done
+      if kill -0 "${PIDS[$name]}" 2>/dev/null; then
+        echo "run.sh: $name did not stop within 10 s; killing it" >&2
+        kill -KILL "${PIDS[$name]}" 2>/dev/null
+      fi
+    done
   done
 }
 
@@ -84,7 +100,8 @@ STATUS=0
 finish() {  # collect every exit status; a non-zero one names its node
   for name in "${!PIDS[@]}"; do
     wait "${PIDS[$name]}" 2>/dev/null; local rc=$?
-    # 130 / 143: the node died of the signal we sent before it could clean up.
+    # The Rerun web server (not a ROS node) ends on SIGTERM with 143: that is its clean stop.
+    [[ $name == rerun_web && ( $rc -eq 143 || $rc -eq 130 ) ]] && rc=0
     if [[ $rc -ne 0 ]]; then
       echo "run.sh: node '$name' exited with status $rc (log: $RUN_DIR/$name.log)" >&2
       tail -5 "$RUN_DIR/$name.log" >&2
@@ -147,7 +164,20 @@ player:
     rate: $(float "$RTF")
     topics: [${PLAYER_TOPICS:-"all"}]
 YAML
+cat >> "$RUN_DIR/overrides.yaml" <<YAML
+rerun:
+  ros__parameters:
+    mode: "${RERUN:-save}"
+    file: "${RERUN_FILE:-errand.rrd}"
+YAML
 params() { echo --params-file "config/params/$1.yaml" --params-file "$RUN_DIR/overrides.yaml"; }
+
+if [[ "$RERUN" == connect ]]; then
+  # The web viewer and its gRPC proxy, on loopback only (never 0.0.0.0).
+  start rerun_web "$ROOT/.venv/lib/python3.12/site-packages/rerun_cli/rerun" --serve-web --bind 127.0.0.1 --web-viewer-port 9090 --port 9876
+  sleep 2
+  echo "run.sh: Rerun web viewer: http://127.0.0.1:9090/?url=rerun%2Bhttp%3A%2F%2F127.0.0.1%3A9876%2Fproxy"
+fi
 
 if [[ -n "$RECORD" ]]; then
   start recorder "$LIB/recorder_node" --ros-args --params-file "$RUN_DIR/overrides.yaml"
@@ -163,6 +193,10 @@ else
   CLOCK_NODE=sim
 fi
 start tracker "$LIB/tracker_node" --ros-args $(params tracker)
+if [[ -n "$RERUN" ]]; then
+  start rerun "$LIB/rerun_node" --ros-args $(params rerun)
+  [[ "$RERUN" == save ]] && echo "run.sh: Rerun recording: $RERUN_FILE"
+fi
 
 # Wait until some node exits. The sim exiting 0 means the duration was reached: stop the rest.
 while true; do

@@ -143,3 +143,18 @@ def test_replay_runs_the_tracker_live_on_recorded_sensing(run_sh, tmp_path):
     assert set(play.pids()) == {"player", "tracker"}
     sent = published_counts(tmp_path / "l2")
     assert sent["/beliefs"] == n_obs
+
+    # The same bag, converted offline to Rerun, and a live run saved by the bridge: both verify.
+    rrd = tmp_path / "offline.rrd"
+    conv = subprocess.run([str(ROOT / "errand"), "rerun", str(bag), "-o", str(rrd)], capture_output=True,
+                          text=True, timeout=300)
+    assert conv.returncode == 0, conv.stderr
+    assert "/beliefs" in conv.stdout and "/scan" in conv.stdout
+    live = tmp_path / "live.rrd"
+    run = run_sh("--rtf", "5", "--duration", "20", "--rerun-save", str(live), "--run-dir", str(tmp_path / "l3"))
+    assert run.proc.wait(timeout=120) == 0, run.output()
+    assert "'/beliefs'" in (tmp_path / "l3" / "rerun.log").read_text()
+    for f in (rrd, live):
+        v = subprocess.run([str(ROOT / ".venv" / "bin" / "rerun"), "rrd", "verify", str(f)],
+                           capture_output=True, text=True, timeout=300)
+        assert v.returncode == 0, v.stdout + v.stderr

@@ -23,6 +23,7 @@ setup(
             "tracker_node = errand_ros.tracker_node:main",
             "recorder_node = errand_ros.recorder_node:main",
             "player_node = errand_ros.player_node:main",
+            "rerun_node = errand_ros.rerun_node:main",
             "errand = errand_ros.cli:main",
         ],
     },

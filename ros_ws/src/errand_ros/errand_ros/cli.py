@@ -4,6 +4,7 @@
     errand bag info BAG                                       topics, counts, duration, problems
     errand bag recover BAG [--out DIR]                        a cut-off recording -> a valid bag
     errand bag play BAG [--rate X] [--start S] [--topics T ...] [--loop]
+    errand rerun BAG [-o FILE.rrd]                            a bag -> a Rerun recording
 """
 
 from __future__ import annotations
@@ -72,6 +73,45 @@ def cmd_play(a) -> int:
     return spin_node(PlayerNode, _ros_args(params))
 
 
+def cmd_rerun(a) -> int:
+    """Offline conversion: every loggable topic of the bag, at its recorded log time."""
+    import rerun as rr
+    from rclpy.serialization import deserialize_message
+
+    from errand.bags import BagError, iter_messages
+    from errand_ros.recorder_node import message_class
+    from errand_ros.rerun_log import TOPICS, RerunLogger, blueprint
+
+    info = bag_info(a.bag)
+    if not info.topics:
+        print(f"errand rerun: {'; '.join(info.problems) or 'no messages'}", file=sys.stderr)
+        return 1
+    out = a.output or str(info.path.parent / f"{info.path.name}.rrd")
+    ids, bounds = [], None
+    try:
+        for _, ty, data, _, _ in iter_messages(a.bag, {"/office"}):
+            office = deserialize_message(data, message_class(ty))
+            ids = [e.id for e in office.entities]
+            xs = [v for w in office.walls for v in (w.x0, w.x1)]
+            ys = [v for w in office.walls for v in (w.y0, w.y1)]
+            bounds = (min(xs), min(ys), max(xs), max(ys)) if xs else None
+            break
+        rec = rr.RecordingStream("errand")
+        rec.save(out, default_blueprint=blueprint(ids, bounds))
+        logger = RerunLogger(rec)
+        classes = {}
+        for topic, ty, data, log_ns, _ in iter_messages(a.bag, set(TOPICS)):
+            msg = deserialize_message(data, classes.setdefault(ty, message_class(ty)))
+            logger.log(topic, msg, log_ns * 1e-9)
+        rec.flush()
+        rec.disconnect()  # writes the .rrd footer
+    except BagError as exc:
+        print(f"errand rerun: {exc}", file=sys.stderr)
+        return 1
+    print(f"wrote {out}: {sum(logger.counts.values())} messages {logger.counts}")
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="errand", description="errand command line")
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -97,6 +137,10 @@ def main(argv=None) -> int:
     p.add_argument("--loop", action="store_true")
     p.add_argument("--stats", help="write playback timing statistics (JSON) here")
     p.set_defaults(fn=cmd_play)
+    p = sub.add_parser("rerun", help="convert a bag to a Rerun recording (.rrd)")
+    p.add_argument("bag")
+    p.add_argument("-o", "--output", help="the .rrd to write (default BAG.rrd beside the bag)")
+    p.set_defaults(fn=cmd_rerun)
     a = ap.parse_args(argv)
     return a.fn(a)
 

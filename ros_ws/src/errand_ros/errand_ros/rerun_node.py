@@ -1,0 +1,79 @@
+"""rerun_node: the live Rerun bridge (the same logging module as the offline conversion)."""
+
+from __future__ import annotations
+
+import rclpy.qos as qos
+import rerun as rr
+from rclpy.node import Node
+
+from errand_ros import conversions as cv
+from errand_ros.params import Param, ParameterError, declare, spin_node
+from errand_ros.recorder_node import BEST_EFFORT, LATCHED, message_class
+from errand_ros.rerun_log import TOPICS, RerunLogger, blueprint
+
+PARAMS = [
+    Param("mode", "save", "save: write an .rrd file; viewer: spawn the native viewer; connect: "
+          "send to a running viewer or web server at url", choices=("save", "viewer", "connect")),
+    Param("file", "errand.rrd", "the .rrd file of mode save"),
+    Param("url", "rerun+http://127.0.0.1:9876/proxy", "gRPC address of mode connect"),
+]
+
+
+class RerunNode(Node):
+    """Logs the graph's topics to Rerun on the ``sim_time`` timeline (message stamps).
+
+    ROS Parameters: see ``PARAMS``. Subscribers: every topic of ``rerun_log.TOPICS``.
+    """
+
+    def __init__(self, **kwargs):
+        super().__init__("rerun", **kwargs)
+        p = declare(self, PARAMS)
+        self.rec = rr.RecordingStream("errand")
+        bp = blueprint()
+        try:
+            if p["mode"] == "save":
+                self.rec.save(p["file"], default_blueprint=bp)
+            elif p["mode"] == "viewer":
+                self.rec.spawn(default_blueprint=bp)
+            else:
+                self.rec.connect_grpc(p["url"], default_blueprint=bp)
+        except Exception as exc:  # noqa: BLE001 - a viewer that cannot start, a bad path
+            raise ParameterError(f"parameter 'mode' = {p['mode']}: {exc}") from None
+        self.logger = RerunLogger(self.rec)
+        self._p = p
+        for topic, (type_name, _) in TOPICS.items():
+            latched = topic in LATCHED
+            profile = qos.QoSProfile(
+                depth=1 if latched else 50,
+                reliability=(qos.ReliabilityPolicy.BEST_EFFORT if topic in BEST_EFFORT
+                             else qos.ReliabilityPolicy.RELIABLE),
+                durability=(qos.DurabilityPolicy.TRANSIENT_LOCAL if latched
+                            else qos.DurabilityPolicy.VOLATILE))
+            self.create_subscription(message_class(type_name), topic,
+                                     lambda m, t=topic: self._on(t, m), profile)
+        self.get_logger().info(f"logging {len(TOPICS)} topics to Rerun ({p['mode']}: "
+                               f"{p['file'] if p['mode'] == 'save' else p['url'] if p['mode'] == 'connect' else 'viewer'})")
+
+    def _on(self, topic, msg):
+        stamp = getattr(getattr(msg, "header", None), "stamp", None)
+        t = cv.to_sec(stamp) if stamp is not None else self.get_clock().now().nanoseconds * 1e-9
+        self.logger.log(topic, msg, t)
+        if topic == "/office":
+            self.rec.send_blueprint(blueprint(self.logger.entity_ids, self.logger.bounds))
+
+    def destroy_node(self):
+        try:
+            self.rec.flush()
+            self.rec.disconnect()  # writes the .rrd footer / closes the stream
+        except RuntimeError as exc:  # the viewer went away first: what it got, it keeps
+            self.get_logger().warn(f"could not flush to Rerun: {exc}")
+        self.get_logger().info(f"logged {self.logger.counts}")
+        return super().destroy_node()
+
+
+def main(args=None):
+    raise SystemExit(spin_node(RerunNode, args))
+
+
+if __name__ == "__main__":
+    main()
