@@ -8,6 +8,7 @@ import time
 import numpy as np
 import pytest
 import rclpy
+import rclpy.qos
 import yaml
 from graphutil import ROOT
 from rclpy.parameter import Parameter
@@ -158,3 +159,57 @@ def test_replay_runs_the_tracker_live_on_recorded_sensing(run_sh, tmp_path):
         v = subprocess.run([str(ROOT / ".venv" / "bin" / "rerun"), "rrd", "verify", str(f)],
                            capture_output=True, text=True, timeout=300)
         assert v.returncode == 0, v.stdout + v.stderr
+
+
+def test_play_honours_rate_start_offset_topic_selection_and_loop(run_sh, domain_env, tmp_path):
+    from rosgraph_msgs.msg import Clock
+    from sensor_msgs.msg import LaserScan
+
+    bag = tmp_path / "p"
+    rec = run_sh("--rtf", "10", "--duration", "20", "--record", str(bag), "--run-dir", str(tmp_path / "l"))
+    assert rec.proc.wait(timeout=120) == 0, rec.output()
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx, domain_id=int(domain_env["ROS_DOMAIN_ID"]))
+    node = rclpy.create_node("play_probe", context=ctx)
+    got = {"/scan": [], "/clock": [], "/odom": 0}
+    be = rclpy.qos.QoSProfile(depth=1000, reliability=rclpy.qos.ReliabilityPolicy.BEST_EFFORT)
+    node.create_subscription(LaserScan, "/scan", lambda m: got["/scan"].append(
+        (time.monotonic(), m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)), be)
+    node.create_subscription(Clock, "/clock", lambda m: got["/clock"].append(m.clock.sec), be)
+    from nav_msgs.msg import Odometry
+    node.create_subscription(Odometry, "/odom", lambda m: got.__setitem__("/odom", got["/odom"] + 1), be)
+    play = subprocess.Popen([str(ROOT / "errand"), "bag", "play", str(bag), "--rate", "2", "--start", "10",
+                             "--topics", "/scan", "/clock", "--loop"], env=domain_env,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    deadline = time.monotonic() + 25
+    from rclpy.executors import SingleThreadedExecutor
+    ex = SingleThreadedExecutor(context=ctx)
+    ex.add_node(node)
+    while time.monotonic() < deadline:
+        ex.spin_once(timeout_sec=0.01)
+    play.send_signal(2)
+    play.communicate(timeout=30)
+    ex.shutdown()
+    node.destroy_node()
+    rclpy.try_shutdown(context=ctx)
+    stamps = [s for _, s in got["/scan"]]
+    assert got["/odom"] == 0  # not selected
+    assert min(stamps) >= 9.95  # the first 10 recorded seconds are skipped
+    # Rate 2: 10 recorded seconds take 5 wall seconds, then the loop starts again at 10 s.
+    restarts = sum(1 for a, b in zip(stamps, stamps[1:]) if b < a)
+    assert restarts >= 2, stamps[:5]
+    first_pass = got["/scan"][: stamps.index(max(stamps)) + 1]
+    (w0, s0), (w1, s1) = first_pass[0], first_pass[-1]
+    assert (s1 - s0) / (w1 - w0) == pytest.approx(2.0, rel=0.1)
+
+
+def test_rerun_web_serves_on_loopback_only(run_sh, tmp_path):
+    run = run_sh("--rtf", "2", "--duration", "16", "--rerun-web", "--run-dir", str(tmp_path / "l"))
+    run.wait_for(r"started rerun \(pid")
+    time.sleep(2.0)
+    ss = subprocess.run(["ss", "-ltn"], capture_output=True, text=True).stdout
+    listening = [line.split()[3] for line in ss.splitlines()[1:] if line.split()]
+    web = [a for a in listening if a.endswith(":9090") or a.endswith(":9876")]
+    assert sorted(web) == ["127.0.0.1:9090", "127.0.0.1:9876"], listening
+    assert run.proc.wait(timeout=90) == 0, run.output()
+    assert "http://127.0.0.1:9090/" in run.output()
