@@ -343,16 +343,20 @@ def parse_office(data: dict, source: str = "<office>") -> Office:
                   tuple(entities), start, region_index)
 
 
-def load_office(path: str | Path) -> Office:
-    """Read and validate an office YAML file; raises :class:`OfficeError`."""
+def read_yaml(path: str | Path):
+    """The YAML document at ``path``; :class:`OfficeError` for a missing file or invalid YAML."""
     path = Path(path)
     try:
-        data = yaml.safe_load(path.read_text())
+        return yaml.safe_load(path.read_text())
     except FileNotFoundError:
         raise OfficeError(str(path), "<file>", "no such file") from None
     except yaml.YAMLError as exc:
         raise OfficeError(str(path), "<yaml>", f"not valid YAML: {exc}") from None
-    return parse_office(data, str(path))
+
+
+def load_office(path: str | Path) -> Office:
+    """Read and validate an office YAML file; raises :class:`OfficeError`."""
+    return parse_office(read_yaml(path), str(path))
 
 
 def office_path(name_or_path: str, config_dir: str | Path) -> Path:

@@ -18,9 +18,8 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
-import yaml
 
-from .office import Office, OfficeError
+from .office import Office, OfficeError, read_yaml
 
 
 @dataclass(frozen=True)
@@ -80,14 +79,8 @@ def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
 
 
 def load_scenario(path: str | Path) -> Scenario:
-    path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text())
-    except FileNotFoundError:
-        raise OfficeError(str(path), "<file>", "no such file") from None
-    except yaml.YAMLError as exc:
-        raise OfficeError(str(path), "<yaml>", f"not valid YAML: {exc}") from None
-    return parse_scenario(data, str(path))
+    """Read and check a scenario YAML file; raises :class:`OfficeError`."""
+    return parse_scenario(read_yaml(path), str(path))
 
 
 def apply_scenario(office: Office, scenario: Scenario) -> Office:
