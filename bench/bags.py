@@ -26,14 +26,15 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "bench" / "results"
 
-PUBLISHER = r'''
+PUBLISHER = r"""
 import sys, time
 import rclpy, rclpy.qos as q
 from sensor_msgs.msg import LaserScan
 rate, n, beams = float(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3])
 rclpy.init()
 node = rclpy.create_node("bench_pub")
-pub = node.create_publisher(LaserScan, "/bench", q.QoSProfile(depth=1000, reliability=q.ReliabilityPolicy.RELIABLE))
+profile = q.QoSProfile(depth=1000, reliability=q.ReliabilityPolicy.RELIABLE)
+pub = node.create_publisher(LaserScan, "/bench", profile)
 deadline = time.monotonic() + 30
 while pub.get_subscription_count() < 1 and time.monotonic() < deadline:
     rclpy.spin_once(node, timeout_sec=0.05)
@@ -51,7 +52,7 @@ from rclpy.serialization import serialize_message
 print(f"{n} {wall:.6f} {len(serialize_message(msg))}", flush=True)
 time.sleep(1.0)
 node.destroy_node(); rclpy.try_shutdown()
-'''
+"""
 
 
 def env(domain: int) -> dict:
@@ -60,12 +61,23 @@ def env(domain: int) -> dict:
 
 def record_rate(rate: float, n: int, beams: int, domain: int, tmp: Path) -> dict:
     from errand.bags import bag_info
+
     bag = tmp / f"bench_{int(rate)}_{beams}"
-    rec = subprocess.Popen([str(ROOT / "errand"), "bag", "record", str(bag), "--topics", "/bench"],
-                           env=env(domain), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    rec = subprocess.Popen(
+        [str(ROOT / "errand"), "bag", "record", str(bag), "--topics", "/bench"],
+        env=env(domain),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
     time.sleep(1.5)
-    pub = subprocess.run([sys.executable, "-c", PUBLISHER, str(rate), str(n), str(beams)], env=env(domain),
-                         capture_output=True, text=True, timeout=600)
+    pub = subprocess.run(
+        [sys.executable, "-c", PUBLISHER, str(rate), str(n), str(beams)],
+        env=env(domain),
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     time.sleep(1.0)  # let the recorder drain
     rec.send_signal(signal.SIGINT)
     rec.communicate(timeout=60)
@@ -74,22 +86,56 @@ def record_rate(rate: float, n: int, beams: int, domain: int, tmp: Path) -> dict
     got = info.topics["/bench"].count if "/bench" in info.topics else 0
     achieved = int(sent) / float(wall)
     shutil.rmtree(bag, ignore_errors=True)
-    return {"requested_msgs_per_s": rate, "achieved_msgs_per_s": achieved, "message_bytes": int(size),
-            "mb_per_s": achieved * int(size) / 1e6, "sent": int(sent), "recorded": got,
-            "lost": int(sent) - got}
+    return {
+        "requested_msgs_per_s": rate,
+        "achieved_msgs_per_s": achieved,
+        "message_bytes": int(size),
+        "mb_per_s": achieved * int(size) / 1e6,
+        "sent": int(sent),
+        "recorded": got,
+        "lost": int(sent) - got,
+    }
 
 
 def player_timing(tmp: Path, domain: int, sim_s: float, rates) -> dict:
     bag = tmp / "graph"
-    subprocess.run([str(ROOT / "run.sh"), "--rtf", "1", "--duration", str(sim_s), "--record", str(bag),
-                    "--run-dir", str(tmp / "rec-logs")], env=env(domain), check=True,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    subprocess.run(
+        [
+            str(ROOT / "run.sh"),
+            "--rtf",
+            "1",
+            "--duration",
+            str(sim_s),
+            "--record",
+            str(bag),
+            "--run-dir",
+            str(tmp / "rec-logs"),
+        ],
+        env=env(domain),
+        check=True,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     out = {}
     for rate in rates:
         stats = tmp / f"play_{rate}.json"
-        subprocess.run([str(ROOT / "errand"), "bag", "play", str(bag), "--rate", str(rate), "--stats",
-                        str(stats)], env=env(domain + 1), check=True, stdout=subprocess.DEVNULL,
-                       stderr=subprocess.DEVNULL, timeout=600)
+        subprocess.run(
+            [
+                str(ROOT / "errand"),
+                "bag",
+                "play",
+                str(bag),
+                "--rate",
+                str(rate),
+                "--stats",
+                str(stats),
+            ],
+            env=env(domain + 1),
+            check=True,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+            timeout=600,
+        )
         out[str(rate)] = json.loads(stats.read_text())
     return out
 
@@ -107,27 +153,47 @@ def main():
     for i, r in enumerate(rates):
         small.append(record_rate(r, int(r * seconds), 360, 180 + i, tmp))
         s = small[-1]
-        print(f"recorder, {s['message_bytes']} B messages: {s['achieved_msgs_per_s']:.0f} msg/s offered "
-              f"({s['mb_per_s']:.1f} MB/s), {s['recorded']}/{s['sent']} recorded")
+        print(
+            f"recorder, {s['message_bytes']} B messages: "
+            f"{s['achieved_msgs_per_s']:.0f} msg/s offered "
+            f"({s['mb_per_s']:.1f} MB/s), {s['recorded']}/{s['sent']} recorded"
+        )
     for i, r in enumerate([200, 800] if a.quick else [200, 400, 800, 1600]):
         large.append(record_rate(r, int(r * seconds), 16000, 190 + i, tmp))
         s = large[-1]
-        print(f"recorder, {s['message_bytes']} B messages: {s['achieved_msgs_per_s']:.0f} msg/s offered "
-              f"({s['mb_per_s']:.1f} MB/s), {s['recorded']}/{s['sent']} recorded")
-    best_small = max([s for s in small if s["lost"] == 0], key=lambda s: s["achieved_msgs_per_s"], default=None)
-    best_large = max([s for s in large if s["lost"] == 0], key=lambda s: s["mb_per_s"], default=None)
+        print(
+            f"recorder, {s['message_bytes']} B messages: "
+            f"{s['achieved_msgs_per_s']:.0f} msg/s offered "
+            f"({s['mb_per_s']:.1f} MB/s), {s['recorded']}/{s['sent']} recorded"
+        )
+    best_small = max(
+        [s for s in small if s["lost"] == 0], key=lambda s: s["achieved_msgs_per_s"], default=None
+    )
+    best_large = max(
+        [s for s in large if s["lost"] == 0], key=lambda s: s["mb_per_s"], default=None
+    )
     play = player_timing(tmp, 200, 20.0 if a.quick else 60.0, [1.0, 10.0])
     for rate, st in play.items():
         e = st["timing_error_ms"]
-        print(f"player at rate {rate}: {st['messages']} messages, lateness median {e['median']:.2f} ms, "
-              f"p95 {e['p95']:.2f} ms, p99 {e['p99']:.2f} ms, max {e['max']:.1f} ms")
-    out = {"benchmark": "bags", "date": time.strftime("%Y-%m-%d"), "machine": {"cpus": os.cpu_count()},
-           "recorder_small": small, "recorder_large": large,
-           "sustained_no_loss": {"small_msgs_per_s": best_small["achieved_msgs_per_s"] if best_small else None,
-                                 "small_mb_per_s": best_small["mb_per_s"] if best_small else None,
-                                 "large_msgs_per_s": best_large["achieved_msgs_per_s"] if best_large else None,
-                                 "large_mb_per_s": best_large["mb_per_s"] if best_large else None},
-           "player": play}
+        print(
+            f"player at rate {rate}: {st['messages']} messages, "
+            f"lateness median {e['median']:.2f} ms, "
+            f"p95 {e['p95']:.2f} ms, p99 {e['p99']:.2f} ms, max {e['max']:.1f} ms"
+        )
+    out = {
+        "benchmark": "bags",
+        "date": time.strftime("%Y-%m-%d"),
+        "machine": {"cpus": os.cpu_count()},
+        "recorder_small": small,
+        "recorder_large": large,
+        "sustained_no_loss": {
+            "small_msgs_per_s": best_small["achieved_msgs_per_s"] if best_small else None,
+            "small_mb_per_s": best_small["mb_per_s"] if best_small else None,
+            "large_msgs_per_s": best_large["achieved_msgs_per_s"] if best_large else None,
+            "large_mb_per_s": best_large["mb_per_s"] if best_large else None,
+        },
+        "player": play,
+    }
     Path(a.out).write_text(json.dumps(out, indent=1))
     plot(out, Path(a.out).with_suffix(".png"))
     shutil.rmtree(tmp, ignore_errors=True)
@@ -136,22 +202,36 @@ def main():
 
 def plot(out, path):
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 3.4))
     for key, marker in (("recorder_small", "o"), ("recorder_large", "s")):
         rows = out[key]
         label = f"{rows[0]['message_bytes'] / 1000:.1f} kB"
-        ax1.plot([r["achieved_msgs_per_s"] for r in rows], [r["recorded"] / r["sent"] for r in rows],
-                 marker=marker, label=f"{label} messages")
-    ax1.set(xscale="log", xlabel="offered messages / s", ylabel="fraction recorded", ylim=(0, 1.05),
-            title="recorder")
+        ax1.plot(
+            [r["achieved_msgs_per_s"] for r in rows],
+            [r["recorded"] / r["sent"] for r in rows],
+            marker=marker,
+            label=f"{label} messages",
+        )
+    ax1.set(
+        xscale="log",
+        xlabel="offered messages / s",
+        ylabel="fraction recorded",
+        ylim=(0, 1.05),
+        title="recorder",
+    )
     ax1.legend()
     names = list(out["player"])
     for i, k in enumerate(names):
         e = out["player"][k]["timing_error_ms"]
-        ax2.bar([i * 3, i * 3 + 1, i * 3 + 2], [e["median"], e["p95"], e["p99"]],
-                color=["tab:blue", "tab:orange", "tab:red"])
+        ax2.bar(
+            [i * 3, i * 3 + 1, i * 3 + 2],
+            [e["median"], e["p95"], e["p99"]],
+            color=["tab:blue", "tab:orange", "tab:red"],
+        )
     ax2.set_xticks([1, 4][: len(names)], [f"rate {k}" for k in names])
     ax2.set(ylabel="lateness, ms (median, p95, p99)", title="player timing")
     fig.tight_layout()

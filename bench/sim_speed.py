@@ -33,7 +33,11 @@ def headless(sim_s: float, seed: int) -> dict:
     os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})  # one core
     w = make_world("default", seed=seed)
     rng = np.random.default_rng(seed)
-    steps = {"laser": w.config.steps(0.1), "depth": w.config.steps(0.5), "truth": w.config.steps(0.5)}
+    steps = {
+        "laser": w.config.steps(0.1),
+        "depth": w.config.steps(0.5),
+        "truth": w.config.steps(0.5),
+    }
     names = w.region_names
     cid = 0
     t0 = time.perf_counter()
@@ -41,7 +45,9 @@ def headless(sim_s: float, seed: int) -> dict:
     for _ in range(n):
         if not w.busy():
             cid += 1
-            w.command(Command(MOVE_TO, cid, region=names[rng.integers(len(names))], duration_s=30.0))
+            w.command(
+                Command(MOVE_TO, cid, region=names[rng.integers(len(names))], duration_s=30.0)
+            )
         w.step()
         k = w.step_count
         if k % steps["laser"] == 0:
@@ -51,8 +57,13 @@ def headless(sim_s: float, seed: int) -> dict:
         if k % steps["truth"] == 0:
             w.ground_truth()
     wall = time.perf_counter() - t0
-    return {"sim_s": sim_s, "wall_s": wall, "sim_s_per_wall_s": sim_s / wall,
-            "commands": cid, "distance_m": w.trajectory_length_m}
+    return {
+        "sim_s": sim_s,
+        "wall_s": wall,
+        "sim_s_per_wall_s": sim_s / wall,
+        "commands": cid,
+        "distance_m": w.trajectory_length_m,
+    }
 
 
 def over_dds(target: float, sim_s: float, domain: int) -> dict:
@@ -68,18 +79,37 @@ def over_dds(target: float, sim_s: float, domain: int) -> dict:
     rclpy.init(context=ctx, domain_id=domain)
     node = Node("bench_probe", context=ctx)
     seen = {"depth": [], "obs": []}
-    stamp = (lambda m: m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)
+
+    def stamp(m):
+        return m.header.stamp.sec + m.header.stamp.nanosec * 1e-9
+
     be = q.QoSProfile(depth=1000, reliability=q.ReliabilityPolicy.BEST_EFFORT)
-    node.create_subscription(LaserScan, "/depth/scan", lambda m: seen["depth"].append(stamp(m)), be)
-    node.create_subscription(EntityObservations, "/observations",
-                             lambda m: seen["obs"].append(stamp(m)), 1000)
+    node.create_subscription(
+        LaserScan, "/depth/scan", lambda m: seen["depth"].append(stamp(m)), be
+    )
+    node.create_subscription(
+        EntityObservations, "/observations", lambda m: seen["obs"].append(stamp(m)), 1000
+    )
     from rclpy.executors import SingleThreadedExecutor
+
     ex = SingleThreadedExecutor(context=ctx)
     ex.add_node(node)
     run_dir = Path("/tmp") / f"errand-bench-{os.getpid()}-{target}"
-    proc = subprocess.Popen([str(ROOT / "run.sh"), "--rtf", str(target), "--duration", str(sim_s),
-                             "--run-dir", str(run_dir)], cwd=ROOT, env=env,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    proc = subprocess.Popen(
+        [
+            str(ROOT / "run.sh"),
+            "--rtf",
+            str(target),
+            "--duration",
+            str(sim_s),
+            "--run-dir",
+            str(run_dir),
+        ],
+        cwd=ROOT,
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     while proc.poll() is None:
         ex.spin_once(timeout_sec=0.01)
     for _ in range(50):
@@ -91,9 +121,12 @@ def over_dds(target: float, sim_s: float, domain: int) -> dict:
     # steady state: the first 10 % of sim time (start-up, discovery) is skipped. This probe is
     # itself CPU-starved on two cores, so its own receive times would skew the figure.
     import re
+
     log = (run_dir / "sim.log").read_text()
-    per = [(float(t), float(f)) for t, f in
-           re.findall(r"sim t=([0-9.]+) s, achieved real-time factor ([0-9.]+)", log)]
+    per = [
+        (float(t), float(f))
+        for t, f in re.findall(r"sim t=([0-9.]+) s, achieved real-time factor ([0-9.]+)", log)
+    ]
     steady = [f for t, f in per if t > 0.1 * sim_s]
     achieved = float(np.mean(steady)) if steady else float("nan")
     # Every depth scan of the steady window (one per 0.5 sim s) must come out as an observation.
@@ -101,13 +134,20 @@ def over_dds(target: float, sim_s: float, domain: int) -> dict:
     expected = int(np.floor(sim_s / 0.5)) - int(np.ceil(lo / 0.5)) + 1
     obs = sum(1 for t in set(seen["obs"]) if t >= lo - 1e-9)
     depth = sum(1 for t in set(seen["depth"]) if t >= lo - 1e-9)
-    return {"target": target, "sim_s": sim_s, "achieved": achieved,
-            "achieved_min_10s": float(min(steady)) if steady else float("nan"),
-            "exit_code": proc.returncode,
-            "steady_window_s": [lo, sim_s], "depth_scans_expected": expected,
-            "depth_scans_seen": depth, "observations_seen": obs,
-            "kept_up": bool(proc.returncode == 0 and obs >= expected
-                            and (target == 0 or achieved >= 0.95 * target))}
+    return {
+        "target": target,
+        "sim_s": sim_s,
+        "achieved": achieved,
+        "achieved_min_10s": float(min(steady)) if steady else float("nan"),
+        "exit_code": proc.returncode,
+        "steady_window_s": [lo, sim_s],
+        "depth_scans_expected": expected,
+        "depth_scans_seen": depth,
+        "observations_seen": obs,
+        "kept_up": bool(
+            proc.returncode == 0 and obs >= expected and (target == 0 or achieved >= 0.95 * target)
+        ),
+    }
 
 
 def main():
@@ -119,13 +159,20 @@ def main():
 
     # (a) in a child process pinned to one core, so the DDS runs below keep both cores.
     sim_s = 60.0 if a.quick else 600.0
-    code = (f"import json, sys; sys.path[:0] = {[str(ROOT / 'bench')]!r}; import sim_speed; "
-            f"print(json.dumps([sim_speed.headless({sim_s}, s) for s in (0, 1, 2)]))")
+    code = (
+        f"import json, sys; sys.path[:0] = {[str(ROOT / 'bench')]!r}; import sim_speed; "
+        f"print(json.dumps([sim_speed.headless({sim_s}, s) for s in (0, 1, 2)]))"
+    )
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     runs = json.loads(res.stdout.strip().splitlines()[-1])
-    head = {"runs": runs, "sim_s_per_wall_s": float(np.median([r["sim_s_per_wall_s"] for r in runs]))}
-    print(f"(a) headless, one core: {head['sim_s_per_wall_s']:.1f} sim s per wall s "
-          f"(median of {len(runs)} runs of {sim_s:.0f} sim s)")
+    head = {
+        "runs": runs,
+        "sim_s_per_wall_s": float(np.median([r["sim_s_per_wall_s"] for r in runs])),
+    }
+    print(
+        f"(a) headless, one core: {head['sim_s_per_wall_s']:.1f} sim s per wall s "
+        f"(median of {len(runs)} runs of {sim_s:.0f} sim s)"
+    )
 
     # (b)
     targets = [5.0, 10.0, 20.0, 40.0, 0.0] if not a.quick else [10.0, 0.0]
@@ -135,23 +182,38 @@ def main():
         duration = max(30.0, wall_goal * (tgt if tgt > 0 else 60.0))
         r = over_dds(tgt, duration, domain=150 + i)
         dds.append(r)
-        print(f"(b) target {tgt:>5}: achieved {r['achieved']:6.1f}, "
-              f"{r['observations_seen']}/{r['depth_scans_expected']} steady-state scans observed, "
-              f"{'kept up' if r['kept_up'] else 'FELL BEHIND'}")
+        print(
+            f"(b) target {tgt:>5}: achieved {r['achieved']:6.1f}, "
+            f"{r['observations_seen']}/{r['depth_scans_expected']} steady-state scans observed, "
+            f"{'kept up' if r['kept_up'] else 'FELL BEHIND'}"
+        )
     # Sustained: the highest requested factor met (within 5 %) with every observation delivered.
     sustained = max([r["target"] for r in dds if r["kept_up"] and r["target"] > 0], default=0.0)
     unpaced = next((r for r in dds if r["target"] == 0), None)
-    print(f"(b) sustained real-time factor over DDS: {sustained:g} (highest requested factor held, "
-          f"no observation lost)")
+    print(
+        f"(b) sustained real-time factor over DDS: {sustained:g} (highest requested factor held, "
+        f"no observation lost)"
+    )
     if unpaced:
-        print(f"(b) unpaced (--rtf 0): {unpaced['achieved']:.1f}, "
-              f"{'no' if unpaced['kept_up'] else 'some'} observations lost")
+        print(
+            f"(b) unpaced (--rtf 0): {unpaced['achieved']:.1f}, "
+            f"{'no' if unpaced['kept_up'] else 'some'} observations lost"
+        )
 
-    out = {"benchmark": "sim_speed", "date": time.strftime("%Y-%m-%d"), "machine": {
-        "cpus": os.cpu_count(), "python": platform.python_version(), "platform": platform.platform()},
-        "headless": head, "dds": dds, "dds_sustained_rtf": sustained,
+    out = {
+        "benchmark": "sim_speed",
+        "date": time.strftime("%Y-%m-%d"),
+        "machine": {
+            "cpus": os.cpu_count(),
+            "python": platform.python_version(),
+            "platform": platform.platform(),
+        },
+        "headless": head,
+        "dds": dds,
+        "dds_sustained_rtf": sustained,
         "dds_unpaced_rtf": unpaced["achieved"] if unpaced else None,
-        "targets": {"headless_min": 50.0, "dds_min": 10.0}}
+        "targets": {"headless_min": 50.0, "dds_min": 10.0},
+    }
     Path(a.out).write_text(json.dumps(out, indent=1))
     plot(out, Path(a.out).with_suffix(".png"))
     print(f"wrote {a.out}")
@@ -159,8 +221,10 @@ def main():
 
 def plot(out, path):
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 3.4))
     h = [r["sim_s_per_wall_s"] for r in out["headless"]["runs"]]
     ax1.bar(range(len(h)), h, color="tab:blue")
@@ -169,8 +233,11 @@ def plot(out, path):
     ax1.legend()
     d = out["dds"]
     labels = [("max" if r["target"] == 0 else f"{r['target']:g}") for r in d]
-    ax2.bar(range(len(d)), [r["achieved"] for r in d],
-            color=["tab:green" if r["kept_up"] else "tab:red" for r in d])
+    ax2.bar(
+        range(len(d)),
+        [r["achieved"] for r in d],
+        color=["tab:green" if r["kept_up"] else "tab:red" for r in d],
+    )
     ax2.plot(range(len(d)), [r["target"] or np.nan for r in d], "k_", ms=20, label="target")
     ax2.axhline(10, color="k", ls="--", lw=1, label="goal 10")
     ax2.set_xticks(range(len(d)), labels)

@@ -35,6 +35,7 @@ LIVELY = 2  # people's transition matrices P^LIVELY: region changes every one to
 
 def lively_world(seed: int):
     from office_sim import make_world
+
     w = make_world("default", seed=seed)
     w._transition = np.array([np.linalg.matrix_power(p.transition, LIVELY) for p in w.people])
     return w
@@ -43,6 +44,7 @@ def lively_world(seed: int):
 def models(world):
     from errand.episode import tracking_models
     from errand.tracking import EntityPrior
+
     regions, priors, infos = tracking_models(world.office)
     for i in range(len(world.people)):
         p = priors[i]
@@ -52,12 +54,15 @@ def models(world):
 
 def patrol_driver(rng, names):
     from office_sim.world import MOVE_TO, Command
+
     state = {"i": 0}
 
     def drive(world):
         state["i"] += 1
-        world.command(Command(MOVE_TO, state["i"], region=names[rng.integers(len(names))],
-                              duration_s=40.0))
+        world.command(
+            Command(MOVE_TO, state["i"], region=names[rng.integers(len(names))], duration_s=40.0)
+        )
+
     return drive
 
 
@@ -81,10 +86,22 @@ def speed(updates: int) -> dict:
                 drive(w)
             w.step()
         r, lab = w.depth_scan()
-        dets, fov = detect(r, lab, w.camera_pose(), cfg.angle_min_rad, cfg.angle_increment_rad,
-                           cfg.range_max_m, infos, model, rng)
-        obs.append(TrackerObservation(w.t, fov, model, tuple((d.entity_id, d.x, d.y, d.bearing_rad)
-                                                             for d in dets)))
+        dets, fov = detect(
+            r,
+            lab,
+            w.camera_pose(),
+            cfg.angle_min_rad,
+            cfg.angle_increment_rad,
+            cfg.range_max_m,
+            infos,
+            model,
+            rng,
+        )
+        obs.append(
+            TrackerObservation(
+                w.t, fov, model, tuple((d.entity_id, d.x, d.y, d.bearing_rad) for d in dets)
+            )
+        )
     out = {}
     for kind in KINDS:
         tr = Tracker(regions, priors, kind, FilterConfig(1000), np.random.default_rng(1))
@@ -93,9 +110,14 @@ def speed(updates: int) -> dict:
             tr.process(o)
         wall = time.perf_counter() - t0
         m = tr.filter.num_particles
-        out[kind] = {"entities": len(priors), "particles_per_entity": m, "updates": len(obs),
-                     "wall_s": wall, "ms_per_update": 1e3 * wall / len(obs),
-                     "particle_updates_per_s": len(obs) * len(priors) * m / wall}
+        out[kind] = {
+            "entities": len(priors),
+            "particles_per_entity": m,
+            "updates": len(obs),
+            "wall_s": wall,
+            "ms_per_update": 1e3 * wall / len(obs),
+            "particle_updates_per_s": len(obs) * len(priors) * m / wall,
+        }
     return out
 
 
@@ -111,25 +133,49 @@ def latency(sim_s: float, domain: int) -> dict:
     rclpy.init(context=ctx, domain_id=domain)
     node = Node("latency_probe", context=ctx)
     obs_at, bel_at = {}, {}
-    key = (lambda m: (m.header.stamp.sec, m.header.stamp.nanosec))
-    node.create_subscription(EntityObservations, "/observations",
-                             lambda m: obs_at.setdefault(key(m), time.monotonic()), 100)
-    node.create_subscription(BeliefArray, "/beliefs",
-                             lambda m: bel_at.setdefault(key(m), time.monotonic()), 100)
+
+    def key(m):
+        return (m.header.stamp.sec, m.header.stamp.nanosec)
+
+    node.create_subscription(
+        EntityObservations,
+        "/observations",
+        lambda m: obs_at.setdefault(key(m), time.monotonic()),
+        100,
+    )
+    node.create_subscription(
+        BeliefArray, "/beliefs", lambda m: bel_at.setdefault(key(m), time.monotonic()), 100
+    )
     ex = SingleThreadedExecutor(context=ctx)
     ex.add_node(node)
-    proc = subprocess.Popen([str(ROOT / "run.sh"), "--duration", str(sim_s), "--run-dir",
-                             f"/tmp/errand-bench-tracker-{os.getpid()}"], cwd=ROOT, env=env,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    proc = subprocess.Popen(
+        [
+            str(ROOT / "run.sh"),
+            "--duration",
+            str(sim_s),
+            "--run-dir",
+            f"/tmp/errand-bench-tracker-{os.getpid()}",
+        ],
+        cwd=ROOT,
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     while proc.poll() is None:
         ex.spin_once(timeout_sec=0.005)
     ex.shutdown()
     node.destroy_node()
     rclpy.try_shutdown(context=ctx)
     lat = np.array([bel_at[k] - obs_at[k] for k in obs_at if k in bel_at]) * 1e3
-    return {"sim_s": sim_s, "pairs": int(len(lat)), "observations": len(obs_at),
-            "median_ms": float(np.median(lat)), "p95_ms": float(np.percentile(lat, 95)),
-            "max_ms": float(lat.max()), "exit_code": proc.returncode}
+    return {
+        "sim_s": sim_s,
+        "pairs": int(len(lat)),
+        "observations": len(obs_at),
+        "median_ms": float(np.median(lat)),
+        "p95_ms": float(np.percentile(lat, 95)),
+        "max_ms": float(lat.max()),
+        "exit_code": proc.returncode,
+    }
 
 
 # ---------------------------------------------------------------- accuracy
@@ -142,18 +188,30 @@ def accuracy_run(args) -> dict:
 
     w = lively_world(seed)
     regions, priors, infos = models(w)
-    trackers = {f"{k}_{n}": Tracker(regions, priors, k, FilterConfig(n), np.random.default_rng(seed + 7))
-                for k in KINDS for n in COUNTS}
+    trackers = {
+        f"{k}_{n}": Tracker(regions, priors, k, FilterConfig(n), np.random.default_rng(seed + 7))
+        for k in KINDS
+        for n in COUNTS
+    }
     rng = np.random.default_rng(seed)
-    rec = run_tracking(w, trackers, infos, ObservationModel(), rng, duration,
-                       on_idle=patrol_driver(rng, w.region_names))
+    rec = run_tracking(
+        w,
+        trackers,
+        infos,
+        ObservationModel(),
+        rng,
+        duration,
+        on_idle=patrol_driver(rng, w.region_names),
+    )
     since = rec.since_seen()
-    out = {"seed": seed, "updates": len(rec.t), "entities": len(infos),
-           "per_tracker": {}}
+    out = {"seed": seed, "updates": len(rec.t), "entities": len(infos), "per_tracker": {}}
     for name, probs in rec.filtered.items():
         ll = log_loss(probs, rec.truth)
-        top1 = (np.argmax(probs, axis=-1) == rec.truth)
-        out["per_tracker"][name] = {"ll": ll.ravel().tolist(), "top1": top1.ravel().astype(int).tolist()}
+        top1 = np.argmax(probs, axis=-1) == rec.truth
+        out["per_tracker"][name] = {
+            "ll": ll.ravel().tolist(),
+            "top1": top1.ravel().astype(int).tolist(),
+        }
     out["since"] = since.ravel().tolist()
     return out
 
@@ -162,7 +220,10 @@ def _stats(values_per_seed: list[float]) -> dict:
     v = np.array([x for x in values_per_seed if x is not None], dtype=float)
     if len(v) == 0:
         return {"mean": None, "se": None}
-    return {"mean": float(v.mean()), "se": float(v.std(ddof=1) / np.sqrt(len(v))) if len(v) > 1 else None}
+    return {
+        "mean": float(v.mean()),
+        "se": float(v.std(ddof=1) / np.sqrt(len(v))) if len(v) > 1 else None,
+    }
 
 
 def summarise(runs: list[dict]) -> dict:
@@ -178,24 +239,46 @@ def summarise(runs: list[dict]) -> dict:
             bins = []
             for lo, hi in zip(BINS[:-1], BINS[1:]):
                 sel = (since >= lo) & (since < hi)
-                bins.append((int(sel.sum()), ll[sel].mean() if sel.any() else None,
-                             top1[sel].mean() if sel.any() else None))
+                bins.append(
+                    (
+                        int(sel.sum()),
+                        ll[sel].mean() if sel.any() else None,
+                        top1[sel].mean() if sel.any() else None,
+                    )
+                )
             never = ~np.isfinite(since)
-            per_seed.append({"ll": ll.mean(), "top1": top1.mean(), "bins": bins,
-                             "never": (int(never.sum()), ll[never].mean() if never.any() else None,
-                                       top1[never].mean() if never.any() else None)})
+            per_seed.append(
+                {
+                    "ll": ll.mean(),
+                    "top1": top1.mean(),
+                    "bins": bins,
+                    "never": (
+                        int(never.sum()),
+                        ll[never].mean() if never.any() else None,
+                        top1[never].mean() if never.any() else None,
+                    ),
+                }
+            )
         by_bin = []
         for i, (lo, hi) in enumerate(zip(BINS[:-1], BINS[1:])):
-            by_bin.append({"since_s": [lo, hi if np.isfinite(hi) else None],
-                           "n": int(sum(p["bins"][i][0] for p in per_seed)),
-                           "log_loss": _stats([p["bins"][i][1] for p in per_seed]),
-                           "top1": _stats([p["bins"][i][2] for p in per_seed])})
-        res[name] = {"log_loss": _stats([p["ll"] for p in per_seed]),
-                     "top1": _stats([p["top1"] for p in per_seed]),
-                     "by_since_seen": by_bin,
-                     "never_seen": {"n": int(sum(p["never"][0] for p in per_seed)),
-                                    "log_loss": _stats([p["never"][1] for p in per_seed]),
-                                    "top1": _stats([p["never"][2] for p in per_seed])}}
+            by_bin.append(
+                {
+                    "since_s": [lo, hi if np.isfinite(hi) else None],
+                    "n": int(sum(p["bins"][i][0] for p in per_seed)),
+                    "log_loss": _stats([p["bins"][i][1] for p in per_seed]),
+                    "top1": _stats([p["bins"][i][2] for p in per_seed]),
+                }
+            )
+        res[name] = {
+            "log_loss": _stats([p["ll"] for p in per_seed]),
+            "top1": _stats([p["top1"] for p in per_seed]),
+            "by_since_seen": by_bin,
+            "never_seen": {
+                "n": int(sum(p["never"][0] for p in per_seed)),
+                "log_loss": _stats([p["never"][1] for p in per_seed]),
+                "top1": _stats([p["never"][2] for p in per_seed]),
+            },
+        }
     return res
 
 
@@ -220,11 +303,18 @@ def paired(runs: list[dict]) -> dict:
                 if sel.any():
                     bins[i].append((la - lb)[sel].mean())
                     bins_top[i].append((ta - tb)[sel].mean())
-        out[str(n)] = {"log_loss": _stats(d_ll), "top1": _stats(d_top),
-                       "by_since_seen": [{"since_s": [lo, hi if np.isfinite(hi) else None],
-                                          "log_loss": _stats(bl), "top1": _stats(bt)}
-                                         for (lo, hi), bl, bt in zip(zip(BINS[:-1], BINS[1:]), bins,
-                                                                    bins_top)]}
+        out[str(n)] = {
+            "log_loss": _stats(d_ll),
+            "top1": _stats(d_top),
+            "by_since_seen": [
+                {
+                    "since_s": [lo, hi if np.isfinite(hi) else None],
+                    "log_loss": _stats(bl),
+                    "top1": _stats(bt),
+                }
+                for (lo, hi), bl, bt in zip(zip(BINS[:-1], BINS[1:]), bins, bins_top)
+            ],
+        }
     return out
 
 
@@ -243,11 +333,17 @@ def main():
 
     sp = speed(60 if a.quick else 400)
     for k, v in sp.items():
-        print(f"speed {k:>9}: {v['particle_updates_per_s'] / 1e6:.2f} M particle updates/s "
-              f"({v['entities']} entities x {v['particles_per_entity']}, {v['ms_per_update']:.2f} ms/update)")
+        print(
+            f"speed {k:>9}: {v['particle_updates_per_s'] / 1e6:.2f} M particle updates/s "
+            f"({v['entities']} entities x {v['particles_per_entity']}, "
+            f"{v['ms_per_update']:.2f} ms/update)"
+        )
     lat = latency(20.0 if a.quick else 120.0, domain=171)
-    print(f"latency /observations -> /beliefs: median {lat['median_ms']:.1f} ms, p95 {lat['p95_ms']:.1f} ms, "
-          f"max {lat['max_ms']:.1f} ms over {lat['pairs']} observations")
+    print(
+        f"latency /observations -> /beliefs: median {lat['median_ms']:.1f} ms, "
+        f"p95 {lat['p95_ms']:.1f} ms, "
+        f"max {lat['max_ms']:.1f} ms over {lat['pairs']} observations"
+    )
 
     seeds = (1, 2) if a.quick else (1, 2, 3, 4, 5, 6)
     duration = 120.0 if a.quick else 900.0
@@ -257,20 +353,35 @@ def main():
     diff = paired(runs)
     for name, v in acc.items():
         long = v["by_since_seen"][-1]
-        print(f"accuracy {name:>14}: log loss {fmt(v['log_loss'])}, top-1 {fmt(v['top1'])}; "
-              f"unseen > 300 s: log loss {fmt(long['log_loss'])}, top-1 {fmt(long['top1'])} "
-              f"(n={long['n']}); never seen: log loss {fmt(v['never_seen']['log_loss'])}")
+        print(
+            f"accuracy {name:>14}: log loss {fmt(v['log_loss'])}, top-1 {fmt(v['top1'])}; "
+            f"unseen > 300 s: log loss {fmt(long['log_loss'])}, top-1 {fmt(long['top1'])} "
+            f"(n={long['n']}); never seen: log loss {fmt(v['never_seen']['log_loss'])}"
+        )
     for n, v in diff.items():
         long = v["by_since_seen"][-1]
-        print(f"region - bootstrap at {n:>4}: log loss {fmt(v['log_loss'])}, top-1 {fmt(v['top1'])}; "
-              f"unseen > 300 s: log loss {fmt(long['log_loss'])}, top-1 {fmt(long['top1'])}")
-    out = {"benchmark": "tracker", "date": time.strftime("%Y-%m-%d"),
-           "machine": {"cpus": os.cpu_count(), "python": platform.python_version()},
-           "speed": sp, "latency": lat,
-           "accuracy": {"seeds": list(seeds), "duration_s": duration, "lively_power": LIVELY,
-                        "updates_per_run": runs[0]["updates"], "entities": runs[0]["entities"],
-                        "trackers": acc, "region_minus_bootstrap": diff},
-           "targets": {"particle_updates_per_s": 2e6}}
+        print(
+            f"region - bootstrap at {n:>4}: log loss {fmt(v['log_loss'])}, "
+            f"top-1 {fmt(v['top1'])}; "
+            f"unseen > 300 s: log loss {fmt(long['log_loss'])}, top-1 {fmt(long['top1'])}"
+        )
+    out = {
+        "benchmark": "tracker",
+        "date": time.strftime("%Y-%m-%d"),
+        "machine": {"cpus": os.cpu_count(), "python": platform.python_version()},
+        "speed": sp,
+        "latency": lat,
+        "accuracy": {
+            "seeds": list(seeds),
+            "duration_s": duration,
+            "lively_power": LIVELY,
+            "updates_per_run": runs[0]["updates"],
+            "entities": runs[0]["entities"],
+            "trackers": acc,
+            "region_minus_bootstrap": diff,
+        },
+        "targets": {"particle_updates_per_s": 2e6},
+    }
     Path(a.out).write_text(json.dumps(out, indent=1))
     plot(out, Path(a.out).with_suffix(".png"))
     print(f"wrote {a.out}")
@@ -278,8 +389,10 @@ def main():
 
 def plot(out, path):
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     acc = out["accuracy"]["trackers"]
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.6))
     labels = ["0-5", "5-30", "30-60", "60-120", "120-300", ">300"]
@@ -291,17 +404,30 @@ def plot(out, path):
         for ax, key in ((axes[0], "log_loss"), (axes[1], "top1")):
             ys = [v["by_since_seen"][i][key]["mean"] for i in xs]
             es = [v["by_since_seen"][i][key]["se"] or 0.0 for i in xs]
-            ax.errorbar(np.array(xs) + (0.06 if kind == "bootstrap" else -0.06), ys, yerr=es,
-                        fmt=styles[int(n)], color=colors[kind], marker="o", ms=3, capsize=2,
-                        label=f"{kind} {n}")
-    for ax, title in ((axes[0], "log loss of the true region (+- s.e. over seeds)"),
-                      (axes[1], "top-1 accuracy (+- s.e. over seeds)")):
+            ax.errorbar(
+                np.array(xs) + (0.06 if kind == "bootstrap" else -0.06),
+                ys,
+                yerr=es,
+                fmt=styles[int(n)],
+                color=colors[kind],
+                marker="o",
+                ms=3,
+                capsize=2,
+                label=f"{kind} {n}",
+            )
+    for ax, title in (
+        (axes[0], "log loss of the true region (+- s.e. over seeds)"),
+        (axes[1], "top-1 accuracy (+- s.e. over seeds)"),
+    ):
         ax.set_xticks(range(len(labels)), labels)
         ax.set(xlabel="seconds since last seen", title=title)
     axes[0].legend(fontsize=7)
     sp = out["speed"]
-    axes[2].bar(list(sp), [v["particle_updates_per_s"] / 1e6 for v in sp.values()],
-                color=[colors[k] for k in sp])
+    axes[2].bar(
+        list(sp),
+        [v["particle_updates_per_s"] / 1e6 for v in sp.values()],
+        color=[colors[k] for k in sp],
+    )
     axes[2].axhline(2.0, color="k", ls="--", lw=1, label="target 2 M")
     axes[2].set(title="speed, one core, 10 x 1000", ylabel="M particle updates / s")
     axes[2].legend()

@@ -18,9 +18,15 @@ from .world import Command, Event, SimConfig, World
 CONFIG_DIR = Path(__file__).resolve().parents[2] / "config"
 
 
-def make_world(office: str = "default", scenario: Scenario | str | None = None, seed: int | None = None,
-               config: SimConfig = SimConfig(), config_dir: str | Path = CONFIG_DIR) -> World:
-    """Build a :class:`World` from an office name or file and an optional scenario (object or file).
+def make_world(
+    office: str = "default",
+    scenario: Scenario | str | None = None,
+    seed: int | None = None,
+    config: SimConfig = SimConfig(),
+    config_dir: str | Path = CONFIG_DIR,
+) -> World:
+    """Build a :class:`World` from an office name or file and an optional scenario (object or
+    file).
 
     With no scenario, a random one is generated on the office from ``seed`` (default 0). A ``seed``
     given with a scenario overrides the scenario's.
@@ -34,10 +40,26 @@ def make_world(office: str = "default", scenario: Scenario | str | None = None, 
         scenario = generate_scenario(off, seed or 0)
     elif seed is not None:
         from dataclasses import replace
+
         scenario = replace(scenario, seed=seed)
     return World(apply_scenario(off, scenario), scenario, config)
 
 
-__all__ = ["CONFIG_DIR", "Command", "Event", "OBJECT", "Office", "OfficeError", "PERSON", "Scenario",
-           "SimConfig", "World", "apply_scenario", "generate_scenario", "load_office", "load_scenario",
-           "make_world", "office_path"]
+__all__ = [
+    "CONFIG_DIR",
+    "Command",
+    "Event",
+    "OBJECT",
+    "Office",
+    "OfficeError",
+    "PERSON",
+    "Scenario",
+    "SimConfig",
+    "World",
+    "apply_scenario",
+    "generate_scenario",
+    "load_office",
+    "load_scenario",
+    "make_world",
+    "office_path",
+]

@@ -1,9 +1,9 @@
 """Occupancy grid of an office and a wavefront (Dijkstra) global planner on it.
 
 The grid is rasterised from the wall segments; cell (i, j) is row i (y) and column j (x), with the
-origin at the lower-left corner, as in nav_msgs/OccupancyGrid. The planner grid inflates the walls by
-the robot radius; a distance field (8-connected Dijkstra from a goal, via scipy.sparse.csgraph) gives
-the path from anywhere by steepest descent. One field per region mean is cached.
+origin at the lower-left corner, as in nav_msgs/OccupancyGrid. The planner grid inflates the walls
+by the robot radius; a distance field (8-connected Dijkstra from a goal, via scipy.sparse.csgraph)
+gives the path from anywhere by steepest descent. One field per region mean is cached.
 """
 
 from __future__ import annotations
@@ -40,16 +40,22 @@ class Grid:
 
     def centre(self, ij: np.ndarray) -> np.ndarray:
         ij = np.asarray(ij)
-        return np.stack([self.origin_x + (ij[..., 1] + 0.5) * self.resolution,
-                         self.origin_y + (ij[..., 0] + 0.5) * self.resolution], axis=-1)
+        return np.stack(
+            [
+                self.origin_x + (ij[..., 1] + 0.5) * self.resolution,
+                self.origin_y + (ij[..., 0] + 0.5) * self.resolution,
+            ],
+            axis=-1,
+        )
 
     def is_free(self, xy: np.ndarray) -> np.ndarray:
         ij = self.cell(xy)
         return ~self.occupied[ij[..., 0], ij[..., 1]]
 
 
-def rasterise(walls: np.ndarray, resolution: float, margin: float = 0.0,
-              thickness: float | None = None) -> Grid:
+def rasterise(
+    walls: np.ndarray, resolution: float, margin: float = 0.0, thickness: float | None = None
+) -> Grid:
     """Rasterise wall segments (W, 4) into a grid covering their bounding box plus ``margin``.
 
     A cell is occupied when its centre is within ``thickness / 2`` of a wall (default: half a cell
@@ -102,8 +108,9 @@ class WavefrontPlanner:
         The inflated planning grid (occupied = not allowed for the robot centre).
     """
 
-    def __init__(self, grid: Grid, clearance_m: np.ndarray | None = None,
-                 preferred_clearance_m: float = 0.8):
+    def __init__(
+        self, grid: Grid, clearance_m: np.ndarray | None = None, preferred_clearance_m: float = 0.8
+    ):
         self.grid = grid
         h, w = grid.shape
         free = ~grid.occupied
@@ -125,8 +132,10 @@ class WavefrontPlanner:
             cols.append(dst)
             step = np.hypot(di, dj) * grid.resolution
             costs.append(step * 0.5 * (penalty[si, sj][ok] + penalty[ti, tj][ok]))
-        self._graph = coo_matrix((np.concatenate(costs), (np.concatenate(rows), np.concatenate(cols))),
-                                 shape=(h * w, h * w)).tocsr()
+        self._graph = coo_matrix(
+            (np.concatenate(costs), (np.concatenate(rows), np.concatenate(cols))),
+            shape=(h * w, h * w),
+        ).tocsr()
         self._fields: dict = {}
 
     def nearest_free(self, xy: np.ndarray) -> np.ndarray:
@@ -139,7 +148,8 @@ class WavefrontPlanner:
         return free[np.argmin(np.hypot(*(centres - xy).T))]
 
     def field(self, goal_xy: np.ndarray, key=None) -> np.ndarray:
-        """Path cost to ``goal_xy`` (metres, weighted by clearance) of every cell, inf where unreachable; cached by ``key``."""
+        """Path cost to ``goal_xy`` (metres, weighted by clearance) of every cell, inf where
+        unreachable; cached by ``key``."""
         if key is not None and key in self._fields:
             return self._fields[key]
         gi, gj = self.nearest_free(np.asarray(goal_xy, dtype=float))

@@ -6,10 +6,11 @@ x' = x + eps, eps ~ N(0, sigma_step^2 dt I), and accepts with probability
 
     min(1, N(x'; mu_r, Sigma_r) / N(x; mu_r, Sigma_r))
 
-(the proposal is symmetric), rejecting proposals that land in a wall. The stationary distribution is
-the region's Gaussian restricted to free space. Every ``period_s`` the region follows the Markov chain
-``P[r, :]``; after a change the person draws a goal from the new region's Gaussian and walks there
-along the planner's path. The region (the Markov state) changes at once; the walk only moves the body.
+(the proposal is symmetric), rejecting proposals that land in a wall. The stationary distribution
+is the region's Gaussian restricted to free space. Every ``period_s`` the region follows the Markov
+chain ``P[r, :]``; after a change the person draws a goal from the new region's Gaussian and walks
+there along the planner's path. The region (the Markov state) changes at once; the walk only moves
+the body.
 """
 
 from __future__ import annotations
@@ -23,8 +24,14 @@ def log_gauss(x: np.ndarray, mean: np.ndarray, cov_inv: np.ndarray) -> np.ndarra
     return -0.5 * np.einsum("ni,nij,nj->n", d, cov_inv, d)
 
 
-def mh_step(pos: np.ndarray, mean: np.ndarray, cov_inv: np.ndarray, step_std_m: float,
-            free: callable, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+def mh_step(
+    pos: np.ndarray,
+    mean: np.ndarray,
+    cov_inv: np.ndarray,
+    step_std_m: float,
+    free: callable,
+    rng: np.random.Generator,
+) -> tuple[np.ndarray, np.ndarray]:
     """One Metropolis-Hastings Brownian step for N entities at once.
 
     Parameters
@@ -44,8 +51,13 @@ def mh_step(pos: np.ndarray, mean: np.ndarray, cov_inv: np.ndarray, step_std_m: 
     return np.where(accept[:, None], prop, pos), accept
 
 
-def sample_region_gaussian(mean: np.ndarray, cov: np.ndarray, free: callable,
-                           rng: np.random.Generator, max_tries: int = 1000) -> np.ndarray:
+def sample_region_gaussian(
+    mean: np.ndarray,
+    cov: np.ndarray,
+    free: callable,
+    rng: np.random.Generator,
+    max_tries: int = 1000,
+) -> np.ndarray:
     """A point from N(mean, cov) restricted to free space (rejection sampling)."""
     chol = np.linalg.cholesky(cov)
     for _ in range(max_tries):
@@ -55,7 +67,9 @@ def sample_region_gaussian(mean: np.ndarray, cov: np.ndarray, free: callable,
     return np.asarray(mean, dtype=float).copy()
 
 
-def markov_step(regions: np.ndarray, transition: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+def markov_step(
+    regions: np.ndarray, transition: np.ndarray, rng: np.random.Generator
+) -> np.ndarray:
     """Next region of each entity: regions (N,) int, transition (N, R, R) row-stochastic."""
     rows = transition[np.arange(len(regions)), regions]  # (N, R)
     u = rng.uniform(size=(len(regions), 1))

@@ -175,10 +175,15 @@ def _distribution(source, key, value, region_index):
     p = np.zeros(len(region_index))
     for region, prob in value.items():
         if region not in region_index:
-            raise OfficeError(source, f"{key}.{region}",
-                              f"unknown region '{region}' (known: {', '.join(region_index)})")
+            raise OfficeError(
+                source,
+                f"{key}.{region}",
+                f"unknown region '{region}' (known: {', '.join(region_index)})",
+            )
         if not isinstance(prob, (int, float)) or not 0.0 <= prob <= 1.0:
-            raise OfficeError(source, f"{key}.{region}", f"probability must be in [0, 1], got {prob}")
+            raise OfficeError(
+                source, f"{key}.{region}", f"probability must be in [0, 1], got {prob}"
+            )
         p[region_index[region]] = prob
     if abs(p.sum() - 1.0) > 1e-6:
         raise OfficeError(source, key, f"probabilities sum to {p.sum():.6g}, not 1")
@@ -197,26 +202,40 @@ def _transitions(source, key, value, region_index):
     matrix = np.zeros((n, n))
     rows = value.get("from", {}) or {}
     if not isinstance(rows, dict):
-        raise OfficeError(source, f"{key}.from", "expected a mapping {region: {region: probability}}")
+        raise OfficeError(
+            source, f"{key}.from", "expected a mapping {region: {region: probability}}"
+        )
     for src, row in rows.items():
         if src not in region_index:
-            raise OfficeError(source, f"{key}.from.{src}",
-                              f"unknown region '{src}' (known: {', '.join(region_index)})")
+            raise OfficeError(
+                source,
+                f"{key}.from.{src}",
+                f"unknown region '{src}' (known: {', '.join(region_index)})",
+            )
         if not isinstance(row, dict):
-            raise OfficeError(source, f"{key}.from.{src}", "expected a mapping {region: probability}")
+            raise OfficeError(
+                source, f"{key}.from.{src}", "expected a mapping {region: probability}"
+            )
         i = region_index[src]
         for dst, prob in row.items():
             k = f"{key}.from.{src}.{dst}"
             if dst not in region_index:
-                raise OfficeError(source, k, f"unknown region '{dst}' (known: {', '.join(region_index)})")
+                raise OfficeError(
+                    source, k, f"unknown region '{dst}' (known: {', '.join(region_index)})"
+                )
             if dst == src:
-                raise OfficeError(source, k, "list only moves to other regions; staying is the rest")
+                raise OfficeError(
+                    source, k, "list only moves to other regions; staying is the rest"
+                )
             if not isinstance(prob, (int, float)) or not 0.0 <= prob <= 1.0:
                 raise OfficeError(source, k, f"probability must be in [0, 1], got {prob}")
             matrix[i, region_index[dst]] = prob
         if matrix[i].sum() > 1.0 + 1e-9:
-            raise OfficeError(source, f"{key}.from.{src}",
-                              f"leaving probabilities sum to {matrix[i].sum():.6g} > 1")
+            raise OfficeError(
+                source,
+                f"{key}.from.{src}",
+                f"leaving probabilities sum to {matrix[i].sum():.6g} > 1",
+            )
     matrix[np.arange(n), np.arange(n)] = 1.0 - matrix.sum(axis=1)
     return matrix, float(period)
 
@@ -246,7 +265,9 @@ def parse_office(data: dict, source: str = "<office>") -> Office:
         rname = _name(source, f"{key}.name", r.get("name"))
         poly = _seq(source, f"rooms.{rname}.polygon", r.get("polygon"))
         if poly.ndim != 2 or poly.shape[1] != 2 or len(poly) < 3:
-            raise OfficeError(source, f"rooms.{rname}.polygon", "expected at least 3 [x, y] vertices")
+            raise OfficeError(
+                source, f"rooms.{rname}.polygon", "expected at least 3 [x, y] vertices"
+            )
         if any(x.name == rname for x in rooms):
             raise OfficeError(source, f"rooms.{rname}", "duplicate room name")
         rooms.append(Room(rname, poly))
@@ -266,33 +287,43 @@ def parse_office(data: dict, source: str = "<office>") -> Office:
             raise OfficeError(source, f"{key}.rooms", "expected two room names")
         for rn in pair:
             if rn not in room_names:
-                raise OfficeError(source, f"{key}.rooms",
-                                  f"unknown room '{rn}' (known: {', '.join(room_names)})")
+                raise OfficeError(
+                    source, f"{key}.rooms", f"unknown room '{rn}' (known: {', '.join(room_names)})"
+                )
         seg = _seq(source, f"{key}.segment", d.get("segment"), 4)
         # A door is a gap in a wall line: each end touches a wall, and the gap itself is open.
         for end, p in (("start", seg[:2]), ("end", seg[2:])):
             dist = point_segment_distance(p, walls).min()
             if dist > DOOR_TOLERANCE_M:
-                raise OfficeError(source, f"{key}.segment",
-                                  f"door {end} ({p[0]:g}, {p[1]:g}) is off the walls "
-                                  f"(nearest wall {dist:.3g} m away)")
+                raise OfficeError(
+                    source,
+                    f"{key}.segment",
+                    f"door {end} ({p[0]:g}, {p[1]:g}) is off the walls "
+                    f"(nearest wall {dist:.3g} m away)",
+                )
         mid = 0.5 * (seg[:2] + seg[2:])
         if point_segment_distance(mid, walls).min() < DOOR_TOLERANCE_M:
-            raise OfficeError(source, f"{key}.segment", "a wall blocks the door (no gap in the walls)")
+            raise OfficeError(
+                source, f"{key}.segment", "a wall blocks the door (no gap in the walls)"
+            )
         doors.append(Door(dname, (pair[0], pair[1]), seg))
 
     regions = []
     for i, r in enumerate(data["regions"] or []):
         key = f"regions[{i}]"
         if not isinstance(r, dict):
-            raise OfficeError(source, key, "expected a mapping with name, room, mean and covariance")
+            raise OfficeError(
+                source, key, "expected a mapping with name, room, mean and covariance"
+            )
         rname = _name(source, f"{key}.name", r.get("name"))
         key = f"regions.{rname}"
         if any(x.name == rname for x in regions):
             raise OfficeError(source, key, "duplicate region name")
         room = r.get("room")
         if room not in room_names:
-            raise OfficeError(source, f"{key}.room", f"unknown room '{room}' (known: {', '.join(room_names)})")
+            raise OfficeError(
+                source, f"{key}.room", f"unknown room '{room}' (known: {', '.join(room_names)})"
+            )
         mean = _seq(source, f"{key}.mean", r.get("mean"), 2)
         cov = _seq(source, f"{key}.covariance", r.get("covariance"))
         if cov.shape != (2, 2):
@@ -302,8 +333,9 @@ def parse_office(data: dict, source: str = "<office>") -> Office:
         if np.linalg.eigvalsh(cov).min() <= 0:
             raise OfficeError(source, f"{key}.covariance", "not positive definite")
         if not rooms[room_names.index(room)].contains(mean):
-            raise OfficeError(source, f"{key}.mean",
-                              f"({mean[0]:g}, {mean[1]:g}) is outside its room '{room}'")
+            raise OfficeError(
+                source, f"{key}.mean", f"({mean[0]:g}, {mean[1]:g}) is outside its room '{room}'"
+            )
         regions.append(Region(rname, room, mean, cov))
     if not regions:
         raise OfficeError(source, "regions", "at least one region is needed")
@@ -323,14 +355,19 @@ def parse_office(data: dict, source: str = "<office>") -> Office:
             prior = _distribution(source, f"{key}.prior", e.get("prior"), region_index)
             radius = e.get("radius_m", 0.25 if kind == PERSON else 0.1)
             if not isinstance(radius, (int, float)) or not 0.01 <= radius <= 1.0:
-                raise OfficeError(source, f"{key}.radius_m", f"must be in [0.01, 1.0], got {radius}")
+                raise OfficeError(
+                    source, f"{key}.radius_m", f"must be in [0.01, 1.0], got {radius}"
+                )
             if kind == OBJECT:
                 if "transitions" in e:
-                    raise OfficeError(source, f"{key}.transitions", "objects move only when carried")
+                    raise OfficeError(
+                        source, f"{key}.transitions", "objects move only when carried"
+                    )
                 trans, period = np.eye(len(regions)), 1.0
             else:
-                trans, period = _transitions(source, f"{key}.transitions", e.get("transitions"),
-                                             region_index)
+                trans, period = _transitions(
+                    source, f"{key}.transitions", e.get("transitions"), region_index
+                )
             entities.append(EntitySpec(eid, kind, label, float(radius), prior, trans, period))
             label += 1
 
@@ -339,8 +376,17 @@ def parse_office(data: dict, source: str = "<office>") -> Office:
     if not any(r.contains(start[:2]) for r in rooms):
         raise OfficeError(source, "robot.start", "outside every room")
 
-    return Office(name, source, walls, tuple(rooms), tuple(doors), tuple(regions),
-                  tuple(entities), start, region_index)
+    return Office(
+        name,
+        source,
+        walls,
+        tuple(rooms),
+        tuple(doors),
+        tuple(regions),
+        tuple(entities),
+        start,
+        region_index,
+    )
 
 
 def read_yaml(path: str | Path):

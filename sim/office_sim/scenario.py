@@ -71,11 +71,16 @@ def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
     init = data.get("initial_regions") or {}
     if not isinstance(init, dict):
         raise OfficeError(source, "initial_regions", "expected a mapping {entity: region}")
-    return Scenario(office=str(data.get("office", "default")), seed=seed,
-                    people=tuple(ppl) if ppl is not None else None,
-                    objects=tuple(objs) if objs is not None else None,
-                    initial_regions=dict(init), robot_start=start, tasks=tuple(tasks),
-                    source=source)
+    return Scenario(
+        office=str(data.get("office", "default")),
+        seed=seed,
+        people=tuple(ppl) if ppl is not None else None,
+        objects=tuple(objs) if objs is not None else None,
+        initial_regions=dict(init),
+        robot_start=start,
+        tasks=tuple(tasks),
+        source=source,
+    )
 
 
 def load_scenario(path: str | Path) -> Scenario:
@@ -87,8 +92,10 @@ def apply_scenario(office: Office, scenario: Scenario) -> Office:
     """The office restricted to the scenario's people and objects, every name checked."""
     src = scenario.source
     keep = []
-    for kind_key, wanted, pool in (("people", scenario.people, office.people),
-                                   ("objects", scenario.objects, office.objects)):
+    for kind_key, wanted, pool in (
+        ("people", scenario.people, office.people),
+        ("objects", scenario.objects, office.objects),
+    ):
         pool_ids = [e.id for e in pool]
         if wanted is None:
             keep += list(pool)
@@ -96,49 +103,86 @@ def apply_scenario(office: Office, scenario: Scenario) -> Office:
         for w in wanted:
             if w not in pool_ids:
                 what = "object" if kind_key == "objects" else "person"
-                raise OfficeError(src, kind_key, f"unknown {what} '{w}' in office '{office.name}' "
-                                  f"(known: {', '.join(pool_ids)})")
+                raise OfficeError(
+                    src,
+                    kind_key,
+                    f"unknown {what} '{w}' in office '{office.name}' "
+                    f"(known: {', '.join(pool_ids)})",
+                )
         keep += [e for e in pool if e.id in wanted]
     kept = {e.id for e in keep}
     for eid, region in scenario.initial_regions.items():
         if eid not in kept:
-            raise OfficeError(src, f"initial_regions.{eid}",
-                              f"unknown entity '{eid}' (known: {', '.join(sorted(kept))})")
+            raise OfficeError(
+                src,
+                f"initial_regions.{eid}",
+                f"unknown entity '{eid}' (known: {', '.join(sorted(kept))})",
+            )
         if region not in office.region_index:
-            raise OfficeError(src, f"initial_regions.{eid}",
-                              f"unknown region '{region}' (known: {', '.join(office.region_index)})")
+            raise OfficeError(
+                src,
+                f"initial_regions.{eid}",
+                f"unknown region '{region}' (known: {', '.join(office.region_index)})",
+            )
     people = {e.id for e in keep if e.kind == 1}
     objects = {e.id for e in keep if e.kind == 2}
     for i, t in enumerate(scenario.tasks):
         if t.object_id not in objects:
-            raise OfficeError(src, f"tasks[{i}].object",
-                              f"unknown object '{t.object_id}' (known: {', '.join(sorted(objects))})")
+            raise OfficeError(
+                src,
+                f"tasks[{i}].object",
+                f"unknown object '{t.object_id}' (known: {', '.join(sorted(objects))})",
+            )
         if t.person_id not in people:
-            raise OfficeError(src, f"tasks[{i}].person",
-                              f"unknown person '{t.person_id}' (known: {', '.join(sorted(people))})")
-    start = np.asarray(scenario.robot_start) if scenario.robot_start is not None else office.robot_start
+            raise OfficeError(
+                src,
+                f"tasks[{i}].person",
+                f"unknown person '{t.person_id}' (known: {', '.join(sorted(people))})",
+            )
+    start = (
+        np.asarray(scenario.robot_start)
+        if scenario.robot_start is not None
+        else office.robot_start
+    )
     return replace(office, entities=tuple(keep), robot_start=start)
 
 
-def generate_scenario(office: Office, seed: int, num_tasks: int = 3,
-                      priority_range: tuple[float, float] = (1.0, 10.0)) -> Scenario:
+def generate_scenario(
+    office: Office,
+    seed: int,
+    num_tasks: int = 3,
+    priority_range: tuple[float, float] = (1.0, 10.0),
+) -> Scenario:
     """A random scenario on ``office``: every entity, initial regions from the priors, and
     ``num_tasks`` tasks for distinct objects with random people and integer priorities."""
     rng = np.random.default_rng(seed)
     people = [e.id for e in office.people]
     objects = [e.id for e in office.objects]
     if num_tasks > len(objects):
-        raise ValueError(f"num_tasks={num_tasks} exceeds the {len(objects)} objects of '{office.name}'")
+        raise ValueError(
+            f"num_tasks={num_tasks} exceeds the {len(objects)} objects of '{office.name}'"
+        )
     if not people:
         raise ValueError(f"office '{office.name}' has no people")
     names = [r.name for r in office.regions]
     init = {e.id: names[rng.choice(len(names), p=e.prior)] for e in office.entities}
     chosen = rng.choice(len(objects), size=num_tasks, replace=False)
     lo, hi = priority_range
-    tasks = tuple(TaskSpec(objects[int(i)], people[int(rng.integers(len(people)))],
-                           float(rng.integers(int(lo), int(hi) + 1))) for i in chosen)
-    return Scenario(office=office.name, seed=seed, initial_regions=init, tasks=tasks,
-                    source=f"<generated seed={seed}>")
+    tasks = tuple(
+        TaskSpec(
+            objects[int(i)],
+            people[int(rng.integers(len(people)))],
+            float(rng.integers(int(lo), int(hi) + 1)),
+        )
+        for i in chosen
+    )
+    return Scenario(
+        office=office.name,
+        seed=seed,
+        initial_regions=init,
+        tasks=tasks,
+        source=f"<generated seed={seed}>",
+    )
 
 
 def scenario_to_dict(s: Scenario) -> dict:
@@ -151,6 +195,7 @@ def scenario_to_dict(s: Scenario) -> dict:
         out["initial_regions"] = dict(s.initial_regions)
     if s.robot_start is not None:
         out["robot_start"] = list(s.robot_start)
-    out["tasks"] = [{"object": t.object_id, "person": t.person_id, "priority": t.priority}
-                    for t in s.tasks]
+    out["tasks"] = [
+        {"object": t.object_id, "person": t.person_id, "priority": t.priority} for t in s.tasks
+    ]
     return out

@@ -41,22 +41,40 @@ class ScanConfig:
         return self.angle_min_rad + self.angle_increment_rad * np.arange(self.num_beams)
 
 
-def laser_config(num_beams: int = 360, range_max_m: float = 10.0, noise_std_m: float = 0.01,
-                 range_min_m: float = 0.05) -> ScanConfig:
-    """A full-circle laser: beams from -pi, CCW, every 2 pi / num_beams (the last one short of pi)."""
+def laser_config(
+    num_beams: int = 360,
+    range_max_m: float = 10.0,
+    noise_std_m: float = 0.01,
+    range_min_m: float = 0.05,
+) -> ScanConfig:
+    """A full-circle laser: beams from -pi, CCW, every 2 pi / num_beams (the last one short of
+    pi)."""
     inc = 2 * np.pi / num_beams
-    return ScanConfig(-np.pi, -np.pi + inc * (num_beams - 1), num_beams, range_min_m, range_max_m,
-                      noise_std_m)
+    return ScanConfig(
+        -np.pi, -np.pi + inc * (num_beams - 1), num_beams, range_min_m, range_max_m, noise_std_m
+    )
 
 
-def depth_config(fov_rad: float = np.deg2rad(60.0), num_beams: int = 64, range_max_m: float = 4.0,
-                 noise_std_m: float = 0.02, range_min_m: float = 0.1) -> ScanConfig:
-    """A depth camera flattened to a scan: ``num_beams`` beams spanning ``fov_rad`` about the axis."""
+def depth_config(
+    fov_rad: float = np.deg2rad(60.0),
+    num_beams: int = 64,
+    range_max_m: float = 4.0,
+    noise_std_m: float = 0.02,
+    range_min_m: float = 0.1,
+) -> ScanConfig:
+    """A depth camera flattened to a scan: ``num_beams`` beams spanning ``fov_rad`` about the
+    axis."""
     return ScanConfig(-fov_rad / 2, fov_rad / 2, num_beams, range_min_m, range_max_m, noise_std_m)
 
 
-def cast(origin: np.ndarray, directions_rad: np.ndarray, walls: np.ndarray,
-         centres: np.ndarray, radii: np.ndarray, range_max_m: float) -> tuple[np.ndarray, np.ndarray]:
+def cast(
+    origin: np.ndarray,
+    directions_rad: np.ndarray,
+    walls: np.ndarray,
+    centres: np.ndarray,
+    radii: np.ndarray,
+    range_max_m: float,
+) -> tuple[np.ndarray, np.ndarray]:
     """Cast rays from ``origin`` and return the first hit of each.
 
     Parameters
@@ -107,17 +125,25 @@ def cast(origin: np.ndarray, directions_rad: np.ndarray, walls: np.ndarray,
     return best, hit
 
 
-def scan(config: ScanConfig, pose: np.ndarray, walls: np.ndarray, centres: np.ndarray,
-         radii: np.ndarray, labels: np.ndarray, rng: np.random.Generator | None
-         ) -> tuple[np.ndarray, np.ndarray]:
-    """One scan from a sensor at ``pose`` (x, y, theta): noisy ranges (B,) and the label of what each
-    beam hit (B,) (0 for a wall; inf ranges have label 0). Ranges below range_min_m read as -inf
-    never happen here: the sensor sits inside the robot."""
+def scan(
+    config: ScanConfig,
+    pose: np.ndarray,
+    walls: np.ndarray,
+    centres: np.ndarray,
+    radii: np.ndarray,
+    labels: np.ndarray,
+    rng: np.random.Generator | None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """One scan from a sensor at ``pose`` (x, y, theta): noisy ranges (B,) and the label of what
+    each beam hit (B,) (0 for a wall; inf ranges have label 0). Ranges below range_min_m read as
+    -inf never happen here: the sensor sits inside the robot."""
     angles = pose[2] + config.angles()
     ranges, hit = cast(pose[:2], angles, walls, centres, radii, config.range_max_m)
     if rng is not None and config.range_noise_std_m > 0:
         finite = np.isfinite(ranges)
         ranges[finite] += rng.normal(0.0, config.range_noise_std_m, int(finite.sum()))
         ranges[finite] = np.clip(ranges[finite], config.range_min_m, config.range_max_m)
-    lab = np.where(hit >= 0, np.asarray(labels, dtype=int)[np.maximum(hit, 0)] if len(labels) else 0, 0)
+    lab = np.where(
+        hit >= 0, np.asarray(labels, dtype=int)[np.maximum(hit, 0)] if len(labels) else 0, 0
+    )
     return ranges, lab

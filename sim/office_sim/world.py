@@ -7,17 +7,21 @@ the robot as a dynamic disc driven through a kinematic control body (top-down fr
 and a gear joint, as in pymunk's tank example), and people and objects as kinematic discs that the
 laser and the depth camera see. ``world.step()`` advances ``config.physics_dt`` seconds
 (``config.substeps`` pymunk sub-steps), ``world.step(dt)`` a multiple of it, and both return the
-:class:`Event` s that happened; sensors are read on demand (``laser_scan()``, ``depth_scan()``). Time is
-``step_count * physics_dt``, never the wall clock; all randomness comes from the scenario seed.
+:class:`Event` s that happened; sensors are read on demand (``laser_scan()``, ``depth_scan()``).
+Time is ``step_count * physics_dt``, never the wall clock; all randomness comes from the scenario
+seed.
 
 Commands (thesis 7.5)
 ---------------------
-- ``MOVE_TO region duration_s``: follow the planner's path towards the region mean; DONE when within
+- ``MOVE_TO region duration_s``: follow the planner's path towards the region mean; DONE when
+within
   ``goal_tolerance_m``, TIMED_OUT when ``duration_s`` elapses first (a normal end: the action is
   "move towards r for t seconds").
-- ``PICK_UP object``: after ``manipulation_time_s``, PICKED_UP when the object is within ``reach_m``,
+- ``PICK_UP object``: after ``manipulation_time_s``, PICKED_UP when the object is within
+``reach_m``,
   not held, not delivered and the robot has room, else FAILED with the reason.
-- ``DELIVER object person``: after ``manipulation_time_s``, DELIVERED when the robot holds the object,
+- ``DELIVER object person``: after ``manipulation_time_s``, DELIVERED when the robot holds the
+object,
   a pending task asks for that object to go to that person, and the person is within ``reach_m``.
 - ``STOP``: abandon the current command (it ends FAILED "preempted") and stand still.
 A new command preempts the running one. Unknown names give FAILED with the reason at once.
@@ -69,14 +73,16 @@ class SimConfig:
     depth: ScanConfig = depth_config()
 
     def __post_init__(self):
-        checks = [("physics_dt", 1e-4 <= self.physics_dt <= 0.1, "[0.0001, 0.1]"),
-                  ("substeps", 1 <= self.substeps <= 50, "[1, 50]"),
-                  ("motion_dt", self.physics_dt <= self.motion_dt <= 10.0, "[physics_dt, 10]"),
-                  ("robot_radius_m", 0.05 <= self.robot_radius_m <= 1.0, "[0.05, 1.0]"),
-                  ("max_speed_mps", 0.0 < self.max_speed_mps <= 5.0, "(0, 5]"),
-                  ("reach_m", 0.0 < self.reach_m <= 5.0, "(0, 5]"),
-                  ("carry_capacity", 1 <= self.carry_capacity <= 10, "[1, 10]"),
-                  ("manipulation_time_s", 0.0 <= self.manipulation_time_s <= 60.0, "[0, 60]")]
+        checks = [
+            ("physics_dt", 1e-4 <= self.physics_dt <= 0.1, "[0.0001, 0.1]"),
+            ("substeps", 1 <= self.substeps <= 50, "[1, 50]"),
+            ("motion_dt", self.physics_dt <= self.motion_dt <= 10.0, "[physics_dt, 10]"),
+            ("robot_radius_m", 0.05 <= self.robot_radius_m <= 1.0, "[0.05, 1.0]"),
+            ("max_speed_mps", 0.0 < self.max_speed_mps <= 5.0, "(0, 5]"),
+            ("reach_m", 0.0 < self.reach_m <= 5.0, "(0, 5]"),
+            ("carry_capacity", 1 <= self.carry_capacity <= 10, "[1, 10]"),
+            ("manipulation_time_s", 0.0 <= self.manipulation_time_s <= 60.0, "[0, 60]"),
+        ]
         for name, ok, rng in checks:
             if not ok:
                 raise ValueError(f"{name}={getattr(self, name)} is out of range {rng}")
@@ -160,8 +166,10 @@ class World:
         self.region_names = [r.name for r in office.regions]
         for r in self.regions:
             if not self.plan_grid.is_free(r.mean[None])[0]:
-                raise ValueError(f"{office.source}: regions.{r.name}.mean: too close to a wall for "
-                                 f"the robot (radius {config.robot_radius_m} m)")
+                raise ValueError(
+                    f"{office.source}: regions.{r.name}.mean: too close to a wall for "
+                    f"the robot (radius {config.robot_radius_m} m)"
+                )
         self._means = np.array([r.mean for r in self.regions])
         self._cov_inv = np.array([np.linalg.inv(r.covariance) for r in self.regions])
 
@@ -179,13 +187,19 @@ class World:
         self.people = [e for e in office.entities if e.kind == PERSON]
         self.objects = [e for e in office.entities if e.kind == OBJECT]
         self._init_entities(scenario)
-        self._transition = (np.array([p.transition for p in self.people])
-                            if self.people else np.zeros((0, len(self.regions), len(self.regions))))
-        self._period_steps = np.array([config.steps(p.transition_period_s) for p in self.people],
-                                      dtype=int)
+        self._transition = (
+            np.array([p.transition for p in self.people])
+            if self.people
+            else np.zeros((0, len(self.regions), len(self.regions)))
+        )
+        self._period_steps = np.array(
+            [config.steps(p.transition_period_s) for p in self.people], dtype=int
+        )
         self._motion_steps = config.steps(config.motion_dt)
-        self.tasks = [_Task(i + 1, t.object_id, t.person_id, t.priority)
-                      for i, t in enumerate(scenario.tasks)]
+        self.tasks = [
+            _Task(i + 1, t.object_id, t.person_id, t.priority)
+            for i, t in enumerate(scenario.tasks)
+        ]
 
         # Command state.
         self._cmd: Command | None = None
@@ -240,8 +254,9 @@ class World:
         self.object_delivered = np.zeros(len(self.objects), dtype=bool)
         self.object_owner = np.full(len(self.objects), -1)  # person index after delivery
         self._bodies = []
-        for e, pos in zip(self.people + self.objects,
-                          list(self.person_pos) + list(self.object_pos)):
+        for e, pos in zip(
+            self.people + self.objects, list(self.person_pos) + list(self.object_pos)
+        ):
             b = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
             b.position = (float(pos[0]), float(pos[1]))
             s = pymunk.Circle(b, e.radius_m)
@@ -271,12 +286,27 @@ class World:
     def ground_truth(self) -> list[EntityTruth]:
         out = []
         for i, p in enumerate(self.people):
-            out.append(EntityTruth(p.id, PERSON, *self.person_pos[i],
-                                   self.region_names[self.person_region[i]], False, False))
+            out.append(
+                EntityTruth(
+                    p.id,
+                    PERSON,
+                    *self.person_pos[i],
+                    self.region_names[self.person_region[i]],
+                    False,
+                    False,
+                )
+            )
         for i, o in enumerate(self.objects):
-            out.append(EntityTruth(o.id, OBJECT, *self.object_pos[i],
-                                   self.region_names[self.object_region[i]],
-                                   bool(self.object_held[i]), bool(self.object_delivered[i])))
+            out.append(
+                EntityTruth(
+                    o.id,
+                    OBJECT,
+                    *self.object_pos[i],
+                    self.region_names[self.object_region[i]],
+                    bool(self.object_held[i]),
+                    bool(self.object_delivered[i]),
+                )
+            )
         return out
 
     def set_robot_pose(self, pose) -> None:
@@ -307,7 +337,8 @@ class World:
             self._bodies[k].position = (float(pos[0]), float(pos[1]))
 
     def region_graph(self) -> list[tuple[int, int, float]]:
-        """Edges (a, b, path length m) between regions in the same room or in rooms joined by a door."""
+        """Edges (a, b, path length m) between regions in the same room or in rooms joined by a
+        door."""
         linked = {frozenset(d.rooms) for d in self.office.doors}
         edges = []
         for a, ra in enumerate(self.regions):
@@ -327,11 +358,17 @@ class World:
         """Centres, radii and labels of what the sensors can see (held and delivered objects are
         with the robot or the person)."""
         vis_obj = ~(self.object_held | self.object_delivered)
-        centres = np.vstack([self.person_pos.reshape(-1, 2), self.object_pos[vis_obj].reshape(-1, 2)])
-        radii = np.array([p.radius_m for p in self.people]
-                         + [o.radius_m for o, v in zip(self.objects, vis_obj) if v])
-        labels = np.array([p.label for p in self.people]
-                          + [o.label for o, v in zip(self.objects, vis_obj) if v], dtype=int)
+        centres = np.vstack(
+            [self.person_pos.reshape(-1, 2), self.object_pos[vis_obj].reshape(-1, 2)]
+        )
+        radii = np.array(
+            [p.radius_m for p in self.people]
+            + [o.radius_m for o, v in zip(self.objects, vis_obj) if v]
+        )
+        labels = np.array(
+            [p.label for p in self.people] + [o.label for o, v in zip(self.objects, vis_obj) if v],
+            dtype=int,
+        )
         return centres, radii, labels
 
     def laser_pose(self) -> np.ndarray:
@@ -345,14 +382,16 @@ class World:
     def laser_scan(self) -> tuple[np.ndarray, np.ndarray]:
         """Ranges (B,) in the laser frame's CCW beam order, inf = no return; labels (B,)."""
         c, r, lab = self._visible_bodies()
-        return scan(self.config.laser, self.laser_pose(), self.office.walls, c, r, lab,
-                    self._rng_sensor)
+        return scan(
+            self.config.laser, self.laser_pose(), self.office.walls, c, r, lab, self._rng_sensor
+        )
 
     def depth_scan(self) -> tuple[np.ndarray, np.ndarray]:
         """The depth camera as a labelled scan: ranges (B,), entity label per beam (0 = wall)."""
         c, r, lab = self._visible_bodies()
-        return scan(self.config.depth, self.camera_pose(), self.office.walls, c, r, lab,
-                    self._rng_sensor)
+        return scan(
+            self.config.depth, self.camera_pose(), self.office.walls, c, r, lab, self._rng_sensor
+        )
 
     # ------------------------------------------------------------------ commands
     def command(self, cmd: Command) -> list[Event]:
@@ -362,8 +401,9 @@ class World:
         if err:
             return [self._event(FAILED, cmd, reason=err)]
         if self._cmd is not None:
-            events.append(self._event(FAILED, self._cmd,
-                                      reason=f"preempted by command {cmd.command_id}"))
+            events.append(
+                self._event(FAILED, self._cmd, reason=f"preempted by command {cmd.command_id}")
+            )
             self._cmd = None
         if cmd.type == STOP:
             self._path = None
@@ -377,7 +417,9 @@ class World:
             self._path_idx = 0
             if self._path is None:
                 self._cmd = None
-                return events + [self._event(FAILED, cmd, reason=f"region '{cmd.region}' is unreachable")]
+                return events + [
+                    self._event(FAILED, cmd, reason=f"region '{cmd.region}' is unreachable")
+                ]
         else:
             self._path = None
         events.append(self._event(STARTED, cmd))
@@ -385,13 +427,17 @@ class World:
 
     def _validate(self, cmd: Command) -> str:
         if cmd.type not in COMMAND_NAMES:
-            return f"unknown command type {cmd.type} (known: 0 STOP, 1 MOVE_TO, 2 PICK_UP, 3 DELIVER)"
+            return (
+                f"unknown command type {cmd.type} (known: 0 STOP, 1 MOVE_TO, 2 PICK_UP, 3 DELIVER)"
+            )
         people = [p.id for p in self.people]
         objects = [o.id for o in self.objects]
         if cmd.type in (MOVE_TO, PICK_UP, DELIVER) and (cmd.region or cmd.type == MOVE_TO):
             if cmd.region not in self.office.region_index:
-                return (f"unknown region '{cmd.region}' in office '{self.office.name}' "
-                        f"(known: {', '.join(self.region_names)})")
+                return (
+                    f"unknown region '{cmd.region}' in office '{self.office.name}' "
+                    f"(known: {', '.join(self.region_names)})"
+                )
         if cmd.type == MOVE_TO and not (np.isfinite(cmd.duration_s) and cmd.duration_s > 0):
             return f"MOVE_TO needs duration_s > 0, got {cmd.duration_s}"
         if cmd.type in (PICK_UP, DELIVER) and cmd.object_id not in objects:
@@ -401,9 +447,18 @@ class World:
         return ""
 
     def _event(self, etype: int, cmd: Command, reason: str = "") -> Event:
-        return Event(etype, self.t, cmd.command_id, cmd.type, cmd.region, cmd.object_id,
-                     cmd.person_id, cmd.task_id, reason,
-                     self.t - self._cmd_start if cmd is self._cmd else 0.0)
+        return Event(
+            etype,
+            self.t,
+            cmd.command_id,
+            cmd.type,
+            cmd.region,
+            cmd.object_id,
+            cmd.person_id,
+            cmd.task_id,
+            reason,
+            self.t - self._cmd_start if cmd is self._cmd else 0.0,
+        )
 
     def add_task(self, task_id: int, object_id: str, person_id: str, priority: float = 1.0):
         """Register a delivery task (DELIVER succeeds only for a pending task)."""
@@ -416,8 +471,9 @@ class World:
         if dt is not None:
             n = dt / self.config.physics_dt
             if abs(n - round(n)) > 1e-6 or round(n) < 1:
-                raise ValueError(f"dt={dt} is not a whole number of physics_dt="
-                                 f"{self.config.physics_dt} steps")
+                raise ValueError(
+                    f"dt={dt} is not a whole number of physics_dt={self.config.physics_dt} steps"
+                )
             return [e for _ in range(int(round(n))) for e in self.step()]
         c = self.config
         events = []
@@ -475,8 +531,10 @@ class World:
         if len(self.held) >= self.config.carry_capacity:
             return self._finish(FAILED, f"hands full (holding {', '.join(self.held)})")
         if d > self.config.reach_m:
-            return self._finish(FAILED, f"'{cmd.object_id}' is not within reach "
-                                        f"({d:.2f} m > {self.config.reach_m} m)")
+            return self._finish(
+                FAILED,
+                f"'{cmd.object_id}' is not within reach ({d:.2f} m > {self.config.reach_m} m)",
+            )
         self.object_held[i] = True
         self.held.append(cmd.object_id)
         return self._finish(PICKED_UP)
@@ -484,16 +542,25 @@ class World:
     def _try_deliver(self, cmd: Command) -> Event:
         if cmd.object_id not in self.held:
             return self._finish(FAILED, f"not holding '{cmd.object_id}'")
-        pending = [t for t in self.tasks if not t.delivered and t.object_id == cmd.object_id
-                   and t.person_id == cmd.person_id and (cmd.task_id in (0, t.task_id))]
+        pending = [
+            t
+            for t in self.tasks
+            if not t.delivered
+            and t.object_id == cmd.object_id
+            and t.person_id == cmd.person_id
+            and (cmd.task_id in (0, t.task_id))
+        ]
         if not pending:
-            return self._finish(FAILED, f"no pending task delivers '{cmd.object_id}' to "
-                                        f"'{cmd.person_id}'")
+            return self._finish(
+                FAILED, f"no pending task delivers '{cmd.object_id}' to '{cmd.person_id}'"
+            )
         pi = [p.id for p in self.people].index(cmd.person_id)
         d = float(np.hypot(*(self.person_pos[pi] - self.robot_pose()[:2])))
         if d > self.config.reach_m:
-            return self._finish(FAILED, f"'{cmd.person_id}' is not within reach "
-                                        f"({d:.2f} m > {self.config.reach_m} m)")
+            return self._finish(
+                FAILED,
+                f"'{cmd.person_id}' is not within reach ({d:.2f} m > {self.config.reach_m} m)",
+            )
         oi = [o.id for o in self.objects].index(cmd.object_id)
         self.held.remove(cmd.object_id)
         self.object_held[oi] = False
@@ -511,9 +578,9 @@ class World:
         pose = self.robot_pose()
         path = self._path
         # Advance the nearest-point index monotonically, then look ahead along the path.
-        window = path[self._path_idx:self._path_idx + 40]
+        window = path[self._path_idx : self._path_idx + 40]
         self._path_idx += int(np.argmin(np.hypot(*(window - pose[:2]).T)))
-        seg = np.hypot(*np.diff(path[self._path_idx:], axis=0).T)
+        seg = np.hypot(*np.diff(path[self._path_idx :], axis=0).T)
         ahead = np.searchsorted(np.cumsum(seg), c.lookahead_m)
         target = path[min(self._path_idx + ahead + 1, len(path) - 1)]
         dx, dy = target - pose[:2]
@@ -532,15 +599,19 @@ class World:
             due = (n % self._period_steps) == 0
             if due.any():
                 idx = np.flatnonzero(due)
-                nxt = motion.markov_step(self.person_region[idx], self._transition[idx],
-                                         self._rng_motion)
+                nxt = motion.markov_step(
+                    self.person_region[idx], self._transition[idx], self._rng_motion
+                )
                 for i, r in zip(idx, nxt):
                     if r != self.person_region[i]:
                         self.person_region[i] = r
                         reg = self.regions[r]
                         self.person_goal[i] = motion.sample_region_gaussian(
-                            reg.mean, reg.covariance, self._body_grid.is_free, self._rng_motion)
-                        self.person_path[i] = self.planner.path(self.person_pos[i], reg.mean, key=r)
+                            reg.mean, reg.covariance, self._body_grid.is_free, self._rng_motion
+                        )
+                        self.person_path[i] = self.planner.path(
+                            self.person_pos[i], reg.mean, key=r
+                        )
         if n % self._motion_steps == 0 and len(self.people):
             self._move_people(self._motion_steps * c.physics_dt)
         # Held objects ride with the robot, delivered ones with their person.
@@ -559,9 +630,14 @@ class World:
         if dwell.any():
             idx = np.flatnonzero(dwell)
             r = self.person_region[idx]
-            new, _ = motion.mh_step(self.person_pos[idx], self._means[r], self._cov_inv[r],
-                                    c.person_step_std_m * np.sqrt(dt / 0.1), self._body_grid.is_free,
-                                    self._rng_motion)
+            new, _ = motion.mh_step(
+                self.person_pos[idx],
+                self._means[r],
+                self._cov_inv[r],
+                c.person_step_std_m * np.sqrt(dt / 0.1),
+                self._body_grid.is_free,
+                self._rng_motion,
+            )
             self.person_pos[idx] = new
         for i in np.flatnonzero(walking):
             budget = c.walk_speed_mps * dt

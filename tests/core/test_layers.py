@@ -44,7 +44,11 @@ def test_importing_everything_loads_no_rclpy():
         "print('ok')\n"
     )
     env_path = [str(ROOT / "sim"), str(ROOT / "ros_ws" / "src" / "errand")]
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         env={"PYTHONPATH": ":".join(env_path), "PATH": "/usr/bin:/bin"})
+    out = subprocess.run(
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        env={"PYTHONPATH": ":".join(env_path), "PATH": "/usr/bin:/bin"},
+    )
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip().endswith("ok")

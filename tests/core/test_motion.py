@@ -5,16 +5,19 @@ from simworld import CONFIG, make_box_world
 
 from office_sim import make_world
 
-P = np.array([[0.90, 0.07, 0.03],
-              [0.05, 0.90, 0.05],
-              [0.10, 0.10, 0.80]])
+P = np.array([[0.90, 0.07, 0.03], [0.05, 0.90, 0.05], [0.10, 0.10, 0.80]])
 
 HALL = {
     "name": "hall",
     "walls": [[0, 0, 12, 0], [12, 0, 12, 12], [12, 12, 0, 12], [0, 12, 0, 0]],
     "rooms": [{"name": "hall", "polygon": [[0, 0], [12, 0], [12, 12], [0, 12]]}],
     "regions": [
-        {"name": "a", "room": "hall", "mean": [3.0, 3.0], "covariance": [[0.16, 0.05], [0.05, 0.09]]},
+        {
+            "name": "a",
+            "room": "hall",
+            "mean": [3.0, 3.0],
+            "covariance": [[0.16, 0.05], [0.05, 0.09]],
+        },
         {"name": "b", "room": "hall", "mean": [9.0, 3.0], "covariance": [[0.1, 0], [0, 0.1]]},
         {"name": "c", "room": "hall", "mean": [6.0, 9.0], "covariance": [[0.1, 0], [0, 0.1]]},
     ],
@@ -35,7 +38,9 @@ def people(n, transitions=None, prior=None):
 def test_region_transition_frequencies_match_the_configured_matrix():
     names = ["a", "b", "c"]
     rows = {names[i]: {names[j]: float(P[i, j]) for j in range(3) if j != i} for i in range(3)}
-    data = dict(HALL, people=people(8, {"period_s": 1.0, "from": rows}, {"a": 0.4, "b": 0.3, "c": 0.3}))
+    data = dict(
+        HALL, people=people(8, {"period_s": 1.0, "from": rows}, {"a": 0.4, "b": 0.3, "c": 0.3})
+    )
     w = make_box_world(data, seed=7, physics_dt=0.1, substeps=1, motion_dt=0.1)
     period = w.config.steps(1.0)
     counts = np.zeros((3, 3))
@@ -55,8 +60,9 @@ def test_region_transition_frequencies_match_the_configured_matrix():
 
 def test_positions_converge_to_the_region_gaussian():
     data = dict(HALL, people=people(8))
-    w = make_box_world(data, seed=3, physics_dt=0.1, substeps=1, motion_dt=0.1,
-                       person_step_std_m=0.15)
+    w = make_box_world(
+        data, seed=3, physics_dt=0.1, substeps=1, motion_dt=0.1, person_step_std_m=0.15
+    )
     w.run(100.0)  # burn-in
     samples = []
     for _ in range(1200):

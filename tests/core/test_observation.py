@@ -1,16 +1,25 @@
-"""The observation model of thesis 7.3: detection statistics, and Eq. 7.1 / 7.2 against Monte Carlo."""
+"""The observation model of thesis 7.3: detection statistics, and Eq. 7.1 / 7.2 against Monte
+Carlo."""
 
 import numpy as np
 import pytest
 from simworld import make_box_world
 
-from errand.observation import (EntityInfo, FieldOfView, ObservationModel, detect, fov_mass,
-                                log_likelihood_not_observed, log_likelihood_observed,
-                                log_tail_probability)
+from errand.observation import (
+    EntityInfo,
+    FieldOfView,
+    ObservationModel,
+    detect,
+    fov_mass,
+    log_likelihood_not_observed,
+    log_likelihood_observed,
+    log_tail_probability,
+)
 from office_sim.sensors import depth_config
 
-MODEL = ObservationModel(sigma_along_m=0.15, sigma_across_m=0.06, miss_probability=0.2,
-                         false_positive_rate=0.0)
+MODEL = ObservationModel(
+    sigma_along_m=0.15, sigma_across_m=0.06, miss_probability=0.2, false_positive_rate=0.0
+)
 
 
 def sensor_world():
@@ -29,8 +38,20 @@ def entities(w):
 def run_detector(w, model, n, rng):
     ranges, labels = w.depth_scan()
     cfg = w.config.depth
-    return [detect(ranges, labels, w.camera_pose(), cfg.angle_min_rad, cfg.angle_increment_rad,
-                   cfg.range_max_m, entities(w), model, rng)[0] for _ in range(n)]
+    return [
+        detect(
+            ranges,
+            labels,
+            w.camera_pose(),
+            cfg.angle_min_rad,
+            cfg.angle_increment_rad,
+            cfg.range_max_m,
+            entities(w),
+            model,
+            rng,
+        )[0]
+        for _ in range(n)
+    ]
 
 
 def test_detection_errors_have_the_configured_covariance(rng):
@@ -49,7 +70,9 @@ def test_detection_errors_have_the_configured_covariance(rng):
     assert abs(np.corrcoef(along, across)[0, 1]) < 0.05
     assert abs(along.mean()) < 0.02 and abs(across.mean()) < 0.01
     # The reported covariance is Sigma_obs rotated to the ray.
-    np.testing.assert_allclose(dets[0].covariance, MODEL.covariance(dets[0].bearing_rad), atol=1e-12)
+    np.testing.assert_allclose(
+        dets[0].covariance, MODEL.covariance(dets[0].bearing_rad), atol=1e-12
+    )
     # Misses at the configured rate.
     assert len(dets) / len(scans) == pytest.approx(1 - MODEL.miss_probability, abs=0.02)
 
@@ -61,8 +84,17 @@ def test_false_positives_arrive_at_the_configured_rate_inside_the_view(rng):
     cfg = w.config.depth
     fps = []
     for _ in range(4000):
-        dets, fov = detect(ranges, labels, w.camera_pose(), cfg.angle_min_rad, cfg.angle_increment_rad,
-                           cfg.range_max_m, entities(w), model, rng)
+        dets, fov = detect(
+            ranges,
+            labels,
+            w.camera_pose(),
+            cfg.angle_min_rad,
+            cfg.angle_increment_rad,
+            cfg.range_max_m,
+            entities(w),
+            model,
+            rng,
+        )
         fps += [d for d in dets if d.false_positive]
     assert len(fps) / 4000 == pytest.approx(0.5, rel=0.08)
 
@@ -77,8 +109,19 @@ def camera_fov():
     return FieldOfView.from_scan([0.0, 0.0, 0.2], vis, -FOV_ANGLE / 2, FOV_ANGLE / 63, 4.0)
 
 
-POINTS = [(2.0, 0.6), (2.9, 0.6), (1.0, 0.7), (1.6, 1.0), (1.3, -0.3), (1.6, 0.1), (0.9, 0.1),
-          (5.0, 0.0), (-1.0, 0.0), (2.5, -1.2), (1.25, 0.15)]
+POINTS = [
+    (2.0, 0.6),
+    (2.9, 0.6),
+    (1.0, 0.7),
+    (1.6, 1.0),
+    (1.3, -0.3),
+    (1.6, 0.1),
+    (0.9, 0.1),
+    (5.0, 0.0),
+    (-1.0, 0.0),
+    (2.5, -1.2),
+    (1.25, 0.15),
+]
 
 
 @pytest.mark.parametrize("xy", POINTS)
@@ -104,15 +147,18 @@ def test_not_observed_likelihood_is_vectorised_and_bounded(rng):
     np.testing.assert_allclose(ll[:50], single)
 
 
-@pytest.mark.parametrize("offset", [(0.0, 0.0), (0.1, 0.02), (-0.2, 0.05), (0.05, -0.12), (0.3, 0.1)])
+@pytest.mark.parametrize(
+    "offset", [(0.0, 0.0), (0.1, 0.02), (-0.2, 0.05), (0.05, -0.12), (0.3, 0.1)]
+)
 def test_observed_likelihood_eq_7_2_agrees_with_monte_carlo(offset, rng):
     theta = 0.7
     z = np.array([2.0, 1.5])
     c, s = np.cos(theta), np.sin(theta)
     rot = np.array([[c, -s], [s, c]])
     x = z - rot @ np.array(offset)  # particle whose ray-frame error to z is `offset`
-    e = rng.multivariate_normal([0, 0], np.diag([MODEL.sigma_along_m ** 2, MODEL.sigma_across_m ** 2]),
-                                400_000)
+    e = rng.multivariate_normal(
+        [0, 0], np.diag([MODEL.sigma_along_m**2, MODEL.sigma_across_m**2]), 400_000
+    )
     mc = np.mean((np.abs(e[:, 0]) >= abs(offset[0])) & (np.abs(e[:, 1]) >= abs(offset[1])))
     tail = np.exp(log_tail_probability(x[None], z, theta, MODEL)[0])
     assert tail == pytest.approx(mc, abs=0.004)
@@ -133,5 +179,9 @@ def test_field_of_view_polygon_and_contains():
     fov = camera_fov()
     poly = fov.polygon()
     assert poly.shape == (65, 2) and np.allclose(poly[0], [0, 0])
-    assert fov.contains(np.array([[1.0, 0.2], [2.0, 0.2], [-1.0, 0.0], [3.5, 0.6]])).tolist() == \
-        [True, False, False, False]
+    assert fov.contains(np.array([[1.0, 0.2], [2.0, 0.2], [-1.0, 0.0], [3.5, 0.6]])).tolist() == [
+        True,
+        False,
+        False,
+        False,
+    ]

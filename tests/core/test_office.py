@@ -1,4 +1,5 @@
-"""Office files: the shipped ones load and are navigable; malformed ones fail with file, key, reason."""
+"""Office files: the shipped ones load and are navigable; malformed ones fail with file, key,
+reason."""
 
 import copy
 
@@ -36,7 +37,8 @@ def test_shipped_offices_load_and_every_region_is_reachable(name):
 def test_default_office_has_five_rooms_on_a_corridor():
     office = load_office(CONFIG / "offices" / "default.yaml")
     assert sorted(r.name for r in office.rooms) == sorted(
-        ["corridor", "lab", "kitchen", "office_a", "office_b", "meeting"])
+        ["corridor", "lab", "kitchen", "office_a", "office_b", "meeting"]
+    )
     assert all("corridor" in d.rooms for d in office.doors) and len(office.doors) == 5
 
 
@@ -47,41 +49,87 @@ def _mutate(fn):
 
 
 BAD = [
-    ("unknown region in a prior",
-     lambda d: d["people"][0].update(prior={"kitchen": 1.0}), "people.alice.prior.kitchen",
-     "unknown region 'kitchen'"),
-    ("covariance not positive definite",
-     lambda d: d["regions"][0].update(covariance=[[0.1, 0.2], [0.2, 0.1]]), "regions.west.covariance",
-     "not positive definite"),
-    ("covariance not symmetric",
-     lambda d: d["regions"][0].update(covariance=[[0.1, 0.05], [0.0, 0.1]]), "regions.west.covariance",
-     "not symmetric"),
-    ("covariance wrong shape",
-     lambda d: d["regions"][0].update(covariance=[0.1, 0.1]), "regions.west.covariance",
-     "expected [[xx, xy], [yx, yy]]"),
-    ("door off the walls",
-     lambda d: d.update(rooms=d["rooms"] + [{"name": "out", "polygon": [[6, 0], [9, 0], [9, 6], [6, 6]]}],
-                        doors=[{"name": "d", "rooms": ["room", "out"], "segment": [3, 2, 3, 3]}]),
-     "doors.d.segment", "off the walls"),
-    ("door where a wall stands",
-     lambda d: d.update(rooms=d["rooms"] + [{"name": "out", "polygon": [[6, 0], [9, 0], [9, 6], [6, 6]]}],
-                        doors=[{"name": "d", "rooms": ["room", "out"], "segment": [6, 2, 6, 3]}]),
-     "doors.d.segment", "a wall blocks the door"),
-    ("region outside its room",
-     lambda d: d["regions"][1].update(mean=[7.5, 3.0]), "regions.east.mean", "outside its room 'room'"),
-    ("region in an unknown room",
-     lambda d: d["regions"][1].update(room="attic"), "regions.east.room", "unknown room 'attic'"),
-    ("prior does not sum to one",
-     lambda d: d["objects"][0].update(prior={"west": 0.5}), "objects.cup.prior", "sum to 0.5"),
-    ("transition to an unknown region",
-     lambda d: d["people"][0].update(transitions={"period_s": 1, "from": {"east": {"hall": 0.1}}}),
-     "people.alice.transitions.from.east.hall", "unknown region 'hall'"),
-    ("transition row over one",
-     lambda d: d["people"][0].update(transitions={"from": {"east": {"west": 1.5}}}),
-     "people.alice.transitions.from.east.west", "probability must be in [0, 1]"),
+    (
+        "unknown region in a prior",
+        lambda d: d["people"][0].update(prior={"kitchen": 1.0}),
+        "people.alice.prior.kitchen",
+        "unknown region 'kitchen'",
+    ),
+    (
+        "covariance not positive definite",
+        lambda d: d["regions"][0].update(covariance=[[0.1, 0.2], [0.2, 0.1]]),
+        "regions.west.covariance",
+        "not positive definite",
+    ),
+    (
+        "covariance not symmetric",
+        lambda d: d["regions"][0].update(covariance=[[0.1, 0.05], [0.0, 0.1]]),
+        "regions.west.covariance",
+        "not symmetric",
+    ),
+    (
+        "covariance wrong shape",
+        lambda d: d["regions"][0].update(covariance=[0.1, 0.1]),
+        "regions.west.covariance",
+        "expected [[xx, xy], [yx, yy]]",
+    ),
+    (
+        "door off the walls",
+        lambda d: d.update(
+            rooms=d["rooms"] + [{"name": "out", "polygon": [[6, 0], [9, 0], [9, 6], [6, 6]]}],
+            doors=[{"name": "d", "rooms": ["room", "out"], "segment": [3, 2, 3, 3]}],
+        ),
+        "doors.d.segment",
+        "off the walls",
+    ),
+    (
+        "door where a wall stands",
+        lambda d: d.update(
+            rooms=d["rooms"] + [{"name": "out", "polygon": [[6, 0], [9, 0], [9, 6], [6, 6]]}],
+            doors=[{"name": "d", "rooms": ["room", "out"], "segment": [6, 2, 6, 3]}],
+        ),
+        "doors.d.segment",
+        "a wall blocks the door",
+    ),
+    (
+        "region outside its room",
+        lambda d: d["regions"][1].update(mean=[7.5, 3.0]),
+        "regions.east.mean",
+        "outside its room 'room'",
+    ),
+    (
+        "region in an unknown room",
+        lambda d: d["regions"][1].update(room="attic"),
+        "regions.east.room",
+        "unknown room 'attic'",
+    ),
+    (
+        "prior does not sum to one",
+        lambda d: d["objects"][0].update(prior={"west": 0.5}),
+        "objects.cup.prior",
+        "sum to 0.5",
+    ),
+    (
+        "transition to an unknown region",
+        lambda d: d["people"][0].update(
+            transitions={"period_s": 1, "from": {"east": {"hall": 0.1}}}
+        ),
+        "people.alice.transitions.from.east.hall",
+        "unknown region 'hall'",
+    ),
+    (
+        "transition row over one",
+        lambda d: d["people"][0].update(transitions={"from": {"east": {"west": 1.5}}}),
+        "people.alice.transitions.from.east.west",
+        "probability must be in [0, 1]",
+    ),
     ("missing walls", lambda d: d.pop("walls"), "walls", "missing"),
-    ("duplicate region", lambda d: d["regions"].append(copy.deepcopy(d["regions"][0])),
-     "regions.west", "duplicate region name"),
+    (
+        "duplicate region",
+        lambda d: d["regions"].append(copy.deepcopy(d["regions"][0])),
+        "regions.west",
+        "duplicate region name",
+    ),
 ]
 
 

@@ -7,7 +7,9 @@ from office_sim import OfficeError, generate_scenario, load_office, make_world
 from office_sim.scenario import load_scenario, parse_scenario, scenario_to_dict
 
 
-@pytest.mark.parametrize("path", sorted((CONFIG / "scenarios").glob("*.yaml")), ids=lambda p: p.name)
+@pytest.mark.parametrize(
+    "path", sorted((CONFIG / "scenarios").glob("*.yaml")), ids=lambda p: p.name
+)
 def test_shipped_scenarios_build_worlds(path):
     s = load_scenario(path)
     w = make_world("default", s, config_dir=CONFIG)
@@ -32,16 +34,33 @@ def test_generator_is_seeded_and_valid():
     assert w1.ground_truth() == w2.ground_truth()
 
 
-@pytest.mark.parametrize("data,key,reason", [
-    ({"tasks": [{"object": "unicorn", "person": "alice"}]}, "tasks[0].object", "unknown object 'unicorn'"),
-    ({"tasks": [{"object": "mug", "person": "zed"}]}, "tasks[0].person", "unknown person 'zed'"),
-    ({"tasks": [{"object": "mug", "person": "alice", "priority": 0}]}, "tasks[0].priority", "must be > 0"),
-    ({"people": ["alice", "ghost"]}, "people", "unknown person 'ghost'"),
-    ({"initial_regions": {"alice": "roof"}}, "initial_regions.alice", "unknown region 'roof'"),
-    ({"seed": -3}, "seed", "integer >= 0"),
-    ({"speed": 3}, "speed", "unknown key"),
-])
+@pytest.mark.parametrize(
+    "data,key,reason",
+    [
+        (
+            {"tasks": [{"object": "unicorn", "person": "alice"}]},
+            "tasks[0].object",
+            "unknown object 'unicorn'",
+        ),
+        (
+            {"tasks": [{"object": "mug", "person": "zed"}]},
+            "tasks[0].person",
+            "unknown person 'zed'",
+        ),
+        (
+            {"tasks": [{"object": "mug", "person": "alice", "priority": 0}]},
+            "tasks[0].priority",
+            "must be > 0",
+        ),
+        ({"people": ["alice", "ghost"]}, "people", "unknown person 'ghost'"),
+        ({"initial_regions": {"alice": "roof"}}, "initial_regions.alice", "unknown region 'roof'"),
+        ({"seed": -3}, "seed", "integer >= 0"),
+        ({"speed": 3}, "speed", "unknown key"),
+    ],
+)
 def test_bad_scenarios_name_key_and_reason(data, key, reason):
     with pytest.raises(OfficeError) as err:
-        make_world("default", parse_scenario(dict(office="default", **data), "s.yaml"), config_dir=CONFIG)
+        make_world(
+            "default", parse_scenario(dict(office="default", **data), "s.yaml"), config_dir=CONFIG
+        )
     assert err.value.key == key and reason in str(err.value) and "s.yaml" in str(err.value)

@@ -35,14 +35,15 @@ def test_raycast_hits_a_circle_at_the_analytic_distance():
     d = np.array([np.cos(ang + offsets), np.sin(ang + offsets)]).T
     oc = centre - origin
     b = d @ oc
-    expected = b - np.sqrt(b * b - (oc @ oc - radius ** 2))
+    expected = b - np.sqrt(b * b - (oc @ oc - radius**2))
     np.testing.assert_allclose(ranges, expected, atol=1e-9)
     assert np.all(hit == 0)
 
 
 def test_beyond_range_max_is_inf():
-    ranges, _ = cast(np.array([0.5, 3.0]), np.array([0.0, np.pi]), BOX_WALLS, np.zeros((0, 2)),
-                     np.zeros(0), 2.0)
+    ranges, _ = cast(
+        np.array([0.5, 3.0]), np.array([0.0, np.pi]), BOX_WALLS, np.zeros((0, 2)), np.zeros(0), 2.0
+    )
     assert np.isinf(ranges[0]) and ranges[1] == pytest.approx(0.5)
 
 
@@ -55,14 +56,22 @@ def test_laser_beams_are_counter_clockwise_from_minus_pi():
     assert a[-1] == pytest.approx(cfg.angle_max_rad) and cfg.angle_max_rad < np.pi
     # A robot facing +x near the south wall: the short return is at -pi/2 (its right, REP-103),
     # the beam a quarter turn counter-clockwise from the front points north (+y).
-    ranges, _ = scan(cfg, np.array([3.0, 0.5, 0.0]), BOX_WALLS, np.zeros((0, 2)), np.zeros(0),
-                     np.zeros(0), None)
+    ranges, _ = scan(
+        cfg, np.array([3.0, 0.5, 0.0]), BOX_WALLS, np.zeros((0, 2)), np.zeros(0), np.zeros(0), None
+    )
     assert ranges[int(np.argmin(ranges))] == pytest.approx(0.5)
     assert a[int(np.argmin(ranges))] == pytest.approx(-np.pi / 2)
     assert ranges[270] == pytest.approx(5.5)  # +pi/2: north wall
     # Turned to face north, the south wall is behind: beam 0 (-pi) sees it.
-    ranges, _ = scan(cfg, np.array([3.0, 0.5, np.pi / 2]), BOX_WALLS, np.zeros((0, 2)), np.zeros(0),
-                     np.zeros(0), None)
+    ranges, _ = scan(
+        cfg,
+        np.array([3.0, 0.5, np.pi / 2]),
+        BOX_WALLS,
+        np.zeros((0, 2)),
+        np.zeros(0),
+        np.zeros(0),
+        None,
+    )
     assert ranges[0] == pytest.approx(0.5)
 
 
@@ -80,8 +89,20 @@ def test_depth_scan_labels_the_entity_it_sees_and_zero_for_walls():
 
 def test_range_noise_has_the_configured_std(rng):
     cfg = laser_config(360, 20.0, 0.05)
-    ranges = np.stack([scan(cfg, np.array([3.0, 3.0, 0.0]), BOX_WALLS, np.zeros((0, 2)), np.zeros(0),
-                            np.zeros(0), rng)[0] for _ in range(200)])
+    ranges = np.stack(
+        [
+            scan(
+                cfg,
+                np.array([3.0, 3.0, 0.0]),
+                BOX_WALLS,
+                np.zeros((0, 2)),
+                np.zeros(0),
+                np.zeros(0),
+                rng,
+            )[0]
+            for _ in range(200)
+        ]
+    )
     truth = box_distance(3.0, 3.0, cfg.angles())
     err = ranges - truth
     assert abs(err.mean()) < 0.003

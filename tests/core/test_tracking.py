@@ -8,16 +8,29 @@ from simworld import CONFIG
 from errand.episode import run_tracking, tracking_models
 from errand.episode.tracking import log_loss
 from errand.observation import FieldOfView, ObservationModel
-from errand.tracking import (BootstrapFilter, EntityPrior, Evidence, FilterConfig, RegionFilter,
-                             RegionSet, Tracker, TrackerObservation, make_filter, systematic_rows)
+from errand.tracking import (
+    BootstrapFilter,
+    EntityPrior,
+    Evidence,
+    FilterConfig,
+    RegionFilter,
+    RegionSet,
+    Tracker,
+    TrackerObservation,
+    make_filter,
+    systematic_rows,
+)
 from office_sim import make_world
 from office_sim.world import MOVE_TO, Command
 
 KINDS = ["region", "bootstrap"]
 #: How much livelier than the default office people are in the smoothing runs (P^POWER).
 POWER = 2
-REGIONS = RegionSet(("a", "b", "c"), np.array([[1.0, 1.0], [5.0, 1.0], [3.0, 5.0]]),
-                    np.array([np.diag([0.1, 0.1]), np.diag([0.2, 0.05]), np.diag([0.05, 0.2])]))
+REGIONS = RegionSet(
+    ("a", "b", "c"),
+    np.array([[1.0, 1.0], [5.0, 1.0], [3.0, 5.0]]),
+    np.array([np.diag([0.1, 0.1]), np.diag([0.2, 0.05]), np.diag([0.05, 0.2])]),
+)
 P = np.array([[0.90, 0.07, 0.03], [0.05, 0.90, 0.05], [0.10, 0.10, 0.80]])
 MODEL = ObservationModel(0.15, 0.08, 0.1, 0.0)
 
@@ -32,7 +45,9 @@ def blind_fov():
 
 
 def looking_at(xy, heading, reach=4.0):
-    return FieldOfView(float(xy[0]), float(xy[1]), heading, -np.pi / 6, np.pi / 3 / 63, np.full(64, reach))
+    return FieldOfView(
+        float(xy[0]), float(xy[1]), heading, -np.pi / 6, np.pi / 3 / 63, np.full(64, reach)
+    )
 
 
 def test_systematic_resampling_draws_each_index_floor_or_ceil_of_n_w(rng):
@@ -44,8 +59,12 @@ def test_systematic_resampling_draws_each_index_floor_or_ceil_of_n_w(rng):
 
 
 def test_per_region_resampling_leaves_every_region_total_weight_unchanged(rng):
-    f = RegionFilter(REGIONS, [entity(), entity((0.2, 0.5, 0.3))],
-                     FilterConfig(600, resample_threshold=1.0), rng)
+    f = RegionFilter(
+        REGIONS,
+        [entity(), entity((0.2, 0.5, 0.3))],
+        FilterConfig(600, resample_threshold=1.0),
+        rng,
+    )
     f.logw = np.log(rng.dirichlet(np.ones(f.logw[0].size), size=2).reshape(f.logw.shape))
     before = f.region_probabilities().copy()
     f._resample()
@@ -95,8 +114,9 @@ def test_without_observations_region_marginals_follow_the_transition_model(kind,
 @pytest.mark.parametrize("kind", KINDS)
 def test_without_observations_positions_relax_to_the_region_gaussians(kind, rng):
     ident = np.eye(3)
-    f = make_filter(kind, REGIONS, [entity((1.0, 0.0, 0.0), ident)],
-                    FilterConfig(3000, relaxation_s=2.0), rng)
+    f = make_filter(
+        kind, REGIONS, [entity((1.0, 0.0, 0.0), ident)], FilterConfig(3000, relaxation_s=2.0), rng
+    )
     xy, reg, w = f.particles()
     a = reg[0] == 0
     xy[0, a] += np.array([0.6, -0.4])  # displaced from the region
@@ -116,8 +136,11 @@ def test_without_observations_positions_relax_to_the_region_gaussians(kind, rng)
 def test_a_detection_concentrates_mass_on_the_right_region(kind, rng):
     tr = Tracker(REGIONS, [entity(transition=np.eye(3))], kind, FilterConfig(900), rng)
     z = REGIONS.means[1] + [0.05, -0.02]
-    res = tr.process(TrackerObservation(0.0, looking_at([5.0, 4.0], -np.pi / 2), MODEL,
-                                        (("p", z[0], z[1], -np.pi / 2),)))
+    res = tr.process(
+        TrackerObservation(
+            0.0, looking_at([5.0, 4.0], -np.pi / 2), MODEL, (("p", z[0], z[1], -np.pi / 2),)
+        )
+    )
     assert res.probabilities[0, 1] > 0.97
     assert tr.last_seen[0] == 0.0
 
@@ -159,18 +182,28 @@ def sim_records(seed, duration_s, kinds=KINDS, particles=300, lags=(2, 4)):
         if i < len(w.people):
             priors[i] = EntityPrior(p.id, p.prior, w._transition[i], p.period_s)
     rng = np.random.default_rng(seed)
-    trackers = {k: Tracker(regions, priors, k, FilterConfig(particles, lag=max(lags)),
-                           np.random.default_rng(seed + 100)) for k in kinds}
+    trackers = {
+        k: Tracker(
+            regions,
+            priors,
+            k,
+            FilterConfig(particles, lag=max(lags)),
+            np.random.default_rng(seed + 100),
+        )
+        for k in kinds
+    }
     names = w.region_names
     state = {"i": 0}
 
     def patrol(world):
         state["i"] += 1
-        world.command(Command(MOVE_TO, state["i"], region=names[rng.integers(len(names))],
-                              duration_s=40.0))
+        world.command(
+            Command(MOVE_TO, state["i"], region=names[rng.integers(len(names))], duration_s=40.0)
+        )
 
-    return run_tracking(w, trackers, infos, ObservationModel(), rng, duration_s, on_idle=patrol,
-                        lags=lags)
+    return run_tracking(
+        w, trackers, infos, ObservationModel(), rng, duration_s, on_idle=patrol, lags=lags
+    )
 
 
 @pytest.mark.parametrize("kind", KINDS)
@@ -192,8 +225,9 @@ def test_an_unknown_entity_is_ignored_with_one_warning(rng):
     r1 = tr.process(TrackerObservation(0.0, blind_fov(), MODEL, (("ghost", 1.0, 1.0, 0.0),)))
     r2 = tr.process(TrackerObservation(0.5, blind_fov(), MODEL, (("ghost", 1.0, 1.0, 0.0),)))
     assert r1.warnings == ["ignoring detections of unknown entity 'ghost'"] and r2.warnings == []
-    np.testing.assert_allclose(r2.probabilities[0], np.array([1 / 3] * 3) @ entity().transition_for(0.5),
-                               atol=1e-12)
+    np.testing.assert_allclose(
+        r2.probabilities[0], np.array([1 / 3] * 3) @ entity().transition_for(0.5), atol=1e-12
+    )
 
 
 def test_an_observation_older_than_the_last_is_dropped_and_counted(rng):
@@ -204,12 +238,15 @@ def test_an_observation_older_than_the_last_is_dropped_and_counted(rng):
     assert tr.stale_dropped == 2 and tr.last_t == 2.0
 
 
-@pytest.mark.parametrize("bad,reason", [
-    (dict(t=np.nan), "time is not finite"),
-    (dict(detections=(("p", np.inf, 1.0, 0.0),)), "detection of 'p' is not finite"),
-    (dict(fov=FieldOfView(0.0, np.nan, 0.0, -0.5, 0.01, np.ones(64))), "sensor pose"),
-    (dict(fov=FieldOfView(0.0, 0.0, 0.0, -0.5, 0.01, np.full(64, np.nan))), "visible ranges"),
-])
+@pytest.mark.parametrize(
+    "bad,reason",
+    [
+        (dict(t=np.nan), "time is not finite"),
+        (dict(detections=(("p", np.inf, 1.0, 0.0),)), "detection of 'p' is not finite"),
+        (dict(fov=FieldOfView(0.0, np.nan, 0.0, -0.5, 0.01, np.ones(64))), "sensor pose"),
+        (dict(fov=FieldOfView(0.0, 0.0, 0.0, -0.5, 0.01, np.full(64, np.nan))), "visible ranges"),
+    ],
+)
 def test_nan_or_infinite_values_are_rejected(rng, bad, reason):
     tr = Tracker(REGIONS, [entity()], "region", FilterConfig(300), rng)
     before = tr.filter.region_probabilities().copy()
@@ -223,7 +260,9 @@ def test_nan_or_infinite_values_are_rejected(rng, bad, reason):
 
 @pytest.mark.parametrize("kind", KINDS)
 def test_when_every_weight_underflows_the_filter_reseeds_from_the_prior(kind, rng):
-    model = ObservationModel(0.05, 0.05, 0.0, 0.0)  # no false positives: nothing explains a far detection
+    model = ObservationModel(
+        0.05, 0.05, 0.0, 0.0
+    )  # no false positives: nothing explains a far detection
     prior = (0.6, 0.4, 0.0)
     tr = Tracker(REGIONS, [entity(prior, np.eye(3))], kind, FilterConfig(300), rng)
     res = tr.process(TrackerObservation(0.0, blind_fov(), model, (("p", 40.0, -30.0, 0.0),)))
@@ -239,13 +278,19 @@ def test_filter_types_and_config_are_validated(rng):
         FilterConfig(5)
     with pytest.raises(ValueError, match="transition_matrix rows must be distributions"):
         EntityPrior("x", np.array([1.0, 0, 0]), np.ones((3, 3)), 1.0)
-    assert isinstance(make_filter("bootstrap", REGIONS, [entity()], FilterConfig(), rng), BootstrapFilter)
+    assert isinstance(
+        make_filter("bootstrap", REGIONS, [entity()], FilterConfig(), rng), BootstrapFilter
+    )
 
 
 def test_region_filter_spends_its_particles_on_reachable_regions_only(rng):
     ident = np.eye(3)
-    f = RegionFilter(REGIONS, [entity((0.5, 0.5, 0.0), ident), entity((0.0, 0.0, 1.0), P)],
-                     FilterConfig(301), rng)
+    f = RegionFilter(
+        REGIONS,
+        [entity((0.5, 0.5, 0.0), ident), entity((0.0, 0.0, 1.0), P)],
+        FilterConfig(301),
+        rng,
+    )
     assert f.particles()[0].shape == (2, 301, 2)
     assert sorted(set(f.region[0])) == [0, 1]  # c is unreachable for the first entity
     assert sorted(set(f.region[1])) == [0, 1, 2]

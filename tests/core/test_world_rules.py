@@ -4,8 +4,19 @@ import pytest
 from simworld import make_box_world
 
 from office_sim.scenario import TaskSpec
-from office_sim.world import (DELIVER, DELIVERED, DONE, FAILED, MOVE_TO, PICK_UP, PICKED_UP, STARTED,
-                              STOP, TIMED_OUT, Command)
+from office_sim.world import (
+    DELIVER,
+    DELIVERED,
+    DONE,
+    FAILED,
+    MOVE_TO,
+    PICK_UP,
+    PICKED_UP,
+    STARTED,
+    STOP,
+    TIMED_OUT,
+    Command,
+)
 
 TASK = TaskSpec("cup", "alice", 5.0)
 
@@ -43,13 +54,16 @@ def test_move_to_that_runs_out_of_time_reports_timed_out():
     assert ev.type == TIMED_OUT and ev.elapsed_s == pytest.approx(0.5, abs=0.011)
 
 
-@pytest.mark.parametrize("cmd,reason", [
-    (Command(MOVE_TO, 3, region="kitchen", duration_s=5), "unknown region 'kitchen'"),
-    (Command(MOVE_TO, 3, region="west", duration_s=0), "duration_s > 0"),
-    (Command(PICK_UP, 3, object_id="teapot"), "unknown object 'teapot'"),
-    (Command(DELIVER, 3, object_id="cup", person_id="zoe"), "unknown person 'zoe'"),
-    (Command(9, 3), "unknown command type 9"),
-])
+@pytest.mark.parametrize(
+    "cmd,reason",
+    [
+        (Command(MOVE_TO, 3, region="kitchen", duration_s=5), "unknown region 'kitchen'"),
+        (Command(MOVE_TO, 3, region="west", duration_s=0), "duration_s > 0"),
+        (Command(PICK_UP, 3, object_id="teapot"), "unknown object 'teapot'"),
+        (Command(DELIVER, 3, object_id="cup", person_id="zoe"), "unknown person 'zoe'"),
+        (Command(9, 3), "unknown command type 9"),
+    ],
+)
 def test_unknown_names_fail_at_once_and_the_sim_keeps_running(cmd, reason):
     w = world_with()
     evs = w.command(cmd)
@@ -70,11 +84,20 @@ def test_pick_up_within_reach_succeeds_after_the_manipulation_time():
     assert truth["cup"].held
 
 
-@pytest.mark.parametrize("setup,reason", [
-    (lambda w: w.set_robot_pose([4.0, 3.0, 0.0]), "not within reach"),
-    (lambda w: (w.set_robot_pose([2.0, 3.5, 0.0]), w.object_held.__setitem__(1, True),
-                w.held.append("pen")), "hands full"),
-])
+@pytest.mark.parametrize(
+    "setup,reason",
+    [
+        (lambda w: w.set_robot_pose([4.0, 3.0, 0.0]), "not within reach"),
+        (
+            lambda w: (
+                w.set_robot_pose([2.0, 3.5, 0.0]),
+                w.object_held.__setitem__(1, True),
+                w.held.append("pen"),
+            ),
+            "hands full",
+        ),
+    ],
+)
 def test_pick_up_fails_out_of_reach_or_with_full_hands(setup, reason):
     w = world_with()
     setup(w)
@@ -116,12 +139,15 @@ def test_deliver_held_object_of_a_task_to_its_person_within_reach():
     assert ev.type == FAILED and "already delivered" in ev.reason
 
 
-@pytest.mark.parametrize("pick,tasks,robot_x,reason", [
-    (False, (TASK,), 3.8, "not holding 'cup'"),
-    (True, (TaskSpec("cup", "alice", 1.0),), 2.0, "'alice' is not within reach"),
-    (True, (), 3.8, "no pending task delivers 'cup' to 'alice'"),
-    (True, (TaskSpec("pen", "alice", 1.0),), 3.8, "no pending task delivers 'cup' to 'alice'"),
-])
+@pytest.mark.parametrize(
+    "pick,tasks,robot_x,reason",
+    [
+        (False, (TASK,), 3.8, "not holding 'cup'"),
+        (True, (TaskSpec("cup", "alice", 1.0),), 2.0, "'alice' is not within reach"),
+        (True, (), 3.8, "no pending task delivers 'cup' to 'alice'"),
+        (True, (TaskSpec("pen", "alice", 1.0),), 3.8, "no pending task delivers 'cup' to 'alice'"),
+    ],
+)
 def test_deliver_fails_without_object_task_or_person_in_reach(pick, tasks, robot_x, reason):
     w = world_with(tasks=tasks)
     if pick:

@@ -16,9 +16,14 @@ class RunSh:
     def __init__(self, args, env, log):
         self.log = log
         self._f = open(log, "w")
-        self.proc = subprocess.Popen([str(ROOT / "run.sh"), *args], cwd=ROOT, env=env,
-                                     stdout=self._f, stderr=subprocess.STDOUT,
-                                     start_new_session=True)
+        self.proc = subprocess.Popen(
+            [str(ROOT / "run.sh"), *args],
+            cwd=ROOT,
+            env=env,
+            stdout=self._f,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+        )
 
     def output(self) -> str:
         return Path(self.log).read_text()

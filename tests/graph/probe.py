@@ -1,6 +1,6 @@
-"""A plain rclpy client, run as its own process from outside the repository: it discovers the graph's
-topics, counts each one's messages by sim-time stamp over a window, sends one MOVE_TO, and writes
-what it saw as JSON.
+"""A plain rclpy client, run as its own process from outside the repository: it discovers the
+graph's topics, counts each one's messages by sim-time stamp over a window, sends one MOVE_TO, and
+writes what it saw as JSON.
 
     python probe.py --t0 5 --t1 55 --out seen.json [--timeout 300]
 """
@@ -11,8 +11,14 @@ import time
 
 import rclpy
 import rclpy.qos as qos
-from errand_interfaces.msg import (BeliefArray, EntityObservations, EntityStates, OfficeMap,
-                                   RobotCommand, RobotEvent)
+from errand_interfaces.msg import (
+    BeliefArray,
+    EntityObservations,
+    EntityStates,
+    OfficeMap,
+    RobotCommand,
+    RobotEvent,
+)
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -20,8 +26,11 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
 
-LATCHED = qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.RELIABLE,
-                         durability=qos.DurabilityPolicy.TRANSIENT_LOCAL)
+LATCHED = qos.QoSProfile(
+    depth=1,
+    reliability=qos.ReliabilityPolicy.RELIABLE,
+    durability=qos.DurabilityPolicy.TRANSIENT_LOCAL,
+)
 BEST_EFFORT = qos.QoSProfile(depth=100, reliability=qos.ReliabilityPolicy.BEST_EFFORT)
 RELIABLE = qos.QoSProfile(depth=100, reliability=qos.ReliabilityPolicy.RELIABLE)
 
@@ -70,12 +79,19 @@ class Probe(Node):
         if name == "/clock":
             self.clock = max(self.clock, t)
             if not self.sent and t >= self.t0:
-                self.cmd.publish(RobotCommand(command_id=4242, type=RobotCommand.MOVE_TO,
-                                              region="corridor_west", duration_s=5.0))
+                self.cmd.publish(
+                    RobotCommand(
+                        command_id=4242,
+                        type=RobotCommand.MOVE_TO,
+                        region="corridor_west",
+                        duration_s=5.0,
+                    )
+                )
                 self.sent = True
         if name == "/robot/events":
-            self.events.append({"command_id": msg.command_id, "type": msg.type,
-                                "reason": msg.reason, "t": t})
+            self.events.append(
+                {"command_id": msg.command_id, "type": msg.type, "reason": msg.reason, "t": t}
+            )
 
 
 def main():
@@ -94,14 +110,24 @@ def main():
         if node.clock > a.t0 and not types:
             types = {n: t for n, t in node.get_topic_names_and_types()}
     types = {n: t for n, t in node.get_topic_names_and_types()} if not types else types
-    out = {"clock_max": node.clock, "t0": a.t0, "t1": a.t1, "topics": {}, "events": node.events,
-           "graph_types": types}
+    out = {
+        "clock_max": node.clock,
+        "t0": a.t0,
+        "t1": a.t1,
+        "topics": {},
+        "events": node.events,
+        "graph_types": types,
+    }
     for name, stamps in node.stamps.items():
         in_win = [s for s in stamps if a.t0 <= s < a.t1]
         out["topics"][name] = {
-            "types": types.get(name, []), "received": len(stamps), "in_window": len(in_win),
-            "rate_hz": len(in_win) / (a.t1 - a.t0), "stamp_min": min(stamps, default=None),
-            "stamp_max": max(stamps, default=None)}
+            "types": types.get(name, []),
+            "received": len(stamps),
+            "in_window": len(in_win),
+            "rate_hz": len(in_win) / (a.t1 - a.t0),
+            "stamp_min": min(stamps, default=None),
+            "stamp_max": max(stamps, default=None),
+        }
     with open(a.out, "w") as f:
         json.dump(out, f, indent=1)
     node.destroy_node()

@@ -42,11 +42,16 @@ def test_a_five_minute_recording_at_rtf_10_holds_every_message_sent(run_sh, tmp_
         assert got == n, f"{topic}: {got} recorded, {n} published"
     # rosbags opens it; rerun checks it; rclpy decodes every message.
     with AnyReader([bag]) as reader:
-        assert {c.topic: c.msgcount for c in reader.connections if c.msgcount} == \
-            {t: n for t, n in sent.items() if n}
+        assert {c.topic: c.msgcount for c in reader.connections if c.msgcount} == {
+            t: n for t, n in sent.items() if n
+        }
     mcap = bag / "rec_0.mcap"
-    check = subprocess.run([str(ROOT / ".venv" / "bin" / "rerun"), "mcap", "check", str(mcap)],
-                           capture_output=True, text=True, timeout=300)
+    check = subprocess.run(
+        [str(ROOT / ".venv" / "bin" / "rerun"), "mcap", "check", str(mcap)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert check.returncode == 0, check.stdout[-2000:]
     classes = {}
     decoded = 0
@@ -65,6 +70,7 @@ def replay_tracker_and_compare(bag):
     from errand_interfaces.msg import BeliefArray, EntityObservations, OfficeMap
 
     from errand_ros.tracker_node import TrackerNode
+
     params = yaml.safe_load((ROOT / "config" / "params" / "tracker.yaml").read_text())
     overrides = [Parameter(k, value=v) for k, v in params["tracker"]["ros__parameters"].items()]
     recorded = {}
@@ -114,10 +120,14 @@ def test_a_recording_killed_with_sigkill_is_recovered(run_sh, tmp_path):
     assert run.proc.wait(timeout=30) != 0
     assert "node 'recorder' died" in run.output()
 
-    info = subprocess.run([str(ROOT / "errand"), "bag", "info", str(bag)], capture_output=True, text=True)
+    info = subprocess.run(
+        [str(ROOT / "errand"), "bag", "info", str(bag)], capture_output=True, text=True
+    )
     assert info.returncode == 1 and "Traceback" not in info.stdout + info.stderr
     assert "no metadata.yaml" in info.stdout
-    rec = subprocess.run([str(ROOT / "errand"), "bag", "recover", str(bag)], capture_output=True, text=True)
+    rec = subprocess.run(
+        [str(ROOT / "errand"), "bag", "recover", str(bag)], capture_output=True, text=True
+    )
     assert rec.returncode == 0, rec.stderr
     fixed = tmp_path / "crash_recovered"
     got = bag_info(fixed)
@@ -127,7 +137,11 @@ def test_a_recording_killed_with_sigkill_is_recovered(run_sh, tmp_path):
     # Every scan up to the cut is there, without a gap; only the open chunk (about a sim second
     # at this message rate) is lost.
     from sensor_msgs.msg import LaserScan
-    stamps = [deserialize_message(d, LaserScan).header.stamp for _, _, d, _, _ in iter_messages(fixed, {"/scan"})]
+
+    stamps = [
+        deserialize_message(d, LaserScan).header.stamp
+        for _, _, d, _, _ in iter_messages(fixed, {"/scan"})
+    ]
     tenths = [round((s.sec + s.nanosec * 1e-9) * 10) for s in stamps]
     assert tenths == list(range(tenths[0], tenths[0] + len(tenths)))
     assert tenths[-1] / 10 >= 17.0
@@ -135,7 +149,9 @@ def test_a_recording_killed_with_sigkill_is_recovered(run_sh, tmp_path):
 
 def test_replay_runs_the_tracker_live_on_recorded_sensing(run_sh, tmp_path):
     bag = tmp_path / "short"
-    rec = run_sh("--rtf", "10", "--duration", "40", "--record", str(bag), "--run-dir", str(tmp_path / "l1"))
+    rec = run_sh(
+        "--rtf", "10", "--duration", "40", "--record", str(bag), "--run-dir", str(tmp_path / "l1")
+    )
     assert rec.proc.wait(timeout=120) == 0, rec.output()
     n_obs = bag_info(bag).topics["/observations"].count
     play = run_sh("--replay", str(bag), "--rtf", "5", "--run-dir", str(tmp_path / "l2"))
@@ -147,17 +163,34 @@ def test_replay_runs_the_tracker_live_on_recorded_sensing(run_sh, tmp_path):
 
     # The same bag, converted offline to Rerun, and a live run saved by the bridge: both verify.
     rrd = tmp_path / "offline.rrd"
-    conv = subprocess.run([str(ROOT / "errand"), "rerun", str(bag), "-o", str(rrd)], capture_output=True,
-                          text=True, timeout=300)
+    conv = subprocess.run(
+        [str(ROOT / "errand"), "rerun", str(bag), "-o", str(rrd)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert conv.returncode == 0, conv.stderr
     assert "/beliefs" in conv.stdout and "/scan" in conv.stdout
     live = tmp_path / "live.rrd"
-    run = run_sh("--rtf", "5", "--duration", "20", "--rerun-save", str(live), "--run-dir", str(tmp_path / "l3"))
+    run = run_sh(
+        "--rtf",
+        "5",
+        "--duration",
+        "20",
+        "--rerun-save",
+        str(live),
+        "--run-dir",
+        str(tmp_path / "l3"),
+    )
     assert run.proc.wait(timeout=120) == 0, run.output()
     assert "'/beliefs'" in (tmp_path / "l3" / "rerun.log").read_text()
     for f in (rrd, live):
-        v = subprocess.run([str(ROOT / ".venv" / "bin" / "rerun"), "rrd", "verify", str(f)],
-                           capture_output=True, text=True, timeout=300)
+        v = subprocess.run(
+            [str(ROOT / ".venv" / "bin" / "rerun"), "rrd", "verify", str(f)],
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
         assert v.returncode == 0, v.stdout + v.stderr
 
 
@@ -166,23 +199,52 @@ def test_play_honours_rate_start_offset_topic_selection_and_loop(run_sh, domain_
     from sensor_msgs.msg import LaserScan
 
     bag = tmp_path / "p"
-    rec = run_sh("--rtf", "10", "--duration", "20", "--record", str(bag), "--run-dir", str(tmp_path / "l"))
+    rec = run_sh(
+        "--rtf", "10", "--duration", "20", "--record", str(bag), "--run-dir", str(tmp_path / "l")
+    )
     assert rec.proc.wait(timeout=120) == 0, rec.output()
     ctx = rclpy.Context()
     rclpy.init(context=ctx, domain_id=int(domain_env["ROS_DOMAIN_ID"]))
     node = rclpy.create_node("play_probe", context=ctx)
     got = {"/scan": [], "/clock": [], "/odom": 0}
     be = rclpy.qos.QoSProfile(depth=1000, reliability=rclpy.qos.ReliabilityPolicy.BEST_EFFORT)
-    node.create_subscription(LaserScan, "/scan", lambda m: got["/scan"].append(
-        (time.monotonic(), m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)), be)
+    node.create_subscription(
+        LaserScan,
+        "/scan",
+        lambda m: got["/scan"].append(
+            (time.monotonic(), m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)
+        ),
+        be,
+    )
     node.create_subscription(Clock, "/clock", lambda m: got["/clock"].append(m.clock.sec), be)
     from nav_msgs.msg import Odometry
-    node.create_subscription(Odometry, "/odom", lambda m: got.__setitem__("/odom", got["/odom"] + 1), be)
-    play = subprocess.Popen([str(ROOT / "errand"), "bag", "play", str(bag), "--rate", "2", "--start", "10",
-                             "--topics", "/scan", "/clock", "--loop"], env=domain_env,
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+    node.create_subscription(
+        Odometry, "/odom", lambda m: got.__setitem__("/odom", got["/odom"] + 1), be
+    )
+    play = subprocess.Popen(
+        [
+            str(ROOT / "errand"),
+            "bag",
+            "play",
+            str(bag),
+            "--rate",
+            "2",
+            "--start",
+            "10",
+            "--topics",
+            "/scan",
+            "/clock",
+            "--loop",
+        ],
+        env=domain_env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
     deadline = time.monotonic() + 25
     from rclpy.executors import SingleThreadedExecutor
+
     ex = SingleThreadedExecutor(context=ctx)
     ex.add_node(node)
     while time.monotonic() < deadline:

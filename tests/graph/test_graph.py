@@ -32,15 +32,31 @@ EXPECTED = {  # topic: (type, rate in sim-time Hz; None = once / on event)
 
 
 def test_run_sh_duration_60_serves_every_topic_at_its_rate_to_an_outside_client(
-        run_sh, domain_env, tmp_path):
+    run_sh, domain_env, tmp_path
+):
     probe = tmp_path / "outside" / "probe.py"
     probe.parent.mkdir()
     shutil.copy(Path(__file__).with_name("probe.py"), probe)
     run = run_sh("--duration", "60", "--run-dir", str(tmp_path / "logs"))
-    client = subprocess.Popen([sys.executable, str(probe), "--t0", "5", "--t1", "55",
-                               "--out", str(tmp_path / "seen.json"), "--timeout", "150"],
-                              cwd=probe.parent, env=domain_env, stdout=subprocess.PIPE,
-                              stderr=subprocess.STDOUT, text=True)
+    client = subprocess.Popen(
+        [
+            sys.executable,
+            str(probe),
+            "--t0",
+            "5",
+            "--t1",
+            "55",
+            "--out",
+            str(tmp_path / "seen.json"),
+            "--timeout",
+            "150",
+        ],
+        cwd=probe.parent,
+        env=domain_env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
     assert run.proc.wait(timeout=150) == 0, run.output()
     out, _ = client.communicate(timeout=60)
     assert client.returncode == 0, out
@@ -106,8 +122,13 @@ def test_a_malformed_scenario_stops_the_run_with_the_reason(run_sh, tmp_path):
 
 def test_out_of_range_parameter_exits_2_naming_it(domain_env):
     exe = ROOT / "ros_ws" / "install" / "errand_ros" / "lib" / "errand_ros" / "sim_node"
-    out = subprocess.run([str(exe), "--ros-args", "-p", "physics_dt:=0.5"], env=domain_env,
-                         capture_output=True, text=True, timeout=60)
+    out = subprocess.run(
+        [str(exe), "--ros-args", "-p", "physics_dt:=0.5"],
+        env=domain_env,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert out.returncode == 2
     assert "parameter 'physics_dt' = 0.5 is out of range [0.001, 0.1]" in out.stderr
 

@@ -1,4 +1,5 @@
-"""Bags: the rosbag2 MCAP convention, reading back with rosbags and rclpy, info, recover, errors."""
+"""Bags: the rosbag2 MCAP convention, reading back with rosbags and rclpy, info, recover,
+errors."""
 
 import subprocess
 import sys
@@ -11,7 +12,15 @@ from rosbags.highlevel import AnyReader
 from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
 
-from errand.bags import BagWriter, bag_info, full_definition, iter_messages, qos_yaml, recover, type_hash
+from errand.bags import (
+    BagWriter,
+    bag_info,
+    full_definition,
+    iter_messages,
+    qos_yaml,
+    recover,
+    type_hash,
+)
 from errand.bags.schema import SEPARATOR
 
 ROOT = __import__("pathlib").Path(__file__).resolve().parents[2]
@@ -20,7 +29,11 @@ ROOT = __import__("pathlib").Path(__file__).resolve().parents[2]
 def write_bag(path, n=300):
     with BagWriter(path, chunk_size=4096) as w:
         w.add_topic("/scan", "sensor_msgs/msg/LaserScan", qos_yaml("best_effort", depth=5))
-        w.add_topic("/office", "errand_interfaces/msg/OfficeMap", qos_yaml(durability="transient_local", depth=1))
+        w.add_topic(
+            "/office",
+            "errand_interfaces/msg/OfficeMap",
+            qos_yaml(durability="transient_local", depth=1),
+        )
         w.add_topic("/beliefs", "errand_interfaces/msg/BeliefArray")
         w.write("/office", serialize_message(OfficeMap(name="default")), 0, 0)
         for i in range(n):
@@ -42,6 +55,7 @@ def test_bag_layout_schemas_and_channel_metadata_follow_rosbag2(tmp_path):
     assert topics["/scan"]["message_count"] == 300
     assert topics["/scan"]["topic_metadata"]["type_description_hash"].startswith("RIHS01_")
     from mcap.reader import make_reader
+
     with open(bag / "run1_0.mcap", "rb") as f:
         r = make_reader(f)
         assert r.get_header().profile == "ros2"
@@ -51,8 +65,10 @@ def test_bag_layout_schemas_and_channel_metadata_follow_rosbag2(tmp_path):
             sch = s.schemas[ch.schema_id]
             assert sch.encoding == "ros2msg" and sch.name.count("/msg/") == 1
             # metadata.yaml and the channel must agree, or rosbags silently reads nothing.
-            assert ch.metadata["offered_qos_profiles"] == \
-                topics[ch.topic]["topic_metadata"]["offered_qos_profiles"]
+            assert (
+                ch.metadata["offered_qos_profiles"]
+                == topics[ch.topic]["topic_metadata"]["offered_qos_profiles"]
+            )
             assert ch.metadata["topic_type_hash"] == type_hash(sch.name)
 
 
@@ -64,8 +80,10 @@ def test_full_definition_uses_80_equals_and_short_msg_names():
     names = [lines[i + 1][5:] for i in seps]
     assert "std_msgs/Header" in names and "errand_interfaces/Belief" in names
     assert all("/msg/" not in n for n in names) and len(names) == len(set(names))
-    assert type_hash("tf2_msgs/msg/TFMessage") == \
-        "RIHS01_e369d0f05a23ae52508854b66f6aa0437f3449d652e8cbf22d5abe85d020f087"
+    assert (
+        type_hash("tf2_msgs/msg/TFMessage")
+        == "RIHS01_e369d0f05a23ae52508854b66f6aa0437f3449d652e8cbf22d5abe85d020f087"
+    )
 
 
 def test_bags_open_with_rosbags_and_decode_with_rclpy(tmp_path):
@@ -81,16 +99,26 @@ def test_bags_open_with_rosbags_and_decode_with_rclpy(tmp_path):
                 assert len(msg.ranges) == 360
         assert seen == 302
     types = {"/scan": LaserScan, "/office": OfficeMap, "/beliefs": BeliefArray}
-    decoded = [deserialize_message(data, types[topic]) for topic, _, data, _, _ in iter_messages(bag)]
+    decoded = [
+        deserialize_message(data, types[topic]) for topic, _, data, _, _ in iter_messages(bag)
+    ]
     assert decoded[0].name == "default" and decoded[-1].lag == 3 and len(decoded) == 302
-    out = subprocess.run([str(ROOT / ".venv" / "bin" / "rerun"), "mcap", "check", str(bag / "run2_0.mcap")],
-                         capture_output=True, text=True, timeout=120)
+    out = subprocess.run(
+        [str(ROOT / ".venv" / "bin" / "rerun"), "mcap", "check", str(bag / "run2_0.mcap")],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert out.returncode == 0, out.stdout + out.stderr
 
 
 def errand_cli(*args):
-    return subprocess.run([sys.executable, "-m", "errand_ros.cli", *map(str, args)], capture_output=True,
-                          text=True, timeout=120)
+    return subprocess.run(
+        [sys.executable, "-m", "errand_ros.cli", *map(str, args)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
 
 
 def test_truncated_bag_is_reported_and_recovered_with_every_complete_message(tmp_path):
@@ -109,19 +137,33 @@ def test_truncated_bag_is_reported_and_recovered_with_every_complete_message(tmp
     assert got.ok, got.problems
     n = got.topics["/scan"].count
     assert 900 < n < 2000  # 60 % of the file, 4 KiB chunks: everything up to the cut
-    stamps = [deserialize_message(d, LaserScan).header.stamp for t, _, d, _, _ in iter_messages(fixed, {"/scan"})]
+    stamps = [
+        deserialize_message(d, LaserScan).header.stamp
+        for t, _, d, _, _ in iter_messages(fixed, {"/scan"})
+    ]
     assert [s.sec * 10 + s.nanosec // 100_000_000 for s in stamps] == list(range(n))  # no gap
     with AnyReader([fixed]) as reader:
         assert sum(1 for _ in reader.messages()) == got.message_count
 
 
-@pytest.mark.parametrize("make,expect", [
-    (lambda p: p / "missing", "does not exist"),
-    (lambda p: (p / "x.txt").write_text("hello") and p / "x.txt", "is not a bag"),
-    (lambda p: p, "no metadata.yaml and no .mcap file"),
-    (lambda p: ((p / "junk").mkdir(), (p / "junk" / "junk_0.mcap").write_bytes(b"\x00garbage" * 100))
-     and p / "junk", "no valid footer"),
-])
+@pytest.mark.parametrize(
+    "make,expect",
+    [
+        (lambda p: p / "missing", "does not exist"),
+        (lambda p: (p / "x.txt").write_text("hello") and p / "x.txt", "is not a bag"),
+        (lambda p: p, "no metadata.yaml and no .mcap file"),
+        (
+            lambda p: (
+                (
+                    (p / "junk").mkdir(),
+                    (p / "junk" / "junk_0.mcap").write_bytes(b"\x00garbage" * 100),
+                )
+                and p / "junk"
+            ),
+            "no valid footer",
+        ),
+    ],
+)
 def test_info_and_play_explain_what_is_wrong_without_a_traceback(tmp_path, make, expect):
     path = make(tmp_path)
     info = errand_cli("bag", "info", path)

@@ -14,14 +14,33 @@ from nodeutil import Recorder
 
 
 def test_observations_follow_the_depth_scans_with_fov_and_detections(harness):
-    sim = harness.add(SimNode(context=harness.context, parameter_overrides=[
-        Parameter("real_time_factor", value=20.0), Parameter("seed", value=1)]))
-    obs = harness.add(ObservationNode(context=harness.context, parameter_overrides=[
-        Parameter("miss_probability", value=0.0)]))
-    rec = harness.add(Recorder(harness.context, [("/observations", EntityObservations, 50),
-                                                 ("/odom", Odometry, qos.QoSProfile(
-                                                     depth=200,
-                                                     reliability=qos.ReliabilityPolicy.BEST_EFFORT))]))
+    sim = harness.add(
+        SimNode(
+            context=harness.context,
+            parameter_overrides=[
+                Parameter("real_time_factor", value=20.0),
+                Parameter("seed", value=1),
+            ],
+        )
+    )
+    obs = harness.add(
+        ObservationNode(
+            context=harness.context, parameter_overrides=[Parameter("miss_probability", value=0.0)]
+        )
+    )
+    rec = harness.add(
+        Recorder(
+            harness.context,
+            [
+                ("/observations", EntityObservations, 50),
+                (
+                    "/odom",
+                    Odometry,
+                    qos.QoSProfile(depth=200, reliability=qos.ReliabilityPolicy.BEST_EFFORT),
+                ),
+            ],
+        )
+    )
     # Put a person in front of the camera so there is something to detect.
     x, y, th = sim.world.robot_pose()
     sim.world.place_entity("bob", [x + 2.0 * np.cos(th), y + 2.0 * np.sin(th)])
@@ -40,12 +59,17 @@ def test_observations_follow_the_depth_scans_with_fov_and_detections(harness):
     first = msgs[0]
     assert any(d.entity_id == "bob" for d in first.detections)
     # The robot pose of each observation is the odometry of the scan's own instant.
-    odom = {(m.header.stamp.sec, m.header.stamp.nanosec): m.pose.pose.position for m in rec.msgs["/odom"]}
+    odom = {
+        (m.header.stamp.sec, m.header.stamp.nanosec): m.pose.pose.position
+        for m in rec.msgs["/odom"]
+    }
     matched = 0
     for m in msgs:
         key = (m.header.stamp.sec, m.header.stamp.nanosec)
         if key in odom:
-            assert (m.robot_pose.x, m.robot_pose.y) == pytest.approx((odom[key].x, odom[key].y), abs=1e-9)
+            assert (m.robot_pose.x, m.robot_pose.y) == pytest.approx(
+                (odom[key].x, odom[key].y), abs=1e-9
+            )
             matched += 1
     assert matched >= 3
     # Scans are dropped only before the first odometry arrives (discovery), never after.
@@ -53,5 +77,9 @@ def test_observations_follow_the_depth_scans_with_fov_and_detections(harness):
 
 
 def test_observation_node_refuses_out_of_range_parameters(context):
-    with pytest.raises(ParameterError, match=r"'miss_probability' = 1.5 is out of range \[0.0, 0.99\]"):
-        ObservationNode(context=context, parameter_overrides=[Parameter("miss_probability", value=1.5)])
+    with pytest.raises(
+        ParameterError, match=r"'miss_probability' = 1.5 is out of range \[0.0, 0.99\]"
+    ):
+        ObservationNode(
+            context=context, parameter_overrides=[Parameter("miss_probability", value=1.5)]
+        )

@@ -16,8 +16,11 @@ from errand_ros.params import ParameterError
 from errand_ros.sim_node import SimNode
 from nodeutil import Recorder
 
-LATCHED = qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.RELIABLE,
-                         durability=qos.DurabilityPolicy.TRANSIENT_LOCAL)
+LATCHED = qos.QoSProfile(
+    depth=1,
+    reliability=qos.ReliabilityPolicy.RELIABLE,
+    durability=qos.DurabilityPolicy.TRANSIENT_LOCAL,
+)
 SENSOR = qos.qos_profile_sensor_data
 FAST = [Parameter("real_time_factor", value=0.0), Parameter("seed", value=4)]
 
@@ -30,14 +33,29 @@ def test_sim_node_publishes_every_sensor_topic_with_filled_fields(harness):
     sim = harness.add(SimNode(context=harness.context, parameter_overrides=FAST))
     # Joining late: /map, /office and /tf_static must still arrive (transient local).
     harness.spin_until(lambda: sim.world.t > 1.0)
-    rec = harness.add(Recorder(harness.context, [
-        ("/map", OccupancyGrid, LATCHED), ("/office", OfficeMap, LATCHED),
-        ("/tf_static", TFMessage, LATCHED), ("/scan", LaserScan, SENSOR),
-        ("/depth/scan", LaserScan, SENSOR), ("/odom", Odometry, SENSOR), ("/tf", TFMessage, 100),
-        ("/clock", Clock, qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.BEST_EFFORT)),
-        ("/ground_truth/entities", EntityStates, 10)]))
-    assert harness.spin_until(lambda: all(rec.msgs.values()), 30.0), \
-        [k for k, v in rec.msgs.items() if not v]
+    rec = harness.add(
+        Recorder(
+            harness.context,
+            [
+                ("/map", OccupancyGrid, LATCHED),
+                ("/office", OfficeMap, LATCHED),
+                ("/tf_static", TFMessage, LATCHED),
+                ("/scan", LaserScan, SENSOR),
+                ("/depth/scan", LaserScan, SENSOR),
+                ("/odom", Odometry, SENSOR),
+                ("/tf", TFMessage, 100),
+                (
+                    "/clock",
+                    Clock,
+                    qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.BEST_EFFORT),
+                ),
+                ("/ground_truth/entities", EntityStates, 10),
+            ],
+        )
+    )
+    assert harness.spin_until(lambda: all(rec.msgs.values()), 30.0), [
+        k for k, v in rec.msgs.items() if not v
+    ]
 
     scan = rec.msgs["/scan"][-1]
     n = len(scan.ranges)
@@ -45,7 +63,9 @@ def test_sim_node_publishes_every_sensor_topic_with_filled_fields(harness):
     assert scan.header.frame_id == "laser_link"
     assert scan.angle_min == pytest.approx(-math.pi)
     assert scan.angle_increment == pytest.approx(2 * math.pi / 360)
-    assert scan.angle_max == pytest.approx(scan.angle_min + (n - 1) * scan.angle_increment, abs=1e-5)
+    assert scan.angle_max == pytest.approx(
+        scan.angle_min + (n - 1) * scan.angle_increment, abs=1e-5
+    )
     assert 0 < scan.range_min < scan.range_max == pytest.approx(10.0)
     assert scan.scan_time == pytest.approx(0.1) and scan.time_increment == 0.0
     r = np.asarray(scan.ranges)
@@ -93,27 +113,51 @@ def test_commands_over_the_topic_give_events_and_bad_ones_fail_with_a_reason(har
     pub = rec.create_publisher(RobotCommand, "/robot/command", 10)
     harness.spin_until(lambda: pub.get_subscription_count() > 0, 10.0)
 
-    pub.publish(RobotCommand(command_id=7, type=RobotCommand.MOVE_TO, region="attic", duration_s=5.0))
+    pub.publish(
+        RobotCommand(command_id=7, type=RobotCommand.MOVE_TO, region="attic", duration_s=5.0)
+    )
     assert harness.spin_until(lambda: rec.msgs["/robot/events"], 10.0)
     ev = rec.msgs["/robot/events"][0]
-    assert ev.type == RobotEvent.FAILED and ev.command_id == 7 and "unknown region 'attic'" in ev.reason
+    assert (
+        ev.type == RobotEvent.FAILED
+        and ev.command_id == 7
+        and "unknown region 'attic'" in ev.reason
+    )
     t = sim.world.t
     assert harness.spin_until(lambda: sim.world.t > t + 5.0, 10.0)  # the sim keeps running
 
-    pub.publish(RobotCommand(command_id=8, type=RobotCommand.MOVE_TO, region="corridor_east",
-                             duration_s=3.0))
-    assert harness.spin_until(lambda: any(e.command_id == 8 and e.type == RobotEvent.TIMED_OUT
-                                          for e in rec.msgs["/robot/events"]), 20.0)
+    pub.publish(
+        RobotCommand(
+            command_id=8, type=RobotCommand.MOVE_TO, region="corridor_east", duration_s=3.0
+        )
+    )
+    assert harness.spin_until(
+        lambda: any(
+            e.command_id == 8 and e.type == RobotEvent.TIMED_OUT for e in rec.msgs["/robot/events"]
+        ),
+        20.0,
+    )
     types = [e.type for e in rec.msgs["/robot/events"] if e.command_id == 8]
     assert types == [RobotEvent.STARTED, RobotEvent.TIMED_OUT]
 
 
-@pytest.mark.parametrize("name,value,expected", [
-    ("physics_dt", 0.5, "parameter 'physics_dt' = 0.5 is out of range [0.001, 0.1]"),
-    ("real_time_factor", -1.0, "parameter 'real_time_factor' = -1.0 is out of range [0.0, 1000.0]"),
-    ("laser_beams", 2, "parameter 'laser_beams' = 2 is out of range [8, 4096]"),
-    ("laser_rate_hz", 7.0, "parameter 'laser_rate_hz' = 7.0: its period must be a whole number"),
-])
+@pytest.mark.parametrize(
+    "name,value,expected",
+    [
+        ("physics_dt", 0.5, "parameter 'physics_dt' = 0.5 is out of range [0.001, 0.1]"),
+        (
+            "real_time_factor",
+            -1.0,
+            "parameter 'real_time_factor' = -1.0 is out of range [0.0, 1000.0]",
+        ),
+        ("laser_beams", 2, "parameter 'laser_beams' = 2 is out of range [8, 4096]"),
+        (
+            "laser_rate_hz",
+            7.0,
+            "parameter 'laser_rate_hz' = 7.0: its period must be a whole number",
+        ),
+    ],
+)
 def test_out_of_range_parameters_are_refused_at_start(context, name, value, expected):
     with pytest.raises(ParameterError) as err:
         SimNode(context=context, parameter_overrides=[Parameter(name, value=value)])

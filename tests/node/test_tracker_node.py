@@ -1,4 +1,5 @@
-"""tracker_node in-process, fed by sim_node and observation_node: /beliefs and /beliefs/smoothed."""
+"""tracker_node in-process, fed by sim_node and observation_node: /beliefs and
+/beliefs/smoothed."""
 
 import numpy as np
 import pytest
@@ -14,15 +15,37 @@ from errand_ros.tracker_node import TrackerNode
 
 @pytest.mark.parametrize("kind", ["region", "bootstrap"])
 def test_beliefs_follow_each_observation_and_smoothed_ones_lag_k_updates(harness, kind):
-    sim = harness.add(SimNode(context=harness.context, parameter_overrides=[
-        Parameter("real_time_factor", value=20.0), Parameter("seed", value=2)]))
+    sim = harness.add(
+        SimNode(
+            context=harness.context,
+            parameter_overrides=[
+                Parameter("real_time_factor", value=20.0),
+                Parameter("seed", value=2),
+            ],
+        )
+    )
     harness.add(ObservationNode(context=harness.context))
-    tracker = harness.add(TrackerNode(context=harness.context, parameter_overrides=[
-        Parameter("filter_type", value=kind), Parameter("particles_per_entity", value=300),
-        Parameter("lag", value=3), Parameter("particle_subsample", value=20)]))
-    rec = harness.add(Recorder(harness.context, [("/beliefs", BeliefArray, 50),
-                                                 ("/beliefs/smoothed", BeliefArray, 50),
-                                                 ("/observations", EntityObservations, 50)]))
+    tracker = harness.add(
+        TrackerNode(
+            context=harness.context,
+            parameter_overrides=[
+                Parameter("filter_type", value=kind),
+                Parameter("particles_per_entity", value=300),
+                Parameter("lag", value=3),
+                Parameter("particle_subsample", value=20),
+            ],
+        )
+    )
+    rec = harness.add(
+        Recorder(
+            harness.context,
+            [
+                ("/beliefs", BeliefArray, 50),
+                ("/beliefs/smoothed", BeliefArray, 50),
+                ("/observations", EntityObservations, 50),
+            ],
+        )
+    )
     x, y, th = sim.world.robot_pose()
     sim.world.place_entity("bob", [x + 2.0 * np.cos(th), y + 2.0 * np.sin(th)])
     assert harness.spin_until(lambda: len(rec.msgs["/beliefs/smoothed"]) >= 4, 40.0)
@@ -47,17 +70,26 @@ def test_beliefs_follow_each_observation_and_smoothed_ones_lag_k_updates(harness
 
 
 def test_tracker_refuses_an_unknown_filter_type(context):
-    with pytest.raises(ParameterError, match=r"'filter_type' = 'kalman' is not one of \{region, bootstrap\}"):
-        TrackerNode(context=context, parameter_overrides=[Parameter("filter_type", value="kalman")])
+    with pytest.raises(
+        ParameterError, match=r"'filter_type' = 'kalman' is not one of \{region, bootstrap\}"
+    ):
+        TrackerNode(
+            context=context, parameter_overrides=[Parameter("filter_type", value="kalman")]
+        )
 
 
 def test_tracker_warns_and_survives_bad_observations(harness):
     from errand_interfaces.msg import Detection, OfficeMap
     from errand_ros import conversions as cv
     from office_sim import make_world
+
     w = make_world("default", seed=0)
-    tracker = harness.add(TrackerNode(context=harness.context, parameter_overrides=[
-        Parameter("particles_per_entity", value=100)]))
+    tracker = harness.add(
+        TrackerNode(
+            context=harness.context,
+            parameter_overrides=[Parameter("particles_per_entity", value=100)],
+        )
+    )
     tracker._on_office(cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0)))
     assert isinstance(cv.office_msg(w.office, [], cv.to_time(0.0)), OfficeMap)
 
@@ -67,8 +99,10 @@ def test_tracker_warns_and_survives_bad_observations(harness):
         m.angle_min, m.angle_increment, m.range_max_m = -0.5, 0.016, 4.0
         m.visible_ranges = [2.0] * 64
         m.sigma_along_m, m.sigma_across_m, m.miss_probability = 0.15, 0.08, 0.1
-        m.detections = [Detection(entity_id="bob", x=x, y=1.0, bearing_rad=0.0),
-                        Detection(entity_id="nobody", x=1.0, y=1.0, bearing_rad=0.0)]
+        m.detections = [
+            Detection(entity_id="bob", x=x, y=1.0, bearing_rad=0.0),
+            Detection(entity_id="nobody", x=1.0, y=1.0, bearing_rad=0.0),
+        ]
         return m
 
     tracker._on_observations(obs(1.0))

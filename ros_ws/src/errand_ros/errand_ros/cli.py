@@ -1,10 +1,10 @@
 """errand: the command line.
 
-    errand bag record BAG [--topics T ...] [--chunk-kib N]   record the graph (Ctrl-C finalises)
-    errand bag info BAG                                       topics, counts, duration, problems
-    errand bag recover BAG [--out DIR]                        a cut-off recording -> a valid bag
-    errand bag play BAG [--rate X] [--start S] [--topics T ...] [--loop]
-    errand rerun BAG [-o FILE.rrd]                            a bag -> a Rerun recording
+errand bag record BAG [--topics T ...] [--chunk-kib N]   record the graph (Ctrl-C finalises)
+errand bag info BAG                                       topics, counts, duration, problems
+errand bag recover BAG [--out DIR]                        a cut-off recording -> a valid bag
+errand bag play BAG [--rate X] [--start S] [--topics T ...] [--loop]
+errand rerun BAG [-o FILE.rrd]                            a bag -> a Rerun recording
 """
 
 from __future__ import annotations
@@ -47,15 +47,23 @@ def cmd_recover(a) -> int:
     except BagError as exc:
         print(f"errand bag recover: {exc}", file=sys.stderr)
         return 1
-    print(f"recovered {n} complete messages into {dst}" + (f" (the scan stopped at: {stop})" if stop else ""))
+    print(
+        f"recovered {n} complete messages into {dst}"
+        + (f" (the scan stopped at: {stop})" if stop else "")
+    )
     return 0
 
 
 def cmd_record(a) -> int:
     from errand_ros.params import spin_node
     from errand_ros.recorder_node import RecorderNode
-    params = {"bag": a.bag, "topics": a.topics or ["graph"], "chunk_size_kib": a.chunk_kib,
-              "use_sim_time": True}
+
+    params = {
+        "bag": a.bag,
+        "topics": a.topics or ["graph"],
+        "chunk_size_kib": a.chunk_kib,
+        "use_sim_time": True,
+    }
     return spin_node(RecorderNode, _ros_args(params))
 
 
@@ -66,8 +74,14 @@ def cmd_play(a) -> int:
         return 1
     from errand_ros.params import spin_node
     from errand_ros.player_node import PlayerNode
-    params = {"bag": a.bag, "rate": float(a.rate), "start_offset_s": float(a.start),
-              "topics": a.topics or ["all"], "loop": a.loop}
+
+    params = {
+        "bag": a.bag,
+        "rate": float(a.rate),
+        "start_offset_s": float(a.start),
+        "topics": a.topics or ["all"],
+        "loop": a.loop,
+    }
     if a.stats:
         params["stats_file"] = a.stats
     return spin_node(PlayerNode, _ros_args(params))
@@ -116,7 +130,8 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="errand", description="errand command line")
     sub = ap.add_subparsers(dest="cmd", required=True)
     bag = sub.add_parser("bag", help="record, inspect, recover and play bags").add_subparsers(
-        dest="verb", required=True)
+        dest="verb", required=True
+    )
     p = bag.add_parser("info", help="topics, counts, duration and problems of a bag")
     p.add_argument("bag")
     p.set_defaults(fn=cmd_info)

@@ -6,9 +6,23 @@ import math
 
 import numpy as np
 from builtin_interfaces.msg import Time
-from errand_interfaces.msg import (Belief, BeliefArray, Detection as DetectionMsg, Door, EntityModel,
-                                   EntityObservations, EntityState, EntityStates, OfficeMap, Region,
-                                   RegionEdge, RobotCommand, RobotEvent, Room, WallSegment)
+from errand_interfaces.msg import (
+    Belief,
+    BeliefArray,
+    Detection as DetectionMsg,
+    Door,
+    EntityModel,
+    EntityObservations,
+    EntityState,
+    EntityStates,
+    OfficeMap,
+    Region,
+    RegionEdge,
+    RobotCommand,
+    RobotEvent,
+    Room,
+    WallSegment,
+)
 from geometry_msgs.msg import Point, Point32, Pose2D, Quaternion, TransformStamped
 from nav_msgs.msg import OccupancyGrid, Odometry
 from sensor_msgs.msg import LaserScan
@@ -49,12 +63,18 @@ def compose(pose: np.ndarray, offset: np.ndarray) -> np.ndarray:
     """Pose (x, y, th) composed with an offset (dx, dy, dth) in its own frame."""
     x, y, th = pose
     dx, dy, dth = offset
-    return np.array([x + dx * math.cos(th) - dy * math.sin(th),
-                     y + dx * math.sin(th) + dy * math.cos(th),
-                     math.atan2(math.sin(th + dth), math.cos(th + dth))])
+    return np.array(
+        [
+            x + dx * math.cos(th) - dy * math.sin(th),
+            y + dx * math.sin(th) + dy * math.cos(th),
+            math.atan2(math.sin(th + dth), math.cos(th + dth)),
+        ]
+    )
 
 
-def transform(parent: str, child: str, x: float, y: float, yaw: float, stamp: Time) -> TransformStamped:
+def transform(
+    parent: str, child: str, x: float, y: float, yaw: float, stamp: Time
+) -> TransformStamped:
     tf = TransformStamped()
     tf.header.stamp = stamp
     tf.header.frame_id = parent
@@ -72,22 +92,51 @@ def office_msg(office, region_graph, stamp: Time) -> OfficeMap:
     msg.header.stamp = stamp
     msg.header.frame_id = MAP_FRAME
     msg.name = office.name
-    msg.walls = [WallSegment(x0=float(a), y0=float(b), x1=float(c), y1=float(d))
-                 for a, b, c, d in office.walls]
-    msg.rooms = [Room(name=r.name, polygon=[Point(x=float(x), y=float(y)) for x, y in r.polygon])
-                 for r in office.rooms]
-    msg.doors = [Door(name=d.name, room_a=d.rooms[0], room_b=d.rooms[1],
-                      x0=float(d.segment[0]), y0=float(d.segment[1]),
-                      x1=float(d.segment[2]), y1=float(d.segment[3])) for d in office.doors]
-    msg.regions = [Region(name=r.name, room=r.room, mean_x=float(r.mean[0]), mean_y=float(r.mean[1]),
-                          covariance=[float(v) for v in r.covariance.ravel()])
-                   for r in office.regions]
-    msg.region_graph = [RegionEdge(a=int(a), b=int(b), distance_m=float(d)) for a, b, d in region_graph]
-    msg.entities = [EntityModel(id=e.id, kind=e.kind, label=e.label, radius_m=float(e.radius_m),
-                                region_prior=[float(v) for v in e.prior],
-                                transition_matrix=[float(v) for v in e.transition.ravel()],
-                                transition_period_s=float(e.transition_period_s))
-                    for e in office.entities]
+    msg.walls = [
+        WallSegment(x0=float(a), y0=float(b), x1=float(c), y1=float(d))
+        for a, b, c, d in office.walls
+    ]
+    msg.rooms = [
+        Room(name=r.name, polygon=[Point(x=float(x), y=float(y)) for x, y in r.polygon])
+        for r in office.rooms
+    ]
+    msg.doors = [
+        Door(
+            name=d.name,
+            room_a=d.rooms[0],
+            room_b=d.rooms[1],
+            x0=float(d.segment[0]),
+            y0=float(d.segment[1]),
+            x1=float(d.segment[2]),
+            y1=float(d.segment[3]),
+        )
+        for d in office.doors
+    ]
+    msg.regions = [
+        Region(
+            name=r.name,
+            room=r.room,
+            mean_x=float(r.mean[0]),
+            mean_y=float(r.mean[1]),
+            covariance=[float(v) for v in r.covariance.ravel()],
+        )
+        for r in office.regions
+    ]
+    msg.region_graph = [
+        RegionEdge(a=int(a), b=int(b), distance_m=float(d)) for a, b, d in region_graph
+    ]
+    msg.entities = [
+        EntityModel(
+            id=e.id,
+            kind=e.kind,
+            label=e.label,
+            radius_m=float(e.radius_m),
+            region_prior=[float(v) for v in e.prior],
+            transition_matrix=[float(v) for v in e.transition.ravel()],
+            transition_period_s=float(e.transition_period_s),
+        )
+        for e in office.entities
+    ]
     return msg
 
 
@@ -106,8 +155,14 @@ def occupancy_grid_msg(grid, stamp: Time) -> OccupancyGrid:
     return msg
 
 
-def laser_scan_msg(config, ranges: np.ndarray, stamp: Time, frame: str, scan_period_s: float,
-                   intensities: np.ndarray | None = None) -> LaserScan:
+def laser_scan_msg(
+    config,
+    ranges: np.ndarray,
+    stamp: Time,
+    frame: str,
+    scan_period_s: float,
+    intensities: np.ndarray | None = None,
+) -> LaserScan:
     """A fully filled LaserScan, beams counter-clockwise from angle_min (REP-103)."""
     msg = LaserScan()
     msg.header.stamp = stamp
@@ -151,16 +206,32 @@ def entity_states_msg(truths, stamp: Time) -> EntityStates:
     msg = EntityStates()
     msg.header.stamp = stamp
     msg.header.frame_id = MAP_FRAME
-    msg.entities = [EntityState(id=e.id, kind=e.kind, pose=Pose2D(x=float(e.x), y=float(e.y), theta=0.0),
-                                region=e.region, held=e.held, delivered=e.delivered) for e in truths]
+    msg.entities = [
+        EntityState(
+            id=e.id,
+            kind=e.kind,
+            pose=Pose2D(x=float(e.x), y=float(e.y), theta=0.0),
+            region=e.region,
+            held=e.held,
+            delivered=e.delivered,
+        )
+        for e in truths
+    ]
     return msg
 
 
 def command_from_msg(msg: RobotCommand):
     from office_sim.world import Command  # the sim node's core type
-    return Command(type=int(msg.type), command_id=int(msg.command_id), region=msg.region,
-                   duration_s=float(msg.duration_s), object_id=msg.object_id,
-                   person_id=msg.person_id, task_id=int(msg.task_id))
+
+    return Command(
+        type=int(msg.type),
+        command_id=int(msg.command_id),
+        region=msg.region,
+        duration_s=float(msg.duration_s),
+        object_id=msg.object_id,
+        person_id=msg.person_id,
+        task_id=int(msg.task_id),
+    )
 
 
 def event_msg(ev) -> RobotEvent:
@@ -184,21 +255,38 @@ def entity_infos(office: OfficeMap) -> list[EntityInfo]:
     return [EntityInfo(e.id, int(e.label), float(e.radius_m)) for e in office.entities]
 
 
-def observations_msg(detections: list[Detection], fov: FieldOfView, robot_pose: np.ndarray,
-                     range_max: float, model: ObservationModel, stamp: Time) -> EntityObservations:
+def observations_msg(
+    detections: list[Detection],
+    fov: FieldOfView,
+    robot_pose: np.ndarray,
+    range_max: float,
+    model: ObservationModel,
+    stamp: Time,
+) -> EntityObservations:
     msg = EntityObservations()
     msg.header.stamp = stamp
     msg.header.frame_id = MAP_FRAME
-    msg.robot_pose = Pose2D(x=float(robot_pose[0]), y=float(robot_pose[1]), theta=float(robot_pose[2]))
+    msg.robot_pose = Pose2D(
+        x=float(robot_pose[0]), y=float(robot_pose[1]), theta=float(robot_pose[2])
+    )
     msg.sensor_pose = Pose2D(x=fov.x, y=fov.y, theta=fov.heading)
     msg.angle_min = float(fov.angle_min)
     msg.angle_increment = float(fov.angle_increment)
     msg.range_max_m = float(range_max)
     msg.visible_ranges = fov.visible.astype(np.float32).tolist()
     msg.field_of_view = [Point32(x=float(x), y=float(y), z=0.0) for x, y in fov.polygon()]
-    msg.detections = [DetectionMsg(entity_id=d.entity_id, label=d.label, x=d.x, y=d.y,
-                                   covariance=[float(v) for v in np.ravel(d.covariance)],
-                                   range_m=d.range_m, bearing_rad=d.bearing_rad) for d in detections]
+    msg.detections = [
+        DetectionMsg(
+            entity_id=d.entity_id,
+            label=d.label,
+            x=d.x,
+            y=d.y,
+            covariance=[float(v) for v in np.ravel(d.covariance)],
+            range_m=d.range_m,
+            bearing_rad=d.bearing_rad,
+        )
+        for d in detections
+    ]
     msg.sigma_along_m = model.sigma_along_m
     msg.sigma_across_m = model.sigma_across_m
     msg.miss_probability = model.miss_probability
@@ -207,13 +295,20 @@ def observations_msg(detections: list[Detection], fov: FieldOfView, robot_pose: 
 
 
 def fov_from_msg(msg: EntityObservations) -> FieldOfView:
-    return FieldOfView(msg.sensor_pose.x, msg.sensor_pose.y, msg.sensor_pose.theta, msg.angle_min,
-                       msg.angle_increment, np.asarray(msg.visible_ranges, dtype=float))
+    return FieldOfView(
+        msg.sensor_pose.x,
+        msg.sensor_pose.y,
+        msg.sensor_pose.theta,
+        msg.angle_min,
+        msg.angle_increment,
+        np.asarray(msg.visible_ranges, dtype=float),
+    )
 
 
 def model_from_msg(msg: EntityObservations) -> ObservationModel:
-    return ObservationModel(msg.sigma_along_m, msg.sigma_across_m, msg.miss_probability,
-                            msg.false_positive_rate)
+    return ObservationModel(
+        msg.sigma_along_m, msg.sigma_across_m, msg.miss_probability, msg.false_positive_rate
+    )
 
 
 # ---------------------------------------------------------------- tracker
@@ -222,13 +317,22 @@ def tracking_models_from_msg(office: OfficeMap):
     from errand.tracking import EntityPrior, RegionSet
 
     n = len(office.regions)
-    regions = RegionSet(tuple(r.name for r in office.regions),
-                        np.array([[r.mean_x, r.mean_y] for r in office.regions], dtype=float).reshape(n, 2),
-                        np.array([np.reshape(r.covariance, (2, 2)) for r in office.regions],
-                                 dtype=float).reshape(n, 2, 2))
-    priors = [EntityPrior(e.id, np.asarray(e.region_prior, dtype=float),
-                          np.asarray(e.transition_matrix, dtype=float).reshape(n, n),
-                          float(e.transition_period_s)) for e in office.entities]
+    regions = RegionSet(
+        tuple(r.name for r in office.regions),
+        np.array([[r.mean_x, r.mean_y] for r in office.regions], dtype=float).reshape(n, 2),
+        np.array([np.reshape(r.covariance, (2, 2)) for r in office.regions], dtype=float).reshape(
+            n, 2, 2
+        ),
+    )
+    priors = [
+        EntityPrior(
+            e.id,
+            np.asarray(e.region_prior, dtype=float),
+            np.asarray(e.transition_matrix, dtype=float).reshape(n, n),
+            float(e.transition_period_s),
+        )
+        for e in office.entities
+    ]
     return regions, priors
 
 
@@ -236,8 +340,12 @@ def tracker_observation(msg: EntityObservations):
     """EntityObservations -> errand.tracking.TrackerObservation."""
     from errand.tracking import TrackerObservation
 
-    return TrackerObservation(to_sec(msg.header.stamp), fov_from_msg(msg), _model_or_nan(msg),
-                              tuple((d.entity_id, d.x, d.y, d.bearing_rad) for d in msg.detections))
+    return TrackerObservation(
+        to_sec(msg.header.stamp),
+        fov_from_msg(msg),
+        _model_or_nan(msg),
+        tuple((d.entity_id, d.x, d.y, d.bearing_rad) for d in msg.detections),
+    )
 
 
 def _model_or_nan(msg: EntityObservations) -> ObservationModel:
@@ -248,8 +356,9 @@ def _model_or_nan(msg: EntityObservations) -> ObservationModel:
         raise ValueError(f"observation model rejected: {exc}") from None
 
 
-def belief_array_msg(stamp: Time, newest: Time, lag: int, ids, names, probabilities,
-                     subsample=None, last_seen=None) -> BeliefArray:
+def belief_array_msg(
+    stamp: Time, newest: Time, lag: int, ids, names, probabilities, subsample=None, last_seen=None
+) -> BeliefArray:
     """Beliefs of every entity: probabilities (E, R); subsample = (xy (E, n, 2), region (E, n),
     weight (E, n)) or None; last_seen (E,) seconds, NaN = never."""
     msg = BeliefArray()

@@ -31,23 +31,30 @@ class ObservationNode(Node):
     and the unoccluded field of view.
 
     ROS Parameters: see ``PARAMS`` (read-only).
-    Subscribers: /office (transient local), /odom, /tf_static (base_link -> camera_link), /depth/scan.
-    Publishers: /observations.
+    Subscribers: /office (transient local), /odom, /tf_static (base_link -> camera_link),
+    /depth/scan. Publishers: /observations.
     """
 
     def __init__(self, **kwargs):
         super().__init__("observation", **kwargs)
         p = declare(self, PARAMS)
-        self.model = ObservationModel(p["sigma_along_m"], p["sigma_across_m"], p["miss_probability"],
-                                      p["false_positive_rate"])
+        self.model = ObservationModel(
+            p["sigma_along_m"],
+            p["sigma_across_m"],
+            p["miss_probability"],
+            p["false_positive_rate"],
+        )
         self.rng = np.random.default_rng(p["seed"])
         self._entities = None
         self._camera_offset = None
         self._odom = deque(maxlen=p["odom_buffer"])  # (stamp_ns, pose)
         self._pending = deque(maxlen=20)  # scans waiting for the odometry at their stamp
         self.dropped_no_pose = 0
-        latched = qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.RELIABLE,
-                                 durability=qos.DurabilityPolicy.TRANSIENT_LOCAL)
+        latched = qos.QoSProfile(
+            depth=1,
+            reliability=qos.ReliabilityPolicy.RELIABLE,
+            durability=qos.DurabilityPolicy.TRANSIENT_LOCAL,
+        )
         sensor = qos.qos_profile_sensor_data
         self._pub = counted(self, EntityObservations, "/observations", 10)
         self.create_subscription(OfficeMap, "/office", self._on_office, latched)
@@ -58,7 +65,8 @@ class ObservationNode(Node):
         self.get_logger().info(
             f"observation model: sigma along {self.model.sigma_along_m} m, across "
             f"{self.model.sigma_across_m} m, miss {self.model.miss_probability}, "
-            f"false positives {self.model.false_positive_rate}/scan; waiting for /office")
+            f"false positives {self.model.false_positive_rate}/scan; waiting for /office"
+        )
 
     def _on_office(self, msg: OfficeMap):
         self._entities = cv.entity_infos(msg)
@@ -68,13 +76,18 @@ class ObservationNode(Node):
         for tf in msg.transforms:
             if tf.header.frame_id == cv.BASE_FRAME and tf.child_frame_id == cv.CAMERA_FRAME:
                 t = tf.transform
-                self._camera_offset = np.array([t.translation.x, t.translation.y,
-                                                cv.quaternion_yaw(t.rotation)])
+                self._camera_offset = np.array(
+                    [t.translation.x, t.translation.y, cv.quaternion_yaw(t.rotation)]
+                )
 
     def _on_odom(self, msg: Odometry):
         p = msg.pose.pose
-        self._odom.append((cv.to_ns(msg.header.stamp),
-                           np.array([p.position.x, p.position.y, cv.quaternion_yaw(p.orientation)])))
+        self._odom.append(
+            (
+                cv.to_ns(msg.header.stamp),
+                np.array([p.position.x, p.position.y, cv.quaternion_yaw(p.orientation)]),
+            )
+        )
         # Scans that arrived before the odometry of their instant can be processed now.
         while self._pending and cv.to_ns(self._pending[0].header.stamp) <= self._odom[-1][0]:
             self._process(self._pending.popleft())
@@ -100,13 +113,25 @@ class ObservationNode(Node):
             self.dropped_no_pose += 1  # scan older than every odometry message kept
             return
         sensor = cv.compose(pose, self._camera_offset)
-        dets, fov = detect(np.asarray(msg.ranges), np.asarray(msg.intensities), sensor, msg.angle_min,
-                           msg.angle_increment, msg.range_max, self._entities, self.model, self.rng)
-        self._pub.publish(cv.observations_msg(dets, fov, pose, msg.range_max, self.model,
-                                              msg.header.stamp))
+        dets, fov = detect(
+            np.asarray(msg.ranges),
+            np.asarray(msg.intensities),
+            sensor,
+            msg.angle_min,
+            msg.angle_increment,
+            msg.range_max,
+            self._entities,
+            self.model,
+            self.rng,
+        )
+        self._pub.publish(
+            cv.observations_msg(dets, fov, pose, msg.range_max, self.model, msg.header.stamp)
+        )
         self.published += 1
         if self.published == 1:
-            self.get_logger().info(f"first /observations at sim t={cv.to_sec(msg.header.stamp):.2f} s")
+            self.get_logger().info(
+                f"first /observations at sim t={cv.to_sec(msg.header.stamp):.2f} s"
+            )
 
 
 def main(args=None):

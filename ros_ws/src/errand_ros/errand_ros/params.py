@@ -38,8 +38,9 @@ class Param:
             elif isinstance(self.default, int):
                 d.integer_range = [IntegerRange(from_value=int(lo), to_value=int(hi), step=0)]
             else:
-                d.floating_point_range = [FloatingPointRange(from_value=float(lo),
-                                                             to_value=float(hi), step=0.0)]
+                d.floating_point_range = [
+                    FloatingPointRange(from_value=float(lo), to_value=float(hi), step=0.0)
+                ]
         if self.choices:
             d.additional_constraints = "one of: " + ", ".join(map(str, self.choices))
         return d
@@ -60,14 +61,20 @@ def declare(node, params: list[Param]) -> dict:
             value = node.declare_parameter(p.name, p.default, p.descriptor()).value
         except InvalidParameterValueException:
             given = _override(node, p.name)
-            raise ParameterError(f"parameter '{p.name}' = {given} is out of range "
-                                 f"{p.describe_range()} ({p.description})") from None
+            raise ParameterError(
+                f"parameter '{p.name}' = {given} is out of range "
+                f"{p.describe_range()} ({p.description})"
+            ) from None
         except Exception as exc:  # wrong type and the like
-            raise ParameterError(f"parameter '{p.name}': {exc} (expected "
-                                 f"{type(p.default).__name__} in {p.describe_range()})") from None
+            raise ParameterError(
+                f"parameter '{p.name}': {exc} (expected "
+                f"{type(p.default).__name__} in {p.describe_range()})"
+            ) from None
         if p.choices and value not in p.choices:
-            raise ParameterError(f"parameter '{p.name}' = {value!r} is not one of "
-                                 f"{p.describe_range()} ({p.description})")
+            raise ParameterError(
+                f"parameter '{p.name}' = {value!r} is not one of "
+                f"{p.describe_range()} ({p.description})"
+            )
         values[p.name] = value
     return values
 
@@ -102,8 +109,10 @@ def counted(node, msg_type, topic, qos_profile) -> CountingPublisher:
 
 
 def log_published(node) -> None:
-    """One line: how many messages the node published on each topic (parsed by tests and benches)."""
+    """One line: how many messages the node published on each topic (parsed by tests and
+    benches)."""
     import json
+
     counts = {t: p.count for t, p in node.__dict__.get("_counted", {}).items()}
     node.get_logger().info("published " + json.dumps(counts, sort_keys=True))
 

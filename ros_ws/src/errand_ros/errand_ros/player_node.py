@@ -35,10 +35,17 @@ def qos_from_yaml(text: str) -> qos.QoSProfile:
     dur = str(prof.get("durability", "volatile")).lower()
     return qos.QoSProfile(
         depth=max(1, int(prof.get("depth", 10) or 10)),
-        reliability=(qos.ReliabilityPolicy.BEST_EFFORT if rel in ("best_effort", "2")
-                     else qos.ReliabilityPolicy.RELIABLE),
-        durability=(qos.DurabilityPolicy.TRANSIENT_LOCAL if dur in ("transient_local", "1")
-                    else qos.DurabilityPolicy.VOLATILE))
+        reliability=(
+            qos.ReliabilityPolicy.BEST_EFFORT
+            if rel in ("best_effort", "2")
+            else qos.ReliabilityPolicy.RELIABLE
+        ),
+        durability=(
+            qos.DurabilityPolicy.TRANSIENT_LOCAL
+            if dur in ("transient_local", "1")
+            else qos.DurabilityPolicy.VOLATILE
+        ),
+    )
 
 
 class PlayerNode(Node):
@@ -56,33 +63,43 @@ class PlayerNode(Node):
         info = bag_info(p["bag"]) if p["bag"] else None
         if info is None:
             raise ParameterError("parameter 'bag' is empty: name the bag to play")
-        if not info.topics or any("does not exist" in x or "is not a bag" in x for x in info.problems):
-            raise ParameterError(f"parameter 'bag': {'; '.join(info.problems) or 'the bag is empty'}")
+        if not info.topics or any(
+            "does not exist" in x or "is not a bag" in x for x in info.problems
+        ):
+            raise ParameterError(
+                f"parameter 'bag': {'; '.join(info.problems) or 'the bag is empty'}"
+            )
         for problem in info.problems:
             self.get_logger().warn(problem)
         self.info = info
         wanted = set(info.topics) if list(p["topics"]) == ["all"] else set(p["topics"])
         unknown = wanted - set(info.topics)
         if unknown:
-            raise ParameterError(f"parameter 'topics': {sorted(unknown)} not in the bag "
-                                 f"(it has {sorted(info.topics)})")
+            raise ParameterError(
+                f"parameter 'topics': {sorted(unknown)} not in the bag "
+                f"(it has {sorted(info.topics)})"
+            )
         self.topics = wanted
         self._pubs = {}
         for name in sorted(wanted):
             t = info.topics[name]
-            self._pubs[name] = self.create_publisher(message_class(t.type), name,
-                                                     qos_from_yaml(t.offered_qos_profiles))
+            self._pubs[name] = self.create_publisher(
+                message_class(t.type), name, qos_from_yaml(t.offered_qos_profiles)
+            )
         self.published = {n: 0 for n in wanted}
         self.errors_ms: list[float] = []
         self._start_loop()
         self.create_timer(0.001, self._tick, clock=Clock(clock_type=ClockType.STEADY_TIME))
-        self.get_logger().info(f"playing {len(wanted)} topics of {info.path} "
-                               f"({info.duration_s:.1f} s recorded) at rate {p['rate']}")
+        self.get_logger().info(
+            f"playing {len(wanted)} topics of {info.path} "
+            f"({info.duration_s:.1f} s recorded) at rate {p['rate']}"
+        )
 
     def _start_loop(self):
         offset = int(self._p["start_offset_s"] * 1e9)
-        self._it = iter_messages(self.info.path, self.topics,
-                                 start_ns=(self.info.start_ns + offset) if offset else None)
+        self._it = iter_messages(
+            self.info.path, self.topics, start_ns=(self.info.start_ns + offset) if offset else None
+        )
         self._next = next(self._it, None)
         self._t0_bag = self._next[3] if self._next else 0
         self._t0_wall = time.monotonic() + 0.5  # give subscribers a moment to match
@@ -110,10 +127,18 @@ class PlayerNode(Node):
         if not self._p["stats_file"]:
             return
         e = np.array(self.errors_ms) if self.errors_ms else np.zeros(1)
-        stats = {"messages": int(len(self.errors_ms)), "rate": self._p["rate"],
-                 "timing_error_ms": {"mean": float(e.mean()), "median": float(np.median(e)),
-                                     "p95": float(np.percentile(e, 95)), "p99": float(np.percentile(e, 99)),
-                                     "max": float(e.max())}, "published": self.published}
+        stats = {
+            "messages": int(len(self.errors_ms)),
+            "rate": self._p["rate"],
+            "timing_error_ms": {
+                "mean": float(e.mean()),
+                "median": float(np.median(e)),
+                "p95": float(np.percentile(e, 95)),
+                "p99": float(np.percentile(e, 99)),
+                "max": float(e.max()),
+            },
+            "published": self.published,
+        }
         with open(self._p["stats_file"], "w") as f:
             json.dump(stats, f, indent=1)
 

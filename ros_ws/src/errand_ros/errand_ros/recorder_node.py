@@ -13,16 +13,22 @@ from errand_ros.params import Param, ParameterError, declare, spin_node
 
 #: The graph's topics and types, subscribed at start (before their publishers exist).
 GRAPH_TOPICS = {
-    "/clock": "rosgraph_msgs/msg/Clock", "/map": "nav_msgs/msg/OccupancyGrid",
-    "/office": "errand_interfaces/msg/OfficeMap", "/scan": "sensor_msgs/msg/LaserScan",
-    "/depth/scan": "sensor_msgs/msg/LaserScan", "/odom": "nav_msgs/msg/Odometry",
-    "/tf": "tf2_msgs/msg/TFMessage", "/tf_static": "tf2_msgs/msg/TFMessage",
+    "/clock": "rosgraph_msgs/msg/Clock",
+    "/map": "nav_msgs/msg/OccupancyGrid",
+    "/office": "errand_interfaces/msg/OfficeMap",
+    "/scan": "sensor_msgs/msg/LaserScan",
+    "/depth/scan": "sensor_msgs/msg/LaserScan",
+    "/odom": "nav_msgs/msg/Odometry",
+    "/tf": "tf2_msgs/msg/TFMessage",
+    "/tf_static": "tf2_msgs/msg/TFMessage",
     "/ground_truth/entities": "errand_interfaces/msg/EntityStates",
     "/robot/command": "errand_interfaces/msg/RobotCommand",
     "/robot/events": "errand_interfaces/msg/RobotEvent",
     "/observations": "errand_interfaces/msg/EntityObservations",
-    "/beliefs": "errand_interfaces/msg/BeliefArray", "/beliefs/smoothed": "errand_interfaces/msg/BeliefArray",
-    "/tasks": "errand_interfaces/msg/TaskQueue", "/policy/decision": "errand_interfaces/msg/PolicyDecision",
+    "/beliefs": "errand_interfaces/msg/BeliefArray",
+    "/beliefs/smoothed": "errand_interfaces/msg/BeliefArray",
+    "/tasks": "errand_interfaces/msg/TaskQueue",
+    "/policy/decision": "errand_interfaces/msg/PolicyDecision",
 }
 LATCHED = {"/map", "/office", "/tf_static", "/tasks"}
 BEST_EFFORT = {"/clock", "/scan", "/depth/scan", "/odom"}
@@ -30,11 +36,26 @@ IGNORED = {"/rosout", "/parameter_events"}
 
 PARAMS = [
     Param("bag", "", "bag directory to create (must not exist, or be empty)"),
-    Param("topics", ["graph"], "topics to record: 'graph' = the errand graph's, 'all' = every topic "
-          "discovered, or a list of names", read_only=True),
-    Param("discovery_period_s", 0.5, "wall seconds between looks for new topics ('all' mode)", (0.05, 60.0)),
+    Param(
+        "topics",
+        ["graph"],
+        "topics to record: 'graph' = the errand graph's, 'all' = every topic "
+        "discovered, or a list of names",
+        read_only=True,
+    ),
+    Param(
+        "discovery_period_s",
+        0.5,
+        "wall seconds between looks for new topics ('all' mode)",
+        (0.05, 60.0),
+    ),
     Param("chunk_size_kib", 64, "MCAP chunk size, KiB (what a crash can lose)", (1, 65536)),
-    Param("queue_depth", 2000, "subscription history depth (messages buffered per topic)", (1, 1_000_000)),
+    Param(
+        "queue_depth",
+        2000,
+        "subscription history depth (messages buffered per topic)",
+        (1, 1_000_000),
+    ),
 ]
 
 
@@ -48,8 +69,8 @@ class RecorderNode(Node):
     log_time = receive time on the node clock (sim time) and publish_time = the source timestamp.
 
     ROS Parameters: see ``PARAMS``.
-    Subscribers: the recorded topics, raw. The bag is finalised (footer, metadata.yaml) when the node
-    is destroyed: on SIGINT or SIGTERM.
+    Subscribers: the recorded topics, raw. The bag is finalised (footer, metadata.yaml) when the
+    node is destroyed: on SIGINT or SIGTERM.
     """
 
     def __init__(self, **kwargs):
@@ -66,14 +87,19 @@ class RecorderNode(Node):
         self._subs = {}
         topics = list(p["topics"])
         self._discover = topics == ["all"]
-        wanted = GRAPH_TOPICS if topics in (["graph"], ["all"]) else {t: GRAPH_TOPICS.get(t) for t in topics}
+        wanted = (
+            GRAPH_TOPICS
+            if topics in (["graph"], ["all"])
+            else {t: GRAPH_TOPICS.get(t) for t in topics}
+        )
         for name, type_name in wanted.items():
             if type_name is not None:
                 self._subscribe(name, type_name)
         self._pending = {t for t, ty in wanted.items() if ty is None}  # types learnt on discovery
         if self._discover or self._pending:
-            self.create_timer(p["discovery_period_s"], self._look,
-                              clock=Clock(clock_type=ClockType.STEADY_TIME))
+            self.create_timer(
+                p["discovery_period_s"], self._look, clock=Clock(clock_type=ClockType.STEADY_TIME)
+            )
         self.get_logger().info(f"recording {len(self._subs)} topics into {self.writer.dir}")
 
     def _subscribe(self, name: str, type_name: str):
@@ -82,20 +108,35 @@ class RecorderNode(Node):
         try:
             cls = message_class(type_name)
         except (ImportError, AttributeError, ValueError):
-            self.get_logger().warn(f"cannot record {name}: type {type_name} is not importable here")
+            self.get_logger().warn(
+                f"cannot record {name}: type {type_name} is not importable here"
+            )
             return
         reliable = name not in BEST_EFFORT
         latched = name in LATCHED
         profile = qos.QoSProfile(
             depth=1 if latched else self._p["queue_depth"],
-            reliability=qos.ReliabilityPolicy.RELIABLE if reliable else qos.ReliabilityPolicy.BEST_EFFORT,
-            durability=qos.DurabilityPolicy.TRANSIENT_LOCAL if latched else qos.DurabilityPolicy.VOLATILE)
-        offered = qos_yaml("reliable" if reliable else "best_effort",
-                           "transient_local" if latched else "volatile", 1 if latched else 10)
+            reliability=qos.ReliabilityPolicy.RELIABLE
+            if reliable
+            else qos.ReliabilityPolicy.BEST_EFFORT,
+            durability=qos.DurabilityPolicy.TRANSIENT_LOCAL
+            if latched
+            else qos.DurabilityPolicy.VOLATILE,
+        )
+        offered = qos_yaml(
+            "reliable" if reliable else "best_effort",
+            "transient_local" if latched else "volatile",
+            1 if latched else 10,
+        )
         self.writer.add_topic(name, type_name, offered)
         self.received[name] = 0
         self._subs[name] = self.create_subscription(
-            cls, name, lambda data, info, n=name: self._on_message(n, data, info), profile, raw=True)
+            cls,
+            name,
+            lambda data, info, n=name: self._on_message(n, data, info),
+            profile,
+            raw=True,
+        )
 
     def _look(self):
         for name, types in self.get_topic_names_and_types():

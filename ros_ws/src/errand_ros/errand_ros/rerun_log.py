@@ -1,7 +1,7 @@
 """Log errand's topics to Rerun: one function per topic, registered in ``TOPICS``.
 
-Serves the live bridge (rerun_node) and the offline conversion of a bag (``errand rerun BAG``): both
-hand each message, with its sim time, to :meth:`RerunLogger.log`. Adding a topic = writing one
+Serves the live bridge (rerun_node) and the offline conversion of a bag (``errand rerun BAG``):
+both hand each message, with its sim time, to :meth:`RerunLogger.log`. Adding a topic = writing one
 ``_log_<name>(self, msg)`` method and adding it to ``TOPICS``.
 
 World entities live under ``world/`` in the map frame (REP-103, z up, metres), viewed top-down in a
@@ -32,9 +32,23 @@ TOPICS = {
     "/policy/decision": ("errand_interfaces/msg/PolicyDecision", "_log_decision"),
 }
 
-EVENT_NAMES = {0: "DONE", 1: "FAILED", 2: "TIMED_OUT", 3: "PICKED_UP", 4: "DELIVERED", 5: "STARTED"}
+EVENT_NAMES = {
+    0: "DONE",
+    1: "FAILED",
+    2: "TIMED_OUT",
+    3: "PICKED_UP",
+    4: "DELIVERED",
+    5: "STARTED",
+}
 COMMAND_NAMES = {0: "STOP", 1: "MOVE_TO", 2: "PICK_UP", 3: "DELIVER"}
-TASK_STATUS = {0: "pending", 1: "active", 2: "picked up", 3: "delivered", 4: "cancelled", 5: "failed"}
+TASK_STATUS = {
+    0: "pending",
+    1: "active",
+    2: "picked up",
+    3: "delivered",
+    4: "cancelled",
+    5: "failed",
+}
 
 
 def palette(n: int) -> np.ndarray:
@@ -44,8 +58,14 @@ def palette(n: int) -> np.ndarray:
     f = h * 6 - np.floor(h * 6)
     v, s = 0.95, 0.75
     p, q, t = v * (1 - s), v * (1 - s * f), v * (1 - s * (1 - f))
-    rgb = np.stack([np.choose(i, [v, q, p, p, t, v]), np.choose(i, [t, v, v, q, p, p]),
-                    np.choose(i, [p, p, t, v, v, q])], axis=1)
+    rgb = np.stack(
+        [
+            np.choose(i, [v, q, p, p, t, v]),
+            np.choose(i, [t, v, v, q, p, p]),
+            np.choose(i, [p, p, t, v, v, q]),
+        ],
+        axis=1,
+    )
     return (rgb * 255).astype(np.uint8)
 
 
@@ -58,20 +78,32 @@ def blueprint(entity_ids: list[str] | None = None, bounds=None) -> rrb.Blueprint
         x0, y0, x1, y1 = bounds
         cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
         height = 0.9 * max(x1 - x0, 1.6 * (y1 - y0))
-        eye = rrb.EyeControls3D(kind=rrb.Eye3DKind.Orbital, position=[cx, cy - 0.05 * height, height],
-                                look_target=[cx, cy, 0.0], eye_up=[0.0, 0.0, 1.0])
+        eye = rrb.EyeControls3D(
+            kind=rrb.Eye3DKind.Orbital,
+            position=[cx, cy - 0.05 * height, height],
+            look_target=[cx, cy, 0.0],
+            eye_up=[0.0, 0.0, 1.0],
+        )
     return rrb.Blueprint(
         rrb.Horizontal(
-            rrb.Spatial3DView(origin="world", name="office (map frame, top-down)", eye_controls=eye),
+            rrb.Spatial3DView(
+                origin="world", name="office (map frame, top-down)", eye_controls=eye
+            ),
             rrb.Vertical(
-                rrb.Grid(*bars, name="P(region) per entity") if bars else
-                rrb.BarChartView(origin="beliefs", name="P(region)"),
-                rrb.Tabs(rrb.TextLogView(origin="events", name="robot events"),
-                         rrb.TextDocumentView(origin="tasks", name="task queue"),
-                         rrb.TimeSeriesView(origin="policy", name="policy Q values")),
-                row_shares=[3, 1]),
-            column_shares=[3, 2]),
-        collapse_panels=True)
+                rrb.Grid(*bars, name="P(region) per entity")
+                if bars
+                else rrb.BarChartView(origin="beliefs", name="P(region)"),
+                rrb.Tabs(
+                    rrb.TextLogView(origin="events", name="robot events"),
+                    rrb.TextDocumentView(origin="tasks", name="task queue"),
+                    rrb.TimeSeriesView(origin="policy", name="policy Q values"),
+                ),
+                row_shares=[3, 1],
+            ),
+            column_shares=[3, 2],
+        ),
+        collapse_panels=True,
+    )
 
 
 class RerunLogger:
@@ -101,12 +133,18 @@ class RerunLogger:
     # ---------------------------------------------------------------- office and map
     def _log_office(self, msg):
         walls = [[[w.x0, w.y0, 0.0], [w.x1, w.y1, 0.0]] for w in msg.walls]
-        self.rec.log("world/walls", rr.LineStrips3D(walls, colors=[200, 200, 200], radii=0.05), static=True)
+        self.rec.log(
+            "world/walls", rr.LineStrips3D(walls, colors=[200, 200, 200], radii=0.05), static=True
+        )
         for room in msg.rooms:
             c = np.mean([[p.x, p.y] for p in room.polygon], axis=0)
-            self.rec.log(f"world/rooms/{room.name}", rr.Points3D([[c[0], c[1], 0.0]], radii=0.01,
-                                                                 labels=[room.name], colors=[120, 120, 120]),
-                         static=True)
+            self.rec.log(
+                f"world/rooms/{room.name}",
+                rr.Points3D(
+                    [[c[0], c[1], 0.0]], radii=0.01, labels=[room.name], colors=[120, 120, 120]
+                ),
+                static=True,
+            )
         centers, halves, quats, labels = [], [], [], []
         for r in msg.regions:
             cov = np.reshape(r.covariance, (2, 2))
@@ -117,9 +155,18 @@ class RerunLogger:
             quats.append(rr.Quaternion(xyzw=[0.0, 0.0, math.sin(ang / 2), math.cos(ang / 2)]))
             labels.append(r.name)
         self.region_names = [r.name for r in msg.regions]
-        self.rec.log("world/regions", rr.Ellipsoids3D(centers=centers, half_sizes=halves, quaternions=quats,
-                                                      labels=labels, colors=[90, 160, 255],
-                                                      fill_mode="MajorWireframe"), static=True)
+        self.rec.log(
+            "world/regions",
+            rr.Ellipsoids3D(
+                centers=centers,
+                half_sizes=halves,
+                quaternions=quats,
+                labels=labels,
+                colors=[90, 160, 255],
+                fill_mode="MajorWireframe",
+            ),
+            static=True,
+        )
         self.entity_ids = [e.id for e in msg.entities]
         xs = [v for w in msg.walls for v in (w.x0, w.x1)]
         ys = [v for w in msg.walls for v in (w.y0, w.y1)]
@@ -132,8 +179,14 @@ class RerunLogger:
         occ = np.asarray(msg.data, dtype=np.int16).reshape(h, w)
         ij = np.argwhere(occ >= 50)
         res = msg.info.resolution
-        xy = np.stack([msg.info.origin.position.x + (ij[:, 1] + 0.5) * res,
-                       msg.info.origin.position.y + (ij[:, 0] + 0.5) * res, np.zeros(len(ij))], 1)
+        xy = np.stack(
+            [
+                msg.info.origin.position.x + (ij[:, 1] + 0.5) * res,
+                msg.info.origin.position.y + (ij[:, 0] + 0.5) * res,
+                np.zeros(len(ij)),
+            ],
+            1,
+        )
         self.rec.log("world/map", rr.Points3D(xy, radii=res / 2, colors=[70, 70, 70]), static=True)
 
     # ---------------------------------------------------------------- robot and sensors
@@ -141,17 +194,35 @@ class RerunLogger:
         p = msg.pose.pose
         yaw = cv.quaternion_yaw(p.orientation)
         self.pose = (p.position.x, p.position.y, yaw)
-        self.rec.log("world/robot", rr.Transform3D(translation=[p.position.x, p.position.y, 0.0],
-                                                   rotation=rr.RotationAxisAngle(axis=[0, 0, 1], radians=yaw)))
+        self.rec.log(
+            "world/robot",
+            rr.Transform3D(
+                translation=[p.position.x, p.position.y, 0.0],
+                rotation=rr.RotationAxisAngle(axis=[0, 0, 1], radians=yaw),
+            ),
+        )
         if not self.path:  # the body, once, in the robot's own frame
-            self.rec.log("world/robot/body", rr.Boxes3D(half_sizes=[[0.2, 0.2, 0.1]], colors=[255, 200, 0]),
-                         static=True)
-            self.rec.log("world/robot/heading", rr.Arrows3D(vectors=[[0.4, 0, 0]], colors=[255, 120, 0]),
-                         static=True)
-        if not self.path or math.hypot(p.position.x - self.path[-1][0], p.position.y - self.path[-1][1]) > 0.05:
+            self.rec.log(
+                "world/robot/body",
+                rr.Boxes3D(half_sizes=[[0.2, 0.2, 0.1]], colors=[255, 200, 0]),
+                static=True,
+            )
+            self.rec.log(
+                "world/robot/heading",
+                rr.Arrows3D(vectors=[[0.4, 0, 0]], colors=[255, 120, 0]),
+                static=True,
+            )
+        if (
+            not self.path
+            or math.hypot(p.position.x - self.path[-1][0], p.position.y - self.path[-1][1]) > 0.05
+        ):
             self.path.append((p.position.x, p.position.y))
-            self.rec.log("world/robot_path", rr.LineStrips3D([[[x, y, 0.0] for x, y in self.path]],
-                                                             colors=[255, 200, 0], radii=0.02))
+            self.rec.log(
+                "world/robot_path",
+                rr.LineStrips3D(
+                    [[[x, y, 0.0] for x, y in self.path]], colors=[255, 200, 0], radii=0.02
+                ),
+            )
 
     def _log_scan(self, msg):
         if self.pose is None:
@@ -160,46 +231,80 @@ class RerunLogger:
         a = msg.angle_min + msg.angle_increment * np.arange(len(r))
         ok = np.isfinite(r)
         x, y, yaw = self.pose
-        pts = np.stack([x + r[ok] * np.cos(yaw + a[ok]), y + r[ok] * np.sin(yaw + a[ok]), np.zeros(ok.sum())], 1)
+        pts = np.stack(
+            [x + r[ok] * np.cos(yaw + a[ok]), y + r[ok] * np.sin(yaw + a[ok]), np.zeros(ok.sum())],
+            1,
+        )
         self.rec.log("world/laser", rr.Points3D(pts, radii=0.03, colors=[255, 60, 60]))
 
     def _log_observations(self, msg):
         poly = [[p.x, p.y, 0.02] for p in msg.field_of_view]
         if poly:
             poly.append(poly[0])
-        self.rec.log("world/field_of_view", rr.LineStrips3D([poly], colors=[80, 220, 120], radii=0.02))
+        self.rec.log(
+            "world/field_of_view", rr.LineStrips3D([poly], colors=[80, 220, 120], radii=0.02)
+        )
         pts = [[d.x, d.y, 0.05] for d in msg.detections]
         cols = [self.colors.get(d.entity_id, np.array([255, 255, 255])) for d in msg.detections]
-        self.rec.log("world/detections", rr.Points3D(pts, radii=0.12, colors=cols or None,
-                                                     labels=[d.entity_id for d in msg.detections]))
+        self.rec.log(
+            "world/detections",
+            rr.Points3D(
+                pts, radii=0.12, colors=cols or None, labels=[d.entity_id for d in msg.detections]
+            ),
+        )
 
     # ---------------------------------------------------------------- beliefs and truth
     def _log_beliefs(self, msg):
         for b in msg.beliefs:
             col = self.colors.get(b.entity_id, np.array([200, 200, 200]))
-            pts = np.stack([np.asarray(b.particle_x), np.asarray(b.particle_y),
-                            np.zeros(len(b.particle_x))], 1) if len(b.particle_x) else np.zeros((0, 3))
-            self.rec.log(f"world/particles/{b.entity_id}", rr.Points3D(pts, radii=0.04, colors=col))
+            pts = (
+                np.stack(
+                    [
+                        np.asarray(b.particle_x),
+                        np.asarray(b.particle_y),
+                        np.zeros(len(b.particle_x)),
+                    ],
+                    1,
+                )
+                if len(b.particle_x)
+                else np.zeros((0, 3))
+            )
+            self.rec.log(
+                f"world/particles/{b.entity_id}", rr.Points3D(pts, radii=0.04, colors=col)
+            )
             self.rec.log(f"beliefs/{b.entity_id}", rr.BarChart(np.asarray(b.region_probabilities)))
 
     def _log_truth(self, msg):
         pts = [[e.pose.x, e.pose.y, 0.1] for e in msg.entities]
-        self.rec.log("world/ground_truth", rr.Points3D(
-            pts, radii=0.08, labels=[e.id for e in msg.entities],
-            colors=[self.colors.get(e.id, np.array([255, 255, 255])) for e in msg.entities] or None))
+        self.rec.log(
+            "world/ground_truth",
+            rr.Points3D(
+                pts,
+                radii=0.08,
+                labels=[e.id for e in msg.entities],
+                colors=[self.colors.get(e.id, np.array([255, 255, 255])) for e in msg.entities]
+                or None,
+            ),
+        )
 
     # ---------------------------------------------------------------- events, tasks, policy
     def _log_event(self, msg):
         level = "WARN" if msg.type in (1, 2) else "INFO"
-        what = f"{EVENT_NAMES.get(msg.type, msg.type)} {COMMAND_NAMES.get(msg.command_type, msg.command_type)}"
+        event = EVENT_NAMES.get(msg.type, msg.type)
+        what = f"{event} {COMMAND_NAMES.get(msg.command_type, msg.command_type)}"
         detail = " ".join(x for x in (msg.region, msg.object_id, msg.person_id) if x)
-        self.rec.log("events", rr.TextLog(f"[{msg.command_id}] {what} {detail} {msg.reason}".strip(),
-                                          level=level))
+        self.rec.log(
+            "events",
+            rr.TextLog(f"[{msg.command_id}] {what} {detail} {msg.reason}".strip(), level=level),
+        )
 
     def _log_tasks(self, msg):
         rows = ["| id | object | person | priority | status |", "|---|---|---|---|---|"]
-        rows += [f"| {t.id} | {t.object_id} | {t.person_id} | {t.priority:g} | "
-                 f"{TASK_STATUS.get(t.status, t.status)} |" for t in msg.tasks]
+        rows += [
+            f"| {t.id} | {t.object_id} | {t.person_id} | {t.priority:g} | "
+            f"{TASK_STATUS.get(t.status, t.status)} |"
+            for t in msg.tasks
+        ]
         self.rec.log("tasks", rr.TextDocument("\n".join(rows), media_type=rr.MediaType.MARKDOWN))
 
     def _log_decision(self, msg):
@@ -208,6 +313,11 @@ class RerunLogger:
             name = f"{COMMAND_NAMES.get(a.type, a.type)}_{a.region or a.object_id or i}"
             self.rec.log(f"policy/q/{name}", rr.Scalars(c.q))
         ch = msg.chosen
-        self.rec.log("policy/chosen", rr.TextLog(
-            f"{COMMAND_NAMES.get(ch.type, ch.type)} {ch.region} {ch.object_id} {ch.person_id}"
-            f"{' (explore)' if msg.explore else ''}  reward {msg.reward:.3f}  TD {msg.td_error:.3f}"))
+        self.rec.log(
+            "policy/chosen",
+            rr.TextLog(
+                f"{COMMAND_NAMES.get(ch.type, ch.type)} {ch.region} {ch.object_id} {ch.person_id}"
+                f"{' (explore)' if msg.explore else ''}  reward {msg.reward:.3f}  "
+                f"TD {msg.td_error:.3f}"
+            ),
+        )

@@ -12,8 +12,13 @@ from errand_ros.recorder_node import BEST_EFFORT, LATCHED, message_class
 from errand_ros.rerun_log import TOPICS, RerunLogger, blueprint
 
 PARAMS = [
-    Param("mode", "save", "save: write an .rrd file; viewer: spawn the native viewer; connect: "
-          "send to a running viewer or web server at url", choices=("save", "viewer", "connect")),
+    Param(
+        "mode",
+        "save",
+        "save: write an .rrd file; viewer: spawn the native viewer; connect: "
+        "send to a running viewer or web server at url",
+        choices=("save", "viewer", "connect"),
+    ),
     Param("file", "errand.rrd", "the .rrd file of mode save"),
     Param("url", "rerun+http://127.0.0.1:9876/proxy", "gRPC address of mode connect"),
 ]
@@ -45,14 +50,22 @@ class RerunNode(Node):
             latched = topic in LATCHED
             profile = qos.QoSProfile(
                 depth=1 if latched else 50,
-                reliability=(qos.ReliabilityPolicy.BEST_EFFORT if topic in BEST_EFFORT
-                             else qos.ReliabilityPolicy.RELIABLE),
-                durability=(qos.DurabilityPolicy.TRANSIENT_LOCAL if latched
-                            else qos.DurabilityPolicy.VOLATILE))
-            self.create_subscription(message_class(type_name), topic,
-                                     lambda m, t=topic: self._on(t, m), profile)
-        self.get_logger().info(f"logging {len(TOPICS)} topics to Rerun ({p['mode']}: "
-                               f"{p['file'] if p['mode'] == 'save' else p['url'] if p['mode'] == 'connect' else 'viewer'})")
+                reliability=(
+                    qos.ReliabilityPolicy.BEST_EFFORT
+                    if topic in BEST_EFFORT
+                    else qos.ReliabilityPolicy.RELIABLE
+                ),
+                durability=(
+                    qos.DurabilityPolicy.TRANSIENT_LOCAL
+                    if latched
+                    else qos.DurabilityPolicy.VOLATILE
+                ),
+            )
+            self.create_subscription(
+                message_class(type_name), topic, lambda m, t=topic: self._on(t, m), profile
+            )
+        where = {"save": p["file"], "connect": p["url"]}.get(p["mode"], "viewer")
+        self.get_logger().info(f"logging {len(TOPICS)} topics to Rerun ({p['mode']}: {where})")
 
     def _on(self, topic, msg):
         stamp = getattr(getattr(msg, "header", None), "stamp", None)

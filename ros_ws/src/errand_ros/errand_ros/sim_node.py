@@ -23,13 +23,24 @@ PARAMS = [
     Param("office", "default", "office name under config_dir/offices, or a YAML path"),
     Param("scenario", "", "scenario YAML; empty = a random scenario on the office from seed"),
     Param("config_dir", str(CONFIG_DIR), "directory holding offices/ and scenarios/"),
-    Param("seed", -1, "seed of every random draw; -1 = the scenario's (0 for a generated one)",
-          (-1, 2**31 - 1)),
+    Param(
+        "seed",
+        -1,
+        "seed of every random draw; -1 = the scenario's (0 for a generated one)",
+        (-1, 2**31 - 1),
+    ),
     Param("num_tasks", 3, "tasks of a generated scenario", (0, 50)),
     Param("physics_dt", 0.01, "physics step, sim seconds", (0.001, 0.1)),
     Param("substeps", 2, "pymunk sub-steps per physics step", (1, 50)),
-    Param("real_time_factor", 1.0, "sim seconds per wall second; 0 = as fast as possible", (0.0, 1000.0)),
-    Param("duration_s", 0.0, "stop after this many sim seconds; 0 = run until stopped", (0.0, 1e9)),
+    Param(
+        "real_time_factor",
+        1.0,
+        "sim seconds per wall second; 0 = as fast as possible",
+        (0.0, 1000.0),
+    ),
+    Param(
+        "duration_s", 0.0, "stop after this many sim seconds; 0 = run until stopped", (0.0, 1e9)
+    ),
     Param("laser_rate_hz", 10.0, "/scan rate, sim time", (0.1, 100.0)),
     Param("depth_rate_hz", 2.0, "/depth/scan rate, sim time", (0.1, 100.0)),
     Param("odom_rate_hz", 20.0, "/odom and /tf rate, sim time", (0.1, 100.0)),
@@ -38,7 +49,12 @@ PARAMS = [
     Param("laser_range_max_m", 10.0, "laser maximum range, m", (0.5, 100.0)),
     Param("laser_noise_std_m", 0.01, "laser Gaussian range noise, m", (0.0, 1.0)),
     Param("depth_beams", 64, "depth camera beams across its field of view", (2, 2048)),
-    Param("depth_fov_rad", 1.0471975511965976, "depth camera horizontal field of view, rad", (0.05, 3.14159)),
+    Param(
+        "depth_fov_rad",
+        1.0471975511965976,
+        "depth camera horizontal field of view, rad",
+        (0.05, 3.14159),
+    ),
     Param("depth_range_max_m", 4.0, "depth camera maximum range, m", (0.5, 50.0)),
     Param("depth_noise_std_m", 0.02, "depth camera Gaussian range noise, m", (0.0, 1.0)),
     Param("camera_offset_m", 0.1, "depth camera ahead of base_link, m", (0.0, 1.0)),
@@ -46,9 +62,19 @@ PARAMS = [
     Param("reach_m", 1.0, "pick-up and hand-over reach, m", (0.1, 5.0)),
     Param("manipulation_time_s", 1.0, "duration of PICK_UP and DELIVER, s", (0.0, 60.0)),
     Param("carry_capacity", 1, "objects the robot can hold at once", (1, 10)),
-    Param("wait_for_subscribers", 0, "before stepping, wait (at most 30 wall s) until every sensor "
-          "topic has this many subscribers (a recorder: 1)", (0, 100)),
-    Param("rtf_log_period_s", 10.0, "log the achieved real-time factor every this many sim s", (1.0, 3600.0)),
+    Param(
+        "wait_for_subscribers",
+        0,
+        "before stepping, wait (at most 30 wall s) until every sensor "
+        "topic has this many subscribers (a recorder: 1)",
+        (0, 100),
+    ),
+    Param(
+        "rtf_log_period_s",
+        10.0,
+        "log the achieved real-time factor every this many sim s",
+        (1.0, 3600.0),
+    ),
 ]
 
 
@@ -57,8 +83,10 @@ def period_steps(p: dict, rate_param: str) -> int:
     number of steps."""
     steps = 1.0 / (p[rate_param] * p["physics_dt"])
     if abs(steps - round(steps)) > 1e-6 * max(1.0, steps) or round(steps) < 1:
-        raise ParameterError(f"parameter '{rate_param}' = {p[rate_param]}: its period must be a whole "
-                             f"number of physics_dt = {p['physics_dt']} s steps")
+        raise ParameterError(
+            f"parameter '{rate_param}' = {p[rate_param]}: its period must be a whole "
+            f"number of physics_dt = {p['physics_dt']} s steps"
+        )
     return int(round(steps))
 
 
@@ -74,25 +102,45 @@ class SimNode(Node):
     def __init__(self, **kwargs):
         super().__init__("sim", **kwargs)
         p = declare(self, PARAMS)
-        self._rate_steps = {k: period_steps(p, k) for k in
-                            ("laser_rate_hz", "depth_rate_hz", "odom_rate_hz", "ground_truth_rate_hz")}
+        self._rate_steps = {
+            k: period_steps(p, k)
+            for k in ("laser_rate_hz", "depth_rate_hz", "odom_rate_hz", "ground_truth_rate_hz")
+        }
         laser = laser_config(p["laser_beams"], p["laser_range_max_m"], p["laser_noise_std_m"])
-        depth = depth_config(p["depth_fov_rad"], p["depth_beams"], p["depth_range_max_m"],
-                             p["depth_noise_std_m"])
-        config = SimConfig(physics_dt=p["physics_dt"], substeps=p["substeps"],
-                           max_speed_mps=p["max_speed_mps"], reach_m=p["reach_m"],
-                           manipulation_time_s=p["manipulation_time_s"],
-                           carry_capacity=p["carry_capacity"], camera_offset_m=p["camera_offset_m"],
-                           laser=laser, depth=depth)
-        self.world = make_world(p["office"], p["scenario"] or None,
-                                seed=p["seed"] if p["seed"] >= 0 else None, config=config,
-                                config_dir=p["config_dir"])
+        depth = depth_config(
+            p["depth_fov_rad"], p["depth_beams"], p["depth_range_max_m"], p["depth_noise_std_m"]
+        )
+        config = SimConfig(
+            physics_dt=p["physics_dt"],
+            substeps=p["substeps"],
+            max_speed_mps=p["max_speed_mps"],
+            reach_m=p["reach_m"],
+            manipulation_time_s=p["manipulation_time_s"],
+            carry_capacity=p["carry_capacity"],
+            camera_offset_m=p["camera_offset_m"],
+            laser=laser,
+            depth=depth,
+        )
+        self.world = make_world(
+            p["office"],
+            p["scenario"] or None,
+            seed=p["seed"] if p["seed"] >= 0 else None,
+            config=config,
+            config_dir=p["config_dir"],
+        )
         self._p = p
-        latched = qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.RELIABLE,
-                                 durability=qos.DurabilityPolicy.TRANSIENT_LOCAL)
+        latched = qos.QoSProfile(
+            depth=1,
+            reliability=qos.ReliabilityPolicy.RELIABLE,
+            durability=qos.DurabilityPolicy.TRANSIENT_LOCAL,
+        )
         sensor = qos.qos_profile_sensor_data
-        self._pub_clock = counted(self, ClockMsg, "/clock", qos.QoSProfile(
-            depth=1, reliability=qos.ReliabilityPolicy.BEST_EFFORT))
+        self._pub_clock = counted(
+            self,
+            ClockMsg,
+            "/clock",
+            qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.BEST_EFFORT),
+        )
         self._pub_map = counted(self, OccupancyGrid, "/map", latched)
         self._pub_office = counted(self, OfficeMap, "/office", latched)
         self._pub_scan = counted(self, LaserScan, "/scan", sensor)
@@ -106,10 +154,19 @@ class SimNode(Node):
 
         stamp = cv.to_time(self.world.t)
         self._pub_map.publish(cv.occupancy_grid_msg(self.world.map_grid, stamp))
-        self._pub_office.publish(cv.office_msg(self.world.office, self.world.region_graph(), stamp))
-        self._pub_tf_static.publish(TFMessage(transforms=[
-            cv.transform(cv.BASE_FRAME, cv.LASER_FRAME, 0.0, 0.0, 0.0, stamp),
-            cv.transform(cv.BASE_FRAME, cv.CAMERA_FRAME, config.camera_offset_m, 0.0, 0.0, stamp)]))
+        self._pub_office.publish(
+            cv.office_msg(self.world.office, self.world.region_graph(), stamp)
+        )
+        self._pub_tf_static.publish(
+            TFMessage(
+                transforms=[
+                    cv.transform(cv.BASE_FRAME, cv.LASER_FRAME, 0.0, 0.0, 0.0, stamp),
+                    cv.transform(
+                        cv.BASE_FRAME, cv.CAMERA_FRAME, config.camera_offset_m, 0.0, 0.0, stamp
+                    ),
+                ]
+            )
+        )
         self._wall0 = time.monotonic()  # wall clock only paces the sim; it never stamps anything
         self._steps0 = 0
         self._log_wall, self._log_t = self._wall0, 0.0
@@ -118,11 +175,19 @@ class SimNode(Node):
         self.create_timer(0.002, self._tick, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.get_logger().info(
             f"office '{self.world.office.name}', {len(self.world.office.entities)} entities, "
-            f"{len(self.world.tasks)} tasks, real_time_factor {p['real_time_factor']}")
+            f"{len(self.world.tasks)} tasks, real_time_factor {p['real_time_factor']}"
+        )
 
     def _subscribers_ready(self) -> bool:
-        pubs = (self._pub_clock, self._pub_scan, self._pub_depth, self._pub_odom, self._pub_tf,
-                self._pub_truth, self._pub_events)
+        pubs = (
+            self._pub_clock,
+            self._pub_scan,
+            self._pub_depth,
+            self._pub_odom,
+            self._pub_tf,
+            self._pub_truth,
+            self._pub_events,
+        )
         need = self._p["wait_for_subscribers"]
         if all(p.get_subscription_count() >= need for p in pubs):
             self.get_logger().info(f"every sensor topic has {need} subscriber(s); starting")
@@ -159,23 +224,43 @@ class SimNode(Node):
         if k % self._rate_steps["odom_rate_hz"] == 0:
             pose = w.robot_pose()
             self._pub_odom.publish(cv.odometry_msg(pose, w.robot_twist(), stamp))
-            self._pub_tf.publish(TFMessage(transforms=[
-                cv.transform(cv.MAP_FRAME, cv.ODOM_FRAME, 0.0, 0.0, 0.0, stamp),
-                cv.transform(cv.ODOM_FRAME, cv.BASE_FRAME, pose[0], pose[1], pose[2], stamp)]))
+            self._pub_tf.publish(
+                TFMessage(
+                    transforms=[
+                        cv.transform(cv.MAP_FRAME, cv.ODOM_FRAME, 0.0, 0.0, 0.0, stamp),
+                        cv.transform(
+                            cv.ODOM_FRAME, cv.BASE_FRAME, pose[0], pose[1], pose[2], stamp
+                        ),
+                    ]
+                )
+            )
         if k % self._rate_steps["laser_rate_hz"] == 0:
             ranges, _ = w.laser_scan()
-            self._pub_scan.publish(cv.laser_scan_msg(w.config.laser, ranges, stamp, cv.LASER_FRAME,
-                                                     1.0 / self._p["laser_rate_hz"]))
+            self._pub_scan.publish(
+                cv.laser_scan_msg(
+                    w.config.laser, ranges, stamp, cv.LASER_FRAME, 1.0 / self._p["laser_rate_hz"]
+                )
+            )
         if k % self._rate_steps["depth_rate_hz"] == 0:
             ranges, labels = w.depth_scan()
-            self._pub_depth.publish(cv.laser_scan_msg(w.config.depth, ranges, stamp, cv.CAMERA_FRAME,
-                                                      1.0 / self._p["depth_rate_hz"], labels))
+            self._pub_depth.publish(
+                cv.laser_scan_msg(
+                    w.config.depth,
+                    ranges,
+                    stamp,
+                    cv.CAMERA_FRAME,
+                    1.0 / self._p["depth_rate_hz"],
+                    labels,
+                )
+            )
         if k % self._rate_steps["ground_truth_rate_hz"] == 0:
             self._pub_truth.publish(cv.entity_states_msg(w.ground_truth(), stamp))
         if k % self._log_steps == 0:
             now = time.monotonic()
-            self.get_logger().info(f"sim t={w.t:.1f} s, achieved real-time factor "
-                                   f"{(w.t - self._log_t) / max(now - self._log_wall, 1e-9):.1f}")
+            self.get_logger().info(
+                f"sim t={w.t:.1f} s, achieved real-time factor "
+                f"{(w.t - self._log_t) / max(now - self._log_wall, 1e-9):.1f}"
+            )
             self._log_wall, self._log_t = now, w.t
         if self._p["duration_s"] > 0 and w.t >= self._p["duration_s"] - 1e-9:
             self.get_logger().info(f"duration {self._p['duration_s']} s reached; stopping")

@@ -12,10 +12,19 @@ from errand_ros import conversions as cv
 from errand_ros.params import Param, ParameterError, counted, declare, spin_node
 
 PARAMS = [
-    Param("filter_type", "region", "region (thesis 7.4) or bootstrap (the Fig. 7.5 baseline)",
-          choices=FILTER_TYPES),
+    Param(
+        "filter_type",
+        "region",
+        "region (thesis 7.4) or bootstrap (the Fig. 7.5 baseline)",
+        choices=FILTER_TYPES,
+    ),
     Param("particles_per_entity", 1000, "particles for each entity", (10, 1_000_000)),
-    Param("lag", 5, "K: updates of region ancestry kept; /beliefs/smoothed is K updates back", (1, 1000)),
+    Param(
+        "lag",
+        5,
+        "K: updates of region ancestry kept; /beliefs/smoothed is K updates back",
+        (1, 1000),
+    ),
     Param("resample_threshold", 0.5, "resample where ESS < threshold * particles", (0.0, 1.0)),
     Param("relaxation_s", 5.0, "time constant of the within-region motion model, s", (0.001, 1e6)),
     Param("particle_subsample", 100, "particles per entity published in /beliefs", (0, 100_000)),
@@ -36,28 +45,41 @@ class TrackerNode(Node):
         super().__init__("tracker", **kwargs)
         p = declare(self, PARAMS)
         try:
-            self.config = FilterConfig(p["particles_per_entity"], p["lag"], p["resample_threshold"],
-                                       p["relaxation_s"])
+            self.config = FilterConfig(
+                p["particles_per_entity"], p["lag"], p["resample_threshold"], p["relaxation_s"]
+            )
         except ValueError as exc:
             raise ParameterError(str(exc)) from None
         self._p = p
         self.tracker: Tracker | None = None
         self.waiting_for_office = 0
-        latched = qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.RELIABLE,
-                                 durability=qos.DurabilityPolicy.TRANSIENT_LOCAL)
+        latched = qos.QoSProfile(
+            depth=1,
+            reliability=qos.ReliabilityPolicy.RELIABLE,
+            durability=qos.DurabilityPolicy.TRANSIENT_LOCAL,
+        )
         self._pub = counted(self, BeliefArray, "/beliefs", 10)
         self._pub_smoothed = counted(self, BeliefArray, "/beliefs/smoothed", 10)
         self.create_subscription(OfficeMap, "/office", self._on_office, latched)
         self.create_subscription(EntityObservations, "/observations", self._on_observations, 50)
-        self.get_logger().info(f"{p['filter_type']} filter, {p['particles_per_entity']} particles per "
-                               f"entity, lag {p['lag']}; waiting for /office")
+        self.get_logger().info(
+            f"{p['filter_type']} filter, {p['particles_per_entity']} particles per "
+            f"entity, lag {p['lag']}; waiting for /office"
+        )
 
     def _on_office(self, msg: OfficeMap):
         regions, priors = cv.tracking_models_from_msg(msg)
-        self.tracker = Tracker(regions, priors, self._p["filter_type"], self.config,
-                               np.random.default_rng(self._p["seed"]))
-        self.get_logger().info(f"tracking {len(priors)} entities over {regions.size} regions of "
-                               f"'{msg.name}' ({self.tracker.filter.num_particles} particles each)")
+        self.tracker = Tracker(
+            regions,
+            priors,
+            self._p["filter_type"],
+            self.config,
+            np.random.default_rng(self._p["seed"]),
+        )
+        self.get_logger().info(
+            f"tracking {len(priors)} entities over {regions.size} regions of "
+            f"'{msg.name}' ({self.tracker.filter.num_particles} particles each)"
+        )
 
     def _on_observations(self, msg: EntityObservations):
         if self.tracker is None:
@@ -69,20 +91,35 @@ class TrackerNode(Node):
             self.get_logger().warn(str(exc))
             return
         if res is None:
-            self.get_logger().warn(f"dropped an observation older than the last one "
-                                   f"({self.tracker.stale_dropped} so far)")
+            self.get_logger().warn(
+                f"dropped an observation older than the last one "
+                f"({self.tracker.stale_dropped} so far)"
+            )
             return
         for w in res.warnings:
             self.get_logger().warn(w)
         tr, names = self.tracker, self.tracker.regions.names
         n = self._p["particle_subsample"]
         sub = tr.filter.subsample(n) if n > 0 else None
-        self._pub.publish(cv.belief_array_msg(msg.header.stamp, msg.header.stamp, 0, tr.ids, names,
-                                              res.probabilities, sub, tr.last_seen))
+        self._pub.publish(
+            cv.belief_array_msg(
+                msg.header.stamp,
+                msg.header.stamp,
+                0,
+                tr.ids,
+                names,
+                res.probabilities,
+                sub,
+                tr.last_seen,
+            )
+        )
         sm = tr.smoothed(self.config.lag)
         if sm is not None:
-            self._pub_smoothed.publish(cv.belief_array_msg(cv.to_time(sm[0]), msg.header.stamp,
-                                                           self.config.lag, tr.ids, names, sm[1]))
+            self._pub_smoothed.publish(
+                cv.belief_array_msg(
+                    cv.to_time(sm[0]), msg.header.stamp, self.config.lag, tr.ids, names, sm[1]
+                )
+            )
 
 
 def main(args=None):

@@ -5,5 +5,17 @@ from .reader import BagError, BagInfo, bag_info, find_mcap, iter_messages, recov
 from .schema import SchemaError, full_definition, type_hash
 from .writer import BagWriter, qos_yaml
 
-__all__ = ["BagError", "BagInfo", "BagWriter", "SchemaError", "bag_info", "find_mcap", "full_definition",
-           "iter_messages", "qos_yaml", "recover", "scan", "type_hash"]
+__all__ = [
+    "BagError",
+    "BagInfo",
+    "BagWriter",
+    "SchemaError",
+    "bag_info",
+    "find_mcap",
+    "full_definition",
+    "iter_messages",
+    "qos_yaml",
+    "recover",
+    "scan",
+    "type_hash",
+]

@@ -47,7 +47,8 @@ class BagInfo:
 
 
 def find_mcap(path: str | Path) -> tuple[Path, Path]:
-    """(bag directory, its .mcap file) for a bag directory or an .mcap path; BagError if neither."""
+    """(bag directory, its .mcap file) for a bag directory or an .mcap path; BagError if
+    neither."""
     p = Path(path)
     if not p.exists():
         raise BagError(f"'{p}' does not exist")
@@ -59,7 +60,9 @@ def find_mcap(path: str | Path) -> tuple[Path, Path]:
     files = sorted(p.glob("*.mcap"))
     if meta.is_file():
         try:
-            rel = yaml.safe_load(meta.read_text())["rosbag2_bagfile_information"]["relative_file_paths"]
+            rel = yaml.safe_load(meta.read_text())["rosbag2_bagfile_information"][
+                "relative_file_paths"
+            ]
             if rel and (p / rel[0]).is_file():
                 return p, p / rel[0]
         except Exception:  # noqa: BLE001 - reported by bag_info
@@ -83,7 +86,9 @@ def bag_info(path: str | Path) -> BagInfo:
         except Exception as exc:  # noqa: BLE001
             info.problems.append(f"metadata.yaml is unreadable: {exc}")
     elif mcap_path.parent == bag_dir:
-        info.problems.append("no metadata.yaml (the recording did not finish; try 'errand bag recover')")
+        info.problems.append(
+            "no metadata.yaml (the recording did not finish; try 'errand bag recover')"
+        )
     try:
         with open(mcap_path, "rb") as f:
             reader = make_reader(f)
@@ -93,16 +98,22 @@ def bag_info(path: str | Path) -> BagInfo:
             counts = summary.statistics.channel_message_counts if summary.statistics else {}
             for cid, ch in summary.channels.items():
                 sch = summary.schemas.get(ch.schema_id)
-                info.topics[ch.topic] = TopicInfo(ch.topic, sch.name if sch else "?", counts.get(cid, 0),
-                                                  ch.metadata.get("offered_qos_profiles", ""))
+                info.topics[ch.topic] = TopicInfo(
+                    ch.topic,
+                    sch.name if sch else "?",
+                    counts.get(cid, 0),
+                    ch.metadata.get("offered_qos_profiles", ""),
+                )
             if summary.statistics:
                 info.start_ns = summary.statistics.message_start_time
                 info.end_ns = summary.statistics.message_end_time
                 info.message_count = summary.statistics.message_count
     except Exception as exc:  # noqa: BLE001 - truncated or corrupt: scan what is there
-        info.problems.append(f"{mcap_path.name} has no valid footer or summary ({type(exc).__name__}: "
-                             f"{exc}); it was cut off or is corrupt — 'errand bag recover' keeps every "
-                             f"complete message")
+        info.problems.append(
+            f"{mcap_path.name} has no valid footer or summary ({type(exc).__name__}: "
+            f"{exc}); it was cut off or is corrupt — 'errand bag recover' keeps every "
+            f"complete message"
+        )
         scanned = scan(mcap_path)
         info.topics = {t: TopicInfo(t, ty, n) for t, (ty, n) in scanned.counts.items()}
         info.message_count = sum(n for _, n in scanned.counts.values())
@@ -110,12 +121,16 @@ def bag_info(path: str | Path) -> BagInfo:
         if scanned.error:
             info.problems.append(f"readable up to byte {scanned.good_bytes}: {scanned.error}")
     if info.metadata is not None:
-        declared = {t["topic_metadata"]["name"]: t["message_count"]
-                    for t in info.metadata.get("topics_with_message_count", [])}
+        declared = {
+            t["topic_metadata"]["name"]: t["message_count"]
+            for t in info.metadata.get("topics_with_message_count", [])
+        }
         for name, n in declared.items():
             have = info.topics.get(name).count if name in info.topics else 0
             if have != n:
-                info.problems.append(f"topic {name}: metadata.yaml says {n} messages, the file has {have}")
+                info.problems.append(
+                    f"topic {name}: metadata.yaml says {n} messages, the file has {have}"
+                )
     return info
 
 
@@ -182,11 +197,17 @@ def recover(path: str | Path, out_dir: str | Path | None = None) -> tuple[Path, 
         sid = {k: w.register_schema(v.name, v.encoding, v.data) for k, v in s.schemas.items()}
         cid = {}
         for k, ch in s.channels.items():
-            cid[k] = w.register_channel(ch.topic, ch.message_encoding, sid.get(ch.schema_id, 0), ch.metadata)
+            cid[k] = w.register_channel(
+                ch.topic, ch.message_encoding, sid.get(ch.schema_id, 0), ch.metadata
+            )
             sch = s.schemas.get(ch.schema_id)
-            topics[k] = TopicRecord(ch.topic, sch.name if sch else "?",
-                                    ch.metadata.get("offered_qos_profiles", ""),
-                                    ch.metadata.get("topic_type_hash", ""), cid[k])
+            topics[k] = TopicRecord(
+                ch.topic,
+                sch.name if sch else "?",
+                ch.metadata.get("offered_qos_profiles", ""),
+                ch.metadata.get("topic_type_hash", ""),
+                cid[k],
+            )
         for m in sorted(s.messages, key=lambda m: m.log_time):
             w.add_message(cid[m.channel_id], m.log_time, m.data, m.publish_time, m.sequence)
             topics[m.channel_id].count += 1
@@ -206,9 +227,18 @@ def iter_messages(path: str | Path, topics: set[str] | None = None, start_ns: in
         if summary is None:
             raise ValueError("no summary")
     except Exception as exc:  # noqa: BLE001
-        raise BagError(f"'{mcap_path}' cannot be read as a finished bag ({exc}); "
-                       f"run 'errand bag recover {bag_dir}' first") from None
+        raise BagError(
+            f"'{mcap_path}' cannot be read as a finished bag ({exc}); "
+            f"run 'errand bag recover {bag_dir}' first"
+        ) from None
     with f:
-        for schema, channel, msg in reader.iter_messages(topics=list(topics) if topics else None,
-                                                          start_time=start_ns, log_time_order=True):
-            yield channel.topic, schema.name if schema else "?", msg.data, msg.log_time, msg.publish_time
+        for schema, channel, msg in reader.iter_messages(
+            topics=list(topics) if topics else None, start_time=start_ns, log_time_order=True
+        ):
+            yield (
+                channel.topic,
+                schema.name if schema else "?",
+                msg.data,
+                msg.log_time,
+                msg.publish_time,
+            )

@@ -13,8 +13,23 @@ import re
 from functools import lru_cache
 from pathlib import Path
 
-PRIMITIVES = {"bool", "byte", "char", "float32", "float64", "int8", "uint8", "int16", "uint16",
-              "int32", "uint32", "int64", "uint64", "string", "wstring"}
+PRIMITIVES = {
+    "bool",
+    "byte",
+    "char",
+    "float32",
+    "float64",
+    "int8",
+    "uint8",
+    "int16",
+    "uint16",
+    "int32",
+    "uint32",
+    "int64",
+    "uint64",
+    "string",
+    "wstring",
+}
 SEPARATOR = "=" * 80
 
 
@@ -32,8 +47,10 @@ def _find(pkg: str, name: str, suffix: str) -> Path:
         p = prefix / "share" / pkg / "msg" / f"{name}{suffix}"
         if p.is_file():
             return p
-    raise SchemaError(f"no {pkg}/msg/{name}{suffix} under AMENT_PREFIX_PATH "
-                      f"({os.environ.get('AMENT_PREFIX_PATH', '')!r})")
+    raise SchemaError(
+        f"no {pkg}/msg/{name}{suffix} under AMENT_PREFIX_PATH "
+        f"({os.environ.get('AMENT_PREFIX_PATH', '')!r})"
+    )
 
 
 def split_type(type_name: str) -> tuple[str, str]:

@@ -4,8 +4,8 @@ A bag is a directory ``<bag>/`` holding ``metadata.yaml`` (rosbag2_bagfile_infor
 and ``<bag>_0.mcap``: profile ``ros2``; one schema per type (name ``pkg/msg/Type``, encoding
 ``ros2msg``, the full rosbag2 definition); channels with ``message_encoding`` ``cdr`` and metadata
 ``offered_qos_profiles`` (YAML) and ``topic_type_hash``; zstd chunks (64 KiB by default, so a crash
-loses few messages). log_time is the receive time on the recorder's clock (sim time), publish_time the
-publisher's source timestamp.
+loses few messages). log_time is the receive time on the recorder's clock (sim time), publish_time
+the publisher's source timestamp.
 """
 
 from __future__ import annotations
@@ -23,13 +23,24 @@ METADATA_VERSION = 9
 _INF = {"sec": 2147483647, "nsec": 4294967295}  # rmw's "unspecified" duration
 
 
-def qos_yaml(reliability: str = "reliable", durability: str = "volatile", depth: int = 10,
-             history: str = "keep_last") -> str:
+def qos_yaml(
+    reliability: str = "reliable",
+    durability: str = "volatile",
+    depth: int = 10,
+    history: str = "keep_last",
+) -> str:
     """offered_qos_profiles as rosbag2 writes it: a YAML list with one profile per publisher."""
-    profile = {"history": history, "depth": int(depth), "reliability": reliability,
-               "durability": durability, "deadline": dict(_INF), "lifespan": dict(_INF),
-               "liveliness": "automatic", "liveliness_lease_duration": dict(_INF),
-               "avoid_ros_namespace_conventions": False}
+    profile = {
+        "history": history,
+        "depth": int(depth),
+        "reliability": reliability,
+        "durability": durability,
+        "deadline": dict(_INF),
+        "lifespan": dict(_INF),
+        "liveliness": "automatic",
+        "liveliness_lease_duration": dict(_INF),
+        "avoid_ros_namespace_conventions": False,
+    }
     return yaml.safe_dump([profile], sort_keys=False)
 
 
@@ -62,23 +73,36 @@ class BagWriter:
         self.end_ns: int | None = None
         self.closed = False
 
-    def add_topic(self, name: str, type_name: str, offered_qos_profiles: str | None = None) -> TopicRecord:
+    def add_topic(
+        self, name: str, type_name: str, offered_qos_profiles: str | None = None
+    ) -> TopicRecord:
         if name in self.topics:
             return self.topics[name]
         if type_name not in self._schemas:
             self._schemas[type_name] = self._w.register_schema(
-                type_name, "ros2msg", full_definition(type_name).encode())
-        rec = TopicRecord(name, type_name, offered_qos_profiles or qos_yaml(), type_hash(type_name))
-        rec.channel_id = self._w.register_channel(name, "cdr", self._schemas[type_name], {
-            "offered_qos_profiles": rec.offered_qos_profiles, "topic_type_hash": rec.type_hash})
+                type_name, "ros2msg", full_definition(type_name).encode()
+            )
+        rec = TopicRecord(
+            name, type_name, offered_qos_profiles or qos_yaml(), type_hash(type_name)
+        )
+        rec.channel_id = self._w.register_channel(
+            name,
+            "cdr",
+            self._schemas[type_name],
+            {"offered_qos_profiles": rec.offered_qos_profiles, "topic_type_hash": rec.type_hash},
+        )
         self.topics[name] = rec
         return rec
 
     def write(self, topic: str, data: bytes, log_time_ns: int, publish_time_ns: int | None = None):
         rec = self.topics[topic]
-        self._w.add_message(rec.channel_id, int(log_time_ns), data,
-                            int(publish_time_ns if publish_time_ns is not None else log_time_ns),
-                            rec.count)
+        self._w.add_message(
+            rec.channel_id,
+            int(log_time_ns),
+            data,
+            int(publish_time_ns if publish_time_ns is not None else log_time_ns),
+            rec.count,
+        )
         rec.count += 1
         self.start_ns = log_time_ns if self.start_ns is None else min(self.start_ns, log_time_ns)
         self.end_ns = log_time_ns if self.end_ns is None else max(self.end_ns, log_time_ns)
@@ -88,8 +112,13 @@ class BagWriter:
             return self.dir
         self._w.finish()
         self._f.close()
-        write_metadata(self.dir, self.file.name, list(self.topics.values()), self.start_ns or 0,
-                       self.end_ns or 0)
+        write_metadata(
+            self.dir,
+            self.file.name,
+            list(self.topics.values()),
+            self.start_ns or 0,
+            self.end_ns or 0,
+        )
         self.closed = True
         return self.dir
 
@@ -100,26 +129,44 @@ class BagWriter:
         self.close()
 
 
-def write_metadata(bag_dir: Path, file_name: str, topics: list[TopicRecord], start_ns: int, end_ns: int):
+def write_metadata(
+    bag_dir: Path, file_name: str, topics: list[TopicRecord], start_ns: int, end_ns: int
+):
     total = sum(t.count for t in topics)
     duration = max(0, end_ns - start_ns)
-    info = {"rosbag2_bagfile_information": {
-        "version": METADATA_VERSION,
-        "storage_identifier": "mcap",
-        "duration": {"nanoseconds": duration},
-        "starting_time": {"nanoseconds_since_epoch": start_ns},
-        "message_count": total,
-        "topics_with_message_count": [
-            {"topic_metadata": {"name": t.name, "type": t.type, "serialization_format": "cdr",
-                                "offered_qos_profiles": t.offered_qos_profiles,
-                                "type_description_hash": t.type_hash},
-             "message_count": t.count} for t in topics],
-        "compression_format": "",
-        "compression_mode": "",
-        "relative_file_paths": [file_name],
-        "files": [{"path": file_name, "starting_time": {"nanoseconds_since_epoch": start_ns},
-                   "duration": {"nanoseconds": duration}, "message_count": total}],
-        "custom_data": {},
-        "ros_distro": DISTRO,
-    }}
+    info = {
+        "rosbag2_bagfile_information": {
+            "version": METADATA_VERSION,
+            "storage_identifier": "mcap",
+            "duration": {"nanoseconds": duration},
+            "starting_time": {"nanoseconds_since_epoch": start_ns},
+            "message_count": total,
+            "topics_with_message_count": [
+                {
+                    "topic_metadata": {
+                        "name": t.name,
+                        "type": t.type,
+                        "serialization_format": "cdr",
+                        "offered_qos_profiles": t.offered_qos_profiles,
+                        "type_description_hash": t.type_hash,
+                    },
+                    "message_count": t.count,
+                }
+                for t in topics
+            ],
+            "compression_format": "",
+            "compression_mode": "",
+            "relative_file_paths": [file_name],
+            "files": [
+                {
+                    "path": file_name,
+                    "starting_time": {"nanoseconds_since_epoch": start_ns},
+                    "duration": {"nanoseconds": duration},
+                    "message_count": total,
+                }
+            ],
+            "custom_data": {},
+            "ros_distro": DISTRO,
+        }
+    }
     (bag_dir / "metadata.yaml").write_text(yaml.safe_dump(info, sort_keys=False))

@@ -1,5 +1,6 @@
-"""Run trackers against a simulated world: the observation model's detections from the world's depth
-camera, every tracker fed the same observations, the ground truth recorded beside their beliefs."""
+"""Run trackers against a simulated world: the observation model's detections from the world's
+depth camera, every tracker fed the same observations, the ground truth recorded beside their
+beliefs."""
 
 from __future__ import annotations
 
@@ -14,11 +15,20 @@ from ..tracking import EntityPrior, RegionSet, Tracker, TrackerObservation
 def tracking_models(office) -> tuple[RegionSet, list[EntityPrior], list[EntityInfo]]:
     """Regions, entity priors and detector infos from an office description (office_sim's
     ``Office``, or anything with the same attributes)."""
-    regions = RegionSet(tuple(r.name for r in office.regions),
-                        np.array([r.mean for r in office.regions], dtype=float),
-                        np.array([r.covariance for r in office.regions], dtype=float))
-    priors = [EntityPrior(e.id, np.asarray(e.prior, dtype=float), np.asarray(e.transition, dtype=float),
-                          float(e.transition_period_s)) for e in office.entities]
+    regions = RegionSet(
+        tuple(r.name for r in office.regions),
+        np.array([r.mean for r in office.regions], dtype=float),
+        np.array([r.covariance for r in office.regions], dtype=float),
+    )
+    priors = [
+        EntityPrior(
+            e.id,
+            np.asarray(e.prior, dtype=float),
+            np.asarray(e.transition, dtype=float),
+            float(e.transition_period_s),
+        )
+        for e in office.entities
+    ]
     infos = [EntityInfo(e.id, int(e.label), float(e.radius_m)) for e in office.entities]
     return regions, priors, infos
 
@@ -45,11 +55,20 @@ class TrackingRecord:
         return out
 
 
-def run_tracking(world, trackers: dict[str, Tracker], infos: list[EntityInfo], model: ObservationModel,
-                 rng: np.random.Generator, duration_s: float, period_s: float = 0.5,
-                 on_idle=None, lags: tuple[int, ...] = ()) -> TrackingRecord:
-    """Step ``world`` for ``duration_s``; every ``period_s`` read the depth camera, detect, and feed
-    every tracker. ``on_idle(world)`` is called whenever the robot has no command (to drive it)."""
+def run_tracking(
+    world,
+    trackers: dict[str, Tracker],
+    infos: list[EntityInfo],
+    model: ObservationModel,
+    rng: np.random.Generator,
+    duration_s: float,
+    period_s: float = 0.5,
+    on_idle=None,
+    lags: tuple[int, ...] = (),
+) -> TrackingRecord:
+    """Step ``world`` for ``duration_s``; every ``period_s`` read the depth camera, detect, and
+    feed every tracker. ``on_idle(world)`` is called whenever the robot has no command (to drive
+    it)."""
     import time as _time  # wall time only to time the updates, never in the logic
 
     region_index = {n: i for i, n in enumerate(next(iter(trackers.values())).regions.names)}
@@ -67,10 +86,20 @@ def run_tracking(world, trackers: dict[str, Tracker], infos: list[EntityInfo], m
                 on_idle(world)
             world.step()
         ranges, labels = world.depth_scan()
-        dets, fov = detect(ranges, labels, world.camera_pose(), cfg.angle_min_rad, cfg.angle_increment_rad,
-                           cfg.range_max_m, infos, model, rng)
-        obs = TrackerObservation(world.t, fov, model,
-                                 tuple((d.entity_id, d.x, d.y, d.bearing_rad) for d in dets))
+        dets, fov = detect(
+            ranges,
+            labels,
+            world.camera_pose(),
+            cfg.angle_min_rad,
+            cfg.angle_increment_rad,
+            cfg.range_max_m,
+            infos,
+            model,
+            rng,
+        )
+        obs = TrackerObservation(
+            world.t, fov, model, tuple((d.entity_id, d.x, d.y, d.bearing_rad) for d in dets)
+        )
         gt = {g.id: g.region for g in world.ground_truth()}
         t_out.append(world.t)
         truth.append([region_index[gt[i]] for i in ids])
@@ -82,8 +111,9 @@ def run_tracking(world, trackers: dict[str, Tracker], infos: list[EntityInfo], m
             filt[name].append(res.probabilities)
             for lag in lags:
                 sm = tr.smoothed(lag)
-                smooth[name][lag].append(sm[1] if sm is not None else
-                                         np.full_like(res.probabilities, np.nan))
+                smooth[name][lag].append(
+                    sm[1] if sm is not None else np.full_like(res.probabilities, np.nan)
+                )
     rec = TrackingRecord(np.array(t_out), np.array(truth), np.array(seen, dtype=bool))
     for name in trackers:
         rec.filtered[name] = np.array(filt[name])
@@ -93,6 +123,7 @@ def run_tracking(world, trackers: dict[str, Tracker], infos: list[EntityInfo], m
 
 
 def log_loss(probs: np.ndarray, truth: np.ndarray, floor: float = 1e-6) -> np.ndarray:
-    """-log P(true region), probabilities floored at ``floor``; probs (..., R), truth (...) -> (...)."""
+    """-log P(true region), probabilities floored at ``floor``; probs (..., R), truth (...) ->
+    (...)."""
     p = np.take_along_axis(probs, truth[..., None], axis=-1)[..., 0]
     return -np.log(np.maximum(p, floor))

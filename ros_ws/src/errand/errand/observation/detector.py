@@ -1,10 +1,10 @@
 """Entity detections from a labelled depth scan (thesis 7.3).
 
 The depth camera reports, per beam, a range and the label of the entity it hit (0 = wall or
-nothing). For each label seen, the detector takes the middle of the beams that hit it as the bearing
-and the middle beam's range plus the entity's radius as the distance to its centre, then adds the model's
-error along and across that ray. It drops each true detection with the miss probability and adds
-Poisson false positives uniform over the field of view.
+nothing). For each label seen, the detector takes the middle of the beams that hit it as the
+bearing and the middle beam's range plus the entity's radius as the distance to its centre, then
+adds the model's error along and across that ray. It drops each true detection with the miss
+probability and adds Poisson false positives uniform over the field of view.
 """
 
 from __future__ import annotations
@@ -40,9 +40,17 @@ class Detection:
     false_positive: bool = False  # known to the simulator's test harness only; never published
 
 
-def detect(ranges: np.ndarray, labels: np.ndarray, sensor_pose: np.ndarray, angle_min: float,
-           angle_increment: float, range_max: float, entities: list[EntityInfo],
-           model: ObservationModel, rng: np.random.Generator) -> tuple[list[Detection], FieldOfView]:
+def detect(
+    ranges: np.ndarray,
+    labels: np.ndarray,
+    sensor_pose: np.ndarray,
+    angle_min: float,
+    angle_increment: float,
+    range_max: float,
+    entities: list[EntityInfo],
+    model: ObservationModel,
+    rng: np.random.Generator,
+) -> tuple[list[Detection], FieldOfView]:
     """Detections and the field of view from one labelled scan.
 
     Parameters
@@ -82,8 +90,14 @@ def detect(ranges: np.ndarray, labels: np.ndarray, sensor_pose: np.ndarray, angl
     return out, fov
 
 
-def _noisy(info: EntityInfo, xy: np.ndarray, ox: float, oy: float, model: ObservationModel,
-           rng: np.random.Generator) -> Detection:
+def _noisy(
+    info: EntityInfo,
+    xy: np.ndarray,
+    ox: float,
+    oy: float,
+    model: ObservationModel,
+    rng: np.random.Generator,
+) -> Detection:
     theta = float(np.arctan2(xy[1] - oy, xy[0] - ox))
     e_along = rng.normal(0.0, model.sigma_along_m)
     e_across = rng.normal(0.0, model.sigma_across_m)
@@ -92,5 +106,12 @@ def _noisy(info: EntityInfo, xy: np.ndarray, ox: float, oy: float, model: Observ
     z = xy + np.array([c * e_along - s * e_across, s * e_along + c * e_across])
     # Reported: range, bearing and Sigma_obs at the measured bearing (all a receiver can know).
     bearing = float(np.arctan2(z[1] - oy, z[0] - ox))
-    return Detection(info.id, info.label, float(z[0]), float(z[1]), model.covariance(bearing),
-                     float(np.hypot(z[0] - ox, z[1] - oy)), bearing)
+    return Detection(
+        info.id,
+        info.label,
+        float(z[0]),
+        float(z[1]),
+        model.covariance(bearing),
+        float(np.hypot(z[0] - ox, z[1] - oy)),
+        bearing,
+    )

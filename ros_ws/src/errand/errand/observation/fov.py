@@ -1,8 +1,9 @@
 """The unoccluded field of view of a range sensor, from its scan.
 
-Beam i leaves the sensor at bearing ``heading + angle_min + i * angle_increment`` and sees free space
-out to ``visible[i]``: its measured range, or ``range_max`` where it returned nothing. A direction
-between beams takes the nearest beam's range; outside the span the field of view is empty.
+Beam i leaves the sensor at bearing ``heading + angle_min + i * angle_increment`` and sees free
+space out to ``visible[i]``: its measured range, or ``range_max`` where it returned nothing. A
+direction between beams takes the nearest beam's range; outside the span the field of view is
+empty.
 """
 
 from __future__ import annotations
@@ -24,15 +25,27 @@ class FieldOfView:
     visible: np.ndarray  # (B,) metres
 
     @classmethod
-    def from_scan(cls, sensor_pose, ranges: np.ndarray, angle_min: float, angle_increment: float,
-                  range_max: float) -> "FieldOfView":
+    def from_scan(
+        cls,
+        sensor_pose,
+        ranges: np.ndarray,
+        angle_min: float,
+        angle_increment: float,
+        range_max: float,
+    ) -> "FieldOfView":
         """Field of view from a scan: inf / NaN (no return) and anything beyond range_max see out
         to range_max."""
         r = np.asarray(ranges, dtype=float)
         vis = np.where(np.isfinite(r), np.minimum(r, range_max), range_max)
         vis = np.maximum(vis, 0.0)
-        return cls(float(sensor_pose[0]), float(sensor_pose[1]), float(sensor_pose[2]),
-                   float(angle_min), float(angle_increment), vis)
+        return cls(
+            float(sensor_pose[0]),
+            float(sensor_pose[1]),
+            float(sensor_pose[2]),
+            float(angle_min),
+            float(angle_increment),
+            vis,
+        )
 
     @property
     def num_beams(self) -> int:
@@ -43,8 +56,12 @@ class FieldOfView:
         return self.heading + self.angle_min + self.angle_increment * np.arange(self.num_beams)
 
     def range_at(self, bearing_rad: np.ndarray) -> np.ndarray:
-        """Visible range in map-frame directions ``bearing_rad`` (any shape); 0 outside the span."""
-        rel = np.mod(np.asarray(bearing_rad) - self.heading - self.angle_min + np.pi, 2 * np.pi) - np.pi
+        """Visible range in map-frame directions ``bearing_rad`` (any shape); 0 outside the
+        span."""
+        rel = (
+            np.mod(np.asarray(bearing_rad) - self.heading - self.angle_min + np.pi, 2 * np.pi)
+            - np.pi
+        )
         if self.angle_increment > 0:
             k = np.rint(rel / self.angle_increment).astype(int)
         else:
@@ -72,7 +89,7 @@ class FieldOfView:
         """``n`` points uniform over the visible area, (n, 2)."""
         if n == 0:
             return np.zeros((0, 2))
-        area = self.visible ** 2  # per-beam sector area is proportional to r^2
+        area = self.visible**2  # per-beam sector area is proportional to r^2
         if area.sum() <= 0:
             return np.repeat([[self.x, self.y]], n, axis=0)
         k = rng.choice(self.num_beams, size=n, p=area / area.sum())

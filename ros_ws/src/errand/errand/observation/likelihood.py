@@ -3,8 +3,8 @@
 For particles x_n (N, 2) of one entity and one scan:
 
 Eq. 7.2 (observed at z with ray bearing theta). Let d = R(theta)^T (z - x) = (d_along, d_across)
-be the error in the ray frame. The likelihood is the probability that the error is at least as large
-as the one seen, axis by axis, by the normal CDF Phi,
+be the error in the ray frame. The likelihood is the probability that the error is at least as
+large as the one seen, axis by axis, by the normal CDF Phi,
 
     P_tail(x) = 2 Phi(-|d_along| / sigma_along) * 2 Phi(-|d_across| / sigma_across),
     L_obs(x)  = (1 - p_miss) P_tail(x) + p_fp,
@@ -17,8 +17,8 @@ inside the unoccluded field of view F with probability
 
     m(x) = integral N(u; 0, sigma_across^2) P(along-ray coordinate in [0, R_F(phi_u)]) du,
 
-where u is the offset across the ray, phi_u = theta_x + atan2(u, r) the bearing of the offset point,
-R_F(phi) the visible range in direction phi, and the along-ray probability
+where u is the offset across the ray, phi_u = theta_x + atan2(u, r) the bearing of the offset
+point, R_F(phi) the visible range in direction phi, and the along-ray probability
 Phi((R_F(phi_u) - rho_u) / sigma_along) - Phi(-rho_u / sigma_along), rho_u = sqrt(r^2 + u^2), in
 closed form. The 1-D integral over u is split at the beam boundaries, where R_F is constant, so
 each piece is a difference of normal CDFs. Then
@@ -42,8 +42,9 @@ def false_positive_chance(model: ObservationModel, num_entities: int) -> float:
     return float(min(0.5, model.false_positive_rate / max(1, num_entities)))
 
 
-def log_tail_probability(particles: np.ndarray, z: np.ndarray, bearing_rad: float,
-                         model: ObservationModel) -> np.ndarray:
+def log_tail_probability(
+    particles: np.ndarray, z: np.ndarray, bearing_rad: float, model: ObservationModel
+) -> np.ndarray:
     """log P_tail(x) of Eq. 7.2 for particles (N, 2) and a detection at z (2,); shape (N,)."""
     c, s = np.cos(bearing_rad), np.sin(bearing_rad)
     dx = z[0] - particles[:, 0]
@@ -51,15 +52,24 @@ def log_tail_probability(particles: np.ndarray, z: np.ndarray, bearing_rad: floa
     d_along = c * dx + s * dy  # R(theta)^T (z - x)
     d_across = -s * dx + c * dy
     # log(2 Phi(-|d|/sigma)) per axis; log_ndtr keeps the far tails finite.
-    return (2 * _LOG2 + log_ndtr(-np.abs(d_along) / model.sigma_along_m)
-            + log_ndtr(-np.abs(d_across) / model.sigma_across_m))
+    return (
+        2 * _LOG2
+        + log_ndtr(-np.abs(d_along) / model.sigma_along_m)
+        + log_ndtr(-np.abs(d_across) / model.sigma_across_m)
+    )
 
 
-def log_likelihood_observed(particles: np.ndarray, z: np.ndarray, bearing_rad: float,
-                            model: ObservationModel, num_entities: int = 1) -> np.ndarray:
+def log_likelihood_observed(
+    particles: np.ndarray,
+    z: np.ndarray,
+    bearing_rad: float,
+    model: ObservationModel,
+    num_entities: int = 1,
+) -> np.ndarray:
     """log L_obs(x) of Eq. 7.2 for particles (N, 2); shape (N,)."""
-    log_det = np.log1p(-model.miss_probability) + log_tail_probability(particles, z, bearing_rad,
-                                                                        model)
+    log_det = np.log1p(-model.miss_probability) + log_tail_probability(
+        particles, z, bearing_rad, model
+    )
     p_fp = false_positive_chance(model, num_entities)
     if p_fp <= 0:
         return log_det
@@ -72,8 +82,8 @@ def fov_mass(particles: np.ndarray, fov: FieldOfView, model: ObservationModel) -
 
     The across-ray integral is split at the beam boundaries: beam k covers bearings
     [b_k - inc/2, b_k + inc/2], i.e. across-ray offsets [r tan(a_k - theta), r tan(a_k+1 - theta)],
-    whose Gaussian mass is a difference of normal CDFs; within it the along-ray probability uses the
-    beam's visible range. Particles far outside the field of view get 0 without evaluation.
+    whose Gaussian mass is a difference of normal CDFs; within it the along-ray probability uses
+    the beam's visible range. Particles far outside the field of view get 0 without evaluation.
     """
     n = len(particles)
     out = np.zeros(n)
@@ -89,7 +99,7 @@ def fov_mass(particles: np.ndarray, fov: FieldOfView, model: ObservationModel) -
     # Candidates: within reach along the ray, and within a few sigma of the angular span.
     rel = np.mod(theta - start, 2 * np.pi)  # in [0, 2 pi)
     margin = np.arctan2(5 * sc, np.maximum(r, 1e-9))
-    near = (r < fov.visible.max() + 5 * sa)
+    near = r < fov.visible.max() + 5 * sa
     if not full_circle:
         near &= (rel <= span + margin) | (rel >= 2 * np.pi - margin)
     idx = np.flatnonzero(near)
@@ -97,17 +107,18 @@ def fov_mass(particles: np.ndarray, fov: FieldOfView, model: ObservationModel) -
         return out
     nb = fov.num_beams
     first = fov.heading + fov.angle_min  # bearing of beam 0
-    # Beams farther than 5 sigma_across from a particle's ray carry no mass (< 1e-6): evaluate only a
-    # window of beams around each particle's own bearing, its width set by the nearest particle of
-    # each range band.
+    # Beams farther than 5 sigma_across from a particle's ray carry no mass (< 1e-6): evaluate only
+    # a window of beams around each particle's own bearing, its width set by the nearest particle
+    # of each range band.
     for lo, hi in ((0.0, 1.0), (1.0, 2.0), (2.0, np.inf)):
         band = idx[(r[idx] >= lo) & (r[idx] < hi)]
         if band.size == 0:
             continue
         half = int(np.ceil(np.arctan2(5 * sc, max(lo, 1e-3)) / max(inc, 1e-12))) + 1
         half = min(half, (nb - 1) // 2 if full_circle else nb)  # each beam at most once
-        out[band] = _windowed_mass(r[band], theta[band], fov, first, inc, nb, half, sa, sc,
-                                   full_circle)
+        out[band] = _windowed_mass(
+            r[band], theta[band], fov, first, inc, nb, half, sa, sc, full_circle
+        )
     return out
 
 
@@ -141,8 +152,9 @@ def _windowed_mass(r, theta, fov, first, inc, nb, half, sa, sc, full_circle):
     return np.einsum("mw,mw->m", w_across, p_along)
 
 
-def log_likelihood_not_observed(particles: np.ndarray, fov: FieldOfView,
-                                model: ObservationModel) -> np.ndarray:
+def log_likelihood_not_observed(
+    particles: np.ndarray, fov: FieldOfView, model: ObservationModel
+) -> np.ndarray:
     """log L_not(x) = log(1 - (1 - p_miss) m(x)) of Eq. 7.1; particles (N, 2) -> (N,)."""
     m = fov_mass(particles, fov, model)
     with np.errstate(divide="ignore"):  # p_miss = 0 and m = 1: impossible, -inf

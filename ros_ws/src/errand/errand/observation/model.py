@@ -2,14 +2,14 @@
 
 Model
 -----
-An entity at position x, seen from a sensor at o, is detected (with probability 1 - p_miss when it is
-inside the unoccluded field of view) at
+An entity at position x, seen from a sensor at o, is detected (with probability 1 - p_miss when it
+is inside the unoccluded field of view) at
 
     z = x + R(theta) e,   e ~ N(0, diag(sigma_along^2, sigma_across^2)),
 
 where theta is the bearing of x from o and R(theta) the rotation by theta: the error's axes lie
-along and across the ray (Sigma_obs = R diag(.) R^T). False positives arrive as a Poisson process of
-``false_positive_rate`` per scan, uniform over the field of view, each naming a random entity.
+along and across the ray (Sigma_obs = R diag(.) R^T). False positives arrive as a Poisson process
+of ``false_positive_rate`` per scan, uniform over the field of view, each naming a random entity.
 
 Likelihoods (vectorised over particles, log space), in :mod:`errand.observation.likelihood`:
 
@@ -45,16 +45,21 @@ class ObservationModel:
     false_positive_rate: float = 0.02
 
     def __post_init__(self):
-        for name, lo, hi in (("sigma_along_m", 1e-4, 5.0), ("sigma_across_m", 1e-4, 5.0),
-                             ("miss_probability", 0.0, 0.99), ("false_positive_rate", 0.0, 10.0)):
+        for name, lo, hi in (
+            ("sigma_along_m", 1e-4, 5.0),
+            ("sigma_across_m", 1e-4, 5.0),
+            ("miss_probability", 0.0, 0.99),
+            ("false_positive_rate", 0.0, 10.0),
+        ):
             v = getattr(self, name)
             if not (np.isfinite(v) and lo <= v <= hi):
                 raise ValueError(f"{name}={v} is out of range [{lo}, {hi}]")
 
     def covariance(self, bearing_rad: float | np.ndarray) -> np.ndarray:
-        """Sigma_obs = R(theta) diag(sigma_along^2, sigma_across^2) R(theta)^T; shape (..., 2, 2)."""
+        """Sigma_obs = R(theta) diag(sigma_along^2, sigma_across^2) R(theta)^T; shape (..., 2,
+        2)."""
         c, s = np.cos(bearing_rad), np.sin(bearing_rad)
-        a2, b2 = self.sigma_along_m ** 2, self.sigma_across_m ** 2
+        a2, b2 = self.sigma_along_m**2, self.sigma_across_m**2
         xx = a2 * c * c + b2 * s * s
         yy = a2 * s * s + b2 * c * c
         xy = (a2 - b2) * c * s

@@ -7,8 +7,8 @@ Each entity e (person or object) is tracked independently given the robot's path
 
 - region: r' ~ P_e(dt)[r, :], with P_e(dt) = P_e^(dt / period_e) (the entity's Markov chain);
 - position: a new region draws x' ~ N(mu_r', Sigma_r'); staying, x relaxes towards the region
-  Gaussian, x' = mu_r + a (x - mu_r) + sqrt(1 - a^2) L_r eps, a = exp(-dt / tau), Sigma_r = L_r L_r^T,
-  whose stationary law is exactly N(mu_r, Sigma_r);
+  Gaussian, x' = mu_r + a (x - mu_r) + sqrt(1 - a^2) L_r eps, a = exp(-dt / tau), Sigma_r = L_r
+  L_r^T, whose stationary law is exactly N(mu_r, Sigma_r);
 - observation: the likelihoods of :mod:`errand.observation` (Eq. 7.2 when a detection names the
   entity, the best of them if several; Eq. 7.1, negative information, when none does).
 
@@ -20,12 +20,12 @@ the regions it can reach (from its prior, under its transitions) into fixed segm
 region ever loses its representation. The region masses W_r propagate exactly, W' = W P(dt); the
 mass a region receives from others, W'_r - P_rr W_r, is carried by fresh particles drawn from the
 region's Gaussian, which take k = ceil(n_r * incoming / W'_r) of the segment's n_r slots (from a
-random offset), the replaced particles' mass going to the rest. Resampling is per region, only where the region's
-effective sample size falls below ``resample_threshold * n``, by systematic resampling, keeping the
-region's mass.
+random offset), the replaced particles' mass going to the rest. Resampling is per region, only
+where the region's effective sample size falls below ``resample_threshold * n``, by systematic
+resampling, keeping the region's mass.
 
-:class:`BootstrapFilter` (the baseline of Fig. 7.5). M particles over (x, y); a particle's region is
-read off its position (the most likely region Gaussian among the entity's reachable regions);
+:class:`BootstrapFilter` (the baseline of Fig. 7.5). M particles over (x, y); a particle's region
+is read off its position (the most likely region Gaussian among the entity's reachable regions);
 propagation samples the region chain per particle; resampling is global (systematic) when the
 effective sample size falls below ``resample_threshold * M``.
 
@@ -42,8 +42,12 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 
 import numpy as np
-from ..observation import (FieldOfView, ObservationModel, log_likelihood_not_observed,
-                           log_likelihood_observed)
+from ..observation import (
+    FieldOfView,
+    ObservationModel,
+    log_likelihood_not_observed,
+    log_likelihood_observed,
+)
 from .models import EntityPrior, RegionSet
 from .resampling import effective_sample_size, systematic_rows
 
@@ -59,7 +63,8 @@ LOG_IMPOSSIBLE = -690.0
 class FilterConfig:
     """Attributes
     ----------
-    particles_per_entity : particles for each entity (the region filter rounds down to a multiple of
+    particles_per_entity : particles for each entity (the region filter rounds down to a multiple
+    of
         the number of regions).
     lag : K, the updates of region ancestry kept for fixed-lag smoothing (>= 1).
     resample_threshold : resample where ESS < threshold * (particles in the region / in total).
@@ -72,11 +77,16 @@ class FilterConfig:
     relaxation_s: float = 5.0
 
     def __post_init__(self):
-        for name, ok, rng in (("particles_per_entity", 10 <= self.particles_per_entity <= 1_000_000,
-                               "[10, 1000000]"),
-                              ("lag", 1 <= self.lag <= 1000, "[1, 1000]"),
-                              ("resample_threshold", 0.0 <= self.resample_threshold <= 1.0, "[0, 1]"),
-                              ("relaxation_s", 0.0 < self.relaxation_s <= 1e6, "(0, 1e6]")):
+        for name, ok, rng in (
+            (
+                "particles_per_entity",
+                10 <= self.particles_per_entity <= 1_000_000,
+                "[10, 1000000]",
+            ),
+            ("lag", 1 <= self.lag <= 1000, "[1, 1000]"),
+            ("resample_threshold", 0.0 <= self.resample_threshold <= 1.0, "[0, 1]"),
+            ("relaxation_s", 0.0 < self.relaxation_s <= 1e6, "(0, 1e6]"),
+        ):
             if not ok:
                 raise ValueError(f"{name}={getattr(self, name)} is out of range {rng}")
 
@@ -104,7 +114,8 @@ def region_sums(region: np.ndarray, weights: np.ndarray, num_regions: int) -> np
     e_count = region.shape[0]
     flat = (np.arange(e_count)[:, None] * num_regions + region).ravel()
     return np.bincount(flat, weights=weights.ravel(), minlength=e_count * num_regions).reshape(
-        e_count, num_regions)
+        e_count, num_regions
+    )
 
 
 def reachable(prior: np.ndarray, transition: np.ndarray) -> np.ndarray:
@@ -123,13 +134,23 @@ class BeliefFilter(ABC):
 
     kind: str = ""
 
-    def __init__(self, regions: RegionSet, entities: list[EntityPrior], config: FilterConfig,
-                 rng: np.random.Generator):
+    def __init__(
+        self,
+        regions: RegionSet,
+        entities: list[EntityPrior],
+        config: FilterConfig,
+        rng: np.random.Generator,
+    ):
         if not entities:
             raise ValueError("no entities to track")
         for e in entities:
-            if e.prior.shape != (regions.size,) or e.transition.shape != (regions.size, regions.size):
-                raise ValueError(f"entity '{e.id}': prior / transition do not match {regions.size} regions")
+            if e.prior.shape != (regions.size,) or e.transition.shape != (
+                regions.size,
+                regions.size,
+            ):
+                raise ValueError(
+                    f"entity '{e.id}': prior / transition do not match {regions.size} regions"
+                )
         self.regions = regions
         self.entities = list(entities)
         self.config = config
@@ -171,12 +192,15 @@ class BeliefFilter(ABC):
         if unseen:
             flat = xy[unseen].reshape(-1, 2)
             out[unseen] = log_likelihood_not_observed(flat, evidence.fov, evidence.model).reshape(
-                len(unseen), m)
+                len(unseen), m
+            )
         for e, dets in evidence.detections.items():
             if not dets:
                 continue
-            ll = [log_likelihood_observed(xy[e], np.array([x, y]), b, evidence.model, e_count)
-                  for x, y, b in dets]
+            ll = [
+                log_likelihood_observed(xy[e], np.array([x, y]), b, evidence.model, e_count)
+                for x, y, b in dets
+            ]
             out[e] = np.max(ll, axis=0)
         return out
 
@@ -195,7 +219,8 @@ class BeliefFilter(ABC):
 
     @abstractmethod
     def smoothed(self, k: int) -> np.ndarray:
-        """Fixed-lag smoothed P(region k updates ago | all evidence so far), (E, R); 1 <= k <= lag."""
+        """Fixed-lag smoothed P(region k updates ago | all evidence so far), (E, R); 1 <= k <=
+        lag."""
 
     @abstractmethod
     def particles(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -237,8 +262,10 @@ class RegionFilter(BeliefFilter):
         for e in range(e_count):
             support = np.flatnonzero(self._support[e])
             if len(support) > m:
-                raise ValueError(f"entity '{entities[e].id}' can be in {len(support)} regions: "
-                                 f"particles_per_entity must be at least that")
+                raise ValueError(
+                    f"entity '{entities[e].id}' can be in {len(support)} regions: "
+                    f"particles_per_entity must be at least that"
+                )
             sizes = np.full(len(support), m // len(support))
             sizes[: m % len(support)] += 1
             self.region[e] = np.repeat(support, sizes)
@@ -267,13 +294,17 @@ class RegionFilter(BeliefFilter):
     def _seg_sum(self, values: np.ndarray) -> np.ndarray:
         """Sums of values (E, M) over each (entity, region) segment: (E, R)."""
         e_count, r = self.seg_size.shape
-        return np.bincount(self.seg.ravel(), weights=values.ravel(), minlength=e_count * r).reshape(e_count, r)
+        return np.bincount(
+            self.seg.ravel(), weights=values.ravel(), minlength=e_count * r
+        ).reshape(e_count, r)
 
     def _per_particle(self, seg_values: np.ndarray) -> np.ndarray:
         """Broadcast (E, R) segment values to the particles (E, M)."""
         return np.take_along_axis(seg_values, self.region, axis=1)
 
-    def _draw_in_segments(self, targets: np.ndarray, seg_rows: np.ndarray, w: np.ndarray) -> np.ndarray:
+    def _draw_in_segments(
+        self, targets: np.ndarray, seg_rows: np.ndarray, w: np.ndarray
+    ) -> np.ndarray:
         """Indices of the particles whose cumulative weight within segment (entity, region) first
         exceeds ``targets`` in [0, 1) of that segment's mass. targets (K,), seg_rows (K, 2) as
         (entity, region); w (E, M) weights. Returns (K,) particle indices within the entity."""
@@ -321,8 +352,11 @@ class RegionFilter(BeliefFilter):
         with np.errstate(divide="ignore", invalid="ignore"):
             scale = np.where(kept > 0, stay / kept, 0.0)
             inc_each = np.where(k > 0, incoming / np.maximum(k, 1), 0.0)
-            self.logw = np.where(fresh, np.log(self._per_particle(inc_each)),
-                                 self.logw + np.log(self._per_particle(scale)))
+            self.logw = np.where(
+                fresh,
+                np.log(self._per_particle(inc_each)),
+                self.logw + np.log(self._per_particle(scale)),
+            )
         if fresh.any():
             fe, fi = np.nonzero(fresh)
             fr = self.region[fe, fi]
@@ -337,8 +371,9 @@ class RegionFilter(BeliefFilter):
             ok = self.seg_size[fe, s] > 0
             j = np.zeros(len(fr), dtype=int)
             if ok.any():
-                j[ok] = self._draw_in_segments(self.rng.uniform(size=int(ok.sum())),
-                                               np.stack([fe[ok], s[ok]], 1), w_prev)
+                j[ok] = self._draw_in_segments(
+                    self.rng.uniform(size=int(ok.sum())), np.stack([fe[ok], s[ok]], 1), w_prev
+                )
             self.hist[0, fe, fi] = s
             if self.config.lag > 1:
                 self.hist[1:, fe, fi] = np.where(ok, hist_old[:-1, fe, j], s)
@@ -361,7 +396,7 @@ class RegionFilter(BeliefFilter):
         """Per-region systematic resampling where the region's ESS < threshold * its particles."""
         w = np.exp(self.logw)
         mass = self._seg_sum(w)
-        ess = np.where(mass > 0, mass ** 2 / np.maximum(self._seg_sum(w * w), 1e-300), 0.0)
+        ess = np.where(mass > 0, mass**2 / np.maximum(self._seg_sum(w * w), 1e-300), 0.0)
         due = (mass > 0) & (ess < self.config.resample_threshold * self.seg_size)
         if not due.any():
             return
@@ -373,7 +408,9 @@ class RegionFilter(BeliefFilter):
         j = self._draw_in_segments(targets, np.stack([pe, pr], 1), w)
         self.xy[pe, pi] = self.xy[pe, j]
         self.hist[:, pe, pi] = self.hist[:, pe, j]
-        self.logw[pe, pi] = np.log(mass[pe, pr] / self.seg_size[pe, pr])  # the region keeps its mass
+        self.logw[pe, pi] = np.log(
+            mass[pe, pr] / self.seg_size[pe, pr]
+        )  # the region keeps its mass
 
     def region_probabilities(self) -> np.ndarray:
         return self._seg_sum(np.exp(self.logw))
@@ -387,7 +424,8 @@ class RegionFilter(BeliefFilter):
 
 
 class BootstrapFilter(BeliefFilter):
-    """The standard bootstrap particle filter over (x, y), regions read off positions (Fig. 7.5)."""
+    """The standard bootstrap particle filter over (x, y), regions read off positions (Fig.
+    7.5)."""
 
     kind = "bootstrap"
 
@@ -469,8 +507,13 @@ class BootstrapFilter(BeliefFilter):
         return self.xy, self._reg, np.exp(self.logw)
 
 
-def make_filter(kind: str, regions: RegionSet, entities: list[EntityPrior], config: FilterConfig,
-                rng: np.random.Generator) -> BeliefFilter:
+def make_filter(
+    kind: str,
+    regions: RegionSet,
+    entities: list[EntityPrior],
+    config: FilterConfig,
+    rng: np.random.Generator,
+) -> BeliefFilter:
     if kind == "region":
         return RegionFilter(regions, entities, config, rng)
     if kind == "bootstrap":

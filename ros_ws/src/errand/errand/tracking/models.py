@@ -57,9 +57,16 @@ class EntityPrior:
     period_s: float
 
     def __post_init__(self):
-        if not np.all(np.isfinite(self.prior)) or abs(self.prior.sum() - 1) > 1e-6 or self.prior.min() < 0:
+        if (
+            not np.all(np.isfinite(self.prior))
+            or abs(self.prior.sum() - 1) > 1e-6
+            or self.prior.min() < 0
+        ):
             raise ValueError(f"entity '{self.id}': region_prior must be a distribution")
-        if not np.allclose(self.transition.sum(axis=1), 1.0, atol=1e-6) or self.transition.min() < 0:
+        if (
+            not np.allclose(self.transition.sum(axis=1), 1.0, atol=1e-6)
+            or self.transition.min() < 0
+        ):
             raise ValueError(f"entity '{self.id}': transition_matrix rows must be distributions")
         if not self.period_s > 0:
             raise ValueError(f"entity '{self.id}': transition_period_s must be > 0")

@@ -1,8 +1,8 @@
 """Resampling as pure functions of (weights, rng), vectorised over independent rows.
 
 Systematic (low-variance) resampling: one uniform u per row, positions (u + j) / n, j = 0..n-1,
-against the row's cumulative normalised weights. O(n) per row (one searchsorted over all rows at once,
-made monotone by offsetting row i by i).
+against the row's cumulative normalised weights. O(n) per row (one searchsorted over all rows at
+once, made monotone by offsetting row i by i).
 """
 
 from __future__ import annotations
@@ -10,7 +10,9 @@ from __future__ import annotations
 import numpy as np
 
 
-def systematic_rows(weights: np.ndarray, rng: np.random.Generator, n_out: int | None = None) -> np.ndarray:
+def systematic_rows(
+    weights: np.ndarray, rng: np.random.Generator, n_out: int | None = None
+) -> np.ndarray:
     """Ancestor indices for each row of ``weights`` (S, n) by systematic resampling.
 
     Parameters

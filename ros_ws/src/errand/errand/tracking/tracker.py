@@ -1,9 +1,9 @@
 """The tracker: one belief filter over every entity, fed one observation at a time.
 
 It guards the filter against bad input: an observation older than (or as old as) the last one is
-dropped and counted; one with NaN or infinite values is rejected with the reason; a detection naming
-an unknown entity is ignored, with one warning per unknown id; when every weight of an entity
-underflows, the filter re-seeds it from its prior and the tracker warns.
+dropped and counted; one with NaN or infinite values is rejected with the reason; a detection
+naming an unknown entity is ignored, with one warning per unknown id; when every weight of an
+entity underflows, the filter re-seeds it from its prior and the tracker warns.
 """
 
 from __future__ import annotations
@@ -41,10 +41,17 @@ class Tracker:
     """Tracks every entity of ``entities`` over ``regions`` with a filter of ``kind``
     ('region' or 'bootstrap')."""
 
-    def __init__(self, regions: RegionSet, entities: list[EntityPrior], kind: str = "region",
-                 config: FilterConfig = FilterConfig(), rng: np.random.Generator | None = None):
-        self.filter: BeliefFilter = make_filter(kind, regions, entities, config,
-                                                rng if rng is not None else np.random.default_rng(0))
+    def __init__(
+        self,
+        regions: RegionSet,
+        entities: list[EntityPrior],
+        kind: str = "region",
+        config: FilterConfig = FilterConfig(),
+        rng: np.random.Generator | None = None,
+    ):
+        self.filter: BeliefFilter = make_filter(
+            kind, regions, entities, config, rng if rng is not None else np.random.default_rng(0)
+        )
         self.regions = regions
         self.ids = [e.id for e in entities]
         self._index = {eid: i for i, eid in enumerate(self.ids)}
@@ -81,8 +88,10 @@ class Tracker:
         reseeded = self.filter.update(Evidence(obs.fov, obs.model, dets))
         names = [self.ids[e] for e in reseeded]
         for n in names:
-            warnings.append(f"every particle of '{n}' became impossible at t={obs.t:.2f} s; "
-                            f"re-seeded from its prior")
+            warnings.append(
+                f"every particle of '{n}' became impossible at t={obs.t:.2f} s; "
+                f"re-seeded from its prior"
+            )
         self.last_t = obs.t
         self._times.append(obs.t)
         return TrackerResult(obs.t, self.filter.region_probabilities(), warnings, names)
@@ -106,7 +115,9 @@ def _non_finite(obs: TrackerObservation) -> str:
         if not (np.isfinite(x) and np.isfinite(y) and np.isfinite(b)):
             return f"detection of '{eid}' is not finite ({x}, {y}, bearing {b})"
     m = obs.model
-    if not all(np.isfinite(v) for v in (m.sigma_along_m, m.sigma_across_m, m.miss_probability,
-                                         m.false_positive_rate)):
+    if not all(
+        np.isfinite(v)
+        for v in (m.sigma_along_m, m.sigma_across_m, m.miss_probability, m.false_positive_rate)
+    ):
         return "observation model parameters are not finite"
     return ""
