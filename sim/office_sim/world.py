@@ -29,7 +29,7 @@ A new command preempts the running one. Unknown names give FAILED with the reaso
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pymunk
@@ -568,7 +568,7 @@ class World:
         self.object_owner[oi] = pi
         pending[0].delivered = True
         ev = self._event(DELIVERED, cmd)
-        ev = Event(**{**ev.__dict__, "task_id": pending[0].task_id})
+        ev = replace(ev, task_id=pending[0].task_id)
         self._cmd = None
         return ev
 

@@ -44,7 +44,19 @@ def test_observations_follow_the_depth_scans_with_fov_and_detections(harness):
     # Put a person in front of the camera so there is something to detect.
     x, y, th = sim.world.robot_pose()
     sim.world.place_entity("bob", [x + 2.0 * np.cos(th), y + 2.0 * np.sin(th)])
-    assert harness.spin_until(lambda: len(rec.msgs["/observations"]) >= 6, 30.0)
+
+    def stamp(m):
+        return (m.header.stamp.sec, m.header.stamp.nanosec)
+
+    def paired():  # observations whose instant this test also has odometry for
+        odom = {stamp(m) for m in rec.msgs["/odom"]}
+        return [m for m in rec.msgs["/observations"] if stamp(m) in odom]
+
+    # Wait for evidence, not for a guess at discovery time: our own best-effort /odom
+    # subscription may match a little after the nodes' at this real-time factor.
+    assert harness.spin_until(
+        lambda: len(rec.msgs["/observations"]) >= 6 and len(paired()) >= 3, 30.0
+    )
     msgs = rec.msgs["/observations"]
     ids = {e.id for e in sim.world.office.entities}
     for m in msgs:

@@ -343,12 +343,12 @@ def tracker_observation(msg: EntityObservations):
     return TrackerObservation(
         to_sec(msg.header.stamp),
         fov_from_msg(msg),
-        _model_or_nan(msg),
+        _checked_model(msg),
         tuple((d.entity_id, d.x, d.y, d.bearing_rad) for d in msg.detections),
     )
 
 
-def _model_or_nan(msg: EntityObservations) -> ObservationModel:
+def _checked_model(msg: EntityObservations) -> ObservationModel:
     """The message's observation model; ValueError (with the values) when out of range or NaN."""
     try:
         return model_from_msg(msg)

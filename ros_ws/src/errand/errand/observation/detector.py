@@ -9,7 +9,7 @@ probability and adds Poisson false positives uniform over the field of view.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -86,7 +86,7 @@ def detect(
     for xy in fov.sample_uniform(int(n_fp), rng):
         info = entities[int(rng.integers(len(entities)))]
         d = _noisy(info, xy, ox, oy, model, rng)
-        out.append(Detection(**{**d.__dict__, "false_positive": True}))
+        out.append(replace(d, false_positive=True))
     return out, fov
 
 
