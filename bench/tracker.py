@@ -68,8 +68,9 @@ def patrol_driver(rng, names):
 
 # ---------------------------------------------------------------- speed
 def speed(updates: int) -> dict:
-    from errand.observation import ObservationModel, detect
-    from errand.tracking import EntityPrior, FilterConfig, Tracker, TrackerObservation
+    from errand.episode import observe, tracker_observation
+    from errand.observation import ObservationModel
+    from errand.tracking import EntityPrior, FilterConfig, Tracker
 
     os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
     w = lively_world(1)
@@ -78,30 +79,14 @@ def speed(updates: int) -> dict:
     priors = priors + [EntityPrior("alice_2", priors[0].prior, priors[0].transition, 1.0)]
     model, rng = ObservationModel(), np.random.default_rng(0)
     drive = patrol_driver(rng, w.region_names)
-    cfg = w.config.depth
     obs = []
     for _ in range(updates):
         for _ in range(w.config.steps(0.5)):
             if not w.busy():
                 drive(w)
             w.step()
-        r, lab = w.depth_scan()
-        dets, fov = detect(
-            r,
-            lab,
-            w.camera_pose(),
-            cfg.angle_min_rad,
-            cfg.angle_increment_rad,
-            cfg.range_max_m,
-            infos,
-            model,
-            rng,
-        )
-        obs.append(
-            TrackerObservation(
-                w.t, fov, model, tuple((d.entity_id, d.x, d.y, d.bearing_rad) for d in dets)
-            )
-        )
+        dets, fov = observe(w, infos, model, rng)
+        obs.append(tracker_observation(w.t, dets, fov, model))
     out = {}
     for kind in KINDS:
         tr = Tracker(regions, priors, kind, FilterConfig(1000), np.random.default_rng(1))

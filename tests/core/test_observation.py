@@ -80,22 +80,7 @@ def test_detection_errors_have_the_configured_covariance(rng):
 def test_false_positives_arrive_at_the_configured_rate_inside_the_view(rng):
     w = sensor_world()
     model = ObservationModel(0.15, 0.06, 0.0, false_positive_rate=0.5)
-    ranges, labels = w.depth_scan()
-    cfg = w.config.depth
-    fps = []
-    for _ in range(4000):
-        dets, fov = detect(
-            ranges,
-            labels,
-            w.camera_pose(),
-            cfg.angle_min_rad,
-            cfg.angle_increment_rad,
-            cfg.range_max_m,
-            entities(w),
-            model,
-            rng,
-        )
-        fps += [d for d in dets if d.false_positive]
+    fps = [d for scan in run_detector(w, model, 4000, rng) for d in scan if d.false_positive]
     assert len(fps) / 4000 == pytest.approx(0.5, rel=0.08)
 
 

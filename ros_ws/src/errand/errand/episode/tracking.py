@@ -33,6 +33,30 @@ def tracking_models(office) -> tuple[RegionSet, list[EntityPrior], list[EntityIn
     return regions, priors, infos
 
 
+def observe(world, infos: list[EntityInfo], model: ObservationModel, rng: np.random.Generator):
+    """(detections, field of view) from the world's depth camera now, with its beam geometry."""
+    ranges, labels = world.depth_scan()
+    cfg = world.config.depth
+    return detect(
+        ranges,
+        labels,
+        world.camera_pose(),
+        cfg.angle_min_rad,
+        cfg.angle_increment_rad,
+        cfg.range_max_m,
+        infos,
+        model,
+        rng,
+    )
+
+
+def tracker_observation(t: float, dets, fov, model: ObservationModel) -> TrackerObservation:
+    """The tracker's input for detections ``dets`` and field of view ``fov`` made at time ``t``."""
+    return TrackerObservation(
+        t, fov, model, tuple((d.entity_id, d.x, d.y, d.bearing_rad) for d in dets)
+    )
+
+
 @dataclass
 class TrackingRecord:
     """Per update i (time t[i]): the true region of every entity, which entities were detected, and
@@ -73,7 +97,6 @@ def run_tracking(
 
     region_index = {n: i for i, n in enumerate(next(iter(trackers.values())).regions.names)}
     ids = [e.id for e in infos]
-    cfg = world.config.depth
     steps = max(1, int(round(period_s / world.config.physics_dt)))
     n_updates = int(duration_s / period_s)
     t_out, truth, seen = [], [], []
@@ -85,21 +108,8 @@ def run_tracking(
             if on_idle is not None and not world.busy():
                 on_idle(world)
             world.step()
-        ranges, labels = world.depth_scan()
-        dets, fov = detect(
-            ranges,
-            labels,
-            world.camera_pose(),
-            cfg.angle_min_rad,
-            cfg.angle_increment_rad,
-            cfg.range_max_m,
-            infos,
-            model,
-            rng,
-        )
-        obs = TrackerObservation(
-            world.t, fov, model, tuple((d.entity_id, d.x, d.y, d.bearing_rad) for d in dets)
-        )
+        dets, fov = observe(world, infos, model, rng)
+        obs = tracker_observation(world.t, dets, fov, model)
         gt = {g.id: g.region for g in world.ground_truth()}
         t_out.append(world.t)
         truth.append([region_index[gt[i]] for i in ids])
