@@ -59,6 +59,21 @@ PARAMS = [
 ]
 
 
+def graph_qos(topic: str, depth: int) -> qos.QoSProfile:
+    """The QoS to subscribe to a graph topic with: best effort for the sensor streams, transient
+    local (depth 1) for the latched ones, reliable otherwise."""
+    latched = topic in LATCHED
+    return qos.QoSProfile(
+        depth=1 if latched else depth,
+        reliability=qos.ReliabilityPolicy.BEST_EFFORT
+        if topic in BEST_EFFORT
+        else qos.ReliabilityPolicy.RELIABLE,
+        durability=qos.DurabilityPolicy.TRANSIENT_LOCAL
+        if latched
+        else qos.DurabilityPolicy.VOLATILE,
+    )
+
+
 def message_class(type_name: str):
     pkg, _, name = type_name.split("/")
     return getattr(importlib.import_module(f"{pkg}.msg"), name)
@@ -112,19 +127,10 @@ class RecorderNode(Node):
                 f"cannot record {name}: type {type_name} is not importable here"
             )
             return
-        reliable = name not in BEST_EFFORT
-        latched = name in LATCHED
-        profile = qos.QoSProfile(
-            depth=1 if latched else self._p["queue_depth"],
-            reliability=qos.ReliabilityPolicy.RELIABLE
-            if reliable
-            else qos.ReliabilityPolicy.BEST_EFFORT,
-            durability=qos.DurabilityPolicy.TRANSIENT_LOCAL
-            if latched
-            else qos.DurabilityPolicy.VOLATILE,
-        )
+        profile = graph_qos(name, self._p["queue_depth"])
+        latched = profile.durability == qos.DurabilityPolicy.TRANSIENT_LOCAL
         offered = qos_yaml(
-            "reliable" if reliable else "best_effort",
+            "best_effort" if name in BEST_EFFORT else "reliable",
             "transient_local" if latched else "volatile",
             1 if latched else 10,
         )

@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import rclpy.qos as qos
 import rerun as rr
 from rclpy.node import Node
 
 from errand_ros import conversions as cv
 from errand_ros.params import Param, ParameterError, declare, spin_node
-from errand_ros.recorder_node import BEST_EFFORT, LATCHED, message_class
+from errand_ros.recorder_node import graph_qos, message_class
 from errand_ros.rerun_log import TOPICS, RerunLogger, blueprint
 
 PARAMS = [
@@ -47,20 +46,7 @@ class RerunNode(Node):
         self.logger = RerunLogger(self.rec)
         self._p = p
         for topic, (type_name, _) in TOPICS.items():
-            latched = topic in LATCHED
-            profile = qos.QoSProfile(
-                depth=1 if latched else 50,
-                reliability=(
-                    qos.ReliabilityPolicy.BEST_EFFORT
-                    if topic in BEST_EFFORT
-                    else qos.ReliabilityPolicy.RELIABLE
-                ),
-                durability=(
-                    qos.DurabilityPolicy.TRANSIENT_LOCAL
-                    if latched
-                    else qos.DurabilityPolicy.VOLATILE
-                ),
-            )
+            profile = graph_qos(topic, 50)
             self.create_subscription(
                 message_class(type_name), topic, lambda m, t=topic: self._on(t, m), profile
             )
