@@ -94,7 +94,7 @@ def cmd_rerun(a) -> int:
 
     from errand.bags import BagError, iter_messages
     from errand_ros.recorder_node import message_class
-    from errand_ros.rerun_log import TOPICS, RerunLogger, blueprint
+    from errand_ros.rerun_log import TOPICS, RerunLogger, blueprint, office_bounds
 
     info = bag_info(a.bag)
     if not info.topics:
@@ -105,10 +105,7 @@ def cmd_rerun(a) -> int:
     try:
         for _, ty, data, _, _ in iter_messages(a.bag, {"/office"}):
             office = deserialize_message(data, message_class(ty))
-            ids = [e.id for e in office.entities]
-            xs = [v for w in office.walls for v in (w.x0, w.x1)]
-            ys = [v for w in office.walls for v in (w.y0, w.y1)]
-            bounds = (min(xs), min(ys), max(xs), max(ys)) if xs else None
+            ids, bounds = [e.id for e in office.entities], office_bounds(office)
             break
         rec = rr.RecordingStream("errand")
         rec.save(out, default_blueprint=blueprint(ids, bounds))

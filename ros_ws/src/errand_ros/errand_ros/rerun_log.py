@@ -69,6 +69,13 @@ def palette(n: int) -> np.ndarray:
     return (rgb * 255).astype(np.uint8)
 
 
+def office_bounds(office) -> tuple[float, float, float, float] | None:
+    """(xmin, ymin, xmax, ymax) of an OfficeMap's walls, None without walls."""
+    xs = [v for w in office.walls for v in (w.x0, w.x1)]
+    ys = [v for w in office.walls for v in (w.y0, w.y1)]
+    return (min(xs), min(ys), max(xs), max(ys)) if xs else None
+
+
 def blueprint(entity_ids: list[str] | None = None, bounds=None) -> rrb.Blueprint:
     """The shipped layout: the office top-down, region bars per entity, events and tasks.
     ``bounds`` (xmin, ymin, xmax, ymax) of the office place the camera straight above it."""
@@ -168,9 +175,7 @@ class RerunLogger:
             static=True,
         )
         self.entity_ids = [e.id for e in msg.entities]
-        xs = [v for w in msg.walls for v in (w.x0, w.x1)]
-        ys = [v for w in msg.walls for v in (w.y0, w.y1)]
-        self.bounds = (min(xs), min(ys), max(xs), max(ys)) if xs else None
+        self.bounds = office_bounds(msg)
         cols = palette(len(self.entity_ids))
         self.colors = {e: cols[i] for i, e in enumerate(self.entity_ids)}
 
