@@ -147,6 +147,7 @@ sim:
     real_time_factor: $(float "$RTF")
     duration_s: $(float "$DURATION")
     wait_for_subscribers: $([[ -n "$RECORD" ]] && echo 1 || echo 0)
+    wait_for_topic: "$([[ -n "$RECORD" ]] && echo /recorder/ready)"
 observation:
   ros__parameters:
     seed: $NODE_SEED
@@ -158,6 +159,8 @@ recorder:
   ros__parameters:
     use_sim_time: true
     bag: "${BAG:-}"
+    # Start the sim only once every producer of the run is matched (nothing is missed at start).
+    ready_when_matched: "/clock,/scan,/depth/scan,/odom,/tf,/ground_truth/entities,/robot/events,/observations,/beliefs,/beliefs/smoothed"
 player:
   ros__parameters:
     bag: "$REPLAY"

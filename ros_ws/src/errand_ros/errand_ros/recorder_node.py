@@ -4,9 +4,12 @@ from __future__ import annotations
 
 import importlib
 
+import time
+
 import rclpy.qos as qos
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
+from std_msgs.msg import Empty
 
 from errand.bags import BagWriter, qos_yaml
 from errand_ros.params import Param, ParameterError, declare, spin_node
@@ -50,6 +53,12 @@ PARAMS = [
         (0.05, 60.0),
     ),
     Param("chunk_size_kib", 64, "MCAP chunk size, KiB (what a crash can lose)", (1, 65536)),
+    Param(
+        "ready_when_matched",
+        "",
+        "comma-separated topics: once each has a matched publisher (or after 30 wall s), publish "
+        "/recorder/ready (latched) so a sim started with wait_for_topic can begin",
+    ),
     Param(
         "queue_depth",
         2000,
@@ -115,7 +124,37 @@ class RecorderNode(Node):
             self.create_timer(
                 p["discovery_period_s"], self._look, clock=Clock(clock_type=ClockType.STEADY_TIME)
             )
+        self._ready_topics = [t for t in p["ready_when_matched"].split(",") if t]
+        if self._ready_topics:
+            latched = qos.QoSProfile(
+                depth=1,
+                reliability=qos.ReliabilityPolicy.RELIABLE,
+                durability=qos.DurabilityPolicy.TRANSIENT_LOCAL,
+            )
+            self._pub_ready = self.create_publisher(Empty, "/recorder/ready", latched)
+            self._ready_since = time.monotonic()
+            self._ready_timer = self.create_timer(
+                0.05, self._check_ready, clock=Clock(clock_type=ClockType.STEADY_TIME)
+            )
         self.get_logger().info(f"recording {len(self._subs)} topics into {self.writer.dir}")
+
+    def _check_ready(self):
+        """Every producer the run will have is matched: nothing it sends from now on is missed."""
+        missing = [
+            t
+            for t in self._ready_topics
+            if t not in self._subs or self._subs[t].get_publisher_count() < 1
+        ]
+        waited = time.monotonic() - self._ready_since
+        if missing and waited < 30.0:
+            return
+        if missing:
+            self.get_logger().warn(f"no publisher matched on {missing} after 30 s; ready anyway")
+        self._pub_ready.publish(Empty())
+        self._ready_timer.cancel()
+        self.get_logger().info(
+            f"ready: {len(self._ready_topics)} topics matched in {waited:.2f} s"
+        )
 
     def _subscribe(self, name: str, type_name: str):
         if name in self._subs or name in IGNORED:

@@ -11,6 +11,7 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import LaserScan
+from std_msgs.msg import Empty
 from tf2_msgs.msg import TFMessage
 
 from errand_ros import conversions as cv
@@ -68,6 +69,12 @@ PARAMS = [
         "before stepping, wait (at most 30 wall s) until every sensor "
         "topic has this many subscribers (a recorder: 1)",
         (0, 100),
+    ),
+    Param(
+        "wait_for_topic",
+        "",
+        "before stepping, wait (at most 30 wall s) for a latched message on this topic "
+        "(a recorder's /recorder/ready)",
     ),
     Param(
         "rtf_log_period_s",
@@ -171,7 +178,12 @@ class SimNode(Node):
         self._steps0 = 0
         self._log_wall, self._log_t = self._wall0, 0.0
         self._log_steps = max(1, int(round(p["rtf_log_period_s"] / p["physics_dt"])))
-        self._waiting = p["wait_for_subscribers"] > 0
+        self._waiting = p["wait_for_subscribers"] > 0 or bool(p["wait_for_topic"])
+        self._go_signal = not p["wait_for_topic"]
+        if p["wait_for_topic"]:
+            self.create_subscription(
+                Empty, p["wait_for_topic"], lambda _m: setattr(self, "_go_signal", True), latched
+            )
         self.create_timer(0.002, self._tick, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.get_logger().info(
             f"office '{self.world.office.name}', {len(self.world.office.entities)} entities, "
@@ -189,8 +201,12 @@ class SimNode(Node):
             self._pub_events,
         )
         need = self._p["wait_for_subscribers"]
-        if all(p.get_subscription_count() >= need for p in pubs):
-            self.get_logger().info(f"every sensor topic has {need} subscriber(s); starting")
+        if self._go_signal and all(p.get_subscription_count() >= need for p in pubs):
+            self.get_logger().info(
+                f"every sensor topic has {need} subscriber(s)"
+                + (f", {self._p['wait_for_topic']} received" if self._p["wait_for_topic"] else "")
+                + "; starting"
+            )
             return True
         if time.monotonic() - self._wall0 > 30.0:
             self.get_logger().warn("waited 30 s for subscribers; starting anyway")
