@@ -16,7 +16,7 @@ from rclpy.serialization import deserialize_message
 from rosbags.highlevel import AnyReader
 
 from errand.bags import bag_info, iter_messages
-from errand_ros.recorder_node import message_class
+from errand_ros.graph import message_class
 
 pytestmark = pytest.mark.graph
 

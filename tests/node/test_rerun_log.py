@@ -15,14 +15,15 @@ from errand_interfaces.msg import (
 )
 
 from errand_ros import conversions as cv
-from errand_ros.rerun_log import TOPICS, RerunLogger, blueprint
+from errand_ros.graph import TOPICS
+from errand_ros.rerun_log import LOGGED, RerunLogger, blueprint
 from office_sim import make_world
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_every_topic_has_a_logger_and_the_recording_verifies(tmp_path):
-    assert all(hasattr(RerunLogger, method) for _, method in TOPICS.values())
+    assert LOGGED and all(hasattr(RerunLogger, f"_log_{TOPICS[t].rerun}") for t in LOGGED)
     w = make_world("default", seed=0)
     office = cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0))
     rec = rr.RecordingStream("errand-test")

@@ -34,8 +34,13 @@ def cmd_info(a) -> int:
     print(f"duration:  {info.duration_s:.3f} s   messages: {info.message_count}")
     if info.topics:
         width = max(len(t) for t in info.topics)
+        counted = any(t.lost is not None for t in info.topics.values())
+        print(
+            f"  {'topic':<{width}}  {'messages':>8}  " + ("    lost  " if counted else "") + "type"
+        )
         for t in sorted(info.topics.values(), key=lambda t: t.name):
-            print(f"  {t.name:<{width}}  {t.count:>8}  {t.type}")
+            lost = (f"{t.lost:>8}  " if t.lost is not None else f"{'?':>8}  ") if counted else ""
+            print(f"  {t.name:<{width}}  {t.count:>8}  {lost}{t.type}")
     for p in info.problems:
         print(f"problem:   {p}")
     return 0 if info.ok else 1
@@ -55,8 +60,8 @@ def cmd_recover(a) -> int:
 
 
 def cmd_record(a) -> int:
-    from errand_ros.params import spin_node
     from errand_ros.recorder_node import RecorderNode
+    from errand_ros.runtime import spin_node
 
     params = {
         "bag": a.bag,
@@ -72,8 +77,8 @@ def cmd_play(a) -> int:
     if not info.topics:
         print(f"errand bag play: {'; '.join(info.problems) or 'no messages'}", file=sys.stderr)
         return 1
-    from errand_ros.params import spin_node
     from errand_ros.player_node import PlayerNode
+    from errand_ros.runtime import spin_node
 
     params = {
         "bag": a.bag,
@@ -93,8 +98,8 @@ def cmd_rerun(a) -> int:
     from rclpy.serialization import deserialize_message
 
     from errand.bags import BagError, iter_messages
-    from errand_ros.recorder_node import message_class
-    from errand_ros.rerun_log import TOPICS, RerunLogger, blueprint, office_bounds
+    from errand_ros.graph import message_class
+    from errand_ros.rerun_log import LOGGED, RerunLogger, blueprint, office_bounds
 
     info = bag_info(a.bag)
     if not info.topics:
@@ -111,7 +116,7 @@ def cmd_rerun(a) -> int:
         rec.save(out, default_blueprint=blueprint(ids, bounds))
         logger = RerunLogger(rec)
         classes = {}
-        for topic, ty, data, log_ns, _ in iter_messages(a.bag, set(TOPICS)):
+        for topic, ty, data, log_ns, _ in iter_messages(a.bag, set(LOGGED)):
             msg = deserialize_message(data, classes.setdefault(ty, message_class(ty)))
             logger.log(topic, msg, log_ns * 1e-9)
         rec.flush()

@@ -51,6 +51,12 @@ def to_ns(stamp: Time) -> int:
     return stamp.sec * 1_000_000_000 + stamp.nanosec
 
 
+def constant_names(msg_class) -> dict[int, str]:
+    """{value: name} of a message type's constants (``RobotEvent`` -> {0: 'DONE', ...})."""
+    meta = vars(type(msg_class))
+    return {getattr(msg_class, n): n for n, v in meta.items() if isinstance(v, property)}
+
+
 def yaw_quaternion(yaw: float) -> Quaternion:
     return Quaternion(x=0.0, y=0.0, z=math.sin(yaw / 2), w=math.cos(yaw / 2))
 

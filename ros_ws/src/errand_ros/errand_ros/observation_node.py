@@ -5,8 +5,7 @@ from __future__ import annotations
 from collections import deque
 
 import numpy as np
-import rclpy.qos as qos
-from errand_interfaces.msg import EntityObservations, OfficeMap
+from errand_interfaces.msg import OfficeMap
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from sensor_msgs.msg import LaserScan
@@ -14,7 +13,9 @@ from tf2_msgs.msg import TFMessage
 
 from errand.observation import ObservationModel, detect
 from errand_ros import conversions as cv
-from errand_ros.params import Param, counted, declare, spin_node
+from errand_ros import graph
+from errand_ros.params import Param, declare
+from errand_ros.runtime import spin_node
 
 PARAMS = [
     Param("sigma_along_m", 0.15, "detection error std along the ray, m", (0.0001, 5.0)),
@@ -50,17 +51,11 @@ class ObservationNode(Node):
         self._odom = deque(maxlen=p["odom_buffer"])  # (stamp_ns, pose)
         self._pending = deque(maxlen=20)  # scans waiting for the odometry at their stamp
         self.dropped_no_pose = 0
-        latched = qos.QoSProfile(
-            depth=1,
-            reliability=qos.ReliabilityPolicy.RELIABLE,
-            durability=qos.DurabilityPolicy.TRANSIENT_LOCAL,
-        )
-        sensor = qos.qos_profile_sensor_data
-        self._pub = counted(self, EntityObservations, "/observations", 10)
-        self.create_subscription(OfficeMap, "/office", self._on_office, latched)
-        self.create_subscription(TFMessage, "/tf_static", self._on_tf_static, latched)
-        self.create_subscription(Odometry, "/odom", self._on_odom, sensor)
-        self.create_subscription(LaserScan, "/depth/scan", self._on_depth, sensor)
+        self._pub = graph.publisher(self, "/observations")
+        graph.subscribe(self, "/office", self._on_office)
+        graph.subscribe(self, "/tf_static", self._on_tf_static)
+        graph.subscribe(self, "/odom", self._on_odom)
+        graph.subscribe(self, "/depth/scan", self._on_depth)
         self.published = 0
         self.get_logger().info(
             f"observation model: sigma along {self.model.sigma_along_m} m, across "

@@ -1,4 +1,4 @@
-"""Parameter declaration with full descriptors, and the shared node entry point.
+"""Parameter declaration with full descriptors.
 
 Every node declares its parameters from a table of :class:`Param`: description, type, range and
 read-only flag all go into the ``ParameterDescriptor`` (so ``ros2 param describe`` shows them), and
@@ -7,13 +7,10 @@ an out-of-range value is refused at start with one line naming the parameter and
 
 from __future__ import annotations
 
-import sys
 from dataclasses import dataclass
 
-import rclpy
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.exceptions import InvalidParameterValueException
-from rclpy.executors import ExternalShutdownException
 
 
 class ParameterError(ValueError):
@@ -84,87 +81,3 @@ def _override(node, name):
         return node._parameter_overrides[name].value  # noqa: SLF001 (only for the message)
     except Exception:
         return "?"
-
-
-class CountingPublisher:
-    """A publisher that counts what it sent (nodes log the counts when they stop, so a recording
-    can be checked against them)."""
-
-    def __init__(self, publisher):
-        self.publisher = publisher
-        self.count = 0
-
-    def publish(self, msg):
-        self.publisher.publish(msg)
-        self.count += 1
-
-    def __getattr__(self, name):
-        return getattr(self.publisher, name)
-
-
-def counted(node, msg_type, topic, qos_profile) -> CountingPublisher:
-    pub = CountingPublisher(node.create_publisher(msg_type, topic, qos_profile))
-    node.__dict__.setdefault("_counted", {})[topic] = pub
-    return pub
-
-
-def log_published(node) -> None:
-    """One line: how many messages the node published on each topic (parsed by tests and
-    benches)."""
-    import json
-
-    counts = {t: p.count for t, p in node.__dict__.get("_counted", {}).items()}
-    node.get_logger().info("published " + json.dumps(counts, sort_keys=True))
-
-
-def spin_node(node_factory, args=None) -> int:
-    """The canonical rclpy main: build, spin, shut down cleanly on SIGINT/SIGTERM.
-
-    rclpy's own signal handlers are replaced by Python ones that only set a flag; the node spins in
-    0.1 s slices and stops when the flag is set. (With rclpy's handlers a signal that landed at the
-    wrong moment of an executor iteration could leave the process waiting forever.) The node is
-    destroyed while the context is still valid, so its last log lines reach /rosout.
-
-    Returns the process exit code: 0 on a clean stop, 2 when the node could not start.
-    """
-    import signal
-
-    from rclpy.executors import SingleThreadedExecutor
-    from rclpy.signals import SignalHandlerOptions
-
-    stop = {"signal": None}
-
-    def on_signal(signum, _frame):
-        stop["signal"] = signum
-
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    previous = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
-    node = None
-    executor = None
-    code = 0
-    try:
-        node = node_factory()
-        executor = SingleThreadedExecutor()
-        executor.add_node(node)
-        while stop["signal"] is None and rclpy.ok():
-            executor.spin_once(timeout_sec=0.1)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except (ParameterError, ValueError) as exc:
-        print(f"[FATAL] {exc}", file=sys.stderr, flush=True)
-        code = 2
-    except SystemExit as exc:  # a node asking to stop (e.g. duration reached)
-        code = int(exc.code or 0)
-    finally:
-        if node is not None:
-            if node.__dict__.get("_counted"):
-                log_published(node)
-            if executor is not None:
-                executor.remove_node(node)
-            node.destroy_node()
-        if executor is not None:
-            executor.shutdown()
-        rclpy.try_shutdown()
-        for s, h in previous.items():
-            signal.signal(s, h)
-    return code

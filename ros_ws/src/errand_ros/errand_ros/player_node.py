@@ -6,14 +6,13 @@ import json
 import time
 
 import numpy as np
-import rclpy.qos as qos
-import yaml
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 
 from errand.bags import bag_info, iter_messages
-from errand_ros.params import Param, ParameterError, declare, spin_node
-from errand_ros.recorder_node import message_class
+from errand_ros.graph import message_class, qos_from_yaml
+from errand_ros.params import Param, ParameterError, declare
+from errand_ros.runtime import spin_node
 
 PARAMS = [
     Param("bag", "", "bag directory (or .mcap file) to play"),
@@ -23,29 +22,6 @@ PARAMS = [
     Param("loop", False, "start again at the end"),
     Param("stats_file", "", "write timing statistics (JSON) here when done"),
 ]
-
-
-def qos_from_yaml(text: str) -> qos.QoSProfile:
-    """The first offered profile of a recorded topic, as a QoSProfile (defaults where missing)."""
-    try:
-        prof = (yaml.safe_load(text) or [{}])[0]
-    except Exception:  # noqa: BLE001 - a bag from elsewhere: fall back to the defaults
-        prof = {}
-    rel = str(prof.get("reliability", "reliable")).lower()
-    dur = str(prof.get("durability", "volatile")).lower()
-    return qos.QoSProfile(
-        depth=max(1, int(prof.get("depth", 10) or 10)),
-        reliability=(
-            qos.ReliabilityPolicy.BEST_EFFORT
-            if rel in ("best_effort", "2")
-            else qos.ReliabilityPolicy.RELIABLE
-        ),
-        durability=(
-            qos.DurabilityPolicy.TRANSIENT_LOCAL
-            if dur in ("transient_local", "1")
-            else qos.DurabilityPolicy.VOLATILE
-        ),
-    )
 
 
 class PlayerNode(Node):

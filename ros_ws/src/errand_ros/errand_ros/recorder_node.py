@@ -2,40 +2,16 @@
 
 from __future__ import annotations
 
-import importlib
-
 import time
 
-import rclpy.qos as qos
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from std_msgs.msg import Empty
 
-from errand.bags import BagWriter, qos_yaml
-from errand_ros.params import Param, ParameterError, declare, spin_node
-
-#: The graph's topics and types, subscribed at start (before their publishers exist).
-GRAPH_TOPICS = {
-    "/clock": "rosgraph_msgs/msg/Clock",
-    "/map": "nav_msgs/msg/OccupancyGrid",
-    "/office": "errand_interfaces/msg/OfficeMap",
-    "/scan": "sensor_msgs/msg/LaserScan",
-    "/depth/scan": "sensor_msgs/msg/LaserScan",
-    "/odom": "nav_msgs/msg/Odometry",
-    "/tf": "tf2_msgs/msg/TFMessage",
-    "/tf_static": "tf2_msgs/msg/TFMessage",
-    "/ground_truth/entities": "errand_interfaces/msg/EntityStates",
-    "/robot/command": "errand_interfaces/msg/RobotCommand",
-    "/robot/events": "errand_interfaces/msg/RobotEvent",
-    "/observations": "errand_interfaces/msg/EntityObservations",
-    "/beliefs": "errand_interfaces/msg/BeliefArray",
-    "/beliefs/smoothed": "errand_interfaces/msg/BeliefArray",
-    "/tasks": "errand_interfaces/msg/TaskQueue",
-    "/policy/decision": "errand_interfaces/msg/PolicyDecision",
-}
-LATCHED = {"/map", "/office", "/tf_static", "/tasks"}
-BEST_EFFORT = {"/clock", "/scan", "/depth/scan", "/odom"}
-IGNORED = {"/rosout", "/parameter_events"}
+from errand.bags import BagWriter, LossCounter, qos_yaml
+from errand_ros import graph
+from errand_ros.params import Param, ParameterError, declare
+from errand_ros.runtime import spin_node
 
 PARAMS = [
     Param("bag", "", "bag directory to create (must not exist, or be empty)"),
@@ -49,7 +25,7 @@ PARAMS = [
     Param(
         "discovery_period_s",
         0.5,
-        "wall seconds between looks for new topics ('all' mode)",
+        "wall seconds between looks at the graph (new topics in 'all' mode, publisher counts)",
         (0.05, 60.0),
     ),
     Param("chunk_size_kib", 64, "MCAP chunk size, KiB (what a crash can lose)", (1, 65536)),
@@ -61,36 +37,19 @@ PARAMS = [
     ),
     Param(
         "queue_depth",
-        2000,
-        "subscription history depth (messages buffered per topic)",
-        (1, 1_000_000),
+        0,
+        "subscription history depth per topic; 0 = keep all, so that a recorder that falls "
+        "behind catches up instead of dropping (lost messages are counted either way)",
+        (0, 1_000_000),
     ),
 ]
-
-
-def graph_qos(topic: str, depth: int) -> qos.QoSProfile:
-    """The QoS to subscribe to a graph topic with: best effort for the sensor streams, transient
-    local (depth 1) for the latched ones, reliable otherwise."""
-    latched = topic in LATCHED
-    return qos.QoSProfile(
-        depth=1 if latched else depth,
-        reliability=qos.ReliabilityPolicy.BEST_EFFORT
-        if topic in BEST_EFFORT
-        else qos.ReliabilityPolicy.RELIABLE,
-        durability=qos.DurabilityPolicy.TRANSIENT_LOCAL
-        if latched
-        else qos.DurabilityPolicy.VOLATILE,
-    )
-
-
-def message_class(type_name: str):
-    pkg, _, name = type_name.split("/")
-    return getattr(importlib.import_module(f"{pkg}.msg"), name)
 
 
 class RecorderNode(Node):
     """Subscribes raw (serialized) to the chosen topics and writes every message to the bag with
     log_time = receive time on the node clock (sim time) and publish_time = the source timestamp.
+    Messages that never reached it (gaps in each publisher's sequence numbers) are counted per
+    topic, logged, and written into metadata.yaml, where ``errand bag info`` reports them.
 
     ROS Parameters: see ``PARAMS``.
     Subscribers: the recorded topics, raw. The bag is finalised (footer, metadata.yaml) when the
@@ -108,30 +67,23 @@ class RecorderNode(Node):
         except (FileExistsError, OSError) as exc:
             raise ParameterError(f"parameter 'bag': {exc}") from None
         self.received = {}
+        self.loss = LossCounter()
         self._subs = {}
         topics = list(p["topics"])
         self._discover = topics == ["all"]
-        wanted = (
-            GRAPH_TOPICS
-            if topics in (["graph"], ["all"])
-            else {t: GRAPH_TOPICS.get(t) for t in topics}
-        )
+        known = {name: t.type for name, t in graph.TOPICS.items()}
+        wanted = known if topics in (["graph"], ["all"]) else {t: known.get(t) for t in topics}
         for name, type_name in wanted.items():
             if type_name is not None:
                 self._subscribe(name, type_name)
         self._pending = {t for t, ty in wanted.items() if ty is None}  # types learnt on discovery
-        if self._discover or self._pending:
-            self.create_timer(
-                p["discovery_period_s"], self._look, clock=Clock(clock_type=ClockType.STEADY_TIME)
-            )
+        # New topics ('all' mode) and topics with several publishers (whose loss is not counted).
+        self.create_timer(
+            p["discovery_period_s"], self._look, clock=Clock(clock_type=ClockType.STEADY_TIME)
+        )
         self._ready_topics = [t for t in p["ready_when_matched"].split(",") if t]
         if self._ready_topics:
-            latched = qos.QoSProfile(
-                depth=1,
-                reliability=qos.ReliabilityPolicy.RELIABLE,
-                durability=qos.DurabilityPolicy.TRANSIENT_LOCAL,
-            )
-            self._pub_ready = self.create_publisher(Empty, "/recorder/ready", latched)
+            self._pub_ready = self.create_publisher(Empty, "/recorder/ready", graph.LATCHED)
             self._ready_since = time.monotonic()
             self._ready_timer = self.create_timer(
                 0.05, self._check_ready, clock=Clock(clock_type=ClockType.STEADY_TIME)
@@ -157,37 +109,33 @@ class RecorderNode(Node):
         )
 
     def _subscribe(self, name: str, type_name: str):
-        if name in self._subs or name in IGNORED:
+        if name in self._subs or name in graph.IGNORED:
             return
         try:
-            cls = message_class(type_name)
+            cls = graph.message_class(type_name)
         except (ImportError, AttributeError, ValueError):
             self.get_logger().warn(
                 f"cannot record {name}: type {type_name} is not importable here"
             )
             return
-        profile = graph_qos(name, self._p["queue_depth"])
-        latched = profile.durability == qos.DurabilityPolicy.TRANSIENT_LOCAL
-        offered = qos_yaml(
-            "best_effort" if name in BEST_EFFORT else "reliable",
-            "transient_local" if latched else "volatile",
-            1 if latched else 10,
-        )
+        callback = lambda data, info, n=name: self._on_message(n, data, info)  # noqa: E731
+        if name in graph.TOPICS:
+            offered = graph.offered_qos_yaml(name)
+            sub = graph.subscribe(self, name, callback, self._p["queue_depth"], raw=True)
+        else:  # discovered: reliable, volatile
+            offered = qos_yaml()
+            sub = self.create_subscription(cls, name, callback, 1000, raw=True)
         self.writer.add_topic(name, type_name, offered)
         self.received[name] = 0
-        self._subs[name] = self.create_subscription(
-            cls,
-            name,
-            lambda data, info, n=name: self._on_message(n, data, info),
-            profile,
-            raw=True,
-        )
+        self._subs[name] = sub
 
     def _look(self):
         for name, types in self.get_topic_names_and_types():
-            if name in self._subs or not types:
+            if name in self._subs:
+                if self.count_publishers(name) > 1:
+                    self.loss.shared(name)
                 continue
-            if self._discover or name in self._pending:
+            if types and (self._discover or name in self._pending):
                 self._subscribe(name, types[0])
                 self._pending.discard(name)
 
@@ -195,11 +143,27 @@ class RecorderNode(Node):
         now = self.get_clock().now().nanoseconds
         self.writer.write(topic, data, now, info.get("source_timestamp", now))
         self.received[topic] += 1
+        self.loss.received(topic, info.get("publication_sequence_number"))
+
+    def drain(self, executor, quiet_s: float = 0.3, limit_s: float = 8.0) -> None:
+        """After the stop signal: record what is still queued (a recorder that fell behind has a
+        backlog), until nothing arrives for ``quiet_s`` or ``limit_s`` wall seconds pass."""
+        start = last = time.monotonic()
+        total = sum(self.received.values())
+        while time.monotonic() - last < quiet_s and time.monotonic() - start < limit_s:
+            executor.spin_once(timeout_sec=0.05)
+            now_total = sum(self.received.values())
+            if now_total != total:
+                total, last = now_total, time.monotonic()
 
     def destroy_node(self):
-        path = self.writer.close()
+        lost = self.loss.lost()
+        path = self.writer.close(lost)
         counts = {t: n for t, n in self.received.items() if n}
         self.get_logger().info(f"bag {path} closed: {sum(counts.values())} messages {counts}")
+        missing = {t: n for t, n in lost.items() if n}
+        if missing:
+            self.get_logger().warn(f"messages lost before reaching the recorder: {missing}")
         return super().destroy_node()
 
 

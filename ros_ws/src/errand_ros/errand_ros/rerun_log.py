@@ -1,8 +1,8 @@
-"""Log errand's topics to Rerun: one function per topic, registered in ``TOPICS``.
+"""Log errand's topics to Rerun: one method per topic, named in the graph table.
 
 Serves the live bridge (rerun_node) and the offline conversion of a bag (``errand rerun BAG``):
 both hand each message, with its sim time, to :meth:`RerunLogger.log`. Adding a topic = writing one
-``_log_<name>(self, msg)`` method and adding it to ``TOPICS``.
+``_log_<name>(self, msg)`` method and naming it (``<name>``) in ``errand_ros.graph.TOPICS``.
 
 World entities live under ``world/`` in the map frame (REP-103, z up, metres), viewed top-down in a
 3-D view; per-entity region probabilities under ``beliefs/<entity>`` as bar charts.
@@ -16,38 +16,19 @@ import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
+from errand_interfaces.msg import RobotCommand, RobotEvent, Task
+
 from errand_ros import conversions as cv
+from errand_ros.graph import TOPICS
 
-#: topic -> (message type, logging method name). The bridge subscribes to exactly these.
-TOPICS = {
-    "/office": ("errand_interfaces/msg/OfficeMap", "_log_office"),
-    "/map": ("nav_msgs/msg/OccupancyGrid", "_log_map"),
-    "/odom": ("nav_msgs/msg/Odometry", "_log_odom"),
-    "/scan": ("sensor_msgs/msg/LaserScan", "_log_scan"),
-    "/observations": ("errand_interfaces/msg/EntityObservations", "_log_observations"),
-    "/beliefs": ("errand_interfaces/msg/BeliefArray", "_log_beliefs"),
-    "/ground_truth/entities": ("errand_interfaces/msg/EntityStates", "_log_truth"),
-    "/robot/events": ("errand_interfaces/msg/RobotEvent", "_log_event"),
-    "/tasks": ("errand_interfaces/msg/TaskQueue", "_log_tasks"),
-    "/policy/decision": ("errand_interfaces/msg/PolicyDecision", "_log_decision"),
-}
+#: The graph topics the bridge logs (those whose graph table entry names a logger).
+LOGGED = tuple(name for name, t in TOPICS.items() if t.rerun)
 
-EVENT_NAMES = {
-    0: "DONE",
-    1: "FAILED",
-    2: "TIMED_OUT",
-    3: "PICKED_UP",
-    4: "DELIVERED",
-    5: "STARTED",
-}
-COMMAND_NAMES = {0: "STOP", 1: "MOVE_TO", 2: "PICK_UP", 3: "DELIVER"}
+EVENT_NAMES = cv.constant_names(RobotEvent)
+COMMAND_NAMES = cv.constant_names(RobotCommand)
 TASK_STATUS = {
-    0: "pending",
-    1: "active",
-    2: "picked up",
-    3: "delivered",
-    4: "cancelled",
-    5: "failed",
+    v: n.removeprefix("STATUS_").lower().replace("_", " ")
+    for v, n in cv.constant_names(Task).items()
 }
 
 
@@ -130,10 +111,10 @@ class RerunLogger:
     def log(self, topic: str, msg, t: float) -> bool:
         """Log ``msg`` of ``topic`` at sim time ``t`` seconds; False for a topic with no logger."""
         entry = TOPICS.get(topic)
-        if entry is None:
+        if entry is None or not entry.rerun:
             return False
         self.rec.set_time("sim_time", duration=float(t))
-        getattr(self, entry[1])(msg)
+        getattr(self, f"_log_{entry.rerun}")(msg)
         self.counts[topic] = self.counts.get(topic, 0) + 1
         return True
 
@@ -294,7 +275,7 @@ class RerunLogger:
 
     # ---------------------------------------------------------------- events, tasks, policy
     def _log_event(self, msg):
-        level = "WARN" if msg.type in (1, 2) else "INFO"
+        level = "WARN" if msg.type in (RobotEvent.FAILED, RobotEvent.TIMED_OUT) else "INFO"
         event = EVENT_NAMES.get(msg.type, msg.type)
         what = f"{event} {COMMAND_NAMES.get(msg.command_type, msg.command_type)}"
         detail = " ".join(x for x in (msg.region, msg.object_id, msg.person_id) if x)

@@ -6,9 +6,10 @@ import rerun as rr
 from rclpy.node import Node
 
 from errand_ros import conversions as cv
-from errand_ros.params import Param, ParameterError, declare, spin_node
-from errand_ros.recorder_node import graph_qos, message_class
-from errand_ros.rerun_log import TOPICS, RerunLogger, blueprint
+from errand_ros import graph
+from errand_ros.params import Param, ParameterError, declare
+from errand_ros.rerun_log import LOGGED, RerunLogger, blueprint
+from errand_ros.runtime import spin_node
 
 PARAMS = [
     Param(
@@ -26,7 +27,8 @@ PARAMS = [
 class RerunNode(Node):
     """Logs the graph's topics to Rerun on the ``sim_time`` timeline (message stamps).
 
-    ROS Parameters: see ``PARAMS``. Subscribers: every topic of ``rerun_log.TOPICS``.
+    ROS Parameters: see ``PARAMS``. Subscribers: each graph topic with a Rerun logger
+    (``rerun_log.LOGGED``).
     """
 
     def __init__(self, **kwargs):
@@ -45,13 +47,10 @@ class RerunNode(Node):
             raise ParameterError(f"parameter 'mode' = {p['mode']}: {exc}") from None
         self.logger = RerunLogger(self.rec)
         self._p = p
-        for topic, (type_name, _) in TOPICS.items():
-            profile = graph_qos(topic, 50)
-            self.create_subscription(
-                message_class(type_name), topic, lambda m, t=topic: self._on(t, m), profile
-            )
+        for topic in LOGGED:
+            graph.subscribe(self, topic, lambda m, t=topic: self._on(t, m), depth=50)
         where = {"save": p["file"], "connect": p["url"]}.get(p["mode"], "viewer")
-        self.get_logger().info(f"logging {len(TOPICS)} topics to Rerun ({p['mode']}: {where})")
+        self.get_logger().info(f"logging {len(LOGGED)} topics to Rerun ({p['mode']}: {where})")
 
     def _on(self, topic, msg):
         stamp = getattr(getattr(msg, "header", None), "stamp", None)

@@ -4,18 +4,17 @@ from __future__ import annotations
 
 import time
 
-import rclpy.qos as qos
-from errand_interfaces.msg import EntityStates, OfficeMap, RobotCommand, RobotEvent
-from nav_msgs.msg import OccupancyGrid, Odometry
+from errand_interfaces.msg import RobotEvent
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
-from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Empty
 from tf2_msgs.msg import TFMessage
 
 from errand_ros import conversions as cv
-from errand_ros.params import Param, ParameterError, counted, declare, spin_node
+from errand_ros import graph
+from errand_ros.params import Param, ParameterError, declare
+from errand_ros.runtime import spin_node
 from office_sim import CONFIG_DIR, make_world
 from office_sim.sensors import depth_config, laser_config
 from office_sim.world import SimConfig
@@ -136,35 +135,35 @@ class SimNode(Node):
             config_dir=p["config_dir"],
         )
         self._p = p
-        latched = qos.QoSProfile(
-            depth=1,
-            reliability=qos.ReliabilityPolicy.RELIABLE,
-            durability=qos.DurabilityPolicy.TRANSIENT_LOCAL,
+        pub = {
+            name: graph.publisher(self, name)
+            for name in (
+                "/clock",
+                "/map",
+                "/office",
+                "/scan",
+                "/depth/scan",
+                "/odom",
+                "/tf",
+                "/tf_static",
+                "/ground_truth/entities",
+                "/robot/events",
+            )
+        }
+        self._pub_clock, self._pub_scan = pub["/clock"], pub["/scan"]
+        self._pub_depth, self._pub_odom, self._pub_tf = (
+            pub["/depth/scan"],
+            pub["/odom"],
+            pub["/tf"],
         )
-        sensor = qos.qos_profile_sensor_data
-        self._pub_clock = counted(
-            self,
-            ClockMsg,
-            "/clock",
-            qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.BEST_EFFORT),
-        )
-        self._pub_map = counted(self, OccupancyGrid, "/map", latched)
-        self._pub_office = counted(self, OfficeMap, "/office", latched)
-        self._pub_scan = counted(self, LaserScan, "/scan", sensor)
-        self._pub_depth = counted(self, LaserScan, "/depth/scan", sensor)
-        self._pub_odom = counted(self, Odometry, "/odom", sensor)
-        self._pub_tf = counted(self, TFMessage, "/tf", 100)
-        self._pub_tf_static = counted(self, TFMessage, "/tf_static", latched)
-        self._pub_truth = counted(self, EntityStates, "/ground_truth/entities", 10)
-        self._pub_events = counted(self, RobotEvent, "/robot/events", 100)
-        self.create_subscription(RobotCommand, "/robot/command", self._on_command, 10)
+        self._pub_truth, self._pub_events = pub["/ground_truth/entities"], pub["/robot/events"]
+        self._sensor_pubs = [p for n, p in pub.items() if not graph.TOPICS[n].latched]
+        graph.subscribe(self, "/robot/command", self._on_command)
 
         stamp = cv.to_time(self.world.t)
-        self._pub_map.publish(cv.occupancy_grid_msg(self.world.map_grid, stamp))
-        self._pub_office.publish(
-            cv.office_msg(self.world.office, self.world.region_graph(), stamp)
-        )
-        self._pub_tf_static.publish(
+        pub["/map"].publish(cv.occupancy_grid_msg(self.world.map_grid, stamp))
+        pub["/office"].publish(cv.office_msg(self.world.office, self.world.region_graph(), stamp))
+        pub["/tf_static"].publish(
             TFMessage(
                 transforms=[
                     cv.transform(cv.BASE_FRAME, cv.LASER_FRAME, 0.0, 0.0, 0.0, stamp),
@@ -182,7 +181,10 @@ class SimNode(Node):
         self._go_signal = not p["wait_for_topic"]
         if p["wait_for_topic"]:
             self.create_subscription(
-                Empty, p["wait_for_topic"], lambda _m: setattr(self, "_go_signal", True), latched
+                Empty,
+                p["wait_for_topic"],
+                lambda _m: setattr(self, "_go_signal", True),
+                graph.LATCHED,
             )
         self.create_timer(0.002, self._tick, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.get_logger().info(
@@ -191,15 +193,7 @@ class SimNode(Node):
         )
 
     def _subscribers_ready(self) -> bool:
-        pubs = (
-            self._pub_clock,
-            self._pub_scan,
-            self._pub_depth,
-            self._pub_odom,
-            self._pub_tf,
-            self._pub_truth,
-            self._pub_events,
-        )
+        pubs = self._sensor_pubs
         need = self._p["wait_for_subscribers"]
         if self._go_signal and all(p.get_subscription_count() >= need for p in pubs):
             self.get_logger().info(
@@ -282,11 +276,12 @@ class SimNode(Node):
             self.get_logger().info(f"duration {self._p['duration_s']} s reached; stopping")
             raise SystemExit(0)
 
-    def _on_command(self, msg: RobotCommand):
+    def _on_command(self, msg):
         for ev in self.world.command(cv.command_from_msg(msg)):
-            if ev.reason and ev.type == 1:
+            out = cv.event_msg(ev)
+            if out.type == RobotEvent.FAILED:
                 self.get_logger().warn(f"command {msg.command_id} failed: {ev.reason}")
-            self._pub_events.publish(cv.event_msg(ev))
+            self._pub_events.publish(out)
 
 
 def main(args=None):

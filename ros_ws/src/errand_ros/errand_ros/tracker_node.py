@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import numpy as np
-import rclpy.qos as qos
-from errand_interfaces.msg import BeliefArray, EntityObservations, OfficeMap
+from errand_interfaces.msg import EntityObservations, OfficeMap
 from rclpy.node import Node
 
 from errand.tracking import FILTER_TYPES, FilterConfig, Tracker
 from errand_ros import conversions as cv
-from errand_ros.params import Param, ParameterError, counted, declare, spin_node
+from errand_ros import graph
+from errand_ros.params import Param, ParameterError, declare
+from errand_ros.runtime import spin_node
 
 PARAMS = [
     Param(
@@ -53,15 +54,10 @@ class TrackerNode(Node):
         self._p = p
         self.tracker: Tracker | None = None
         self.waiting_for_office = 0
-        latched = qos.QoSProfile(
-            depth=1,
-            reliability=qos.ReliabilityPolicy.RELIABLE,
-            durability=qos.DurabilityPolicy.TRANSIENT_LOCAL,
-        )
-        self._pub = counted(self, BeliefArray, "/beliefs", 10)
-        self._pub_smoothed = counted(self, BeliefArray, "/beliefs/smoothed", 10)
-        self.create_subscription(OfficeMap, "/office", self._on_office, latched)
-        self.create_subscription(EntityObservations, "/observations", self._on_observations, 50)
+        self._pub = graph.publisher(self, "/beliefs")
+        self._pub_smoothed = graph.publisher(self, "/beliefs/smoothed")
+        graph.subscribe(self, "/office", self._on_office)
+        graph.subscribe(self, "/observations", self._on_observations, depth=50)
         self.get_logger().info(
             f"{p['filter_type']} filter, {p['particles_per_entity']} particles per "
             f"entity, lag {p['lag']}; waiting for /office"

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -11,7 +12,7 @@ from mcap.reader import make_reader
 from mcap.records import Channel, Message, Schema
 from mcap.stream_reader import StreamReader
 
-from .writer import TopicRecord, write_metadata
+from .writer import LOST_KEY, TopicRecord, write_metadata
 
 
 class BagError(ValueError):
@@ -24,6 +25,7 @@ class TopicInfo:
     type: str
     count: int
     offered_qos_profiles: str = ""
+    lost: int | None = None  # messages lost before the recorder; None = not counted
 
 
 @dataclass
@@ -121,6 +123,7 @@ def bag_info(path: str | Path) -> BagInfo:
         if scanned.error:
             info.problems.append(f"readable up to byte {scanned.good_bytes}: {scanned.error}")
     if info.metadata is not None:
+        _read_losses(info)
         declared = {
             t["topic_metadata"]["name"]: t["message_count"]
             for t in info.metadata.get("topics_with_message_count", [])
@@ -132,6 +135,26 @@ def bag_info(path: str | Path) -> BagInfo:
                     f"topic {name}: metadata.yaml says {n} messages, the file has {have}"
                 )
     return info
+
+
+def _read_losses(info: BagInfo) -> None:
+    """Per-topic losses the recorder counted (metadata.yaml custom_data), each a problem."""
+    text = (info.metadata.get("custom_data") or {}).get(LOST_KEY)
+    if not text:
+        return
+    try:
+        lost = json.loads(text)
+    except ValueError as exc:
+        info.problems.append(f"metadata.yaml custom_data {LOST_KEY} is not JSON: {exc}")
+        return
+    for name, n in sorted(lost.items()):
+        if name in info.topics:
+            info.topics[name].lost = n
+        if n:
+            info.problems.append(
+                f"topic {name}: {n} messages lost before reaching the recorder "
+                f"(gaps in the publisher's sequence numbers)"
+            )
 
 
 @dataclass

@@ -10,6 +10,7 @@ the publisher's source timestamp.
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -20,6 +21,8 @@ from .schema import full_definition, type_hash
 
 DISTRO = "jazzy"
 METADATA_VERSION = 9
+#: custom_data key of metadata.yaml: JSON {topic: messages lost before the recorder, or null}.
+LOST_KEY = "errand.lost_messages"
 _INF = {"sec": 2147483647, "nsec": 4294967295}  # rmw's "unspecified" duration
 
 
@@ -107,7 +110,10 @@ class BagWriter:
         self.start_ns = log_time_ns if self.start_ns is None else min(self.start_ns, log_time_ns)
         self.end_ns = log_time_ns if self.end_ns is None else max(self.end_ns, log_time_ns)
 
-    def close(self) -> Path:
+    def close(self, lost: dict[str, int | None] | None = None) -> Path:
+        """Finish the file and write metadata.yaml; ``lost`` ({topic: messages lost before the
+        recorder, None = unknown}, from :class:`~errand.bags.loss.LossCounter`) goes into its
+        custom_data."""
         if self.closed:
             return self.dir
         self._w.finish()
@@ -118,6 +124,7 @@ class BagWriter:
             list(self.topics.values()),
             self.start_ns or 0,
             self.end_ns or 0,
+            lost,
         )
         self.closed = True
         return self.dir
@@ -130,7 +137,12 @@ class BagWriter:
 
 
 def write_metadata(
-    bag_dir: Path, file_name: str, topics: list[TopicRecord], start_ns: int, end_ns: int
+    bag_dir: Path,
+    file_name: str,
+    topics: list[TopicRecord],
+    start_ns: int,
+    end_ns: int,
+    lost: dict[str, int | None] | None = None,
 ):
     total = sum(t.count for t in topics)
     duration = max(0, end_ns - start_ns)
@@ -165,7 +177,7 @@ def write_metadata(
                     "message_count": total,
                 }
             ],
-            "custom_data": {},
+            "custom_data": {LOST_KEY: json.dumps(lost, sort_keys=True)} if lost else {},
             "ros_distro": DISTRO,
         }
     }

@@ -1,0 +1,167 @@
+"""The errand graph in one table: every topic with its message type, the QoS its publisher offers
+and how the Rerun bridge logs it.
+
+Every node creates its publishers and subscriptions from here (``publisher``, ``subscribe``); the
+recorder subscribes to the table and writes each topic's offered QoS into the bag; the player
+re-creates a recorded topic's QoS from the bag; the Rerun bridge and ``errand rerun`` log the
+topics whose ``rerun`` names a :class:`~errand_ros.rerun_log.RerunLogger` method.
+
+QoS (REP-2003): the sensor streams are best effort (``qos_profile_sensor_data``), maps and the
+office description latched (reliable, transient local, depth 1: ``LATCHED``, defined here only),
+``/clock`` best effort depth 1 like rclcpp's ``ClocksQoS``, everything else reliable.
+"""
+
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass
+
+import rclpy.qos as qos
+import yaml
+
+from errand.bags import qos_yaml
+from errand_ros.runtime import CountingPublisher, counted
+
+LATCHED = qos.QoSProfile(
+    depth=1,
+    reliability=qos.ReliabilityPolicy.RELIABLE,
+    durability=qos.DurabilityPolicy.TRANSIENT_LOCAL,
+)
+CLOCK = qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.BEST_EFFORT)
+SENSOR = qos.qos_profile_sensor_data
+
+
+def reliable(depth: int) -> qos.QoSProfile:
+    return qos.QoSProfile(depth=depth, reliability=qos.ReliabilityPolicy.RELIABLE)
+
+
+@dataclass(frozen=True)
+class Topic:
+    """A graph topic: ``type`` as ``pkg/msg/Type``, ``qos`` what its publisher offers, ``rerun``
+    the RerunLogger method that logs it ("" = not logged)."""
+
+    name: str
+    type: str
+    qos: qos.QoSProfile
+    rerun: str = ""
+
+    @property
+    def latched(self) -> bool:
+        return self.qos.durability == qos.DurabilityPolicy.TRANSIENT_LOCAL
+
+    @property
+    def best_effort(self) -> bool:
+        return self.qos.reliability == qos.ReliabilityPolicy.BEST_EFFORT
+
+    @property
+    def msg_class(self):
+        return message_class(self.type)
+
+
+TOPICS: dict[str, Topic] = {
+    t.name: t
+    for t in (
+        Topic("/clock", "rosgraph_msgs/msg/Clock", CLOCK),
+        Topic("/map", "nav_msgs/msg/OccupancyGrid", LATCHED, "map"),
+        Topic("/office", "errand_interfaces/msg/OfficeMap", LATCHED, "office"),
+        Topic("/scan", "sensor_msgs/msg/LaserScan", SENSOR, "scan"),
+        Topic("/depth/scan", "sensor_msgs/msg/LaserScan", SENSOR),
+        Topic("/odom", "nav_msgs/msg/Odometry", SENSOR, "odom"),
+        Topic("/tf", "tf2_msgs/msg/TFMessage", reliable(100)),
+        Topic("/tf_static", "tf2_msgs/msg/TFMessage", LATCHED),
+        Topic(
+            "/ground_truth/entities", "errand_interfaces/msg/EntityStates", reliable(10), "truth"
+        ),
+        Topic("/robot/command", "errand_interfaces/msg/RobotCommand", reliable(10)),
+        Topic("/robot/events", "errand_interfaces/msg/RobotEvent", reliable(100), "event"),
+        Topic(
+            "/observations",
+            "errand_interfaces/msg/EntityObservations",
+            reliable(10),
+            "observations",
+        ),
+        Topic("/beliefs", "errand_interfaces/msg/BeliefArray", reliable(10), "beliefs"),
+        Topic("/beliefs/smoothed", "errand_interfaces/msg/BeliefArray", reliable(10)),
+        Topic("/tasks", "errand_interfaces/msg/TaskQueue", LATCHED, "tasks"),
+        Topic(
+            "/policy/decision", "errand_interfaces/msg/PolicyDecision", reliable(10), "decision"
+        ),
+    )
+}
+
+#: Topics of every ROS graph that are no errand data.
+IGNORED = frozenset({"/rosout", "/parameter_events"})
+
+
+def message_class(type_name: str):
+    """The Python class of ``pkg/msg/Type``."""
+    pkg, _, name = type_name.split("/")
+    return getattr(importlib.import_module(f"{pkg}.msg"), name)
+
+
+def publisher(node, name: str) -> CountingPublisher:
+    """A counting publisher of graph topic ``name`` with the table's type and QoS."""
+    t = TOPICS[name]
+    return counted(node, t.msg_class, name, t.qos)
+
+
+def subscribe(node, name: str, callback, depth: int | None = None, raw: bool = False):
+    """A subscription to graph topic ``name`` that matches its publisher (``subscription_qos``)."""
+    t = TOPICS[name]
+    return node.create_subscription(
+        t.msg_class, name, callback, subscription_qos(name, depth), raw=raw
+    )
+
+
+def subscription_qos(name: str, depth: int | None = None) -> qos.QoSProfile:
+    """The QoS to subscribe to graph topic ``name`` with: its publisher's reliability and
+    durability; depth 1 for a latched topic, else ``depth`` (``None`` = the publisher's depth,
+    0 = keep all, for a recorder that must not drop what it falls behind on)."""
+    t = TOPICS[name]
+    if t.latched:
+        return LATCHED
+    if depth == 0:
+        return qos.QoSProfile(
+            history=qos.HistoryPolicy.KEEP_ALL,
+            depth=1,
+            reliability=t.qos.reliability,
+            durability=t.qos.durability,
+        )
+    return qos.QoSProfile(
+        depth=t.qos.depth if depth is None else depth,
+        reliability=t.qos.reliability,
+        durability=t.qos.durability,
+    )
+
+
+def offered_qos_yaml(name: str) -> str:
+    """Graph topic ``name``'s offered QoS as rosbag2 writes it into a bag."""
+    t = TOPICS[name]
+    return qos_yaml(
+        "best_effort" if t.best_effort else "reliable",
+        "transient_local" if t.latched else "volatile",
+        t.qos.depth,
+    )
+
+
+def qos_from_yaml(text: str) -> qos.QoSProfile:
+    """The first offered profile of a recorded topic, as a QoSProfile (defaults where missing)."""
+    try:
+        prof = (yaml.safe_load(text) or [{}])[0]
+    except Exception:  # noqa: BLE001 - a bag from elsewhere: fall back to the defaults
+        prof = {}
+    rel = str(prof.get("reliability", "reliable")).lower()
+    dur = str(prof.get("durability", "volatile")).lower()
+    return qos.QoSProfile(
+        depth=max(1, int(prof.get("depth", 10) or 10)),
+        reliability=(
+            qos.ReliabilityPolicy.BEST_EFFORT
+            if rel in ("best_effort", "2")
+            else qos.ReliabilityPolicy.RELIABLE
+        ),
+        durability=(
+            qos.DurabilityPolicy.TRANSIENT_LOCAL
+            if dur in ("transient_local", "1")
+            else qos.DurabilityPolicy.VOLATILE
+        ),
+    )

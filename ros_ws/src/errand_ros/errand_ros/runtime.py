@@ -1,0 +1,94 @@
+"""What every node process shares: publishers that count what they sent, and the entry point that
+spins a node and stops it cleanly on SIGINT/SIGTERM."""
+
+from __future__ import annotations
+
+import json
+import signal
+import sys
+
+import rclpy
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.signals import SignalHandlerOptions
+
+from errand_ros.params import ParameterError
+
+
+class CountingPublisher:
+    """A publisher that counts what it sent (nodes log the counts when they stop, so a recording
+    can be checked against them)."""
+
+    def __init__(self, publisher):
+        self.publisher = publisher
+        self.count = 0
+
+    def publish(self, msg):
+        self.publisher.publish(msg)
+        self.count += 1
+
+    def __getattr__(self, name):
+        return getattr(self.publisher, name)
+
+
+def counted(node, msg_type, topic, qos_profile) -> CountingPublisher:
+    pub = CountingPublisher(node.create_publisher(msg_type, topic, qos_profile))
+    node.__dict__.setdefault("_counted", {})[topic] = pub
+    return pub
+
+
+def log_published(node) -> None:
+    """One line: how many messages the node published on each topic (parsed by tests and
+    benches)."""
+    counts = {t: p.count for t, p in node.__dict__.get("_counted", {}).items()}
+    node.get_logger().info("published " + json.dumps(counts, sort_keys=True))
+
+
+def spin_node(node_factory, args=None) -> int:
+    """The canonical rclpy main: build, spin, shut down cleanly on SIGINT/SIGTERM.
+
+    rclpy's own signal handlers are replaced by Python ones that only set a flag; the node spins in
+    0.1 s slices and stops when the flag is set. (With rclpy's handlers a signal that landed at the
+    wrong moment of an executor iteration could leave the process waiting forever.) The node is
+    destroyed while the context is still valid, so its last log lines reach /rosout. A node with a
+    ``drain(executor)`` method gets to spin once more after the signal, to take what is queued.
+
+    Returns the process exit code: 0 on a clean stop, 2 when the node could not start.
+    """
+    stop = {"signal": None}
+
+    def on_signal(signum, _frame):
+        stop["signal"] = signum
+
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    previous = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
+    node = None
+    executor = None
+    code = 0
+    try:
+        node = node_factory()
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        while stop["signal"] is None and rclpy.ok():
+            executor.spin_once(timeout_sec=0.1)
+        if hasattr(node, "drain") and rclpy.ok():
+            node.drain(executor)  # take what is still queued (a recorder) before stopping
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except (ParameterError, ValueError) as exc:
+        print(f"[FATAL] {exc}", file=sys.stderr, flush=True)
+        code = 2
+    except SystemExit as exc:  # a node asking to stop (e.g. duration reached)
+        code = int(exc.code or 0)
+    finally:
+        if node is not None:
+            if node.__dict__.get("_counted"):
+                log_published(node)
+            if executor is not None:
+                executor.remove_node(node)
+            node.destroy_node()
+        if executor is not None:
+            executor.shutdown()
+        rclpy.try_shutdown()
+        for s, h in previous.items():
+            signal.signal(s, h)
+    return code

@@ -1,0 +1,74 @@
+"""The recorder counts what never reached it, per topic, and the bag reports it."""
+
+import subprocess
+import sys
+import time
+
+import rclpy
+from rclpy.parameter import Parameter
+from rosgraph_msgs.msg import Clock
+
+from errand.bags import LossCounter, bag_info
+from errand_ros import graph
+from errand_ros.recorder_node import RecorderNode
+
+
+def test_loss_counter_counts_gaps_within_a_stream_and_new_streams_start_clean():
+    c = LossCounter()
+    assert [c.received("/a", s) for s in (5, 6, 9, 10, 14)] == [0, 0, 2, 0, 3]
+    assert c.received("/a", 1) == 0  # a restarted publisher: a new stream, nothing lost
+    assert c.received("/a", 3) == 1
+    assert c.received("/b", None) == 0
+    c.received("/c", 1)
+    c.shared("/c")
+    assert c.received("/c", 7) == 0
+    assert c.lost() == {"/a": 6, "/b": 0, "/c": None}
+
+
+def test_messages_a_lagging_recorder_drops_are_counted_and_reported(harness, context, tmp_path):
+    bag = tmp_path / "lossy"
+    # A history of 5 and an executor that does not spin while 100 messages arrive: 95 are pushed
+    # out of the history before the recorder takes them.
+    rec = harness.add(
+        RecorderNode(
+            context=context,
+            parameter_overrides=[
+                Parameter("bag", value=str(bag)),
+                Parameter("topics", value=["/clock"]),
+                Parameter("queue_depth", value=5),
+            ],
+        )
+    )
+    pub_node = harness.add(rclpy.create_node("clock_pub", context=context))
+    pub = pub_node.create_publisher(Clock, "/clock", graph.TOPICS["/clock"].qos)
+    assert harness.spin_until(lambda: pub.get_subscription_count() == 1)
+    harness.spin_until(lambda: False, timeout_s=0.5)  # let the reader match the writer too
+
+    def send_one_by_one(n):
+        for _ in range(n):
+            want = rec.received["/clock"] + 1
+            pub.publish(Clock())
+            assert harness.spin_until(lambda: rec.received["/clock"] == want)
+
+    send_one_by_one(10)
+    for _ in range(100):
+        pub.publish(Clock())
+    time.sleep(0.5)  # delivered into the 5-deep history, none taken
+    harness.spin_until(lambda: rec.received["/clock"] >= 15, timeout_s=2.0)
+    send_one_by_one(10)
+    assert rec.received["/clock"] == 25
+    harness.nodes.remove(rec)
+    harness.executor.remove_node(rec)
+    rec.destroy_node()
+
+    info = bag_info(bag)
+    assert info.topics["/clock"].count == 25
+    assert info.topics["/clock"].lost == 95
+    assert any("/clock: 95 messages lost" in p for p in info.problems), info.problems
+    out = subprocess.run(
+        [sys.executable, "-m", "errand_ros.cli", "bag", "info", str(bag)],
+        capture_output=True,
+        text=True,
+    )
+    assert out.returncode == 1
+    assert "95 messages lost before reaching the recorder" in out.stdout
