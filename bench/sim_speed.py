@@ -28,7 +28,7 @@ RESULTS = ROOT / "bench" / "results"
 
 def headless(sim_s: float, seed: int) -> dict:
     from office_sim import make_world
-    from office_sim.world import MOVE_TO, Command
+    from office_sim.commands import MOVE_TO, Command
 
     os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})  # one core
     w = make_world("default", seed=seed)

@@ -53,7 +53,7 @@ def models(world):
 
 
 def patrol_driver(rng, names):
-    from office_sim.world import MOVE_TO, Command
+    from office_sim.commands import MOVE_TO, Command
 
     state = {"i": 0}
 

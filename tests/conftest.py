@@ -1,4 +1,7 @@
-"""Shared set-up: the pure packages on sys.path (also without the editable installs), fixtures."""
+"""Shared set-up: the pure packages on sys.path (also without the editable installs), fixtures.
+
+Tiers: core/ (errand, no ROS), sim/ (office_sim, no ROS), node/ (in-process rclpy), graph/
+(processes over DDS). simworld.py beside this file builds small offices for core and sim tests."""
 
 import sys
 from pathlib import Path

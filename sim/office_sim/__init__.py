@@ -8,11 +8,14 @@ Usage without ROS::
     ranges, labels = world.laser_scan()
 """
 
+from dataclasses import replace
 from pathlib import Path
 
+from .commands import Command, Event
+from .config import SimConfig
 from .office import OBJECT, PERSON, Office, OfficeError, load_office, office_path
 from .scenario import Scenario, apply_scenario, generate_scenario, load_scenario
-from .world import Command, Event, SimConfig, World
+from .world import World
 
 #: The repository's config/ directory (offices, scenarios, parameters).
 CONFIG_DIR = Path(__file__).resolve().parents[2] / "config"
@@ -24,12 +27,15 @@ def make_world(
     seed: int | None = None,
     config: SimConfig = SimConfig(),
     config_dir: str | Path = CONFIG_DIR,
+    num_tasks: int = 3,
+    liveliness: int = 1,
 ) -> World:
     """Build a :class:`World` from an office name or file and an optional scenario (object or
     file).
 
-    With no scenario, a random one is generated on the office from ``seed`` (default 0). A ``seed``
-    given with a scenario overrides the scenario's.
+    With no scenario, a random one with ``num_tasks`` tasks and people of ``liveliness`` is
+    generated on the office from ``seed`` (default 0). A ``seed`` given with a scenario overrides
+    the scenario's.
     """
     if isinstance(scenario, (str, Path)):
         scenario = load_scenario(scenario)
@@ -37,10 +43,8 @@ def make_world(
         office = scenario.office if office == "default" and scenario.office else office
     off = load_office(office_path(office, config_dir))
     if scenario is None:
-        scenario = generate_scenario(off, seed or 0)
+        scenario = replace(generate_scenario(off, seed or 0, num_tasks), liveliness=liveliness)
     elif seed is not None:
-        from dataclasses import replace
-
         scenario = replace(scenario, seed=seed)
     return World(apply_scenario(off, scenario), scenario, config)
 

@@ -8,6 +8,7 @@ A scenario file (``config/scenarios/*.yaml``)::
     objects: [mug, book]        # optional; default every object
     initial_regions: {alice: lab_desk}   # optional; the rest are drawn from their priors
     robot_start: [12.5, 1.0, 0.0]        # optional; default the office's
+    liveliness: 2               # optional; people's transition matrices P^2 (default 1)
     tasks:
       - {object: mug, person: alice, priority: 5}
 """
@@ -19,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .office import Office, OfficeError, read_yaml
+from .office import PERSON, Office, OfficeError, read_yaml
 
 
 @dataclass(frozen=True)
@@ -39,6 +40,9 @@ class Scenario:
     robot_start: tuple[float, float, float] | None = None
     tasks: tuple[TaskSpec, ...] = ()
     source: str = "<scenario>"
+    #: People's region transition matrices are raised to this power (P^n: region changes about n
+    #: times as often), for the simulator and for every model read from the office alike.
+    liveliness: int = 1
 
 
 def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
@@ -46,13 +50,25 @@ def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
     :func:`apply_scenario`."""
     if not isinstance(data, dict):
         raise OfficeError(source, "<top>", "expected a mapping")
-    known = {"office", "seed", "people", "objects", "initial_regions", "robot_start", "tasks"}
+    known = {
+        "office",
+        "seed",
+        "people",
+        "objects",
+        "initial_regions",
+        "robot_start",
+        "tasks",
+        "liveliness",
+    }
     for k in data:
         if k not in known:
             raise OfficeError(source, k, f"unknown key (known: {', '.join(sorted(known))})")
     seed = data.get("seed", 0)
     if not isinstance(seed, int) or seed < 0:
         raise OfficeError(source, "seed", f"must be an integer >= 0, got {seed!r}")
+    lively = data.get("liveliness", 1)
+    if not isinstance(lively, int) or isinstance(lively, bool) or not 1 <= lively <= 100:
+        raise OfficeError(source, "liveliness", f"must be an integer in [1, 100], got {lively!r}")
     tasks = []
     for i, t in enumerate(data.get("tasks") or []):
         if not isinstance(t, dict) or "object" not in t or "person" not in t:
@@ -80,6 +96,7 @@ def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
         robot_start=start,
         tasks=tuple(tasks),
         source=source,
+        liveliness=lively,
     )
 
 
@@ -124,8 +141,8 @@ def apply_scenario(office: Office, scenario: Scenario) -> Office:
                 f"initial_regions.{eid}",
                 f"unknown region '{region}' (known: {', '.join(office.region_index)})",
             )
-    people = {e.id for e in keep if e.kind == 1}
-    objects = {e.id for e in keep if e.kind == 2}
+    people = {e.id for e in keep if e.kind == PERSON}
+    objects = {e.id for e in keep if e.kind != PERSON}
     for i, t in enumerate(scenario.tasks):
         if t.object_id not in objects:
             raise OfficeError(
@@ -144,6 +161,13 @@ def apply_scenario(office: Office, scenario: Scenario) -> Office:
         if scenario.robot_start is not None
         else office.robot_start
     )
+    if scenario.liveliness != 1:
+        keep = [
+            replace(e, transition=np.linalg.matrix_power(e.transition, scenario.liveliness))
+            if e.kind == PERSON
+            else e
+            for e in keep
+        ]
     return replace(office, entities=tuple(keep), robot_start=start)
 
 
@@ -195,6 +219,8 @@ def scenario_to_dict(s: Scenario) -> dict:
         out["initial_regions"] = dict(s.initial_regions)
     if s.robot_start is not None:
         out["robot_start"] = list(s.robot_start)
+    if s.liveliness != 1:
+        out["liveliness"] = s.liveliness
     out["tasks"] = [
         {"object": t.object_id, "person": t.person_id, "priority": t.priority} for t in s.tasks
     ]

@@ -6,9 +6,11 @@ Beams and targets are broadcast against each other: no Python loop over beams.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import MISSING, dataclass
 
 import numpy as np
+
+from .spec import check_fields, spec
 
 
 @dataclass(frozen=True)
@@ -17,18 +19,17 @@ class ScanConfig:
 
     angle_min_rad: float
     angle_max_rad: float
-    num_beams: int
-    range_min_m: float
-    range_max_m: float
-    range_noise_std_m: float
+    num_beams: int = spec(MISSING, 1, 4096, "beams per scan")
+    range_min_m: float = spec(MISSING, 0.0, 100.0, "minimum range, m")
+    range_max_m: float = spec(MISSING, 0.0, 100.0, "maximum range, m", lo_open=True)
+    range_noise_std_m: float = spec(MISSING, 0.0, 1.0, "Gaussian range noise, m")
 
     def __post_init__(self):
-        if self.num_beams < 1:
-            raise ValueError(f"num_beams must be >= 1, got {self.num_beams}")
-        if not 0 <= self.range_min_m < self.range_max_m:
-            raise ValueError("need 0 <= range_min_m < range_max_m")
-        if self.range_noise_std_m < 0:
-            raise ValueError("range_noise_std_m must be >= 0")
+        check_fields(self)
+        if not self.range_min_m < self.range_max_m:
+            raise ValueError(
+                f"range_min_m={self.range_min_m} must be below range_max_m={self.range_max_m}"
+            )
 
     @property
     def angle_increment_rad(self) -> float:

@@ -1,4 +1,5 @@
-"""The layering rule: office_sim and errand never import rclpy; errand never imports pymunk."""
+"""The layering rules: office_sim and errand never import rclpy; errand never imports pymunk;
+neither of the two imports the other or errand_ros; no node module imports another node module."""
 
 import ast
 import subprocess
@@ -8,21 +9,28 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
+NODES = ROOT / "ros_ws" / "src" / "errand_ros" / "errand_ros"
 LAYERS = {
-    ROOT / "sim" / "office_sim": {"rclpy"},
-    ROOT / "ros_ws" / "src" / "errand" / "errand": {"rclpy", "pymunk"},
+    ROOT / "sim" / "office_sim": {"rclpy", "errand", "errand_ros"},
+    ROOT / "ros_ws" / "src" / "errand" / "errand": {"rclpy", "pymunk", "office_sim", "errand_ros"},
 }
 
 
-def imported_roots(path: Path) -> set[str]:
+def imported_modules(path: Path) -> set[str]:
+    """Every absolute module name ``path`` imports (``a.b`` of ``from a.b import c``, and
+    ``a.b.c`` too, since c may be a module)."""
     tree = ast.parse(path.read_text(), str(path))
-    roots = set()
+    names = set()
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
-            roots |= {a.name.split(".")[0] for a in node.names}
+            names |= {a.name for a in node.names}
         elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
-            roots.add(node.module.split(".")[0])
-    return roots
+            names |= {node.module} | {f"{node.module}.{a.name}" for a in node.names}
+    return names
+
+
+def imported_roots(path: Path) -> set[str]:
+    return {name.split(".")[0] for name in imported_modules(path)}
 
 
 @pytest.mark.parametrize("package,forbidden", LAYERS.items(), ids=lambda v: getattr(v, "name", ""))
@@ -31,6 +39,20 @@ def test_sources_do_not_import_forbidden_modules(package, forbidden):
     assert files, f"no sources under {package}"
     bad = {str(f.relative_to(ROOT)): sorted(imported_roots(f) & forbidden) for f in files}
     assert not {k: v for k, v in bad.items() if v}
+
+
+def test_no_node_imports_another_node():
+    nodes = sorted(NODES.glob("*_node.py"))
+    assert len(nodes) >= 6
+    node_modules = {f"errand_ros.{n.stem}" for n in nodes}
+    bad = {}
+    for n in nodes:
+        tree = ast.parse(n.read_text(), str(n))
+        relative = any(isinstance(x, ast.ImportFrom) and x.level > 0 for x in ast.walk(tree))
+        others = imported_modules(n) & (node_modules - {f"errand_ros.{n.stem}"})
+        if others or relative:
+            bad[n.name] = sorted(others) + (["a relative import"] if relative else [])
+    assert not bad
 
 
 def test_importing_everything_loads_no_rclpy():

@@ -21,7 +21,7 @@ from errand.tracking import (
     systematic_rows,
 )
 from office_sim import make_world
-from office_sim.world import MOVE_TO, Command
+from office_sim.commands import MOVE_TO, Command
 
 KINDS = ["region", "bootstrap"]
 #: How much livelier than the default office people are in the smoothing runs (P^POWER).
@@ -174,13 +174,9 @@ def test_smoothed_and_subsampled_outputs_have_the_interface_shape(kind, rng):
 
 
 def sim_records(seed, duration_s, kinds=KINDS, particles=300, lags=(2, 4)):
-    w = make_world("default", seed=seed, config_dir=CONFIG)
-    # Livelier people, so that regions change during the run.
-    w._transition = np.array([np.linalg.matrix_power(p.transition, POWER) for p in w.people])
+    # Livelier people (transition matrices P^POWER), so that regions change during the run.
+    w = make_world("default", seed=seed, config_dir=CONFIG, liveliness=POWER)
     regions, priors, infos = tracking_models(w.office)
-    for i, p in enumerate(priors):
-        if i < len(w.people):
-            priors[i] = EntityPrior(p.id, p.prior, w._transition[i], p.period_s)
     rng = np.random.default_rng(seed)
     trackers = {
         k: Tracker(

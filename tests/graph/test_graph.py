@@ -130,7 +130,7 @@ def test_out_of_range_parameter_exits_2_naming_it(domain_env):
         timeout=60,
     )
     assert out.returncode == 2
-    assert "parameter 'physics_dt' = 0.5 is out of range [0.001, 0.1]" in out.stderr
+    assert "parameter 'physics_dt' = 0.5 is out of range [0.0001, 0.1]" in out.stderr
 
 
 def test_run_sh_rejects_bad_options():

@@ -144,13 +144,15 @@ def test_commands_over_the_topic_give_events_and_bad_ones_fail_with_a_reason(har
 @pytest.mark.parametrize(
     "name,value,expected",
     [
-        ("physics_dt", 0.5, "parameter 'physics_dt' = 0.5 is out of range [0.001, 0.1]"),
+        ("physics_dt", 0.5, "parameter 'physics_dt' = 0.5 is out of range [0.0001, 0.1]"),
+        # The range of a config field, open at 0 (ROS descriptors have closed ranges only).
+        ("reach_m", 0.0, "parameter 'reach_m' = 0.0 is out of range (0.0, 5.0]"),
         (
             "real_time_factor",
             -1.0,
             "parameter 'real_time_factor' = -1.0 is out of range [0.0, 1000.0]",
         ),
-        ("laser_beams", 2, "parameter 'laser_beams' = 2 is out of range [8, 4096]"),
+        ("laser_beams", 0, "parameter 'laser_beams' = 0 is out of range [1, 4096]"),
         (
             "laser_rate_hz",
             7.0,
@@ -169,3 +171,11 @@ def test_malformed_office_is_refused_at_start(context, tmp_path):
     bad.write_text("name: x\nwalls: [[0, 0, 1, 0]]\nrooms: []\nregions: []\n")
     with pytest.raises(ValueError, match=r"bad.yaml: rooms: at least one room"):
         SimNode(context=context, parameter_overrides=[Parameter("office", value=str(bad))])
+
+
+def test_the_simulators_command_and_event_codes_are_the_message_constants():
+    from errand_ros.conversions import constant_names
+    from office_sim import commands
+
+    assert constant_names(RobotCommand) == commands.COMMAND_NAMES
+    assert constant_names(RobotEvent) == commands.EVENT_NAMES

@@ -51,9 +51,14 @@ def test_beliefs_follow_each_observation_and_smoothed_ones_lag_k_updates(harness
     assert harness.spin_until(lambda: len(rec.msgs["/beliefs/smoothed"]) >= 4, 40.0)
     ids = [e.id for e in sim.world.office.entities]
     obs_stamps = {(m.header.stamp.sec, m.header.stamp.nanosec) for m in rec.msgs["/observations"]}
+    assert obs_stamps, "the recorder got no /observations"
+    # Every belief is stamped with the observation it incorporated (those before the recorder
+    # matched /observations cannot be checked).
+    stamped = [(m.header.stamp.sec, m.header.stamp.nanosec) for m in rec.msgs["/beliefs"]]
+    checked = [st for st in stamped if st >= min(obs_stamps)]
+    assert len(checked) >= 3 and all(st in obs_stamps for st in checked)
     for m in rec.msgs["/beliefs"]:
         assert m.lag == 0 and m.header.frame_id == "map"
-        assert (m.header.stamp.sec, m.header.stamp.nanosec) in obs_stamps or not obs_stamps
         assert [b.entity_id for b in m.beliefs] == ids
         for b in m.beliefs:
             p = np.asarray(b.region_probabilities)
@@ -78,8 +83,24 @@ def test_tracker_refuses_an_unknown_filter_type(context):
         )
 
 
+@pytest.mark.parametrize(
+    "name,value,expected",
+    [
+        ("relaxation_s", 0.0, "'relaxation_s' = 0.0 is out of range (0.0, 1000000.0]"),
+        ("particles_per_entity", 5, "'particles_per_entity' = 5 is out of range [10, 1000000]"),
+        ("resample_threshold", float("nan"), "'resample_threshold' = nan is out of range [0.0"),
+    ],
+)
+def test_tracker_refuses_parameters_outside_the_filter_configs_ranges(
+    context, name, value, expected
+):
+    with pytest.raises(ParameterError) as err:
+        TrackerNode(context=context, parameter_overrides=[Parameter(name, value=value)])
+    assert expected in str(err.value)
+
+
 def test_tracker_warns_and_survives_bad_observations(harness):
-    from errand_interfaces.msg import Detection, OfficeMap
+    from errand_interfaces.msg import Detection
     from errand_ros import conversions as cv
     from office_sim import make_world
 
@@ -91,7 +112,8 @@ def test_tracker_warns_and_survives_bad_observations(harness):
         )
     )
     tracker._on_office(cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0)))
-    assert isinstance(cv.office_msg(w.office, [], cv.to_time(0.0)), OfficeMap)
+    assert tracker.tracker.ids == [e.id for e in w.office.entities]
+    assert tracker.tracker.regions.names == tuple(w.region_names)
 
     def obs(t, x=1.0):
         m = EntityObservations()

@@ -227,7 +227,7 @@ def entity_states_msg(truths, stamp: Time) -> EntityStates:
 
 
 def command_from_msg(msg: RobotCommand):
-    from office_sim.world import Command  # the sim node's core type
+    from office_sim.commands import Command  # the sim node's core type
 
     return Command(
         type=int(msg.type),

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections import deque
 
 import numpy as np
@@ -14,14 +15,11 @@ from tf2_msgs.msg import TFMessage
 from errand.observation import ObservationModel, detect
 from errand_ros import conversions as cv
 from errand_ros import graph
-from errand_ros.params import Param, declare
+from errand_ros.params import Param, build, declare
 from errand_ros.runtime import spin_node
 
 PARAMS = [
-    Param("sigma_along_m", 0.15, "detection error std along the ray, m", (0.0001, 5.0)),
-    Param("sigma_across_m", 0.08, "detection error std across the ray, m", (0.0001, 5.0)),
-    Param("miss_probability", 0.1, "chance an entity in view is not detected", (0.0, 0.99)),
-    Param("false_positive_rate", 0.02, "expected false detections per scan", (0.0, 10.0)),
+    *(Param.from_field(ObservationModel, f.name) for f in dataclasses.fields(ObservationModel)),
     Param("seed", 0, "seed of the detector's random draws", (0, 2**31 - 1)),
     Param("odom_buffer", 200, "odometry messages kept to match scan stamps", (2, 100000)),
 ]
@@ -39,12 +37,7 @@ class ObservationNode(Node):
     def __init__(self, **kwargs):
         super().__init__("observation", **kwargs)
         p = declare(self, PARAMS)
-        self.model = ObservationModel(
-            p["sigma_along_m"],
-            p["sigma_across_m"],
-            p["miss_probability"],
-            p["false_positive_rate"],
-        )
+        self.model = build(ObservationModel, p)
         self.rng = np.random.default_rng(p["seed"])
         self._entities = None
         self._camera_offset = None

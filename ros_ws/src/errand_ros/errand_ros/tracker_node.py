@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 from errand_interfaces.msg import EntityObservations, OfficeMap
 from rclpy.node import Node
@@ -9,7 +11,7 @@ from rclpy.node import Node
 from errand.tracking import FILTER_TYPES, FilterConfig, Tracker
 from errand_ros import conversions as cv
 from errand_ros import graph
-from errand_ros.params import Param, ParameterError, declare
+from errand_ros.params import Param, build, declare
 from errand_ros.runtime import spin_node
 
 PARAMS = [
@@ -19,15 +21,7 @@ PARAMS = [
         "region (thesis 7.4) or bootstrap (the Fig. 7.5 baseline)",
         choices=FILTER_TYPES,
     ),
-    Param("particles_per_entity", 1000, "particles for each entity", (10, 1_000_000)),
-    Param(
-        "lag",
-        5,
-        "K: updates of region ancestry kept; /beliefs/smoothed is K updates back",
-        (1, 1000),
-    ),
-    Param("resample_threshold", 0.5, "resample where ESS < threshold * particles", (0.0, 1.0)),
-    Param("relaxation_s", 5.0, "time constant of the within-region motion model, s", (0.001, 1e6)),
+    *(Param.from_field(FilterConfig, f.name) for f in dataclasses.fields(FilterConfig)),
     Param("particle_subsample", 100, "particles per entity published in /beliefs", (0, 100_000)),
     Param("seed", 0, "seed of the filter's random draws", (0, 2**31 - 1)),
 ]
@@ -45,12 +39,7 @@ class TrackerNode(Node):
     def __init__(self, **kwargs):
         super().__init__("tracker", **kwargs)
         p = declare(self, PARAMS)
-        try:
-            self.config = FilterConfig(
-                p["particles_per_entity"], p["lag"], p["resample_threshold"], p["relaxation_s"]
-            )
-        except ValueError as exc:
-            raise ParameterError(str(exc)) from None
+        self.config = build(FilterConfig, p)
         self._p = p
         self.tracker: Tracker | None = None
         self.waiting_for_office = 0

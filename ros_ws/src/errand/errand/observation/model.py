@@ -26,34 +26,21 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..spec import check_fields, spec
+
 
 @dataclass(frozen=True)
 class ObservationModel:
-    """Parameters of the detector and of its likelihoods.
+    """Parameters of the detector and of its likelihoods (each field's range and description in
+    its ``spec``)."""
 
-    Attributes
-    ----------
-    sigma_along_m : standard deviation of the detection error along the ray, metres.
-    sigma_across_m : standard deviation across the ray, metres.
-    miss_probability : chance that an entity in the field of view is not detected.
-    false_positive_rate : expected false detections per scan.
-    """
-
-    sigma_along_m: float = 0.15
-    sigma_across_m: float = 0.08
-    miss_probability: float = 0.1
-    false_positive_rate: float = 0.02
+    sigma_along_m: float = spec(0.15, 1e-4, 5.0, "detection error std along the ray, m")
+    sigma_across_m: float = spec(0.08, 1e-4, 5.0, "detection error std across the ray, m")
+    miss_probability: float = spec(0.1, 0.0, 0.99, "chance an entity in view is not detected")
+    false_positive_rate: float = spec(0.02, 0.0, 10.0, "expected false detections per scan")
 
     def __post_init__(self):
-        for name, lo, hi in (
-            ("sigma_along_m", 1e-4, 5.0),
-            ("sigma_across_m", 1e-4, 5.0),
-            ("miss_probability", 0.0, 0.99),
-            ("false_positive_rate", 0.0, 10.0),
-        ):
-            v = getattr(self, name)
-            if not (np.isfinite(v) and lo <= v <= hi):
-                raise ValueError(f"{name}={v} is out of range [{lo}, {hi}]")
+        check_fields(self)
 
     def covariance(self, bearing_rad: float | np.ndarray) -> np.ndarray:
         """Sigma_obs = R(theta) diag(sigma_along^2, sigma_across^2) R(theta)^T; shape (..., 2,

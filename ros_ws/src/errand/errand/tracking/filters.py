@@ -42,6 +42,7 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 
 import numpy as np
+from ..spec import check_fields, spec
 from ..observation import (
     FieldOfView,
     ObservationModel,
@@ -61,34 +62,23 @@ LOG_IMPOSSIBLE = -690.0
 
 @dataclass(frozen=True)
 class FilterConfig:
-    """Attributes
-    ----------
-    particles_per_entity : particles for each entity (the region filter rounds down to a multiple
-    of
-        the number of regions).
-    lag : K, the updates of region ancestry kept for fixed-lag smoothing (>= 1).
-    resample_threshold : resample where ESS < threshold * (particles in the region / in total).
-    relaxation_s : tau, time constant of the within-region motion model, seconds.
+    """Parameters of both filters (each field's range and description in its ``spec``).
+
+    The region filter splits ``particles_per_entity`` over the regions an entity can reach: each
+    gets ``M // R`` particles and the first ``M % R`` of them one more, so the total is exactly M.
     """
 
-    particles_per_entity: int = 1000
-    lag: int = 5
-    resample_threshold: float = 0.5
-    relaxation_s: float = 5.0
+    particles_per_entity: int = spec(1000, 10, 1_000_000, "particles for each entity")
+    lag: int = spec(5, 1, 1000, "K: updates of region ancestry kept for fixed-lag smoothing")
+    resample_threshold: float = spec(
+        0.5, 0.0, 1.0, "resample where ESS < threshold * particles (of the region, or in total)"
+    )
+    relaxation_s: float = spec(
+        5.0, 0.0, 1e6, "tau: time constant of the within-region motion model, s", lo_open=True
+    )
 
     def __post_init__(self):
-        for name, ok, rng in (
-            (
-                "particles_per_entity",
-                10 <= self.particles_per_entity <= 1_000_000,
-                "[10, 1000000]",
-            ),
-            ("lag", 1 <= self.lag <= 1000, "[1, 1000]"),
-            ("resample_threshold", 0.0 <= self.resample_threshold <= 1.0, "[0, 1]"),
-            ("relaxation_s", 0.0 < self.relaxation_s <= 1e6, "(0, 1e6]"),
-        ):
-            if not ok:
-                raise ValueError(f"{name}={getattr(self, name)} is out of range {rng}")
+        check_fields(self)
 
 
 @dataclass

@@ -4,7 +4,7 @@ import pytest
 from simworld import make_box_world
 
 from office_sim.scenario import TaskSpec
-from office_sim.world import (
+from office_sim.commands import (
     DELIVER,
     DELIVERED,
     DONE,
@@ -91,7 +91,7 @@ def test_pick_up_within_reach_succeeds_after_the_manipulation_time():
         (
             lambda w: (
                 w.set_robot_pose([2.0, 3.5, 0.0]),
-                w.object_held.__setitem__(1, True),
+                w.entities.object_held.__setitem__(1, True),
                 w.held.append("pen"),
             ),
             "hands full",

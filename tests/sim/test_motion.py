@@ -44,11 +44,11 @@ def test_region_transition_frequencies_match_the_configured_matrix():
     w = make_box_world(data, seed=7, physics_dt=0.1, substeps=1, motion_dt=0.1)
     period = w.config.steps(1.0)
     counts = np.zeros((3, 3))
-    prev = w.person_region.copy()
+    prev = w.entities.person_region.copy()
     for _ in range(2500):
         for _ in range(period):
             w.step()
-        cur = w.person_region.copy()
+        cur = w.entities.person_region.copy()
         np.add.at(counts, (prev, cur), 1)
         prev = cur
     n = counts.sum(axis=1, keepdims=True)
@@ -67,7 +67,7 @@ def test_positions_converge_to_the_region_gaussian():
     samples = []
     for _ in range(1200):
         w.run(1.0)
-        samples.append(w.person_pos.copy())
+        samples.append(w.entities.person_pos.copy())
     xy = np.concatenate(samples)
     mean, cov = np.array(HALL["regions"][0]["mean"]), np.array(HALL["regions"][0]["covariance"])
     assert np.all(np.abs(xy.mean(axis=0) - mean) < 0.04), xy.mean(axis=0)
@@ -79,17 +79,17 @@ def test_a_person_changing_room_walks_there_through_free_space():
     i = [p.id for p in w.people].index("alice")
     # Force a move from the lab to the meeting room and follow the walk.
     target = w.office.region_index["meeting_table"]
-    w._transition[i] = np.eye(len(w.regions))  # no further region changes during the walk
-    w.person_region[i] = target
+    w.entities.transition[i] = np.eye(len(w.regions))  # no region changes during the walk
+    w.entities.person_region[i] = target
     reg = w.regions[target]
-    w.person_goal[i] = reg.mean
-    w.person_path[i] = w.planner.path(w.person_pos[i], reg.mean, key=target)
+    w.entities.person_goal[i] = reg.mean
+    w.entities.person_path[i] = w.planner.path(w.entities.person_pos[i], reg.mean, key=target)
     free = ~w.map_grid.occupied
     trail, walking = [], []
     for _ in range(w.config.steps(40.0)):
         w.step()
-        trail.append(w.person_pos[i].copy())
-        walking.append(w.person_path[i] is not None)
+        trail.append(w.entities.person_pos[i].copy())
+        walking.append(w.entities.person_path[i] is not None)
     trail, walking = np.array(trail), np.array(walking)
     assert walking[:100].all() and not walking[-100:].any()
     ij = w.map_grid.cell(trail)
@@ -101,6 +101,6 @@ def test_a_person_changing_room_walks_there_through_free_space():
 
 def test_objects_never_move_unless_carried():
     w = make_box_world(seed=2)
-    before = w.object_pos.copy()
+    before = w.entities.object_pos.copy()
     w.run(30.0)
-    np.testing.assert_array_equal(w.object_pos, before)
+    np.testing.assert_array_equal(w.entities.object_pos, before)

@@ -5,9 +5,10 @@ from pathlib import Path
 
 from office_sim.office import parse_office
 from office_sim.scenario import Scenario, apply_scenario
-from office_sim.world import SimConfig, World
+from office_sim.config import SimConfig
+from office_sim.world import World
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[1]
 CONFIG = ROOT / "config"
 
 #: A 6 m x 6 m room with two regions, one person (alice) and two objects (cup, pen).

@@ -1,0 +1,1 @@
+../../../../sim/office_sim/spec.py

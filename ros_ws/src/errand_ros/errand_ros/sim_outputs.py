@@ -1,0 +1,120 @@
+"""What the simulator node publishes, and when: the messages of the world after each physics step
+on a fixed schedule of whole physics steps (sim time), and the wall-clock pacing that holds a
+real-time factor. Used by sim_node; no rclpy node of its own."""
+
+from __future__ import annotations
+
+import time
+
+from rosgraph_msgs.msg import Clock as ClockMsg
+from tf2_msgs.msg import TFMessage
+
+from errand_ros import conversions as cv
+from errand_ros.params import ParameterError
+
+#: Every topic the simulator node publishes.
+PUBLISHED = (
+    *("/clock", "/map", "/office", "/scan", "/depth/scan", "/odom", "/tf", "/tf_static"),
+    *("/ground_truth/entities", "/robot/events"),
+)
+#: Rate parameter -> the topics published at that rate.
+RATES = {
+    "odom_rate_hz": ("/odom", "/tf"),
+    "laser_rate_hz": ("/scan",),
+    "depth_rate_hz": ("/depth/scan",),
+    "ground_truth_rate_hz": ("/ground_truth/entities",),
+}
+
+
+def period_steps(p: dict, rate_param: str) -> int:
+    """Physics steps between two publications at ``p[rate_param]``; the period must be a whole
+    number of steps."""
+    steps = 1.0 / (p[rate_param] * p["physics_dt"])
+    if abs(steps - round(steps)) > 1e-6 * max(1.0, steps) or round(steps) < 1:
+        raise ParameterError(
+            f"parameter '{rate_param}' = {p[rate_param]}: its period must be a whole "
+            f"number of physics_dt = {p['physics_dt']} s steps"
+        )
+    return int(round(steps))
+
+
+class SimOutputs:
+    """The messages of ``world``: the latched ones once, the streams after each step. ``p`` holds
+    the sim node's parameters (the four rates and physics_dt)."""
+
+    def __init__(self, world, p: dict):
+        self.world = world
+        self.steps = {rate: period_steps(p, rate) for rate in RATES}
+        self.period_s = {rate: 1.0 / p[rate] for rate in RATES}
+
+    def latched(self) -> list[tuple[str, object]]:
+        """/map, /office and /tf_static (base_link -> laser_link, camera_link)."""
+        w = self.world
+        stamp = cv.to_time(w.t)
+        sensors = [
+            cv.transform(cv.BASE_FRAME, cv.LASER_FRAME, 0.0, 0.0, 0.0, stamp),
+            cv.transform(
+                cv.BASE_FRAME, cv.CAMERA_FRAME, w.config.camera_offset_m, 0.0, 0.0, stamp
+            ),
+        ]
+        return [
+            ("/map", cv.occupancy_grid_msg(w.map_grid, stamp)),
+            ("/office", cv.office_msg(w.office, w.region_graph(), stamp)),
+            ("/tf_static", TFMessage(transforms=sensors)),
+        ]
+
+    def after_step(self) -> list[tuple[str, object]]:
+        """/clock every step; /odom with /tf, /scan, /depth/scan and /ground_truth/entities when
+        their period divides the step count."""
+        w = self.world
+        k, stamp = w.step_count, cv.to_time(w.t)
+        out = [("/clock", ClockMsg(clock=stamp))]
+        due = {rate for rate, n in self.steps.items() if k % n == 0}
+        if "odom_rate_hz" in due:
+            pose = w.robot_pose()
+            out.append(("/odom", cv.odometry_msg(pose, w.robot_twist(), stamp)))
+            odom = [
+                cv.transform(cv.MAP_FRAME, cv.ODOM_FRAME, 0.0, 0.0, 0.0, stamp),
+                cv.transform(cv.ODOM_FRAME, cv.BASE_FRAME, pose[0], pose[1], pose[2], stamp),
+            ]
+            out.append(("/tf", TFMessage(transforms=odom)))
+        if "laser_rate_hz" in due:
+            ranges, _ = w.laser_scan()
+            period = self.period_s["laser_rate_hz"]
+            msg = cv.laser_scan_msg(w.config.laser, ranges, stamp, cv.LASER_FRAME, period)
+            out.append(("/scan", msg))
+        if "depth_rate_hz" in due:
+            ranges, labels = w.depth_scan()
+            period = self.period_s["depth_rate_hz"]
+            msg = cv.laser_scan_msg(w.config.depth, ranges, stamp, cv.CAMERA_FRAME, period, labels)
+            out.append(("/depth/scan", msg))
+        if "ground_truth_rate_hz" in due:
+            out.append(("/ground_truth/entities", cv.entity_states_msg(w.ground_truth(), stamp)))
+        return out
+
+
+class Pacer:
+    """How many physics steps to take now to hold ``rtf`` sim seconds per wall second (0 = as
+    fast as possible). The wall clock only paces the simulation; it never stamps anything."""
+
+    def __init__(self, rtf: float, physics_dt: float):
+        self.rtf, self.dt = rtf, physics_dt
+        self.start(0)
+
+    def start(self, step_count: int) -> None:
+        self._wall0, self._steps0 = time.monotonic(), step_count
+        self._log_wall, self._log_steps = self._wall0, step_count
+
+    def budget(self, step_count: int) -> int:
+        """Steps due now: behind schedule, at most 50 ms of sim work per call."""
+        if self.rtf <= 0:
+            return 1 << 30
+        due = int((time.monotonic() - self._wall0) * self.rtf / self.dt)
+        return min(due - (step_count - self._steps0), max(1, int(0.05 * self.rtf / self.dt)))
+
+    def achieved(self, step_count: int) -> float:
+        """The real-time factor achieved since the last call."""
+        now = time.monotonic()
+        rtf = (step_count - self._log_steps) * self.dt / max(now - self._log_wall, 1e-9)
+        self._log_wall, self._log_steps = now, step_count
+        return rtf
