@@ -241,24 +241,37 @@ def _transitions(source, key, value, region_index):
 
 
 def parse_office(data: dict, source: str = "<office>") -> Office:
-    """Validate an office mapping (as read from YAML) and build an :class:`Office`."""
+    """Validate an office mapping (as read from YAML) and build an :class:`Office`, one section
+    parser after the other (each raises :class:`OfficeError` naming its key)."""
     if not isinstance(data, dict):
         raise OfficeError(source, "<top>", "expected a mapping")
     for required in ("name", "walls", "rooms", "regions"):
         if required not in data:
             raise OfficeError(source, required, "missing")
     name = _name(source, "name", data["name"])
+    walls = _parse_walls(source, data["walls"])
+    rooms = _parse_rooms(source, data["rooms"])
+    doors = _parse_doors(source, data.get("doors"), rooms, walls)
+    regions = _parse_regions(source, data["regions"], rooms)
+    region_index = {r.name: i for i, r in enumerate(regions)}
+    entities = _parse_entities(source, data, region_index)
+    start = _parse_robot(source, data.get("robot"), regions, rooms)
+    return Office(name, source, walls, rooms, doors, regions, entities, start, region_index)
 
-    walls_raw = data["walls"]
+
+def _parse_walls(source, walls_raw) -> np.ndarray:
     if not isinstance(walls_raw, list) or not walls_raw:
         raise OfficeError(source, "walls", "expected a non-empty list of [x0, y0, x1, y1]")
     walls = np.stack([_seq(source, f"walls[{i}]", w, 4) for i, w in enumerate(walls_raw)])
     lengths = np.hypot(walls[:, 2] - walls[:, 0], walls[:, 3] - walls[:, 1])
     if np.any(lengths <= 1e-9):
         raise OfficeError(source, f"walls[{int(np.argmin(lengths))}]", "zero-length wall")
+    return walls
 
+
+def _parse_rooms(source, rooms_raw) -> tuple[Room, ...]:
     rooms = []
-    for i, r in enumerate(data["rooms"] or []):
+    for i, r in enumerate(rooms_raw or []):
         key = f"rooms[{i}]"
         if not isinstance(r, dict):
             raise OfficeError(source, key, "expected a mapping with name and polygon")
@@ -273,23 +286,28 @@ def parse_office(data: dict, source: str = "<office>") -> Office:
         rooms.append(Room(rname, poly))
     if not rooms:
         raise OfficeError(source, "rooms", "at least one room is needed")
-    room_names = [r.name for r in rooms]
+    return tuple(rooms)
 
+
+def _known_room(source, key, name, rooms) -> str:
+    names = [r.name for r in rooms]
+    if name not in names:
+        raise OfficeError(source, key, f"unknown room '{name}' (known: {', '.join(names)})")
+    return name
+
+
+def _parse_doors(source, doors_raw, rooms, walls) -> tuple[Door, ...]:
     doors = []
-    for i, d in enumerate(data.get("doors") or []):
+    for i, d in enumerate(doors_raw or []):
         key = f"doors[{i}]"
         if not isinstance(d, dict):
             raise OfficeError(source, key, "expected a mapping with name, rooms and segment")
-        dname = _name(source, f"{key}.name", d.get("name"))
-        key = f"doors.{dname}"
+        key = f"doors.{_name(source, f'{key}.name', d.get('name'))}"
         pair = d.get("rooms")
         if not isinstance(pair, list) or len(pair) != 2:
             raise OfficeError(source, f"{key}.rooms", "expected two room names")
         for rn in pair:
-            if rn not in room_names:
-                raise OfficeError(
-                    source, f"{key}.rooms", f"unknown room '{rn}' (known: {', '.join(room_names)})"
-                )
+            _known_room(source, f"{key}.rooms", rn, rooms)
         seg = _seq(source, f"{key}.segment", d.get("segment"), 4)
         # A door is a gap in a wall line: each end touches a wall, and the gap itself is open.
         for end, p in (("start", seg[:2]), ("end", seg[2:])):
@@ -306,10 +324,13 @@ def parse_office(data: dict, source: str = "<office>") -> Office:
             raise OfficeError(
                 source, f"{key}.segment", "a wall blocks the door (no gap in the walls)"
             )
-        doors.append(Door(dname, (pair[0], pair[1]), seg))
+        doors.append(Door(d["name"], (pair[0], pair[1]), seg))
+    return tuple(doors)
 
+
+def _parse_regions(source, regions_raw, rooms) -> tuple[Region, ...]:
     regions = []
-    for i, r in enumerate(data["regions"] or []):
+    for i, r in enumerate(regions_raw or []):
         key = f"regions[{i}]"
         if not isinstance(r, dict):
             raise OfficeError(
@@ -319,11 +340,7 @@ def parse_office(data: dict, source: str = "<office>") -> Office:
         key = f"regions.{rname}"
         if any(x.name == rname for x in regions):
             raise OfficeError(source, key, "duplicate region name")
-        room = r.get("room")
-        if room not in room_names:
-            raise OfficeError(
-                source, f"{key}.room", f"unknown room '{room}' (known: {', '.join(room_names)})"
-            )
+        room = _known_room(source, f"{key}.room", r.get("room"), rooms)
         mean = _seq(source, f"{key}.mean", r.get("mean"), 2)
         cov = _seq(source, f"{key}.covariance", r.get("covariance"))
         if cov.shape != (2, 2):
@@ -332,17 +349,19 @@ def parse_office(data: dict, source: str = "<office>") -> Office:
             raise OfficeError(source, f"{key}.covariance", "not symmetric")
         if np.linalg.eigvalsh(cov).min() <= 0:
             raise OfficeError(source, f"{key}.covariance", "not positive definite")
-        if not rooms[room_names.index(room)].contains(mean):
+        if not next(x for x in rooms if x.name == room).contains(mean):
             raise OfficeError(
                 source, f"{key}.mean", f"({mean[0]:g}, {mean[1]:g}) is outside its room '{room}'"
             )
         regions.append(Region(rname, room, mean, cov))
     if not regions:
         raise OfficeError(source, "regions", "at least one region is needed")
-    region_index = {r.name: i for i, r in enumerate(regions)}
+    return tuple(regions)
 
+
+def _parse_entities(source, data, region_index) -> tuple[EntitySpec, ...]:
+    """People, then objects; depth-camera labels 1, 2, ... in that order."""
     entities = []
-    label = 1
     for kind, section in ((PERSON, "people"), (OBJECT, "objects")):
         for i, e in enumerate(data.get(section) or []):
             key = f"{section}[{i}]"
@@ -358,35 +377,22 @@ def parse_office(data: dict, source: str = "<office>") -> Office:
                 raise OfficeError(
                     source, f"{key}.radius_m", f"must be in [0.01, 1.0], got {radius}"
                 )
-            if kind == OBJECT:
-                if "transitions" in e:
-                    raise OfficeError(
-                        source, f"{key}.transitions", "objects move only when carried"
-                    )
-                trans, period = np.eye(len(regions)), 1.0
-            else:
-                trans, period = _transitions(
-                    source, f"{key}.transitions", e.get("transitions"), region_index
-                )
+            if kind == OBJECT and "transitions" in e:
+                raise OfficeError(source, f"{key}.transitions", "objects move only when carried")
+            trans, period = _transitions(
+                source, f"{key}.transitions", e.get("transitions"), region_index
+            )
+            label = len(entities) + 1
             entities.append(EntitySpec(eid, kind, label, float(radius), prior, trans, period))
-            label += 1
+    return tuple(entities)
 
-    robot = data.get("robot") or {}
+
+def _parse_robot(source, robot, regions, rooms) -> np.ndarray:
+    robot = robot or {}
     start = _seq(source, "robot.start", robot.get("start", [*regions[0].mean, 0.0]), 3)
     if not any(r.contains(start[:2]) for r in rooms):
         raise OfficeError(source, "robot.start", "outside every room")
-
-    return Office(
-        name,
-        source,
-        walls,
-        tuple(rooms),
-        tuple(doors),
-        tuple(regions),
-        tuple(entities),
-        start,
-        region_index,
-    )
+    return start
 
 
 def read_yaml(path: str | Path):

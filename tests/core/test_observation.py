@@ -42,13 +42,13 @@ def run_detector(w, model, n, rng):
         detect(
             ranges,
             labels,
-            w.camera_pose(),
-            cfg.angle_min_rad,
-            cfg.angle_increment_rad,
-            cfg.range_max_m,
-            entities(w),
-            model,
-            rng,
+            sensor_pose=w.camera_pose(),
+            angle_min=cfg.angle_min_rad,
+            angle_increment=cfg.angle_increment_rad,
+            range_max=cfg.range_max_m,
+            entities=entities(w),
+            model=model,
+            rng=rng,
         )[0]
         for _ in range(n)
     ]

@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 from simworld import CONFIG
 
-from errand.episode import run_tracking, tracking_models
+from errand.episode import office_models, run_tracking
 from errand.episode.tracking import log_loss
-from errand.observation import FieldOfView, ObservationModel
+from errand.observation import Detection, FieldOfView, ObservationModel
 from errand.tracking import (
     BootstrapFilter,
     EntityPrior,
@@ -39,6 +39,11 @@ def entity(prior=(1 / 3, 1 / 3, 1 / 3), transition=P, eid="p"):
     return EntityPrior(eid, np.array(prior, dtype=float), np.array(transition, dtype=float), 1.0)
 
 
+def det(eid, x, y, bearing_rad):
+    """A detection of ``eid`` at (x, y), seen along ``bearing_rad``."""
+    return Detection(eid, 1, x, y, MODEL.covariance(bearing_rad), 1.0, bearing_rad)
+
+
 def blind_fov():
     """A field of view that sees nothing (no negative information)."""
     return FieldOfView(0.0, 0.0, 0.0, -0.5, 1.0 / 63, np.zeros(64))
@@ -67,7 +72,7 @@ def test_per_region_resampling_leaves_every_region_total_weight_unchanged(rng):
     )
     f.logw = np.log(rng.dirichlet(np.ones(f.logw[0].size), size=2).reshape(f.logw.shape))
     before = f.region_probabilities().copy()
-    f._resample()
+    f.resample()
     np.testing.assert_allclose(f.region_probabilities(), before, rtol=1e-12)
     # Every region's particles are now equally weighted.
     w = np.exp(f.logw)
@@ -86,7 +91,7 @@ def test_resampling_happens_only_where_the_region_weight_variance_calls_for_it(r
     logw[0, heavy] += 8.0  # region b degenerate, a and c uniform
     f.logw = logw - np.log(np.exp(logw).sum())
     xy_a, xy_heavy = f.xy[0, a].copy(), f.xy[0, heavy].copy()
-    f._resample()
+    f.resample()
     np.testing.assert_array_equal(f.xy[0, a], xy_a)  # a untouched
     copies = np.all(f.xy[0, b] == xy_heavy, axis=1).sum()
     share = np.exp(8.0) / (np.exp(8.0) + n - 1)
@@ -100,8 +105,7 @@ def test_without_observations_region_marginals_follow_the_transition_model(kind,
     expected = prior.copy()
     p_half = entity().transition_for(0.5)
     for _ in range(12):
-        f.predict(0.5)
-        f.update(Evidence(blind_fov(), MODEL))
+        f.step(0.5, Evidence(blind_fov(), MODEL))
         expected = expected @ p_half
     got = f.region_probabilities()[0]
     if kind == "region":
@@ -121,8 +125,7 @@ def test_without_observations_positions_relax_to_the_region_gaussians(kind, rng)
     a = reg[0] == 0
     xy[0, a] += np.array([0.6, -0.4])  # displaced from the region
     for _ in range(40):
-        f.predict(0.5)
-        f.update(Evidence(blind_fov(), MODEL))
+        f.step(0.5, Evidence(blind_fov(), MODEL))
     xy, reg, w = f.particles()
     sel = (reg[0] == 0) & (w[0] > 0)
     pts, ws = xy[0, sel], w[0, sel] / w[0, sel].sum()
@@ -134,11 +137,11 @@ def test_without_observations_positions_relax_to_the_region_gaussians(kind, rng)
 
 @pytest.mark.parametrize("kind", KINDS)
 def test_a_detection_concentrates_mass_on_the_right_region(kind, rng):
-    tr = Tracker(REGIONS, [entity(transition=np.eye(3))], kind, FilterConfig(900), rng)
+    tr = Tracker(REGIONS, [entity(transition=np.eye(3))], kind, FilterConfig(900), rng=rng)
     z = REGIONS.means[1] + [0.05, -0.02]
     res = tr.process(
         TrackerObservation(
-            0.0, looking_at([5.0, 4.0], -np.pi / 2), MODEL, (("p", z[0], z[1], -np.pi / 2),)
+            0.0, looking_at([5.0, 4.0], -np.pi / 2), MODEL, (det("p", z[0], z[1], -np.pi / 2),)
         )
     )
     assert res.probabilities[0, 1] > 0.97
@@ -147,7 +150,7 @@ def test_a_detection_concentrates_mass_on_the_right_region(kind, rng):
 
 @pytest.mark.parametrize("kind", KINDS)
 def test_a_long_look_at_an_empty_region_drains_it(kind, rng):
-    tr = Tracker(REGIONS, [entity((0.5, 0.5, 0.0), np.eye(3))], kind, FilterConfig(900), rng)
+    tr = Tracker(REGIONS, [entity((0.5, 0.5, 0.0), np.eye(3))], kind, FilterConfig(900), rng=rng)
     fov = looking_at([1.0, 3.5], -np.pi / 2)  # looking down at region a from 2.5 m
     history = []
     for i in range(20):
@@ -161,8 +164,7 @@ def test_a_long_look_at_an_empty_region_drains_it(kind, rng):
 def test_smoothed_and_subsampled_outputs_have_the_interface_shape(kind, rng):
     f = make_filter(kind, REGIONS, [entity(), entity((0, 1, 0))], FilterConfig(300, lag=4), rng)
     for _ in range(5):
-        f.predict(0.5)
-        f.update(Evidence(blind_fov(), MODEL))
+        f.step(0.5, Evidence(blind_fov(), MODEL))
     for k in range(1, 5):
         sm = f.smoothed(k)
         assert sm.shape == (2, 3) and np.allclose(sm.sum(axis=1), 1.0)
@@ -176,7 +178,7 @@ def test_smoothed_and_subsampled_outputs_have_the_interface_shape(kind, rng):
 def sim_records(seed, duration_s, kinds=KINDS, particles=300, lags=(2, 4)):
     # Livelier people (transition matrices P^POWER), so that regions change during the run.
     w = make_world("default", seed=seed, config_dir=CONFIG, liveliness=POWER)
-    regions, priors, infos = tracking_models(w.office)
+    regions, priors, infos = office_models(w.office)
     rng = np.random.default_rng(seed)
     trackers = {
         k: Tracker(
@@ -184,7 +186,7 @@ def sim_records(seed, duration_s, kinds=KINDS, particles=300, lags=(2, 4)):
             priors,
             k,
             FilterConfig(particles, lag=max(lags)),
-            np.random.default_rng(seed + 100),
+            rng=np.random.default_rng(seed + 100),
         )
         for k in kinds
     }
@@ -217,9 +219,9 @@ def test_smoothed_marginals_beat_filtered_ones_on_log_loss_over_seeded_runs(kind
 
 
 def test_an_unknown_entity_is_ignored_with_one_warning(rng):
-    tr = Tracker(REGIONS, [entity()], "region", FilterConfig(300), rng)
-    r1 = tr.process(TrackerObservation(0.0, blind_fov(), MODEL, (("ghost", 1.0, 1.0, 0.0),)))
-    r2 = tr.process(TrackerObservation(0.5, blind_fov(), MODEL, (("ghost", 1.0, 1.0, 0.0),)))
+    tr = Tracker(REGIONS, [entity()], "region", FilterConfig(300), rng=rng)
+    r1 = tr.process(TrackerObservation(0.0, blind_fov(), MODEL, (det("ghost", 1.0, 1.0, 0.0),)))
+    r2 = tr.process(TrackerObservation(0.5, blind_fov(), MODEL, (det("ghost", 1.0, 1.0, 0.0),)))
     assert r1.warnings == ["ignoring detections of unknown entity 'ghost'"] and r2.warnings == []
     np.testing.assert_allclose(
         r2.probabilities[0], np.array([1 / 3] * 3) @ entity().transition_for(0.5), atol=1e-12
@@ -227,7 +229,7 @@ def test_an_unknown_entity_is_ignored_with_one_warning(rng):
 
 
 def test_an_observation_older_than_the_last_is_dropped_and_counted(rng):
-    tr = Tracker(REGIONS, [entity()], "region", FilterConfig(300), rng)
+    tr = Tracker(REGIONS, [entity()], "region", FilterConfig(300), rng=rng)
     tr.process(TrackerObservation(2.0, blind_fov(), MODEL))
     assert tr.process(TrackerObservation(1.5, blind_fov(), MODEL)) is None
     assert tr.process(TrackerObservation(2.0, blind_fov(), MODEL)) is None
@@ -238,13 +240,13 @@ def test_an_observation_older_than_the_last_is_dropped_and_counted(rng):
     "bad,reason",
     [
         (dict(t=np.nan), "time is not finite"),
-        (dict(detections=(("p", np.inf, 1.0, 0.0),)), "detection of 'p' is not finite"),
+        (dict(detections=(det("p", np.inf, 1.0, 0.0),)), "detection of 'p' is not finite"),
         (dict(fov=FieldOfView(0.0, np.nan, 0.0, -0.5, 0.01, np.ones(64))), "sensor pose"),
         (dict(fov=FieldOfView(0.0, 0.0, 0.0, -0.5, 0.01, np.full(64, np.nan))), "visible ranges"),
     ],
 )
 def test_nan_or_infinite_values_are_rejected(rng, bad, reason):
-    tr = Tracker(REGIONS, [entity()], "region", FilterConfig(300), rng)
+    tr = Tracker(REGIONS, [entity()], "region", FilterConfig(300), rng=rng)
     before = tr.filter.region_probabilities().copy()
     obs = dict(t=1.0, fov=blind_fov(), model=MODEL, detections=())
     obs.update(bad)
@@ -260,8 +262,8 @@ def test_when_every_weight_underflows_the_filter_reseeds_from_the_prior(kind, rn
         0.05, 0.05, 0.0, 0.0
     )  # no false positives: nothing explains a far detection
     prior = (0.6, 0.4, 0.0)
-    tr = Tracker(REGIONS, [entity(prior, np.eye(3))], kind, FilterConfig(300), rng)
-    res = tr.process(TrackerObservation(0.0, blind_fov(), model, (("p", 40.0, -30.0, 0.0),)))
+    tr = Tracker(REGIONS, [entity(prior, np.eye(3))], kind, FilterConfig(300), rng=rng)
+    res = tr.process(TrackerObservation(0.0, blind_fov(), model, (det("p", 40.0, -30.0, 0.0),)))
     assert res.reseeded == ["p"] and "re-seeded from its prior" in res.warnings[0]
     assert np.all(np.isfinite(res.probabilities))
     np.testing.assert_allclose(res.probabilities[0], prior, atol=0.08)
@@ -291,3 +293,28 @@ def test_region_filter_spends_its_particles_on_reachable_regions_only(rng):
     assert sorted(set(f.region[0])) == [0, 1]  # c is unreachable for the first entity
     assert sorted(set(f.region[1])) == [0, 1, 2]
     assert np.bincount(f.region[1]).tolist() == [101, 100, 100]
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_the_display_subsample_does_not_change_the_beliefs(kind):
+    """Two trackers on the same seed and observations, showing 5 or 500 particles per entity
+    between updates, give bit-identical beliefs."""
+    entities = [entity(), entity((0.2, 0.5, 0.3), eid="q")]
+    trackers = [
+        Tracker(REGIONS, entities, kind, FilterConfig(300), rng=np.random.default_rng(3))
+        for _ in range(2)
+    ]
+    z = REGIONS.means[1] + [0.05, -0.02]
+    for i in range(12):
+        dets = (det("p", z[0], z[1], -np.pi / 2),) if i % 3 == 0 else ()
+        obs = TrackerObservation(0.5 * i, looking_at([5.0, 4.0], -np.pi / 2), MODEL, dets)
+        results = [tr.process(obs).probabilities for tr in trackers]
+        np.testing.assert_array_equal(results[0], results[1])
+        for tr, n in zip(trackers, (5, 500)):
+            tr.filter.subsample(n)
+    np.testing.assert_array_equal(trackers[0].filter.smoothed(3), trackers[1].filter.smoothed(3))
+
+
+def test_a_tracker_needs_an_explicit_generator():
+    with pytest.raises(TypeError, match="rng"):
+        Tracker(REGIONS, [entity()], "region", FilterConfig(300))

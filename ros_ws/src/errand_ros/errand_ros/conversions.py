@@ -319,27 +319,28 @@ def model_from_msg(msg: EntityObservations) -> ObservationModel:
 
 # ---------------------------------------------------------------- tracker
 def tracking_models_from_msg(office: OfficeMap):
-    """OfficeMap -> (RegionSet, [EntityPrior]) for errand.tracking."""
-    from errand.tracking import EntityPrior, RegionSet
+    """OfficeMap -> (RegionSet, [EntityPrior]), by errand.tracking.tracking_models."""
+    from errand.tracking import tracking_models
 
-    n = len(office.regions)
-    regions = RegionSet(
-        tuple(r.name for r in office.regions),
-        np.array([[r.mean_x, r.mean_y] for r in office.regions], dtype=float).reshape(n, 2),
-        np.array([np.reshape(r.covariance, (2, 2)) for r in office.regions], dtype=float).reshape(
-            n, 2, 2
-        ),
+    return tracking_models(
+        [(r.name, (r.mean_x, r.mean_y), r.covariance) for r in office.regions],
+        [
+            (e.id, e.region_prior, e.transition_matrix, e.transition_period_s)
+            for e in office.entities
+        ],
     )
-    priors = [
-        EntityPrior(
-            e.id,
-            np.asarray(e.region_prior, dtype=float),
-            np.asarray(e.transition_matrix, dtype=float).reshape(n, n),
-            float(e.transition_period_s),
-        )
-        for e in office.entities
-    ]
-    return regions, priors
+
+
+def detection_from_msg(d: DetectionMsg) -> Detection:
+    return Detection(
+        d.entity_id,
+        int(d.label),
+        float(d.x),
+        float(d.y),
+        np.reshape(np.asarray(d.covariance, dtype=float), (2, 2)),
+        float(d.range_m),
+        float(d.bearing_rad),
+    )
 
 
 def tracker_observation(msg: EntityObservations):
@@ -350,7 +351,7 @@ def tracker_observation(msg: EntityObservations):
         to_sec(msg.header.stamp),
         fov_from_msg(msg),
         _checked_model(msg),
-        tuple((d.entity_id, d.x, d.y, d.bearing_rad) for d in msg.detections),
+        tuple(detection_from_msg(d) for d in msg.detections),
     )
 
 

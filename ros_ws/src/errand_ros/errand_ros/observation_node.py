@@ -104,13 +104,13 @@ class ObservationNode(Node):
         dets, fov = detect(
             np.asarray(msg.ranges),
             np.asarray(msg.intensities),
-            sensor,
-            msg.angle_min,
-            msg.angle_increment,
-            msg.range_max,
-            self._entities,
-            self.model,
-            self.rng,
+            sensor_pose=sensor,
+            angle_min=msg.angle_min,
+            angle_increment=msg.angle_increment,
+            range_max=msg.range_max,
+            entities=self._entities,
+            model=self.model,
+            rng=self.rng,
         )
         self._pub.publish(
             cv.observations_msg(dets, fov, pose, msg.range_max, self.model, msg.header.stamp)

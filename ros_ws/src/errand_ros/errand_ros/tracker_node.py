@@ -59,7 +59,7 @@ class TrackerNode(Node):
             priors,
             self._p["filter_type"],
             self.config,
-            np.random.default_rng(self._p["seed"]),
+            rng=np.random.default_rng(self._p["seed"]),
         )
         self.get_logger().info(
             f"tracking {len(priors)} entities over {regions.size} regions of "

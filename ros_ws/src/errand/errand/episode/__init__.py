@@ -2,6 +2,6 @@
 the nodes use. They take the world as an argument (duck-typed: ``step``, ``depth_scan``,
 ``camera_pose``, ``ground_truth``, ``config``), so errand never imports the simulator."""
 
-from .tracking import TrackingRecord, observe, run_tracking, tracker_observation, tracking_models
+from .tracking import TrackingRecord, observe, office_models, run_tracking
 
-__all__ = ["TrackingRecord", "observe", "run_tracking", "tracker_observation", "tracking_models"]
+__all__ = ["TrackingRecord", "observe", "office_models", "run_tracking"]

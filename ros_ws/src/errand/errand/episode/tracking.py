@@ -9,26 +9,17 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..observation import EntityInfo, ObservationModel, detect
-from ..tracking import EntityPrior, RegionSet, Tracker, TrackerObservation
+from ..tracking import EntityPrior, RegionSet, Tracker, TrackerObservation, tracking_models
 
 
-def tracking_models(office) -> tuple[RegionSet, list[EntityPrior], list[EntityInfo]]:
-    """Regions, entity priors and detector infos from an office description (office_sim's
-    ``Office``, or anything with the same attributes)."""
-    regions = RegionSet(
-        tuple(r.name for r in office.regions),
-        np.array([r.mean for r in office.regions], dtype=float),
-        np.array([r.covariance for r in office.regions], dtype=float),
+def office_models(office) -> tuple[RegionSet, list[EntityPrior], list[EntityInfo]]:
+    """The tracker's regions and entity priors (:func:`errand.tracking.tracking_models`) and the
+    detector's entity infos, from an office description (office_sim's ``Office``, or anything with
+    the same attributes)."""
+    regions, priors = tracking_models(
+        [(r.name, r.mean, r.covariance) for r in office.regions],
+        [(e.id, e.prior, e.transition, e.transition_period_s) for e in office.entities],
     )
-    priors = [
-        EntityPrior(
-            e.id,
-            np.asarray(e.prior, dtype=float),
-            np.asarray(e.transition, dtype=float),
-            float(e.transition_period_s),
-        )
-        for e in office.entities
-    ]
     infos = [EntityInfo(e.id, int(e.label), float(e.radius_m)) for e in office.entities]
     return regions, priors, infos
 
@@ -40,20 +31,13 @@ def observe(world, infos: list[EntityInfo], model: ObservationModel, rng: np.ran
     return detect(
         ranges,
         labels,
-        world.camera_pose(),
-        cfg.angle_min_rad,
-        cfg.angle_increment_rad,
-        cfg.range_max_m,
-        infos,
-        model,
-        rng,
-    )
-
-
-def tracker_observation(t: float, dets, fov, model: ObservationModel) -> TrackerObservation:
-    """The tracker's input for detections ``dets`` and field of view ``fov`` made at time ``t``."""
-    return TrackerObservation(
-        t, fov, model, tuple((d.entity_id, d.x, d.y, d.bearing_rad) for d in dets)
+        sensor_pose=world.camera_pose(),
+        angle_min=cfg.angle_min_rad,
+        angle_increment=cfg.angle_increment_rad,
+        range_max=cfg.range_max_m,
+        entities=infos,
+        model=model,
+        rng=rng,
     )
 
 
@@ -109,7 +93,7 @@ def run_tracking(
                 on_idle(world)
             world.step()
         dets, fov = observe(world, infos, model, rng)
-        obs = tracker_observation(world.t, dets, fov, model)
+        obs = TrackerObservation(world.t, fov, model, tuple(dets))
         gt = {g.id: g.region for g in world.ground_truth()}
         t_out.append(world.t)
         truth.append([region_index[gt[i]] for i in ids])

@@ -43,6 +43,7 @@ class Detection:
 def detect(
     ranges: np.ndarray,
     labels: np.ndarray,
+    *,
     sensor_pose: np.ndarray,
     angle_min: float,
     angle_increment: float,

@@ -11,7 +11,7 @@ from .filters import (
     make_filter,
     reachable,
 )
-from .models import EntityPrior, RegionSet
+from .models import EntityPrior, RegionSet, tracking_models
 from .resampling import effective_sample_size, systematic_rows
 from .tracker import Tracker, TrackerObservation
 
@@ -30,4 +30,5 @@ __all__ = [
     "make_filter",
     "reachable",
     "systematic_rows",
+    "tracking_models",
 ]

@@ -33,7 +33,10 @@ Fixed-lag smoothing: each particle carries the regions of its ancestors at the l
 (``lag``); resampling and the region filter's fresh particles copy an ancestor's history. The
 smoothed marginal at lag k is sum_i w_i [region of i's ancestor k updates back = r].
 
-All weights are kept as log-weights normalised per entity.
+One update, :meth:`BeliefFilter.step`, runs the phases of Table 7.1 in its order: transition
+(region masses and positions move dt ahead), birth (the region filter's fresh particles for the
+mass that entered a region), weighting by the observation, and resampling (per region, or global
+for the bootstrap filter). All weights are kept as log-weights normalised per entity.
 """
 
 from __future__ import annotations
@@ -42,13 +45,15 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 
 import numpy as np
-from ..spec import check_fields, spec
+
 from ..observation import (
+    Detection,
     FieldOfView,
     ObservationModel,
     log_likelihood_not_observed,
     log_likelihood_observed,
 )
+from ..spec import check_fields, spec
 from .models import EntityPrior, RegionSet
 from .resampling import effective_sample_size, systematic_rows
 
@@ -83,12 +88,12 @@ class FilterConfig:
 
 @dataclass
 class Evidence:
-    """One update's evidence: the field of view and, per entity index, its detections
-    (each (x, y, bearing_rad))."""
+    """One update's evidence: the field of view, the model, and per entity index the detections
+    that name it."""
 
     fov: FieldOfView
     model: ObservationModel
-    detections: dict[int, list[tuple[float, float, float]]] = field(default_factory=dict)
+    detections: dict[int, list[Detection]] = field(default_factory=dict)
 
 
 def logsumexp(x: np.ndarray, axis: int) -> np.ndarray:
@@ -120,7 +125,13 @@ def reachable(prior: np.ndarray, transition: np.ndarray) -> np.ndarray:
 
 
 class BeliefFilter(ABC):
-    """The interface both filters share. ``entities`` are indexed 0..E-1 in the given order."""
+    """The interface both filters share. ``entities`` are indexed 0..E-1 in the given order.
+
+    State: positions ``xy`` (E, M, 2), region indices ``region`` (E, M), log-weights ``logw``
+    (E, M) normalised per entity, and region ancestry ``hist`` (K, E, M) (``hist[k - 1]`` = the
+    region of each particle's ancestor k updates back). ``rng`` drives the filter; the display
+    subsample draws from a generator of its own, so showing particles never changes the estimate.
+    """
 
     kind: str = ""
 
@@ -145,14 +156,38 @@ class BeliefFilter(ABC):
         self.entities = list(entities)
         self.config = config
         self.rng = rng
+        self.display_rng = rng.spawn(1)[0]  # consumes nothing of rng's stream
+        self.m = config.particles_per_entity
         self._chol = regions.chol
         self._support = np.array([reachable(e.prior, e.transition) for e in entities])  # (E, R)
         self._p_cache: dict[float, np.ndarray] = {}
         self.updates = 0
+        e_count = len(entities)
+        self.xy = np.zeros((e_count, self.m, 2))
+        self.logw = np.full((e_count, self.m), -np.log(self.m))
+        self.region = np.zeros((e_count, self.m), dtype=int)
+        self.hist = np.zeros((config.lag, e_count, self.m), dtype=np.int16)
 
     @property
     def num_entities(self) -> int:
         return len(self.entities)
+
+    @property
+    def num_particles(self) -> int:
+        """M, particles per entity."""
+        return self.m
+
+    def step(self, dt: float | None, evidence: Evidence) -> list[int]:
+        """One update of Table 7.1: transition and birth over ``dt`` seconds (none for the first
+        update, ``dt=None``), weighting by ``evidence``, resampling. Returns the entities
+        re-seeded from their priors because the evidence was impossible under all their particles
+        (see LOG_IMPOSSIBLE)."""
+        if dt is not None:
+            self.predict(dt)
+        reseeded = self.weight(evidence)
+        self.resample()
+        self.updates += 1
+        return reseeded
 
     def transition(self, dt: float) -> np.ndarray:
         """(E, R, R) region transition matrices over dt (cached)."""
@@ -162,7 +197,8 @@ class BeliefFilter(ABC):
         return self._p_cache[key]
 
     def _relax(self, xy: np.ndarray, region: np.ndarray, dt: float) -> np.ndarray:
-        """Within-region motion (AR(1) towards N(mu_r, Sigma_r)) of positions xy (..., 2)."""
+        """Within-region motion of positions xy (..., 2): the AR(1) whose stationary law is
+        N(mu_r, Sigma_r), x' = mu + a (x - mu) + sqrt(1 - a^2) L eps, a = exp(-dt / tau)."""
         a = np.exp(-dt / self.config.relaxation_s)
         mu = self.regions.means[region]
         eps = self.rng.standard_normal(xy.shape)
@@ -175,7 +211,8 @@ class BeliefFilter(ABC):
         return self.regions.means[region] + np.einsum("...ij,...j->...i", self._chol[region], eps)
 
     def log_likelihood(self, xy: np.ndarray, evidence: Evidence) -> np.ndarray:
-        """Observation log-likelihood of positions xy (E, M, 2) -> (E, M)."""
+        """Observation log-likelihood of positions xy (E, M, 2) -> (E, M): Eq. 7.2 for an entity a
+        detection names (the best of them if several), Eq. 7.1 for the others."""
         e_count, m = xy.shape[:2]
         out = np.empty((e_count, m))
         unseen = [e for e in range(e_count) if not evidence.detections.get(e)]
@@ -188,229 +225,228 @@ class BeliefFilter(ABC):
             if not dets:
                 continue
             ll = [
-                log_likelihood_observed(xy[e], np.array([x, y]), b, evidence.model, e_count)
-                for x, y, b in dets
+                log_likelihood_observed(
+                    xy[e], np.array([d.x, d.y]), d.bearing_rad, evidence.model, e_count
+                )
+                for d in dets
             ]
             out[e] = np.max(ll, axis=0)
         return out
 
+    def weight(self, evidence: Evidence) -> list[int]:
+        """Weighting (Table 7.1): w_i <- w_i L(z | x_i), normalised per entity. An entity whose
+        every live particle has likelihood below exp(LOG_IMPOSSIBLE) is re-seeded from its prior;
+        returns those entities."""
+        ll = self.log_likelihood(self.xy, evidence)
+        logw = self.logw + ll
+        z = logsumexp(logw, axis=1)
+        best = np.where(np.isfinite(self.logw), ll, -np.inf).max(axis=1)
+        impossible = ~np.isfinite(z) | (best < LOG_IMPOSSIBLE)
+        self.logw = logw - np.where(impossible, 0.0, z)[:, None]
+        reseeded = [int(e) for e in np.flatnonzero(impossible)]
+        for e in reseeded:
+            self.reseed(e)
+        return reseeded
+
     @abstractmethod
     def predict(self, dt: float) -> None:
-        """Propagate every entity dt seconds (region transition, then motion)."""
+        """Transition (and, for the region filter, birth): every entity dt seconds ahead."""
 
     @abstractmethod
-    def update(self, evidence: Evidence) -> list[int]:
-        """Weight by the evidence and resample. Returns the entities re-seeded from their priors
-        because the evidence was impossible under all their particles (see LOG_IMPOSSIBLE)."""
-
-    @abstractmethod
-    def region_probabilities(self) -> np.ndarray:
-        """Filtered P(region) of every entity, (E, R)."""
-
-    @abstractmethod
-    def smoothed(self, k: int) -> np.ndarray:
-        """Fixed-lag smoothed P(region k updates ago | all evidence so far), (E, R); 1 <= k <=
-        lag."""
-
-    @abstractmethod
-    def particles(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Positions (E, M, 2), region indices (E, M), normalised weights (E, M)."""
+    def resample(self) -> None:
+        """Resample where the effective sample size calls for it."""
 
     @abstractmethod
     def reseed(self, e: int) -> None:
         """Reset entity e to its prior."""
 
+    def region_probabilities(self) -> np.ndarray:
+        """Filtered P(region) of every entity, (E, R)."""
+        return region_sums(self.region, np.exp(self.logw), self.regions.size)
+
+    def smoothed(self, k: int) -> np.ndarray:
+        """Fixed-lag smoothed P(region k updates ago | all evidence so far), (E, R), 1 <= k <= lag:
+        sum_i w_i [hist[k - 1]_i = r]."""
+        if not 1 <= k <= self.config.lag:
+            raise ValueError(f"lag k={k} is out of range [1, {self.config.lag}]")
+        return region_sums(self.hist[k - 1].astype(int), np.exp(self.logw), self.regions.size)
+
+    def particles(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Positions (E, M, 2), region indices (E, M), normalised weights (E, M)."""
+        return self.xy, self.region, np.exp(self.logw)
+
     def subsample(self, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """n particles per entity drawn by weight (for display): xy (E, n, 2), region (E, n),
-        weight (E, n) (each 1/n)."""
+        """n particles per entity drawn by weight, for display, from ``display_rng``: xy (E, n, 2),
+        region (E, n), weight (E, n) (each 1/n)."""
         xy, reg, w = self.particles()
-        idx = systematic_rows(w, self.rng, n)
+        idx = systematic_rows(w, self.display_rng, n)
         rows = np.arange(len(xy))[:, None]
         return xy[rows, idx], reg[rows, idx], np.full(idx.shape, 1.0 / n)
 
-    def _check_k(self, k: int):
-        if not 1 <= k <= self.config.lag:
-            raise ValueError(f"lag k={k} is out of range [1, {self.config.lag}]")
+
+class Segments:
+    """Each entity's M particles in contiguous segments of fixed size, one per region it can reach
+    (the region filter's layout: a particle's region never changes).
+
+    ``region`` (E, M) is each particle's region, ``size`` (E, R) each segment's particle count,
+    ``first`` (E, R) the index of its first particle, ``slot`` (E, M) a particle's place within its
+    segment. Per-region sums are one ``np.bincount`` over segment ids.
+    """
+
+    def __init__(self, support: np.ndarray, m: int, entity_ids: list[str]):
+        e_count, r = support.shape
+        self.region = np.zeros((e_count, m), dtype=int)
+        for e in range(e_count):
+            regions = np.flatnonzero(support[e])
+            if len(regions) > m:
+                raise ValueError(
+                    f"entity '{entity_ids[e]}' can be in {len(regions)} regions: "
+                    f"particles_per_entity must be at least that"
+                )
+            sizes = np.full(len(regions), m // len(regions))
+            sizes[: m % len(regions)] += 1
+            self.region[e] = np.repeat(regions, sizes)
+        self.id = np.arange(e_count)[:, None] * r + self.region  # (E, M) segment id
+        self.size = np.bincount(self.id.ravel(), minlength=e_count * r).reshape(e_count, r)
+        start = np.concatenate([[0], np.cumsum(self.size.ravel())[:-1]]).reshape(e_count, r)
+        self.first = start - np.arange(e_count)[:, None] * m
+        self.slot = np.arange(m)[None, :] - np.take_along_axis(self.first, self.region, axis=1)
+
+    def sums(self, values: np.ndarray) -> np.ndarray:
+        """Sums of values (E, M) over each (entity, region) segment: (E, R)."""
+        e_count, r = self.size.shape
+        return np.bincount(self.id.ravel(), weights=values.ravel(), minlength=e_count * r).reshape(
+            e_count, r
+        )
+
+    def spread(self, seg_values: np.ndarray) -> np.ndarray:
+        """Segment values (E, R) on each segment's particles: (E, M)."""
+        return np.take_along_axis(seg_values, self.region, axis=1)
+
+    def draw(self, targets: np.ndarray, entity: np.ndarray, region: np.ndarray, w: np.ndarray):
+        """Index (within its entity) of the particle of segment (entity, region) whose cumulative
+        weight first exceeds ``targets`` in [0, 1) of the segment's mass; targets, entity, region
+        (K,), weights w (E, M). One searchsorted serves every entity."""
+        e_count, m = w.shape
+        cum = np.cumsum(w, axis=1)  # per entity
+        base = np.concatenate([np.zeros((e_count, 1)), cum[:, :-1]], axis=1)
+        first = self.first[entity, region]
+        last = first + self.size[entity, region] - 1
+        lo = base[entity, first]
+        mass = cum[entity, last] - lo
+        # Offset each entity's cumulative sums so that they are increasing across entities.
+        offs = np.concatenate([[0.0], np.cumsum(cum[:, -1] + 1.0)[:-1]])
+        flat = (cum + offs[:, None]).ravel()
+        idx = np.searchsorted(flat, offs[entity] + lo + targets * mass, side="right") - entity * m
+        return np.clip(idx, first, last)
 
 
 class RegionFilter(BeliefFilter):
     """The region-based particle filter (thesis 7.4). See the module docstring.
 
-    Layout: each entity's M particles are split over its reachable regions into contiguous segments
-    of fixed size (a particle's region never changes; its position and weight do). Per-region
-    operations are segment operations: sums by ``np.bincount`` over segment ids, and draws within a
-    segment by one ``searchsorted`` over the global cumulative weight.
+    Each entity's particles lie in fixed segments over its reachable regions (:class:`Segments`):
+    a particle's region never changes, its position and weight do. Region masses propagate
+    exactly; fresh particles carry the mass that enters a region; resampling is per region.
     """
 
     kind = "region"
 
     def __init__(self, regions, entities, config, rng):
         super().__init__(regions, entities, config, rng)
-        e_count, r, m = self.num_entities, regions.size, config.particles_per_entity
-        self.m = m
-        self.region = np.zeros((e_count, m), dtype=int)
-        for e in range(e_count):
-            support = np.flatnonzero(self._support[e])
-            if len(support) > m:
-                raise ValueError(
-                    f"entity '{entities[e].id}' can be in {len(support)} regions: "
-                    f"particles_per_entity must be at least that"
-                )
-            sizes = np.full(len(support), m // len(support))
-            sizes[: m % len(support)] += 1
-            self.region[e] = np.repeat(support, sizes)
-        self.seg = np.arange(e_count)[:, None] * r + self.region  # (E, M) segment id
-        self.seg_size = np.bincount(self.seg.ravel(), minlength=e_count * r).reshape(e_count, r)
-        start = np.concatenate([[0], np.cumsum(self.seg_size.ravel())[:-1]]).reshape(e_count, r)
-        self.seg_start = start - np.arange(e_count)[:, None] * m  # first index of each segment
-        self.pos = np.arange(m)[None, :] - np.take_along_axis(self.seg_start, self.region, axis=1)
-        self.xy = np.zeros((e_count, m, 2))
-        self.logw = np.zeros((e_count, m))
-        self.hist = np.zeros((config.lag, e_count, m), dtype=np.int16)
-        for e in range(e_count):
+        self.seg = Segments(self._support, self.m, [e.id for e in entities])
+        self.region = self.seg.region
+        for e in range(self.num_entities):
             self.reseed(e)
-
-    @property
-    def num_particles(self) -> int:
-        return self.m
 
     def reseed(self, e: int) -> None:
         self.xy[e] = self._draw(self.region[e])
-        size = self.seg_size[e][self.region[e]]
+        size = self.seg.size[e][self.region[e]]
         with np.errstate(divide="ignore"):
             self.logw[e] = np.log(self.entities[e].prior[self.region[e]]) - np.log(size)
         self.hist[:, e] = self.region[e]
 
-    def _seg_sum(self, values: np.ndarray) -> np.ndarray:
-        """Sums of values (E, M) over each (entity, region) segment: (E, R)."""
-        e_count, r = self.seg_size.shape
-        return np.bincount(
-            self.seg.ravel(), weights=values.ravel(), minlength=e_count * r
-        ).reshape(e_count, r)
-
-    def _per_particle(self, seg_values: np.ndarray) -> np.ndarray:
-        """Broadcast (E, R) segment values to the particles (E, M)."""
-        return np.take_along_axis(seg_values, self.region, axis=1)
-
-    def _draw_in_segments(
-        self, targets: np.ndarray, seg_rows: np.ndarray, w: np.ndarray
-    ) -> np.ndarray:
-        """Indices of the particles whose cumulative weight within segment (entity, region) first
-        exceeds ``targets`` in [0, 1) of that segment's mass. targets (K,), seg_rows (K, 2) as
-        (entity, region); w (E, M) weights. Returns (K,) particle indices within the entity."""
-        e_count, m = w.shape
-        cum = np.cumsum(w, axis=1)  # per entity
-        base = np.concatenate([np.zeros((e_count, 1)), cum[:, :-1]], axis=1)
-        e, r = seg_rows[:, 0], seg_rows[:, 1]
-        first = self.seg_start[e, r]
-        lo = base[e, first]
-        mass = cum[e, first + self.seg_size[e, r] - 1] - lo
-        # Offset each entity's cumulative sums so that one searchsorted serves every entity.
-        total = cum[:, -1:] + 1.0
-        offs = np.concatenate([[0.0], np.cumsum(total[:, 0])[:-1]])
-        flat = (cum + offs[:, None]).ravel()
-        idx = np.searchsorted(flat, offs[e] + lo + targets * mass, side="right") - e * m
-        return np.clip(idx, first, first + self.seg_size[e, r] - 1)
-
     def predict(self, dt: float) -> None:
-        e_count, m = self.logw.shape
+        """Transition, then birth (Table 7.1, steps 1-2)."""
         p = self.transition(dt)  # (E, R, R)
         w_prev = np.exp(self.logw)
-        w_old = self._seg_sum(w_prev)  # (E, R) region masses
-        w_new = np.einsum("es,esr->er", w_old, p)  # W' = W P(dt): exact region propagation
-        stay = w_old * np.diagonal(p, axis1=1, axis2=2)
-        incoming = np.clip(w_new - stay, 0.0, None) * (self.seg_size > 0)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            frac = np.where(w_new > 0, incoming / w_new, 0.0)
-        k = np.where(incoming > 1e-300, np.ceil(frac * self.seg_size - 1e-9).clip(1, None), 0)
-        k = np.minimum(k, self.seg_size).astype(int)
-
-        # Within-region motion of every particle; ancestry shifts one update back.
+        hist_prev = self.hist
+        # Transition. Region masses propagate exactly, W' = W P(dt); what a region keeps of its
+        # own, W_r P_rr, stays on its particles, which move within the region; the rest of W'_r
+        # came from other regions.
+        mass_prev = self.seg.sums(w_prev)  # (E, R)
+        mass = np.einsum("es,esr->er", mass_prev, p)  # W' = W P(dt)
+        stay = mass_prev * np.diagonal(p, axis1=1, axis2=2)
+        incoming = np.clip(mass - stay, 0.0, None) * (self.seg.size > 0)
         self.xy = self._relax(self.xy, self.region, dt)
-        hist_old = self.hist
-        self.hist = np.empty_like(hist_old)
-        self.hist[1:] = hist_old[:-1]
+        self.hist = np.empty_like(hist_prev)
+        self.hist[1:] = hist_prev[:-1]
         self.hist[0] = self.region
+        # Birth. The incoming mass goes to k fresh particles drawn from the region's Gaussian.
+        self._birth(p, w_prev, hist_prev, mass_prev, mass, stay, incoming)
 
-        # Fresh particles carry the incoming mass. They take k slots of the segment from a random
-        # offset (slot order is unrelated to weight, so the replaced ones are a fair sample); the
-        # mass of the replaced particles goes to the rest in proportion.
-        size = self._per_particle(self.seg_size)
-        off = self.rng.integers(0, np.maximum(self.seg_size, 1))
-        fresh = np.mod(self.pos - self._per_particle(off), size) < self._per_particle(k)
-        kept = self._seg_sum(np.where(fresh, 0.0, w_prev))
+    def _birth(self, p, w_prev, hist_prev, mass_prev, mass, stay, incoming) -> None:
+        """Fresh particles take k = ceil(n_r * incoming / W'_r) of region r's n_r slots, from a
+        random offset (slot order is unrelated to weight, so the replaced ones are a fair sample);
+        they share the incoming mass, the replaced particles' mass goes to the rest in proportion.
+        Each copies the ancestry of a particle of a source region s != r, drawn by W_s P_sr."""
+        seg = self.seg
+        with np.errstate(invalid="ignore", divide="ignore"):
+            frac = np.where(mass > 0, incoming / mass, 0.0)
+        k = np.where(incoming > 1e-300, np.ceil(frac * seg.size - 1e-9).clip(1, None), 0)
+        k = np.minimum(k, seg.size).astype(int)
+        offset = self.rng.integers(0, np.maximum(seg.size, 1))
+        fresh = np.mod(seg.slot - seg.spread(offset), seg.spread(seg.size)) < seg.spread(k)
+        kept = seg.sums(np.where(fresh, 0.0, w_prev))
         with np.errstate(divide="ignore", invalid="ignore"):
             scale = np.where(kept > 0, stay / kept, 0.0)
-            inc_each = np.where(k > 0, incoming / np.maximum(k, 1), 0.0)
+            each = np.where(k > 0, incoming / np.maximum(k, 1), 0.0)
             self.logw = np.where(
-                fresh,
-                np.log(self._per_particle(inc_each)),
-                self.logw + np.log(self._per_particle(scale)),
+                fresh, np.log(seg.spread(each)), self.logw + np.log(seg.spread(scale))
             )
-        if fresh.any():
-            fe, fi = np.nonzero(fresh)
-            fr = self.region[fe, fi]
-            self.xy[fe, fi] = self._draw(fr)
-            # Ancestry: a source region s with probability W_s P_sr (s != r), then a particle of
-            # s by weight; the fresh particle inherits that particle's history.
-            src = w_old[fe] * p[fe, :, fr]  # (F, R)
-            src[np.arange(len(fr)), fr] = 0.0
-            src_cdf = np.cumsum(src, axis=1)
-            u = self.rng.uniform(size=len(fr)) * src_cdf[:, -1]
-            s = (src_cdf < u[:, None]).sum(axis=1).clip(0, self.regions.size - 1)
-            ok = self.seg_size[fe, s] > 0
-            j = np.zeros(len(fr), dtype=int)
-            if ok.any():
-                j[ok] = self._draw_in_segments(
-                    self.rng.uniform(size=int(ok.sum())), np.stack([fe[ok], s[ok]], 1), w_prev
-                )
-            self.hist[0, fe, fi] = s
-            if self.config.lag > 1:
-                self.hist[1:, fe, fi] = np.where(ok, hist_old[:-1, fe, j], s)
+        if not fresh.any():
+            return
+        born_e, born_i = np.nonzero(fresh)
+        born_r = self.region[born_e, born_i]
+        self.xy[born_e, born_i] = self._draw(born_r)
+        # Ancestry: a source region s with probability W_s P_sr (s != r), then a particle of s
+        # by weight; the fresh particle inherits that particle's history.
+        src = mass_prev[born_e] * p[born_e, :, born_r]  # (F, R)
+        src[np.arange(len(born_r)), born_r] = 0.0
+        src_cdf = np.cumsum(src, axis=1)
+        u = self.rng.uniform(size=len(born_r)) * src_cdf[:, -1]
+        source = (src_cdf < u[:, None]).sum(axis=1).clip(0, self.regions.size - 1)
+        known = seg.size[born_e, source] > 0
+        ancestor = np.zeros(len(born_r), dtype=int)
+        if known.any():
+            ancestor[known] = seg.draw(
+                self.rng.uniform(size=int(known.sum())), born_e[known], source[known], w_prev
+            )
+        self.hist[0, born_e, born_i] = source
+        if self.config.lag > 1:
+            inherited = hist_prev[:-1, born_e, ancestor]
+            self.hist[1:, born_e, born_i] = np.where(known, inherited, source)
 
-    def update(self, evidence: Evidence) -> list[int]:
-        ll = self.log_likelihood(self.xy, evidence)
-        logw = self.logw + ll
-        z = logsumexp(logw, axis=1)
-        best = np.where(np.isfinite(self.logw), ll, -np.inf).max(axis=1)
-        bad = ~np.isfinite(z) | (best < LOG_IMPOSSIBLE)
-        self.logw = logw - np.where(bad, 0.0, z)[:, None]
-        reseeded = [int(e) for e in np.flatnonzero(bad)]
-        for e in reseeded:
-            self.reseed(e)
-        self._resample()
-        self.updates += 1
-        return reseeded
-
-    def _resample(self) -> None:
-        """Per-region systematic resampling where the region's ESS < threshold * its particles."""
+    def resample(self) -> None:
+        """Per-region systematic resampling (Table 7.1, step 4) where a region's ESS falls below
+        threshold * its particles; each resampled region keeps its mass, equally shared."""
+        seg = self.seg
         w = np.exp(self.logw)
-        mass = self._seg_sum(w)
-        ess = np.where(mass > 0, mass**2 / np.maximum(self._seg_sum(w * w), 1e-300), 0.0)
-        due = (mass > 0) & (ess < self.config.resample_threshold * self.seg_size)
+        mass = seg.sums(w)
+        ess = np.where(mass > 0, mass**2 / np.maximum(seg.sums(w * w), 1e-300), 0.0)
+        due = (mass > 0) & (ess < self.config.resample_threshold * seg.size)
         if not due.any():
             return
-        sel = self._per_particle(due)
-        pe, pi = np.nonzero(sel)
-        pr = self.region[pe, pi]
+        e, i = np.nonzero(seg.spread(due))
+        r = self.region[e, i]
         u = self.rng.uniform(size=due.shape)  # one uniform per segment: systematic
-        targets = (self._per_particle(u)[pe, pi] + self.pos[pe, pi]) / self.seg_size[pe, pr]
-        j = self._draw_in_segments(targets, np.stack([pe, pr], 1), w)
-        self.xy[pe, pi] = self.xy[pe, j]
-        self.hist[:, pe, pi] = self.hist[:, pe, j]
-        self.logw[pe, pi] = np.log(
-            mass[pe, pr] / self.seg_size[pe, pr]
-        )  # the region keeps its mass
+        targets = (seg.spread(u)[e, i] + seg.slot[e, i]) / seg.size[e, r]
+        j = seg.draw(targets, e, r, w)
+        self.xy[e, i] = self.xy[e, j]
+        self.hist[:, e, i] = self.hist[:, e, j]
+        self.logw[e, i] = np.log(mass[e, r] / seg.size[e, r])
 
     def region_probabilities(self) -> np.ndarray:
-        return self._seg_sum(np.exp(self.logw))
-
-    def smoothed(self, k: int) -> np.ndarray:
-        self._check_k(k)
-        return region_sums(self.hist[k - 1].astype(int), np.exp(self.logw), self.regions.size)
-
-    def particles(self):
-        return self.xy, self.region, np.exp(self.logw)
+        return self.seg.sums(np.exp(self.logw))
 
 
 class BootstrapFilter(BeliefFilter):
@@ -421,39 +457,28 @@ class BootstrapFilter(BeliefFilter):
 
     def __init__(self, regions, entities, config, rng):
         super().__init__(regions, entities, config, rng)
-        m = config.particles_per_entity
-        self.m = m
-        e_count = self.num_entities
-        self.xy = np.zeros((e_count, m, 2))
-        self.logw = np.full((e_count, m), -np.log(m))
-        self.hist = np.zeros((config.lag, e_count, m), dtype=np.int16)
         # Read-off restricted to the entity's reachable regions.
         self._mask = np.where(self._support, 0.0, -np.inf)  # (E, R)
-        for e in range(e_count):
+        for e in range(self.num_entities):
             self.reseed(e)
-
-    @property
-    def num_particles(self) -> int:
-        return self.m
 
     def regions_of(self, xy: np.ndarray) -> np.ndarray:
         """(E, M) region read off each position."""
         return np.argmax(self.regions.log_density(xy) + self._mask[:, None, :], axis=-1)
 
     def reseed(self, e: int) -> None:
-        prior = self.entities[e].prior
-        reg = self.rng.choice(self.regions.size, size=self.m, p=prior)
+        reg = self.rng.choice(self.regions.size, size=self.m, p=self.entities[e].prior)
         self.xy[e] = self._draw(reg)
         self.logw[e] = -np.log(self.m)
-        if not hasattr(self, "_reg"):
-            self._reg = np.zeros((self.num_entities, self.m), dtype=int)
-        self._reg[e] = self.regions_of(self.xy[e][None])[0]
-        self.hist[:, e] = self._reg[e]
+        self.region[e] = self.regions_of(self.xy[e][None])[0]
+        self.hist[:, e] = self.region[e]
 
     def predict(self, dt: float) -> None:
+        """Transition: each particle's region follows the chain; a move draws a position in the
+        new region, staying relaxes within it; the region is then read off the position."""
         e_count, m = self.logw.shape
         p = self.transition(dt)
-        reg = self._reg  # (E, M) read off the current positions
+        reg = self.region
         rows = p[np.arange(e_count)[:, None], reg]  # (E, M, R)
         u = self.rng.uniform(size=(e_count, m, 1))
         nxt = (np.cumsum(rows, axis=2) < u).sum(axis=2).clip(0, self.regions.size - 1)
@@ -463,38 +488,19 @@ class BootstrapFilter(BeliefFilter):
         self.xy = np.where(moved[..., None], drawn, relaxed)
         self.hist[1:] = self.hist[:-1].copy()
         self.hist[0] = reg
-        self._reg = self.regions_of(self.xy)
+        self.region = self.regions_of(self.xy)
 
-    def update(self, evidence: Evidence) -> list[int]:
-        ll = self.log_likelihood(self.xy, evidence)
-        logw = self.logw + ll
-        z = logsumexp(logw, axis=1)
-        bad = ~np.isfinite(z) | (ll.max(axis=1) < LOG_IMPOSSIBLE)
-        self.logw = logw - np.where(bad, 0.0, z)[:, None]
-        reseeded = [int(e) for e in np.flatnonzero(bad)]
-        for e in reseeded:
-            self.reseed(e)
+    def resample(self) -> None:
+        """Global systematic resampling of each entity whose ESS < threshold * M."""
         w = np.exp(self.logw)
         due = effective_sample_size(w, axis=1) < self.config.resample_threshold * self.m
         if due.any():
             de = np.flatnonzero(due)
             idx = systematic_rows(w[de], self.rng)
             self.xy[de] = self.xy[de[:, None], idx]
-            self._reg[de] = self._reg[de[:, None], idx]
+            self.region[de] = self.region[de[:, None], idx]
             self.hist[:, de] = self.hist[:, de[:, None], idx]
             self.logw[de] = -np.log(self.m)
-        self.updates += 1
-        return reseeded
-
-    def region_probabilities(self) -> np.ndarray:
-        return region_sums(self._reg, np.exp(self.logw), self.regions.size)
-
-    def smoothed(self, k: int) -> np.ndarray:
-        self._check_k(k)
-        return region_sums(self.hist[k - 1].astype(int), np.exp(self.logw), self.regions.size)
-
-    def particles(self):
-        return self.xy, self._reg, np.exp(self.logw)
 
 
 def make_filter(

@@ -41,10 +41,6 @@ class RegionSet:
         logdet = np.log(np.linalg.det(self.covariances))
         return -0.5 * (maha + logdet) - np.log(2 * np.pi)
 
-    def region_of(self, xy: np.ndarray) -> np.ndarray:
-        """The region each point most likely belongs to (max Gaussian density): (...,) int."""
-        return np.argmax(self.log_density(xy), axis=-1)
-
 
 @dataclass(frozen=True)
 class EntityPrior:
@@ -85,3 +81,31 @@ class EntityPrior:
             p = np.real(fractional_matrix_power(self.transition, n))
         p = np.clip(p, 0.0, None)
         return p / p.sum(axis=1, keepdims=True)
+
+
+def tracking_models(regions, entities) -> tuple[RegionSet, list[EntityPrior]]:
+    """The tracker's models of an office: the one way from an office description to them, for the
+    tracker node (from /office) and the headless runners (from the simulator's office) alike.
+
+    Parameters
+    ----------
+    regions : (name, mean (2,), covariance (2, 2)) of each region, in the office's order.
+    entities : (id, prior (R,), transition (R, R), transition_period_s) of each person or object.
+    """
+    regions = list(regions)
+    n = len(regions)
+    region_set = RegionSet(
+        tuple(name for name, _, _ in regions),
+        np.array([mean for _, mean, _ in regions], dtype=float).reshape(n, 2),
+        np.array([cov for _, _, cov in regions], dtype=float).reshape(n, 2, 2),
+    )
+    priors = [
+        EntityPrior(
+            eid,
+            np.asarray(prior, dtype=float),
+            np.asarray(transition, dtype=float).reshape(n, n),
+            float(period),
+        )
+        for eid, prior, transition, period in entities
+    ]
+    return region_set, priors

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..observation import FieldOfView, ObservationModel
+from ..observation import Detection, FieldOfView, ObservationModel
 from .filters import BeliefFilter, Evidence, FilterConfig, make_filter
 from .models import EntityPrior, RegionSet
 
@@ -21,12 +21,12 @@ from .models import EntityPrior, RegionSet
 @dataclass(frozen=True)
 class TrackerObservation:
     """One observation: time t (s), the field of view, the model its detections were made with,
-    and detections (entity_id, x, y, bearing_rad) in the map frame."""
+    and the detections (map frame)."""
 
     t: float
     fov: FieldOfView
     model: ObservationModel
-    detections: tuple[tuple[str, float, float, float], ...] = ()
+    detections: tuple[Detection, ...] = ()
 
 
 @dataclass
@@ -39,7 +39,7 @@ class TrackerResult:
 
 class Tracker:
     """Tracks every entity of ``entities`` over ``regions`` with a filter of ``kind``
-    ('region' or 'bootstrap')."""
+    ('region' or 'bootstrap'), all its random draws from ``rng`` (seed it: there is no default)."""
 
     def __init__(
         self,
@@ -47,11 +47,10 @@ class Tracker:
         entities: list[EntityPrior],
         kind: str = "region",
         config: FilterConfig = FilterConfig(),
-        rng: np.random.Generator | None = None,
+        *,
+        rng: np.random.Generator,
     ):
-        self.filter: BeliefFilter = make_filter(
-            kind, regions, entities, config, rng if rng is not None else np.random.default_rng(0)
-        )
+        self.filter: BeliefFilter = make_filter(kind, regions, entities, config, rng)
         self.regions = regions
         self.ids = [e.id for e in entities]
         self._index = {eid: i for i, eid in enumerate(self.ids)}
@@ -73,19 +72,18 @@ class Tracker:
             self.stale_dropped += 1
             return None
         warnings = []
-        dets: dict[int, list] = {}
-        for eid, x, y, b in obs.detections:
-            i = self._index.get(eid)
+        dets: dict[int, list[Detection]] = {}
+        for d in obs.detections:
+            i = self._index.get(d.entity_id)
             if i is None:
-                if eid not in self._warned_unknown:
-                    self._warned_unknown.add(eid)
-                    warnings.append(f"ignoring detections of unknown entity '{eid}'")
+                if d.entity_id not in self._warned_unknown:
+                    self._warned_unknown.add(d.entity_id)
+                    warnings.append(f"ignoring detections of unknown entity '{d.entity_id}'")
                 continue
-            dets.setdefault(i, []).append((x, y, b))
+            dets.setdefault(i, []).append(d)
             self.last_seen[i] = obs.t
-        if self.last_t is not None:
-            self.filter.predict(obs.t - self.last_t)
-        reseeded = self.filter.update(Evidence(obs.fov, obs.model, dets))
+        dt = None if self.last_t is None else obs.t - self.last_t
+        reseeded = self.filter.step(dt, Evidence(obs.fov, obs.model, dets))
         names = [self.ids[e] for e in reseeded]
         for n in names:
             warnings.append(
@@ -111,9 +109,10 @@ def _non_finite(obs: TrackerObservation) -> str:
         return "sensor pose or beam angles are not finite"
     if not np.all(np.isfinite(f.visible)) or np.any(f.visible < 0):
         return "visible ranges must be finite and >= 0"
-    for eid, x, y, b in obs.detections:
-        if not (np.isfinite(x) and np.isfinite(y) and np.isfinite(b)):
-            return f"detection of '{eid}' is not finite ({x}, {y}, bearing {b})"
+    for d in obs.detections:
+        if not (np.isfinite(d.x) and np.isfinite(d.y) and np.isfinite(d.bearing_rad)):
+            where = f"({d.x}, {d.y}, bearing {d.bearing_rad})"
+            return f"detection of '{d.entity_id}' is not finite {where}"
     m = obs.model
     if not all(
         np.isfinite(v)
