@@ -15,7 +15,9 @@
 #                     with the downstream nodes (the tracker) live; stops at the end of the bag
 #   --rerun           show the run live in the Rerun viewer (spawns it; needs a display)
 #   --rerun-save FILE write the run to a Rerun recording FILE.rrd
-#   --rerun-web       serve the Rerun web viewer on http://127.0.0.1:9090 (loopback only)
+#   --rerun-web       serve the Rerun web viewer on http://127.0.0.1:WEB_PORT (loopback only)
+#   --web-port N      the web viewer's port (default 9090)
+#   --grpc-port N     the port of the viewer's gRPC proxy the bridge sends to (default 9876)
 #   --run-dir DIR     where the node logs go (default: runs/<date-time>)
 #
 # Exit status: 0 when every node stopped cleanly; otherwise non-zero, naming the node that died.
@@ -24,8 +26,8 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$ROOT"
 
 OFFICE=default SCENARIO="" SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY="" RERUN=""
-RERUN_FILE=""
-usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
+RERUN_FILE="" WEB_PORT=9090 GRPC_PORT=9876
+usage() { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --office) OFFICE="$2"; shift 2 ;;
@@ -40,6 +42,8 @@ while [[ $# -gt 0 ]]; do
     --rerun) RERUN=viewer; shift ;;
     --rerun-save) RERUN=save; RERUN_FILE="$(realpath -m "$2")"; shift 2 ;;
     --rerun-web) RERUN=connect; shift ;;
+    --web-port) WEB_PORT="$2"; shift 2 ;;
+    --grpc-port) GRPC_PORT="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run.sh: unknown option '$1'" >&2; usage >&2; exit 2 ;;
   esac
@@ -47,6 +51,21 @@ done
 num() { [[ "$2" =~ ^-?[0-9]+([.][0-9]+)?$ ]] || { echo "run.sh: $1 must be a number, got '$2'" >&2; exit 2; }; }
 num --seed "$SEED"; num --rtf "$RTF"; num --duration "$DURATION"
 [[ "$SEED" =~ ^-?[0-9]+$ ]] || { echo "run.sh: --seed must be an integer, got '$SEED'" >&2; exit 2; }
+for port in "--web-port $WEB_PORT" "--grpc-port $GRPC_PORT"; do
+  set -- $port
+  [[ "$2" =~ ^[0-9]+$ ]] && (( $2 >= 1 && $2 <= 65535 )) || {
+    echo "run.sh: $1 must be a port number in [1, 65535], got '$2'" >&2; exit 2; }
+done
+port_busy() { (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null; }
+if [[ "$RERUN" == connect ]]; then
+  for port in "--web-port $WEB_PORT" "--grpc-port $GRPC_PORT"; do
+    set -- $port
+    if port_busy "$2"; then
+      echo "run.sh: port $2 on 127.0.0.1 is in use (another Rerun viewer?); choose a free one with $1" >&2
+      exit 2
+    fi
+  done
+fi
 float() { [[ "$1" == *.* ]] && echo "$1" || echo "$1.0"; }
 
 ./setup.sh || exit 1
@@ -172,14 +191,15 @@ rerun:
   ros__parameters:
     mode: "${RERUN:-save}"
     file: "${RERUN_FILE:-errand.rrd}"
+    url: "rerun+http://127.0.0.1:$GRPC_PORT/proxy"
 YAML
 params() { echo --params-file "config/params/$1.yaml" --params-file "$RUN_DIR/overrides.yaml"; }
 
 if [[ "$RERUN" == connect ]]; then
   # The web viewer and its gRPC proxy, on loopback only (never 0.0.0.0).
-  start rerun_web "$ROOT/.venv/lib/python3.12/site-packages/rerun_cli/rerun" --serve-web --bind 127.0.0.1 --web-viewer-port 9090 --port 9876
+  start rerun_web "$ROOT/.venv/lib/python3.12/site-packages/rerun_cli/rerun" --serve-web --bind 127.0.0.1 --web-viewer-port "$WEB_PORT" --port "$GRPC_PORT"
   sleep 2
-  echo "run.sh: Rerun web viewer: http://127.0.0.1:9090/?url=rerun%2Bhttp%3A%2F%2F127.0.0.1%3A9876%2Fproxy"
+  echo "run.sh: Rerun web viewer: http://127.0.0.1:$WEB_PORT/?url=rerun%2Bhttp%3A%2F%2F127.0.0.1%3A$GRPC_PORT%2Fproxy"
 fi
 
 if [[ -n "$RECORD" ]]; then

@@ -12,7 +12,6 @@
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import shutil
@@ -23,8 +22,7 @@ import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-RESULTS = ROOT / "bench" / "results"
+from common import ROOT, arguments, header, write
 
 PUBLISHER = r"""
 import sys, time
@@ -141,11 +139,7 @@ def player_timing(tmp: Path, domain: int, sim_s: float, rates) -> dict:
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--out", default=str(RESULTS / "bags.json"))
-    a = ap.parse_args()
-    RESULTS.mkdir(parents=True, exist_ok=True)
+    a = arguments("bags", __doc__)
     tmp = Path(tempfile.mkdtemp(prefix="errand-bench-bags-"))
     rates = [1000, 4000] if a.quick else [1000, 2000, 4000, 8000, 16000]
     seconds = 2.0 if a.quick else 5.0
@@ -181,9 +175,7 @@ def main():
             f"p95 {e['p95']:.2f} ms, p99 {e['p99']:.2f} ms, max {e['max']:.1f} ms"
         )
     out = {
-        "benchmark": "bags",
-        "date": time.strftime("%Y-%m-%d"),
-        "machine": {"cpus": os.cpu_count()},
+        **header("bags"),
         "recorder_small": small,
         "recorder_large": large,
         "sustained_no_loss": {
@@ -194,18 +186,11 @@ def main():
         },
         "player": play,
     }
-    Path(a.out).write_text(json.dumps(out, indent=1))
-    plot(out, Path(a.out).with_suffix(".png"))
+    write(out, a.out, plot)
     shutil.rmtree(tmp, ignore_errors=True)
-    print(f"wrote {a.out}")
 
 
-def plot(out, path):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+def plot(out, plt):
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 3.4))
     for key, marker in (("recorder_small", "o"), ("recorder_large", "s")):
         rows = out[key]
@@ -234,8 +219,7 @@ def plot(out, path):
         )
     ax2.set_xticks([1, 4][: len(names)], [f"rate {k}" for k in names])
     ax2.set(ylabel="lateness, ms (median, p95, p99)", title="player timing")
-    fig.tight_layout()
-    fig.savefig(path, dpi=80)
+    return fig
 
 
 if __name__ == "__main__":

@@ -11,26 +11,22 @@
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
-import platform
 import subprocess
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
-
-ROOT = Path(__file__).resolve().parents[1]
-RESULTS = ROOT / "bench" / "results"
+from common import ROOT, arguments, header, pin_to_one_core, write
 
 
 def headless(sim_s: float, seed: int) -> dict:
     from office_sim import make_world
     from office_sim.commands import MOVE_TO, Command
 
-    os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})  # one core
+    pin_to_one_core()
     w = make_world("default", seed=seed)
     rng = np.random.default_rng(seed)
     steps = {
@@ -151,11 +147,7 @@ def over_dds(target: float, sim_s: float, domain: int) -> dict:
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--quick", action="store_true", help="short runs (a smoke test)")
-    ap.add_argument("--out", default=str(RESULTS / "sim_speed.json"))
-    a = ap.parse_args()
-    RESULTS.mkdir(parents=True, exist_ok=True)
+    a = arguments("sim_speed", __doc__)
 
     # (a) in a child process pinned to one core, so the DDS runs below keep both cores.
     sim_s = 60.0 if a.quick else 600.0
@@ -201,30 +193,17 @@ def main():
         )
 
     out = {
-        "benchmark": "sim_speed",
-        "date": time.strftime("%Y-%m-%d"),
-        "machine": {
-            "cpus": os.cpu_count(),
-            "python": platform.python_version(),
-            "platform": platform.platform(),
-        },
+        **header("sim_speed"),
         "headless": head,
         "dds": dds,
         "dds_sustained_rtf": sustained,
         "dds_unpaced_rtf": unpaced["achieved"] if unpaced else None,
         "targets": {"headless_min": 50.0, "dds_min": 10.0},
     }
-    Path(a.out).write_text(json.dumps(out, indent=1))
-    plot(out, Path(a.out).with_suffix(".png"))
-    print(f"wrote {a.out}")
+    write(out, a.out, plot)
 
 
-def plot(out, path):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+def plot(out, plt):
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 3.4))
     h = [r["sim_s_per_wall_s"] for r in out["headless"]["runs"]]
     ax1.bar(range(len(h)), h, color="tab:blue")
@@ -243,8 +222,7 @@ def plot(out, path):
     ax2.set_xticks(range(len(d)), labels)
     ax2.set(title="(b) sim + observation over DDS", xlabel="requested RTF", ylabel="achieved RTF")
     ax2.legend()
-    fig.tight_layout()
-    fig.savefig(path, dpi=80)
+    return fig
 
 
 if __name__ == "__main__":

@@ -14,42 +14,26 @@
 
 from __future__ import annotations
 
-import argparse
-import json
 import os
-import platform
 import subprocess
 import time
 from multiprocessing import Pool
-from pathlib import Path
 
 import numpy as np
+from common import ROOT, arguments, header, mean_se, pin_to_one_core, write
 
-ROOT = Path(__file__).resolve().parents[1]
-RESULTS = ROOT / "bench" / "results"
 COUNTS = (100, 300, 1000)
 KINDS = ("region", "bootstrap")
 BINS = [0.0, 5.0, 30.0, 60.0, 120.0, 300.0, np.inf]
-LIVELY = 2  # people's transition matrices P^LIVELY: region changes every one to three minutes
+LIVELY = 2  # scenario liveliness: people's P^2, region changes every one to three minutes
 
 
 def lively_world(seed: int):
+    """The default office with people LIVELY times as lively; its office (and so the trackers'
+    models) carries the same transition matrices as the simulator."""
     from office_sim import make_world
 
-    w = make_world("default", seed=seed)
-    w._transition = np.array([np.linalg.matrix_power(p.transition, LIVELY) for p in w.people])
-    return w
-
-
-def models(world):
-    from errand.episode import tracking_models
-    from errand.tracking import EntityPrior
-
-    regions, priors, infos = tracking_models(world.office)
-    for i in range(len(world.people)):
-        p = priors[i]
-        priors[i] = EntityPrior(p.id, p.prior, world._transition[i], p.period_s)
-    return regions, priors, infos
+    return make_world("default", seed=seed, liveliness=LIVELY)
 
 
 def patrol_driver(rng, names):
@@ -68,40 +52,34 @@ def patrol_driver(rng, names):
 
 # ---------------------------------------------------------------- speed
 def speed(updates: int) -> dict:
-    from errand.episode import observe, tracker_observation
+    """Both filters fed the same observations by the headless runner; its per-update timing."""
+    from errand.episode import office_models, run_tracking
     from errand.observation import ObservationModel
     from errand.tracking import EntityPrior, FilterConfig, Tracker
 
-    os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
+    pin_to_one_core()
     w = lively_world(1)
-    regions, priors, infos = models(w)
+    regions, priors, infos = office_models(w.office)
     # Ten entities: the office's nine and a second alice.
     priors = priors + [EntityPrior("alice_2", priors[0].prior, priors[0].transition, 1.0)]
-    model, rng = ObservationModel(), np.random.default_rng(0)
+    trackers = {
+        kind: Tracker(regions, priors, kind, FilterConfig(1000), rng=np.random.default_rng(1))
+        for kind in KINDS
+    }
+    rng = np.random.default_rng(0)
     drive = patrol_driver(rng, w.region_names)
-    obs = []
-    for _ in range(updates):
-        for _ in range(w.config.steps(0.5)):
-            if not w.busy():
-                drive(w)
-            w.step()
-        dets, fov = observe(w, infos, model, rng)
-        obs.append(tracker_observation(w.t, dets, fov, model))
+    rec = run_tracking(w, trackers, infos, ObservationModel(), rng, 0.5 * updates, on_idle=drive)
     out = {}
-    for kind in KINDS:
-        tr = Tracker(regions, priors, kind, FilterConfig(1000), np.random.default_rng(1))
-        t0 = time.perf_counter()
-        for o in obs:
-            tr.process(o)
-        wall = time.perf_counter() - t0
+    for kind, tr in trackers.items():
+        wall = float(rec.update_s[kind].sum())
         m = tr.filter.num_particles
         out[kind] = {
             "entities": len(priors),
             "particles_per_entity": m,
-            "updates": len(obs),
+            "updates": len(rec.t),
             "wall_s": wall,
-            "ms_per_update": 1e3 * wall / len(obs),
-            "particle_updates_per_s": len(obs) * len(priors) * m / wall,
+            "ms_per_update": 1e3 * wall / len(rec.t),
+            "particle_updates_per_s": len(rec.t) * len(priors) * m / wall,
         }
     return out
 
@@ -166,15 +144,17 @@ def latency(sim_s: float, domain: int) -> dict:
 # ---------------------------------------------------------------- accuracy
 def accuracy_run(args) -> dict:
     seed, duration = args
-    from errand.episode import run_tracking
+    from errand.episode import office_models, run_tracking
     from errand.episode.tracking import log_loss
     from errand.observation import ObservationModel
     from errand.tracking import FilterConfig, Tracker
 
     w = lively_world(seed)
-    regions, priors, infos = models(w)
+    regions, priors, infos = office_models(w.office)
     trackers = {
-        f"{k}_{n}": Tracker(regions, priors, k, FilterConfig(n), np.random.default_rng(seed + 7))
+        f"{k}_{n}": Tracker(
+            regions, priors, k, FilterConfig(n), rng=np.random.default_rng(seed + 7)
+        )
         for k in KINDS
         for n in COUNTS
     }
@@ -199,16 +179,6 @@ def accuracy_run(args) -> dict:
         }
     out["since"] = since.ravel().tolist()
     return out
-
-
-def _stats(values_per_seed: list[float]) -> dict:
-    v = np.array([x for x in values_per_seed if x is not None], dtype=float)
-    if len(v) == 0:
-        return {"mean": None, "se": None}
-    return {
-        "mean": float(v.mean()),
-        "se": float(v.std(ddof=1) / np.sqrt(len(v))) if len(v) > 1 else None,
-    }
 
 
 def summarise(runs: list[dict]) -> dict:
@@ -250,18 +220,18 @@ def summarise(runs: list[dict]) -> dict:
                 {
                     "since_s": [lo, hi if np.isfinite(hi) else None],
                     "n": int(sum(p["bins"][i][0] for p in per_seed)),
-                    "log_loss": _stats([p["bins"][i][1] for p in per_seed]),
-                    "top1": _stats([p["bins"][i][2] for p in per_seed]),
+                    "log_loss": mean_se([p["bins"][i][1] for p in per_seed]),
+                    "top1": mean_se([p["bins"][i][2] for p in per_seed]),
                 }
             )
         res[name] = {
-            "log_loss": _stats([p["ll"] for p in per_seed]),
-            "top1": _stats([p["top1"] for p in per_seed]),
+            "log_loss": mean_se([p["ll"] for p in per_seed]),
+            "top1": mean_se([p["top1"] for p in per_seed]),
             "by_since_seen": by_bin,
             "never_seen": {
                 "n": int(sum(p["never"][0] for p in per_seed)),
-                "log_loss": _stats([p["never"][1] for p in per_seed]),
-                "top1": _stats([p["never"][2] for p in per_seed]),
+                "log_loss": mean_se([p["never"][1] for p in per_seed]),
+                "top1": mean_se([p["never"][2] for p in per_seed]),
             },
         }
     return res
@@ -289,13 +259,13 @@ def paired(runs: list[dict]) -> dict:
                     bins[i].append((la - lb)[sel].mean())
                     bins_top[i].append((ta - tb)[sel].mean())
         out[str(n)] = {
-            "log_loss": _stats(d_ll),
-            "top1": _stats(d_top),
+            "log_loss": mean_se(d_ll),
+            "top1": mean_se(d_top),
             "by_since_seen": [
                 {
                     "since_s": [lo, hi if np.isfinite(hi) else None],
-                    "log_loss": _stats(bl),
-                    "top1": _stats(bt),
+                    "log_loss": mean_se(bl),
+                    "top1": mean_se(bt),
                 }
                 for (lo, hi), bl, bt in zip(zip(BINS[:-1], BINS[1:]), bins, bins_top)
             ],
@@ -310,11 +280,7 @@ def fmt(st: dict) -> str:
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--quick", action="store_true", help="short runs (a smoke test)")
-    ap.add_argument("--out", default=str(RESULTS / "tracker.json"))
-    a = ap.parse_args()
-    RESULTS.mkdir(parents=True, exist_ok=True)
+    a = arguments("tracker", __doc__)
 
     sp = speed(60 if a.quick else 400)
     for k, v in sp.items():
@@ -351,9 +317,7 @@ def main():
             f"unseen > 300 s: log loss {fmt(long['log_loss'])}, top-1 {fmt(long['top1'])}"
         )
     out = {
-        "benchmark": "tracker",
-        "date": time.strftime("%Y-%m-%d"),
-        "machine": {"cpus": os.cpu_count(), "python": platform.python_version()},
+        **header("tracker"),
         "speed": sp,
         "latency": lat,
         "accuracy": {
@@ -367,17 +331,10 @@ def main():
         },
         "targets": {"particle_updates_per_s": 2e6},
     }
-    Path(a.out).write_text(json.dumps(out, indent=1))
-    plot(out, Path(a.out).with_suffix(".png"))
-    print(f"wrote {a.out}")
+    write(out, a.out, plot)
 
 
-def plot(out, path):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+def plot(out, plt):
     acc = out["accuracy"]["trackers"]
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.6))
     labels = ["0-5", "5-30", "30-60", "60-120", "120-300", ">300"]
@@ -416,8 +373,7 @@ def plot(out, path):
     axes[2].axhline(2.0, color="k", ls="--", lw=1, label="target 2 M")
     axes[2].set(title="speed, one core, 10 x 1000", ylabel="M particle updates / s")
     axes[2].legend()
-    fig.tight_layout()
-    fig.savefig(path, dpi=80)
+    return fig
 
 
 if __name__ == "__main__":

@@ -136,3 +136,25 @@ def test_out_of_range_parameter_exits_2_naming_it(domain_env):
 def test_run_sh_rejects_bad_options():
     out = subprocess.run([str(ROOT / "run.sh"), "--rtf", "fast"], capture_output=True, text=True)
     assert out.returncode == 2 and "--rtf must be a number" in out.stderr
+
+
+def test_run_sh_says_which_rerun_port_is_busy(tmp_path):
+    import socket
+
+    with socket.socket() as busy:
+        busy.bind(("127.0.0.1", 0))
+        busy.listen()
+        port = busy.getsockname()[1]
+        out = subprocess.run(
+            [str(ROOT / "run.sh"), "--rerun-web", "--grpc-port", str(port)],
+            capture_output=True,
+            text=True,
+            timeout=120,
+            cwd=tmp_path,
+        )
+    assert out.returncode == 2
+    assert f"port {port} on 127.0.0.1 is in use" in out.stderr and "--grpc-port" in out.stderr
+    bad = subprocess.run(
+        [str(ROOT / "run.sh"), "--web-port", "70000"], capture_output=True, text=True
+    )
+    assert bad.returncode == 2 and "--web-port must be a port number" in bad.stderr

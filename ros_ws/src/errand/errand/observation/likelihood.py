@@ -124,7 +124,19 @@ def fov_mass(particles: np.ndarray, fov: FieldOfView, model: ObservationModel) -
 
 def _windowed_mass(r, theta, fov, first, inc, nb, half, sa, sc, full_circle):
     """m(x) for particles at range r (M,), bearing theta (M,) over the 2 * half + 1 beams around
-    each one's nearest beam."""
+    each one's nearest beam.
+
+    The approximation. Eq. 7.1 integrates, across the ray, N(u; 0, sigma_across^2) times the
+    along-ray probability Phi((R_F(phi_u) - rho_u) / sigma_along) - Phi(-rho_u / sigma_along),
+    with rho_u = sqrt(r^2 + u^2). Within one beam's wedge R_F is constant, and the across-ray
+    Gaussian mass of the wedge is exact (a difference of normal CDFs); the along-ray factor is
+    evaluated once per wedge instead of integrated over it: at the beam centre's offset
+    u_mid = r tan(beam bearing - theta), clipped to +-5 sigma_across, so rho = sqrt(r^2 + u_mid^2)
+    stands for rho_u over the whole wedge. Its near-side tail Phi(-rho_u / sigma_along) uses r
+    instead (rho_u >= r; the tail is below 1e-6 beyond 5 sigma_along = 0.75 m of the sensor).
+    The error is largest at a wedge whose visible range ends within about sigma_along of the
+    particle, and shrinks with the beam width (about 1 degree for the default camera).
+    """
     rc = r[:, None]
     rel0 = np.mod(theta - first + np.pi, 2 * np.pi) - np.pi  # particle bearing relative to beam 0
     k0 = np.rint(rel0 / inc).astype(int) if inc > 0 else np.zeros(len(r), dtype=int)
