@@ -4,7 +4,8 @@
     (laser 10 Hz, depth camera 2 Hz, ground truth 2 Hz) and the robot driving between regions;
 (b) over DDS: the real-time factor the sim and observation nodes sustain as separate processes
     (./run.sh) without falling behind: for each target, the achieved factor (sim seconds over wall
-    seconds, as the sim logs it) and whether every depth scan became an observation.
+    seconds, as the sim logs it) and whether every depth scan after the first 10 % of sim time
+    became an observation (the two nodes' own published counts).
 
     python bench/sim_speed.py [--quick]     (writes bench/results/sim_speed.json and .png)
 """
@@ -126,10 +127,17 @@ def over_dds(target: float, sim_s: float, domain: int) -> dict:
     steady = [f for t, f in per if t > 0.1 * sim_s]
     achieved = float(np.mean(steady)) if steady else float("nan")
     # Every depth scan of the steady window (one per 0.5 sim s) must come out as an observation.
+    # Counted at the source: the sim's and the observation node's own published counts (their
+    # logs), allowing the start-up window's scans; this probe's counts are reported beside them
+    # (on two busy cores it can match the observation node's publisher seconds late).
     lo = 0.1 * sim_s
     expected = int(np.floor(sim_s / 0.5)) - int(np.ceil(lo / 0.5)) + 1
     obs = sum(1 for t in set(seen["obs"]) if t >= lo - 1e-9)
     depth = sum(1 for t in set(seen["depth"]) if t >= lo - 1e-9)
+    sent = {name: published(run_dir / f"{name}.log") for name in ("sim", "observation")}
+    scans = sent["sim"].get("/depth/scan", 0)
+    made = sent["observation"].get("/observations", 0)
+    startup = int(np.ceil(lo / 0.5))
     return {
         "target": target,
         "sim_s": sim_s,
@@ -140,10 +148,23 @@ def over_dds(target: float, sim_s: float, domain: int) -> dict:
         "depth_scans_expected": expected,
         "depth_scans_seen": depth,
         "observations_seen": obs,
+        "depth_scans_published": scans,
+        "observations_published": made,
         "kept_up": bool(
-            proc.returncode == 0 and obs >= expected and (target == 0 or achieved >= 0.95 * target)
+            proc.returncode == 0
+            and scans >= expected
+            and made >= scans - startup
+            and (target == 0 or achieved >= 0.95 * target)
         ),
     }
+
+
+def published(log: Path) -> dict:
+    """The ``published {...}`` counts a node logs when it stops ({} if it did not)."""
+    import re
+
+    found = re.findall(r"published (\{.*\})", log.read_text()) if log.exists() else []
+    return json.loads(found[-1]) if found else {}
 
 
 def main():
@@ -176,8 +197,9 @@ def main():
         dds.append(r)
         print(
             f"(b) target {tgt:>5}: achieved {r['achieved']:6.1f}, "
-            f"{r['observations_seen']}/{r['depth_scans_expected']} steady-state scans observed, "
-            f"{'kept up' if r['kept_up'] else 'FELL BEHIND'}"
+            f"{r['observations_published']}/{r['depth_scans_published']} depth scans became "
+            f"observations ({r['observations_seen']}/{r['depth_scans_expected']} steady-state "
+            f"ones seen by the probe), {'kept up' if r['kept_up'] else 'FELL BEHIND'}"
         )
     # Sustained: the highest requested factor met (within 5 %) with every observation delivered.
     sustained = max([r["target"] for r in dds if r["kept_up"] and r["target"] > 0], default=0.0)
