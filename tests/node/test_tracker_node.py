@@ -3,7 +3,7 @@
 
 import numpy as np
 import pytest
-from errand_interfaces.msg import BeliefArray, EntityObservations
+from errand_interfaces.msg import BeliefArray, EntityObservations, OfficeMap
 from nodeutil import Recorder
 from rclpy.parameter import Parameter
 
@@ -100,8 +100,13 @@ def test_tracker_refuses_parameters_outside_the_filter_configs_ranges(
 
 
 def test_tracker_warns_and_survives_bad_observations(harness):
+    """/office and four observations over DDS (one publisher, reliable: in order): one older than
+    the last is dropped, one with a NaN rejected, and the tracker carries on."""
+    import rclpy
+
     from errand_interfaces.msg import Detection
     from errand_ros import conversions as cv
+    from errand_ros import graph
     from office_sim import make_world
 
     w = make_world("default", seed=0)
@@ -111,9 +116,14 @@ def test_tracker_warns_and_survives_bad_observations(harness):
             parameter_overrides=[Parameter("particles_per_entity", value=100)],
         )
     )
-    tracker._on_office(cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0)))
+    source = harness.add(rclpy.create_node("observation_source", context=harness.context))
+    office_pub = source.create_publisher(OfficeMap, "/office", graph.LATCHED)
+    obs_pub = source.create_publisher(EntityObservations, "/observations", 10)
+    office_pub.publish(cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0)))
+    assert harness.spin_until(lambda: tracker.tracker is not None)
     assert tracker.tracker.ids == [e.id for e in w.office.entities]
     assert tracker.tracker.regions.names == tuple(w.region_names)
+    assert harness.spin_until(lambda: obs_pub.get_subscription_count() == 1)
 
     def obs(t, x=1.0):
         m = EntityObservations()
@@ -127,9 +137,10 @@ def test_tracker_warns_and_survives_bad_observations(harness):
         ]
         return m
 
-    tracker._on_observations(obs(1.0))
-    tracker._on_observations(obs(0.5))  # older: dropped and counted
-    tracker._on_observations(obs(1.5, x=float("nan")))  # rejected with the reason
-    tracker._on_observations(obs(2.0))
+    obs_pub.publish(obs(1.0))
+    obs_pub.publish(obs(0.5))  # older: dropped and counted
+    obs_pub.publish(obs(1.5, x=float("nan")))  # rejected with the reason
+    obs_pub.publish(obs(2.0))
+    assert harness.spin_until(lambda: tracker.tracker.last_t == 2.0)
     assert tracker.tracker.stale_dropped == 1 and tracker.tracker.rejected == 1
-    assert tracker.tracker.last_t == 2.0
+    assert tracker._pub.count == 2  # beliefs for 1.0 and 2.0 only

@@ -1,0 +1,29 @@
+"""errand.tasks: the task queue, the one owner of delivery tasks (pure; no rclpy)."""
+
+from .queue import (
+    ACTIVE,
+    CANCELLED,
+    DELIVERED,
+    FAILED,
+    OPEN,
+    PENDING,
+    PICKED_UP,
+    STATUS_NAMES,
+    Task,
+    TaskError,
+    TaskQueue,
+)
+
+__all__ = [
+    "ACTIVE",
+    "CANCELLED",
+    "DELIVERED",
+    "FAILED",
+    "OPEN",
+    "PENDING",
+    "PICKED_UP",
+    "STATUS_NAMES",
+    "Task",
+    "TaskError",
+    "TaskQueue",
+]

@@ -1,0 +1,214 @@
+"""The task queue: the one owner of the robot's delivery tasks, persisted in an append-only journal.
+
+Model
+-----
+A task is {id, object, person, priority, status, created / picked-up / finished times, reason}. Its
+status moves only forward::
+
+    PENDING --picked up--> PICKED_UP --delivered to its person--> DELIVERED
+       |                      |
+       +--cancel--> CANCELLED +--handed to someone else / cancelled--> FAILED / CANCELLED
+
+(ACTIVE, "the policy is working on it", is the policy's business and is not stored here.) The queue
+follows the robot's events: PICKED_UP of a task's object, DELIVERED of that object to the task's
+person (done) or to anyone else (failed, with the reason).
+
+Journal
+-------
+Every accepted change is one JSON line ``{"op": "add" | "cancel" | "picked_up" | "delivered" |
+"failed", "id": ..., "t": ..., ...}``, flushed and fsync'd before the change is acknowledged, so a
+process that dies loses no accepted task. At start the journal is replayed through the same
+transitions; a malformed line is reported with file and line number, and the rest is replayed.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+#: Statuses, equal to errand_interfaces/Task's STATUS_* constants (a node test checks it).
+PENDING, ACTIVE, PICKED_UP, DELIVERED, CANCELLED, FAILED = 0, 1, 2, 3, 4, 5
+STATUS_NAMES = {
+    PENDING: "pending",
+    ACTIVE: "active",
+    PICKED_UP: "picked up",
+    DELIVERED: "delivered",
+    CANCELLED: "cancelled",
+    FAILED: "failed",
+}
+OPEN = frozenset({PENDING, ACTIVE, PICKED_UP})
+
+
+class TaskError(ValueError):
+    """A request the queue refuses; the message is the reason."""
+
+
+@dataclass(frozen=True)
+class Task:
+    id: int
+    object_id: str
+    person_id: str
+    priority: float
+    status: int = PENDING
+    created_s: float = 0.0
+    picked_up_s: float = 0.0
+    finished_s: float = 0.0
+    reason: str = ""
+
+    @property
+    def open(self) -> bool:
+        return self.status in OPEN
+
+
+class TaskQueue:
+    """Tasks for the objects and people of one office.
+
+    Parameters
+    ----------
+    objects, people : the ids a task may name.
+    journal : the journal file (created if missing), or None to keep tasks in memory only.
+    """
+
+    def __init__(self, objects, people, journal: str | Path | None = None):
+        self.objects, self.people = tuple(objects), tuple(people)
+        self._tasks: dict[int, Task] = {}
+        self.journal = Path(journal) if journal is not None else None
+        self.problems: list[str] = []  # journal lines that could not be replayed
+        if self.journal is not None:
+            self._replay()
+
+    # ------------------------------------------------------------------ reading
+    @property
+    def tasks(self) -> list[Task]:
+        """Every task, in order of acceptance."""
+        return list(self._tasks.values())
+
+    def open_tasks(self) -> list[Task]:
+        return [t for t in self._tasks.values() if t.open]
+
+    def get(self, task_id: int) -> Task:
+        if task_id not in self._tasks:
+            raise TaskError(f"no task {task_id} (known: {', '.join(map(str, self._tasks)) or '-'})")
+        return self._tasks[task_id]
+
+    # ------------------------------------------------------------------ requests
+    def add(self, object_id: str, person_id: str, priority: float, t: float) -> Task:
+        """Accept a task at sim time ``t``; TaskError with the reason when refused."""
+        self._check_new(object_id, person_id, priority)
+        task = Task(self._next_id(), object_id, person_id, float(priority), PENDING, float(t))
+        self._apply({"op": "add", **_task_record(task)})
+        return task
+
+    def cancel(self, task_id: int, t: float) -> Task:
+        """Cancel an open task; TaskError when it is unknown or already finished."""
+        task = self.get(task_id)
+        if not task.open:
+            raise TaskError(f"task {task_id} is already {STATUS_NAMES[task.status]}")
+        return self._apply({"op": "cancel", "id": task_id, "t": float(t)})
+
+    def load(self, specs, t: float = 0.0) -> list[Task]:
+        """Add the scenario's tasks [(object, person, priority)], only into an empty queue (a
+        replayed journal keeps what it holds). Returns the tasks added."""
+        if self._tasks:
+            return []
+        return [self.add(o, p, prio, t) for o, p, prio in specs]
+
+    # ------------------------------------------------------------------ robot events
+    def picked_up(self, object_id: str, t: float) -> Task | None:
+        """The robot picked up ``object_id``: its pending task (if any) is PICKED_UP."""
+        task = self._open_for(object_id)
+        if task is None or task.status == PICKED_UP:
+            return None
+        return self._apply({"op": "picked_up", "id": task.id, "t": float(t)})
+
+    def delivered(self, object_id: str, person_id: str, t: float) -> Task | None:
+        """The robot handed ``object_id`` to ``person_id``: its task is DELIVERED when that is the
+        task's person, FAILED (with the reason) otherwise."""
+        task = self._open_for(object_id)
+        if task is None:
+            return None
+        if person_id == task.person_id:
+            return self._apply({"op": "delivered", "id": task.id, "t": float(t)})
+        reason = f"'{object_id}' was handed to '{person_id}', not to '{task.person_id}'"
+        return self._apply({"op": "failed", "id": task.id, "t": float(t), "reason": reason})
+
+    # ------------------------------------------------------------------ internals
+    def _check_new(self, object_id, person_id, priority) -> None:
+        if not object_id or not person_id:
+            raise TaskError("object_id and person_id must not be empty")
+        if object_id not in self.objects:
+            raise TaskError(f"unknown object '{object_id}' (known: {', '.join(self.objects)})")
+        if person_id not in self.people:
+            raise TaskError(f"unknown person '{person_id}' (known: {', '.join(self.people)})")
+        if not isinstance(priority, (int, float)) or not math.isfinite(priority) or priority <= 0:
+            raise TaskError(f"priority must be a finite number > 0, got {priority}")
+        other = self._open_for(object_id)
+        if other is not None:
+            raise TaskError(f"'{object_id}' already has an open task ({other.id})")
+
+    def _open_for(self, object_id: str) -> Task | None:
+        return next((t for t in self._tasks.values() if t.open and t.object_id == object_id), None)
+
+    def _next_id(self) -> int:
+        return max(self._tasks, default=0) + 1
+
+    def _apply(self, record: dict, write: bool = True) -> Task:
+        """Apply one journal record; write it (flushed, fsync'd) first when it is new."""
+        task = self._transition(record)
+        if write and self.journal is not None:
+            with open(self.journal, "a") as f:
+                f.write(json.dumps(record, sort_keys=True) + "\n")
+                f.flush()
+                os.fsync(f.fileno())
+        self._tasks[task.id] = task
+        return task
+
+    def _transition(self, r: dict) -> Task:
+        op, t = r["op"], float(r["t"])
+        if op == "add":
+            if r["id"] in self._tasks:
+                raise TaskError(f"task {r['id']} added twice")
+            return Task(r["id"], r["object"], r["person"], float(r["priority"]), PENDING, t)
+        task = self.get(r["id"])
+        if not task.open:
+            raise TaskError(f"task {task.id} is already {STATUS_NAMES[task.status]}")
+        if op == "picked_up":
+            return replace(task, status=PICKED_UP, picked_up_s=t)
+        if op == "delivered":
+            return replace(task, status=DELIVERED, finished_s=t)
+        if op == "cancel":
+            return replace(task, status=CANCELLED, finished_s=t)
+        if op == "failed":
+            return replace(task, status=FAILED, finished_s=t, reason=str(r.get("reason", "")))
+        raise TaskError(f"unknown op '{op}'")
+
+    def _replay(self) -> None:
+        if not self.journal.exists():
+            self.journal.parent.mkdir(parents=True, exist_ok=True)
+            return
+        for n, line in enumerate(self.journal.read_text().splitlines(), start=1):
+            if not line.strip():
+                continue
+            try:
+                record = json.loads(line)
+                if not isinstance(record, dict):
+                    raise TaskError("not a JSON object")
+                if record.get("op") == "add":
+                    self._check_new(record["object"], record["person"], record["priority"])
+                self._apply(record, write=False)
+            except (ValueError, KeyError, TypeError) as exc:
+                what = f"missing key {exc}" if isinstance(exc, KeyError) else str(exc)
+                self.problems.append(f"{self.journal}:{n}: {what}; line skipped")
+
+
+def _task_record(task: Task) -> dict:
+    return {
+        "id": task.id,
+        "object": task.object_id,
+        "person": task.person_id,
+        "priority": task.priority,
+        "t": task.created_s,
+    }
