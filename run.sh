@@ -75,13 +75,25 @@ export ROS_AUTOMATIC_DISCOVERY_RANGE="${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST
 
 RUN_DIR="${RUN_DIR:-runs/$(date +%Y%m%d-%H%M%S)}"
 mkdir -p "$RUN_DIR"
+RUN_DIR_ABS="$(realpath "$RUN_DIR")"
 echo "run.sh: logs in $RUN_DIR (ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-0})"
+if [[ -z "$SCENARIO" && -z "$REPLAY" ]]; then
+  # One generated scenario for every node of the run (the sim's world, the task queue's tasks).
+  SCENARIO="$RUN_DIR_ABS/scenario.yaml"
+  python -m office_sim.scenario --office "$OFFICE" --seed "$([[ $SEED -ge 0 ]] && echo "$SEED" || echo 0)" \
+    --out "$SCENARIO" || exit 2
+fi
 LIB="$ROOT/ros_ws/install/errand_ros/lib/errand_ros"
 
 declare -A PIDS=()
+declare -A CMDS=() RESPAWNS=()
+# Nodes restarted when they die, like launch's respawn=True: they keep their state in files
+# (the task queue its journal), so a restart loses nothing that was accepted.
+RESPAWN="task_queue"
 start() {  # start NAME EXECUTABLE ARGS...
   local name="$1"; shift
-  "$@" > "$RUN_DIR/$name.log" 2>&1 &
+  CMDS[$name]="$(printf '%q ' "$@")"
+  "$@" >> "$RUN_DIR/$name.log" 2>&1 &
   PIDS[$name]=$!
   echo "run.sh: started $name (pid ${PIDS[$name]})"
 }
@@ -174,6 +186,10 @@ tracker:
   ros__parameters:
     seed: $NODE_SEED
     filter_type: "$FILTER"
+task_queue:
+  ros__parameters:
+    journal: "$RUN_DIR_ABS/tasks.jsonl"
+    scenario: "$SCENARIO"
 recorder:
   ros__parameters:
     use_sim_time: true
@@ -216,6 +232,7 @@ else
   CLOCK_NODE=sim
 fi
 start tracker "$LIB/tracker_node" --ros-args $(params tracker)
+[[ -z "$REPLAY" ]] && start task_queue "$LIB/task_queue_node" --ros-args $(params task_queue)
 if [[ -n "$RERUN" ]]; then
   start rerun "$LIB/rerun_node" --ros-args $(params rerun)
   [[ "$RERUN" == save ]] && echo "run.sh: Rerun recording: $RERUN_FILE"
@@ -232,6 +249,13 @@ while true; do
         stop_all; finish
         echo "run.sh: done (status $STATUS)"
         exit $STATUS
+      fi
+      if [[ " $RESPAWN " == *" $name "* ]]; then
+        RESPAWNS[$name]=$(( ${RESPAWNS[$name]:-0} + 1 ))
+        echo "run.sh: node '$name' died with status $rc; respawning it (respawn ${RESPAWNS[$name]}, log: $RUN_DIR/$name.log)" >&2
+        echo "run.sh: respawn ${RESPAWNS[$name]} after status $rc" >> "$RUN_DIR/$name.log"
+        eval "start $name ${CMDS[$name]}"
+        continue
       fi
       echo "run.sh: node '$name' died with status $rc (log: $RUN_DIR/$name.log)" >&2
       tail -5 "$RUN_DIR/$name.log" >&2

@@ -3,11 +3,16 @@
 - ``MOVE_TO region duration_s``: follow the planner's path towards the region mean; DONE when
   within ``goal_tolerance_m``, TIMED_OUT when ``duration_s`` elapses first (a normal end: the
   action is "move towards r for t seconds").
-- ``PICK_UP object``: after ``manipulation_time_s``, PICKED_UP when the object is within
-  ``reach_m``, not held, not delivered and the robot has room, else FAILED with the reason.
-- ``DELIVER object person``: after ``manipulation_time_s``, DELIVERED when the robot holds the
-  object, a pending task asks for that object to go to that person, and the person is within
-  ``reach_m``.
+- ``PICK_UP object region`` and ``DELIVER object person region`` include the approach (thesis 7.5:
+  "pick up x from r", "deliver the held object to y in r"). The robot drives to the region (no
+  region: it looks where it stands), looks for the entity with its own depth camera (the labelled
+  scan, never the ground truth), turning on the spot once it is there, drives to within reach of
+  where it saw it (re-aimed at every look: people keep walking), stops, and after
+  ``manipulation_time_s`` grasps or hands over, if the entity is then within ``reach_m``. It fails
+  with the reason when the entity is not seen in the region, when it moved out of reach, when the
+  hands are full or the object is not held, and TIMED_OUT after ``duration_s`` (default
+  ``approach_timeout_s``). The simulator judges only the physics of a hand-over; which deliveries
+  a task asked for is the task queue's business (``errand.tasks``).
 - ``STOP``: abandon the current command (it ends FAILED "preempted") and stand still.
 
 A new command preempts the running one. Unknown names give FAILED with the reason at once.
@@ -16,7 +21,7 @@ The codes equal errand_interfaces/RobotCommand and RobotEvent's constants (a tes
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -24,8 +29,8 @@ from .config import SimConfig
 from .entities import Entities
 from .grid import WavefrontPlanner
 from .office import Office
+from .approach import LOOK_PERIOD_S, Approach, sighting
 from .robot import PathFollower, Robot
-from .scenario import Scenario
 
 STOP, MOVE_TO, PICK_UP, DELIVER = 0, 1, 2, 3
 DONE, FAILED, TIMED_OUT, PICKED_UP, DELIVERED, STARTED = 0, 1, 2, 3, 4, 5
@@ -65,38 +70,27 @@ class Event:
     elapsed_s: float = 0.0
 
 
-@dataclass
-class _Task:
-    task_id: int
-    object_id: str
-    person_id: str
-    priority: float
-    delivered: bool = False
-
-
 class CommandRunner:
-    """Runs one command at a time for ``robot`` among ``entities``; ``clock()`` gives sim time."""
+    """Runs one command at a time for ``robot`` among ``entities``; ``clock()`` gives sim time and
+    ``look()`` the depth camera: (camera pose (3,), ranges (B,), labels (B,))."""
 
     def __init__(
         self,
         office: Office,
-        scenario: Scenario,
         config: SimConfig,
         planner: WavefrontPlanner,
         robot: Robot,
         entities: Entities,
         clock,
+        look,
     ):
         self.office, self.config, self.planner = office, config, planner
-        self.robot, self.entities, self.clock = robot, entities, clock
+        self.robot, self.entities, self.clock, self.look = robot, entities, clock, look
         self.follower = PathFollower(config)
         self._means = np.array([r.mean for r in office.regions])
-        self.tasks = [
-            _Task(i + 1, t.object_id, t.person_id, t.priority)
-            for i, t in enumerate(scenario.tasks)
-        ]
         self.current: Command | None = None
         self._start = 0.0
+        self._approach: Approach | None = None
         self.held: list[str] = []
 
     def command(self, cmd: Command) -> list[Event]:
@@ -110,23 +104,30 @@ class CommandRunner:
                 self._event(FAILED, self.current, f"preempted by command {cmd.command_id}")
             )
             self.current = None
-        if cmd.type == STOP:
-            self.follower.follow(None)
-            return events + [self._event(DONE, cmd)]
-        self.current, self._start = cmd, self.clock()
         self.follower.follow(None)
-        if cmd.type == MOVE_TO:
+        self._approach = None
+        if cmd.type == STOP:
+            return events + [self._event(DONE, cmd)]
+        refusal = self._refusal(cmd)
+        if refusal:
+            return events + [self._event(FAILED, cmd, reason=refusal)]
+        self.current, self._start = cmd, self.clock()
+        goal = self._means[self.office.region_index[cmd.region]] if cmd.region else None
+        if goal is not None:
             ri = self.office.region_index[cmd.region]
-            self.follower.follow(self.planner.path(self.robot.pose()[:2], self._means[ri], key=ri))
+            self.follower.follow(self.planner.path(self.robot.pose()[:2], goal, key=ri))
             if self.follower.path is None:
                 self.current = None
                 return events + [
                     self._event(FAILED, cmd, reason=f"region '{cmd.region}' is unreachable")
                 ]
+        if cmd.type in (PICK_UP, DELIVER):
+            e = self.office.entity(cmd.object_id if cmd.type == PICK_UP else cmd.person_id)
+            self._approach = Approach(e.label, e.radius_m, goal, self._start)
         return events + [self._event(STARTED, cmd)]
 
     def validate(self, cmd: Command) -> str:
-        """Why ``cmd`` cannot start ("" when it can)."""
+        """Why ``cmd`` names something that does not exist ("" when it does not)."""
         if cmd.type not in COMMAND_NAMES:
             return (
                 f"unknown command type {cmd.type} (known: 0 STOP, 1 MOVE_TO, 2 PICK_UP, 3 DELIVER)"
@@ -140,15 +141,39 @@ class CommandRunner:
                 )
         if cmd.type == MOVE_TO and not (np.isfinite(cmd.duration_s) and cmd.duration_s > 0):
             return f"MOVE_TO needs duration_s > 0, got {cmd.duration_s}"
+        if cmd.type in (PICK_UP, DELIVER) and not (
+            np.isfinite(cmd.duration_s) and cmd.duration_s >= 0
+        ):
+            return f"duration_s must be >= 0 (0 = the default timeout), got {cmd.duration_s}"
         if cmd.type in (PICK_UP, DELIVER) and cmd.object_id not in objects:
             return f"unknown object '{cmd.object_id}' (known: {', '.join(objects)})"
         if cmd.type == DELIVER and cmd.person_id not in people:
             return f"unknown person '{cmd.person_id}' (known: {', '.join(people)})"
         return ""
 
+    def _refusal(self, cmd: Command) -> str:
+        """Why the robot cannot even try ``cmd`` now ("" when it can)."""
+        ents = self.entities
+        if cmd.type == PICK_UP:
+            i = ents.object_ids.index(cmd.object_id)
+            if ents.object_delivered[i]:
+                return f"'{cmd.object_id}' was already delivered"
+            if ents.object_held[i]:
+                return f"already holding '{cmd.object_id}'"
+            if len(self.held) >= self.config.carry_capacity:
+                return f"hands full (holding {', '.join(self.held)})"
+        if cmd.type == DELIVER and cmd.object_id not in self.held:
+            return f"not holding '{cmd.object_id}'"
+        return ""
+
     def drive(self) -> tuple[float, float]:
-        """(forward speed, yaw rate) for this step: pure pursuit while moving, else still."""
-        if self.current is None or self.follower.path is None:
+        """(forward speed, yaw rate) for this step."""
+        if self.current is None:
+            return 0.0, 0.0
+        ap = self._approach
+        if ap is not None and ap.phase == "look":
+            return 0.0, self.config.max_turn_rps
+        if ap is not None and ap.phase == "hold" or self.follower.path is None:
             return 0.0, 0.0
         return self.follower.control(self.robot.pose())
 
@@ -157,7 +182,8 @@ class CommandRunner:
         cmd, c = self.current, self.config
         if cmd is None:
             return []
-        elapsed = self.clock() - self._start
+        t = self.clock()
+        elapsed = t - self._start
         if cmd.type == MOVE_TO:
             goal = self._means[self.office.region_index[cmd.region]]
             if np.hypot(*(self.robot.pose()[:2] - goal)) <= c.goal_tolerance_m:
@@ -165,9 +191,48 @@ class CommandRunner:
             if elapsed >= cmd.duration_s - 1e-9:
                 return [self._finish(TIMED_OUT, "duration elapsed before reaching the region")]
             return []
-        if elapsed < c.manipulation_time_s - 1e-9:
+        limit = cmd.duration_s or c.approach_timeout_s
+        if elapsed >= limit - 1e-9:
+            return [self._finish(TIMED_OUT, f"{limit:g} s elapsed before the {self._what()}")]
+        return self._approach_step(cmd, t)
+
+    def _what(self) -> str:
+        return "pick-up" if self.current.type == PICK_UP else "hand-over"
+
+    def _approach_step(self, cmd: Command, t: float) -> list[Event]:
+        c, ap = self.config, self._approach
+        xy = self.robot.pose()[:2]
+        if ap.phase == "hold" and t - ap.phase_start >= c.manipulation_time_s - 1e-9:
+            return [self._try_pick_up(cmd) if cmd.type == PICK_UP else self._try_deliver(cmd)]
+        if t >= ap.next_look - 1e-9:
+            ap.next_look = t + LOOK_PERIOD_S
+            seen = sighting(*self.look(), self.config.depth, ap.label, ap.radius)
+            # Seen: (re-)aim at it; while holding, only when it walked nearly out of reach.
+            if seen is not None and (
+                ap.phase != "hold" or np.hypot(*(seen - xy)) > 0.9 * c.reach_m
+            ):
+                ap.target = seen
+                if ap.phase != "close":
+                    ap.enter("close", t)
+                self.follower.follow(np.array([xy, ap.stand_off(xy, c.reach_m)]))
+        if ap.phase == "hold":
             return []
-        return [self._try_pick_up(cmd) if cmd.type == PICK_UP else self._try_deliver(cmd)]
+        if ap.phase == "close":
+            gap = float(np.hypot(*(ap.target - xy)))
+            arrived = float(np.hypot(*(self.follower.path[-1] - xy))) <= c.goal_tolerance_m
+            if gap <= 0.6 * c.reach_m or (arrived and gap <= 0.8 * c.reach_m):
+                ap.enter("hold", t)
+            elif arrived:
+                ap.enter("look", t)  # got there and it is not in reach: look again
+                self.follower.follow(None)
+        elif ap.phase == "goto" and float(np.hypot(*(ap.goal - xy))) <= c.goal_tolerance_m:
+            ap.enter("look", t)
+            self.follower.follow(None)
+        elif ap.phase == "look" and t - ap.phase_start >= 2 * np.pi / c.max_turn_rps:
+            where = f"in region '{cmd.region}'" if cmd.region else "from where the robot stood"
+            name = cmd.object_id if cmd.type == PICK_UP else cmd.person_id
+            return [self._finish(FAILED, f"'{name}' was not seen {where}")]
+        return []
 
     def _event(self, etype: int, cmd: Command, reason: str = "") -> Event:
         t = self.clock()
@@ -188,6 +253,7 @@ class CommandRunner:
     def _finish(self, etype: int, reason: str = "") -> Event:
         ev = self._event(etype, self.current, reason)
         self.current = None
+        self._approach = None
         self.follower.follow(None)
         return ev
 
@@ -198,12 +264,6 @@ class CommandRunner:
         ents = self.entities
         i = ents.object_ids.index(cmd.object_id)
         d = self._distance_to(ents.object_pos[i])
-        if ents.object_delivered[i]:
-            return self._finish(FAILED, f"'{cmd.object_id}' was already delivered")
-        if ents.object_held[i]:
-            return self._finish(FAILED, f"already holding '{cmd.object_id}'")
-        if len(self.held) >= self.config.carry_capacity:
-            return self._finish(FAILED, f"hands full (holding {', '.join(self.held)})")
         if d > self.config.reach_m:
             return self._finish(
                 FAILED,
@@ -214,20 +274,6 @@ class CommandRunner:
         return self._finish(PICKED_UP)
 
     def _try_deliver(self, cmd: Command) -> Event:
-        if cmd.object_id not in self.held:
-            return self._finish(FAILED, f"not holding '{cmd.object_id}'")
-        pending = [
-            t
-            for t in self.tasks
-            if not t.delivered
-            and t.object_id == cmd.object_id
-            and t.person_id == cmd.person_id
-            and (cmd.task_id in (0, t.task_id))
-        ]
-        if not pending:
-            return self._finish(
-                FAILED, f"no pending task delivers '{cmd.object_id}' to '{cmd.person_id}'"
-            )
         ents = self.entities
         pi = ents.person_ids.index(cmd.person_id)
         d = self._distance_to(ents.person_pos[pi])
@@ -238,5 +284,4 @@ class CommandRunner:
             )
         self.held.remove(cmd.object_id)
         ents.hand_over(ents.object_ids.index(cmd.object_id), pi)
-        pending[0].delivered = True
-        return replace(self._finish(DELIVERED), task_id=pending[0].task_id)
+        return self._finish(DELIVERED)

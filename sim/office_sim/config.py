@@ -22,7 +22,10 @@ class SimConfig:
     goal_tolerance_m: float = spec(0.3, 0.01, 5.0, "MOVE_TO ends this close to the region mean, m")
     lookahead_m: float = spec(0.6, 0.05, 5.0, "pure pursuit look-ahead, m")
     reach_m: float = spec(1.0, 0.0, 5.0, "pick-up and hand-over reach, m", lo_open=True)
-    manipulation_time_s: float = spec(1.0, 0.0, 60.0, "duration of PICK_UP and DELIVER, s")
+    manipulation_time_s: float = spec(1.0, 0.0, 60.0, "grasp or hand-over time, s")
+    approach_timeout_s: float = spec(
+        120.0, 1.0, 3600.0, "PICK_UP and DELIVER with duration_s 0 time out after this, s"
+    )
     carry_capacity: int = spec(1, 1, 10, "objects the robot can hold at once")
     person_step_std_m: float = spec(0.05, 0.0, 1.0, "people's Brownian step per 0.1 s, m")
     walk_speed_mps: float = spec(1.0, 0.0, 5.0, "people's walking speed, m/s", lo_open=True)

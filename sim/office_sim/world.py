@@ -50,7 +50,7 @@ class World:
     Parameters
     ----------
     office : the office, already restricted to the scenario's entities (``apply_scenario``).
-    scenario : supplies the seed, the initial regions and the tasks.
+    scenario : supplies the seed and the initial regions (its tasks are the task queue's).
     config : physical and sensing parameters.
     """
 
@@ -88,7 +88,13 @@ class World:
             rng_init, rng_motion,
         )  # fmt: skip
         self.commands = CommandRunner(
-            office, scenario, config, self.planner, self.robot, self.entities, lambda: self.t
+            office,
+            config,
+            self.planner,
+            self.robot,
+            self.entities,
+            clock=lambda: self.t,
+            look=lambda: (self.camera_pose(), *self.depth_scan()),
         )
         self.trajectory_length_m = 0.0
 
@@ -110,10 +116,6 @@ class World:
     def held(self) -> list[str]:
         """Ids of the objects the robot holds."""
         return self.commands.held
-
-    @property
-    def tasks(self):
-        return self.commands.tasks
 
     def robot_pose(self) -> np.ndarray:
         return self.robot.pose()

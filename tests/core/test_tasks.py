@@ -97,10 +97,12 @@ def test_the_journal_replays_every_accepted_change(tmp_path):
 
 def test_scenario_tasks_load_only_into_an_empty_journal(tmp_path):
     path = tmp_path / "tasks.jsonl"
-    specs = [("mug", "alice", 5.0), ("book", "dave", 2.0)]
-    assert [t.id for t in queue(path).load(specs)] == [1, 2]
+    specs = [("mug", "alice", 5.0), ("unicorn", "dave", 1.0), ("book", "dave", 2.0)]
+    added, refused = queue(path).load(specs)
+    assert [t.id for t in added] == [1, 2] and len(refused) == 1
+    assert "scenario task 1 (unicorn -> dave) refused: unknown object 'unicorn'" in refused[0]
     q = queue(path)
-    assert q.load(specs) == [] and len(q.tasks) == 2
+    assert q.load(specs) == ([], []) and len(q.tasks) == 2
 
 
 def test_a_malformed_journal_line_is_reported_with_file_and_line_and_the_rest_replayed(tmp_path):

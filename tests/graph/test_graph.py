@@ -91,7 +91,7 @@ def test_a_signal_stops_every_node_cleanly(run_sh, tmp_path, sig):
     run.wait_for(r"started tracker")
     time.sleep(4.0)
     pids = run.pids()
-    assert set(pids) == {"sim", "observation", "tracker"}
+    assert set(pids) == {"sim", "observation", "tracker", "task_queue"}
     run.proc.send_signal(sig)
     assert run.proc.wait(timeout=20) == 0, run.output()
     assert "stopped (status 0)" in run.output()
@@ -158,3 +158,37 @@ def test_run_sh_says_which_rerun_port_is_busy(tmp_path):
         [str(ROOT / "run.sh"), "--web-port", "70000"], capture_output=True, text=True
     )
     assert bad.returncode == 2 and "--web-port must be a port number" in bad.stderr
+
+
+def test_the_task_queue_survives_kill_9_with_every_accepted_task(run_sh, tmp_path, domain_env):
+    """A task added with the real CLI, the queue killed with -9: run.sh respawns it, and it
+    answers with the same tasks and statuses (its journal); a refusal exits 1 with the reason."""
+    scenario = ROOT / "config" / "scenarios" / "default_three_tasks.yaml"
+    run = run_sh("--scenario", str(scenario), "--run-dir", str(tmp_path / "logs"))
+    run.wait_for(r"started task_queue")
+
+    def errand(*args):
+        return subprocess.run(
+            [str(ROOT / "errand"), "task", *args],
+            env=domain_env,
+            capture_output=True,
+            text=True,
+            timeout=60,
+        )
+
+    assert errand("list").returncode == 0  # waits for /tasks: the queue has the office
+    added = errand("add", "laptop", "dave", "--priority", "4")
+    assert added.returncode == 0 and added.stdout.startswith("task 4: laptop -> dave"), added
+    before = errand("list")
+    assert before.returncode == 0 and len(before.stdout.splitlines()) == 5, before  # header + 4
+    first = run.pids()["task_queue"]
+    subprocess.run(["kill", "-KILL", str(first)], check=True)
+    run.wait_for(r"node 'task_queue' died with status -?\d+; respawning it")
+    run.wait_for(r"started task_queue \(pid (?!%d\))" % first)
+    after = errand("list")
+    assert after.returncode == 0 and after.stdout == before.stdout, (before.stdout, after.stdout)
+    refused = errand("add", "unicorn", "alice")
+    assert refused.returncode == 1 and "refused: unknown object 'unicorn'" in refused.stderr
+    assert alive(run.pids()["sim"])
+    run.proc.send_signal(signal.SIGINT)
+    assert run.proc.wait(timeout=30) == 0, run.output()

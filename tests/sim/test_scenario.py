@@ -13,9 +13,25 @@ from office_sim.scenario import load_scenario, parse_scenario, scenario_to_dict
 def test_shipped_scenarios_build_worlds(path):
     s = load_scenario(path)
     w = make_world("default", s, config_dir=CONFIG)
-    assert w.office.name == s.office and len(w.tasks) == len(s.tasks)
+    assert w.office.name == s.office and s.tasks
+    assert {n for t in s.tasks for n in (t.object_id, t.person_id)} <= set(w.entity_ids())
     for eid, region in s.initial_regions.items():
         assert {e.id: e.region for e in w.ground_truth()}[eid] == region
+
+
+def test_the_generated_scenario_written_for_a_run_is_the_one_the_simulator_generates(tmp_path):
+    from office_sim.scenario import main
+
+    out = tmp_path / "scenario.yaml"
+    assert main(["--office", "default", "--seed", "7", "--out", str(out)]) == 0
+    written = load_scenario(out)
+    generated = generate_scenario(load_office(CONFIG / "offices" / "default.yaml"), 7, 3)
+    assert scenario_to_dict(written) == scenario_to_dict(generated)
+    a, b = make_world("default", written, config_dir=CONFIG), make_world("default", seed=7)
+    a.run(5.0)
+    b.run(5.0)
+    assert a.ground_truth() == b.ground_truth()
+    assert main(["--office", "nowhere", "--out", str(out)]) == 2
 
 
 def test_generator_is_seeded_and_valid():

@@ -1,5 +1,6 @@
 """Command rules of the simulator: MOVE_TO, PICK_UP and DELIVER succeed and fail as DESIGN says."""
 
+import numpy as np
 import pytest
 from simworld import make_box_world
 
@@ -84,79 +85,94 @@ def test_pick_up_within_reach_succeeds_after_the_manipulation_time():
     assert truth["cup"].held
 
 
+def test_pick_up_turns_to_find_the_object_with_the_camera_and_drives_to_it():
+    w = world_with()
+    w.set_robot_pose([4.0, 3.0, 0.0])  # the cup is 2.5 m behind the robot
+    w.command(Command(PICK_UP, 5, object_id="cup"))
+    ev = run_until_event(w, {PICKED_UP, FAILED, TIMED_OUT})
+    assert ev.type == PICKED_UP, ev
+    assert abs(w.robot_pose()[0] - 1.5) <= w.config.reach_m
+    assert ev.elapsed_s > 3.0  # it turned and drove before the one-second grasp
+
+
 @pytest.mark.parametrize(
-    "setup,reason",
+    "setup,cmd,reason",
     [
-        (lambda w: w.set_robot_pose([4.0, 3.0, 0.0]), "not within reach"),
         (
-            lambda w: (
-                w.set_robot_pose([2.0, 3.5, 0.0]),
-                w.entities.object_held.__setitem__(1, True),
-                w.held.append("pen"),
-            ),
-            "hands full",
+            lambda w: (w.entities.object_held.__setitem__(1, True), w.held.append("pen")),
+            Command(PICK_UP, 6, object_id="cup"),
+            "hands full (holding pen)",
         ),
+        (lambda w: None, Command(DELIVER, 6, object_id="cup", person_id="alice"), "not holding"),
     ],
 )
-def test_pick_up_fails_out_of_reach_or_with_full_hands(setup, reason):
+def test_a_command_the_robot_cannot_even_try_fails_at_once(setup, cmd, reason):
     w = world_with()
     setup(w)
-    w.command(Command(PICK_UP, 5, object_id="cup"))
-    ev = run_until_event(w, {PICKED_UP, FAILED})
-    assert ev.type == FAILED and reason in ev.reason
-    assert "cup" not in w.held
+    evs = w.command(cmd)
+    assert [e.type for e in evs] == [FAILED] and reason in evs[0].reason and not w.busy()
 
 
 def test_pick_up_of_a_held_object_fails():
     w = world_with(carry_capacity=2)
-    w.set_robot_pose([2.0, 3.0, 0.0])
+    w.set_robot_pose([2.0, 3.0, 3.14])
     w.command(Command(PICK_UP, 6, object_id="cup"))
     assert run_until_event(w, {PICKED_UP, FAILED}).type == PICKED_UP
-    w.command(Command(PICK_UP, 7, object_id="cup"))
-    ev = run_until_event(w, {PICKED_UP, FAILED})
-    assert ev.type == FAILED and "already holding 'cup'" in ev.reason
+    evs = w.command(Command(PICK_UP, 7, object_id="cup"))
+    assert evs[0].type == FAILED and "already holding 'cup'" in evs[0].reason
 
 
 def pick_cup(w):
-    w.set_robot_pose([2.0, 3.0, 0.0])
+    w.set_robot_pose([2.0, 3.0, 3.14])
     w.command(Command(PICK_UP, 10, object_id="cup"))
     assert run_until_event(w, {PICKED_UP, FAILED}).type == PICKED_UP
 
 
-def test_deliver_held_object_of_a_task_to_its_person_within_reach():
-    w = world_with()
+def test_deliver_the_held_object_to_a_person_within_reach_with_or_without_a_task():
+    """The simulator judges only the physics of a hand-over: tasks are the task queue's."""
+    w = world_with(tasks=())
     pick_cup(w)
     w.set_robot_pose([3.8, 3.0, 0.0])
-    w.command(Command(DELIVER, 11, object_id="cup", person_id="alice", region="east"))
+    w.command(Command(DELIVER, 11, object_id="cup", person_id="alice", region="east", task_id=4))
     ev = run_until_event(w, {DELIVERED, FAILED})
-    assert ev.type == DELIVERED and ev.task_id == 1
+    assert ev.type == DELIVERED and ev.task_id == 4  # the command's task id, echoed
     truth = {e.id: e for e in w.ground_truth()}
     assert truth["cup"].delivered and not truth["cup"].held and w.held == []
-    assert w.tasks[0].delivered
     # Delivered objects are with their person and cannot be picked up again.
-    w.command(Command(PICK_UP, 12, object_id="cup"))
-    ev = run_until_event(w, {PICKED_UP, FAILED})
-    assert ev.type == FAILED and "already delivered" in ev.reason
+    evs = w.command(Command(PICK_UP, 12, object_id="cup"))
+    assert evs[0].type == FAILED and "already delivered" in evs[0].reason
 
 
-@pytest.mark.parametrize(
-    "pick,tasks,robot_x,reason",
-    [
-        (False, (TASK,), 3.8, "not holding 'cup'"),
-        (True, (TaskSpec("cup", "alice", 1.0),), 2.0, "'alice' is not within reach"),
-        (True, (), 3.8, "no pending task delivers 'cup' to 'alice'"),
-        (True, (TaskSpec("pen", "alice", 1.0),), 3.8, "no pending task delivers 'cup' to 'alice'"),
-    ],
-)
-def test_deliver_fails_without_object_task_or_person_in_reach(pick, tasks, robot_x, reason):
-    w = world_with(tasks=tasks)
-    if pick:
-        pick_cup(w)
-    w.set_robot_pose([robot_x, 3.0, 0.0])
-    w.command(Command(DELIVER, 13, object_id="cup", person_id="alice"))
-    ev = run_until_event(w, {DELIVERED, FAILED})
-    assert ev.type == FAILED and reason in ev.reason
-    assert not any(e.delivered for e in w.ground_truth())
+def test_the_approach_follows_a_person_who_walks_away():
+    w = world_with(walk_speed_mps=0.3)
+    pick_cup(w)
+    i = w.entities.person_ids.index("alice")
+    start = w.entities.person_pos[i].copy()
+    w.entities.person_goal[i] = np.array([5.2, 5.2])
+    w.entities.person_path[i] = np.array([[4.5, 4.5], [5.2, 5.2]])  # walking away, north-east
+    w.command(Command(DELIVER, 14, object_id="cup", person_id="alice", region="east"))
+    ev = run_until_event(w, {DELIVERED, FAILED, TIMED_OUT}, max_s=60.0)
+    assert ev.type == DELIVERED, ev
+    moved = np.hypot(*(w.entities.person_pos[i] - start))
+    assert moved > 1.0  # she was reached well away from where the approach began
+
+
+def test_deliver_fails_with_the_reason_when_the_person_is_not_seen_in_the_region():
+    w = world_with()
+    pick_cup(w)
+    w.place_entity("alice", [5.6, 5.6])  # 4.6 m from the west region: beyond the camera's 4 m
+    w.command(Command(DELIVER, 13, object_id="cup", person_id="alice", region="west"))
+    ev = run_until_event(w, {DELIVERED, FAILED, TIMED_OUT})
+    assert ev.type == FAILED and "'alice' was not seen in region 'west'" in ev.reason
+    assert w.held == ["cup"] and not any(e.delivered for e in w.ground_truth())
+
+
+def test_an_approach_that_takes_too_long_times_out():
+    w = world_with()
+    w.set_robot_pose([4.0, 3.0, 0.0])
+    w.command(Command(PICK_UP, 15, object_id="cup", duration_s=1.5))
+    ev = run_until_event(w, {PICKED_UP, FAILED, TIMED_OUT})
+    assert ev.type == TIMED_OUT and ev.elapsed_s == pytest.approx(1.5, abs=0.011)
 
 
 def test_a_new_command_preempts_the_running_one_and_stop_stands_still():

@@ -24,6 +24,7 @@ setup(
             "recorder_node = errand_ros.recorder_node:main",
             "player_node = errand_ros.player_node:main",
             "rerun_node = errand_ros.rerun_node:main",
+            "task_queue_node = errand_ros.task_queue_node:main",
             "errand = errand_ros.cli:main",
         ],
     },

@@ -15,3 +15,5 @@ uint8 status
 builtin_interfaces/Time created
 builtin_interfaces/Time picked_up
 builtin_interfaces/Time finished
+# Why it failed (FAILED only; empty otherwise).
+string reason

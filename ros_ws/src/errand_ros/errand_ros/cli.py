@@ -5,6 +5,7 @@ errand bag info BAG                                       topics, counts, durati
 errand bag recover BAG [--out DIR]                        a cut-off recording -> a valid bag
 errand bag play BAG [--rate X] [--start S] [--topics T ...] [--loop]
 errand rerun BAG [-o FILE.rrd]                            a bag -> a Rerun recording
+errand task add OBJECT PERSON [--priority P] | cancel ID | list | watch   the task queue
 """
 
 from __future__ import annotations
@@ -158,6 +159,9 @@ def main(argv=None) -> int:
     p.add_argument("bag")
     p.add_argument("-o", "--output", help="the .rrd to write (default BAG.rrd beside the bag)")
     p.set_defaults(fn=cmd_rerun)
+    from errand_ros.task_cli import add_parser
+
+    add_parser(sub)
     a = ap.parse_args(argv)
     return a.fn(a)
 

@@ -21,6 +21,8 @@ from errand_interfaces.msg import (
     RobotCommand,
     RobotEvent,
     Room,
+    Task as TaskMsg,
+    TaskQueue as TaskQueueMsg,
     WallSegment,
 )
 from geometry_msgs.msg import Point, Point32, Pose2D, Quaternion, TransformStamped
@@ -389,4 +391,27 @@ def belief_array_msg(
         if last_seen is not None and np.isfinite(last_seen[e]):
             b.last_seen = to_time(float(last_seen[e]))
         msg.beliefs.append(b)
+    return msg
+
+
+# ---------------------------------------------------------------- tasks
+def task_queue_msg(tasks, stamp: Time) -> TaskQueueMsg:
+    """errand.tasks tasks (in order of acceptance) -> TaskQueue; times of 0 stay unset."""
+    msg = TaskQueueMsg()
+    msg.header.stamp = stamp
+    msg.header.frame_id = MAP_FRAME
+    msg.tasks = [
+        TaskMsg(
+            id=int(t.id),
+            object_id=t.object_id,
+            person_id=t.person_id,
+            priority=float(t.priority),
+            status=int(t.status),
+            created=to_time(t.created_s),
+            picked_up=to_time(t.picked_up_s),
+            finished=to_time(t.finished_s),
+            reason=t.reason,
+        )
+        for t in tasks
+    ]
     return msg

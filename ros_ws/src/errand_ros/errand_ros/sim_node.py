@@ -139,7 +139,7 @@ class SimNode(Node):
         self.create_timer(0.002, self._tick, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.get_logger().info(
             f"office '{self.world.office.name}', {len(self.world.office.entities)} entities, "
-            f"{len(self.world.tasks)} tasks, real_time_factor {p['real_time_factor']}"
+            f"real_time_factor {p['real_time_factor']}"
         )
 
     def _subscribers_ready(self) -> bool:

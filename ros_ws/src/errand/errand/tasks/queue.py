@@ -1,4 +1,4 @@
-"""The task queue: the one owner of the robot's delivery tasks, persisted in an append-only journal.
+"""The task queue: the one owner of the robot's delivery tasks, kept in an append-only journal.
 
 Model
 -----
@@ -91,7 +91,9 @@ class TaskQueue:
 
     def get(self, task_id: int) -> Task:
         if task_id not in self._tasks:
-            raise TaskError(f"no task {task_id} (known: {', '.join(map(str, self._tasks)) or '-'})")
+            raise TaskError(
+                f"no task {task_id} (known: {', '.join(map(str, self._tasks)) or '-'})"
+            )
         return self._tasks[task_id]
 
     # ------------------------------------------------------------------ requests
@@ -109,12 +111,19 @@ class TaskQueue:
             raise TaskError(f"task {task_id} is already {STATUS_NAMES[task.status]}")
         return self._apply({"op": "cancel", "id": task_id, "t": float(t)})
 
-    def load(self, specs, t: float = 0.0) -> list[Task]:
+    def load(self, specs, t: float = 0.0) -> tuple[list[Task], list[str]]:
         """Add the scenario's tasks [(object, person, priority)], only into an empty queue (a
-        replayed journal keeps what it holds). Returns the tasks added."""
+        replayed journal keeps what it holds). Returns the tasks added and, for each one refused,
+        the reason."""
+        added, refused = [], []
         if self._tasks:
-            return []
-        return [self.add(o, p, prio, t) for o, p, prio in specs]
+            return added, refused
+        for i, (o, p, prio) in enumerate(specs):
+            try:
+                added.append(self.add(o, p, prio, t))
+            except TaskError as exc:
+                refused.append(f"scenario task {i} ({o} -> {p}) refused: {exc}")
+        return added, refused
 
     # ------------------------------------------------------------------ robot events
     def picked_up(self, object_id: str, t: float) -> Task | None:

@@ -1,0 +1,8 @@
+# Parameters of task_queue_node (errand_ros/task_queue_node.py lists each with its range).
+# run.sh sets journal (the run directory's tasks.jsonl) and scenario (the run's scenario).
+task_queue:
+  ros__parameters:
+    use_sim_time: true
+    journal: ""
+    scenario: ""
+    publish_period_s: 1.0

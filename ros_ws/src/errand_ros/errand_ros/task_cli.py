@@ -1,0 +1,151 @@
+"""``./errand task``: add, cancel, list and watch the task queue of a running graph.
+
+errand task add OBJECT PERSON [--priority P]   AddTask; a refusal prints the reason, exit 1
+errand task cancel ID                          CancelTask; a refusal prints the reason, exit 1
+errand task list                               the queue (/tasks, latched) as a table
+errand task watch                              the table again on every change (Ctrl-C stops)
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+from errand.tasks import STATUS_NAMES
+
+WAIT_S = 10.0
+
+
+def table(msg) -> str:
+    """A TaskQueue message as a text table."""
+    rows = [("id", "object", "person", "priority", "status", "created", "finished", "reason")]
+    for t in msg.tasks:
+        created = t.created.sec + t.created.nanosec * 1e-9
+        finished = t.finished.sec + t.finished.nanosec * 1e-9
+        rows.append(
+            (
+                str(t.id),
+                t.object_id,
+                t.person_id,
+                f"{t.priority:g}",
+                STATUS_NAMES.get(t.status, str(t.status)),
+                f"{created:.1f}",
+                f"{finished:.1f}" if finished else "-",
+                t.reason,
+            )
+        )
+    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
+    return "\n".join("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows)
+
+
+def _node():
+    import rclpy
+
+    rclpy.init()
+    return rclpy.create_node(f"errand_task_cli_{int(time.monotonic() * 1e3) % 100000}")
+
+
+def _call(node, srv_type, name, request):
+    import rclpy
+
+    client = node.create_client(srv_type, name)
+    if not client.wait_for_service(timeout_sec=WAIT_S):
+        print(f"errand task: no {name} service after {WAIT_S:g} s (is ./run.sh running?)",
+              file=sys.stderr)  # fmt: skip
+        return None
+    future = client.call_async(request)
+    rclpy.spin_until_future_complete(node, future, timeout_sec=WAIT_S)
+    if not future.done():
+        print(f"errand task: {name} did not answer within {WAIT_S:g} s", file=sys.stderr)
+        return None
+    return future.result()
+
+
+def cmd_add(a) -> int:
+    from errand_interfaces.srv import AddTask
+
+    node = _node()
+    try:
+        req = AddTask.Request(object_id=a.object, person_id=a.person, priority=float(a.priority))
+        res = _call(node, AddTask, "/tasks/add", req)
+        if res is None:
+            return 2
+        if not res.accepted:
+            print(f"errand task add: refused: {res.reason}", file=sys.stderr)
+            return 1
+        print(f"task {res.task_id}: {a.object} -> {a.person}, priority {a.priority:g}")
+        return 0
+    finally:
+        _shutdown(node)
+
+
+def cmd_cancel(a) -> int:
+    from errand_interfaces.srv import CancelTask
+
+    node = _node()
+    try:
+        res = _call(node, CancelTask, "/tasks/cancel", CancelTask.Request(task_id=int(a.id)))
+        if res is None:
+            return 2
+        if not res.accepted:
+            print(f"errand task cancel: refused: {res.reason}", file=sys.stderr)
+            return 1
+        print(f"task {a.id} cancelled")
+        return 0
+    finally:
+        _shutdown(node)
+
+
+def cmd_list(a, watch: bool = False) -> int:
+    import rclpy
+
+    from errand_ros import graph
+
+    node = _node()
+    got = []
+    graph.subscribe(node, "/tasks", got.append)
+    try:
+        deadline = time.monotonic() + WAIT_S
+        while not got and time.monotonic() < deadline:
+            rclpy.spin_once(node, timeout_sec=0.1)
+        if not got:
+            print(f"errand task: no /tasks after {WAIT_S:g} s (is ./run.sh running?)",
+                  file=sys.stderr)  # fmt: skip
+            return 2
+        print(table(got[-1]))
+        shown = got[-1].tasks
+        while watch:
+            rclpy.spin_once(node, timeout_sec=0.1)
+            if got[-1].tasks != shown:
+                shown = got[-1].tasks
+                print(f"\n{table(got[-1])}", flush=True)
+        return 0
+    except KeyboardInterrupt:
+        return 0
+    finally:
+        _shutdown(node)
+
+
+def _shutdown(node) -> None:
+    import rclpy
+
+    node.destroy_node()
+    rclpy.try_shutdown()
+
+
+def add_parser(sub) -> None:
+    task = sub.add_parser("task", help="add, cancel, list or watch tasks").add_subparsers(
+        dest="verb", required=True
+    )
+    p = task.add_parser("add", help="ask the task queue to deliver OBJECT to PERSON")
+    p.add_argument("object")
+    p.add_argument("person")
+    p.add_argument("--priority", type=float, default=1.0, help="reward on delivery, > 0")
+    p.set_defaults(fn=cmd_add)
+    p = task.add_parser("cancel", help="cancel an open task")
+    p.add_argument("id", type=int)
+    p.set_defaults(fn=cmd_cancel)
+    p = task.add_parser("list", help="print the queue")
+    p.set_defaults(fn=cmd_list)
+    p = task.add_parser("watch", help="print the queue on every change")
+    p.set_defaults(fn=lambda a: cmd_list(a, watch=True))

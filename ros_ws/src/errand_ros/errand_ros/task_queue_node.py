@@ -1,0 +1,147 @@
+"""task_queue_node: the one owner of the robot's delivery tasks (errand.tasks) on the graph."""
+
+from __future__ import annotations
+
+from errand_interfaces.msg import EntityModel, RobotEvent
+from errand_interfaces.srv import AddTask, CancelTask
+from rclpy.node import Node
+
+from errand.tasks import STATUS_NAMES, TaskError, TaskQueue
+from errand_ros import conversions as cv
+from errand_ros import graph
+from errand_ros.params import Param, ParameterError, declare
+from errand_ros.runtime import spin_node
+
+PARAMS = [
+    Param(
+        "journal",
+        "",
+        "append-only task journal (JSON lines), replayed at start; empty = in memory only "
+        "(a restart then loses every task)",
+    ),
+    Param(
+        "scenario",
+        "",
+        "scenario YAML whose tasks are loaded into an empty journal (empty = none)",
+    ),
+    Param(
+        "publish_period_s", 1.0, "/tasks is published on change and this often, sim s", (0.1, 60.0)
+    ),
+]
+
+
+class TaskQueueNode(Node):
+    """The task queue: accepts and cancels tasks, follows the robot's events, keeps a journal.
+
+    ROS Parameters: see ``PARAMS`` (read-only).
+    Services: /tasks/add (errand_interfaces/AddTask), /tasks/cancel (CancelTask); a refusal
+    answers accepted=false with the reason and changes nothing.
+    Subscribers: /office (transient local: the objects and people a task may name),
+    /robot/events (PICKED_UP, DELIVERED).
+    Publishers: /tasks (reliable, transient local), on every change and every publish_period_s.
+    """
+
+    def __init__(self, **kwargs):
+        super().__init__("task_queue", **kwargs)
+        p = declare(self, PARAMS)
+        self._p = p
+        self.queue: TaskQueue | None = None
+        if p["scenario"]:
+            try:
+                from office_sim import load_scenario
+
+                self._scenario_tasks = [
+                    (t.object_id, t.person_id, t.priority)
+                    for t in load_scenario(p["scenario"]).tasks
+                ]
+            except ValueError as exc:
+                raise ParameterError(f"parameter 'scenario': {exc}") from None
+        else:
+            self._scenario_tasks = []
+        self._pub = graph.publisher(self, "/tasks")
+        graph.subscribe(self, "/office", self._on_office)
+        graph.subscribe(self, "/robot/events", self._on_event)
+        self.create_service(AddTask, "/tasks/add", self._on_add)
+        self.create_service(CancelTask, "/tasks/cancel", self._on_cancel)
+        self.create_timer(p["publish_period_s"], self._publish)
+        where = p["journal"] or "memory only"
+        self.get_logger().info(f"task queue, journal: {where}; waiting for /office")
+
+    def _now(self) -> float:
+        return self.get_clock().now().nanoseconds * 1e-9
+
+    def _on_office(self, msg):
+        if self.queue is not None:
+            return
+        objects = [e.id for e in msg.entities if e.kind == EntityModel.KIND_OBJECT]
+        people = [e.id for e in msg.entities if e.kind == EntityModel.KIND_PERSON]
+        self.queue = TaskQueue(objects, people, self._p["journal"] or None)
+        for problem in self.queue.problems:
+            self.get_logger().error(problem)
+        replayed = len(self.queue.tasks)
+        loaded, refused = self.queue.load(self._scenario_tasks, self._now())
+        for reason in refused:
+            self.get_logger().error(reason)
+        self.get_logger().info(
+            f"office '{msg.name}': {replayed} tasks replayed from the journal, {len(loaded)} "
+            f"loaded from the scenario, {len(self.queue.open_tasks())} open"
+        )
+        self._publish()
+
+    def _on_add(self, request, response):
+        try:
+            if self.queue is None:
+                raise TaskError("no /office received yet: the task queue does not know the office")
+            task = self.queue.add(
+                request.object_id, request.person_id, request.priority, self._now()
+            )
+        except TaskError as exc:
+            response.accepted, response.reason = False, str(exc)
+            self.get_logger().warn(f"refused AddTask: {exc}")
+            return response
+        response.accepted, response.task_id = True, task.id
+        self.get_logger().info(
+            f"task {task.id}: {task.object_id} -> {task.person_id}, priority {task.priority:g}"
+        )
+        self._publish()
+        return response
+
+    def _on_cancel(self, request, response):
+        try:
+            if self.queue is None:
+                raise TaskError("no /office received yet: there are no tasks")
+            self.queue.cancel(request.task_id, self._now())
+        except TaskError as exc:
+            response.accepted, response.reason = False, str(exc)
+            self.get_logger().warn(f"refused CancelTask: {exc}")
+            return response
+        response.accepted = True
+        self.get_logger().info(f"task {request.task_id} cancelled")
+        self._publish()
+        return response
+
+    def _on_event(self, msg):
+        if self.queue is None:
+            return
+        t = cv.to_sec(msg.header.stamp)
+        if msg.type == RobotEvent.PICKED_UP:
+            changed = self.queue.picked_up(msg.object_id, t)
+        elif msg.type == RobotEvent.DELIVERED:
+            changed = self.queue.delivered(msg.object_id, msg.person_id, t)
+        else:
+            return
+        if changed is not None:
+            self.get_logger().info(f"task {changed.id}: {STATUS_NAMES[changed.status]}")
+            self._publish()
+
+    def _publish(self):
+        if self.queue is not None:
+            self._pub.publish(cv.task_queue_msg(self.queue.tasks, cv.to_time(self._now())))
+
+
+def main(args=None):
+    raise SystemExit(spin_node(TaskQueueNode, args))
+
+
+if __name__ == "__main__":
+    main()
