@@ -318,3 +318,22 @@ def test_the_display_subsample_does_not_change_the_beliefs(kind):
 def test_a_tracker_needs_an_explicit_generator():
     with pytest.raises(TypeError, match="rng"):
         Tracker(REGIONS, [entity()], "region", FilterConfig(300))
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_a_held_object_is_not_pushed_anywhere_by_negative_information(kind):
+    """An object picked up is with the robot: the camera, which looks straight at the region the
+    object was believed in and sees nothing there, leaves its belief exactly where it was, while
+    the same evidence drains that region for an object that is not held."""
+    fixed = np.eye(3)
+    entities = [entity((0.0, 0.9, 0.1), fixed, "cup"), entity((0.0, 0.9, 0.1), fixed, "pen")]
+    tr = Tracker(REGIONS, entities, kind, FilterConfig(600), rng=np.random.default_rng(4))
+    fov = looking_at([5.0, 3.0], -np.pi / 2)  # region b at (5, 1), 2 m ahead, nothing seen
+    first = tr.process(TrackerObservation(0.0, blind_fov(), MODEL)).probabilities
+    assert tr.picked_up("cup") and not tr.picked_up("nobody")
+    for i in range(1, 10):
+        res = tr.process(TrackerObservation(0.5 * i, fov, MODEL, (det("cup", 5.0, 1.0, -1.57),)))
+    np.testing.assert_allclose(res.probabilities[0], first[0], atol=1e-12)  # held: unmoved
+    assert res.probabilities[1, 1] < 0.2  # not held: the empty view drained region b
+    assert tr.held[0] and not tr.delivered[0]
+    assert tr.delivered_to("cup") and tr.delivered[0] and not tr.held[0]

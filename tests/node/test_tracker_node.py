@@ -144,3 +144,45 @@ def test_tracker_warns_and_survives_bad_observations(harness):
     assert harness.spin_until(lambda: tracker.tracker.last_t == 2.0)
     assert tracker.tracker.stale_dropped == 1 and tracker.tracker.rejected == 1
     assert tracker._pub.count == 2  # beliefs for 1.0 and 2.0 only
+
+
+def test_picked_up_and_delivered_objects_are_flagged_in_the_beliefs(harness):
+    import rclpy
+
+    from errand_interfaces.msg import RobotEvent
+    from errand_ros import conversions as cv
+    from errand_ros import graph
+    from office_sim import make_world
+
+    w = make_world("default", seed=0)
+    tracker = harness.add(
+        TrackerNode(
+            context=harness.context,
+            parameter_overrides=[Parameter("particles_per_entity", value=100)],
+        )
+    )
+    source = harness.add(rclpy.create_node("event_source", context=harness.context))
+    office_pub = source.create_publisher(OfficeMap, "/office", graph.LATCHED)
+    events = source.create_publisher(RobotEvent, "/robot/events", 100)
+    obs_pub = source.create_publisher(EntityObservations, "/observations", 10)
+    beliefs = []
+    graph.subscribe(source, "/beliefs", beliefs.append)
+    office_pub.publish(cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0)))
+    assert harness.spin_until(lambda: tracker.tracker is not None)
+    assert harness.spin_until(lambda: events.get_subscription_count() == 1)
+    events.publish(RobotEvent(type=RobotEvent.PICKED_UP, object_id="mug"))
+    events.publish(RobotEvent(type=RobotEvent.DELIVERED, object_id="book", person_id="bob"))
+    assert harness.spin_until(
+        lambda: tracker.tracker.held.any() and tracker.tracker.delivered.any()
+    )
+    m = EntityObservations()
+    m.header.stamp = cv.to_time(1.0)
+    m.angle_min, m.angle_increment, m.range_max_m = -0.5, 0.016, 4.0
+    m.visible_ranges = [2.0] * 64
+    m.sigma_along_m, m.sigma_across_m, m.miss_probability = 0.15, 0.08, 0.1
+    assert harness.spin_until(lambda: obs_pub.get_subscription_count() == 1)
+    obs_pub.publish(m)
+    assert harness.spin_until(lambda: len(beliefs) == 1)
+    flags = {b.entity_id: (b.held, b.delivered) for b in beliefs[0].beliefs}
+    assert flags["mug"] == (True, False) and flags["book"] == (False, True)
+    assert flags["alice"] == (False, False)

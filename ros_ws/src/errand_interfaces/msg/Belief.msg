@@ -11,3 +11,8 @@ uint32[] particle_region
 float32[] particle_weight
 # Sim time the entity was last detected (zero if never).
 builtin_interfaces/Time last_seen
+# The robot holds it (an object it picked up): it is with the robot, not in a region; the region
+# probabilities are those it had when picked up, and no observation moves them.
+bool held
+# It was handed over (an object delivered): it is with its person and is no longer searched for.
+bool delivered

@@ -366,10 +366,19 @@ def _checked_model(msg: EntityObservations) -> ObservationModel:
 
 
 def belief_array_msg(
-    stamp: Time, newest: Time, lag: int, ids, names, probabilities, subsample=None, last_seen=None
+    stamp: Time,
+    newest: Time,
+    lag: int,
+    ids,
+    names,
+    probabilities,
+    subsample=None,
+    last_seen=None,
+    held=None,
+    delivered=None,
 ) -> BeliefArray:
     """Beliefs of every entity: probabilities (E, R); subsample = (xy (E, n, 2), region (E, n),
-    weight (E, n)) or None; last_seen (E,) seconds, NaN = never."""
+    weight (E, n)) or None; last_seen (E,) seconds, NaN = never; held, delivered (E,) bool."""
     msg = BeliefArray()
     msg.header.stamp = stamp
     msg.header.frame_id = MAP_FRAME
@@ -390,6 +399,8 @@ def belief_array_msg(
             b.particle_weight = w[e].astype(np.float32).tolist()
         if last_seen is not None and np.isfinite(last_seen[e]):
             b.last_seen = to_time(float(last_seen[e]))
+        b.held = bool(held[e]) if held is not None else False
+        b.delivered = bool(delivered[e]) if delivered is not None else False
         msg.beliefs.append(b)
     return msg
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
-from errand_interfaces.msg import EntityObservations, OfficeMap
+from errand_interfaces.msg import EntityObservations, OfficeMap, RobotEvent
 from rclpy.node import Node
 
 from errand.tracking import FILTER_TYPES, FilterConfig, Tracker
@@ -31,7 +31,8 @@ class TrackerNode(Node):
     """One filter over every entity of /office, updated by each /observations message.
 
     ROS Parameters: see ``PARAMS`` (read-only).
-    Subscribers: /office (transient local), /observations.
+    Subscribers: /office (transient local), /observations, /robot/events (held and delivered
+    objects).
     Publishers: /beliefs (filtered, at the observation's stamp), /beliefs/smoothed (fixed-lag
     smoothed, stamped with the time ``lag`` updates back).
     """
@@ -47,6 +48,7 @@ class TrackerNode(Node):
         self._pub_smoothed = graph.publisher(self, "/beliefs/smoothed")
         graph.subscribe(self, "/office", self._on_office)
         graph.subscribe(self, "/observations", self._on_observations, depth=50)
+        graph.subscribe(self, "/robot/events", self._on_event)
         self.get_logger().info(
             f"{p['filter_type']} filter, {p['particles_per_entity']} particles per "
             f"entity, lag {p['lag']}; waiting for /office"
@@ -65,6 +67,15 @@ class TrackerNode(Node):
             f"tracking {len(priors)} entities over {regions.size} regions of "
             f"'{msg.name}' ({self.tracker.filter.num_particles} particles each)"
         )
+
+    def _on_event(self, msg):
+        """PICKED_UP: the object is with the robot; DELIVERED: with its person (thesis 7.5)."""
+        if self.tracker is None:
+            return
+        if msg.type == RobotEvent.PICKED_UP and self.tracker.picked_up(msg.object_id):
+            self.get_logger().info(f"'{msg.object_id}' is with the robot")
+        elif msg.type == RobotEvent.DELIVERED and self.tracker.delivered_to(msg.object_id):
+            self.get_logger().info(f"'{msg.object_id}' is with '{msg.person_id}'")
 
     def _on_observations(self, msg: EntityObservations):
         if self.tracker is None:
@@ -96,13 +107,22 @@ class TrackerNode(Node):
                 res.probabilities,
                 sub,
                 tr.last_seen,
+                tr.held,
+                tr.delivered,
             )
         )
         sm = tr.smoothed(self.config.lag)
         if sm is not None:
             self._pub_smoothed.publish(
                 cv.belief_array_msg(
-                    cv.to_time(sm[0]), msg.header.stamp, self.config.lag, tr.ids, names, sm[1]
+                    cv.to_time(sm[0]),
+                    msg.header.stamp,
+                    self.config.lag,
+                    tr.ids,
+                    names,
+                    sm[1],
+                    held=tr.held,
+                    delivered=tr.delivered,
                 )
             )
 

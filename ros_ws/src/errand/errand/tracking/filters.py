@@ -94,6 +94,8 @@ class Evidence:
     fov: FieldOfView
     model: ObservationModel
     detections: dict[int, list[Detection]] = field(default_factory=dict)
+    #: (E,) bool or None: entities no evidence weighs on (held by the robot, or delivered).
+    frozen: np.ndarray | None = None
 
 
 def logsumexp(x: np.ndarray, axis: int) -> np.ndarray:
@@ -215,14 +217,16 @@ class BeliefFilter(ABC):
         detection names (the best of them if several), Eq. 7.1 for the others."""
         e_count, m = xy.shape[:2]
         out = np.empty((e_count, m))
-        unseen = [e for e in range(e_count) if not evidence.detections.get(e)]
+        frozen = evidence.frozen if evidence.frozen is not None else np.zeros(e_count, dtype=bool)
+        unseen = [e for e in range(e_count) if not evidence.detections.get(e) and not frozen[e]]
+        out[frozen] = 0.0  # log 1: the evidence says nothing of a held or delivered entity
         if unseen:
             flat = xy[unseen].reshape(-1, 2)
             out[unseen] = log_likelihood_not_observed(flat, evidence.fov, evidence.model).reshape(
                 len(unseen), m
             )
         for e, dets in evidence.detections.items():
-            if not dets:
+            if not dets or frozen[e]:
                 continue
             ll = [
                 log_likelihood_observed(

@@ -56,6 +56,8 @@ class Tracker:
         self._index = {eid: i for i, eid in enumerate(self.ids)}
         self.last_t: float | None = None
         self.last_seen = np.full(len(self.ids), np.nan)
+        self.held = np.zeros(len(self.ids), dtype=bool)  # with the robot
+        self.delivered = np.zeros(len(self.ids), dtype=bool)  # with its person
         self.stale_dropped = 0
         self.rejected = 0
         self._warned_unknown: set[str] = set()
@@ -75,6 +77,8 @@ class Tracker:
         dets: dict[int, list[Detection]] = {}
         for d in obs.detections:
             i = self._index.get(d.entity_id)
+            if i is not None and (self.held[i] or self.delivered[i]):
+                continue  # a detection of what the robot holds or delivered is a false one
             if i is None:
                 if d.entity_id not in self._warned_unknown:
                     self._warned_unknown.add(d.entity_id)
@@ -83,7 +87,8 @@ class Tracker:
             dets.setdefault(i, []).append(d)
             self.last_seen[i] = obs.t
         dt = None if self.last_t is None else obs.t - self.last_t
-        reseeded = self.filter.step(dt, Evidence(obs.fov, obs.model, dets))
+        frozen = self.held | self.delivered
+        reseeded = self.filter.step(dt, Evidence(obs.fov, obs.model, dets, frozen))
         names = [self.ids[e] for e in reseeded]
         for n in names:
             warnings.append(
@@ -93,6 +98,24 @@ class Tracker:
         self.last_t = obs.t
         self._times.append(obs.t)
         return TrackerResult(obs.t, self.filter.region_probabilities(), warnings, names)
+
+    def picked_up(self, entity_id: str) -> bool:
+        """The robot picked ``entity_id`` up: it is with the robot until delivered; its belief is
+        frozen (no evidence weighs on it: the camera cannot see what the robot holds). False for
+        an unknown id."""
+        i = self._index.get(entity_id)
+        if i is None:
+            return False
+        self.held[i] = True
+        return True
+
+    def delivered_to(self, entity_id: str) -> bool:
+        """``entity_id`` was handed over: with its person, out of the search, frozen."""
+        i = self._index.get(entity_id)
+        if i is None:
+            return False
+        self.held[i], self.delivered[i] = False, True
+        return True
 
     def smoothed(self, k: int) -> tuple[float, np.ndarray] | None:
         """(time of the update k back, smoothed P(region) then), or None before k + 1 updates."""
