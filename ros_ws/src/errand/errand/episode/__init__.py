@@ -2,6 +2,15 @@
 the nodes use. They take the world as an argument (duck-typed: ``step``, ``depth_scan``,
 ``camera_pose``, ``ground_truth``, ``config``), so errand never imports the simulator."""
 
+from .delivery import EpisodeResult, policy_state, run_delivery
 from .tracking import TrackingRecord, observe, office_models, run_tracking
 
-__all__ = ["TrackingRecord", "observe", "office_models", "run_tracking"]
+__all__ = [
+    "EpisodeResult",
+    "TrackingRecord",
+    "observe",
+    "office_models",
+    "policy_state",
+    "run_delivery",
+    "run_tracking",
+]

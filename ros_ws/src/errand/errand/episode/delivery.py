@@ -1,0 +1,146 @@
+"""Headless delivery episodes: the simulator, the observation model, the tracker, the task queue
+and a policy composed in one process, faster than real time, with no DDS.
+
+The same core objects the nodes use: ``world`` is duck-typed (office_sim's ``World``: ``step``,
+``command``, ``busy``, ``depth_scan``, ``camera_pose``, ``robot_pose``, ``held``, ``office``,
+``config``); the depth camera is read every ``observe_period_s`` (the graph's 2 Hz) and fed to the
+tracker, the robot's events go to the task queue and the tracker as the nodes route them, and a
+decision is made whenever the previous command has ended.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from ..observation import ObservationModel
+from .. import tasks as task_status
+from ..policy import (
+    EVENT_DELIVERED,
+    EVENT_FAILED,
+    EVENT_PICKED_UP,
+    EVENT_TIMED_OUT,
+    Policy,
+    PolicyState,
+    Reward,
+    TaskView,
+)
+from ..tasks import TaskQueue
+from ..tracking import FilterConfig, Tracker, TrackerObservation
+from .tracking import observe, office_models
+
+#: Events that end an action, by the name the shaped reward knows them by.
+OUTCOMES = {
+    EVENT_PICKED_UP: "picked_up",
+    EVENT_DELIVERED: "delivered",
+    EVENT_FAILED: "failed",
+    EVENT_TIMED_OUT: "timed_out",
+}
+
+
+@dataclass
+class EpisodeResult:
+    """What one episode did: per task its completion time (NaN if not finished), every decision,
+    and every action outcome (the event that ended each command)."""
+
+    completion_s: dict
+    decisions: list = field(default_factory=list)
+    outcomes: list = field(default_factory=list)
+    duration_s: float = 0.0
+    finished: bool = False
+
+    @property
+    def total_completion_s(self) -> float:
+        """Sum of the tasks' completion times (the thesis' Table 7.2 figure)."""
+        return float(sum(self.completion_s.values()))
+
+
+def run_delivery(
+    world,
+    tasks,
+    policy: Policy,
+    *,
+    rng: np.random.Generator,
+    filter_type: str = "region",
+    config: FilterConfig = FilterConfig(),
+    model: ObservationModel = ObservationModel(),
+    reward: Reward = Reward(),
+    time_limit_s: float = 1800.0,
+    observe_period_s: float = 0.5,
+) -> EpisodeResult:
+    """Run ``policy`` on ``world`` until every task of ``tasks`` [(object, person, priority)] is
+    finished or ``time_limit_s`` sim seconds pass."""
+    regions, priors, infos = office_models(world.office)
+    seeds = rng.spawn(2)
+    tracker = Tracker(regions, priors, filter_type, config, rng=seeds[0])
+    objects = [e.id for e in world.office.entities if e.kind == 2]
+    people = [e.id for e in world.office.entities if e.kind == 1]
+    queue = TaskQueue(objects, people)
+    added, refused = queue.load(tasks, world.t)
+    if refused:
+        raise ValueError("; ".join(refused))
+    steps = max(1, int(round(observe_period_s / world.config.physics_dt)))
+    result = EpisodeResult({t.id: float("nan") for t in added})
+    command_id, last_t, interval = 0, world.t, {"priorities": [], "events": []}
+    while world.t < time_limit_s - 1e-9:
+        if not world.busy():
+            if not queue.open_tasks():
+                result.finished = True
+                break
+            state = policy_state(world, tracker, queue)
+            decision = policy.decide(state, 0.0, world.t - last_t)
+            if decision is None:
+                break
+            decision.reward = reward(world.t - last_t, interval["priorities"], interval["events"])
+            interval = {"priorities": [], "events": []}
+            last_t = world.t
+            command_id += 1
+            result.decisions.append(decision)
+            _route(world.command(replace(decision.chosen, command_id=command_id)), queue, tracker,
+                   result, interval)  # fmt: skip
+        # Step to the next observation instant, or until the command ends (a decision is due).
+        for _ in range(steps - world.step_count % steps):
+            _route(world.step(), queue, tracker, result, interval)
+            if not world.busy():
+                break
+        if world.step_count % steps == 0:
+            dets, fov = observe(world, infos, model, seeds[1])
+            tracker.process(TrackerObservation(world.t, fov, model, tuple(dets)))
+    result.duration_s = world.t
+    return result
+
+
+def _route(events, queue: TaskQueue, tracker: Tracker, result: EpisodeResult, interval) -> None:
+    """Events to the task queue and the tracker, as the nodes route them."""
+    for ev in events:
+        if ev.type in OUTCOMES:
+            result.outcomes.append(ev)
+            interval["events"].append(OUTCOMES[ev.type])
+        if ev.type == EVENT_PICKED_UP:
+            queue.picked_up(ev.object_id, ev.t)
+            tracker.picked_up(ev.object_id)
+        elif ev.type == EVENT_DELIVERED:
+            task = queue.delivered(ev.object_id, ev.person_id, ev.t)
+            tracker.delivered_to(ev.object_id)
+            if task is not None and task.status == task_status.DELIVERED:
+                result.completion_s[task.id] = ev.t
+                interval["priorities"].append(task.priority)
+
+
+def policy_state(world, tracker: Tracker, queue: TaskQueue) -> PolicyState:
+    """The state of a decision, from the tracker's filtered beliefs, the queue and the robot."""
+    probs = tracker.filter.region_probabilities()
+    tasks = tuple(
+        TaskView(t.id, t.object_id, t.person_id, t.priority, t.status == task_status.PICKED_UP)
+        for t in queue.open_tasks()
+    )
+    return PolicyState(
+        world.t,
+        world.robot_pose()[:2],
+        tuple(tracker.regions.names),
+        tracker.regions.means,
+        {eid: probs[i] for i, eid in enumerate(tracker.ids)},
+        tuple(world.held),
+        tasks,
+    )

@@ -1,0 +1,47 @@
+"""errand.policy: the interface of task-level policies (thesis 7.5), rewards, and the manual
+baseline of thesis 7.5.2. Pure numpy; no rclpy."""
+
+from .core import (
+    ACTION_NAMES,
+    DELIVER,
+    EVENT_DELIVERED,
+    EVENT_DONE,
+    EVENT_FAILED,
+    EVENT_PICKED_UP,
+    EVENT_STARTED,
+    EVENT_TIMED_OUT,
+    MOVE_TO,
+    PICK_UP,
+    Action,
+    Decision,
+    Policy,
+    PolicyState,
+    Reward,
+    ShapedReward,
+    TaskView,
+)
+from .manual import ManualPolicy
+
+POLICIES = {"manual": ManualPolicy}
+
+__all__ = [
+    "ACTION_NAMES",
+    "DELIVER",
+    "EVENT_DELIVERED",
+    "EVENT_DONE",
+    "EVENT_FAILED",
+    "EVENT_PICKED_UP",
+    "EVENT_STARTED",
+    "EVENT_TIMED_OUT",
+    "MOVE_TO",
+    "PICK_UP",
+    "POLICIES",
+    "Action",
+    "Decision",
+    "ManualPolicy",
+    "Policy",
+    "PolicyState",
+    "Reward",
+    "ShapedReward",
+    "TaskView",
+]

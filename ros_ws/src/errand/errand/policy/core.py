@@ -1,0 +1,151 @@
+"""The interface every task-level policy implements (thesis 7.5), its state, actions and rewards.
+
+Decision epochs are when the previous command ends (a semi-MDP: the next decision comes after a
+variable sim time). The state is built from the tracker's beliefs, the task queue, the robot's pose
+and what it holds. A policy proposes the sensible candidate actions, scores them and chooses one;
+the :class:`Decision` record carries the candidates, their scores, the choice, the reward since the
+previous decision and the sim time elapsed.
+
+Actions (thesis 7.5): *move towards region r for t s* (MOVE_TO), *pick up object x in r* (PICK_UP),
+*deliver the held object to person y in r* (DELIVER). Their codes equal errand_interfaces'
+RobotCommand constants (a node test checks it), so an :class:`Action` is a command the simulator
+(or the sim node, through the message) executes as it is.
+
+Reward: each task's priority when it is delivered, minus ``cost_per_s`` per second, plus an
+optional shaped reward (:class:`ShapedReward`, read from parameters: the reward trainers of a later
+issue produce it).
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass, field
+
+import numpy as np
+
+# Command and event codes, equal to errand_interfaces/RobotCommand and RobotEvent.
+MOVE_TO, PICK_UP, DELIVER = 1, 2, 3
+EVENT_DONE, EVENT_FAILED, EVENT_TIMED_OUT = 0, 1, 2
+EVENT_PICKED_UP, EVENT_DELIVERED, EVENT_STARTED = 3, 4, 5
+ACTION_NAMES = {MOVE_TO: "MOVE_TO", PICK_UP: "PICK_UP", DELIVER: "DELIVER"}
+
+
+@dataclass(frozen=True)
+class Action:
+    """A task-level action; the attribute names are those of a robot command."""
+
+    type: int
+    region: str
+    object_id: str = ""
+    person_id: str = ""
+    task_id: int = 0
+    duration_s: float = 0.0
+    command_id: int = 0
+
+    def label(self) -> str:
+        who = " -> ".join(x for x in (self.object_id, self.person_id) if x)
+        return f"{ACTION_NAMES[self.type]} {who} @ {self.region}".replace("  ", " ")
+
+
+@dataclass(frozen=True)
+class TaskView:
+    """An open task as the policy sees it."""
+
+    id: int
+    object_id: str
+    person_id: str
+    priority: float
+    picked_up: bool = False
+
+
+@dataclass(frozen=True)
+class PolicyState:
+    """What a decision is made on.
+
+    Attributes
+    ----------
+    t : sim time, s.
+    robot_xy : (2,) robot position, map frame.
+    region_names : (R,) the office's regions; ``region_means`` (R, 2).
+    beliefs : entity id -> P(region) (R,), the tracker's (filtered or smoothed) belief.
+    held : ids of the objects the robot holds.
+    tasks : the open tasks.
+    """
+
+    t: float
+    robot_xy: np.ndarray
+    region_names: tuple[str, ...]
+    region_means: np.ndarray
+    beliefs: dict
+    held: tuple[str, ...]
+    tasks: tuple[TaskView, ...]
+
+
+@dataclass
+class Decision:
+    t: float
+    candidates: list[Action]
+    scores: np.ndarray
+    chosen_index: int
+    explore: bool = False
+    reward: float = 0.0
+    elapsed_s: float = 0.0
+    td_error: float = 0.0
+    contributions: dict = field(default_factory=dict)
+
+    @property
+    def chosen(self) -> Action:
+        return self.candidates[self.chosen_index]
+
+
+@dataclass(frozen=True)
+class ShapedReward:
+    """A reward added on events, by name: ``picked_up`` (a task's object picked up), ``delivered``,
+    ``failed`` (an action failed), ``timed_out``. Zero for every event by default; the policy node
+    reads the values from parameters (``shaped_reward.<event>``)."""
+
+    picked_up: float = 0.0
+    delivered: float = 0.0
+    failed: float = 0.0
+    timed_out: float = 0.0
+
+    def __post_init__(self):
+        for name in ("picked_up", "delivered", "failed", "timed_out"):
+            if not np.isfinite(getattr(self, name)):
+                raise ValueError(f"shaped_reward.{name}={getattr(self, name)} is not finite")
+
+
+@dataclass(frozen=True)
+class Reward:
+    """r = sum of delivered tasks' priorities - cost_per_s * elapsed + shaped terms."""
+
+    cost_per_s: float = 1.0
+    shaped: ShapedReward = ShapedReward()
+
+    def __call__(self, elapsed_s: float, delivered_priorities=(), events=()) -> float:
+        """The reward of one decision interval: ``events`` are the event names of the interval
+        (see :class:`ShapedReward`)."""
+        r = float(sum(delivered_priorities)) - self.cost_per_s * float(elapsed_s)
+        return r + float(sum(getattr(self.shaped, e) for e in events if hasattr(self.shaped, e)))
+
+
+class Policy(ABC):
+    """Proposes candidates, scores them, chooses one. ``decide`` returns None when there is
+    nothing to do (no open task)."""
+
+    name: str = ""
+
+    @abstractmethod
+    def candidates(self, state: PolicyState) -> list[Action]:
+        """The sensible actions in ``state``."""
+
+    @abstractmethod
+    def scores(self, state: PolicyState, candidates: list[Action]) -> np.ndarray:
+        """One score per candidate (larger is better)."""
+
+    def decide(self, state: PolicyState, reward: float = 0.0, elapsed_s: float = 0.0):
+        cands = self.candidates(state)
+        if not cands:
+            return None
+        scores = np.asarray(self.scores(state, cands), dtype=float)
+        return Decision(state.t, cands, scores, int(np.argmax(scores)), False, reward, elapsed_s)
