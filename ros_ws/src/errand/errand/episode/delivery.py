@@ -10,12 +10,13 @@ decision is made whenever the previous command has ended.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..observation import ObservationModel
 from .. import tasks as task_status
+from ..policy.agent import Agent
 from ..policy import (
     EVENT_DELIVERED,
     EVENT_FAILED,
@@ -30,13 +31,8 @@ from ..tasks import TaskQueue
 from ..tracking import FilterConfig, Tracker, TrackerObservation
 from .tracking import observe, office_models
 
-#: Events that end an action, by the name the shaped reward knows them by.
-OUTCOMES = {
-    EVENT_PICKED_UP: "picked_up",
-    EVENT_DELIVERED: "delivered",
-    EVENT_FAILED: "failed",
-    EVENT_TIMED_OUT: "timed_out",
-}
+#: Events that end a pick-up or a delivery (the action outcomes of a result).
+OUTCOMES = (EVENT_PICKED_UP, EVENT_DELIVERED, EVENT_FAILED, EVENT_TIMED_OUT)
 
 
 @dataclass
@@ -80,29 +76,23 @@ def run_delivery(
     added, refused = queue.load(tasks, world.t)
     if refused:
         raise ValueError("; ".join(refused))
+    agent = Agent(policy, reward)
     steps = max(1, int(round(observe_period_s / world.config.physics_dt)))
     result = EpisodeResult({t.id: float("nan") for t in added})
-    command_id, last_t, interval = 0, world.t, {"priorities": [], "events": []}
     while world.t < time_limit_s - 1e-9:
-        if not world.busy():
+        if agent.idle:
             if not queue.open_tasks():
                 result.finished = True
                 break
-            state = policy_state(world, tracker, queue)
-            decision = policy.decide(state, 0.0, world.t - last_t)
+            decision = agent.decide(policy_state(world, tracker, queue))
             if decision is None:
                 break
-            decision.reward = reward(world.t - last_t, interval["priorities"], interval["events"])
-            interval = {"priorities": [], "events": []}
-            last_t = world.t
-            command_id += 1
             result.decisions.append(decision)
-            _route(world.command(replace(decision.chosen, command_id=command_id)), queue, tracker,
-                   result, interval)  # fmt: skip
+            _route(world.command(decision.chosen), queue, tracker, agent, result)
         # Step to the next observation instant, or until the command ends (a decision is due).
         for _ in range(steps - world.step_count % steps):
-            _route(world.step(), queue, tracker, result, interval)
-            if not world.busy():
+            _route(world.step(), queue, tracker, agent, result)
+            if agent.idle:
                 break
         if world.step_count % steps == 0:
             dets, fov = observe(world, infos, model, seeds[1])
@@ -111,12 +101,13 @@ def run_delivery(
     return result
 
 
-def _route(events, queue: TaskQueue, tracker: Tracker, result: EpisodeResult, interval) -> None:
-    """Events to the task queue and the tracker, as the nodes route them."""
+def _route(events, queue: TaskQueue, tracker: Tracker, agent: Agent, result) -> None:
+    """Events to the agent, the task queue and the tracker, as the nodes route them."""
     for ev in events:
+        views = _views(queue)
+        agent.on_event(ev.type, ev.command_id, ev.object_id, ev.person_id, views)
         if ev.type in OUTCOMES:
             result.outcomes.append(ev)
-            interval["events"].append(OUTCOMES[ev.type])
         if ev.type == EVENT_PICKED_UP:
             queue.picked_up(ev.object_id, ev.t)
             tracker.picked_up(ev.object_id)
@@ -125,16 +116,19 @@ def _route(events, queue: TaskQueue, tracker: Tracker, result: EpisodeResult, in
             tracker.delivered_to(ev.object_id)
             if task is not None and task.status == task_status.DELIVERED:
                 result.completion_s[task.id] = ev.t
-                interval["priorities"].append(task.priority)
+
+
+def _views(queue: TaskQueue) -> tuple[TaskView, ...]:
+    return tuple(
+        TaskView(t.id, t.object_id, t.person_id, t.priority, t.status == task_status.PICKED_UP)
+        for t in queue.open_tasks()
+    )
 
 
 def policy_state(world, tracker: Tracker, queue: TaskQueue) -> PolicyState:
     """The state of a decision, from the tracker's filtered beliefs, the queue and the robot."""
     probs = tracker.filter.region_probabilities()
-    tasks = tuple(
-        TaskView(t.id, t.object_id, t.person_id, t.priority, t.status == task_status.PICKED_UP)
-        for t in queue.open_tasks()
-    )
+    tasks = _views(queue)
     return PolicyState(
         world.t,
         world.robot_pose()[:2],

@@ -20,6 +20,7 @@ from .core import (
     ShapedReward,
     TaskView,
 )
+from .agent import Agent
 from .manual import ManualPolicy
 
 POLICIES = {"manual": ManualPolicy}
@@ -37,6 +38,7 @@ __all__ = [
     "PICK_UP",
     "POLICIES",
     "Action",
+    "Agent",
     "Decision",
     "ManualPolicy",
     "Policy",
