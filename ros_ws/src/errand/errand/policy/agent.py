@@ -30,7 +30,7 @@ class Agent:
     """Feeds ``policy`` its decision epochs and rewards.
 
     ``on_event`` takes every robot event; ``decide`` is due when ``idle`` (no command of the
-    agent's running). A DELIVERED of a task's object to the task's person earns the task's priority.
+    agent's running). A DELIVERED of a task's object to its person earns the task's priority.
     """
 
     def __init__(self, policy: Policy, reward: Reward = Reward()):
