@@ -4,11 +4,14 @@
 #   ./run.sh [--office NAME] [--scenario FILE] [--seed N] [--rtf X] [--duration S] [--run-dir DIR]
 #
 #   --office NAME     office under config/offices (default: default)
-#   --scenario FILE   scenario YAML (default: a random scenario on the office from the seed)
+#   --scenario FILE   scenario YAML (default: config/scenarios/default_three_tasks.yaml in the
+#                     default office; in another office a random scenario from the seed)
 #   --seed N          seed of the simulator and the nodes (default: the scenario's, 0 if generated)
 #   --rtf X           real-time factor; 0 = as fast as possible (default 1)
 #   --duration S      stop cleanly after S sim seconds (default: run until Ctrl-C)
 #   --filter TYPE     tracker filter: region (default) or bootstrap
+#   --policy NAME     who decides: manual (the thesis' manual policy, default) or none (you do:
+#                     publish /robot/command yourself)
 #   --record NAME     also record every graph topic into bags/NAME (rosbag2 MCAP); a path with a
 #                     '/' records there instead
 #   --replay BAG      replay a recorded run's sensing (sim topics and /observations) from BAG,
@@ -25,9 +28,9 @@ set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$ROOT"
 
-OFFICE=default SCENARIO="" SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY="" RERUN=""
+OFFICE=default SCENARIO="" POLICY=manual SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY="" RERUN=""
 RERUN_FILE="" WEB_PORT=9090 GRPC_PORT=9876
-usage() { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --office) OFFICE="$2"; shift 2 ;;
@@ -37,6 +40,7 @@ while [[ $# -gt 0 ]]; do
     --duration) DURATION="$2"; shift 2 ;;
     --run-dir) RUN_DIR="$2"; shift 2 ;;
     --filter) FILTER="$2"; shift 2 ;;
+    --policy) POLICY="$2"; shift 2 ;;
     --record) RECORD="$2"; shift 2 ;;
     --replay) REPLAY="$(realpath "$2")"; shift 2 ;;
     --rerun) RERUN=viewer; shift ;;
@@ -50,6 +54,8 @@ while [[ $# -gt 0 ]]; do
 done
 num() { [[ "$2" =~ ^-?[0-9]+([.][0-9]+)?$ ]] || { echo "run.sh: $1 must be a number, got '$2'" >&2; exit 2; }; }
 num --seed "$SEED"; num --rtf "$RTF"; num --duration "$DURATION"
+[[ "$POLICY" == manual || "$POLICY" == none ]] || {
+  echo "run.sh: --policy must be manual or none, got '$POLICY'" >&2; exit 2; }
 [[ "$SEED" =~ ^-?[0-9]+$ ]] || { echo "run.sh: --seed must be an integer, got '$SEED'" >&2; exit 2; }
 for port in "--web-port $WEB_PORT" "--grpc-port $GRPC_PORT"; do
   set -- $port
@@ -77,6 +83,9 @@ RUN_DIR="${RUN_DIR:-runs/$(date +%Y%m%d-%H%M%S)}"
 mkdir -p "$RUN_DIR"
 RUN_DIR_ABS="$(realpath "$RUN_DIR")"
 echo "run.sh: logs in $RUN_DIR (ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-0})"
+if [[ -z "$SCENARIO" && -z "$REPLAY" && "$OFFICE" == default ]]; then
+  SCENARIO="$ROOT/config/scenarios/default_three_tasks.yaml"
+fi
 if [[ -z "$SCENARIO" && -z "$REPLAY" ]]; then
   # One generated scenario for every node of the run (the sim's world, the task queue's tasks).
   SCENARIO="$RUN_DIR_ABS/scenario.yaml"
@@ -89,7 +98,7 @@ declare -A PIDS=()
 declare -A CMDS=() RESPAWNS=()
 # Nodes restarted when they die, like launch's respawn=True: they keep their state in files
 # (the task queue its journal), so a restart loses nothing that was accepted.
-RESPAWN="task_queue"
+RESPAWN="task_queue policy"
 start() {  # start NAME EXECUTABLE ARGS...
   local name="$1"; shift
   CMDS[$name]="$(printf '%q ' "$@")"
@@ -190,12 +199,15 @@ task_queue:
   ros__parameters:
     journal: "$RUN_DIR_ABS/tasks.jsonl"
     scenario: "$SCENARIO"
+policy:
+  ros__parameters:
+    policy: "$POLICY"
 recorder:
   ros__parameters:
     use_sim_time: true
     bag: "${BAG:-}"
     # Start the sim only once every producer of the run is matched (nothing is missed at start).
-    ready_when_matched: "/clock,/scan,/depth/scan,/odom,/tf,/ground_truth/entities,/robot/events,/observations,/beliefs,/beliefs/smoothed"
+    ready_when_matched: "/clock,/scan,/depth/scan,/odom,/tf,/ground_truth/entities,/robot/events,/observations,/beliefs,/beliefs/smoothed,/tasks$([[ "$POLICY" != none ]] && echo ,/robot/command,/policy/decision)"
 player:
   ros__parameters:
     bag: "$REPLAY"
@@ -233,6 +245,7 @@ else
 fi
 start tracker "$LIB/tracker_node" --ros-args $(params tracker)
 [[ -z "$REPLAY" ]] && start task_queue "$LIB/task_queue_node" --ros-args $(params task_queue)
+[[ -z "$REPLAY" && "$POLICY" != none ]] && start policy "$LIB/policy_node" --ros-args $(params policy)
 if [[ -n "$RERUN" ]]; then
   start rerun "$LIB/rerun_node" --ros-args $(params rerun)
   [[ "$RERUN" == save ]] && echo "run.sh: Rerun recording: $RERUN_FILE"

@@ -67,7 +67,7 @@ def test_a_five_minute_recording_at_rtf_10_holds_every_message_sent(run_sh, tmp_
 
 
 def replay_tracker_and_compare(bag):
-    from errand_interfaces.msg import BeliefArray, EntityObservations, OfficeMap
+    from errand_interfaces.msg import BeliefArray, EntityObservations, OfficeMap, RobotEvent
 
     from errand_ros.tracker_node import TrackerNode
 
@@ -85,9 +85,16 @@ def replay_tracker_and_compare(bag):
         out = []
         node._pub.publish = out.append  # capture instead of sending
         node._pub_smoothed.publish = lambda m: None
-        for topic, _, data, _, _ in iter_messages(bag, {"/office", "/observations"}):
+        # The robot's events first: the tracker applies each at the first observation stamped at
+        # or after it, as it did live.
+        messages = list(iter_messages(bag, {"/office", "/observations", "/robot/events"}))
+        messages.sort(key=lambda m: ["/office", "/robot/events", "/observations"].index(m[0]))
+        for topic, _, data, _, _ in messages:
             if topic == "/office":
                 node._on_office(deserialize_message(data, OfficeMap))
+                continue
+            if topic == "/robot/events":
+                node._on_event(deserialize_message(data, RobotEvent))
                 continue
             obs = deserialize_message(data, EntityObservations)
             if (obs.header.stamp.sec, obs.header.stamp.nanosec) >= first:

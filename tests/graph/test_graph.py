@@ -37,7 +37,7 @@ def test_run_sh_duration_60_serves_every_topic_at_its_rate_to_an_outside_client(
     probe = tmp_path / "outside" / "probe.py"
     probe.parent.mkdir()
     shutil.copy(Path(__file__).with_name("probe.py"), probe)
-    run = run_sh("--duration", "60", "--run-dir", str(tmp_path / "logs"))
+    run = run_sh("--duration", "60", "--policy", "none", "--run-dir", str(tmp_path / "logs"))
     client = subprocess.Popen(
         [
             sys.executable,
@@ -91,7 +91,7 @@ def test_a_signal_stops_every_node_cleanly(run_sh, tmp_path, sig):
     run.wait_for(r"started tracker")
     time.sleep(4.0)
     pids = run.pids()
-    assert set(pids) == {"sim", "observation", "tracker", "task_queue"}
+    assert set(pids) == {"sim", "observation", "tracker", "task_queue", "policy"}
     run.proc.send_signal(sig)
     assert run.proc.wait(timeout=20) == 0, run.output()
     assert "stopped (status 0)" in run.output()
@@ -164,7 +164,9 @@ def test_the_task_queue_survives_kill_9_with_every_accepted_task(run_sh, tmp_pat
     """A task added with the real CLI, the queue killed with -9: run.sh respawns it, and it
     answers with the same tasks and statuses (its journal); a refusal exits 1 with the reason."""
     scenario = ROOT / "config" / "scenarios" / "default_three_tasks.yaml"
-    run = run_sh("--scenario", str(scenario), "--run-dir", str(tmp_path / "logs"))
+    run = run_sh(
+        "--scenario", str(scenario), "--policy", "none", "--run-dir", str(tmp_path / "logs")
+    )  # fmt: skip
     run.wait_for(r"started task_queue")
 
     def errand(*args):

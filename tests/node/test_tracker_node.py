@@ -170,11 +170,11 @@ def test_picked_up_and_delivered_objects_are_flagged_in_the_beliefs(harness):
     office_pub.publish(cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0)))
     assert harness.spin_until(lambda: tracker.tracker is not None)
     assert harness.spin_until(lambda: events.get_subscription_count() == 1)
-    events.publish(RobotEvent(type=RobotEvent.PICKED_UP, object_id="mug"))
+    events.publish(RobotEvent(type=RobotEvent.PICKED_UP, object_id="mug"))  # stamped 0
     events.publish(RobotEvent(type=RobotEvent.DELIVERED, object_id="book", person_id="bob"))
-    assert harness.spin_until(
-        lambda: tracker.tracker.held.any() and tracker.tracker.delivered.any()
-    )
+    # Applied at the first observation stamped at or after them.
+    assert harness.spin_until(lambda: tracker.tracker.pending_events == 2)
+    assert not tracker.tracker.held.any()
     m = EntityObservations()
     m.header.stamp = cv.to_time(1.0)
     m.angle_min, m.angle_increment, m.range_max_m = -0.5, 0.016, 4.0

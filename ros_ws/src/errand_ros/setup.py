@@ -25,6 +25,7 @@ setup(
             "player_node = errand_ros.player_node:main",
             "rerun_node = errand_ros.rerun_node:main",
             "task_queue_node = errand_ros.task_queue_node:main",
+            "policy_node = errand_ros.policy_node:main",
             "errand = errand_ros.cli:main",
         ],
     },

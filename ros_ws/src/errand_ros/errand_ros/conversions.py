@@ -18,6 +18,8 @@ from errand_interfaces.msg import (
     OfficeMap,
     Region,
     RegionEdge,
+    ActionValue,
+    PolicyDecision,
     RobotCommand,
     RobotEvent,
     Room,
@@ -425,4 +427,48 @@ def task_queue_msg(tasks, stamp: Time) -> TaskQueueMsg:
         )
         for t in tasks
     ]
+    return msg
+
+
+def task_views(msg: TaskQueueMsg):
+    """The open tasks of a TaskQueue as errand.policy TaskViews."""
+    from errand.policy import TaskView
+    from errand.tasks import OPEN, PICKED_UP
+
+    return tuple(
+        TaskView(int(t.id), t.object_id, t.person_id, float(t.priority), t.status == PICKED_UP)
+        for t in msg.tasks
+        if t.status in OPEN
+    )
+
+
+# ---------------------------------------------------------------- policy
+def command_msg(action, stamp: Time) -> RobotCommand:
+    """errand.policy Action -> RobotCommand."""
+    msg = RobotCommand()
+    msg.header.stamp = stamp
+    msg.command_id = int(action.command_id)
+    msg.type = int(action.type)
+    msg.region = action.region
+    msg.duration_s = float(action.duration_s)
+    msg.object_id = action.object_id
+    msg.person_id = action.person_id
+    msg.task_id = int(action.task_id)
+    return msg
+
+
+def decision_msg(decision, stamp: Time) -> PolicyDecision:
+    """errand.policy Decision -> PolicyDecision (every candidate with its score as q)."""
+    msg = PolicyDecision()
+    msg.header.stamp = stamp
+    msg.candidates = [
+        ActionValue(action=command_msg(a, stamp), q=float(q))
+        for a, q in zip(decision.candidates, decision.scores)
+    ]
+    msg.chosen_index = int(decision.chosen_index)
+    msg.chosen = command_msg(decision.chosen, stamp)
+    msg.explore = bool(decision.explore)
+    msg.reward = float(decision.reward)
+    msg.td_error = float(decision.td_error)
+    msg.elapsed_s = float(decision.elapsed_s)
     return msg

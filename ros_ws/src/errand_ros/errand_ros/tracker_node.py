@@ -72,9 +72,10 @@ class TrackerNode(Node):
         """PICKED_UP: the object is with the robot; DELIVERED: with its person (thesis 7.5)."""
         if self.tracker is None:
             return
-        if msg.type == RobotEvent.PICKED_UP and self.tracker.picked_up(msg.object_id):
+        t = cv.to_sec(msg.header.stamp)
+        if msg.type == RobotEvent.PICKED_UP and self.tracker.picked_up(msg.object_id, t):
             self.get_logger().info(f"'{msg.object_id}' is with the robot")
-        elif msg.type == RobotEvent.DELIVERED and self.tracker.delivered_to(msg.object_id):
+        elif msg.type == RobotEvent.DELIVERED and self.tracker.delivered_to(msg.object_id, t):
             self.get_logger().info(f"'{msg.object_id}' is with '{msg.person_id}'")
 
     def _on_observations(self, msg: EntityObservations):

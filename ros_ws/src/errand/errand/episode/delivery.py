@@ -110,10 +110,10 @@ def _route(events, queue: TaskQueue, tracker: Tracker, agent: Agent, result) -> 
             result.outcomes.append(ev)
         if ev.type == EVENT_PICKED_UP:
             queue.picked_up(ev.object_id, ev.t)
-            tracker.picked_up(ev.object_id)
+            tracker.picked_up(ev.object_id, ev.t)
         elif ev.type == EVENT_DELIVERED:
             task = queue.delivered(ev.object_id, ev.person_id, ev.t)
-            tracker.delivered_to(ev.object_id)
+            tracker.delivered_to(ev.object_id, ev.t)
             if task is not None and task.status == task_status.DELIVERED:
                 result.completion_s[task.id] = ev.t
 

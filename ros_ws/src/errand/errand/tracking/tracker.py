@@ -58,6 +58,7 @@ class Tracker:
         self.last_seen = np.full(len(self.ids), np.nan)
         self.held = np.zeros(len(self.ids), dtype=bool)  # with the robot
         self.delivered = np.zeros(len(self.ids), dtype=bool)  # with its person
+        self._pending: list[tuple[float, int, bool]] = []  # (t, entity, held) not yet applied
         self.stale_dropped = 0
         self.rejected = 0
         self._warned_unknown: set[str] = set()
@@ -73,6 +74,7 @@ class Tracker:
         if self.last_t is not None and obs.t <= self.last_t:
             self.stale_dropped += 1
             return None
+        self._apply_events(obs.t)
         warnings = []
         dets: dict[int, list[Detection]] = {}
         for d in obs.detections:
@@ -99,23 +101,38 @@ class Tracker:
         self._times.append(obs.t)
         return TrackerResult(obs.t, self.filter.region_probabilities(), warnings, names)
 
-    def picked_up(self, entity_id: str) -> bool:
-        """The robot picked ``entity_id`` up: it is with the robot until delivered; its belief is
-        frozen (no evidence weighs on it: the camera cannot see what the robot holds). False for
-        an unknown id."""
+    def picked_up(self, entity_id: str, t: float | None = None) -> bool:
+        """The robot picked ``entity_id`` up at time ``t``: from the first observation at or after
+        ``t`` (at once when ``t`` is None) it is with the robot until delivered, its belief frozen
+        (no evidence weighs on it: the camera cannot see what the robot holds). Applying events by
+        their stamps makes the beliefs independent of the order events and observations arrive
+        in (a replay reproduces them). False for an unknown id."""
+        return self._event(entity_id, t, held=True)
+
+    def delivered_to(self, entity_id: str, t: float | None = None) -> bool:
+        """``entity_id`` was handed over at ``t``: with its person, out of the search, frozen."""
+        return self._event(entity_id, t, held=False)
+
+    @property
+    def pending_events(self) -> int:
+        """Pick-ups and deliveries received but not yet applied (stamped after the last
+        observation)."""
+        return len(self._pending)
+
+    def _event(self, entity_id: str, t: float | None, held: bool) -> bool:
         i = self._index.get(entity_id)
         if i is None:
             return False
-        self.held[i] = True
+        self._pending.append((-np.inf if t is None else float(t), i, held))
+        if t is None:
+            self._apply_events(np.inf)
         return True
 
-    def delivered_to(self, entity_id: str) -> bool:
-        """``entity_id`` was handed over: with its person, out of the search, frozen."""
-        i = self._index.get(entity_id)
-        if i is None:
-            return False
-        self.held[i], self.delivered[i] = False, True
-        return True
+    def _apply_events(self, until: float) -> None:
+        due = sorted(e for e in self._pending if e[0] <= until)
+        self._pending = [e for e in self._pending if e[0] > until]
+        for _, i, held in due:
+            self.held[i], self.delivered[i] = held, not held
 
     def smoothed(self, k: int) -> tuple[float, np.ndarray] | None:
         """(time of the update k back, smoothed P(region) then), or None before k + 1 updates."""

@@ -1,0 +1,14 @@
+# Parameters of policy_node (errand_ros/policy_node.py lists each with its range).
+policy:
+  ros__parameters:
+    use_sim_time: true
+    policy: manual
+    believe: 0.5
+    move_s: 60.0
+    cost_per_s: 1.0
+    shaped_reward:
+      picked_up: 0.0
+      delivered: 0.0
+      failed: 0.0
+      timed_out: 0.0
+    decide_period_s: 0.5

@@ -1,0 +1,81 @@
+"""policy_node in-process: its codes, its parameters, and a decision over DDS."""
+
+import pytest
+import rclpy
+from errand_interfaces.msg import (
+    Belief,
+    BeliefArray,
+    PolicyDecision,
+    RobotCommand,
+    RobotEvent,
+    Task,
+    TaskQueue,
+)
+from nav_msgs.msg import Odometry
+from rclpy.parameter import Parameter
+
+from errand import policy
+from errand_ros import conversions as cv
+from errand_ros import graph
+from errand_ros.params import ParameterError
+from errand_ros.policy_node import PolicyNode
+from office_sim import make_world
+
+
+def test_the_policys_action_and_event_codes_are_the_message_constants():
+    assert {policy.ACTION_NAMES[k]: k for k in policy.ACTION_NAMES} == {
+        n: v for v, n in cv.constant_names(RobotCommand).items() if n != "STOP"
+    }
+    events = {n: v for v, n in cv.constant_names(RobotEvent).items()}
+    assert events == {n: getattr(policy, f"EVENT_{n}") for n in events}
+
+
+@pytest.mark.parametrize(
+    "name,value,reason",
+    [
+        ("believe", 0.0, "'believe' = 0.0 is out of range [0.01, 1.0]"),
+        ("policy", "oracle", "'policy' = 'oracle' is not one of {manual}"),
+        ("shaped_reward.failed", float("nan"), "shaped_reward.failed"),
+    ],
+)
+def test_bad_parameters_are_refused_at_start(context, name, value, reason):
+    with pytest.raises(ParameterError) as err:
+        PolicyNode(context=context, parameter_overrides=[Parameter(name, value=value)])
+    assert reason in str(err.value)
+
+
+def test_an_open_task_gets_a_command_and_a_decision_with_every_candidate(harness):
+    w = make_world("default", seed=0)
+    office = cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0))
+    node = harness.add(PolicyNode(context=harness.context))
+    src = harness.add(rclpy.create_node("world", context=harness.context))
+    pubs = {t: src.create_publisher(graph.TOPICS[t].msg_class, t, graph.TOPICS[t].qos)
+            for t in ("/office", "/beliefs", "/tasks", "/odom")}  # fmt: skip
+    commands, decisions = [], []
+    src.create_subscription(RobotCommand, "/robot/command", commands.append, 10)
+    src.create_subscription(PolicyDecision, "/policy/decision", decisions.append, 10)
+    names = [r.name for r in office.regions]
+    beliefs = BeliefArray()
+    for e in office.entities:
+        p = [0.0] * len(names)
+        p[names.index("kitchen_counter" if e.id == "mug" else "lab_desk")] = 1.0
+        beliefs.beliefs.append(Belief(entity_id=e.id, region_probabilities=p))
+    queue = TaskQueue(tasks=[Task(id=1, object_id="mug", person_id="alice", priority=3.0)])
+    assert harness.spin_until(lambda: pubs["/tasks"].get_subscription_count() == 1)
+    for topic, msg in (("/office", office), ("/beliefs", beliefs), ("/odom", Odometry())):
+        pubs[topic].publish(msg)
+    harness.spin_until(lambda: node.beliefs is not None and node.regions is not None)
+    pubs["/tasks"].publish(queue)
+    assert harness.spin_until(lambda: commands and decisions)
+    cmd, d = commands[0], decisions[0]
+    assert (cmd.type, cmd.object_id, cmd.region, cmd.task_id) == (
+        RobotCommand.PICK_UP,
+        "mug",
+        "kitchen_counter",
+        1,
+    )
+    assert d.chosen.command_id == cmd.command_id == 1 and len(d.candidates) == 1
+    assert d.candidates[0].q == pytest.approx(1.0)
+    # No second command while the first runs.
+    harness.spin_until(lambda: len(commands) > 1, timeout_s=1.0)
+    assert len(commands) == 1
