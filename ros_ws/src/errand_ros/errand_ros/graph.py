@@ -7,7 +7,8 @@ re-creates a recorded topic's QoS from the bag; the Rerun bridge and ``errand re
 topics whose ``rerun`` names a :class:`~errand_ros.rerun_log.RerunLogger` method.
 
 QoS (REP-2003): the sensor streams are best effort (``qos_profile_sensor_data``), maps and the
-office description latched (reliable, transient local, depth 1: ``LATCHED``, defined here only),
+office description latched (reliable, transient local, depth 1: ``LATCHED``, defined here only,
+``/tasks`` the same with depth 10),
 ``/clock`` best effort depth 1 like rclcpp's ``ClocksQoS``, everything else reliable.
 """
 
@@ -22,11 +23,16 @@ import yaml
 from errand.bags import qos_yaml
 from errand_ros.runtime import CountingPublisher, counted
 
-LATCHED = qos.QoSProfile(
-    depth=1,
-    reliability=qos.ReliabilityPolicy.RELIABLE,
-    durability=qos.DurabilityPolicy.TRANSIENT_LOCAL,
-)
+def latched(depth: int = 1) -> qos.QoSProfile:
+    """Reliable, transient local: a late joiner gets the last ``depth`` messages."""
+    return qos.QoSProfile(
+        depth=depth,
+        reliability=qos.ReliabilityPolicy.RELIABLE,
+        durability=qos.DurabilityPolicy.TRANSIENT_LOCAL,
+    )
+
+
+LATCHED = latched(1)
 CLOCK = qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.BEST_EFFORT)
 SENSOR = qos.qos_profile_sensor_data
 
@@ -82,7 +88,8 @@ TOPICS: dict[str, Topic] = {
         ),
         Topic("/beliefs", "errand_interfaces/msg/BeliefArray", reliable(10), "beliefs"),
         Topic("/beliefs/smoothed", "errand_interfaces/msg/BeliefArray", reliable(10)),
-        Topic("/tasks", "errand_interfaces/msg/TaskQueue", LATCHED, "tasks"),
+        # A state that changes: deep enough that two changes in a row both reach a recorder.
+        Topic("/tasks", "errand_interfaces/msg/TaskQueue", latched(10), "tasks"),
         Topic(
             "/policy/decision", "errand_interfaces/msg/PolicyDecision", reliable(10), "decision"
         ),
@@ -115,11 +122,12 @@ def subscribe(node, name: str, callback, depth: int | None = None, raw: bool = F
 
 def subscription_qos(name: str, depth: int | None = None) -> qos.QoSProfile:
     """The QoS to subscribe to graph topic ``name`` with: its publisher's reliability and
-    durability; depth 1 for a latched topic, else ``depth`` (``None`` = the publisher's depth,
-    0 = keep all, for a recorder that must not drop what it falls behind on)."""
+    durability; ``depth`` messages (``None`` = the publisher's depth, 0 = keep all, for a recorder
+    that must not drop what it falls behind on; a latched topic never deeper than its
+    publisher's, except keep all)."""
     t = TOPICS[name]
-    if t.latched:
-        return LATCHED
+    if t.latched and depth != 0:
+        return latched(t.qos.depth if depth is None else min(depth, t.qos.depth))
     if depth == 0:
         return qos.QoSProfile(
             history=qos.HistoryPolicy.KEEP_ALL,

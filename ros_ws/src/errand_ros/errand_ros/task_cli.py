@@ -103,11 +103,14 @@ def cmd_list(a, watch: bool = False) -> int:
 
     node = _node()
     got = []
-    graph.subscribe(node, "/tasks", got.append)
+    graph.subscribe(node, "/tasks", got.append, depth=1)  # the newest state only
     try:
         deadline = time.monotonic() + WAIT_S
         while not got and time.monotonic() < deadline:
             rclpy.spin_once(node, timeout_sec=0.1)
+        settle = time.monotonic() + 0.5  # the rest of a late joiner's burst, if any
+        while got and time.monotonic() < settle:
+            rclpy.spin_once(node, timeout_sec=0.05)
         if not got:
             print(f"errand task: no /tasks after {WAIT_S:g} s (is ./run.sh running?)",
                   file=sys.stderr)  # fmt: skip
