@@ -194,3 +194,41 @@ def test_the_task_queue_survives_kill_9_with_every_accepted_task(run_sh, tmp_pat
     assert alive(run.pids()["sim"])
     run.proc.send_signal(signal.SIGINT)
     assert run.proc.wait(timeout=30) == 0, run.output()
+
+
+def test_the_default_run_delivers_its_tasks_and_one_added_with_the_cli(
+    run_sh, tmp_path, domain_env
+):
+    """./run.sh as it starts by default (the default office, default_three_tasks, the manual
+    policy), at real-time factor 10: a task added during the run is delivered with the rest."""
+    run = run_sh("--rtf", "10", "--run-dir", str(tmp_path / "logs"))
+    run.wait_for(r"started policy")
+
+    def tasks():
+        out = subprocess.run(
+            [str(ROOT / "errand"), "task", "list"],
+            env=domain_env,
+            capture_output=True,
+            text=True,
+            timeout=60,
+        )
+        rows = [line.split() for line in out.stdout.splitlines()[1:]]
+        return {r[1]: r[4] for r in rows if len(r) >= 5}
+
+    assert set(tasks()) == {"mug", "stapler", "book"}
+    added = subprocess.run(
+        [str(ROOT / "errand"), "task", "add", "laptop", "dave", "--priority", "4"],
+        env=domain_env,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert added.returncode == 0, added.stderr
+    deadline = time.monotonic() + 150.0  # 1500 sim s
+    status = tasks()
+    while time.monotonic() < deadline and set(status.values()) != {"delivered"}:
+        time.sleep(3.0)
+        status = tasks()
+    assert status == dict.fromkeys(("mug", "stapler", "book", "laptop"), "delivered"), status
+    run.proc.send_signal(signal.SIGINT)
+    assert run.proc.wait(timeout=30) == 0, run.output()
