@@ -53,6 +53,8 @@ def test_every_topic_has_a_logger_and_the_recording_verifies(tmp_path):
         ActionValue(action=RobotCommand(type=2, object_id="mug"), q=0.5),
     ]
     assert log.log("/policy/decision", PolicyDecision(candidates=cand, chosen=cand[0].action), 0.8)
+    assert log.log("/robot/events", RobotEvent(type=RobotEvent.PICKED_UP, object_id="mug"), 0.85)
+    assert log.held == ["mug"] and "lab_desk" in log.region_centres
     assert not log.log("/not/a/topic", None, 0.9)
     rec.flush()
     rec.disconnect()

@@ -23,6 +23,7 @@ import yaml
 from errand.bags import qos_yaml
 from errand_ros.runtime import CountingPublisher, counted
 
+
 def latched(depth: int = 1) -> qos.QoSProfile:
     """Reliable, transient local: a late joiner gets the last ``depth`` messages."""
     return qos.QoSProfile(

@@ -85,6 +85,7 @@ def blueprint(entity_ids: list[str] | None = None, bounds=None) -> rrb.Blueprint
                     rrb.TextLogView(origin="events", name="robot events"),
                     rrb.TextDocumentView(origin="tasks", name="task queue"),
                     rrb.TimeSeriesView(origin="policy", name="policy Q values"),
+                    rrb.TextDocumentView(origin="beliefs/regions", name="region index"),
                 ),
                 row_shares=[3, 1],
             ),
@@ -106,6 +107,8 @@ class RerunLogger:
         self.region_names: list[str] = []
         self.counts: dict[str, int] = {}
         self.bounds = None
+        self.region_centres: dict[str, tuple[float, float]] = {}
+        self.held: list[str] = []
         self.rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
 
     def log(self, topic: str, msg, t: float) -> bool:
@@ -143,6 +146,13 @@ class RerunLogger:
             quats.append(rr.Quaternion(xyzw=[0.0, 0.0, math.sin(ang / 2), math.cos(ang / 2)]))
             labels.append(r.name)
         self.region_names = [r.name for r in msg.regions]
+        self.region_centres = {r.name: (r.mean_x, r.mean_y) for r in msg.regions}
+        legend = "\n".join(f"{i}: {n}" for i, n in enumerate(self.region_names))
+        self.rec.log(
+            "beliefs/regions",
+            rr.TextDocument(f"Bar i of each entity's chart is region i:\n\n{legend}"),
+            static=True,
+        )
         self.rec.log(
             "world/regions",
             rr.Ellipsoids3D(
@@ -275,6 +285,16 @@ class RerunLogger:
 
     # ---------------------------------------------------------------- events, tasks, policy
     def _log_event(self, msg):
+        if msg.type == RobotEvent.PICKED_UP and msg.object_id not in self.held:
+            self.held.append(msg.object_id)
+        elif msg.type == RobotEvent.DELIVERED and msg.object_id in self.held:
+            self.held.remove(msg.object_id)
+        if msg.type in (RobotEvent.PICKED_UP, RobotEvent.DELIVERED):
+            self.rec.log(
+                "world/robot/holding",
+                rr.Points3D([[0.0, 0.0, 0.3]], radii=0.12, labels=[", ".join(self.held) or "-"],
+                            colors=[255, 255, 255]),
+            )  # fmt: skip
         level = "WARN" if msg.type in (RobotEvent.FAILED, RobotEvent.TIMED_OUT) else "INFO"
         event = EVENT_NAMES.get(msg.type, msg.type)
         what = f"{event} {COMMAND_NAMES.get(msg.command_type, msg.command_type)}"
@@ -299,6 +319,18 @@ class RerunLogger:
             name = f"{COMMAND_NAMES.get(a.type, a.type)}_{a.region or a.object_id or i}"
             self.rec.log(f"policy/q/{name}", rr.Scalars(c.q))
         ch = msg.chosen
+        target = self.region_centres.get(ch.region)
+        if target is not None and self.pose is not None:
+            # The chosen target, a line from the robot to the region (thesis Fig. 7.8).
+            self.rec.log(
+                "world/target",
+                rr.LineStrips3D(
+                    [[[self.pose[0], self.pose[1], 0.05], [target[0], target[1], 0.05]]],
+                    colors=[255, 80, 200],
+                    radii=0.04,
+                    labels=[f"{COMMAND_NAMES.get(ch.type, ch.type)} {ch.region}"],
+                ),
+            )
         self.rec.log(
             "policy/chosen",
             rr.TextLog(
