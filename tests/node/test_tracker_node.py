@@ -3,6 +3,7 @@
 
 import numpy as np
 import pytest
+import rclpy
 from errand_interfaces.msg import BeliefArray, EntityObservations, OfficeMap
 from nodeutil import Recorder
 from rclpy.parameter import Parameter
@@ -99,12 +100,9 @@ def test_tracker_refuses_parameters_outside_the_filter_configs_ranges(
     assert expected in str(err.value)
 
 
-def test_tracker_warns_and_survives_bad_observations(harness):
-    """/office and four observations over DDS (one publisher, reliable: in order): one older than
-    the last is dropped, one with a NaN rejected, and the tracker carries on."""
-    import rclpy
-
-    from errand_interfaces.msg import Detection
+def tracker_with_office(harness, source_name):
+    """A tracker of 100 particles per entity that got the default office over DDS from a node
+    ``source_name`` of this test, and that node."""
     from errand_ros import conversions as cv
     from errand_ros import graph
     from office_sim import make_world
@@ -116,11 +114,21 @@ def test_tracker_warns_and_survives_bad_observations(harness):
             parameter_overrides=[Parameter("particles_per_entity", value=100)],
         )
     )
-    source = harness.add(rclpy.create_node("observation_source", context=harness.context))
+    source = harness.add(rclpy.create_node(source_name, context=harness.context))
     office_pub = source.create_publisher(OfficeMap, "/office", graph.LATCHED)
-    obs_pub = source.create_publisher(EntityObservations, "/observations", 10)
     office_pub.publish(cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0)))
     assert harness.spin_until(lambda: tracker.tracker is not None)
+    return tracker, source, w
+
+
+def test_tracker_warns_and_survives_bad_observations(harness):
+    """/office and four observations over DDS (one publisher, reliable: in order): one older than
+    the last is dropped, one with a NaN rejected, and the tracker carries on."""
+    from errand_interfaces.msg import Detection
+    from errand_ros import conversions as cv
+
+    tracker, source, w = tracker_with_office(harness, "observation_source")
+    obs_pub = source.create_publisher(EntityObservations, "/observations", 10)
     assert tracker.tracker.ids == [e.id for e in w.office.entities]
     assert tracker.tracker.regions.names == tuple(w.region_names)
     assert harness.spin_until(lambda: obs_pub.get_subscription_count() == 1)
@@ -147,28 +155,15 @@ def test_tracker_warns_and_survives_bad_observations(harness):
 
 
 def test_picked_up_and_delivered_objects_are_flagged_in_the_beliefs(harness):
-    import rclpy
-
     from errand_interfaces.msg import RobotEvent
     from errand_ros import conversions as cv
     from errand_ros import graph
-    from office_sim import make_world
 
-    w = make_world("default", seed=0)
-    tracker = harness.add(
-        TrackerNode(
-            context=harness.context,
-            parameter_overrides=[Parameter("particles_per_entity", value=100)],
-        )
-    )
-    source = harness.add(rclpy.create_node("event_source", context=harness.context))
-    office_pub = source.create_publisher(OfficeMap, "/office", graph.LATCHED)
+    tracker, source, _ = tracker_with_office(harness, "event_source")
     events = source.create_publisher(RobotEvent, "/robot/events", 100)
     obs_pub = source.create_publisher(EntityObservations, "/observations", 10)
     beliefs = []
     graph.subscribe(source, "/beliefs", beliefs.append)
-    office_pub.publish(cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0)))
-    assert harness.spin_until(lambda: tracker.tracker is not None)
     assert harness.spin_until(lambda: events.get_subscription_count() == 1)
     events.publish(RobotEvent(type=RobotEvent.PICKED_UP, object_id="mug"))  # stamped 0
     events.publish(RobotEvent(type=RobotEvent.DELIVERED, object_id="book", person_id="bob"))

@@ -61,39 +61,41 @@ def _call(node, srv_type, name, request):
     return future.result()
 
 
-def cmd_add(a) -> int:
-    from errand_interfaces.srv import AddTask
-
+def _request(verb: str, srv_type, name: str, request, done) -> int:
+    """Call ``name`` with ``request``: 0 and ``done(response)`` printed when accepted, 1 and the
+    reason when refused, 2 when the service does not answer."""
     node = _node()
     try:
-        req = AddTask.Request(object_id=a.object, person_id=a.person, priority=float(a.priority))
-        res = _call(node, AddTask, "/tasks/add", req)
+        res = _call(node, srv_type, name, request)
         if res is None:
             return 2
         if not res.accepted:
-            print(f"errand task add: refused: {res.reason}", file=sys.stderr)
+            print(f"errand task {verb}: refused: {res.reason}", file=sys.stderr)
             return 1
-        print(f"task {res.task_id}: {a.object} -> {a.person}, priority {a.priority:g}")
+        print(done(res))
         return 0
     finally:
         _shutdown(node)
+
+
+def cmd_add(a) -> int:
+    from errand_interfaces.srv import AddTask
+
+    req = AddTask.Request(object_id=a.object, person_id=a.person, priority=float(a.priority))
+    return _request(
+        "add",
+        AddTask,
+        "/tasks/add",
+        req,
+        lambda res: f"task {res.task_id}: {a.object} -> {a.person}, priority {a.priority:g}",
+    )
 
 
 def cmd_cancel(a) -> int:
     from errand_interfaces.srv import CancelTask
 
-    node = _node()
-    try:
-        res = _call(node, CancelTask, "/tasks/cancel", CancelTask.Request(task_id=int(a.id)))
-        if res is None:
-            return 2
-        if not res.accepted:
-            print(f"errand task cancel: refused: {res.reason}", file=sys.stderr)
-            return 1
-        print(f"task {a.id} cancelled")
-        return 0
-    finally:
-        _shutdown(node)
+    req = CancelTask.Request(task_id=int(a.id))
+    return _request("cancel", CancelTask, "/tasks/cancel", req, lambda _: f"task {a.id} cancelled")
 
 
 def cmd_list(a, watch: bool = False) -> int:
