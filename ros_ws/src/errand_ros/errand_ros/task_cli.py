@@ -13,7 +13,8 @@ import time
 
 from errand.tasks import STATUS_NAMES
 
-WAIT_S = 10.0
+#: How long a call waits for the graph (a new process is discovered in seconds on a busy machine).
+WAIT_S = 30.0
 
 
 def table(msg) -> str:
