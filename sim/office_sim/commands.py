@@ -257,18 +257,19 @@ class CommandRunner:
         self.follower.follow(None)
         return ev
 
-    def _distance_to(self, xy: np.ndarray) -> float:
-        return float(np.hypot(*(xy - self.robot.pose()[:2])))
+    def _out_of_reach(self, name: str, xy: np.ndarray) -> str:
+        """Why ``name`` at ``xy`` cannot be grasped or handed to ("" when it is within reach)."""
+        d = float(np.hypot(*(xy - self.robot.pose()[:2])))
+        if d <= self.config.reach_m:
+            return ""
+        return f"'{name}' is not within reach ({d:.2f} m > {self.config.reach_m} m)"
 
     def _try_pick_up(self, cmd: Command) -> Event:
         ents = self.entities
         i = ents.object_ids.index(cmd.object_id)
-        d = self._distance_to(ents.object_pos[i])
-        if d > self.config.reach_m:
-            return self._finish(
-                FAILED,
-                f"'{cmd.object_id}' is not within reach ({d:.2f} m > {self.config.reach_m} m)",
-            )
+        reason = self._out_of_reach(cmd.object_id, ents.object_pos[i])
+        if reason:
+            return self._finish(FAILED, reason)
         ents.pick_up(i)
         self.held.append(cmd.object_id)
         return self._finish(PICKED_UP)
@@ -276,12 +277,9 @@ class CommandRunner:
     def _try_deliver(self, cmd: Command) -> Event:
         ents = self.entities
         pi = ents.person_ids.index(cmd.person_id)
-        d = self._distance_to(ents.person_pos[pi])
-        if d > self.config.reach_m:
-            return self._finish(
-                FAILED,
-                f"'{cmd.person_id}' is not within reach ({d:.2f} m > {self.config.reach_m} m)",
-            )
+        reason = self._out_of_reach(cmd.person_id, ents.person_pos[pi])
+        if reason:
+            return self._finish(FAILED, reason)
         self.held.remove(cmd.object_id)
         ents.hand_over(ents.object_ids.index(cmd.object_id), pi)
         return self._finish(DELIVERED)
