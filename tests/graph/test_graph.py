@@ -232,3 +232,18 @@ def test_the_default_run_delivers_its_tasks_and_one_added_with_the_cli(
     assert status == dict.fromkeys(("mug", "stapler", "book", "laptop"), "delivered"), status
     run.proc.send_signal(signal.SIGINT)
     assert run.proc.wait(timeout=30) == 0, run.output()
+
+
+def test_twin_corridor_two_tasks_are_delivered_in_the_node_graph(run_sh, tmp_path):
+    """The second office, through every node: both tasks delivered (the task queue's log)."""
+    scenario = ROOT / "config" / "scenarios" / "twin_corridor_two_tasks.yaml"
+    run = run_sh("--scenario", str(scenario), "--rtf", "10", "--run-dir", str(tmp_path / "logs"))
+    run.wait_for(r"started policy")
+    log = tmp_path / "logs" / "task_queue.log"
+    deadline = time.monotonic() + 120.0  # 1200 sim s
+    while time.monotonic() < deadline and log.read_text().count(": delivered") < 2:
+        time.sleep(1.0)
+    assert log.read_text().count(": delivered") == 2, log.read_text()
+    assert "failed" not in log.read_text()
+    run.proc.send_signal(signal.SIGINT)
+    assert run.proc.wait(timeout=30) == 0, run.output()
