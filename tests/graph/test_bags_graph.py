@@ -67,7 +67,7 @@ def test_a_five_minute_recording_at_rtf_10_holds_every_message_sent(run_sh, tmp_
 
 
 def replay_tracker_and_compare(bag):
-    from errand_interfaces.msg import BeliefArray, EntityObservations, OfficeMap, RobotEvent
+    from errand_interfaces.msg import BeliefArray, EntityObservations, OfficeMap
 
     from errand_ros.tracker_node import TrackerNode
 
@@ -85,20 +85,24 @@ def replay_tracker_and_compare(bag):
         out = []
         node._pub.publish = out.append  # capture instead of sending
         node._pub_smoothed.publish = lambda m: None
-        # The robot's events first: the tracker applies each at the first observation stamped at
-        # or after it, as it did live.
-        messages = list(iter_messages(bag, {"/office", "/observations", "/robot/events"}))
-        messages.sort(key=lambda m: ["/office", "/robot/events", "/observations"].index(m[0]))
-        for topic, _, data, _, _ in messages:
+        # A pick-up or delivery applies at the first observation the live tracker processed after
+        # the event reached it, which the arrival order decided: take those points from the
+        # recorded beliefs' held / delivered flags, and check everything else bit for bit.
+        for topic, _, data, _, _ in iter_messages(bag, {"/office", "/observations"}):
             if topic == "/office":
                 node._on_office(deserialize_message(data, OfficeMap))
                 continue
-            if topic == "/robot/events":
-                node._on_event(deserialize_message(data, RobotEvent))
-                continue
             obs = deserialize_message(data, EntityObservations)
-            if (obs.header.stamp.sec, obs.header.stamp.nanosec) >= first:
-                node._on_observations(obs)
+            stamp = (obs.header.stamp.sec, obs.header.stamp.nanosec)
+            if stamp < first:
+                continue
+            tr = node.tracker
+            for i, b in enumerate(recorded[stamp].beliefs):
+                if b.held and not tr.held[i]:
+                    tr.picked_up(b.entity_id)
+                if b.delivered and not tr.delivered[i]:
+                    tr.delivered_to(b.entity_id)
+            node._on_observations(obs)
         node.destroy_node()
     finally:
         rclpy.try_shutdown(context=ctx)
@@ -107,6 +111,7 @@ def replay_tracker_and_compare(bag):
         rec = recorded[(b.header.stamp.sec, b.header.stamp.nanosec)]
         for mine, theirs in zip(b.beliefs, rec.beliefs):
             assert mine.entity_id == theirs.entity_id
+            assert (mine.held, mine.delivered) == (theirs.held, theirs.delivered)
             np.testing.assert_array_equal(mine.region_probabilities, theirs.region_probabilities)
             np.testing.assert_array_equal(mine.particle_x, theirs.particle_x)
 

@@ -104,9 +104,9 @@ class Tracker:
     def picked_up(self, entity_id: str, t: float | None = None) -> bool:
         """The robot picked ``entity_id`` up at time ``t``: from the first observation at or after
         ``t`` (at once when ``t`` is None) it is with the robot until delivered, its belief frozen
-        (no evidence weighs on it: the camera cannot see what the robot holds). Applying events by
-        their stamps makes the beliefs independent of the order events and observations arrive
-        in (a replay reproduces them). False for an unknown id."""
+        (no evidence weighs on it: the camera cannot see what the robot holds). An event that
+        arrives after an observation stamped later than it was processed applies at the next
+        one. False for an unknown id."""
         return self._event(entity_id, t, held=True)
 
     def delivered_to(self, entity_id: str, t: float | None = None) -> bool:
