@@ -268,7 +268,15 @@ def test_play_honours_rate_start_offset_topic_selection_and_loop(run_sh, domain_
     rclpy.try_shutdown(context=ctx)
     stamps = [s for _, s in got["/scan"]]
     assert got["/odom"] == 0  # not selected
-    assert min(stamps) >= 9.95  # the first 10 recorded seconds are skipped
+    # The first 10 recorded seconds (log time, receive time at the recorder) are skipped.
+    info = bag_info(bag)
+    log_time = {}
+    for _, _, data, log_ns, _ in iter_messages(bag, {"/scan"}):
+        m = deserialize_message(data, LaserScan)
+        log_time[round(m.header.stamp.sec + m.header.stamp.nanosec * 1e-9, 6)] = log_ns
+    played = [log_time[round(s, 6)] for s in stamps]
+    assert min(played) >= info.start_ns + 10_000_000_000
+    assert min(stamps) >= 9.5  # and the header stamps with them (the recorder lags a little)
     # Rate 2: 10 recorded seconds take 5 wall seconds, then the loop starts again at 10 s.
     restarts = sum(1 for a, b in zip(stamps, stamps[1:]) if b < a)
     assert restarts >= 2, stamps[:5]
