@@ -68,3 +68,15 @@ def mean_se(values) -> dict:
         return {"mean": None, "se": None, "n": 0}
     se = float(v.std(ddof=1) / np.sqrt(v.size)) if v.size > 1 else None
     return {"mean": float(v.mean()), "se": se, "n": int(v.size)}
+
+
+def mean_ci95(values) -> dict:
+    """Mean, standard error, count and the 95 % Student-t interval of the mean (None entries
+    skipped)."""
+    from scipy import stats
+
+    st = mean_se(values)
+    if st["se"] is None:
+        return {**st, "ci95": [None, None]}
+    h = float(stats.t.ppf(0.975, st["n"] - 1)) * st["se"]
+    return {**st, "ci95": [st["mean"] - h, st["mean"] + h]}

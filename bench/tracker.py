@@ -7,7 +7,11 @@
 - accuracy: seeded runs of the simulator (default office, people twice as lively as shipped, the
   robot driving to random regions), both filters at 100, 300 and 1000 particles fed the same
   observations: mean log loss of the true region (probabilities floored at 1e-6) and top-1
-  accuracy, overall and by time since the entity was last seen.
+  accuracy, overall and by time since the entity was last seen;
+- smoothing: the same kind of runs with people 2x and 4x as lively, both filters at 300 particles
+  with fixed-lag smoothing at the node's lag (5 updates, 2.5 s): the log loss of the smoothed
+  marginal about update i - k against the filtered one at update i - k, paired per seed, for every
+  entity and for people alone (the entities that walk between regions).
 
     python bench/tracker.py [--quick]     (writes bench/results/tracker.json and .png)
 """
@@ -28,12 +32,20 @@ BINS = [0.0, 5.0, 30.0, 60.0, 120.0, 300.0, np.inf]
 LIVELY = 2  # scenario liveliness: people's P^2, region changes every one to three minutes
 
 
-def lively_world(seed: int):
-    """The default office with people LIVELY times as lively; its office (and so the trackers'
-    models) carries the same transition matrices as the simulator."""
+#: The default office's first five objects: the benchmark's 9 entities, as before the office grew
+#: to ten objects for bench/delivery.py.
+OBJECTS = ("mug", "stapler", "book", "laptop", "parcel")
+SMOOTH_LIVELY = (2, 4)
+SMOOTH_LAG = 5  # tracker_node's default lag, in updates
+SMOOTH_PARTICLES = 300
+
+
+def lively_world(seed: int, lively: int = LIVELY):
+    """The default office with people ``lively`` times as lively; its office (and so the
+    trackers' models) carries the same transition matrices as the simulator."""
     from office_sim import make_world
 
-    return make_world("default", seed=seed, liveliness=LIVELY)
+    return make_world("default", seed=seed, liveliness=lively, objects=OBJECTS)
 
 
 def patrol_driver(rng, names):
@@ -181,6 +193,69 @@ def accuracy_run(args) -> dict:
     return out
 
 
+def smoothing_run(args) -> dict:
+    """Filtered against fixed-lag smoothed log loss, per tracker kind, for one seed."""
+    seed, lively, duration = args
+    from errand.episode import office_models, run_tracking
+    from errand.episode.tracking import log_loss
+    from errand.observation import ObservationModel
+    from errand.tracking import FilterConfig, Tracker
+
+    w = lively_world(seed, lively)
+    regions, priors, infos = office_models(w.office)
+    people = np.array([e.kind == 1 for e in w.office.entities])
+    trackers = {
+        k: Tracker(
+            regions, priors, k, FilterConfig(SMOOTH_PARTICLES, lag=SMOOTH_LAG),
+            rng=np.random.default_rng(seed + 7),
+        )
+        for k in KINDS
+    }  # fmt: skip
+    rng = np.random.default_rng(seed)
+    rec = run_tracking(
+        w, trackers, infos, ObservationModel(), rng, duration,
+        on_idle=patrol_driver(rng, w.region_names), lags=(SMOOTH_LAG,),
+    )  # fmt: skip
+    k = SMOOTH_LAG
+    truth = rec.truth[:-k]
+    out = {"seed": seed, "lively": lively}
+    for name in trackers:
+        fl = log_loss(rec.filtered[name][:-k], truth)  # filtered at update i - k
+        sm = log_loss(rec.smoothed[name][k][k:], truth)  # smoothed about update i - k
+        out[name] = {
+            "filtered": float(fl.mean()),
+            "smoothed": float(sm.mean()),
+            "filtered_people": float(fl[:, people].mean()),
+            "smoothed_people": float(sm[:, people].mean()),
+        }
+    return out
+
+
+def summarise_smoothing(runs: list[dict]) -> dict:
+    """Per liveliness and filter: mean +- s.e. over seeds of filtered and smoothed log loss, and
+    of their paired difference (filtered - smoothed: positive favours smoothing), with the number
+    of seeds where smoothing won."""
+    out = {}
+    for lively in SMOOTH_LIVELY:
+        rs = [r for r in runs if r["lively"] == lively]
+        out[str(lively)] = {}
+        for kind in KINDS:
+            entry = {}
+            for suffix in ("", "_people"):
+                f = [r[kind]["filtered" + suffix] for r in rs]
+                sm = [r[kind]["smoothed" + suffix] for r in rs]
+                gain = [a - b for a, b in zip(f, sm)]
+                entry["all" if not suffix else "people"] = {
+                    "filtered": mean_se(f),
+                    "smoothed": mean_se(sm),
+                    "gain": mean_se(gain),
+                    "smoothing_won": int(sum(g > 0 for g in gain)),
+                    "seeds": len(gain),
+                }
+            out[str(lively)][kind] = entry
+    return out
+
+
 def summarise(runs: list[dict]) -> dict:
     """Pooled means, and across-seed mean +- standard error (seeds are the independent unit: one
     run's samples are strongly correlated in time)."""
@@ -316,6 +391,21 @@ def main():
             f"top-1 {fmt(v['top1'])}; "
             f"unseen > 300 s: log loss {fmt(long['log_loss'])}, top-1 {fmt(long['top1'])}"
         )
+    s_seeds = (1, 2) if a.quick else (1, 2, 3, 4, 5, 6)
+    s_duration = 120.0 if a.quick else 600.0
+    with Pool(2) as pool:
+        s_runs = pool.map(
+            smoothing_run, [(s, lv, s_duration) for lv in SMOOTH_LIVELY for s in s_seeds]
+        )
+    smooth = summarise_smoothing(s_runs)
+    for lively, per in smooth.items():
+        for kind, v in per.items():
+            for who, st in v.items():
+                print(
+                    f"smoothing x{lively} {kind:>9} {who:>6}: filtered {fmt(st['filtered'])}, "
+                    f"smoothed {fmt(st['smoothed'])}, gain {fmt(st['gain'])} "
+                    f"(smoothing won {st['smoothing_won']}/{st['seeds']})"
+                )
     out = {
         **header("tracker"),
         "speed": sp,
@@ -329,6 +419,14 @@ def main():
             "trackers": acc,
             "region_minus_bootstrap": diff,
         },
+        "smoothing": {
+            "seeds": list(s_seeds),
+            "duration_s": s_duration,
+            "lag_updates": SMOOTH_LAG,
+            "particles_per_entity": SMOOTH_PARTICLES,
+            "label": "region label changes on arrival (docs/decisions.md)",
+            "by_liveliness": smooth,
+        },
         "targets": {"particle_updates_per_s": 2e6},
     }
     write(out, a.out, plot)
@@ -336,7 +434,7 @@ def main():
 
 def plot(out, plt):
     acc = out["accuracy"]["trackers"]
-    fig, axes = plt.subplots(1, 3, figsize=(13, 3.6))
+    fig, axes = plt.subplots(1, 4, figsize=(17, 3.6))
     labels = ["0-5", "5-30", "30-60", "60-120", "120-300", ">300"]
     colors = {"region": "tab:blue", "bootstrap": "tab:orange"}
     styles = {100: ":", 300: "--", 1000: "-"}
@@ -373,6 +471,22 @@ def plot(out, plt):
     axes[2].axhline(2.0, color="k", ls="--", lw=1, label="target 2 M")
     axes[2].set(title="speed, one core, 10 x 1000", ylabel="M particle updates / s")
     axes[2].legend()
+    sm = out["smoothing"]["by_liveliness"]
+    xs, ys, es, cs, names = [], [], [], [], []
+    for i, (lively, per) in enumerate(sm.items()):
+        for j, kind in enumerate(KINDS):
+            for m, who in enumerate(("all", "people")):
+                g = per[kind][who]["gain"]
+                xs.append(i * 5 + j * 2 + m)
+                ys.append(g["mean"])
+                es.append(g["se"] or 0.0)
+                cs.append(colors[kind] if who == "all" else "tab:gray")
+                names.append(f"x{lively} {kind[:4]} {who[:3]}")
+    axes[3].bar(xs, ys, yerr=es, color=cs, capsize=2)
+    axes[3].axhline(0.0, color="k", lw=1)
+    axes[3].set_xticks(xs, names, rotation=60, fontsize=7)
+    lag = out["smoothing"]["lag_updates"]
+    axes[3].set(title=f"smoothing gain at lag {lag} (filtered - smoothed)", ylabel="log loss")
     return fig
 
 

@@ -94,5 +94,11 @@ objects:
   - {id: book, prior: {lab_bench: 0.7, lab_desk: 0.3}}
   - {id: laptop, prior: {office_b_desk: 0.5, meeting_table: 0.5}}
   - {id: parcel, prior: {corridor_west: 0.6, corridor_east: 0.4}}
+  # Five more, so that generated scenarios can ask for up to ten deliveries (bench/delivery.py).
+  - {id: charger, prior: {office_a_desk: 0.6, lab_desk: 0.4}}
+  - {id: umbrella, prior: {corridor_east: 0.5, office_b_sofa: 0.5}}
+  - {id: bottle, prior: {kitchen_table: 0.5, meeting_table: 0.3, lab_bench: 0.2}}
+  - {id: badge, prior: {office_b_desk: 0.7, corridor_centre: 0.3}}
+  - {id: marker, prior: {meeting_whiteboard: 0.8, office_a_shelf: 0.2}}
 robot:
   start: [12.5, 1.0, 0.0]

@@ -71,5 +71,13 @@ objects:
   - {id: toner, prior: {nw_printer: 1.0}}
   - {id: keys, prior: {corridor_w: 0.5, sw_table: 0.5}}
   - {id: folder, prior: {ne_table: 0.6, se_lounge: 0.4}}
+  # Seven more, so that generated scenarios can ask for up to ten deliveries (bench/delivery.py).
+  - {id: paper, prior: {nw_printer: 0.7, nw_desk: 0.3}}
+  - {id: cable, prior: {se_desk: 0.5, ne_desk: 0.5}}
+  - {id: cup, prior: {sw_table: 0.6, se_lounge: 0.4}}
+  - {id: phone, prior: {sw_desk: 0.5, corridor_e: 0.5}}
+  - {id: binder, prior: {nw_desk: 0.6, ne_table: 0.4}}
+  - {id: lamp, prior: {se_lounge: 0.7, sw_table: 0.3}}
+  - {id: tape, prior: {corridor_w: 0.4, corridor_e: 0.3, nw_printer: 0.3}}
 robot:
   start: [10.0, 6.0, 0.0]

@@ -2,6 +2,8 @@
 # drawn from their prior with this seed.
 office: default
 seed: 11
+# The office has more objects (for bench/delivery.py); this scenario keeps these.
+objects: [mug, stapler, book, laptop, parcel]
 initial_regions:
   alice: lab_desk
   carol: office_b_desk

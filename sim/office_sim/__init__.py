@@ -29,12 +29,14 @@ def make_world(
     config_dir: str | Path = CONFIG_DIR,
     num_tasks: int = 3,
     liveliness: int = 1,
+    objects: str | tuple[str, ...] = "all",
 ) -> World:
     """Build a :class:`World` from an office name or file and an optional scenario (object or
     file).
 
     With no scenario, a random one with ``num_tasks`` tasks and people of ``liveliness`` is
-    generated on the office from ``seed`` (default 0). A ``seed`` given with a scenario overrides
+    generated on the office from ``seed`` (default 0), with ``objects`` as
+    :func:`generate_scenario` takes it. A ``seed`` given with a scenario overrides
     the scenario's.
     """
     if isinstance(scenario, (str, Path)):
@@ -43,7 +45,9 @@ def make_world(
         office = scenario.office if office == "default" and scenario.office else office
     off = load_office(office_path(office, config_dir))
     if scenario is None:
-        scenario = replace(generate_scenario(off, seed or 0, num_tasks), liveliness=liveliness)
+        scenario = replace(
+            generate_scenario(off, seed or 0, num_tasks, objects=objects), liveliness=liveliness
+        )
     elif seed is not None:
         scenario = replace(scenario, seed=seed)
     return World(apply_scenario(off, scenario), scenario, config)

@@ -203,6 +203,13 @@ class CommandRunner:
         c, ap = self.config, self._approach
         xy = self.robot.pose()[:2]
         if ap.phase == "hold" and t - ap.phase_start >= c.manipulation_time_s - 1e-9:
+            if self._out_of_reach(*self._entity_xy(cmd)):
+                # It moved away during the grasp or hand-over (a person walking off, unseen
+                # behind the robot): look for it again; the approach's time limit still holds.
+                ap.enter("look", t)
+                ap.next_look = t
+                self.follower.follow(None)
+                return []
             return [self._try_pick_up(cmd) if cmd.type == PICK_UP else self._try_deliver(cmd)]
         if t >= ap.next_look - 1e-9:
             ap.next_look = t + LOOK_PERIOD_S
@@ -263,6 +270,14 @@ class CommandRunner:
         if d <= self.config.reach_m:
             return ""
         return f"'{name}' is not within reach ({d:.2f} m > {self.config.reach_m} m)"
+
+    def _entity_xy(self, cmd: Command) -> tuple[str, np.ndarray]:
+        """The name and true position of what ``cmd`` grasps or hands to (the physics of the
+        hand-over, never the robot's knowledge)."""
+        ents = self.entities
+        if cmd.type == PICK_UP:
+            return cmd.object_id, ents.object_pos[ents.object_ids.index(cmd.object_id)]
+        return cmd.person_id, ents.person_pos[ents.person_ids.index(cmd.person_id)]
 
     def _try_pick_up(self, cmd: Command) -> Event:
         ents = self.entities

@@ -56,7 +56,10 @@ class Entities:
             r = self.regions[ri]
             return motion.sample_region_gaussian(r.mean, r.covariance, self.free, rng_init)
 
+        #: The region label: where the person is (the Markov state once they have arrived).
         self.person_region = np.array([initial_region(p) for p in self.people], dtype=int)
+        #: The Markov state: the region the person is in or walking to.
+        self.person_dest = self.person_region.copy()
         self.person_pos = np.array([place(r) for r in self.person_region]).reshape(-1, 2)
         self.person_goal = self.person_pos.copy()
         self.person_path: list[np.ndarray | None] = [None] * len(self.people)
@@ -107,11 +110,12 @@ class Entities:
         self.sync_bodies()
 
     def _region_steps(self, idx: np.ndarray) -> None:
-        """Region Markov steps of people ``idx``; a new region gives a goal and a path there."""
-        nxt = motion.markov_step(self.person_region[idx], self.transition[idx], self.rng)
+        """Region Markov steps of people ``idx`` (from the region they are in or walking to); a
+        new region gives a goal and a path there, and the label follows on arrival."""
+        nxt = motion.markov_step(self.person_dest[idx], self.transition[idx], self.rng)
         for i, r in zip(idx, nxt):
-            if r != self.person_region[i]:
-                self.person_region[i] = r
+            if r != self.person_dest[i]:
+                self.person_dest[i] = r
                 reg = self.regions[r]
                 self.person_goal[i] = motion.sample_region_gaussian(
                     reg.mean, reg.covariance, self.free, self.rng
@@ -150,6 +154,8 @@ class Entities:
                 budget = 0.0
         self.person_pos[i] = pos
         self.person_path[i] = path
+        if path is None:
+            self.person_region[i] = self.person_dest[i]  # arrived: the label changes now
 
     # ------------------------------------------------------------------ manipulation
     def pick_up(self, i: int) -> None:
@@ -170,7 +176,7 @@ class Entities:
             self.person_goal[i] = xy
             self.person_path[i] = None
             if ri is not None:
-                self.person_region[i] = ri
+                self.person_region[i] = self.person_dest[i] = ri
         else:
             i = self.object_ids.index(entity_id)
             self.object_pos[i] = xy

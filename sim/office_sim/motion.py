@@ -9,8 +9,8 @@ x' = x + eps, eps ~ N(0, sigma_step^2 dt I), and accepts with probability
 (the proposal is symmetric), rejecting proposals that land in a wall. The stationary distribution
 is the region's Gaussian restricted to free space. Every ``period_s`` the region follows the Markov
 chain ``P[r, :]``; after a change the person draws a goal from the new region's Gaussian and walks
-there along the planner's path. The region (the Markov state) changes at once; the walk only moves
-the body.
+there along the planner's path. The Markov state changes at once; the region label changes when the
+walk arrives (:mod:`office_sim.entities`).
 """
 
 from __future__ import annotations

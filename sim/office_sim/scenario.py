@@ -176,33 +176,59 @@ def generate_scenario(
     seed: int,
     num_tasks: int = 3,
     priority_range: tuple[float, float] = (1.0, 10.0),
+    objects: str | tuple[str, ...] = "all",
 ) -> Scenario:
-    """A random scenario on ``office``: every entity, initial regions from the priors, and
-    ``num_tasks`` tasks for distinct objects with random people and integer priorities."""
+    """A random scenario on ``office``: initial regions from the priors, and ``num_tasks`` tasks
+    for distinct objects with random people and integer priorities.
+
+    ``objects``: ``"all"`` (every object of the office is there), ``"tasks"`` (only the tasks'
+    objects: the tracker tracks what the tasks need, and an episode costs what its size needs), or
+    a tuple of object ids (only those, the tasks drawn among them). Every person is always there.
+    ``"all"`` and ``"tasks"`` draw the same tasks and initial regions for a seed.
+    """
     rng = np.random.default_rng(seed)
     people = [e.id for e in office.people]
-    objects = [e.id for e in office.objects]
-    if num_tasks > len(objects):
+    objects_all = [e.id for e in office.objects]
+    if isinstance(objects, str):
+        if objects not in ("all", "tasks"):
+            raise ValueError(f"objects={objects!r}: expected 'all', 'tasks' or a tuple of ids")
+        pool = objects_all
+    else:
+        unknown = [o for o in objects if o not in objects_all]
+        if unknown:
+            raise ValueError(f"unknown objects {unknown} in office '{office.name}'")
+        pool = [o for o in objects_all if o in objects]
+    if num_tasks > len(pool):
         raise ValueError(
-            f"num_tasks={num_tasks} exceeds the {len(objects)} objects of '{office.name}'"
+            f"num_tasks={num_tasks} exceeds the {len(pool)} objects of '{office.name}'"
         )
     if not people:
         raise ValueError(f"office '{office.name}' has no people")
     names = [r.name for r in office.regions]
     init = {e.id: names[rng.choice(len(names), p=e.prior)] for e in office.entities}
-    chosen = rng.choice(len(objects), size=num_tasks, replace=False)
+    chosen = rng.choice(len(pool), size=num_tasks, replace=False)
     lo, hi = priority_range
     tasks = tuple(
         TaskSpec(
-            objects[int(i)],
+            pool[int(i)],
             people[int(rng.integers(len(people)))],
             float(rng.integers(int(lo), int(hi) + 1)),
         )
         for i in chosen
     )
+    kept = (
+        None
+        if objects == "all"
+        else tuple(t.object_id for t in tasks)
+        if objects == "tasks"
+        else tuple(pool)
+    )
+    if kept is not None:
+        init = {e: r for e, r in init.items() if e in people or e in kept}
     return Scenario(
         office=office.name,
         seed=seed,
+        objects=kept,
         initial_regions=init,
         tasks=tasks,
         source=f"<generated seed={seed}>",

@@ -42,6 +42,9 @@ class EntityTruth:
     region: str
     held: bool
     delivered: bool
+    #: A person walking between regions (``region`` is still the one they left: the label
+    #: changes on arrival).
+    walking: bool = False
 
 
 class World:
@@ -138,7 +141,15 @@ class World:
     def ground_truth(self) -> list[EntityTruth]:
         e, names = self.entities, self.region_names
         people = [
-            EntityTruth(p.id, PERSON, *e.person_pos[i], names[e.person_region[i]], False, False)
+            EntityTruth(
+                p.id,
+                PERSON,
+                *e.person_pos[i],
+                names[e.person_region[i]],
+                False,
+                False,
+                e.person_path[i] is not None,
+            )
             for i, p in enumerate(e.people)
         ]
         objects = [

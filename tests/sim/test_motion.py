@@ -44,11 +44,11 @@ def test_region_transition_frequencies_match_the_configured_matrix():
     w = make_box_world(data, seed=7, physics_dt=0.1, substeps=1, motion_dt=0.1)
     period = w.config.steps(1.0)
     counts = np.zeros((3, 3))
-    prev = w.entities.person_region.copy()
+    prev = w.entities.person_dest.copy()  # the Markov state (the label follows on arrival)
     for _ in range(2500):
         for _ in range(period):
             w.step()
-        cur = w.entities.person_region.copy()
+        cur = w.entities.person_dest.copy()
         np.add.at(counts, (prev, cur), 1)
         prev = cur
     n = counts.sum(axis=1, keepdims=True)
@@ -80,18 +80,24 @@ def test_a_person_changing_room_walks_there_through_free_space():
     # Force a move from the lab to the meeting room and follow the walk.
     target = w.office.region_index["meeting_table"]
     w.entities.transition[i] = np.eye(len(w.regions))  # no region changes during the walk
-    w.entities.person_region[i] = target
+    origin = int(w.entities.person_region[i])
+    w.entities.person_dest[i] = target
     reg = w.regions[target]
     w.entities.person_goal[i] = reg.mean
     w.entities.person_path[i] = w.planner.path(w.entities.person_pos[i], reg.mean, key=target)
     free = ~w.map_grid.occupied
-    trail, walking = [], []
+    trail, walking, label = [], [], []
     for _ in range(w.config.steps(40.0)):
         w.step()
         trail.append(w.entities.person_pos[i].copy())
         walking.append(w.entities.person_path[i] is not None)
+        label.append(w.ground_truth()[i].region)
     trail, walking = np.array(trail), np.array(walking)
     assert walking[:100].all() and not walking[-100:].any()
+    # The region label changes on arrival, not at the Markov transition.
+    names = [r.name for r in w.regions]
+    assert {label[k] for k in np.flatnonzero(walking)} == {names[origin]}
+    assert {label[k] for k in np.flatnonzero(~walking)} == {"meeting_table"}
     ij = w.map_grid.cell(trail)
     assert free[ij[:, 0], ij[:, 1]].all()
     steps = np.linalg.norm(np.diff(trail[walking], axis=0), axis=1)

@@ -157,6 +157,23 @@ def test_the_approach_follows_a_person_who_walks_away():
     assert moved > 1.0  # she was reached well away from where the approach began
 
 
+def test_a_person_who_steps_away_during_the_hand_over_is_found_again_and_served():
+    w = world_with()
+    pick_cup(w)
+    w.set_robot_pose([3.8, 3.0, 0.0])
+    w.command(Command(DELIVER, 15, object_id="cup", person_id="alice", region="east"))
+    runner = w.commands
+    for _ in range(w.config.steps(10.0)):  # until the hand-over begins
+        w.step()
+        if runner._approach is not None and runner._approach.phase == "hold":
+            break
+    assert runner._approach.phase == "hold"
+    w.place_entity("alice", [2.5, 4.2])  # behind the robot, 1.8 m away: unseen, out of reach
+    ev = run_until_event(w, {DELIVERED, FAILED, TIMED_OUT}, max_s=60.0)
+    assert ev.type == DELIVERED, ev  # it turned round, found her and closed in again
+    assert np.hypot(*(w.robot_pose()[:2] - [2.5, 4.2])) <= w.config.reach_m
+
+
 def test_deliver_fails_with_the_reason_when_the_person_is_not_seen_in_the_region():
     w = world_with()
     pick_cup(w)

@@ -2,10 +2,11 @@
 the nodes use. They take the world as an argument (duck-typed: ``step``, ``depth_scan``,
 ``camera_pose``, ``ground_truth``, ``config``), so errand never imports the simulator."""
 
-from .delivery import EpisodeResult, policy_state, run_delivery
+from .delivery import Attempt, EpisodeResult, policy_state, run_delivery
 from .tracking import TrackingRecord, observe, office_models, run_tracking
 
 __all__ = [
+    "Attempt",
     "EpisodeResult",
     "TrackingRecord",
     "observe",

@@ -18,10 +18,12 @@ from ..observation import ObservationModel
 from .. import tasks as task_status
 from ..policy.agent import Agent
 from ..policy import (
+    DELIVER,
     EVENT_DELIVERED,
     EVENT_FAILED,
     EVENT_PICKED_UP,
     EVENT_TIMED_OUT,
+    PICK_UP,
     Policy,
     PolicyState,
     Reward,
@@ -36,19 +38,56 @@ OUTCOMES = (EVENT_PICKED_UP, EVENT_DELIVERED, EVENT_FAILED, EVENT_TIMED_OUT)
 
 
 @dataclass
+class Attempt:
+    """A pick-up or delivery command, for evaluation: the entity it needs (the object, or the
+    person), the region it names, where the entity really was when the command was given (the
+    simulator's ground truth, never shown to the policy), and the event type that ended it (-1
+    while it runs)."""
+
+    command_id: int
+    type: int
+    entity: str
+    region: str
+    true_region: str
+    #: A person walking between regions when the command was given (their label is still the
+    #: region they left).
+    in_transit: bool = False
+    outcome: int = -1
+    reason: str = ""
+
+    @property
+    def entity_there(self) -> bool:
+        """The entity was in the named region, and not walking out of it."""
+        return self.region == self.true_region and not self.in_transit
+
+    @property
+    def succeeded(self) -> bool:
+        return self.outcome in (EVENT_PICKED_UP, EVENT_DELIVERED)
+
+
+@dataclass
 class EpisodeResult:
     """What one episode did: per task its completion time (NaN if not finished), every decision,
-    and every action outcome (the event that ended each command)."""
+    every action outcome (the event that ended each command) and every pick-up or delivery
+    attempt."""
 
     completion_s: dict
     decisions: list = field(default_factory=list)
     outcomes: list = field(default_factory=list)
+    attempts: list = field(default_factory=list)
     duration_s: float = 0.0
     finished: bool = False
 
     @property
     def total_completion_s(self) -> float:
-        """Sum of the tasks' completion times (the thesis' Table 7.2 figure)."""
+        """Sim time from the start until every task was finished: the thesis' "total completion
+        time" (Fig. 7.5, Table 7.2); NaN if a task was not finished."""
+        times = list(self.completion_s.values())
+        return float(max(times)) if times and np.all(np.isfinite(times)) else float("nan")
+
+    @property
+    def sum_completion_s(self) -> float:
+        """Sum of the tasks' completion times (NaN if a task was not finished)."""
         return float(sum(self.completion_s.values()))
 
 
@@ -88,6 +127,7 @@ def run_delivery(
             if decision is None:
                 break
             result.decisions.append(decision)
+            _attempt(world, decision.chosen, result)
             _route(world.command(decision.chosen), queue, tracker, agent, result)
         # Step to the next observation instant, or until the command ends (a decision is due).
         for _ in range(steps - world.step_count % steps):
@@ -101,6 +141,25 @@ def run_delivery(
     return result
 
 
+def _attempt(world, action, result: EpisodeResult) -> None:
+    """Record a pick-up or delivery with where its entity really is (evaluation only)."""
+    if action.type not in (PICK_UP, DELIVER):
+        return
+    entity = action.object_id if action.type == PICK_UP else action.person_id
+    truth = {e.id: e for e in world.ground_truth()}
+    e = truth.get(entity)
+    result.attempts.append(
+        Attempt(
+            action.command_id,
+            action.type,
+            entity,
+            action.region,
+            e.region if e is not None else "",
+            bool(getattr(e, "walking", False)),
+        )
+    )
+
+
 def _route(events, queue: TaskQueue, tracker: Tracker, agent: Agent, result) -> None:
     """Events to the agent, the task queue and the tracker, as the nodes route them."""
     for ev in events:
@@ -108,6 +167,9 @@ def _route(events, queue: TaskQueue, tracker: Tracker, agent: Agent, result) -> 
         agent.on_event(ev.type, ev.command_id, ev.object_id, ev.person_id, views)
         if ev.type in OUTCOMES:
             result.outcomes.append(ev)
+            for a in result.attempts[-1:]:
+                if a.command_id == ev.command_id and a.outcome < 0:
+                    a.outcome, a.reason = ev.type, ev.reason
         if ev.type == EVENT_PICKED_UP:
             queue.picked_up(ev.object_id, ev.t)
             tracker.picked_up(ev.object_id, ev.t)

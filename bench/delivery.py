@@ -1,0 +1,363 @@
+"""Delivery benchmark: the thesis' manual policy (7.5.2) headless, on seeded generated scenarios.
+
+For each office (default, twin_corridor), each size n = 2, 4, 6, 8, 10 tasks and each seed, one
+generated scenario (``generate_scenario(office, seed, n, objects="tasks")``: the tasks' objects
+and every person) is run twice, once with the region filter and once with the bootstrap filter,
+on the same world seed and the same observation-noise seed. It reports:
+
+- Fig. 7.5: the mean total completion time (sim time until every task is delivered) and its 95 %
+  interval for each filter, and the paired difference bootstrap - region;
+- action outcomes: the success rate of pick-ups and deliveries attempted when the entity really
+  was in the named region (ground truth at the command, for evaluation only; a person walking out
+  of it, whose label changes only on arrival, is counted apart). Target >= 95 %;
+- episodes per wall-second on one core (each worker is one process on one core), with the
+  tracker at the particle count training will use (PARTICLES). Target >= 2 at n = 2.
+
+Episodes run on two worker processes; every finished episode is appended to a checkpoint
+(``delivery.checkpoint.jsonl`` beside the output, flushed and fsync'd) and ``--resume`` goes on
+from it, so an interrupted run loses at most the episodes in flight.
+
+    python bench/delivery.py [--quick] [--seeds N] [--workers W] [--resume]
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core per worker: no BLAS threads
+
+import json  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+from multiprocessing import Pool  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+from common import ROOT, header, mean_ci95, write  # noqa: E402
+
+OFFICES = ("default", "twin_corridor")
+SIZES = (2, 4, 6, 8, 10)
+FILTERS = ("region", "bootstrap")
+#: Particles per entity: the count the training issue's episodes will use.
+PARTICLES = 300
+#: The headless physics step. The graph's simulator steps at 0.01 s; 0.05 s gave the same
+#: completion times within 1.5 s on four seeds of default_three_tasks and is 1.8x faster.
+PHYSICS_DT = 0.05
+TIME_LIMIT_S = 3600.0
+TARGETS = {"success_rate_entity_there": 0.95, "episodes_per_s_per_core_n2": 2.0}
+
+
+def config(seeds: int, sizes, offices) -> dict:
+    return {
+        "offices": list(offices),
+        "sizes": list(sizes),
+        "seeds": seeds,
+        "filters": list(FILTERS),
+        "particles_per_entity": PARTICLES,
+        "physics_dt_s": PHYSICS_DT,
+        "time_limit_s": TIME_LIMIT_S,
+        "policy": "manual",
+    }
+
+
+_OFFICES: dict = {}
+
+
+def run_episode(job) -> dict:
+    """One episode: (office, n, seed, filter) -> its figures."""
+    office_name, n, seed, filt = job
+    from errand.episode import run_delivery
+    from errand.policy import ManualPolicy
+    from errand.tracking import FilterConfig
+    from office_sim import (
+        CONFIG_DIR,
+        SimConfig,
+        World,
+        apply_scenario,
+        generate_scenario,
+        load_office,
+        office_path,
+    )
+
+    if office_name not in _OFFICES:
+        _OFFICES[office_name] = load_office(office_path(office_name, CONFIG_DIR))
+    office = _OFFICES[office_name]
+    scenario = generate_scenario(office, seed, n, objects="tasks")
+    world = World(apply_scenario(office, scenario), scenario, SimConfig(physics_dt=PHYSICS_DT))
+    tasks = [(t.object_id, t.person_id, t.priority) for t in scenario.tasks]
+    t0 = time.perf_counter()
+    r = run_delivery(
+        world,
+        tasks,
+        ManualPolicy(),
+        rng=np.random.default_rng([seed, n]),
+        filter_type=filt,
+        config=FilterConfig(PARTICLES),
+        time_limit_s=TIME_LIMIT_S,
+    )
+    wall = time.perf_counter() - t0
+    times = np.array(list(r.completion_s.values()))
+    return {
+        "office": office_name,
+        "n": n,
+        "seed": seed,
+        "filter": filt,
+        "finished": bool(r.finished),
+        "unfinished_tasks": int((~np.isfinite(times)).sum()),
+        # censored at the time limit when a task was not finished (counted in "unfinished")
+        "total_s": float(np.where(np.isfinite(times), times, TIME_LIMIT_S).max()),
+        "sum_s": float(np.where(np.isfinite(times), times, TIME_LIMIT_S).sum()),
+        "duration_s": float(r.duration_s),
+        "decisions": len(r.decisions),
+        "wall_s": wall,
+        "attempts": [
+            [
+                a.type,
+                a.region == a.true_region,
+                a.in_transit,
+                a.succeeded,
+                a.reason if not a.succeeded else "",
+            ]
+            for a in r.attempts
+        ],
+    }
+
+
+def key(job) -> str:
+    return "/".join(str(x) for x in job)
+
+
+# ---------------------------------------------------------------- checkpoint
+def read_checkpoint(path: Path, cfg: dict) -> dict:
+    """Finished episodes by key; refuses a checkpoint written with another configuration."""
+    done = {}
+    with path.open() as f:
+        first = json.loads(f.readline() or "{}")
+        if first.get("config") != cfg:
+            sys.exit(
+                f"{path}: written with {first.get('config')}, not {cfg}; "
+                "run without --resume to start over"
+            )
+        for i, line in enumerate(f, start=2):
+            try:
+                row = json.loads(line)
+            except json.JSONDecodeError:
+                print(f"{path}:{i}: unreadable line skipped (an interrupted write)")
+                continue
+            done[key((row["office"], row["n"], row["seed"], row["filter"]))] = row
+    return done
+
+
+def append(f, row: dict) -> None:
+    f.write(json.dumps(row) + "\n")
+    f.flush()
+    os.fsync(f.fileno())
+
+
+# ---------------------------------------------------------------- summary
+def wilson95(k: int, n: int) -> list:
+    """95 % Wilson score interval of a proportion k / n."""
+    if n == 0:
+        return [None, None]
+    z, p = 1.959963984540054, k / n
+    c = (p + z * z / (2 * n)) / (1 + z * z / n)
+    h = z * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return [float(c - h), float(c + h)]
+
+
+def summarise(rows: list[dict], cfg: dict) -> dict:
+    by = {(r["office"], r["n"], r["seed"], r["filter"]): r for r in rows}
+    fig75, speed = {}, {}
+    for office in cfg["offices"]:
+        fig75[office], speed[office] = {}, {}
+        for n in cfg["sizes"]:
+            seeds = [
+                s for s in range(cfg["seeds"]) if all((office, n, s, f) in by for f in FILTERS)
+            ]
+            entry = {"pairs": len(seeds)}
+            for f in FILTERS:
+                rs = [by[(office, n, s, f)] for s in seeds]
+                entry[f] = {
+                    "total_s": mean_ci95([r["total_s"] for r in rs]),
+                    "sum_s": mean_ci95([r["sum_s"] for r in rs]),
+                    "unfinished_episodes": int(sum(not r["finished"] for r in rs)),
+                }
+            diff = [
+                by[(office, n, s, "bootstrap")]["total_s"]
+                - by[(office, n, s, "region")]["total_s"]
+                for s in seeds
+            ]
+            entry["bootstrap_minus_region_s"] = mean_ci95(diff)
+            entry["region_faster_in"] = int(sum(d > 0 for d in diff))
+            entry["bootstrap_faster_in"] = int(sum(d < 0 for d in diff))
+            if entry["region"]["total_s"]["mean"]:
+                entry["bootstrap_minus_region_pct"] = (
+                    100.0 * entry["bootstrap_minus_region_s"]["mean"]
+                    / entry["region"]["total_s"]["mean"]
+                )  # fmt: skip
+            fig75[office][str(n)] = entry
+            speed[office][str(n)] = {
+                f: {
+                    "episodes": len(ws := [by[(office, n, s, f)]["wall_s"] for s in seeds]),
+                    "wall_s_mean": float(np.mean(ws)) if ws else None,
+                    "episodes_per_s_per_core": float(len(ws) / np.sum(ws)) if ws else None,
+                }
+                for f in FILTERS
+            }
+    outcomes = {}
+    for office in cfg["offices"]:
+        outcomes[office] = {}
+        for kind, code in (("pick_up", 2), ("deliver", 3)):
+            att = [a for r in rows if r["office"] == office for a in r["attempts"] if a[0] == code]
+            # [type, label is the named region, walking out of it, succeeded, reason]
+            there = [a for a in att if a[1] and not a[2]]
+            leaving = [a for a in att if a[1] and a[2]]
+            ok = sum(1 for a in there if a[3])
+            reasons: dict = {}
+            for a in there:
+                if not a[3]:
+                    reasons[a[4]] = reasons.get(a[4], 0) + 1
+            outcomes[office][kind] = {
+                "attempts": len(att),
+                "entity_there": len(there),
+                "succeeded_when_there": ok,
+                "success_rate_when_there": ok / len(there) if there else None,
+                "ci95": wilson95(ok, len(there)),
+                "succeeded_when_not_there": sum(1 for a in att if not a[1] and a[3]),
+                "walking_out_of_it": len(leaving),
+                "succeeded_when_walking_out": sum(1 for a in leaving if a[3]),
+                "failures_when_there": dict(sorted(reasons.items(), key=lambda kv: -kv[1])[:8]),
+            }
+    return {"fig_7_5": fig75, "action_outcomes": outcomes, "speed": speed}
+
+
+def fmt(st: dict) -> str:
+    if st["mean"] is None:
+        return "-"
+    lo, hi = st["ci95"]
+    return f"{st['mean']:.1f} [{lo:.1f}, {hi:.1f}]" if lo is not None else f"{st['mean']:.1f}"
+
+
+def report(summary: dict) -> None:
+    for office, per in summary["fig_7_5"].items():
+        for n, e in per.items():
+            sp = summary["speed"][office][n]
+            print(
+                f"{office:>13} n={n:>2} ({e['pairs']} pairs): region {fmt(e['region']['total_s'])}"
+                f" s, bootstrap {fmt(e['bootstrap']['total_s'])} s, bootstrap - region "
+                f"{fmt(e['bootstrap_minus_region_s'])} s; unfinished "
+                f"{e['region']['unfinished_episodes']}/{e['bootstrap']['unfinished_episodes']}; "
+                f"episodes/s/core {sp['region']['episodes_per_s_per_core'] or 0:.2f} region, "
+                f"{sp['bootstrap']['episodes_per_s_per_core'] or 0:.2f} bootstrap"
+            )
+    for office, per in summary["action_outcomes"].items():
+        for kind, o in per.items():
+            rate = o["success_rate_when_there"]
+            print(
+                f"{office:>13} {kind:>7}: {o['succeeded_when_there']}/{o['entity_there']} "
+                f"succeeded when the entity was there"
+                + (f" ({100 * rate:.1f} %, 95 % CI {o['ci95'][0]:.3f}-{o['ci95'][1]:.3f})"
+                   if rate is not None else "")
+                + f"; {o['attempts']} attempts in all; failures there: {o['failures_when_there']}"
+            )  # fmt: skip
+
+
+# ---------------------------------------------------------------- main
+def main():
+    import argparse
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="3 seeds, n = 2 and 4 (a smoke test)")
+    ap.add_argument("--seeds", type=int, default=None, help="seeds per size (default 100)")
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
+    ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "delivery.json"))
+    a = ap.parse_args()
+    seeds = a.seeds if a.seeds is not None else (3 if a.quick else 100)
+    sizes = (2, 4) if a.quick else SIZES
+    if seeds < 1 or a.workers < 1:
+        ap.error("--seeds and --workers must be >= 1")
+    cfg = config(seeds, sizes, OFFICES)
+    out = Path(a.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    ckpt = out.with_name(out.stem + ".checkpoint.jsonl")
+    done = read_checkpoint(ckpt, cfg) if a.resume and ckpt.exists() else {}
+    if not a.resume or not ckpt.exists():
+        ckpt.write_text(json.dumps({"config": cfg}) + "\n")
+    # Largest episodes first, so that the two workers finish together.
+    jobs = [
+        (office, n, s, f)
+        for n in sorted(sizes, reverse=True)
+        for office in OFFICES
+        for s in range(seeds)
+        for f in FILTERS
+    ]
+    todo = [j for j in jobs if key(j) not in done]
+    print(f"{len(jobs)} episodes, {len(done)} from the checkpoint, {len(todo)} to run on "
+          f"{a.workers} workers; checkpoint {ckpt}")  # fmt: skip
+    t0 = time.perf_counter()
+    try:
+        with ckpt.open("a") as f, Pool(a.workers) as pool:
+            for i, row in enumerate(pool.imap_unordered(run_episode, todo, chunksize=1), 1):
+                append(f, row)
+                done[key((row["office"], row["n"], row["seed"], row["filter"]))] = row
+                if i % 50 == 0 or i == len(todo):
+                    el = time.perf_counter() - t0
+                    print(f"  {i}/{len(todo)} episodes in {el:.0f} s ({i / el:.2f}/s)", flush=True)
+    except KeyboardInterrupt:
+        sys.exit(f"interrupted: {len(done)} episodes in {ckpt}; go on with --resume")
+    summary = summarise(list(done.values()), cfg)
+    report(summary)
+    result = {
+        **header("delivery"),
+        "command": "python bench/delivery.py" + (" --quick" if a.quick else ""),
+        "config": cfg,
+        "wall_s_this_run": time.perf_counter() - t0,
+        **summary,
+        "targets": TARGETS,
+    }
+    write(result, out, plot)
+
+
+def plot(out, plt):
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4))
+    colors = {"region": "tab:blue", "bootstrap": "tab:orange"}
+    styles = {"default": "-", "twin_corridor": "--"}
+    for office, per in out["fig_7_5"].items():
+        ns = [int(n) for n in per]
+        for f in FILTERS:
+            m = [per[str(n)][f]["total_s"]["mean"] for n in ns]
+            lo = [m_ - per[str(n)][f]["total_s"]["ci95"][0] for m_, n in zip(m, ns)]
+            hi = [per[str(n)][f]["total_s"]["ci95"][1] - m_ for m_, n in zip(m, ns)]
+            axes[0].errorbar(
+                np.array(ns) + (0.1 if f == "bootstrap" else -0.1), m, yerr=[lo, hi],
+                ls=styles[office], color=colors[f], marker="o", ms=3, capsize=2,
+                label=f"{office}, {f}",
+            )  # fmt: skip
+        d = [per[str(n)]["bootstrap_minus_region_s"] for n in ns]
+        axes[1].errorbar(
+            ns, [x["mean"] for x in d],
+            yerr=[[x["mean"] - x["ci95"][0] for x in d], [x["ci95"][1] - x["mean"] for x in d]],
+            ls=styles[office], color="k", marker="o", ms=3, capsize=2, label=office,
+        )  # fmt: skip
+        sp = out["speed"][office]
+        for f in FILTERS:
+            axes[2].plot(
+                ns, [sp[str(n)][f]["episodes_per_s_per_core"] for n in ns],
+                ls=styles[office], color=colors[f], marker="o", ms=3, label=f"{office}, {f}",
+            )  # fmt: skip
+    axes[0].set(
+        xlabel="tasks", ylabel="total completion time, s",
+        title="Fig. 7.5: manual policy, mean and 95 % interval",
+    )  # fmt: skip
+    axes[1].axhline(0.0, color="gray", lw=1)
+    axes[1].set(xlabel="tasks", ylabel="s", title="bootstrap - region, paired (95 % interval)")
+    axes[2].axhline(2.0, color="gray", ls=":", lw=1, label="target at n = 2")
+    axes[2].set(xlabel="tasks", ylabel="episodes / wall s", title="headless speed, one core")
+    for ax in axes:
+        ax.legend(fontsize=7)
+    return fig
+
+
+if __name__ == "__main__":
+    main()
