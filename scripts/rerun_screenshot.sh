@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Screenshot of the Rerun web viewer showing a recording, for the docs:
-#   scripts/rerun_screenshot.sh FILE.rrd OUT.png
+#   scripts/rerun_screenshot.sh FILE.rrd OUT.png [X,Y]   (X,Y: click there first, e.g. a tab)
 # Needs Debian's chromium (apt-get install chromium) and Node.js; installs puppeteer-core into
 # .cache/puppeteer. The viewer is served on 127.0.0.1 only and stopped afterwards.
 set -euo pipefail
@@ -18,4 +18,4 @@ trap 'kill $SERVER 2>/dev/null || true' EXIT
 sleep 3
 cp "$ROOT/scripts/rerun_screenshot.mjs" "$ROOT/.cache/puppeteer/"
 node "$ROOT/.cache/puppeteer/rerun_screenshot.mjs" \
-  "http://127.0.0.1:9090/?url=rerun%2Bhttp%3A%2F%2F127.0.0.1%3A9876%2Fproxy" "$OUT" 15000
+  "http://127.0.0.1:9090/?url=rerun%2Bhttp%3A%2F%2F127.0.0.1%3A9876%2Fproxy" "$OUT" 15000 "${3:-}"

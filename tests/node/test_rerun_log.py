@@ -5,8 +5,11 @@ import subprocess
 from pathlib import Path
 
 import rerun as rr
+import numpy as np
 from errand_interfaces.msg import (
     ActionValue,
+    Belief,
+    BeliefArray,
     PolicyDecision,
     RobotCommand,
     RobotEvent,
@@ -16,7 +19,7 @@ from errand_interfaces.msg import (
 
 from errand_ros import conversions as cv
 from errand_ros.graph import TOPICS
-from errand_ros.rerun_log import LOGGED, RerunLogger, blueprint
+from errand_ros.rerun_log import LOGGED, RerunLogger, blueprint, room_label_anchor
 from office_sim import make_world
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -58,7 +61,7 @@ def test_every_topic_has_a_logger_and_the_recording_verifies(tmp_path):
     assert not log.log("/not/a/topic", None, 0.9)
     rec.flush()
     rec.disconnect()
-    assert log.region_names[0] == "corridor_west" and len(log.colors) == 9
+    assert log.region_names[0] == "corridor_west" and len(log.colors) == len(office.entities)
     v = subprocess.run(
         [str(ROOT / ".venv" / "bin" / "rerun"), "rrd", "verify", str(out)],
         capture_output=True,
@@ -66,3 +69,55 @@ def test_every_topic_has_a_logger_and_the_recording_verifies(tmp_path):
         timeout=120,
     )
     assert v.returncode == 0, v.stdout + v.stderr
+
+
+class Capture:
+    """A stand-in for a RecordingStream that keeps what was logged, by entity path."""
+
+    def __init__(self):
+        self.logged = {}
+
+    def log(self, path, archetype, static=False):
+        self.logged[path] = archetype
+
+    def set_time(self, *a, **k):
+        pass
+
+
+def test_each_belief_bar_is_an_entity_named_after_its_region_coloured_by_room():
+    w = make_world("default", seed=0)
+    office = cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0))
+    cap = Capture()
+    log = RerunLogger(cap)
+    log.log("/office", office, 0.0)
+    probs = np.linspace(0.0, 1.0, len(office.regions))
+    probs /= probs.sum()
+    log.log(
+        "/beliefs", BeliefArray(beliefs=[Belief(entity_id="mug", region_probabilities=probs)]), 1
+    )
+    bars = sorted(p for p in cap.logged if p.startswith("beliefs/mug/"))
+    names = [r.name for r in office.regions]
+    assert bars == [f"beliefs/mug/{i:02d}_{n}" for i, n in enumerate(names)]  # legend order
+    for i, path in enumerate(bars):
+        bar = cap.logged[path]
+        assert bar.values.as_arrow_array().to_pylist()[0]["buffer"] == [probs[i]]
+    colors = {n: tuple(c) for n, c in zip(names, log.region_colors)}
+    assert len(set(colors.values())) == len(names)  # every bar its own shade
+    room = {r.name: r.room for r in office.regions}
+    # The same room's regions share a hue: their colours are multiples of one another.
+    a, b = np.array(colors["kitchen_table"], float), np.array(colors["kitchen_counter"], float)
+    assert room["kitchen_table"] == room["kitchen_counter"]
+    np.testing.assert_allclose(a / a.max(), b / b.max(), atol=0.02)
+
+
+def test_room_names_are_placed_away_from_every_region_name():
+    for name in ("default", "twin_corridor"):
+        w = make_world(name, seed=0)
+        means = np.array([r.mean for r in w.office.regions])
+        for room in w.office.rooms:
+            poly = np.asarray(room.polygon)
+            xy = room_label_anchor(poly, means)
+            assert room.contains(xy), (name, room.name, xy)
+            d = xy - means
+            # At least 0.6 m above or below, or 2 m to the side of, every region's label.
+            assert np.all((np.abs(d[:, 1]) >= 0.6) | (np.abs(d[:, 0]) >= 2.0)), (name, room.name)

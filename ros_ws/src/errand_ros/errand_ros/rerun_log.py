@@ -57,10 +57,41 @@ def office_bounds(office) -> tuple[float, float, float, float] | None:
     return (min(xs), min(ys), max(xs), max(ys)) if xs else None
 
 
+def room_label_anchor(polygon: np.ndarray, region_means: np.ndarray) -> np.ndarray:
+    """Where a room's name goes on the map: the point inside the room (0.4 m from its bounding
+    box, 0.25 m grid) farthest from every region's label, measured with horizontal distance
+    counted a third (labels are wide, not tall), so that room and region names do not overlap."""
+    lo, hi = polygon.min(axis=0) + 0.4, polygon.max(axis=0) - 0.4
+    xs = np.arange(lo[0], hi[0] + 1e-9, 0.25)
+    ys = np.arange(lo[1], hi[1] + 1e-9, 0.25)
+    cand = np.array([[x, y] for y in ys for x in xs]).reshape(-1, 2)
+    if not len(cand) or not len(region_means):
+        return polygon.mean(axis=0)
+    d = cand[:, None, :] - region_means[None, :, :]
+    gap = np.hypot(d[..., 0] / 3.0, d[..., 1]).min(axis=1)
+    centre = (lo + hi) / 2
+    # Ties (and near-ties, within 5 cm) go to the point nearest the room's centre.
+    best = gap >= gap.max() - 0.05
+    return cand[best][np.argmin(np.hypot(*(cand[best] - centre).T))]
+
+
 def blueprint(entity_ids: list[str] | None = None, bounds=None) -> rrb.Blueprint:
     """The shipped layout: the office top-down, region bars per entity, events and tasks.
     ``bounds`` (xmin, ymin, xmax, ymax) of the office place the camera straight above it."""
-    bars = [rrb.BarChartView(origin=f"beliefs/{e}", name=e) for e in (entity_ids or [])]
+    # Every entity's P(region) at a glance (bars coloured by room; hovering a bar names its
+    # region), and one tab per entity with the legend naming every bar.
+    small = [
+        rrb.BarChartView(origin=f"beliefs/{e}", name=e, plot_legend=rrb.PlotLegend(visible=False))
+        for e in (entity_ids or [])
+    ]
+    named = [
+        rrb.BarChartView(
+            origin=f"beliefs/{e}",
+            name=f"{e} (named)",
+            plot_legend=rrb.PlotLegend(corner=rrb.Corner2D.RightTop, visible=True),
+        )
+        for e in (entity_ids or [])
+    ]
     eye = rrb.EyeControls3D(kind=rrb.Eye3DKind.Orbital)
     if bounds is not None:
         x0, y0, x1, y1 = bounds
@@ -78,8 +109,8 @@ def blueprint(entity_ids: list[str] | None = None, bounds=None) -> rrb.Blueprint
                 origin="world", name="office (map frame, top-down)", eye_controls=eye
             ),
             rrb.Vertical(
-                rrb.Grid(*bars, name="P(region) per entity")
-                if bars
+                rrb.Tabs(rrb.Grid(*small, name="P(region), every entity"), *named)
+                if small
                 else rrb.BarChartView(origin="beliefs", name="P(region)"),
                 rrb.Tabs(
                     rrb.TextLogView(origin="events", name="robot events"),
@@ -105,6 +136,7 @@ class RerunLogger:
         self.entity_ids: list[str] = []
         self.colors: dict[str, np.ndarray] = {}
         self.region_names: list[str] = []
+        self.region_colors: list[np.ndarray] = []
         self.counts: dict[str, int] = {}
         self.bounds = None
         self.region_centres: dict[str, tuple[float, float]] = {}
@@ -127,8 +159,9 @@ class RerunLogger:
         self.rec.log(
             "world/walls", rr.LineStrips3D(walls, colors=[200, 200, 200], radii=0.05), static=True
         )
+        means = np.array([[r.mean_x, r.mean_y] for r in msg.regions]).reshape(-1, 2)
         for room in msg.rooms:
-            c = np.mean([[p.x, p.y] for p in room.polygon], axis=0)
+            c = room_label_anchor(np.array([[p.x, p.y] for p in room.polygon]), means)
             self.rec.log(
                 f"world/rooms/{room.name}",
                 rr.Points3D(
@@ -146,6 +179,15 @@ class RerunLogger:
             quats.append(rr.Quaternion(xyzw=[0.0, 0.0, math.sin(ang / 2), math.cos(ang / 2)]))
             labels.append(r.name)
         self.region_names = [r.name for r in msg.regions]
+        # Bars coloured by room, each region of a room a shade darker than the one before.
+        rooms = list(dict.fromkeys(r.room for r in msg.regions))
+        room_cols = palette(len(rooms))
+        seen: dict[str, int] = {}
+        self.region_colors = []
+        for r in msg.regions:
+            j = seen[r.room] = seen.get(r.room, -1) + 1
+            col = room_cols[rooms.index(r.room)].astype(float) * (1.0 - 0.3 * min(j, 2))
+            self.region_colors.append(col.astype(np.uint8))
         self.region_centres = {r.name: (r.mean_x, r.mean_y) for r in msg.regions}
         legend = "\n".join(f"{i}: {n}" for i, n in enumerate(self.region_names))
         self.rec.log(
@@ -221,17 +263,13 @@ class RerunLogger:
             )
 
     def _log_scan(self, msg):
-        if self.pose is None:
-            return
+        # In the robot's frame (laser_link is base_link's origin): Rerun composes it with the
+        # robot's transform at the scan's own time, not with whichever /odom arrived last.
         r = np.asarray(msg.ranges, dtype=float)
         a = msg.angle_min + msg.angle_increment * np.arange(len(r))
         ok = np.isfinite(r)
-        x, y, yaw = self.pose
-        pts = np.stack(
-            [x + r[ok] * np.cos(yaw + a[ok]), y + r[ok] * np.sin(yaw + a[ok]), np.zeros(ok.sum())],
-            1,
-        )
-        self.rec.log("world/laser", rr.Points3D(pts, radii=0.03, colors=[255, 60, 60]))
+        pts = np.stack([r[ok] * np.cos(a[ok]), r[ok] * np.sin(a[ok]), np.zeros(ok.sum())], 1)
+        self.rec.log("world/robot/laser", rr.Points3D(pts, radii=0.03, colors=[255, 60, 60]))
 
     def _log_observations(self, msg):
         poly = [[p.x, p.y, 0.02] for p in msg.field_of_view]
@@ -268,7 +306,17 @@ class RerunLogger:
             self.rec.log(
                 f"world/particles/{b.entity_id}", rr.Points3D(pts, radii=0.04, colors=col)
             )
-            self.rec.log(f"beliefs/{b.entity_id}", rr.BarChart(np.asarray(b.region_probabilities)))
+            probs = np.asarray(b.region_probabilities)
+            if len(probs) != len(self.region_names):  # no /office yet: unnamed bars
+                self.rec.log(f"beliefs/{b.entity_id}", rr.BarChart(probs))
+                continue
+            # One bar per region, each its own entity ("03_lab_bench": the legend, sorted by
+            # name, lists the bars left to right) so that the legend and the hover name it.
+            for i, name in enumerate(self.region_names):
+                self.rec.log(
+                    f"beliefs/{b.entity_id}/{i:02d}_{name}",
+                    rr.BarChart([probs[i]], abscissa=[i], color=self.region_colors[i]),
+                )
 
     def _log_truth(self, msg):
         pts = [[e.pose.x, e.pose.y, 0.1] for e in msg.entities]
