@@ -123,6 +123,13 @@ def run_episode(job) -> dict:
     }
 
 
+def quiet_worker() -> None:
+    """Workers leave Ctrl-C to the main process (which stops the pool and says how to resume)."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def key(job) -> str:
     return "/".join(str(x) for x in job)
 
@@ -297,7 +304,7 @@ def main():
           f"{a.workers} workers; checkpoint {ckpt}")  # fmt: skip
     t0 = time.perf_counter()
     try:
-        with ckpt.open("a") as f, Pool(a.workers) as pool:
+        with ckpt.open("a") as f, Pool(a.workers, initializer=quiet_worker) as pool:
             for i, row in enumerate(pool.imap_unordered(run_episode, todo, chunksize=1), 1):
                 append(f, row)
                 done[key((row["office"], row["n"], row["seed"], row["filter"]))] = row

@@ -22,13 +22,17 @@ from pathlib import Path
 import numpy as np
 from common import ROOT, arguments, header, pin_to_one_core, write
 
+#: The default office's first five objects (the figures before it grew to ten for
+#: bench/delivery.py were measured with these).
+OBJECTS = ("mug", "stapler", "book", "laptop", "parcel")
+
 
 def headless(sim_s: float, seed: int) -> dict:
     from office_sim import make_world
     from office_sim.commands import MOVE_TO, Command
 
     pin_to_one_core()
-    w = make_world("default", seed=seed)
+    w = make_world("default", seed=seed, objects=OBJECTS)
     rng = np.random.default_rng(seed)
     steps = {
         "laser": w.config.steps(0.1),

@@ -87,6 +87,12 @@ def test_a_headless_episode_of_the_default_scenario_finishes_every_task():
     assert r.finished and all(np.isfinite(list(r.completion_s.values()))), r.outcomes
     assert sorted(r.completion_s) == [1, 2, 3] and max(r.completion_s.values()) <= r.duration_s
     assert {e.object_id for e in r.outcomes if e.type == 4} == {"mug", "stapler", "book"}
+    # Every pick-up and delivery is recorded with where its entity really was, and its outcome.
+    assert {a.entity for a in r.attempts if a.type == PICK_UP} == {"mug", "stapler", "book"}
+    assert all(a.outcome >= 0 and a.true_region for a in r.attempts)
+    assert sum(a.succeeded for a in r.attempts) == 6  # three pick-ups, three deliveries
+    assert r.total_completion_s == max(r.completion_s.values())
+    assert r.sum_completion_s == pytest.approx(sum(r.completion_s.values()))
     # The decisions' rewards add up to the priorities minus the time, plus 3 per pick-up.
     total = sum(d.reward for d in r.decisions[1:])
     last = r.decisions[-1].t

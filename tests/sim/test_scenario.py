@@ -50,6 +50,26 @@ def test_generator_is_seeded_and_valid():
     assert w1.ground_truth() == w2.ground_truth()
 
 
+@pytest.mark.parametrize("office_name", ["default", "twin_corridor"])
+def test_generated_scenarios_of_ten_tasks_keep_only_the_tasks_objects_when_asked(office_name):
+    office = load_office(CONFIG / "offices" / f"{office_name}.yaml")
+    every = generate_scenario(office, 3, num_tasks=10)
+    only = generate_scenario(office, 3, num_tasks=10, objects="tasks")
+    assert every.tasks == only.tasks and every.objects is None  # the same draws
+    assert set(only.objects) == {t.object_id for t in only.tasks} and len(only.objects) == 10
+    small = generate_scenario(office, 3, num_tasks=2, objects="tasks")
+    assert small.tasks == generate_scenario(office, 3, num_tasks=2).tasks
+    w = make_world(office_name, small, config_dir=CONFIG)
+    people = {p.id for p in office.people}
+    assert {e.id for e in w.ground_truth()} == people | set(small.objects)
+    subset = generate_scenario(office, 3, num_tasks=2, objects=tuple(small.objects))
+    assert {t.object_id for t in subset.tasks} <= set(small.objects)
+    with pytest.raises(ValueError, match="exceeds the 10 objects"):
+        generate_scenario(office, 3, num_tasks=11)
+    with pytest.raises(ValueError, match="unknown objects"):
+        generate_scenario(office, 3, num_tasks=1, objects=("unicorn",))
+
+
 @pytest.mark.parametrize(
     "data,key,reason",
     [
