@@ -10,8 +10,10 @@ on the same world seed and the same observation-noise seed. It reports:
 - action outcomes: the success rate of pick-ups and deliveries attempted when the entity really
   was in the named region (ground truth at the command, for evaluation only; a person walking out
   of it, whose label changes only on arrival, is counted apart). Target >= 95 %;
-- episodes per wall-second on one core (each worker is one process on one core), with the
-  tracker at the particle count training will use (PARTICLES). Target >= 2 at n = 2.
+- episodes per wall-second on one core, with the tracker at the particle count training will use
+  (PARTICLES): after the paired runs, the first SPEED_SEEDS seeds at every size are run again by
+  one process pinned to one core with nothing else running (the paired runs' own timings, two
+  workers at once beside whatever else the machine did, are reported too). Target >= 2 at n = 2.
 
 Episodes run on two worker processes; every finished episode is appended to a checkpoint
 (``delivery.checkpoint.jsonl`` beside the output, flushed and fsync'd) and ``--resume`` goes on
@@ -44,6 +46,7 @@ PARTICLES = 300
 #: completion times within 1.5 s on four seeds of default_three_tasks and is 1.8x faster.
 PHYSICS_DT = 0.05
 TIME_LIMIT_S = 3600.0
+SPEED_SEEDS = 10
 TARGETS = {"success_rate_entity_there": 0.95, "episodes_per_s_per_core_n2": 2.0}
 
 
@@ -238,6 +241,33 @@ def summarise(rows: list[dict], cfg: dict) -> dict:
     return {"fig_7_5": fig75, "action_outcomes": outcomes, "speed": speed}
 
 
+def speed_one_core(seeds: int, sizes) -> dict:
+    """Episodes per wall-second of one process pinned to one core, nothing else of this benchmark
+    running: the first ``seeds`` seeds at each size, each office and filter."""
+    from common import pin_to_one_core
+
+    pin_to_one_core()
+    out = {}
+    for office in OFFICES:
+        out[office] = {}
+        for n in sizes:
+            out[office][str(n)] = {}
+            for f in FILTERS:
+                walls = [run_episode((office, n, s, f))["wall_s"] for s in range(seeds)]
+                out[office][str(n)][f] = {
+                    "episodes": seeds,
+                    "episodes_per_s": float(seeds / np.sum(walls)),
+                }
+        print(
+            f"{office:>13} one core: "
+            + ", ".join(
+                f"n={n} {out[office][str(n)]['region']['episodes_per_s']:.2f}/s region"
+                for n in sizes
+            )
+        )
+    return out
+
+
 def fmt(st: dict) -> str:
     if st["mean"] is None:
         return "-"
@@ -314,6 +344,7 @@ def main():
     except KeyboardInterrupt:
         sys.exit(f"interrupted: {len(done)} episodes in {ckpt}; go on with --resume")
     summary = summarise(list(done.values()), cfg)
+    summary["speed_one_core"] = speed_one_core(min(SPEED_SEEDS, seeds), sizes)
     report(summary)
     result = {
         **header("delivery"),
@@ -347,10 +378,10 @@ def plot(out, plt):
             yerr=[[x["mean"] - x["ci95"][0] for x in d], [x["ci95"][1] - x["mean"] for x in d]],
             ls=styles[office], color="k", marker="o", ms=3, capsize=2, label=office,
         )  # fmt: skip
-        sp = out["speed"][office]
+        sp = out["speed_one_core"][office]
         for f in FILTERS:
             axes[2].plot(
-                ns, [sp[str(n)][f]["episodes_per_s_per_core"] for n in ns],
+                ns, [sp[str(n)][f]["episodes_per_s"] for n in ns],
                 ls=styles[office], color=colors[f], marker="o", ms=3, label=f"{office}, {f}",
             )  # fmt: skip
     axes[0].set(

@@ -37,6 +37,9 @@ def test_a_five_minute_recording_at_rtf_10_holds_every_message_sent(run_sh, tmp_
     assert info.ok, info.problems
     sent = published_counts(logs)
     assert sent["/clock"] == 30000 and sent["/scan"] == 3000
+    # The decision layer is in the bag: the queue, the commands and the policy's decisions.
+    for topic in ("/tasks", "/robot/command", "/policy/decision"):
+        assert topic in info.topics and info.topics[topic].count > 0, topic
     for topic, n in sent.items():
         got = info.topics[topic].count if topic in info.topics else 0
         assert got == n, f"{topic}: {got} recorded, {n} published"

@@ -1,0 +1,163 @@
+"""Belief features of a task-level action (thesis 7.5), for a Q function linear in them.
+
+Everything an office contributes is precomputed once, in :class:`OfficeGeometry`, from what the
+``/office`` message carries (region means and covariances, walls, the region graph with the
+planner's path lengths):
+
+- ``path``: all-pairs path distances between region means (shortest paths over the region graph,
+  whose edges are the simulator's planner distances);
+- ``visibility[r, q]``: the fraction of region q's Gaussian mass that a robot standing at region
+  r's mean can see, turning on the spot: samples of q within the depth camera's range with no
+  wall between (raycasting against the walls).
+
+The features of an action a = (type, region r, task) in a state s are office-independent in form
+(distances in units of 10 m, priorities in units of 10), so weights learned in one office apply in
+another; see FEATURES and docs/policy.md.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .core import DELIVER, MOVE_TO, PICK_UP, Action, PolicyState
+
+#: The features, in order (docs/policy.md explains each).
+FEATURES = (
+    "bias",
+    "move",
+    "pick_up",
+    "deliver",
+    "p_entity",
+    "p_entity_act",
+    "distance",
+    "p_over_distance",
+    "priority",
+    "priority_p_over_distance",
+    "holding",
+    "info_entity",
+    "info_tasks",
+    "others_waiting",
+)
+DIST_UNIT_M = 10.0
+PRIORITY_UNIT = 10.0
+
+
+def _segments_cross(p0, p1, walls) -> np.ndarray:
+    """(N,) True where segment p0[i]-p1[i] properly crosses any wall (W, 4)."""
+    if len(walls) == 0:
+        return np.zeros(len(p0), dtype=bool)
+    a, b = p0[:, None, :], p1[:, None, :]
+    c, d = walls[None, :, :2], walls[None, :, 2:]
+
+    def cross(u, v):
+        return u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
+
+    r, s = b - a, d - c
+    den = cross(r, s)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = cross(c - a, s) / den
+        u = cross(c - a, r) / den
+    hit = (np.abs(den) > 1e-12) & (t > 1e-9) & (t < 1 - 1e-9) & (u >= 0) & (u <= 1)
+    return hit.any(axis=1)
+
+
+@dataclass(frozen=True)
+class OfficeGeometry:
+    """Per-office tables for the features (see the module docstring)."""
+
+    names: tuple[str, ...]
+    means: np.ndarray  # (R, 2)
+    path: np.ndarray  # (R, R) m
+    visibility: np.ndarray  # (R, R) in [0, 1]
+    walls: np.ndarray  # (W, 4)
+
+    @classmethod
+    def build(
+        cls,
+        regions,
+        walls,
+        edges,
+        camera_range_m: float = 4.0,
+        samples: int = 200,
+        seed: int = 0,
+    ) -> "OfficeGeometry":
+        """``regions`` [(name, mean (2,), covariance (2, 2))], ``walls`` [(x0, y0, x1, y1)],
+        ``edges`` [(a, b, path length m)] (the region graph). Deterministic for a seed."""
+        from scipy.sparse import csr_matrix
+        from scipy.sparse.csgraph import shortest_path
+
+        names = tuple(r[0] for r in regions)
+        means = np.array([r[1] for r in regions], dtype=float).reshape(-1, 2)
+        covs = np.array([r[2] for r in regions], dtype=float).reshape(-1, 2, 2)
+        walls = np.array(walls, dtype=float).reshape(-1, 4)
+        n = len(names)
+        if edges:
+            a, b, w = (np.array(x) for x in zip(*edges))
+            graph = csr_matrix((w, (a.astype(int), b.astype(int))), shape=(n, n))
+            path = shortest_path(graph, directed=False)
+        else:
+            path = np.where(np.eye(n, dtype=bool), 0.0, np.inf)
+        rng = np.random.default_rng(seed)
+        vis = np.zeros((n, n))
+        for q in range(n):
+            pts = rng.multivariate_normal(means[q], covs[q], size=samples)
+            for r in range(n):
+                src = np.broadcast_to(means[r], pts.shape)
+                near = np.hypot(*(pts - means[r]).T) <= camera_range_m
+                vis[r, q] = float((near & ~_segments_cross(src, pts, walls)).mean())
+        return cls(names, means, path, vis, walls)
+
+    def distance_from(self, xy) -> np.ndarray:
+        """(R,) path distance from the point ``xy`` to every region mean: through the region
+        means in sight of ``xy`` (the straight line crosses no wall), the nearest such route;
+        the nearest mean, whatever the walls, when none is in sight."""
+        xy = np.asarray(xy, dtype=float).reshape(2)
+        direct = np.hypot(*(self.means - xy).T)
+        sight = ~_segments_cross(np.broadcast_to(xy, self.means.shape), self.means, self.walls)
+        via = np.flatnonzero(sight) if sight.any() else np.array([int(np.argmin(direct))])
+        return (direct[via, None] + self.path[via]).min(axis=0)
+
+
+def needed_entity(task, held) -> str:
+    """The entity a task needs next: its person once its object is held, else its object."""
+    return task.person_id if task.object_id in held else task.object_id
+
+
+def features(state: PolicyState, action: Action, geo: OfficeGeometry, dist=None) -> np.ndarray:
+    """phi(s, a), ordered as FEATURES. ``dist``: (R,) distances from the robot (computed if not
+    given; pass it when scoring many actions of one state)."""
+    if dist is None:
+        dist = geo.distance_from(state.robot_xy)
+    ri = geo.names.index(action.region)
+    task = next((t for t in state.tasks if t.id == action.task_id), None)
+    entity = needed_entity(task, state.held) if task is not None else ""
+    p_e = np.asarray(state.beliefs.get(entity, np.zeros(len(geo.names))), dtype=float)
+    p = float(p_e[ri])
+    d = float(dist[ri]) / DIST_UNIT_M if np.isfinite(dist[ri]) else 10.0
+    prio = (task.priority if task is not None else 0.0) / PRIORITY_UNIT
+    act = action.type in (PICK_UP, DELIVER)
+    info_e = float(geo.visibility[ri] @ p_e)
+    needs = [needed_entity(t, state.held) for t in state.tasks]
+    seen = [geo.visibility[ri] @ np.asarray(state.beliefs[e]) for e in needs if e in state.beliefs]
+    info_t = float(np.mean(seen)) if seen else 0.0
+    pod = p / (1.0 + d)
+    return np.array(
+        [
+            1.0,
+            float(action.type == MOVE_TO),
+            float(action.type == PICK_UP),
+            float(action.type == DELIVER),
+            p,
+            p * act,
+            d,
+            pod,
+            prio,
+            prio * pod,
+            float(task is not None and task.object_id in state.held),
+            info_e,
+            info_t,
+            (len(state.tasks) - 1) / 10.0,
+        ]
+    )

@@ -1,0 +1,161 @@
+"""Smoothed Sarsa (thesis 6.2, Algorithm 3) with a Q function linear in belief features (7.5).
+
+Q(s, a) = w . phi(s, a) (:mod:`errand.policy.features`). Decisions are semi-MDP steps: decision d
+is made at t_d, earns r_d until decision d + 1, which comes dt_d = t_{d+1} - t_d sim seconds later.
+
+**The delayed backup.** The backup of decision d is made at decision d + 1 + k, on smoothed states:
+s^_d is the belief at t_d given what was observed up to t_{d+k}, recorded at decision d + k; then
+
+    delta_d = r_d + gamma^dt_d * w . phi(s^_{d+1}, a_{d+1}) - w . phi(s^_d, a_d)
+    w <- w + alpha * delta_d * phi(s^_d, a_d) / (1 + |phi(s^_d, a_d)|^2)
+
+(a normalised LMS step: rewards are sums of priorities and seconds, and the step must not depend on
+their scale). With k = 0, s^_d is the filtered belief at t_d and the update is plain Sarsa. At the
+end of an episode the decisions not yet backed up are, on the latest smoothed beliefs, and the last
+one's target is its reward alone (the terminal state has Q = 0).
+
+**Smoothed state.** ``state_mode = "most_likely"``: the thesis' choice, every entity's belief
+replaced by certainty in its smoothed most likely region; ``"belief"``: the smoothed marginals
+themselves as the belief the features read.
+
+The learner does not know where smoothed beliefs come from: ``smoothed(t)`` is a callable giving
+{entity: P(region)} at a past decision's stamp ``t`` given everything observed so far (the
+tracker's smoothing, headless or over DDS), or None for the filtered belief.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import Callable
+
+import numpy as np
+
+from .core import Action, PolicyState
+from .features import FEATURES
+
+
+@dataclass(frozen=True)
+class SarsaConfig:
+    k: int = 2
+    alpha: float = 0.05
+    gamma: float = 0.995  # per sim second
+    state_mode: str = "most_likely"
+
+    def __post_init__(self):
+        if not (isinstance(self.k, int) and 0 <= self.k <= 50):
+            raise ValueError(f"k={self.k} is out of range [0, 50]")
+        if not 0.0 < self.alpha <= 1.0:
+            raise ValueError(f"alpha={self.alpha} is out of range (0, 1]")
+        if not 0.0 < self.gamma <= 1.0:
+            raise ValueError(f"gamma={self.gamma} is out of range (0, 1]")
+        if self.state_mode not in ("most_likely", "belief"):
+            raise ValueError(f"state_mode={self.state_mode!r}: expected most_likely or belief")
+
+
+def most_likely(beliefs: dict) -> dict:
+    """Every entity certain of its most likely region."""
+    out = {}
+    for e, p in beliefs.items():
+        p = np.asarray(p, dtype=float)
+        one = np.zeros_like(p)
+        one[int(np.argmax(p))] = 1.0
+        out[e] = one
+    return out
+
+
+@dataclass
+class _Step:
+    t: float
+    state: PolicyState
+    action: Action
+    phi: np.ndarray | None = None  # on the smoothed state, once recorded
+    reward: float | None = None  # r_d, known at decision d + 1
+    elapsed_s: float | None = None
+
+
+@dataclass
+class SmoothedSarsa:
+    """The learner: weights and the decisions waiting for their backup. ``featurize(state,
+    action)`` is phi (:func:`errand.policy.features.features` with the office's geometry)."""
+
+    featurize: Callable[[PolicyState, Action], np.ndarray]
+    weights: np.ndarray
+    config: SarsaConfig = SarsaConfig()
+    steps: list = field(default_factory=list)
+    td_errors: list = field(default_factory=list)
+    _done: int = 0  # index into steps of the first decision not yet backed up
+
+    def q(self, phi: np.ndarray) -> float:
+        return float(self.weights @ phi)
+
+    def _phi(self, step: _Step, beliefs: dict | None) -> np.ndarray:
+        state = step.state
+        if beliefs is not None:
+            b = most_likely(beliefs) if self.config.state_mode == "most_likely" else beliefs
+            state = replace(state, beliefs={**state.beliefs, **b})
+        elif self.config.state_mode == "most_likely":
+            state = replace(state, beliefs=most_likely(state.beliefs))
+        return np.asarray(self.featurize(state, step.action), dtype=float)
+
+    def decided(
+        self, state: PolicyState, action: Action, reward: float, elapsed_s: float, smoothed
+    ):
+        """Decision j made: ``reward`` and ``elapsed_s`` are r_{j-1} and dt_{j-1} (ignored for
+        the first). Records s^_{j-k} and makes the backup of decision j - 1 - k. Returns the TD
+        errors of the backups made."""
+        if self.steps:
+            self.steps[-1].reward, self.steps[-1].elapsed_s = float(reward), float(elapsed_s)
+        self.steps.append(_Step(state.t, state, action))
+        k = self.config.k
+        j = len(self.steps) - 1
+        if j - k >= 0:
+            s = self.steps[j - k]
+            s.phi = self._phi(s, smoothed(s.t) if (k and smoothed is not None) else None)
+        made = []
+        if j - 1 - k >= 0:
+            made.append(self._backup(j - 1 - k, terminal=False))
+        self._forget()
+        return made
+
+    def end(self, reward: float, elapsed_s: float, smoothed) -> list:
+        """The episode ended ``elapsed_s`` after the last decision, with ``reward`` since it:
+        every decision not yet backed up is, on the latest smoothed beliefs."""
+        if not self.steps:
+            return []
+        self.steps[-1].reward, self.steps[-1].elapsed_s = float(reward), float(elapsed_s)
+        for s in self.steps:
+            if s.phi is None:
+                s.phi = self._phi(s, smoothed(s.t) if smoothed is not None else None)
+        made = [
+            self._backup(d, terminal=d == len(self.steps) - 1)
+            for d in range(self._done, len(self.steps))
+        ]
+        self.steps, self._done = [], 0
+        return made
+
+    def phi_now(self, state: PolicyState, action: Action) -> np.ndarray:
+        """phi on the belief a decision is made on (the filtered one, in the state mode)."""
+        return self._phi(_Step(state.t, state, action), None)
+
+    def _backup(self, d: int, terminal: bool) -> float:
+        s = self.steps[d]
+        target = s.reward
+        if not terminal:
+            nxt = self.steps[d + 1]
+            target += self.config.gamma**s.elapsed_s * self.q(nxt.phi)
+        delta = target - self.q(s.phi)
+        self.weights = self.weights + self.config.alpha * delta * s.phi / (1.0 + s.phi @ s.phi)
+        self.td_errors.append(delta)
+        self._done = d + 1
+        return float(delta)
+
+    def _forget(self) -> None:
+        """Drop decisions that no later backup needs (keep from the first pending one)."""
+        drop = self._done
+        if drop > 0:
+            self.steps = self.steps[drop:]
+            self._done = 0
+
+
+def zero_weights() -> np.ndarray:
+    return np.zeros(len(FEATURES))

@@ -1,0 +1,104 @@
+"""Smoothed Sarsa (thesis 6.2, Algorithm 3): the delayed backup on smoothed states, k = 0 as plain
+Sarsa, semi-MDP discounting; and the belief features."""
+
+import numpy as np
+import pytest
+
+from errand.policy import MOVE_TO, Action, PolicyState
+from errand.policy.sarsa import SarsaConfig, SmoothedSarsa
+
+
+def state(t, p0):
+    return PolicyState(t, np.zeros(2), ("a", "b"), np.zeros((2, 2)), {"x": [p0, 1 - p0]}, (), ())
+
+
+def featurize(s, a):
+    return np.array([1.0, s.beliefs["x"][0]])
+
+
+ACT = Action(MOVE_TO, "a")
+
+
+def test_three_decisions_with_k_1_against_a_hand_computed_example():
+    # Filtered P(x in a) at the decisions: 0.2, 0.6, 0.5; smoothed (what the tracker says later
+    # about those stamps): 0.9, 0.7, 0.4. Rewards -10 (over 10 s), 0 (5 s), -5 (5 s, to the end).
+    smoothed = {0.0: {"x": [0.9, 0.1]}, 10.0: {"x": [0.7, 0.3]}, 15.0: {"x": [0.4, 0.6]}}
+    cfg = SarsaConfig(k=1, alpha=0.5, gamma=0.9, state_mode="belief")
+    learner = SmoothedSarsa(featurize, np.zeros(2), cfg)
+    assert learner.decided(state(0.0, 0.2), ACT, 0.0, 0.0, smoothed.get) == []
+    assert learner.decided(state(10.0, 0.6), ACT, -10.0, 10.0, smoothed.get) == []  # waits k=1
+    (d0,) = learner.decided(state(15.0, 0.5), ACT, 0.0, 5.0, smoothed.get)
+    # Backup of decision 0 at decision 2: phi0 = [1, 0.9], phi1 = [1, 0.7], w = 0.
+    assert d0 == pytest.approx(-10.0)
+    w = 0.5 * -10.0 * np.array([1.0, 0.9]) / (1 + 1 + 0.81)
+    np.testing.assert_allclose(learner.weights, w)
+    d1, d2 = learner.end(-5.0, 5.0, smoothed.get)
+    # Decision 1: target 0 + 0.9^5 * w.[1, 0.4]; decision 2 (terminal): target -5.
+    delta1 = 0.9**5 * (w @ [1.0, 0.4]) - w @ [1.0, 0.7]
+    assert d1 == pytest.approx(delta1)
+    w = w + 0.5 * delta1 * np.array([1.0, 0.7]) / (1 + 1 + 0.49)
+    delta2 = -5.0 - w @ [1.0, 0.4]
+    assert d2 == pytest.approx(delta2)
+    w = w + 0.5 * delta2 * np.array([1.0, 0.4]) / (1 + 1 + 0.16)
+    np.testing.assert_allclose(learner.weights, w)
+    np.testing.assert_allclose(w, [-2.168680, -1.668513], atol=1e-6)  # worked by hand
+    # On the instantaneous (filtered) beliefs the same decisions give other weights.
+    plain = SmoothedSarsa(featurize, np.zeros(2), cfg)
+    for t, p, r, dt in ((0.0, 0.2, 0.0, 0.0), (10.0, 0.6, -10.0, 10.0), (15.0, 0.5, 0.0, 5.0)):
+        plain.decided(state(t, p), ACT, r, dt, None)
+    plain.end(-5.0, 5.0, None)
+    assert not np.allclose(plain.weights, learner.weights)
+
+
+def test_k_0_is_plain_sarsa_on_the_filtered_beliefs():
+    rng = np.random.default_rng(4)
+    ps, rs, dts = rng.uniform(size=12), rng.normal(-5, 3, size=12), rng.uniform(1, 30, size=12)
+    cfg = SarsaConfig(k=0, alpha=0.3, gamma=0.98, state_mode="belief")
+    learner = SmoothedSarsa(featurize, np.array([0.5, -1.0]), cfg)
+    smoothed = {}  # never consulted with k = 0 ...
+    t = 0.0
+    for i in range(12):
+        learner.decided(state(t, ps[i]), ACT, rs[i - 1] if i else 0.0, dts[i - 1] if i else 0.0,
+                        lambda ts: smoothed[ts])  # fmt: skip  # ... a lookup would fail
+        t += dts[i]
+    learner.end(rs[-1], dts[-1], lambda ts: smoothed[ts])
+    # Sarsa, written out: w += a (r + g^dt w.phi' - w.phi) phi / (1 + |phi|^2).
+    w = np.array([0.5, -1.0])
+    for i in range(12):
+        phi = np.array([1.0, ps[i]])
+        nxt = 0.0 if i == 11 else 0.98 ** dts[i] * (w @ [1.0, ps[i + 1]])
+        w = w + 0.3 * (rs[i] + nxt - w @ phi) * phi / (1 + phi @ phi)
+    np.testing.assert_allclose(learner.weights, w)
+
+
+def test_the_discount_is_gamma_to_the_elapsed_sim_seconds():
+    cfg = SarsaConfig(k=0, alpha=1.0, gamma=0.9, state_mode="belief")
+    for dt in (1.0, 7.5, 30.0):
+        learner = SmoothedSarsa(lambda s, a: np.array([1.0]), np.array([2.0]), cfg)
+        learner.decided(state(0.0, 0.5), ACT, 0.0, 0.0, None)
+        (delta,) = learner.decided(state(dt, 0.5), ACT, 1.0, dt, None)
+        assert delta == pytest.approx(1.0 + 0.9**dt * 2.0 - 2.0)
+
+
+def test_the_most_likely_state_mode_backs_up_on_certainty():
+    cfg = SarsaConfig(k=0, alpha=1.0, gamma=1.0)  # most_likely, the thesis' choice
+    seen = []
+    learner = SmoothedSarsa(
+        lambda s, a: seen.append(s.beliefs["x"]) or np.zeros(2), np.zeros(2), cfg
+    )
+    learner.decided(state(0.0, 0.3), ACT, 0.0, 0.0, None)
+    np.testing.assert_array_equal(seen[-1], [0.0, 1.0])
+
+
+@pytest.mark.parametrize(
+    "bad,match",
+    [
+        (dict(k=-1), "k=-1"),
+        (dict(alpha=0.0), "alpha=0.0"),
+        (dict(gamma=1.5), "gamma=1.5"),
+        (dict(state_mode="mean"), "state_mode='mean'"),
+    ],
+)
+def test_bad_configuration_is_refused_with_the_reason(bad, match):
+    with pytest.raises(ValueError, match=match):
+        SarsaConfig(**bad)
