@@ -343,3 +343,20 @@ def test_a_held_object_is_not_pushed_anywhere_by_negative_information(kind):
     assert res.probabilities[1, 1] < 0.2  # not held: the empty view drained region b
     assert tr.held[0] and not tr.delivered[0]
     assert tr.delivered_to("cup") and tr.delivered[0] and not tr.held[0]
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_smoothed_at_a_past_stamp_is_the_fixed_lag_marginal_of_the_update_then(kind, rng):
+    tr = Tracker(REGIONS, [entity()], kind, FilterConfig(300, lag=4), rng=rng)
+    assert tr.smoothed_at(1.0) is None  # nothing processed yet
+    for i in range(1, 7):  # updates at 0.5 ... 3.0, one detection in region b at 1.5
+        dets = (det("p", 5.0, 1.0, 0.0),) if i == 3 else ()
+        tr.process(TrackerObservation(0.5 * i, blind_fov(), MODEL, dets))
+    now = tr.smoothed_at(3.0)
+    np.testing.assert_array_equal(now["p"], tr.filter.region_probabilities()[0])
+    np.testing.assert_array_equal(tr.smoothed_at(3.2)["p"], now["p"])  # after the last update
+    # The decision at 1.7 s was made on the update of 1.5 s; three updates came after it.
+    np.testing.assert_array_equal(tr.smoothed_at(1.7)["p"], tr.filter.smoothed(3)[0])
+    np.testing.assert_array_equal(tr.smoothed_at(1.5)["p"], tr.filter.smoothed(3)[0])
+    assert tr.smoothed_at(1.0)["p"] is not None  # 4 updates back: the lag's edge
+    assert tr.smoothed_at(0.9) is None  # older than the lag covers

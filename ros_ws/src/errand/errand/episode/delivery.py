@@ -77,6 +77,12 @@ class EpisodeResult:
     attempts: list = field(default_factory=list)
     duration_s: float = 0.0
     finished: bool = False
+    #: The reward after the last decision, to the end (its decisions carry the rest).
+    final_reward: float = 0.0
+
+    @property
+    def total_reward(self) -> float:
+        return float(sum(d.reward for d in self.decisions[1:]) + self.final_reward)
 
     @property
     def total_completion_s(self) -> float:
@@ -138,6 +144,7 @@ def run_delivery(
             dets, fov = observe(world, infos, model, seeds[1])
             tracker.process(TrackerObservation(world.t, fov, model, tuple(dets)))
     result.duration_s = world.t
+    result.final_reward = agent.finish(world.t)
     return result
 
 

@@ -74,15 +74,30 @@ class Agent:
         tasks = tuple(t for t in state.tasks if t.object_id not in self.delivered)
         state = replace(state, tasks=tasks, held=tuple(self.held))
         elapsed = 0.0 if self.last_t is None else state.t - self.last_t
-        d = self.policy.decide(state, 0.0, elapsed)
+        reward = self.reward(elapsed, self._priorities, self._events)
+        d = self.policy.decide(state, reward, elapsed)
         if d is None:
             return None
-        d.reward = self.reward(elapsed, self._priorities, self._events)
+        d.reward, d.elapsed_s = reward, elapsed
         self._priorities, self._events = [], []
         self.last_t = state.t
         d.candidates[d.chosen_index] = replace(d.chosen, command_id=self.next_id)
         self.pending_id, self.next_id = self.next_id, self.next_id + 1
         return d
+
+    def finish(self, t: float) -> float:
+        """The episode ended at sim time ``t``: the reward since the last decision goes to the
+        policy (a learning policy backs up what is pending). Returns that reward."""
+        if self.last_t is None:
+            return 0.0
+        elapsed = t - self.last_t
+        reward = self.reward(elapsed, self._priorities, self._events)
+        self._priorities, self._events = [], []
+        end = getattr(self.policy, "end", None)
+        if end is not None:
+            end(reward, elapsed)
+        self.last_t = t
+        return reward
 
     def refused(self, command_id: int) -> None:
         """The command was refused at once (its FAILED came back with the command itself)."""

@@ -30,8 +30,8 @@ from typing import Callable
 
 import numpy as np
 
-from .core import Action, PolicyState
-from .features import FEATURES
+from .core import DELIVER, MOVE_TO, PICK_UP, Action, Decision, Policy, PolicyState
+from .features import FEATURES, OfficeGeometry, features
 
 
 @dataclass(frozen=True)
@@ -159,3 +159,99 @@ class SmoothedSarsa:
 
 def zero_weights() -> np.ndarray:
     return np.zeros(len(FEATURES))
+
+
+class SarsaPolicy(Policy):
+    """The learned policy: candidates for every task the robot can serve now, scored by
+    Q = w . phi, chosen epsilon-greedily; with ``learning``, Smoothed Sarsa updates ``weights``.
+
+    Candidates: while the robot holds a task's object, that task's DELIVER and MOVE_TO in every
+    region its person may be in (P > ``p_min``, and always the most likely one); with free hands,
+    PICK_UP and MOVE_TO for every task not picked up, over the regions its object may be in. A
+    MOVE_TO to where the robot already is (within ``here_m``) is left out: it would end at once.
+    ``smoothed(t)`` gives the smoothed beliefs at a past decision's stamp (see the module
+    docstring); None learns on the filtered beliefs.
+    """
+
+    name = "sarsa"
+
+    def __init__(
+        self,
+        geometry: OfficeGeometry,
+        weights=None,
+        config: SarsaConfig = SarsaConfig(),
+        *,
+        epsilon: float = 0.0,
+        learning: bool = False,
+        rng: np.random.Generator | None = None,
+        move_s: float = 30.0,
+        p_min: float = 0.02,
+        here_m: float = 1.0,
+        smoothed=None,
+    ):
+        w = zero_weights() if weights is None else np.asarray(weights, dtype=float)
+        if w.shape != (len(FEATURES),) or not np.all(np.isfinite(w)):
+            raise ValueError(f"weights must be {len(FEATURES)} finite numbers, got {w.tolist()}")
+        if not 0.0 <= epsilon <= 1.0:
+            raise ValueError(f"epsilon={epsilon} is out of range [0, 1]")
+        if epsilon > 0 and rng is None:
+            raise ValueError("epsilon > 0 needs an rng")
+        self.geometry, self.config = geometry, config
+        self.epsilon, self.learning, self.rng = epsilon, learning, rng
+        self.move_s, self.p_min, self.here_m = move_s, p_min, here_m
+        self.smoothed = smoothed
+        self.learner = SmoothedSarsa(lambda s, a: features(s, a, geometry), w, config)
+
+    @property
+    def weights(self) -> np.ndarray:
+        return self.learner.weights
+
+    def candidates(self, state: PolicyState) -> list[Action]:
+        held = [t for t in state.tasks if t.object_id in state.held]
+        serve = held or [t for t in state.tasks if not t.picked_up]
+        dist = self.geometry.distance_from(state.robot_xy)
+        out = []
+        for task in serve:
+            holding = task.object_id in state.held
+            entity = task.person_id if holding else task.object_id
+            if entity not in state.beliefs:
+                continue
+            p = np.asarray(state.beliefs[entity], dtype=float)
+            regions = set(np.flatnonzero(p > self.p_min).tolist()) | {int(np.argmax(p))}
+            for r in sorted(regions):
+                name = state.region_names[r]
+                if dist[r] > self.here_m:
+                    out.append(Action(MOVE_TO, name, task_id=task.id, duration_s=self.move_s))
+                if holding:
+                    out.append(Action(DELIVER, name, task.object_id, task.person_id, task.id))
+                else:
+                    out.append(Action(PICK_UP, name, task.object_id, task_id=task.id))
+        return out
+
+    def _phis(self, state: PolicyState, candidates: list[Action]) -> np.ndarray:
+        return np.array([self.learner.phi_now(state, a) for a in candidates])
+
+    def scores(self, state: PolicyState, candidates: list[Action]) -> np.ndarray:
+        return self._phis(state, candidates) @ self.weights
+
+    def decide(self, state: PolicyState, reward: float = 0.0, elapsed_s: float = 0.0):
+        cands = self.candidates(state)
+        if not cands:
+            return None
+        phis = self._phis(state, cands)
+        q = phis @ self.weights
+        explore = self.epsilon > 0 and self.rng.uniform() < self.epsilon
+        i = int(self.rng.integers(len(cands))) if explore else int(np.argmax(q))
+        td = []
+        if self.learning:
+            td = self.learner.decided(state, cands[i], reward, elapsed_s, self.smoothed)
+        contrib = dict(zip(FEATURES, (self.weights * phis[i]).tolist()))
+        return Decision(
+            state.t, cands, q, i, explore, reward, elapsed_s, td[-1] if td else 0.0, contrib
+        )
+
+    def end(self, reward: float, elapsed_s: float) -> list:
+        """The episode is over: back up what is pending (learning only)."""
+        if not self.learning:
+            return []
+        return self.learner.end(reward, elapsed_s, self.smoothed)

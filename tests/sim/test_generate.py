@@ -1,0 +1,29 @@
+"""Generated offices: valid (the shipped offices' parser accepts them), seeded, and usable."""
+
+import numpy as np
+
+from office_sim import SimConfig, World, apply_scenario, generate_scenario
+from office_sim.generate import generate_office, load_generated, main
+
+
+def test_thirty_generated_offices_parse_and_differ():
+    shapes = set()
+    for seed in range(30):
+        office = load_generated(seed)
+        assert 3 <= len(office.rooms) - 1 <= 6 and len(office.objects) == 10
+        assert 3 <= len(office.people) <= 5
+        shapes.add((len(office.rooms), len(office.regions), round(float(office.walls.max()), 1)))
+    assert len(shapes) > 10
+    assert generate_office(7) == generate_office(7) != generate_office(8)
+
+
+def test_a_generated_office_runs_a_scenario_with_everyone_in_free_space(tmp_path):
+    office = load_generated(2)
+    scenario = generate_scenario(office, 2, num_tasks=4, objects="tasks")
+    world = World(apply_scenario(office, scenario), scenario, SimConfig(physics_dt=0.05))
+    world.run(60.0)
+    free = ~world.map_grid.occupied
+    ij = world.map_grid.cell(np.array([[e.x, e.y] for e in world.ground_truth()]))
+    assert free[ij[:, 0], ij[:, 1]].all()  # every person and object stands in free space
+    out = tmp_path / "office.yaml"
+    assert main(["--seed", "2", "--out", str(out)]) == 0 and out.stat().st_size > 1000
