@@ -159,9 +159,10 @@ def main(argv=None) -> int:
     p.add_argument("bag")
     p.add_argument("-o", "--output", help="the .rrd to write (default BAG.rrd beside the bag)")
     p.set_defaults(fn=cmd_rerun)
-    from errand_ros.task_cli import add_parser
+    from errand_ros import task_cli, train_cli
 
-    add_parser(sub)
+    task_cli.add_parser(sub)
+    train_cli.add_parser(sub)
     a = ap.parse_args(argv)
     return a.fn(a)
 

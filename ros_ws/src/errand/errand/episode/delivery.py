@@ -121,6 +121,8 @@ def run_delivery(
     added, refused = queue.load(tasks, world.t)
     if refused:
         raise ValueError("; ".join(refused))
+    if getattr(policy, "learning", False) and hasattr(policy, "smoothed"):
+        policy.smoothed = tracker.smoothed_at  # a learning policy backs up on smoothed beliefs
     agent = Agent(policy, reward)
     steps = max(1, int(round(observe_period_s / world.config.physics_dt)))
     result = EpisodeResult({t.id: float("nan") for t in added})

@@ -1,0 +1,66 @@
+"""The learned policy's weights file (``config/policy/*.yaml``): the feature names, in order, the
+weights, and what trained them.
+
+    features: [bias, move, ...]
+    weights: [0.12, -3.4, ...]
+    trained: {episodes: 4000, seed: 0, ...}
+
+Loading checks everything and says what is wrong: a missing file, a feature list that is not this
+build's (names or order), a weight count that does not match, a weight that is not a finite
+number.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from .features import FEATURES
+
+
+class WeightsError(ValueError):
+    pass
+
+
+def save_weights(path: str | Path, weights, trained: dict | None = None) -> Path:
+    w = np.asarray(weights, dtype=float)
+    if w.shape != (len(FEATURES),) or not np.all(np.isfinite(w)):
+        raise WeightsError(f"{path}: weights must be {len(FEATURES)} finite numbers")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    data = {"features": list(FEATURES), "weights": [float(x) for x in w], "trained": trained or {}}
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(yaml.safe_dump(data, sort_keys=False))
+    tmp.replace(path)
+    return path
+
+
+def load_weights(path: str | Path) -> tuple[np.ndarray, dict]:
+    """(weights, trained) from ``path``; raises :class:`WeightsError` with the reason."""
+    path = Path(path)
+    if not path.is_file():
+        raise WeightsError(f"{path}: no such weights file")
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        raise WeightsError(f"{path}: not YAML ({exc})") from None
+    if not isinstance(data, dict) or "weights" not in data or "features" not in data:
+        raise WeightsError(f"{path}: expected a mapping with 'features' and 'weights'")
+    if list(data["features"]) != list(FEATURES):
+        raise WeightsError(
+            f"{path}: features {data['features']} are not this build's {list(FEATURES)}"
+        )
+    raw = data["weights"]
+    if not isinstance(raw, list) or len(raw) != len(FEATURES):
+        n = len(raw) if isinstance(raw, list) else "no list of"
+        raise WeightsError(f"{path}: {n} weights, expected {len(FEATURES)}")
+    try:
+        w = np.array([float(x) for x in raw])
+    except (TypeError, ValueError):
+        raise WeightsError(f"{path}: weights must be numbers, got {raw}") from None
+    bad = [FEATURES[i] for i in np.flatnonzero(~np.isfinite(w))]
+    if bad:
+        raise WeightsError(f"{path}: weights of {bad} are not finite")
+    return w, dict(data.get("trained") or {})

@@ -1,0 +1,57 @@
+"""``./errand train policy`` through the real command line: a tiny budget, the weights file, the
+learning curve, determinism for a seed and a worker count, and --resume."""
+
+import json
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from errand.policy.weights import load_weights
+
+ROOT = Path(__file__).resolve().parents[2]
+TINY = ["--workers", "2", "--eval-every", "2", "--eval-seeds", "1", "--sizes", "1,2",
+        "--offices", "default,generated", "--seed", "5"]  # fmt: skip
+
+
+def train(tmp_path, name, *extra):
+    out = subprocess.run(
+        [str(ROOT / "errand"), "train", "policy", *TINY, "--out", str(tmp_path / f"{name}.yaml"),
+         "--run-dir", str(tmp_path / name), *extra],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
+    return out
+
+
+@pytest.mark.timeout(900)
+def test_a_tiny_training_run_writes_weights_a_curve_and_resumes_to_the_same_result(tmp_path):
+    once = train(tmp_path, "a", "--episodes", "4")
+    assert "wrote" in once.stdout and "use it: ./run.sh --policy sarsa --weights" in once.stdout
+    w_a, trained = load_weights(tmp_path / "a.yaml")
+    assert trained["episodes"] == 4 and np.any(w_a != 0)
+    curve = json.loads((tmp_path / "a" / "curve.json").read_text())
+    assert [c["episode"] for c in curve["curve"]] == [0, 2, 4]
+    assert (tmp_path / "a" / "curve.png").stat().st_size > 1000
+    # Two episodes, then two more with --resume: the same weights as four at once.
+    train(tmp_path, "b", "--episodes", "2")
+    resumed = train(tmp_path, "b", "--episodes", "4", "--resume")
+    assert "resuming" in resumed.stdout
+    w_b, _ = load_weights(tmp_path / "b.yaml")
+    np.testing.assert_array_equal(w_a, w_b)
+    # Other settings than the checkpoint's are refused, not mixed in.
+    bad = subprocess.run(
+        [str(ROOT / "errand"), "train", "policy", *TINY, "--k", "0", "--episodes", "6",
+         "--run-dir", str(tmp_path / "b"), "--out", str(tmp_path / "c.yaml"), "--resume"],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert bad.returncode == 2 and "run without --resume" in bad.stderr
+
+
+def test_bad_training_settings_are_refused_with_the_reason():
+    out = subprocess.run(
+        [str(ROOT / "errand"), "train", "policy", "--alpha", "0"],
+        capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert out.returncode == 2 and "alpha=0.0 is out of range" in out.stderr
