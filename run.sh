@@ -10,8 +10,9 @@
 #   --rtf X           real-time factor; 0 = as fast as possible (default 1)
 #   --duration S      stop cleanly after S sim seconds (default: run until Ctrl-C)
 #   --filter TYPE     tracker filter: region (default) or bootstrap
-#   --policy NAME     who decides: manual (the thesis' manual policy, default) or none (you do:
-#                     publish /robot/command yourself)
+#   --policy NAME     who decides: manual (the thesis' manual policy, default), sarsa (Smoothed
+#                     Sarsa with the weights of --weights) or none (you publish /robot/command)
+#   --weights FILE    the sarsa policy's weights (default config/policy/learned.yaml)
 #   --record NAME     also record every graph topic into bags/NAME (rosbag2 MCAP); a path with a
 #                     '/' records there instead
 #   --replay BAG      replay a recorded run's sensing (sim topics and /observations) from BAG,
@@ -28,9 +29,10 @@ set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$ROOT"
 
+WEIGHTS="$ROOT/config/policy/learned.yaml"
 OFFICE=default SCENARIO="" POLICY=manual SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY="" RERUN=""
 RERUN_FILE="" WEB_PORT=9090 GRPC_PORT=9876
-usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --office) OFFICE="$2"; shift 2 ;;
@@ -41,6 +43,7 @@ while [[ $# -gt 0 ]]; do
     --run-dir) RUN_DIR="$2"; shift 2 ;;
     --filter) FILTER="$2"; shift 2 ;;
     --policy) POLICY="$2"; shift 2 ;;
+    --weights) WEIGHTS="$(realpath -m "$2")"; shift 2 ;;
     --record) RECORD="$2"; shift 2 ;;
     --replay) REPLAY="$(realpath "$2")"; shift 2 ;;
     --rerun) RERUN=viewer; shift ;;
@@ -54,8 +57,10 @@ while [[ $# -gt 0 ]]; do
 done
 num() { [[ "$2" =~ ^-?[0-9]+([.][0-9]+)?$ ]] || { echo "run.sh: $1 must be a number, got '$2'" >&2; exit 2; }; }
 num --seed "$SEED"; num --rtf "$RTF"; num --duration "$DURATION"
-[[ "$POLICY" == manual || "$POLICY" == none ]] || {
-  echo "run.sh: --policy must be manual or none, got '$POLICY'" >&2; exit 2; }
+[[ "$POLICY" == manual || "$POLICY" == sarsa || "$POLICY" == none ]] || {
+  echo "run.sh: --policy must be manual, sarsa or none, got '$POLICY'" >&2; exit 2; }
+[[ "$POLICY" != sarsa || -f "$WEIGHTS" ]] || {
+  echo "run.sh: --weights $WEIGHTS: no such file (train one: ./errand train policy)" >&2; exit 2; }
 [[ "$SEED" =~ ^-?[0-9]+$ ]] || { echo "run.sh: --seed must be an integer, got '$SEED'" >&2; exit 2; }
 for port in "--web-port $WEB_PORT" "--grpc-port $GRPC_PORT"; do
   set -- $port
@@ -202,6 +207,7 @@ task_queue:
 policy:
   ros__parameters:
     policy: "$POLICY"
+    weights: "$WEIGHTS"
 recorder:
   ros__parameters:
     use_sim_time: true

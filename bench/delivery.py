@@ -189,6 +189,7 @@ def summarise(rows: list[dict], cfg: dict) -> dict:
                 rs = [by[(office, n, s, f)] for s in seeds]
                 entry[f] = {
                     "total_s": mean_ci95([r["total_s"] for r in rs]),
+                    "median_total_s": float(np.median([r["total_s"] for r in rs])) if rs else None,
                     "sum_s": mean_ci95([r["sum_s"] for r in rs]),
                     "unfinished_episodes": int(sum(not r["finished"] for r in rs)),
                 }
@@ -198,6 +199,13 @@ def summarise(rows: list[dict], cfg: dict) -> dict:
                 for s in seeds
             ]
             entry["bootstrap_minus_region_s"] = mean_ci95(diff)
+            entry["median_bootstrap_minus_region_s"] = float(np.median(diff)) if diff else None
+            both = [
+                d
+                for d, s in zip(diff, seeds)
+                if all(by[(office, n, s, f)]["finished"] for f in FILTERS)
+            ]
+            entry["bootstrap_minus_region_s_both_finished"] = mean_ci95(both)
             entry["region_faster_in"] = int(sum(d > 0 for d in diff))
             entry["bootstrap_faster_in"] = int(sum(d < 0 for d in diff))
             if entry["region"]["total_s"]["mean"]:

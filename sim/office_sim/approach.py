@@ -1,11 +1,15 @@
 """The approach of PICK_UP and DELIVER: find the entity with the robot's own depth camera, then
 drive to within reach of where it was seen.
 
-Phases: ``goto`` (follow the planner's path to the region mean, looking ahead as it drives),
-``look`` (turn on the spot, one full turn at most), ``close`` (drive straight at a stand-off point
-half a reach short of the last sighting: the entity is in view, so the line to it is clear),
-``hold`` (stand still while the arm works). A look every ``LOOK_PERIOD_S`` re-aims ``close`` at a
-walking person, and sends a ``hold`` whose person walked nearly out of reach back to ``close``.
+Phases: ``goto`` (follow the planner's path towards the region mean, looking ahead as it drives,
+and stop ``LOOK_STANDOFF_M`` short of it, so that the region is in view and the robot does not
+stand on what it looks for), ``look`` (turn on the spot, one full turn at most), ``close`` (drive
+straight at a stand-off point half a reach short of the last sighting: the entity is in view, so
+the line to it is clear), ``hold`` (stand still while the arm works). A look every
+``LOOK_PERIOD_S`` re-aims ``close`` at a walking person, and sends a ``hold`` whose person walked
+nearly out of reach back to ``close``. When the first full turn does not show the entity (another
+entity in front of it, say), the robot looks once more from across the region (``SECOND_LOOK_M``
+past the mean, on the line from where it stood) before the command fails.
 """
 
 from __future__ import annotations
@@ -14,6 +18,10 @@ import numpy as np
 
 #: Seconds between two looks through the depth camera while approaching.
 LOOK_PERIOD_S = 0.25
+#: The first look is taken this far short of the region mean, m.
+LOOK_STANDOFF_M = 1.0
+#: The second look is taken this far past the region mean, m.
+SECOND_LOOK_M = 0.9
 
 
 def sighting(
@@ -42,6 +50,9 @@ class Approach:
     def __init__(self, label: int, radius: float, goal: np.ndarray | None, t: float):
         self.label, self.radius = label, radius
         self.goal = goal  # the region mean, or None: look where the robot stands
+        self.mean = goal
+        self.standoff = LOOK_STANDOFF_M  # how close to ``goal`` the goto phase ends
+        self.second_look_done = goal is None
         self.phase = "goto" if goal is not None else "look"
         self.phase_start = t
         self.target: np.ndarray | None = None

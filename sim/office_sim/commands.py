@@ -29,7 +29,7 @@ from .config import SimConfig
 from .entities import Entities
 from .grid import WavefrontPlanner
 from .office import Office
-from .approach import LOOK_PERIOD_S, Approach, sighting
+from .approach import LOOK_PERIOD_S, SECOND_LOOK_M, Approach, sighting
 from .robot import PathFollower, Robot
 
 STOP, MOVE_TO, PICK_UP, DELIVER = 0, 1, 2, 3
@@ -232,10 +232,25 @@ class CommandRunner:
             elif arrived:
                 ap.enter("look", t)  # got there and it is not in reach: look again
                 self.follower.follow(None)
-        elif ap.phase == "goto" and float(np.hypot(*(ap.goal - xy))) <= c.goal_tolerance_m:
+        elif ap.phase == "goto" and (
+            float(np.hypot(*(ap.goal - xy))) <= max(ap.standoff, c.goal_tolerance_m)
+            or self.follower.path is None
+            or float(np.hypot(*(self.follower.path[-1] - xy))) <= c.goal_tolerance_m
+        ):
             ap.enter("look", t)
             self.follower.follow(None)
         elif ap.phase == "look" and t - ap.phase_start >= 2 * np.pi / c.max_turn_rps:
+            if not ap.second_look_done:  # once more, from across the region
+                ap.second_look_done = True
+                away = ap.mean - xy
+                n = float(np.hypot(*away))
+                far = ap.mean + (away / n if n > 1e-6 else np.array([1.0, 0.0])) * SECOND_LOOK_M
+                path = self.planner.path(xy, far)
+                if path is not None:
+                    ap.goal, ap.standoff = path[-1], c.goal_tolerance_m
+                    ap.enter("goto", t)
+                    self.follower.follow(path)
+                    return []
             where = f"in region '{cmd.region}'" if cmd.region else "from where the robot stood"
             name = cmd.object_id if cmd.type == PICK_UP else cmd.person_id
             return [self._finish(FAILED, f"'{name}' was not seen {where}")]

@@ -14,7 +14,11 @@ from errand_interfaces.msg import (
 from nav_msgs.msg import Odometry
 from rclpy.parameter import Parameter
 
+import numpy as np
+
 from errand import policy
+from errand.policy.features import FEATURES
+from errand.policy.weights import save_weights
 from errand_ros import conversions as cv
 from errand_ros import graph
 from errand_ros.params import ParameterError
@@ -34,7 +38,7 @@ def test_the_policys_action_and_event_codes_are_the_message_constants():
     "name,value,reason",
     [
         ("believe", 0.0, "'believe' = 0.0 is out of range [0.01, 1.0]"),
-        ("policy", "oracle", "'policy' = 'oracle' is not one of {manual}"),
+        ("policy", "oracle", "'policy' = 'oracle' is not one of {manual, sarsa}"),
         ("shaped_reward.failed", float("nan"), "shaped_reward.failed"),
     ],
 )
@@ -79,3 +83,65 @@ def test_an_open_task_gets_a_command_and_a_decision_with_every_candidate(harness
     # No second command while the first runs.
     harness.spin_until(lambda: len(commands) > 1, timeout_s=1.0)
     assert len(commands) == 1
+
+
+def sarsa_params(path):
+    return [Parameter("policy", value="sarsa"), Parameter("weights", value=str(path))]
+
+
+@pytest.mark.parametrize(
+    "content,reason",
+    [
+        (None, "no such weights file"),
+        ({"features": list(FEATURES), "weights": [1.0, 2.0]}, "2 weights, expected"),
+        ({"features": list(FEATURES), "weights": [float("nan")] * len(FEATURES)}, "not finite"),
+    ],
+)
+def test_a_bad_weights_file_is_refused_at_start_with_the_reason(
+    context, tmp_path, content, reason
+):
+    import yaml
+
+    path = tmp_path / "w.yaml"
+    if content is not None:
+        path.write_text(yaml.safe_dump(content))
+    with pytest.raises(ParameterError) as err:
+        PolicyNode(context=context, parameter_overrides=sarsa_params(path))
+    assert "parameter 'weights'" in str(err.value) and reason in str(err.value)
+    with pytest.raises(ParameterError, match="'weights' is empty"):
+        PolicyNode(context=context, parameter_overrides=sarsa_params(""))
+
+
+def test_the_sarsa_policy_decides_with_every_candidates_feature_terms(harness, tmp_path):
+    w = make_world("default", seed=0)
+    office = cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0))
+    weights = np.zeros(len(FEATURES))
+    weights[FEATURES.index("p_entity_act")] = 5.0  # act where the entity is believed
+    weights[FEATURES.index("distance")] = -1.0
+    path = save_weights(tmp_path / "w.yaml", weights)
+    node = harness.add(PolicyNode(context=harness.context, parameter_overrides=sarsa_params(path)))
+    src = harness.add(rclpy.create_node("world", context=harness.context))
+    pubs = {t: src.create_publisher(graph.TOPICS[t].msg_class, t, graph.TOPICS[t].qos)
+            for t in ("/office", "/beliefs", "/tasks", "/odom")}  # fmt: skip
+    decisions = []
+    src.create_subscription(PolicyDecision, "/policy/decision", decisions.append, 10)
+    names = [r.name for r in office.regions]
+    beliefs = BeliefArray()
+    for e in office.entities:
+        p = [0.0] * len(names)
+        p[names.index("kitchen_counter" if e.id == "mug" else "lab_desk")] = 1.0
+        beliefs.beliefs.append(Belief(entity_id=e.id, region_probabilities=p))
+    assert harness.spin_until(lambda: pubs["/tasks"].get_subscription_count() == 1)
+    for topic, msg in (("/office", office), ("/beliefs", beliefs), ("/odom", Odometry())):
+        pubs[topic].publish(msg)
+    harness.spin_until(lambda: node.beliefs is not None and node.agent is not None)
+    pubs["/tasks"].publish(TaskQueue(tasks=[Task(id=1, object_id="mug", person_id="alice",
+                                                 priority=3.0)]))  # fmt: skip
+    assert harness.spin_until(lambda: decisions)
+    d = decisions[0]
+    assert list(d.feature_names) == list(FEATURES)
+    assert (d.chosen.type, d.chosen.region) == (RobotCommand.PICK_UP, "kitchen_counter")
+    for c in d.candidates:
+        assert len(c.contributions) == len(FEATURES)
+        assert sum(c.contributions) == pytest.approx(c.q)
+    assert max(c.q for c in d.candidates) == d.candidates[d.chosen_index].q

@@ -174,6 +174,31 @@ def test_a_person_who_steps_away_during_the_hand_over_is_found_again_and_served(
     assert np.hypot(*(w.robot_pose()[:2] - [2.5, 4.2])) <= w.config.reach_m
 
 
+def test_the_first_look_is_taken_short_of_the_region_mean():
+    w = world_with()
+    w.place_entity("cup", [5.8, 0.5])  # behind the robot, out of the camera's 4 m from west
+    w.set_robot_pose([5.0, 3.0, np.pi])
+    w.command(Command(PICK_UP, 16, object_id="cup", region="west"))
+    for _ in range(w.config.steps(20.0)):
+        w.step()
+        if w.commands._approach.phase == "look":
+            break
+    # It stopped about a metre short of the mean, not on top of what lies there.
+    assert 0.8 <= np.hypot(*(w.robot_pose()[:2] - [1.5, 3.0])) <= 1.1
+
+
+def test_an_object_hidden_behind_another_is_found_from_across_the_region():
+    w = world_with()
+    # From the east (where the robot comes from) the pen hides the cup: both on one line.
+    w.place_entity("cup", [1.2, 3.0])
+    w.place_entity("pen", [1.5, 3.0])
+    w.set_robot_pose([5.5, 3.0, np.pi])
+    w.command(Command(PICK_UP, 17, object_id="cup", region="west"))
+    ev = run_until_event(w, {PICKED_UP, FAILED, TIMED_OUT}, max_s=90.0)
+    assert ev.type == PICKED_UP, ev
+    assert ev.elapsed_s > 2 * np.pi / w.config.max_turn_rps  # after a first look that failed
+
+
 def test_deliver_fails_with_the_reason_when_the_person_is_not_seen_in_the_region():
     w = world_with()
     pick_cup(w)

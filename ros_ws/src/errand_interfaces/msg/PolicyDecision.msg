@@ -9,3 +9,6 @@ float64 reward
 float64 td_error
 # Sim seconds since the previous decision.
 float64 elapsed_s
+# The policy's feature names (a learned policy's; empty for the manual one): each candidate's
+# contributions are given in this order.
+string[] feature_names

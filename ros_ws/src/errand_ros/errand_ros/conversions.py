@@ -461,10 +461,17 @@ def decision_msg(decision, stamp: Time) -> PolicyDecision:
     """errand.policy Decision -> PolicyDecision (every candidate with its score as q)."""
     msg = PolicyDecision()
     msg.header.stamp = stamp
+    per = decision.contributions.get("values") if decision.contributions else None
     msg.candidates = [
-        ActionValue(action=command_msg(a, stamp), q=float(q))
-        for a, q in zip(decision.candidates, decision.scores)
+        ActionValue(
+            action=command_msg(a, stamp),
+            q=float(q),
+            contributions=[float(x) for x in per[i]] if per is not None else [],
+        )
+        for i, (a, q) in enumerate(zip(decision.candidates, decision.scores))
     ]
+    if per is not None:
+        msg.feature_names = list(decision.contributions["names"])
     msg.chosen_index = int(decision.chosen_index)
     msg.chosen = command_msg(decision.chosen, stamp)
     msg.explore = bool(decision.explore)

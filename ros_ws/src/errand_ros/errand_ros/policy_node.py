@@ -2,10 +2,15 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 from rclpy.node import Node
 
 from errand.policy import POLICIES, Agent, PolicyState, Reward, ShapedReward
+from errand.policy.features import OfficeGeometry
+from errand.policy.sarsa import SarsaConfig, SarsaPolicy
+from errand.policy.weights import WeightsError, load_weights, save_weights
 from errand_ros import conversions as cv
 from errand_ros import graph
 from errand_ros.params import Param, ParameterError, declare
@@ -13,8 +18,29 @@ from errand_ros.runtime import spin_node
 
 PARAMS = [
     Param(
-        "policy", "manual", "the policy that decides (manual: thesis 7.5.2)", choices=("manual",)
+        "policy",
+        "manual",
+        "the policy that decides (manual: thesis 7.5.2; sarsa: Smoothed Sarsa, learned weights)",
+        choices=("manual", "sarsa"),
     ),
+    Param("weights", "", "sarsa: the weights file (config/policy/*.yaml)"),
+    Param(
+        "weights_out",
+        "",
+        "sarsa with learning: where to save on shutdown ('' = WEIGHTS.online.yaml)",
+    ),
+    Param("learning", False, "sarsa: keep learning online (Smoothed Sarsa backups)"),
+    Param("k", 2, "sarsa: backup delay, decisions (0 = plain Sarsa)", (0, 50)),
+    Param("alpha", 0.05, "sarsa: step size (normalised LMS)", (0.0, 1.0), open=(True, False)),
+    Param("gamma", 0.995, "sarsa: discount per sim second", (0.0, 1.0), open=(True, False)),
+    Param("epsilon", 0.0, "sarsa: exploration probability", (0.0, 1.0)),
+    Param(
+        "state_mode",
+        "most_likely",
+        "sarsa: the smoothed state backed up on",
+        choices=("most_likely", "belief"),
+    ),  # fmt: skip
+    Param("seed", 0, "sarsa: seed of the exploration draws", (0, 2**31 - 1)),
     Param("believe", 0.5, "manual: pick up / deliver where P(entity in r) >= this", (0.01, 1.0)),
     Param(
         "move_s",
@@ -47,10 +73,22 @@ class PolicyNode(Node):
             shaped = ShapedReward(
                 **{e: p[f"shaped_reward.{e}"] for e in ShapedReward.__dataclass_fields__}
             )
-            policy = POLICIES[p["policy"]](believe=p["believe"], move_s=p["move_s"])
+            self.reward = Reward(p["cost_per_s"], shaped)
+            if p["policy"] == "sarsa":
+                if not p["weights"]:
+                    raise ValueError("parameter 'weights' is empty: policy sarsa needs a file")
+                self.weights, self.trained = load_weights(p["weights"])
+                self.sarsa = SarsaConfig(p["k"], p["alpha"], p["gamma"], p["state_mode"])
+                policy = None  # built when /office gives the geometry
+            else:
+                policy = POLICIES[p["policy"]](believe=p["believe"], move_s=p["move_s"])
+        except WeightsError as exc:
+            raise ParameterError(f"parameter 'weights': {exc}") from None
         except ValueError as exc:
             raise ParameterError(str(exc)) from None
-        self.agent = Agent(policy, Reward(p["cost_per_s"], shaped))
+        self._p = p
+        self.agent = Agent(policy, self.reward) if policy is not None else None
+        self._smoothed_by_stamp: dict[float, dict] = {}
         self.regions = None
         self.beliefs = None
         self.smoothed = None
@@ -60,7 +98,7 @@ class PolicyNode(Node):
         self._pub_decision = graph.publisher(self, "/policy/decision")
         graph.subscribe(self, "/office", self._on_office)
         graph.subscribe(self, "/beliefs", lambda m: setattr(self, "beliefs", m))
-        graph.subscribe(self, "/beliefs/smoothed", lambda m: setattr(self, "smoothed", m))
+        graph.subscribe(self, "/beliefs/smoothed", self._on_smoothed)
         graph.subscribe(self, "/tasks", self._on_tasks)
         graph.subscribe(self, "/odom", self._on_odom)
         graph.subscribe(self, "/robot/events", self._on_event)
@@ -72,6 +110,57 @@ class PolicyNode(Node):
             tuple(r.name for r in msg.regions),
             np.array([[r.mean_x, r.mean_y] for r in msg.regions]).reshape(-1, 2),
         )
+        if self.agent is None:  # sarsa: the office's geometry, once
+            geo = OfficeGeometry.build(
+                [(r.name, (r.mean_x, r.mean_y), np.reshape(r.covariance, (2, 2)))
+                 for r in msg.regions],
+                [(w.x0, w.y0, w.x1, w.y1) for w in msg.walls],
+                [(e.a, e.b, e.distance_m) for e in msg.region_graph],
+            )  # fmt: skip
+            p = self._p
+            policy = SarsaPolicy(
+                geo, self.weights, self.sarsa, epsilon=p["epsilon"], learning=p["learning"],
+                rng=np.random.default_rng(p["seed"]), smoothed=self._smoothed_at,
+            )  # fmt: skip
+            self.agent = Agent(policy, self.reward)
+            self.get_logger().info(
+                f"sarsa: weights {p['weights']}, learning {p['learning']}, k {p['k']}"
+            )
+
+    def _on_smoothed(self, msg):
+        """Keep the tracker's smoothed beliefs by the stamp they are about (the update lag back),
+        for the backups of past decisions."""
+        self.smoothed = msg
+        t = cv.to_sec(msg.header.stamp)
+        self._smoothed_by_stamp[t] = {
+            b.entity_id: np.asarray(b.region_probabilities) for b in msg.beliefs
+        }
+        if len(self._smoothed_by_stamp) > 2000:
+            for old in sorted(self._smoothed_by_stamp)[:500]:
+                del self._smoothed_by_stamp[old]
+
+    def _smoothed_at(self, t: float):
+        """The smoothed belief of the update in force at ``t`` (the newest stamped at or before
+        it, within one update period), if the tracker has published it yet; else None (the
+        backup uses the filtered belief of the decision)."""
+        stamps = [s for s in self._smoothed_by_stamp if s <= t + 1e-6]
+        if not stamps or t - max(stamps) > 0.5 + 1e-6:
+            return None
+        return self._smoothed_by_stamp[max(stamps)]
+
+    def destroy_node(self):
+        policy = getattr(self.agent, "policy", None)
+        if self._p["policy"] == "sarsa" and self._p["learning"] and policy is not None:
+            out = self._p["weights_out"] or str(
+                Path(self._p["weights"]).with_suffix(".online.yaml")
+            )
+            save_weights(
+                out,
+                policy.weights,
+                {**self.trained, "online_decisions": len(policy.learner.td_errors)},
+            )
+            self.get_logger().info(f"saved the weights learned online to {out}")
+        return super().destroy_node()
 
     def _on_tasks(self, msg):
         self.tasks = cv.task_views(msg)
@@ -81,11 +170,15 @@ class PolicyNode(Node):
         self.robot_xy = np.array([msg.pose.pose.position.x, msg.pose.pose.position.y])
 
     def _on_event(self, msg):
+        if self.agent is None:
+            return
         if self.agent.on_event(msg.type, msg.command_id, msg.object_id, msg.person_id, self.tasks):
             self._maybe_decide()
 
     def _maybe_decide(self):
-        if not self.agent.idle or self.regions is None or self.beliefs is None:
+        if self.agent is None or not self.agent.idle or self.regions is None:
+            return
+        if self.beliefs is None:
             return
         if self.robot_xy is None or not self.tasks:
             return

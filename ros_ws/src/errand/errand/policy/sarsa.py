@@ -242,10 +242,11 @@ class SarsaPolicy(Policy):
         q = phis @ self.weights
         explore = self.epsilon > 0 and self.rng.uniform() < self.epsilon
         i = int(self.rng.integers(len(cands))) if explore else int(np.argmax(q))
+        # Every candidate's terms w_i * phi_i (they sum to its Q), for /policy/decision.
+        contrib = {"names": list(FEATURES), "values": (self.weights * phis).tolist()}
         td = []
         if self.learning:
             td = self.learner.decided(state, cands[i], reward, elapsed_s, self.smoothed)
-        contrib = dict(zip(FEATURES, (self.weights * phis[i]).tolist()))
         return Decision(
             state.t, cands, q, i, explore, reward, elapsed_s, td[-1] if td else 0.0, contrib
         )
