@@ -102,3 +102,41 @@ def test_the_most_likely_state_mode_backs_up_on_certainty():
 def test_bad_configuration_is_refused_with_the_reason(bad, match):
     with pytest.raises(ValueError, match=match):
         SarsaConfig(**bad)
+
+
+def toy_geometry():
+    """Two 4 m rooms side by side, a wall at x = 4 with a door at y 0-1; a region in each."""
+    from errand.policy.features import OfficeGeometry
+
+    regions = [("a", (2.0, 2.0), np.eye(2) * 0.05), ("b", (6.0, 2.0), np.eye(2) * 0.05)]
+    walls = [(4.0, 1.0, 4.0, 4.0), (0, 0, 8, 0), (8, 0, 8, 4), (8, 4, 0, 4), (0, 4, 0, 0)]
+    return OfficeGeometry.build(regions, walls, [(0, 1, 5.5)], camera_range_m=4.0)
+
+
+def test_the_geometry_has_path_distances_and_visibility_through_walls():
+    geo = toy_geometry()
+    np.testing.assert_allclose(geo.path, [[0.0, 5.5], [5.5, 0.0]])
+    assert geo.visibility[0, 0] == 1.0 and geo.visibility[0, 1] == 0.0  # 4 m, through the wall
+    # From the doorway both regions are in sight; the nearer route is taken.
+    np.testing.assert_allclose(geo.distance_from([4.0, 0.5]), np.hypot(2.0, 1.5), rtol=1e-9)
+    np.testing.assert_allclose(geo.distance_from([1.0, 2.0]), [1.0, 6.5])
+
+
+def test_features_of_a_pick_up_read_the_belief_the_map_and_the_task():
+    from errand.policy import PICK_UP, TaskView
+    from errand.policy.features import FEATURES, features
+
+    geo = toy_geometry()
+    tasks = (TaskView(1, "mug", "ann", 5.0), TaskView(2, "pen", "ann", 2.0))
+    s = PolicyState(0.0, np.array([1.0, 2.0]), ("a", "b"), geo.means,
+                    {"mug": np.array([0.25, 0.75]), "pen": np.array([1.0, 0.0]),
+                     "ann": np.array([0.5, 0.5])}, (), tasks)  # fmt: skip
+    f = dict(zip(FEATURES, features(s, Action(PICK_UP, "b", "mug", task_id=1), geo)))
+    assert f["bias"] == 1 and f["pick_up"] == 1 and f["move"] == 0 and f["deliver"] == 0
+    assert f["p_entity"] == f["p_entity_act"] == 0.75
+    assert f["distance"] == pytest.approx(0.65)  # 6.5 m
+    assert f["p_over_distance"] == pytest.approx(0.75 / 1.65)
+    assert f["priority"] == 0.5 and f["holding"] == 0.0
+    assert f["info_entity"] == pytest.approx(0.75)  # b sees all of b, none of a
+    assert f["info_tasks"] == pytest.approx((0.75 + 0.0) / 2)
+    assert f["others_waiting"] == pytest.approx(0.1)

@@ -298,3 +298,65 @@ def test_rerun_web_serves_on_loopback_only(run_sh, tmp_path):
     assert sorted(web) == ["127.0.0.1:9090", "127.0.0.1:9876"], listening
     assert run.proc.wait(timeout=90) == 0, run.output()
     assert "http://127.0.0.1:9090/" in run.output()
+
+
+def test_a_fresh_policy_node_on_a_bags_recorded_inputs_reproduces_every_choice(run_sh, tmp_path):
+    """The sarsa policy (hand-set weights: act where the entity is believed, mind the distance)
+    runs in the graph with a recording; then, for every recorded /policy/decision, a fresh
+    policy_node with the same weights and no learning, given the /beliefs, /odom and /tasks the
+    decision names, chooses the same action."""
+    from errand_interfaces.msg import BeliefArray, OfficeMap, PolicyDecision, TaskQueue
+    from nav_msgs.msg import Odometry
+
+    from errand.policy.features import FEATURES
+    from errand.policy.weights import save_weights
+    from errand_ros import conversions as cv
+    from errand_ros.policy_node import PolicyNode
+
+    w = np.zeros(len(FEATURES))
+    w[FEATURES.index("p_entity_act")], w[FEATURES.index("distance")] = 5.0, -1.0
+    w[FEATURES.index("p_over_distance")] = 2.0
+    weights = save_weights(tmp_path / "w.yaml", w)
+    bag = tmp_path / "rec"
+    run = run_sh("--rtf", "10", "--duration", "120", "--policy", "sarsa",
+                 "--weights", str(weights), "--record", str(bag),
+                 "--run-dir", str(tmp_path / "logs"))  # fmt: skip
+    assert run.proc.wait(timeout=240) == 0, run.output()
+    by_stamp = {"/beliefs": {}, "/odom": {}, "/tasks": {}}
+    classes = {"/beliefs": BeliefArray, "/odom": Odometry, "/tasks": TaskQueue}
+    decisions, office = [], None
+    for topic, _, data, _, _ in iter_messages(bag, {*by_stamp, "/policy/decision", "/office"}):
+        if topic == "/office":
+            office = deserialize_message(data, OfficeMap)
+        elif topic == "/policy/decision":
+            decisions.append(deserialize_message(data, PolicyDecision))
+        else:
+            m = deserialize_message(data, classes[topic])
+            by_stamp[topic][(m.header.stamp.sec, m.header.stamp.nanosec)] = m
+    assert len(decisions) >= 4, len(decisions)
+
+    def key(stamp):
+        return (stamp.sec, stamp.nanosec)
+
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    try:
+        params = [Parameter("policy", value="sarsa"), Parameter("weights", value=str(weights))]
+        node = PolicyNode(context=ctx, parameter_overrides=params)
+        node._on_office(office)
+        for d in decisions:
+            again = node.replay(
+                by_stamp["/beliefs"][key(d.beliefs_stamp)],
+                by_stamp["/odom"][key(d.odom_stamp)],
+                by_stamp["/tasks"][key(d.tasks_stamp)],
+                list(d.task_ids), list(d.held), cv.to_sec(d.header.stamp),
+            )  # fmt: skip
+            mine = cv.command_msg(again.chosen, d.header.stamp)
+            theirs = d.chosen
+            assert (mine.type, mine.region, mine.object_id, mine.person_id) == (
+                theirs.type, theirs.region, theirs.object_id, theirs.person_id,
+            )  # fmt: skip
+            np.testing.assert_allclose(again.scores, [c.q for c in d.candidates])
+        node.destroy_node()
+    finally:
+        rclpy.try_shutdown(context=ctx)

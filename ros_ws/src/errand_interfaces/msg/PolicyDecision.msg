@@ -12,3 +12,11 @@ float64 elapsed_s
 # The policy's feature names (a learned policy's; empty for the manual one): each candidate's
 # contributions are given in this order.
 string[] feature_names
+# What the decision was made on, for its replay: the stamps of the /beliefs, /odom and /tasks
+# messages it read, the ids of the open tasks it considered (a task whose object the robot has
+# just handed over is left out before /tasks says so) and the objects the robot held.
+builtin_interfaces/Time beliefs_stamp
+builtin_interfaces/Time odom_stamp
+builtin_interfaces/Time tasks_stamp
+uint32[] task_ids
+string[] held

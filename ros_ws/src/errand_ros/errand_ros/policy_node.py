@@ -89,6 +89,7 @@ class PolicyNode(Node):
         self._p = p
         self.agent = Agent(policy, self.reward) if policy is not None else None
         self._smoothed_by_stamp: dict[float, dict] = {}
+        self._odom_stamp = self._tasks_stamp = None
         self.regions = None
         self.beliefs = None
         self.smoothed = None
@@ -164,16 +165,35 @@ class PolicyNode(Node):
 
     def _on_tasks(self, msg):
         self.tasks = cv.task_views(msg)
+        self._tasks_stamp = msg.header.stamp
         self._maybe_decide()
 
     def _on_odom(self, msg):
         self.robot_xy = np.array([msg.pose.pose.position.x, msg.pose.pose.position.y])
+        self._odom_stamp = msg.header.stamp
 
     def _on_event(self, msg):
         if self.agent is None:
             return
         if self.agent.on_event(msg.type, msg.command_id, msg.object_id, msg.person_id, self.tasks):
             self._maybe_decide()
+
+    def state(self, beliefs_msg, robot_xy, tasks, t: float) -> PolicyState:
+        """The state of a decision, from a /beliefs message, the robot's position and the open
+        tasks (what the robot holds is the agent's to fill in)."""
+        beliefs = {b.entity_id: np.asarray(b.region_probabilities) for b in beliefs_msg.beliefs}
+        return PolicyState(t, robot_xy, *self.regions, beliefs, (), tuple(tasks))
+
+    def replay(self, beliefs_msg, odom_msg, tasks_msg, task_ids, held, t: float):
+        """The decision this node's policy makes on recorded inputs (the messages a recorded
+        /policy/decision names, its task ids and held objects), with no learning and no command
+        sent: for checking that recorded choices are reproduced."""
+        pos = odom_msg.pose.pose.position
+        tasks = [v for v in cv.task_views(tasks_msg) if v.id in set(task_ids)]
+        state = self.state(beliefs_msg, np.array([pos.x, pos.y]), tasks, t)
+        from dataclasses import replace
+
+        return self.agent.policy.decide(replace(state, held=tuple(held)))
 
     def _maybe_decide(self):
         if self.agent is None or not self.agent.idle or self.regions is None:
@@ -182,15 +202,20 @@ class PolicyNode(Node):
             return
         if self.robot_xy is None or not self.tasks:
             return
-        beliefs = {b.entity_id: np.asarray(b.region_probabilities) for b in self.beliefs.beliefs}
         t = self.get_clock().now().nanoseconds * 1e-9
-        state = PolicyState(t, self.robot_xy, *self.regions, beliefs, (), self.tasks)
-        decision = self.agent.decide(state)
+        task_ids = [t_.id for t_ in self.tasks if t_.object_id not in self.agent.delivered]
+        held = list(self.agent.held)
+        decision = self.agent.decide(self.state(self.beliefs, self.robot_xy, self.tasks, t))
         if decision is None:
             return
         stamp = cv.to_time(t)
         command = cv.command_msg(decision.chosen, stamp)
-        self._pub_decision.publish(cv.decision_msg(decision, stamp))
+        msg = cv.decision_msg(decision, stamp)
+        msg.beliefs_stamp = self.beliefs.header.stamp
+        msg.odom_stamp = self._odom_stamp
+        msg.tasks_stamp = self._tasks_stamp
+        msg.task_ids, msg.held = task_ids, held
+        self._pub_decision.publish(msg)
         self._pub_cmd.publish(command)
         self.get_logger().info(f"decision at {t:.1f} s: {decision.chosen.label()}")
 

@@ -236,12 +236,23 @@ def cmd_train_policy(a) -> int:
                 recent_total_s=f"{np.mean(recent):.0f}", eps=f"{epsilon_at(st, e0):.2f}"
             )
             if (
+                bar.disable and state["episode"] // 50 > e0 // 50
+            ):  # no terminal: a line now and then
+                el = time.perf_counter() - t_start
+                eps = epsilon_at(st, e0)
+                print(f"  {state['episode']}/{a.episodes} episodes, {el:.0f} s, recent total "
+                      f"{np.mean(recent):.0f} s, epsilon {eps:.2f}", flush=True)  # fmt: skip
+            if (
                 state["episode"] // a.eval_every > e0 // a.eval_every
                 or state["episode"] == a.episodes
             ):
                 state["curve"].append(
                     {"episode": state["episode"], **evaluate(pool, st, state["weights"], specs)}
                 )
+                c = state["curve"][-1]
+                print(f"evaluation at {c['episode']}: {c['mean_total_s']:.1f} s mean total "
+                      f"(manual {state['manual']['mean_total_s']:.1f} s), "
+                      f"{c['unfinished']} unfinished", flush=True)  # fmt: skip
             state["wall_s"] = time.perf_counter() - t_start
             tmp = ckpt.with_suffix(".tmp")
             tmp.write_text(json.dumps(state))
