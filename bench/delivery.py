@@ -15,11 +15,15 @@ on the same world seed and the same observation-noise seed. It reports:
   one process pinned to one core with nothing else running (the paired runs' own timings, two
   workers at once beside whatever else the machine did, are reported too). Target >= 2 at n = 2.
 
+With ``--sarsa WEIGHTS`` the learned policy (greedy, region filter) runs on the same scenarios and
+seeds too, and Table 7.2 (manual - sarsa, paired) is reported; the manual episodes of an earlier
+run are taken from its checkpoint (``--resume``).
+
 Episodes run on two worker processes; every finished episode is appended to a checkpoint
 (``delivery.checkpoint.jsonl`` beside the output, flushed and fsync'd) and ``--resume`` goes on
 from it, so an interrupted run loses at most the episodes in flight.
 
-    python bench/delivery.py [--quick] [--seeds N] [--workers W] [--resume]
+    python bench/delivery.py [--quick] [--seeds N] [--workers W] [--resume] [--sarsa WEIGHTS]
 """
 
 from __future__ import annotations
@@ -66,8 +70,14 @@ def config(seeds: int, sizes, offices) -> dict:
 _OFFICES: dict = {}
 
 
+#: A learned policy's arm (``--sarsa WEIGHTS``): Smoothed Sarsa, greedy, on the region filter.
+SARSA = "sarsa"
+_WEIGHTS: dict = {}
+
+
 def run_episode(job) -> dict:
-    """One episode: (office, n, seed, filter) -> its figures."""
+    """One episode: (office, n, seed, arm) -> its figures; the arm is a filter (the manual policy
+    on it) or SARSA (the learned policy of ``_WEIGHTS['path']``, region filter)."""
     office_name, n, seed, filt = job
     from errand.episode import run_delivery
     from errand.policy import ManualPolicy
@@ -88,13 +98,27 @@ def run_episode(job) -> dict:
     scenario = generate_scenario(office, seed, n, objects="tasks")
     world = World(apply_scenario(office, scenario), scenario, SimConfig(physics_dt=PHYSICS_DT))
     tasks = [(t.object_id, t.person_id, t.priority) for t in scenario.tasks]
+    policy = ManualPolicy()
+    if filt == SARSA:
+        from errand.policy.features import OfficeGeometry
+        from errand.policy.sarsa import SarsaPolicy
+        from errand.policy.weights import load_weights
+
+        if "w" not in _WEIGHTS:
+            _WEIGHTS["w"] = load_weights(_WEIGHTS["path"])[0]
+        geo = OfficeGeometry.build(
+            [(r.name, r.mean, r.covariance) for r in office.regions],
+            np.asarray(office.walls),
+            world.region_graph(),
+        )
+        policy = SarsaPolicy(geo, _WEIGHTS["w"])
     t0 = time.perf_counter()
     r = run_delivery(
         world,
         tasks,
-        ManualPolicy(),
+        policy,
         rng=np.random.default_rng([seed, n]),
-        filter_type=filt,
+        filter_type="region" if filt == SARSA else filt,
         config=FilterConfig(PARTICLES),
         time_limit_s=TIME_LIMIT_S,
     )
@@ -105,6 +129,7 @@ def run_episode(job) -> dict:
         "n": n,
         "seed": seed,
         "filter": filt,
+        **({"weights_sha256": _WEIGHTS["sha256"]} if filt == SARSA else {}),
         "finished": bool(r.finished),
         "unfinished_tasks": int((~np.isfinite(times)).sum()),
         # censored at the time limit when a task was not finished (counted in "unfinished")
@@ -126,11 +151,20 @@ def run_episode(job) -> dict:
     }
 
 
-def quiet_worker() -> None:
-    """Workers leave Ctrl-C to the main process (which stops the pool and says how to resume)."""
+def quiet_worker(weights: str | None = None, sha: str | None = None) -> None:
+    """Workers leave Ctrl-C to the main process (which stops the pool and says how to resume);
+    they learn the learned policy's weights file here."""
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if weights:
+        _WEIGHTS.update(path=weights, sha256=sha)
+
+
+def file_sha256(path: str) -> str:
+    import hashlib
+
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
 def key(job) -> str:
@@ -138,8 +172,10 @@ def key(job) -> str:
 
 
 # ---------------------------------------------------------------- checkpoint
-def read_checkpoint(path: Path, cfg: dict) -> dict:
-    """Finished episodes by key; refuses a checkpoint written with another configuration."""
+def read_checkpoint(path: Path, cfg: dict, sarsa_sha: str | None = None) -> dict:
+    """Finished episodes by key; refuses a checkpoint written with another configuration. Rows
+    of the learned policy's arm count only if they were run with the same weights (``sarsa_sha``,
+    the weights file's SHA-256)."""
     done = {}
     with path.open() as f:
         first = json.loads(f.readline() or "{}")
@@ -153,6 +189,8 @@ def read_checkpoint(path: Path, cfg: dict) -> dict:
                 row = json.loads(line)
             except json.JSONDecodeError:
                 print(f"{path}:{i}: unreadable line skipped (an interrupted write)")
+                continue
+            if row["filter"] == SARSA and row.get("weights_sha256") != sarsa_sha:
                 continue
             done[key((row["office"], row["n"], row["seed"], row["filter"]))] = row
     return done
@@ -249,6 +287,41 @@ def summarise(rows: list[dict], cfg: dict) -> dict:
     return {"fig_7_5": fig75, "action_outcomes": outcomes, "speed": speed}
 
 
+def table_7_2(rows: list[dict], cfg: dict, weights: str, sha: str) -> dict:
+    """The learned policy against the manual one (both on the region filter), paired: mean total
+    completion times, the paired difference manual - sarsa, and how much faster in percent."""
+    by = {(r["office"], r["n"], r["seed"], r["filter"]): r for r in rows}
+    out = {"weights": weights, "weights_sha256": sha}
+    for office in cfg["offices"]:
+        out[office] = {}
+        for n in cfg["sizes"]:
+            seeds = [
+                s for s in range(cfg["seeds"])
+                if (office, n, s, "region") in by and (office, n, s, SARSA) in by
+            ]  # fmt: skip
+            man = [by[(office, n, s, "region")]["total_s"] for s in seeds]
+            sar = [by[(office, n, s, SARSA)]["total_s"] for s in seeds]
+            diff = [m - x for m, x in zip(man, sar)]
+            e = {
+                "pairs": len(seeds),
+                "manual_total_s": mean_ci95(man),
+                "sarsa_total_s": mean_ci95(sar),
+                "manual_minus_sarsa_s": mean_ci95(diff),
+                "sarsa_unfinished": int(
+                    sum(not by[(office, n, s, SARSA)]["finished"] for s in seeds)
+                ),  # fmt: skip
+            }
+            if seeds and np.mean(man) > 0:
+                d = e["manual_minus_sarsa_s"]
+                e["sarsa_faster_pct"] = 100.0 * d["mean"] / float(np.mean(man))
+                e["sarsa_faster_pct_ci95"] = (
+                    [100.0 * x / float(np.mean(man)) for x in d["ci95"]]
+                    if d["ci95"][0] is not None else [None, None]
+                )  # fmt: skip
+            out[office][str(n)] = e
+    return out
+
+
 def speed_one_core(seeds: int, sizes) -> dict:
     """Episodes per wall-second of one process pinned to one core, nothing else of this benchmark
     running: the first ``seeds`` seeds at each size, each office and filter."""
@@ -295,6 +368,15 @@ def report(summary: dict) -> None:
                 f"episodes/s/core {sp['region']['episodes_per_s_per_core'] or 0:.2f} region, "
                 f"{sp['bootstrap']['episodes_per_s_per_core'] or 0:.2f} bootstrap"
             )
+    for office, per in summary.get("table_7_2", {}).items():
+        if not isinstance(per, dict):
+            continue
+        for n, e in per.items():
+            print(
+                f"{office:>13} n={n:>2} Table 7.2 ({e['pairs']} pairs): manual "
+                f"{fmt(e['manual_total_s'])} s, sarsa {fmt(e['sarsa_total_s'])} s, "
+                f"sarsa faster by {e.get('sarsa_faster_pct', float('nan')):.1f} %"
+            )
     for office, per in summary["action_outcomes"].items():
         for kind, o in per.items():
             rate = o["success_rate_when_there"]
@@ -317,7 +399,10 @@ def main():
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
     ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "delivery.json"))
+    ap.add_argument("--sarsa", help="also run the learned policy of this weights file (Table 7.2)")
     a = ap.parse_args()
+    sha = file_sha256(a.sarsa) if a.sarsa else None
+    arms = FILTERS + ((SARSA,) if a.sarsa else ())
     seeds = a.seeds if a.seeds is not None else (3 if a.quick else 100)
     sizes = (2, 4) if a.quick else SIZES
     if seeds < 1 or a.workers < 1:
@@ -326,7 +411,7 @@ def main():
     out = Path(a.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     ckpt = out.with_name(out.stem + ".checkpoint.jsonl")
-    done = read_checkpoint(ckpt, cfg) if a.resume and ckpt.exists() else {}
+    done = read_checkpoint(ckpt, cfg, sha) if a.resume and ckpt.exists() else {}
     if not a.resume or not ckpt.exists():
         ckpt.write_text(json.dumps({"config": cfg}) + "\n")
     # Largest episodes first, so that the two workers finish together.
@@ -335,14 +420,17 @@ def main():
         for n in sorted(sizes, reverse=True)
         for office in OFFICES
         for s in range(seeds)
-        for f in FILTERS
+        for f in arms
     ]
     todo = [j for j in jobs if key(j) not in done]
     print(f"{len(jobs)} episodes, {len(done)} from the checkpoint, {len(todo)} to run on "
           f"{a.workers} workers; checkpoint {ckpt}")  # fmt: skip
     t0 = time.perf_counter()
     try:
-        with ckpt.open("a") as f, Pool(a.workers, initializer=quiet_worker) as pool:
+        with (
+            ckpt.open("a") as f,
+            Pool(a.workers, initializer=quiet_worker, initargs=(a.sarsa, sha)) as pool,
+        ):
             for i, row in enumerate(pool.imap_unordered(run_episode, todo, chunksize=1), 1):
                 append(f, row)
                 done[key((row["office"], row["n"], row["seed"], row["filter"]))] = row
@@ -351,7 +439,10 @@ def main():
                     print(f"  {i}/{len(todo)} episodes in {el:.0f} s ({i / el:.2f}/s)", flush=True)
     except KeyboardInterrupt:
         sys.exit(f"interrupted: {len(done)} episodes in {ckpt}; go on with --resume")
-    summary = summarise(list(done.values()), cfg)
+    rows = list(done.values())
+    summary = summarise([r for r in rows if r["filter"] != SARSA], cfg)
+    if a.sarsa:
+        summary["table_7_2"] = table_7_2(rows, cfg, a.sarsa, sha)
     summary["speed_one_core"] = speed_one_core(min(SPEED_SEEDS, seeds), sizes)
     report(summary)
     result = {
