@@ -356,6 +356,51 @@ def fmt(st: dict) -> str:
     return f"{st['mean']:.1f} [{lo:.1f}, {hi:.1f}]" if lo is not None else f"{st['mean']:.1f}"
 
 
+def markdown(out: dict) -> str:
+    """The README's tables, from a result file's contents."""
+
+    def ci(st, digits=0):
+        if st["mean"] is None:
+            return "-"
+        lo, hi = st["ci95"]
+        m = f"{st['mean']:.{digits}f}"
+        return f"{m} [{lo:.{digits}f}, {hi:.{digits}f}]" if lo is not None else m
+
+    lines = [
+        "| office | n | region, s | bootstrap, s | bootstrap − region, paired, s | median paired "
+        "difference, s | unfinished (region / bootstrap) |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for office, per in out["fig_7_5"].items():
+        for n, e in per.items():
+            lines.append(
+                f"| {office} | {n} | {ci(e['region']['total_s'])} | "
+                f"{ci(e['bootstrap']['total_s'])} | **{ci(e['bootstrap_minus_region_s'], 1)}** | "
+                f"{e['median_bootstrap_minus_region_s']:.1f} | "
+                f"{e['region']['unfinished_episodes']} / {e['bootstrap']['unfinished_episodes']} |"
+            )
+    lines += ["", "| office | action | succeeded when the entity was there | 95 % interval | "
+              "attempts in all | on a person walking out of the region (succeeded) |",
+              "|---|---|---|---|---|---|"]  # fmt: skip
+    for office, per in out["action_outcomes"].items():
+        for kind, o in per.items():
+            rate = o["success_rate_when_there"]
+            lines.append(
+                f"| {office} | {kind} | {o['succeeded_when_there']}/{o['entity_there']} "
+                f"(**{100 * rate:.1f} %**) | {100 * o['ci95'][0]:.1f}–{100 * o['ci95'][1]:.1f} % "
+                f"| {o['attempts']} | {o['walking_out_of_it']} "
+                f"({o['succeeded_when_walking_out']}) |"
+            )
+    sizes = list(next(iter(out["speed_one_core"].values())))
+    lines += ["", "| office | filter | " + " | ".join(f"n = {n}" for n in sizes) + " |",
+              "|---|---|" + "---|" * len(sizes)]  # fmt: skip
+    for office, per in out["speed_one_core"].items():
+        for f in FILTERS:
+            cells = " | ".join(f"{per[n][f]['episodes_per_s']:.2f}" for n in sizes)
+            lines.append(f"| {office} | {f} | {cells} |")
+    return "\n".join(lines)
+
+
 def report(summary: dict) -> None:
     for office, per in summary["fig_7_5"].items():
         for n, e in per.items():
@@ -400,7 +445,11 @@ def main():
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
     ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "delivery.json"))
     ap.add_argument("--sarsa", help="also run the learned policy of this weights file (Table 7.2)")
+    ap.add_argument("--markdown", action="store_true", help="print the README tables of --out")
     a = ap.parse_args()
+    if a.markdown:
+        print(markdown(json.loads(Path(a.out).read_text())))
+        return
     sha = file_sha256(a.sarsa) if a.sarsa else None
     arms = FILTERS + ((SARSA,) if a.sarsa else ())
     seeds = a.seeds if a.seeds is not None else (3 if a.quick else 100)
