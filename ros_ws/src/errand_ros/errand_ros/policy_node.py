@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+import time
 from pathlib import Path
 
 import numpy as np
@@ -90,6 +92,8 @@ class PolicyNode(Node):
         self.agent = Agent(policy, self.reward) if policy is not None else None
         self._smoothed_by_stamp: dict[float, dict] = {}
         self._odom_stamp = self._tasks_stamp = None
+        self._ended_wall = None
+        self.latency_ms: list[float] = []
         self.regions = None
         self.beliefs = None
         self.smoothed = None
@@ -150,6 +154,12 @@ class PolicyNode(Node):
         return self._smoothed_by_stamp[max(stamps)]
 
     def destroy_node(self):
+        if self.latency_ms:
+            lat = np.array(self.latency_ms)
+            stats = {"decisions": len(lat), "median_ms": round(float(np.median(lat)), 3),
+                     "p95_ms": round(float(np.percentile(lat, 95)), 3),
+                     "max_ms": round(float(lat.max()), 3)}  # fmt: skip
+            self.get_logger().info(f"decision latency {json.dumps(stats)}")
         policy = getattr(self.agent, "policy", None)
         if self._p["policy"] == "sarsa" and self._p["learning"] and policy is not None:
             out = self._p["weights_out"] or str(
@@ -176,6 +186,7 @@ class PolicyNode(Node):
         if self.agent is None:
             return
         if self.agent.on_event(msg.type, msg.command_id, msg.object_id, msg.person_id, self.tasks):
+            self._ended_wall = time.perf_counter()
             self._maybe_decide()
 
     def state(self, beliefs_msg, robot_xy, tasks, t: float) -> PolicyState:
@@ -216,6 +227,9 @@ class PolicyNode(Node):
         msg.tasks_stamp = self._tasks_stamp
         msg.task_ids, msg.held = task_ids, held
         self._pub_decision.publish(msg)
+        if self._ended_wall is not None:  # from the event that ended the command to this one
+            self.latency_ms.append(1000.0 * (time.perf_counter() - self._ended_wall))
+            self._ended_wall = None
         self._pub_cmd.publish(command)
         self.get_logger().info(f"decision at {t:.1f} s: {decision.chosen.label()}")
 
