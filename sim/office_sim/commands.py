@@ -242,10 +242,7 @@ class CommandRunner:
         elif ap.phase == "look" and t - ap.phase_start >= 2 * np.pi / c.max_turn_rps:
             if not ap.second_look_done:  # once more, from across the region
                 ap.second_look_done = True
-                away = ap.mean - xy
-                n = float(np.hypot(*away))
-                far = ap.mean + (away / n if n > 1e-6 else np.array([1.0, 0.0])) * SECOND_LOOK_M
-                path = self.planner.path(xy, far)
+                path = self._second_viewpoint(cmd.region, ap.mean, xy)
                 if path is not None:
                     ap.goal, ap.standoff = path[-1], c.goal_tolerance_m
                     ap.enter("goto", t)
@@ -255,6 +252,25 @@ class CommandRunner:
             name = cmd.object_id if cmd.type == PICK_UP else cmd.person_id
             return [self._finish(FAILED, f"'{name}' was not seen {where}")]
         return []
+
+    def _second_viewpoint(self, region: str, mean: np.ndarray, xy: np.ndarray):
+        """A path to where the second look is taken: ``SECOND_LOOK_M`` from the region mean, as
+        nearly opposite the first viewpoint as the room allows (directions tried 0, +-45, +-90,
+        +-135 degrees from straight across), on free ground in the region's room, at most 8 m of
+        driving away. None when there is no such place."""
+        room = self.office.room_of(self.office.regions[self.office.region_index[region]].room)
+        base = float(np.arctan2(*(mean - xy)[::-1])) if np.hypot(*(mean - xy)) > 1e-6 else 0.0
+        for k in (0, 1, -1, 2, -2, 3, -3):
+            th = base + k * np.pi / 4
+            p = mean + SECOND_LOOK_M * np.array([np.cos(th), np.sin(th)])
+            if not (self.planner.grid.is_free(p) and room.contains(p)):
+                continue
+            path = self.planner.path(xy, p)
+            if path is None or np.hypot(*(path[-1] - p)) > 0.2:
+                continue
+            if float(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=1))) <= 8.0:
+                return path
+        return None
 
     def _event(self, etype: int, cmd: Command, reason: str = "") -> Event:
         t = self.clock()

@@ -236,3 +236,26 @@ def test_step_dt_advances_whole_physics_steps():
     assert w.step_count == 25
     with pytest.raises(ValueError, match="not a whole number"):
         w.step(0.015)
+
+
+def test_the_second_look_is_taken_in_the_regions_own_room():
+    """The shelf region lies against office_a's east wall; the marker hides the stapler from where
+    the robot first looks. Straight across the region is inside the wall: the second look is taken
+    from another side, in office_a, and finds the stapler (this failed 93 times in one benchmark
+    episode when the second viewpoint was taken behind the wall, in office_b)."""
+    from office_sim import CONFIG_DIR, SimConfig, World, apply_scenario, generate_scenario
+    from office_sim import load_office, office_path
+
+    office = load_office(office_path("default", CONFIG_DIR))
+    scenario = generate_scenario(office, 64, 8, objects="tasks")
+    w = World(apply_scenario(office, scenario), scenario, SimConfig(physics_dt=0.05))
+    w.set_robot_pose([17.5, 6.8, 3.1])
+    w.command(Command(PICK_UP, 1, object_id="stapler", region="office_a_shelf"))
+    room = w.office.room_of("office_a")
+    for _ in range(w.config.steps(60.0)):
+        done = [e for e in w.step() if e.type in (PICKED_UP, FAILED, TIMED_OUT)]
+        if w.commands._approach is not None and w.commands._approach.second_look_done:
+            assert room.contains(w.robot_pose()[:2]) or w.robot_pose()[1] < 2.0
+        if done:
+            break
+    assert done[0].type == PICKED_UP, done[0]
