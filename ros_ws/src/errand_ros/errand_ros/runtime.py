@@ -36,6 +36,25 @@ def counted(node, msg_type, topic, qos_profile) -> CountingPublisher:
     return pub
 
 
+def flush_published(node, budget_s: float = 3.0) -> bool:
+    """Wait, at most ``budget_s`` wall seconds in all, until every reliable subscriber has
+    acknowledged everything the node's counted publishers sent: a process that exits right after
+    its last publish (the sim at its duration) must not take unsent messages with it. True when
+    all were acknowledged."""
+    import time
+
+    from rclpy.duration import Duration
+
+    deadline = time.monotonic() + budget_s
+    ok = True
+    for pub in node.__dict__.get("_counted", {}).values():
+        left = deadline - time.monotonic()
+        if left <= 0:
+            return False
+        ok &= bool(pub.publisher.wait_for_all_acked(Duration(nanoseconds=int(left * 1e9))))
+    return ok
+
+
 def log_published(node) -> None:
     """One line: how many messages the node published on each topic (parsed by tests and
     benches)."""
@@ -82,6 +101,8 @@ def spin_node(node_factory, args=None) -> int:
     finally:
         if node is not None:
             if node.__dict__.get("_counted"):
+                if rclpy.ok() and not flush_published(node):
+                    node.get_logger().warn("some messages were not acknowledged before exit")
                 log_published(node)
             if executor is not None:
                 executor.remove_node(node)
