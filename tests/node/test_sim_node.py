@@ -104,7 +104,7 @@ def test_sim_node_publishes_every_sensor_topic_with_filled_fields(harness):
     static = {(t.header.frame_id, t.child_frame_id) for t in rec.msgs["/tf_static"][0].transforms}
     assert static == {("base_link", "laser_link"), ("base_link", "camera_link")}
     truth = rec.msgs["/ground_truth/entities"][-1]
-    assert len(truth.entities) == 9
+    assert len(truth.entities) == len(office.entities) == 14  # 4 people, 10 objects
 
 
 def test_commands_over_the_topic_give_events_and_bad_ones_fail_with_a_reason(harness):
