@@ -367,16 +367,19 @@ def markdown(out: dict) -> str:
         return f"{m} [{lo:.{digits}f}, {hi:.{digits}f}]" if lo is not None else m
 
     lines = [
-        "| office | n | region, s | bootstrap, s | bootstrap − region, paired, s | median paired "
-        "difference, s | unfinished (region / bootstrap) |",
-        "|---|---|---|---|---|---|---|",
+        "| office | n | region, s | bootstrap, s | bootstrap − region, paired, s | the same, "
+        "pairs both finished, s | median paired difference, s | region / bootstrap faster in | "
+        "unfinished (region / bootstrap) |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for office, per in out["fig_7_5"].items():
         for n, e in per.items():
             lines.append(
                 f"| {office} | {n} | {ci(e['region']['total_s'])} | "
                 f"{ci(e['bootstrap']['total_s'])} | **{ci(e['bootstrap_minus_region_s'], 1)}** | "
+                f"{ci(e['bootstrap_minus_region_s_both_finished'], 1)} | "
                 f"{e['median_bootstrap_minus_region_s']:.1f} | "
+                f"{e['region_faster_in']} / {e['bootstrap_faster_in']} | "
                 f"{e['region']['unfinished_episodes']} / {e['bootstrap']['unfinished_episodes']} |"
             )
     lines += ["", "| office | action | succeeded when the entity was there | 95 % interval | "
