@@ -48,10 +48,12 @@ def test_bad_parameters_are_refused_at_start(context, name, value, reason):
     assert reason in str(err.value)
 
 
-def test_an_open_task_gets_a_command_and_a_decision_with_every_candidate(harness):
+def serve_one_task(harness, node):
+    """Publish to ``node`` the default office, beliefs certain of the mug in kitchen_counter and
+    everyone else in lab_desk, an odometry, then a queue of one task (mug -> alice); return the
+    /robot/command and /policy/decision lists that fill as it decides."""
     w = make_world("default", seed=0)
     office = cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0))
-    node = harness.add(PolicyNode(context=harness.context))
     src = harness.add(rclpy.create_node("world", context=harness.context))
     pubs = {t: src.create_publisher(graph.TOPICS[t].msg_class, t, graph.TOPICS[t].qos)
             for t in ("/office", "/beliefs", "/tasks", "/odom")}  # fmt: skip
@@ -64,12 +66,19 @@ def test_an_open_task_gets_a_command_and_a_decision_with_every_candidate(harness
         p = [0.0] * len(names)
         p[names.index("kitchen_counter" if e.id == "mug" else "lab_desk")] = 1.0
         beliefs.beliefs.append(Belief(entity_id=e.id, region_probabilities=p))
-    queue = TaskQueue(tasks=[Task(id=1, object_id="mug", person_id="alice", priority=3.0)])
     assert harness.spin_until(lambda: pubs["/tasks"].get_subscription_count() == 1)
     for topic, msg in (("/office", office), ("/beliefs", beliefs), ("/odom", Odometry())):
         pubs[topic].publish(msg)
-    harness.spin_until(lambda: node.beliefs is not None and node.regions is not None)
-    pubs["/tasks"].publish(queue)
+    harness.spin_until(lambda: None not in (node.beliefs, node.regions, node.agent))
+    pubs["/tasks"].publish(
+        TaskQueue(tasks=[Task(id=1, object_id="mug", person_id="alice", priority=3.0)])
+    )
+    return commands, decisions
+
+
+def test_an_open_task_gets_a_command_and_a_decision_with_every_candidate(harness):
+    node = harness.add(PolicyNode(context=harness.context))
+    commands, decisions = serve_one_task(harness, node)
     assert harness.spin_until(lambda: commands and decisions)
     cmd, d = commands[0], decisions[0]
     assert (cmd.type, cmd.object_id, cmd.region, cmd.task_id) == (
@@ -113,30 +122,12 @@ def test_a_bad_weights_file_is_refused_at_start_with_the_reason(
 
 
 def test_the_sarsa_policy_decides_with_every_candidates_feature_terms(harness, tmp_path):
-    w = make_world("default", seed=0)
-    office = cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0))
     weights = np.zeros(len(FEATURES))
     weights[FEATURES.index("p_entity_act")] = 5.0  # act where the entity is believed
     weights[FEATURES.index("distance")] = -1.0
     path = save_weights(tmp_path / "w.yaml", weights)
     node = harness.add(PolicyNode(context=harness.context, parameter_overrides=sarsa_params(path)))
-    src = harness.add(rclpy.create_node("world", context=harness.context))
-    pubs = {t: src.create_publisher(graph.TOPICS[t].msg_class, t, graph.TOPICS[t].qos)
-            for t in ("/office", "/beliefs", "/tasks", "/odom")}  # fmt: skip
-    decisions = []
-    src.create_subscription(PolicyDecision, "/policy/decision", decisions.append, 10)
-    names = [r.name for r in office.regions]
-    beliefs = BeliefArray()
-    for e in office.entities:
-        p = [0.0] * len(names)
-        p[names.index("kitchen_counter" if e.id == "mug" else "lab_desk")] = 1.0
-        beliefs.beliefs.append(Belief(entity_id=e.id, region_probabilities=p))
-    assert harness.spin_until(lambda: pubs["/tasks"].get_subscription_count() == 1)
-    for topic, msg in (("/office", office), ("/beliefs", beliefs), ("/odom", Odometry())):
-        pubs[topic].publish(msg)
-    harness.spin_until(lambda: node.beliefs is not None and node.agent is not None)
-    pubs["/tasks"].publish(TaskQueue(tasks=[Task(id=1, object_id="mug", person_id="alice",
-                                                 priority=3.0)]))  # fmt: skip
+    _, decisions = serve_one_task(harness, node)
     assert harness.spin_until(lambda: decisions)
     d = decisions[0]
     assert list(d.feature_names) == list(FEATURES)

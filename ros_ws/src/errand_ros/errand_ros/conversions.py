@@ -479,3 +479,19 @@ def decision_msg(decision, stamp: Time) -> PolicyDecision:
     msg.td_error = float(decision.td_error)
     msg.elapsed_s = float(decision.elapsed_s)
     return msg
+
+
+def beliefs_dict(msg) -> dict:
+    """A BeliefArray as {entity: P(region)}."""
+    return {b.entity_id: np.asarray(b.region_probabilities) for b in msg.beliefs}
+
+
+def office_geometry(msg):
+    """An OfficeMap's regions, walls and region graph as errand.policy's OfficeGeometry."""
+    from errand.policy.features import OfficeGeometry
+
+    return OfficeGeometry.build(
+        [(r.name, (r.mean_x, r.mean_y), np.reshape(r.covariance, (2, 2))) for r in msg.regions],
+        [(w.x0, w.y0, w.x1, w.y1) for w in msg.walls],
+        [(e.a, e.b, e.distance_m) for e in msg.region_graph],
+    )

@@ -2,21 +2,20 @@
 
 from __future__ import annotations
 
-import json
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 from rclpy.node import Node
 
 from errand.policy import POLICIES, Agent, PolicyState, Reward, ShapedReward
-from errand.policy.features import OfficeGeometry
-from errand.policy.sarsa import SarsaConfig, SarsaPolicy
+from errand.policy.sarsa import BeliefsByStamp, SarsaConfig, SarsaPolicy
 from errand.policy.weights import WeightsError, load_weights, save_weights
 from errand_ros import conversions as cv
 from errand_ros import graph
 from errand_ros.params import Param, ParameterError, declare
-from errand_ros.runtime import spin_node
+from errand_ros.runtime import log_stats_ms, spin_node
 
 PARAMS = [
     Param(
@@ -26,11 +25,7 @@ PARAMS = [
         choices=("manual", "sarsa"),
     ),
     Param("weights", "", "sarsa: the weights file (config/policy/*.yaml)"),
-    Param(
-        "weights_out",
-        "",
-        "sarsa with learning: where to save on shutdown ('' = WEIGHTS.online.yaml)",
-    ),
+    Param("weights_out", "", "sarsa, learning: saved here on shutdown ('' = WEIGHTS.online.yaml)"),
     Param("learning", False, "sarsa: keep learning online (Smoothed Sarsa backups)"),
     Param("k", 2, "sarsa: backup delay, decisions (0 = plain Sarsa)", (0, 50)),
     Param("alpha", 0.05, "sarsa: step size (normalised LMS)", (0.0, 1.0), open=(True, False)),
@@ -90,13 +85,12 @@ class PolicyNode(Node):
             raise ParameterError(str(exc)) from None
         self._p = p
         self.agent = Agent(policy, self.reward) if policy is not None else None
-        self._smoothed_by_stamp: dict[float, dict] = {}
+        self._smoothed = BeliefsByStamp()  # by the stamp they are about
         self._odom_stamp = self._tasks_stamp = None
         self._ended_wall = None
         self.latency_ms: list[float] = []
         self.regions = None
         self.beliefs = None
-        self.smoothed = None
         self.tasks = ()
         self.robot_xy = None
         self._pub_cmd = graph.publisher(self, "/robot/command")
@@ -116,16 +110,11 @@ class PolicyNode(Node):
             np.array([[r.mean_x, r.mean_y] for r in msg.regions]).reshape(-1, 2),
         )
         if self.agent is None:  # sarsa: the office's geometry, once
-            geo = OfficeGeometry.build(
-                [(r.name, (r.mean_x, r.mean_y), np.reshape(r.covariance, (2, 2)))
-                 for r in msg.regions],
-                [(w.x0, w.y0, w.x1, w.y1) for w in msg.walls],
-                [(e.a, e.b, e.distance_m) for e in msg.region_graph],
-            )  # fmt: skip
             p = self._p
             policy = SarsaPolicy(
-                geo, self.weights, self.sarsa, epsilon=p["epsilon"], learning=p["learning"],
-                rng=np.random.default_rng(p["seed"]), smoothed=self._smoothed_at,
+                cv.office_geometry(msg), self.weights, self.sarsa, epsilon=p["epsilon"],
+                learning=p["learning"], rng=np.random.default_rng(p["seed"]),
+                smoothed=self._smoothed.at,
             )  # fmt: skip
             self.agent = Agent(policy, self.reward)
             self.get_logger().info(
@@ -133,43 +122,16 @@ class PolicyNode(Node):
             )
 
     def _on_smoothed(self, msg):
-        """Keep the tracker's smoothed beliefs by the stamp they are about (the update lag back),
-        for the backups of past decisions."""
-        self.smoothed = msg
-        t = cv.to_sec(msg.header.stamp)
-        self._smoothed_by_stamp[t] = {
-            b.entity_id: np.asarray(b.region_probabilities) for b in msg.beliefs
-        }
-        if len(self._smoothed_by_stamp) > 2000:
-            for old in sorted(self._smoothed_by_stamp)[:500]:
-                del self._smoothed_by_stamp[old]
-
-    def _smoothed_at(self, t: float):
-        """The smoothed belief of the update in force at ``t`` (the newest stamped at or before
-        it, within one update period), if the tracker has published it yet; else None (the
-        backup uses the filtered belief of the decision)."""
-        stamps = [s for s in self._smoothed_by_stamp if s <= t + 1e-6]
-        if not stamps or t - max(stamps) > 0.5 + 1e-6:
-            return None
-        return self._smoothed_by_stamp[max(stamps)]
+        self._smoothed.add(cv.to_sec(msg.header.stamp), cv.beliefs_dict(msg))
 
     def destroy_node(self):
         if self.latency_ms:
-            lat = np.array(self.latency_ms)
-            stats = {"decisions": len(lat), "median_ms": round(float(np.median(lat)), 3),
-                     "p95_ms": round(float(np.percentile(lat, 95)), 3),
-                     "max_ms": round(float(lat.max()), 3)}  # fmt: skip
-            self.get_logger().info(f"decision latency {json.dumps(stats)}")
+            log_stats_ms(self, "decision latency", self.latency_ms)
         policy = getattr(self.agent, "policy", None)
         if self._p["policy"] == "sarsa" and self._p["learning"] and policy is not None:
-            out = self._p["weights_out"] or str(
-                Path(self._p["weights"]).with_suffix(".online.yaml")
-            )
-            save_weights(
-                out,
-                policy.weights,
-                {**self.trained, "online_decisions": len(policy.learner.td_errors)},
-            )
+            out = self._p["weights_out"] or Path(self._p["weights"]).with_suffix(".online.yaml")
+            done = {"online_decisions": len(policy.learner.td_errors)}
+            save_weights(out, policy.weights, {**self.trained, **done})
             self.get_logger().info(f"saved the weights learned online to {out}")
         return super().destroy_node()
 
@@ -183,17 +145,17 @@ class PolicyNode(Node):
         self._odom_stamp = msg.header.stamp
 
     def _on_event(self, msg):
-        if self.agent is None:
-            return
-        if self.agent.on_event(msg.type, msg.command_id, msg.object_id, msg.person_id, self.tasks):
+        if self.agent is not None and self.agent.on_event(
+            msg.type, msg.command_id, msg.object_id, msg.person_id, self.tasks
+        ):
             self._ended_wall = time.perf_counter()
             self._maybe_decide()
 
     def state(self, beliefs_msg, robot_xy, tasks, t: float) -> PolicyState:
-        """The state of a decision, from a /beliefs message, the robot's position and the open
-        tasks (what the robot holds is the agent's to fill in)."""
-        beliefs = {b.entity_id: np.asarray(b.region_probabilities) for b in beliefs_msg.beliefs}
-        return PolicyState(t, robot_xy, *self.regions, beliefs, (), tuple(tasks))
+        """A decision's state (what the robot holds is the agent's to fill in)."""
+        return PolicyState(
+            t, robot_xy, *self.regions, cv.beliefs_dict(beliefs_msg), (), tuple(tasks)
+        )
 
     def replay(self, beliefs_msg, odom_msg, tasks_msg, task_ids, held, t: float):
         """The decision this node's policy makes on recorded inputs (the messages a recorded
@@ -202,16 +164,12 @@ class PolicyNode(Node):
         pos = odom_msg.pose.pose.position
         tasks = [v for v in cv.task_views(tasks_msg) if v.id in set(task_ids)]
         state = self.state(beliefs_msg, np.array([pos.x, pos.y]), tasks, t)
-        from dataclasses import replace
-
         return self.agent.policy.decide(replace(state, held=tuple(held)))
 
     def _maybe_decide(self):
         if self.agent is None or not self.agent.idle or self.regions is None:
             return
-        if self.beliefs is None:
-            return
-        if self.robot_xy is None or not self.tasks:
+        if self.beliefs is None or self.robot_xy is None or not self.tasks:
             return
         t = self.get_clock().now().nanoseconds * 1e-9
         task_ids = [t_.id for t_ in self.tasks if t_.object_id not in self.agent.delivered]
@@ -222,10 +180,8 @@ class PolicyNode(Node):
         stamp = cv.to_time(t)
         command = cv.command_msg(decision.chosen, stamp)
         msg = cv.decision_msg(decision, stamp)
-        msg.beliefs_stamp = self.beliefs.header.stamp
-        msg.odom_stamp = self._odom_stamp
-        msg.tasks_stamp = self._tasks_stamp
-        msg.task_ids, msg.held = task_ids, held
+        msg.beliefs_stamp, msg.odom_stamp = self.beliefs.header.stamp, self._odom_stamp
+        msg.tasks_stamp, msg.task_ids, msg.held = self._tasks_stamp, task_ids, held
         self._pub_decision.publish(msg)
         if self._ended_wall is not None:  # from the event that ended the command to this one
             self.latency_ms.append(1000.0 * (time.perf_counter() - self._ended_wall))

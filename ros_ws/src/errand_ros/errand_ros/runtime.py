@@ -55,6 +55,20 @@ def flush_published(node, budget_s: float = 3.0) -> bool:
     return ok
 
 
+def log_stats_ms(node, what: str, values_ms) -> None:
+    """One line: ``what {"decisions": n, "median_ms": ..., "p95_ms": ..., "max_ms": ...}``."""
+    import numpy as np
+
+    v = np.asarray(values_ms, dtype=float)
+    stats = {
+        "decisions": int(v.size),
+        "median_ms": round(float(np.median(v)), 3),
+        "p95_ms": round(float(np.percentile(v, 95)), 3),
+        "max_ms": round(float(v.max()), 3),
+    }
+    node.get_logger().info(f"{what} {json.dumps(stats)}")
+
+
 def log_published(node) -> None:
     """One line: how many messages the node published on each topic (parsed by tests and
     benches)."""

@@ -58,6 +58,19 @@ class TaskView:
     picked_up: bool = False
 
 
+def needed_entity(task: TaskView, held) -> str:
+    """The entity a task needs next: its person once its object is held, else its object."""
+    return task.person_id if task.object_id in held else task.object_id
+
+
+def serve(task: TaskView, region: str, holding: bool) -> Action:
+    """The action that moves ``task`` on at ``region``: DELIVER when its object is held, else
+    PICK_UP."""
+    if holding:
+        return Action(DELIVER, region, task.object_id, task.person_id, task.id)
+    return Action(PICK_UP, region, task.object_id, task_id=task.id)
+
+
 @dataclass(frozen=True)
 class PolicyState:
     """What a decision is made on.

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .core import DELIVER, MOVE_TO, PICK_UP, Action, PolicyState
+from .core import DELIVER, MOVE_TO, PICK_UP, Action, PolicyState, needed_entity
 
 #: The features, in order (docs/policy.md explains each).
 FEATURES = (
@@ -118,11 +118,6 @@ class OfficeGeometry:
         sight = ~_segments_cross(np.broadcast_to(xy, self.means.shape), self.means, self.walls)
         via = np.flatnonzero(sight) if sight.any() else np.array([int(np.argmin(direct))])
         return (direct[via, None] + self.path[via]).min(axis=0)
-
-
-def needed_entity(task, held) -> str:
-    """The entity a task needs next: its person once its object is held, else its object."""
-    return task.person_id if task.object_id in held else task.object_id
 
 
 def features(state: PolicyState, action: Action, geo: OfficeGeometry, dist=None) -> np.ndarray:

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .core import DELIVER, MOVE_TO, PICK_UP, Action, Policy, PolicyState, TaskView
+from .core import MOVE_TO, Action, Policy, PolicyState, TaskView, needed_entity, serve
 
 
 class ManualPolicy(Policy):
@@ -44,22 +44,18 @@ class ManualPolicy(Policy):
         if task is None:
             return []
         holding = task.object_id in state.held
-        entity = task.person_id if holding else task.object_id
-        p = np.asarray(state.beliefs[entity], dtype=float)
+        p = np.asarray(state.beliefs[needed_entity(task, state.held)], dtype=float)
         out = []
         for r in np.flatnonzero(p > 0):
             name = state.region_names[r]
             if p[r] < self.believe:
                 out.append(Action(MOVE_TO, name, task_id=task.id, duration_s=self.move_s))
-            elif holding:
-                out.append(Action(DELIVER, name, task.object_id, task.person_id, task.id))
             else:
-                out.append(Action(PICK_UP, name, task.object_id, task_id=task.id))
+                out.append(serve(task, name, holding))
         return out
 
     def scores(self, state: PolicyState, candidates: list[Action]) -> np.ndarray:
         task = self.current_task(state)
-        entity = task.person_id if task.object_id in state.held else task.object_id
-        p = np.asarray(state.beliefs[entity], dtype=float)
+        p = np.asarray(state.beliefs[needed_entity(task, state.held)], dtype=float)
         index = {n: i for i, n in enumerate(state.region_names)}
         return np.array([p[index[a.region]] for a in candidates])

@@ -30,7 +30,7 @@ from typing import Callable
 
 import numpy as np
 
-from .core import DELIVER, MOVE_TO, PICK_UP, Action, Decision, Policy, PolicyState
+from .core import MOVE_TO, Action, Decision, Policy, PolicyState, needed_entity, serve
 from .features import FEATURES, OfficeGeometry, features
 
 
@@ -208,12 +208,11 @@ class SarsaPolicy(Policy):
 
     def candidates(self, state: PolicyState) -> list[Action]:
         held = [t for t in state.tasks if t.object_id in state.held]
-        serve = held or [t for t in state.tasks if not t.picked_up]
+        servable = held or [t for t in state.tasks if not t.picked_up]
         dist = self.geometry.distance_from(state.robot_xy)
         out = []
-        for task in serve:
-            holding = task.object_id in state.held
-            entity = task.person_id if holding else task.object_id
+        for task in servable:
+            entity = needed_entity(task, state.held)
             if entity not in state.beliefs:
                 continue
             p = np.asarray(state.beliefs[entity], dtype=float)
@@ -222,10 +221,7 @@ class SarsaPolicy(Policy):
                 name = state.region_names[r]
                 if dist[r] > self.here_m:
                     out.append(Action(MOVE_TO, name, task_id=task.id, duration_s=self.move_s))
-                if holding:
-                    out.append(Action(DELIVER, name, task.object_id, task.person_id, task.id))
-                else:
-                    out.append(Action(PICK_UP, name, task.object_id, task_id=task.id))
+                out.append(serve(task, name, task.object_id in state.held))
         return out
 
     def _phis(self, state: PolicyState, candidates: list[Action]) -> np.ndarray:
@@ -256,3 +252,26 @@ class SarsaPolicy(Policy):
         if not self.learning:
             return []
         return self.learner.end(reward, elapsed_s, self.smoothed)
+
+
+class BeliefsByStamp:
+    """Smoothed beliefs kept by the stamp they are about (the tracker's ``/beliefs/smoothed``,
+    ``lag`` updates back), for the backups of past decisions over DDS: ``at(t)`` is the one of
+    the update in force at ``t`` (the newest stamped at or before it, within ``period_s``), or
+    None when it has not come yet (the backup then uses the decision's filtered belief)."""
+
+    def __init__(self, period_s: float = 0.5, keep: int = 2000):
+        self.period_s, self.keep = period_s, keep
+        self._by_t: dict[float, dict] = {}
+
+    def add(self, t: float, beliefs: dict) -> None:
+        self._by_t[t] = beliefs
+        if len(self._by_t) > self.keep:
+            for old in sorted(self._by_t)[: self.keep // 4]:
+                del self._by_t[old]
+
+    def at(self, t: float) -> dict | None:
+        stamps = [s for s in self._by_t if s <= t + 1e-6]
+        if not stamps or t - max(stamps) > self.period_s + 1e-6:
+            return None
+        return self._by_t[max(stamps)]
