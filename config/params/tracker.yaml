@@ -5,6 +5,8 @@ tracker:
     filter_type: region
     particles_per_entity: 1000
     lag: 5
+    lag_s: 120.0
+    update_period_s: 0.5
     resample_threshold: 0.5
     relaxation_s: 5.0
     particle_subsample: 100

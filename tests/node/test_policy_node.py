@@ -136,3 +136,44 @@ def test_the_sarsa_policy_decides_with_every_candidates_feature_terms(harness, t
         assert len(c.contributions) == len(FEATURES)
         assert sum(c.contributions) == pytest.approx(c.q)
     assert max(c.q for c in d.candidates) == d.candidates[d.chosen_index].q
+
+
+def test_learning_asks_the_tracker_for_the_smoothed_belief_of_the_decision_k_back(
+    harness, tmp_path
+):
+    """With k = 1 the second decision's backup needs the first decision's state smoothed: the
+    node asks /tracker/smoothed_at for the first decision's stamp before deciding, and the learner
+    records phi on the answer (here: the mug in lab_desk, where the filtered belief said
+    kitchen_counter)."""
+    from errand_interfaces.srv import SmoothedBeliefs
+
+    path = save_weights(tmp_path / "w.yaml", np.zeros(len(FEATURES)))
+    params = sarsa_params(path) + [Parameter("learning", value=True), Parameter("k", value=1)]
+    node = harness.add(PolicyNode(context=harness.context, parameter_overrides=params))
+    asked = []
+
+    def answer(request, response):
+        asked.append(cv.to_sec(request.stamp))
+        names = list(node.regions[0])
+        response.found = True
+        for e in node.beliefs.beliefs:
+            p = [0.0] * len(names)
+            p[names.index("lab_desk")] = 1.0
+            response.beliefs.beliefs.append(Belief(entity_id=e.entity_id, region_probabilities=p))
+        return response
+
+    tracker = harness.add(rclpy.create_node("fake_tracker", context=harness.context))
+    tracker.create_service(SmoothedBeliefs, "/tracker/smoothed_at", answer)
+    events = tracker.create_publisher(
+        RobotEvent, "/robot/events", graph.TOPICS["/robot/events"].qos
+    )
+    commands, decisions = serve_one_task(harness, node)
+    assert harness.spin_until(lambda: decisions)
+    assert not asked  # the first decision has no decision k back
+    first = cv.to_sec(decisions[0].header.stamp)
+    events.publish(RobotEvent(type=RobotEvent.FAILED, command_id=commands[0].command_id))
+    assert harness.spin_until(lambda: len(decisions) >= 2)
+    assert asked == [pytest.approx(first)]
+    step = node.agent.policy.learner.steps[0]
+    assert step.t == pytest.approx(first) and step.action.region == "kitchen_counter"
+    assert step.phi[FEATURES.index("p_entity")] == 0.0  # the answer's, not the filtered 1.0

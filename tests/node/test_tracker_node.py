@@ -1,13 +1,15 @@
-"""tracker_node in-process, fed by sim_node and observation_node: /beliefs and
-/beliefs/smoothed."""
+"""tracker_node in-process, fed by sim_node and observation_node: /beliefs,
+/beliefs/smoothed and /tracker/smoothed_at."""
 
 import numpy as np
 import pytest
 import rclpy
 from errand_interfaces.msg import BeliefArray, EntityObservations, OfficeMap
+from errand_interfaces.srv import SmoothedBeliefs
 from nodeutil import Recorder
 from rclpy.parameter import Parameter
 
+from errand_ros import conversions as cv
 from errand_ros.observation_node import ObservationNode
 from errand_ros.params import ParameterError
 from errand_ros.sim_node import SimNode
@@ -33,6 +35,7 @@ def test_beliefs_follow_each_observation_and_smoothed_ones_lag_k_updates(harness
                 Parameter("filter_type", value=kind),
                 Parameter("particles_per_entity", value=300),
                 Parameter("lag", value=3),
+                Parameter("lag_s", value=10.0),  # 20 updates kept for /tracker/smoothed_at
                 Parameter("particle_subsample", value=20),
             ],
         )
@@ -73,6 +76,28 @@ def test_beliefs_follow_each_observation_and_smoothed_ones_lag_k_updates(harness
     bob = rec.msgs["/beliefs"][-1].beliefs[ids.index("bob")]
     assert bob.last_seen.sec + bob.last_seen.nanosec > 0  # bob was seen in front of the camera
     assert tracker.tracker.filter.kind == kind
+    # The smoothed belief at a past stamp (the policy's delayed backups), within lag_s.
+    assert tracker.tracker.filter.config.lag == 20
+    assert harness.spin_until(lambda: len(rec.msgs["/beliefs"]) >= 8, 40.0)
+    client = harness.add(rclpy.create_node("smoothed_client", context=harness.context))
+    cli = client.create_client(SmoothedBeliefs, "/tracker/smoothed_at")
+    assert cli.wait_for_service(timeout_sec=10.0)
+
+    def ask(stamp):
+        future = cli.call_async(SmoothedBeliefs.Request(stamp=stamp))
+        assert harness.spin_until(future.done)
+        return future.result()
+
+    past = rec.msgs["/beliefs"][-6].header.stamp  # five updates back, at least
+    res = ask(past)
+    assert res.found and res.beliefs.lag >= 5 and res.beliefs.header.stamp == past
+    assert cv.to_sec(res.beliefs.observation_stamp) - cv.to_sec(past) == pytest.approx(
+        0.5 * res.beliefs.lag
+    )
+    assert [b.entity_id for b in res.beliefs.beliefs] == ids
+    for b in res.beliefs.beliefs:
+        assert sum(b.region_probabilities) == pytest.approx(1.0)
+    assert not ask(cv.to_time(0.0)).found  # before the first update
 
 
 def test_tracker_refuses_an_unknown_filter_type(context):

@@ -43,6 +43,7 @@ set(msg_files
 set(srv_files
   srv/AddTask.srv
   srv/CancelTask.srv
+  srv/SmoothedBeliefs.srv
 )
 
 rosidl_generate_interfaces(${PROJECT_NAME}

@@ -7,60 +7,28 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+from errand_interfaces.srv import SmoothedBeliefs
 from rclpy.node import Node
 
 from errand.policy import POLICIES, Agent, PolicyState, Reward, ShapedReward
-from errand.policy.sarsa import BeliefsByStamp, SarsaConfig, SarsaPolicy
+from errand.policy.sarsa import SarsaConfig, SarsaPolicy
 from errand.policy.weights import WeightsError, load_weights, save_weights
 from errand_ros import conversions as cv
 from errand_ros import graph
-from errand_ros.params import Param, ParameterError, declare
+from errand_ros.params import ParameterError, declare
+from errand_ros.policy_params import PARAMS
 from errand_ros.runtime import log_stats_ms, spin_node
-
-PARAMS = [
-    Param(
-        "policy",
-        "manual",
-        "the policy that decides (manual: thesis 7.5.2; sarsa: Smoothed Sarsa, learned weights)",
-        choices=("manual", "sarsa"),
-    ),
-    Param("weights", "", "sarsa: the weights file (config/policy/*.yaml)"),
-    Param("weights_out", "", "sarsa, learning: saved here on shutdown ('' = WEIGHTS.online.yaml)"),
-    Param("learning", False, "sarsa: keep learning online (Smoothed Sarsa backups)"),
-    Param("k", 2, "sarsa: backup delay, decisions (0 = plain Sarsa)", (0, 50)),
-    Param("alpha", 0.05, "sarsa: step size (normalised LMS)", (0.0, 1.0), open=(True, False)),
-    Param("gamma", 0.995, "sarsa: discount per sim second", (0.0, 1.0), open=(True, False)),
-    Param("epsilon", 0.0, "sarsa: exploration probability", (0.0, 1.0)),
-    Param(
-        "state_mode",
-        "most_likely",
-        "sarsa: the smoothed state backed up on",
-        choices=("most_likely", "belief"),
-    ),  # fmt: skip
-    Param("seed", 0, "sarsa: seed of the exploration draws", (0, 2**31 - 1)),
-    Param("believe", 0.5, "manual: pick up / deliver where P(entity in r) >= this", (0.01, 1.0)),
-    Param(
-        "move_s",
-        60.0,
-        "manual: MOVE_TO duration when the entity is not believed there, s",
-        (1.0, 3600.0),
-    ),  # fmt: skip
-    Param("cost_per_s", 1.0, "reward: cost per sim second", (0.0, 1e6)),
-    *(
-        Param(f"shaped_reward.{e}", 0.0, f"shaped reward on each '{e}' event", (-1e6, 1e6))
-        for e in ("picked_up", "delivered", "failed", "timed_out")
-    ),
-    Param("decide_period_s", 0.5, "while idle, look for work this often, sim s", (0.05, 60.0)),
-]
 
 
 class PolicyNode(Node):
     """Decides the robot's next command whenever its previous one ends.
 
     ROS Parameters: see ``PARAMS`` (read-only).
-    Subscribers: /office (regions), /beliefs, /beliefs/smoothed, /tasks, /odom, /robot/events.
+    Subscribers: /office (regions), /beliefs, /tasks, /odom, /robot/events.
     Publishers: /robot/command, /policy/decision (candidates with their scores, the choice, the
     reward since the previous decision). Idles while the queue has no open task.
+    Service client (sarsa, learning, k > 0): /tracker/smoothed_at, the smoothed belief at the
+    stamp of the decision k back, asked for before each decision (its delayed backup).
     """
 
     def __init__(self, **kwargs):
@@ -85,7 +53,9 @@ class PolicyNode(Node):
             raise ParameterError(str(exc)) from None
         self._p = p
         self.agent = Agent(policy, self.reward) if policy is not None else None
-        self._smoothed = BeliefsByStamp()  # by the stamp they are about
+        self._answers: dict = {}  # /tracker/smoothed_at answers, by the stamp asked about
+        self._asking = None  # (stamp, wall time asked)
+        self._smoothed_cli = self.create_client(SmoothedBeliefs, "/tracker/smoothed_at")
         self._odom_stamp = self._tasks_stamp = None
         self._ended_wall = None
         self.latency_ms: list[float] = []
@@ -97,7 +67,6 @@ class PolicyNode(Node):
         self._pub_decision = graph.publisher(self, "/policy/decision")
         graph.subscribe(self, "/office", self._on_office)
         graph.subscribe(self, "/beliefs", lambda m: setattr(self, "beliefs", m))
-        graph.subscribe(self, "/beliefs/smoothed", self._on_smoothed)
         graph.subscribe(self, "/tasks", self._on_tasks)
         graph.subscribe(self, "/odom", self._on_odom)
         graph.subscribe(self, "/robot/events", self._on_event)
@@ -114,15 +83,31 @@ class PolicyNode(Node):
             policy = SarsaPolicy(
                 cv.office_geometry(msg), self.weights, self.sarsa, epsilon=p["epsilon"],
                 learning=p["learning"], rng=np.random.default_rng(p["seed"]),
-                smoothed=self._smoothed.at,
+                smoothed=lambda t: self._answers.pop(t, None),
             )  # fmt: skip
             self.agent = Agent(policy, self.reward)
             self.get_logger().info(
                 f"sarsa: weights {p['weights']}, learning {p['learning']}, k {p['k']}"
             )
 
-    def _on_smoothed(self, msg):
-        self._smoothed.add(cv.to_sec(msg.header.stamp), cv.beliefs_dict(msg))
+    def _smoothed_due(self) -> bool:
+        """Learning: ask the tracker for the smoothed belief the next backup needs; True while
+        its answer is awaited (1 s of wall time at most: then the filtered belief is used)."""
+        policy = self.agent.policy
+        need = policy.learner.next_smoothed_stamp() if getattr(policy, "learning", 0) else None
+        if need is None or need in self._answers or not self._smoothed_cli.service_is_ready():
+            return False
+        if self._asking is not None and self._asking[0] == need:
+            return time.perf_counter() - self._asking[1] < 1.0
+        self._asking = (need, time.perf_counter())
+        future = self._smoothed_cli.call_async(SmoothedBeliefs.Request(stamp=cv.to_time(need)))
+        future.add_done_callback(lambda f: self._answered(need, f))
+        return True
+
+    def _answered(self, stamp: float, future) -> None:
+        res = future.result()
+        self._answers[stamp] = cv.beliefs_dict(res.beliefs) if res and res.found else None
+        self._maybe_decide()
 
     def destroy_node(self):
         if self.latency_ms:
@@ -170,6 +155,8 @@ class PolicyNode(Node):
         if self.agent is None or not self.agent.idle or self.regions is None:
             return
         if self.beliefs is None or self.robot_xy is None or not self.tasks:
+            return
+        if self._smoothed_due():
             return
         t = self.get_clock().now().nanoseconds * 1e-9
         task_ids = [t_.id for t_ in self.tasks if t_.object_id not in self.agent.delivered]

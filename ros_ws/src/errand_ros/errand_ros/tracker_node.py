@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 from errand_interfaces.msg import EntityObservations, OfficeMap, RobotEvent
+from errand_interfaces.srv import SmoothedBeliefs
 from rclpy.node import Node
 
 from errand.tracking import FILTER_TYPES, FilterConfig, Tracker
@@ -22,6 +24,13 @@ PARAMS = [
         choices=FILTER_TYPES,
     ),
     *(Param.from_field(FilterConfig, f.name) for f in dataclasses.fields(FilterConfig)),
+    Param(
+        "lag_s",
+        0.0,
+        "region ancestry kept, sim s, for /tracker/smoothed_at (0 = lag updates only)",
+        (0.0, 600.0),
+    ),
+    Param("update_period_s", 0.5, "the observations' period (lag_s in updates)", (0.01, 10.0)),
     Param("particle_subsample", 100, "particles per entity published in /beliefs", (0, 100_000)),
     Param("seed", 0, "seed of the filter's random draws", (0, 2**31 - 1)),
 ]
@@ -35,12 +44,18 @@ class TrackerNode(Node):
     objects).
     Publishers: /beliefs (filtered, at the observation's stamp), /beliefs/smoothed (fixed-lag
     smoothed, stamped with the time ``lag`` updates back).
+    Services: /tracker/smoothed_at (errand_interfaces/SmoothedBeliefs): the smoothed belief at a
+    past stamp given everything observed so far, within ``max(lag, lag_s / update_period_s)``
+    updates (the policy's delayed backups).
     """
 
     def __init__(self, **kwargs):
         super().__init__("tracker", **kwargs)
         p = declare(self, PARAMS)
         self.config = build(FilterConfig, p)
+        self.publish_lag = self.config.lag  # /beliefs/smoothed; the history may be longer
+        keep = math.ceil(p["lag_s"] / p["update_period_s"] - 1e-9)
+        self.config = dataclasses.replace(self.config, lag=min(1000, max(self.config.lag, keep)))
         self._p = p
         self.tracker: Tracker | None = None
         self.waiting_for_office = 0
@@ -49,9 +64,10 @@ class TrackerNode(Node):
         graph.subscribe(self, "/office", self._on_office)
         graph.subscribe(self, "/observations", self._on_observations, depth=50)
         graph.subscribe(self, "/robot/events", self._on_event)
+        self.create_service(SmoothedBeliefs, "/tracker/smoothed_at", self._on_smoothed_at)
         self.get_logger().info(
             f"{p['filter_type']} filter, {p['particles_per_entity']} particles per "
-            f"entity, lag {p['lag']}; waiting for /office"
+            f"entity, lag {p['lag']} ({self.config.lag} updates kept); waiting for /office"
         )
 
     def _on_office(self, msg: OfficeMap):
@@ -112,13 +128,13 @@ class TrackerNode(Node):
                 tr.delivered,
             )
         )
-        sm = tr.smoothed(self.config.lag)
+        sm = tr.smoothed(self.publish_lag)
         if sm is not None:
             self._pub_smoothed.publish(
                 cv.belief_array_msg(
                     cv.to_time(sm[0]),
                     msg.header.stamp,
-                    self.config.lag,
+                    self.publish_lag,
                     tr.ids,
                     names,
                     sm[1],
@@ -126,6 +142,19 @@ class TrackerNode(Node):
                     delivered=tr.delivered,
                 )
             )
+
+    def _on_smoothed_at(self, request, response):
+        tr, t = self.tracker, cv.to_sec(request.stamp)
+        at = tr.smoothed_at(t) if tr is not None else None
+        response.found = at is not None
+        if at is not None:  # stamped with the update in force at t, k updates back
+            times = tr.update_times
+            k = sum(1 for s in times if s > t + 1e-9)
+            response.beliefs = cv.belief_array_msg(
+                cv.to_time(times[-1 - k]), cv.to_time(times[-1]), k, tr.ids,
+                tr.regions.names, [at[e] for e in tr.ids], held=tr.held, delivered=tr.delivered,
+            )  # fmt: skip
+        return response
 
 
 def main(args=None):

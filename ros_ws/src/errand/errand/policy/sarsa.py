@@ -133,6 +133,12 @@ class SmoothedSarsa:
         self.steps, self._done = [], 0
         return made
 
+    def next_smoothed_stamp(self) -> float | None:
+        """The stamp whose smoothed belief the next decision's ``decided`` asks for (that of the
+        decision k back from it), or None (k = 0, or fewer than k decisions yet)."""
+        i = len(self.steps) - self.config.k
+        return self.steps[i].t if self.config.k and i >= 0 else None
+
     def phi_now(self, state: PolicyState, action: Action) -> np.ndarray:
         """phi on the belief a decision is made on (the filtered one, in the state mode)."""
         return self._phi(_Step(state.t, state, action), None)
@@ -252,26 +258,3 @@ class SarsaPolicy(Policy):
         if not self.learning:
             return []
         return self.learner.end(reward, elapsed_s, self.smoothed)
-
-
-class BeliefsByStamp:
-    """Smoothed beliefs kept by the stamp they are about (the tracker's ``/beliefs/smoothed``,
-    ``lag`` updates back), for the backups of past decisions over DDS: ``at(t)`` is the one of
-    the update in force at ``t`` (the newest stamped at or before it, within ``period_s``), or
-    None when it has not come yet (the backup then uses the decision's filtered belief)."""
-
-    def __init__(self, period_s: float = 0.5, keep: int = 2000):
-        self.period_s, self.keep = period_s, keep
-        self._by_t: dict[float, dict] = {}
-
-    def add(self, t: float, beliefs: dict) -> None:
-        self._by_t[t] = beliefs
-        if len(self._by_t) > self.keep:
-            for old in sorted(self._by_t)[: self.keep // 4]:
-                del self._by_t[old]
-
-    def at(self, t: float) -> dict | None:
-        stamps = [s for s in self._by_t if s <= t + 1e-6]
-        if not stamps or t - max(stamps) > self.period_s + 1e-6:
-            return None
-        return self._by_t[max(stamps)]

@@ -134,6 +134,11 @@ class Tracker:
         for _, i, held in due:
             self.held[i], self.delivered[i] = held, not held
 
+    @property
+    def update_times(self) -> tuple[float, ...]:
+        """Stamps of the updates the smoothing covers (the last ``lag`` + 1), oldest first."""
+        return tuple(self._times)
+
     def smoothed(self, k: int) -> tuple[float, np.ndarray] | None:
         """(time of the update k back, smoothed P(region) then), or None before k + 1 updates."""
         if len(self._times) <= k:

@@ -1,0 +1,41 @@
+"""The parameters of policy_node (each with its range; read-only)."""
+
+from __future__ import annotations
+
+from errand_ros.params import Param
+
+PARAMS = [
+    Param(
+        "policy",
+        "manual",
+        "the policy that decides (manual: thesis 7.5.2; sarsa: Smoothed Sarsa, learned weights)",
+        choices=("manual", "sarsa"),
+    ),
+    Param("weights", "", "sarsa: the weights file (config/policy/*.yaml)"),
+    Param("weights_out", "", "sarsa, learning: saved here on shutdown ('' = WEIGHTS.online.yaml)"),
+    Param("learning", False, "sarsa: keep learning online (Smoothed Sarsa backups)"),
+    Param("k", 2, "sarsa: backup delay, decisions (0 = plain Sarsa)", (0, 50)),
+    Param("alpha", 0.05, "sarsa: step size (normalised LMS)", (0.0, 1.0), open=(True, False)),
+    Param("gamma", 0.995, "sarsa: discount per sim second", (0.0, 1.0), open=(True, False)),
+    Param("epsilon", 0.0, "sarsa: exploration probability", (0.0, 1.0)),
+    Param(
+        "state_mode",
+        "most_likely",
+        "sarsa: the smoothed state backed up on",
+        choices=("most_likely", "belief"),
+    ),  # fmt: skip
+    Param("seed", 0, "sarsa: seed of the exploration draws", (0, 2**31 - 1)),
+    Param("believe", 0.5, "manual: pick up / deliver where P(entity in r) >= this", (0.01, 1.0)),
+    Param(
+        "move_s",
+        60.0,
+        "manual: MOVE_TO duration when the entity is not believed there, s",
+        (1.0, 3600.0),
+    ),  # fmt: skip
+    Param("cost_per_s", 1.0, "reward: cost per sim second", (0.0, 1e6)),
+    *(
+        Param(f"shaped_reward.{e}", 0.0, f"shaped reward on each '{e}' event", (-1e6, 1e6))
+        for e in ("picked_up", "delivered", "failed", "timed_out")
+    ),
+    Param("decide_period_s", 0.5, "while idle, look for work this often, sim s", (0.05, 60.0)),
+]
