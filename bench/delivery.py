@@ -16,8 +16,11 @@ on the same world seed and the same observation-noise seed. It reports:
   workers at once beside whatever else the machine did, are reported too). Target >= 2 at n = 2.
 
 With ``--sarsa WEIGHTS`` the learned policy (greedy, region filter) runs on the same scenarios and
-seeds too, and Table 7.2 (manual - sarsa, paired) is reported; the manual episodes of an earlier
-run are taken from its checkpoint (``--resume``).
+seeds too (the first ``--sarsa-seeds`` of them), and Table 7.2 (manual - sarsa, paired) is
+reported; the manual episodes of an earlier run are taken from its checkpoint (``--resume``).
+``--unseen-seeds N`` adds the same comparison on an office used in no training: the generated
+office of seed UNSEEN_OFFICE_SEED (training draws its generated offices' seeds below 10^6), N
+seeds per size. ``--skip-speed`` keeps the one-core speed figures of the existing result file.
 
 Episodes run on two worker processes; every finished episode is appended to a checkpoint
 (``delivery.checkpoint.jsonl`` beside the output, flushed and fsync'd) and ``--resume`` goes on
@@ -51,6 +54,9 @@ PARTICLES = 300
 PHYSICS_DT = 0.05
 TIME_LIMIT_S = 3600.0
 SPEED_SEEDS = 10
+#: The generated office no training run uses (train_cli draws generated seeds in [0, 10^6)).
+UNSEEN_OFFICE_SEED = 1_000_003
+UNSEEN = f"generated-{UNSEEN_OFFICE_SEED}"
 TARGETS = {"success_rate_entity_there": 0.95, "episodes_per_s_per_core_n2": 2.0}
 
 
@@ -92,7 +98,11 @@ def run_episode(job) -> dict:
         office_path,
     )
 
-    if office_name not in _OFFICES:
+    if office_name not in _OFFICES and office_name.startswith("generated-"):
+        from office_sim.generate import load_generated
+
+        _OFFICES[office_name] = load_generated(int(office_name.split("-", 1)[1]))
+    elif office_name not in _OFFICES:
         _OFFICES[office_name] = load_office(office_path(office_name, CONFIG_DIR))
     office = _OFFICES[office_name]
     scenario = generate_scenario(office, seed, n, objects="tasks")
@@ -394,6 +404,25 @@ def markdown(out: dict) -> str:
                 f"| {o['attempts']} | {o['walking_out_of_it']} "
                 f"({o['succeeded_when_walking_out']}) |"
             )
+    tables = {**out.get("table_7_2", {}), **out.get("table_7_2_unseen_office", {})}
+    tables = {k: v for k, v in tables.items() if isinstance(v, dict)}
+    if tables:
+        lines += ["", "| office | n | pairs | manual, s | Smoothed Sarsa, s | manual − sarsa, "
+                  "paired, s | sarsa faster by | sarsa unfinished |",
+                  "|---|---|---|---|---|---|---|---|"]  # fmt: skip
+        for office, per in tables.items():
+            for n, e in per.items():
+                if not e["pairs"]:
+                    continue
+                lo, hi = e.get("sarsa_faster_pct_ci95", [None, None])
+                pct = f"**{e['sarsa_faster_pct']:.1f} %**" + (
+                    f" [{lo:.1f}, {hi:.1f}]" if lo is not None else ""
+                )
+                lines.append(
+                    f"| {office} | {n} | {e['pairs']} | {ci(e['manual_total_s'])} | "
+                    f"{ci(e['sarsa_total_s'])} | {ci(e['manual_minus_sarsa_s'], 1)} | {pct} | "
+                    f"{e['sarsa_unfinished']} |"
+                )
     sizes = list(next(iter(out["speed_one_core"].values())))
     lines += ["", "| office | filter | " + " | ".join(f"n = {n}" for n in sizes) + " |",
               "|---|---|" + "---|" * len(sizes)]  # fmt: skip
@@ -416,7 +445,8 @@ def report(summary: dict) -> None:
                 f"episodes/s/core {sp['region']['episodes_per_s_per_core'] or 0:.2f} region, "
                 f"{sp['bootstrap']['episodes_per_s_per_core'] or 0:.2f} bootstrap"
             )
-    for office, per in summary.get("table_7_2", {}).items():
+    tables = {**summary.get("table_7_2", {}), **summary.get("table_7_2_unseen_office", {})}
+    for office, per in tables.items():
         if not isinstance(per, dict):
             continue
         for n, e in per.items():
@@ -448,6 +478,9 @@ def main():
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
     ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "delivery.json"))
     ap.add_argument("--sarsa", help="also run the learned policy of this weights file (Table 7.2)")
+    ap.add_argument("--sarsa-seeds", type=int, default=None, help="seeds of the sarsa arm")
+    ap.add_argument("--unseen-seeds", type=int, default=0, help="seeds per size, unseen office")
+    ap.add_argument("--skip-speed", action="store_true", help="keep --out's one-core figures")
     ap.add_argument("--markdown", action="store_true", help="print the README tables of --out")
     a = ap.parse_args()
     if a.markdown:
@@ -474,6 +507,15 @@ def main():
         for s in range(seeds)
         for f in arms
     ]
+    sarsa_seeds = seeds if a.sarsa_seeds is None else min(seeds, a.sarsa_seeds)
+    jobs = [j for j in jobs if j[3] != SARSA or j[2] < sarsa_seeds]
+    if a.sarsa and a.unseen_seeds:
+        jobs += [
+            (UNSEEN, n, s, f)
+            for n in sorted(sizes, reverse=True)
+            for s in range(a.unseen_seeds)
+            for f in ("region", SARSA)
+        ]
     todo = [j for j in jobs if key(j) not in done]
     print(f"{len(jobs)} episodes, {len(done)} from the checkpoint, {len(todo)} to run on "
           f"{a.workers} workers; checkpoint {ckpt}")  # fmt: skip
@@ -492,14 +534,20 @@ def main():
     except KeyboardInterrupt:
         sys.exit(f"interrupted: {len(done)} episodes in {ckpt}; go on with --resume")
     rows = list(done.values())
-    summary = summarise([r for r in rows if r["filter"] != SARSA], cfg)
+    summary = summarise([r for r in rows if r["filter"] != SARSA and r["office"] in OFFICES], cfg)
     if a.sarsa:
         summary["table_7_2"] = table_7_2(rows, cfg, a.sarsa, sha)
-    summary["speed_one_core"] = speed_one_core(min(SPEED_SEEDS, seeds), sizes)
+        if a.unseen_seeds:
+            unseen = {**cfg, "offices": [UNSEEN], "seeds": a.unseen_seeds}
+            summary["table_7_2_unseen_office"] = table_7_2(rows, unseen, a.sarsa, sha)
+    if a.skip_speed and out.exists():
+        summary["speed_one_core"] = json.loads(out.read_text())["speed_one_core"]
+    else:
+        summary["speed_one_core"] = speed_one_core(min(SPEED_SEEDS, seeds), sizes)
     report(summary)
     result = {
         **header("delivery"),
-        "command": "python bench/delivery.py" + (" --quick" if a.quick else ""),
+        "command": "python bench/delivery.py " + " ".join(sys.argv[1:]),
         "config": cfg,
         "wall_s_this_run": time.perf_counter() - t0,
         **summary,
@@ -509,7 +557,9 @@ def main():
 
 
 def plot(out, plt):
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4))
+    tables = {**out.get("table_7_2", {}), **out.get("table_7_2_unseen_office", {})}
+    tables = {k: v for k, v in tables.items() if isinstance(v, dict)}
+    fig, axes = plt.subplots(1, 4 if tables else 3, figsize=(20 if tables else 15, 4))
     colors = {"region": "tab:blue", "bootstrap": "tab:orange"}
     styles = {"default": "-", "twin_corridor": "--"}
     for office, per in out["fig_7_5"].items():
@@ -543,6 +593,20 @@ def plot(out, plt):
     axes[1].set(xlabel="tasks", ylabel="s", title="bootstrap - region, paired (95 % interval)")
     axes[2].axhline(2.0, color="gray", ls=":", lw=1, label="target at n = 2")
     axes[2].set(xlabel="tasks", ylabel="episodes / wall s", title="headless speed, one core")
+    for i, (office, per) in enumerate(tables.items()):
+        ns = [int(n) for n in per if per[n]["pairs"]]
+        for arm, key_, mk in (("manual", "manual_total_s", "o"), ("sarsa", "sarsa_total_s", "s")):
+            m = [per[str(n)][key_]["mean"] for n in ns]
+            ci = [per[str(n)][key_]["ci95"] for n in ns]
+            axes[3].errorbar(
+                np.array(ns) + (0.1 if arm == "sarsa" else -0.1), m,
+                yerr=[[a - c[0] for a, c in zip(m, ci)], [c[1] - a for a, c in zip(m, ci)]],
+                color=f"C{i}", ls="-" if arm == "sarsa" else ":", marker=mk, ms=3, capsize=2,
+                label=f"{office}, {arm}",
+            )  # fmt: skip
+    if tables:
+        axes[3].set(xlabel="tasks", ylabel="total completion time, s",
+                    title="Table 7.2: Smoothed Sarsa vs manual (region filter)")  # fmt: skip
     for ax in axes:
         ax.legend(fontsize=7)
     return fig

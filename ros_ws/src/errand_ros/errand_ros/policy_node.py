@@ -170,11 +170,13 @@ class PolicyNode(Node):
         msg.beliefs_stamp, msg.odom_stamp = self.beliefs.header.stamp, self._odom_stamp
         msg.tasks_stamp, msg.task_ids, msg.held = self._tasks_stamp, task_ids, held
         self._pub_decision.publish(msg)
+        latency = ""
         if self._ended_wall is not None:  # from the event that ended the command to this one
             self.latency_ms.append(1000.0 * (time.perf_counter() - self._ended_wall))
             self._ended_wall = None
+            latency = f" ({self.latency_ms[-1]:.2f} ms after the event)"
         self._pub_cmd.publish(command)
-        self.get_logger().info(f"decision at {t:.1f} s: {decision.chosen.label()}")
+        self.get_logger().info(f"decision at {t:.1f} s{latency}: {decision.chosen.label()}")
 
 
 def main(args=None):

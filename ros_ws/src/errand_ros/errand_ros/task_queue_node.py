@@ -131,7 +131,9 @@ class TaskQueueNode(Node):
         else:
             return
         if changed is not None:
-            self.get_logger().info(f"task {changed.id}: {STATUS_NAMES[changed.status]}")
+            self.get_logger().info(
+                f"task {changed.id}: {STATUS_NAMES[changed.status]} at sim {t:.2f} s"
+            )
             self._publish()
 
     def _publish(self):

@@ -1,0 +1,207 @@
+"""Transfer: the learned policy in the full node graph against headless, on the same scenarios.
+
+For each of ``--scenarios`` seeded scenarios (the default office, ``--tasks`` tasks each,
+``generate_scenario(office, seed, n, objects="tasks")`` as bench/delivery.py draws them), written
+to a YAML file, ``./run.sh --scenario FILE --policy sarsa --weights W --rtf R`` runs the whole
+node graph (its simulator at the graph's 0.01 s physics step, its tracker at
+config/params/tracker.yaml's particles) until the task queue logs every task delivered, or
+``--limit-s`` sim seconds, then stops it with SIGINT. The total completion time is the sim time of
+the last delivery (the task queue's log line). The same scenarios and seeds run headless with
+bench/delivery.py's settings (``run_episode``: 300 particles, 0.05 s physics).
+
+Decision latency: policy_node logs, for each decision after the first, the wall time from the
+robot event that ended the previous command to the new command; the median and p95 over every
+decision of every run are reported. Targets: the graph's mean within 10 % of headless; p95 under
+20 ms.
+
+Graph runs go one at a time (each is seven processes); each finished run is appended to
+``transfer.checkpoint.jsonl`` beside the output, and ``--resume`` goes on from it.
+
+    python bench/transfer.py --weights config/policy/learned.yaml [--scenarios 20] [--resume]
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from common import ROOT, header, mean_ci95, write
+
+import delivery
+
+TARGETS = {"graph_within_pct_of_headless": 10.0, "latency_p95_ms": 20.0}
+DELIVERED = re.compile(r"task (\d+): delivered at sim ([0-9.]+) s")
+LATENCY = re.compile(r"decision at [0-9.]+ s \(([0-9.]+) ms after the event\)")
+
+
+def write_scenario(path: Path, seed: int, n: int) -> None:
+    import yaml
+
+    from office_sim import CONFIG_DIR, generate_scenario, load_office, office_path
+    from office_sim.scenario import scenario_to_dict
+
+    office = load_office(office_path("default", CONFIG_DIR))
+    scenario = generate_scenario(office, seed, n, objects="tasks")
+    path.write_text(yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False))
+
+
+def graph_run(seed: int, n: int, weights: str, rtf: float, limit_s: float, work: Path) -> dict:
+    """One run of the node graph; its deliveries' sim times and its decision latencies."""
+    run_dir = work / f"seed{seed}"
+    run_dir.mkdir(parents=True, exist_ok=True)
+    scenario = run_dir / "scenario.yaml"
+    write_scenario(scenario, seed, n)
+    cmd = [str(ROOT / "run.sh"), "--scenario", str(scenario), "--policy", "sarsa",
+           "--weights", weights, "--rtf", str(rtf),
+           "--run-dir", str(run_dir / "logs")]  # fmt: skip
+    env = {**os.environ, "ROS_DOMAIN_ID": os.environ.get("TRANSFER_DOMAIN_ID", "87")}
+    t0 = time.monotonic()
+    proc = subprocess.Popen(
+        cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+        start_new_session=True,
+    )  # fmt: skip
+    log = run_dir / "logs" / "task_queue.log"
+    deadline = t0 + 60.0 + limit_s / rtf
+    times: dict[int, float] = {}
+    while time.monotonic() < deadline and proc.poll() is None:
+        time.sleep(1.0)
+        if log.exists():
+            times = {int(a): float(b) for a, b in DELIVERED.findall(log.read_text())}
+        if len(times) >= n:
+            break
+    proc.send_signal(signal.SIGINT)
+    try:
+        out, _ = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        out, _ = proc.communicate()
+    policy_log = run_dir / "logs" / "policy.log"
+    lat = (
+        [float(x) for x in LATENCY.findall(policy_log.read_text())] if policy_log.exists() else []
+    )
+    return {
+        "seed": seed,
+        "n": n,
+        "delivered": len(times),
+        "finished": len(times) >= n,
+        "total_s": max(times.values()) if len(times) >= n else limit_s,
+        "latency_ms": lat,
+        "exit_status": proc.returncode,
+        "wall_s": time.monotonic() - t0,
+        "tail": out[-2000:] if proc.returncode else "",
+    }
+
+
+def headless_run(seed: int, n: int, weights: str) -> dict:
+    delivery._WEIGHTS.update(path=weights, sha256=delivery.file_sha256(weights))
+    r = delivery.run_episode(("default", n, seed, delivery.SARSA))
+    return {"total_s": r["total_s"], "finished": r["finished"]}
+
+
+def main() -> None:
+    import argparse
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--weights", default=str(ROOT / "config" / "policy" / "learned.yaml"))
+    ap.add_argument("--scenarios", type=int, default=20)
+    ap.add_argument("--tasks", type=int, default=3)
+    ap.add_argument("--rtf", type=float, default=10.0)
+    ap.add_argument("--limit-s", type=float, default=1500.0, help="sim seconds per run")
+    ap.add_argument("--resume", action="store_true")
+    ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "transfer.json"))
+    a = ap.parse_args()
+    if not Path(a.weights).is_file():
+        sys.exit(f"--weights {a.weights}: no such file")
+    out = Path(a.out)
+    ckpt = out.with_name(out.stem + ".checkpoint.jsonl")
+    cfg = {"weights_sha256": delivery.file_sha256(a.weights), "tasks": a.tasks, "rtf": a.rtf,
+           "limit_s": a.limit_s}  # fmt: skip
+    done = {}
+    if a.resume and ckpt.exists():
+        lines = ckpt.read_text().splitlines()
+        if json.loads(lines[0]) != cfg:
+            sys.exit(f"{ckpt}: written with another configuration; run without --resume")
+        for line in lines[1:]:
+            row = json.loads(line)
+            done[row["seed"]] = row
+    else:
+        ckpt.write_text(json.dumps(cfg) + "\n")
+    work = ROOT / "runs" / "transfer"
+    t0 = time.perf_counter()
+    with ckpt.open("a") as f:
+        for seed in range(a.scenarios):
+            if seed in done:
+                continue
+            row = graph_run(seed, a.tasks, a.weights, a.rtf, a.limit_s, work)
+            row["headless"] = headless_run(seed, a.tasks, a.weights)
+            done[seed] = row
+            f.write(json.dumps(row) + "\n")
+            f.flush()
+            print(f"  seed {seed}: graph {row['total_s']:.1f} s ({row['delivered']}/{a.tasks} "
+                  f"delivered, exit {row['exit_status']}), headless "
+                  f"{row['headless']['total_s']:.1f} s", flush=True)  # fmt: skip
+    rows = [done[s] for s in sorted(done)]
+    graph = [r["total_s"] for r in rows]
+    head = [r["headless"]["total_s"] for r in rows]
+    lat = np.concatenate([r["latency_ms"] for r in rows]) if rows else np.array([])
+    gm, hm = float(np.mean(graph)), float(np.mean(head))
+    result = {
+        **header("transfer"),
+        "command": "python bench/transfer.py " + " ".join(sys.argv[1:]),
+        "config": {**cfg, "weights": a.weights, "scenarios": len(rows), "office": "default"},
+        "wall_s_this_run": time.perf_counter() - t0,
+        "graph_total_s": mean_ci95(graph),
+        "headless_total_s": mean_ci95(head),
+        "graph_minus_headless_s": mean_ci95([g - h for g, h in zip(graph, head)]),
+        "graph_vs_headless_pct": 100.0 * (gm - hm) / hm,
+        "graph_unfinished": int(sum(not r["finished"] for r in rows)),
+        "headless_unfinished": int(sum(not r["headless"]["finished"] for r in rows)),
+        "graph_unclean_exits": int(sum(r["exit_status"] != 0 for r in rows)),
+        "latency_ms": {
+            "decisions": int(lat.size),
+            "median": float(np.median(lat)) if lat.size else None,
+            "p95": float(np.percentile(lat, 95)) if lat.size else None,
+            "max": float(lat.max()) if lat.size else None,
+        },
+        "per_scenario": [
+            {
+                "seed": r["seed"],
+                "graph_total_s": r["total_s"],
+                "headless_total_s": r["headless"]["total_s"],
+            }
+            for r in rows
+        ],  # fmt: skip
+        "targets": TARGETS,
+    }
+    print(f"graph {gm:.1f} s, headless {hm:.1f} s ({result['graph_vs_headless_pct']:+.1f} %); "
+          f"decision latency median {result['latency_ms']['median']} ms, p95 "
+          f"{result['latency_ms']['p95']} ms over {lat.size} decisions")  # fmt: skip
+    write(result, out, plot)
+
+
+def plot(out, plt):
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    per = out["per_scenario"]
+    axes[0].scatter([p["headless_total_s"] for p in per], [p["graph_total_s"] for p in per], s=12)
+    hi = max([p["graph_total_s"] for p in per] + [p["headless_total_s"] for p in per])
+    axes[0].plot([0, hi], [0, hi], color="gray", lw=1)
+    pct = out["graph_vs_headless_pct"]
+    axes[0].set(xlabel="headless total completion, s", ylabel="node graph, s",
+                title=f"transfer: graph {pct:+.1f} % vs headless")  # fmt: skip
+    lat = out["latency_ms"]
+    axes[1].bar(["median", "p95", "max"], [lat["median"] or 0, lat["p95"] or 0, lat["max"] or 0])
+    axes[1].axhline(20.0, color="gray", ls=":", label="p95 target")
+    axes[1].set(ylabel="ms", title=f"decision latency, {lat['decisions']} decisions")
+    axes[1].legend()
+    return fig
+
+
+if __name__ == "__main__":
+    main()
