@@ -54,6 +54,7 @@ PARTICLES = 300
 PHYSICS_DT = 0.05
 TIME_LIMIT_S = 3600.0
 SPEED_SEEDS = 10
+THESIS_SEEDS = 10
 #: The generated office no training run uses (train_cli draws generated seeds in [0, 10^6)).
 UNSEEN_OFFICE_SEED = 1_000_003
 UNSEEN = f"generated-{UNSEEN_OFFICE_SEED}"
@@ -332,6 +333,67 @@ def table_7_2(rows: list[dict], cfg: dict, weights: str, sha: str) -> dict:
     return out
 
 
+THESIS_EXAMPLE = ROOT / "config" / "scenarios" / "thesis_example.yaml"
+
+
+def thesis_example_episode(job) -> dict:
+    """The thesis' example (7.5.2, config/scenarios/thesis_example.yaml): (arm, seed) -> total
+    completion time and the order the tasks were delivered in."""
+    arm, seed = job
+    from dataclasses import replace
+
+    from errand.episode import run_delivery
+    from errand.policy import ManualPolicy
+    from errand.policy.features import OfficeGeometry
+    from errand.policy.sarsa import SarsaPolicy
+    from errand.policy.weights import load_weights
+    from errand.tracking import FilterConfig
+    from office_sim import CONFIG_DIR, SimConfig, World, apply_scenario, load_office, office_path
+    from office_sim.scenario import load_scenario
+
+    scenario = replace(load_scenario(THESIS_EXAMPLE), seed=seed)
+    office = load_office(office_path(scenario.office, CONFIG_DIR))
+    world = World(apply_scenario(office, scenario), scenario, SimConfig(physics_dt=PHYSICS_DT))
+    policy = ManualPolicy()
+    if arm == SARSA:
+        geo = OfficeGeometry.build(
+            [(r.name, r.mean, r.covariance) for r in office.regions],
+            np.asarray(office.walls), world.region_graph(),
+        )  # fmt: skip
+        policy = SarsaPolicy(geo, load_weights(_WEIGHTS["path"])[0])
+    tasks = [(t.object_id, t.person_id, t.priority) for t in scenario.tasks]
+    r = run_delivery(world, tasks, policy, rng=np.random.default_rng([seed, 7]),
+                     config=FilterConfig(PARTICLES), time_limit_s=TIME_LIMIT_S)  # fmt: skip
+    times = {k: v for k, v in r.completion_s.items()}
+    order = sorted(times, key=lambda k: times[k])
+    return {
+        "arm": arm,
+        "seed": seed,
+        "finished": bool(r.finished),
+        "total_s": float(max(min(v, TIME_LIMIT_S) for v in times.values())),
+        "first_delivered": str(order[0]),
+    }
+
+
+def thesis_example(pool, seeds: int) -> dict:
+    rows = pool.map(
+        thesis_example_episode, [(a, s) for a in ("region", SARSA) for s in range(seeds)]
+    )
+    out = {"scenario": str(THESIS_EXAMPLE.relative_to(ROOT)), "seeds": seeds, "thesis_s": {
+        "manual": 118.0, "sarsa": 50.0}}  # fmt: skip
+    for arm, name in (("region", "manual"), (SARSA, "sarsa")):
+        rs = [r for r in rows if r["arm"] == arm]
+        out[name] = {
+            "total_s": mean_ci95([r["total_s"] for r in rs]),
+            "unfinished": int(sum(not r["finished"] for r in rs)),
+            "first_delivered": {k: sum(r["first_delivered"] == k for r in rs)
+                                for k in sorted({r["first_delivered"] for r in rs})},
+        }  # fmt: skip
+    diff = [m["total_s"] - x["total_s"] for m, x in zip(rows[:seeds], rows[seeds:])]
+    out["manual_minus_sarsa_s"] = mean_ci95(diff)
+    return out
+
+
 def speed_one_core(seeds: int, sizes) -> dict:
     """Episodes per wall-second of one process pinned to one core, nothing else of this benchmark
     running: the first ``seeds`` seeds at each size, each office and filter."""
@@ -423,6 +485,17 @@ def markdown(out: dict) -> str:
                     f"{ci(e['sarsa_total_s'])} | {ci(e['manual_minus_sarsa_s'], 1)} | {pct} | "
                     f"{e['sarsa_unfinished']} |"
                 )
+    ex = out.get("thesis_example")
+    if ex:
+        lines += ["", "| the thesis' example (7.5.2) | total completion, s | first delivered | "
+                  "thesis, s |", "|---|---|---|---|"]  # fmt: skip
+        for arm in ("manual", "sarsa"):
+            first = ", ".join(
+                f"{k} {v}/{ex['seeds']}" for k, v in ex[arm]["first_delivered"].items()
+            )
+            lines.append(
+                f"| {arm} | {ci(ex[arm]['total_s'])} | {first} | {ex['thesis_s'][arm]:.0f} |"
+            )
     sizes = list(next(iter(out["speed_one_core"].values())))
     lines += ["", "| office | filter | " + " | ".join(f"n = {n}" for n in sizes) + " |",
               "|---|---|" + "---|" * len(sizes)]  # fmt: skip
@@ -455,6 +528,11 @@ def report(summary: dict) -> None:
                 f"{fmt(e['manual_total_s'])} s, sarsa {fmt(e['sarsa_total_s'])} s, "
                 f"sarsa faster by {e.get('sarsa_faster_pct', float('nan')):.1f} %"
             )
+    ex = summary.get("thesis_example")
+    if ex:
+        print(f"thesis example ({ex['seeds']} seeds): manual {fmt(ex['manual']['total_s'])} s "
+              f"(first {ex['manual']['first_delivered']}), sarsa {fmt(ex['sarsa']['total_s'])} s "
+              f"(first {ex['sarsa']['first_delivered']})")  # fmt: skip
     for office, per in summary["action_outcomes"].items():
         for kind, o in per.items():
             rate = o["success_rate_when_there"]
@@ -531,6 +609,9 @@ def main():
                 if i % 50 == 0 or i == len(todo):
                     el = time.perf_counter() - t0
                     print(f"  {i}/{len(todo)} episodes in {el:.0f} s ({i / el:.2f}/s)", flush=True)
+        if a.sarsa:
+            with Pool(a.workers, initializer=quiet_worker, initargs=(a.sarsa, sha)) as pool:
+                example = thesis_example(pool, THESIS_SEEDS)
     except KeyboardInterrupt:
         sys.exit(f"interrupted: {len(done)} episodes in {ckpt}; go on with --resume")
     rows = list(done.values())
@@ -540,6 +621,7 @@ def main():
         if a.unseen_seeds:
             unseen = {**cfg, "offices": [UNSEEN], "seeds": a.unseen_seeds}
             summary["table_7_2_unseen_office"] = table_7_2(rows, unseen, a.sarsa, sha)
+        summary["thesis_example"] = example
     if a.skip_speed and out.exists():
         summary["speed_one_core"] = json.loads(out.read_text())["speed_one_core"]
     else:
@@ -597,7 +679,8 @@ def plot(out, plt):
         ns = [int(n) for n in per if per[n]["pairs"]]
         for arm, key_, mk in (("manual", "manual_total_s", "o"), ("sarsa", "sarsa_total_s", "s")):
             m = [per[str(n)][key_]["mean"] for n in ns]
-            ci = [per[str(n)][key_]["ci95"] for n in ns]
+            ci = [[c if c is not None else a for c in per[str(n)][key_]["ci95"]]
+                  for a, n in zip(m, ns)]  # fmt: skip
             axes[3].errorbar(
                 np.array(ns) + (0.1 if arm == "sarsa" else -0.1), m,
                 yerr=[[a - c[0] for a, c in zip(m, ci)], [c[1] - a for a, c in zip(m, ci)]],
