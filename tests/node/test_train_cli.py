@@ -33,6 +33,9 @@ def test_a_tiny_training_run_writes_weights_a_curve_and_resumes_to_the_same_resu
     assert trained["episodes"] == 4 and np.any(w_a != 0)
     curve = json.loads((tmp_path / "a" / "curve.json").read_text())
     assert [c["episode"] for c in curve["curve"]] == [0, 2, 4]
+    last = curve["curve"][-1]  # every evaluation keeps its weights and per-scenario totals
+    assert last["weights"] == w_a.tolist() and len(last["totals_s"]) == 3
+    assert last["mean_total_s"] == pytest.approx(np.mean(last["totals_s"]))
     assert (tmp_path / "a" / "curve.png").stat().st_size > 1000
     # Two episodes, then two more with --resume: the same weights as four at once.
     train(tmp_path, "b", "--episodes", "2")

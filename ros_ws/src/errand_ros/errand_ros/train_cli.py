@@ -169,6 +169,7 @@ def evaluate(pool, st, weights, specs, policy="sarsa") -> dict:
         "mean_total_s": float(np.mean([r["total_s"] for r in rows])),
         "unfinished": int(sum(not r["finished"] for r in rows)),
         "episodes": len(rows),
+        "totals_s": [r["total_s"] for r in rows],  # per evaluation scenario, in order
     }
 
 
@@ -215,7 +216,8 @@ def cmd_train_policy(a) -> int:
         if state["manual"] is None:
             state["manual"] = evaluate(pool, st, None, specs, "manual")
         if not state["curve"]:
-            state["curve"].append({"episode": 0, **evaluate(pool, st, state["weights"], specs)})
+            state["curve"].append({"episode": 0, "wall_s": 0.0, "weights": list(state["weights"]),
+                                   **evaluate(pool, st, state["weights"], specs)})  # fmt: skip
         bar = tqdm(total=a.episodes, initial=state["episode"], unit="ep", dynamic_ncols=True,
                    disable=None)  # fmt: skip
         recent = []
@@ -247,8 +249,10 @@ def cmd_train_policy(a) -> int:
                 or state["episode"] == a.episodes
             ):
                 state["curve"].append(
-                    {"episode": state["episode"], **evaluate(pool, st, state["weights"], specs)}
-                )
+                    {"episode": state["episode"], "wall_s": time.perf_counter() - t_start,
+                     "weights": list(state["weights"]),
+                     **evaluate(pool, st, state["weights"], specs)}
+                )  # fmt: skip
                 c = state["curve"][-1]
                 print(f"evaluation at {c['episode']}: {c['mean_total_s']:.1f} s mean total "
                       f"(manual {state['manual']['mean_total_s']:.1f} s), "
