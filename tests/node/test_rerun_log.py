@@ -52,10 +52,15 @@ def test_every_topic_has_a_logger_and_the_recording_verifies(tmp_path):
         0.7,
     )
     cand = [
-        ActionValue(action=RobotCommand(type=1, region="lab_desk"), q=1.5),
-        ActionValue(action=RobotCommand(type=2, object_id="mug"), q=0.5),
+        ActionValue(
+            action=RobotCommand(type=1, region="lab_desk"), q=1.5, contributions=[1.0, 0.5]
+        ),
+        ActionValue(action=RobotCommand(type=2, object_id="mug"), q=0.5, contributions=[0.5, 0.0]),
     ]
-    assert log.log("/policy/decision", PolicyDecision(candidates=cand, chosen=cand[0].action), 0.8)
+    decision = PolicyDecision(
+        candidates=cand, chosen=cand[0].action, feature_names=["bias", "distance"]
+    )
+    assert log.log("/policy/decision", decision, 0.8)
     assert log.log("/robot/events", RobotEvent(type=RobotEvent.PICKED_UP, object_id="mug"), 0.85)
     assert log.held == ["mug"] and "lab_desk" in log.region_centres
     assert not log.log("/not/a/topic", None, 0.9)
@@ -121,3 +126,20 @@ def test_room_names_are_placed_away_from_every_region_name():
             d = xy - means
             # At least 0.6 m above or below, or 2 m to the side of, every region's label.
             assert np.all((np.abs(d[:, 1]) >= 0.6) | (np.abs(d[:, 0]) >= 2.0)), (name, room.name)
+
+
+def test_a_learned_decision_shows_each_candidates_q_and_the_chosen_ones_feature_terms():
+    cap = Capture()
+    log = RerunLogger(cap)
+    cand = [
+        ActionValue(action=RobotCommand(type=2, object_id="mug", region="lab_desk"), q=-3.0,
+                    contributions=[-1.0, -2.0]),
+        ActionValue(action=RobotCommand(type=2, object_id="book", region="lab_desk"), q=-1.0,
+                    contributions=[-1.0, 0.0]),
+    ]  # fmt: skip
+    log.log("/policy/decision", PolicyDecision(candidates=cand, chosen=cand[1].action,
+                                               chosen_index=1, feature_names=["bias", "distance"]),
+            1.0)  # fmt: skip
+    assert {"policy/q/PICK_UP_mug_lab_desk", "policy/q/PICK_UP_book_lab_desk"} <= set(cap.logged)
+    doc = cap.logged["policy/contributions"].text.as_arrow_array().to_pylist()[0]
+    assert "| distance | +0.00 |" in doc and "**-1.00**" in doc

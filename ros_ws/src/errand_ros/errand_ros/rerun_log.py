@@ -115,7 +115,8 @@ def blueprint(entity_ids: list[str] | None = None, bounds=None) -> rrb.Blueprint
                 rrb.Tabs(
                     rrb.TextLogView(origin="events", name="robot events"),
                     rrb.TextDocumentView(origin="tasks", name="task queue"),
-                    rrb.TimeSeriesView(origin="policy", name="policy Q values"),
+                    rrb.TimeSeriesView(origin="policy/q", name="policy Q values"),
+                    rrb.TextDocumentView(origin="policy/contributions", name="why (w·φ)"),
                     rrb.TextDocumentView(origin="beliefs/regions", name="region index"),
                 ),
                 row_shares=[3, 1],
@@ -364,9 +365,20 @@ class RerunLogger:
     def _log_decision(self, msg):
         for i, c in enumerate(msg.candidates):
             a = c.action
-            name = f"{COMMAND_NAMES.get(a.type, a.type)}_{a.region or a.object_id or i}"
-            self.rec.log(f"policy/q/{name}", rr.Scalars(c.q))
+            what = "_".join(x for x in (a.object_id, a.region) if x) or str(i)
+            self.rec.log(f"policy/q/{COMMAND_NAMES.get(a.type, a.type)}_{what}", rr.Scalars(c.q))
         ch = msg.chosen
+        chosen = msg.candidates[msg.chosen_index] if msg.candidates else None
+        if chosen is not None and len(chosen.contributions) == len(msg.feature_names) > 0:
+            # The learned policy's reasons: each feature's term w_i phi_i of the chosen Q.
+            rows = ["| feature | w·φ |", "|---|---|"] + [
+                f"| {n} | {v:+.2f} |" for n, v in zip(msg.feature_names, chosen.contributions)
+            ]
+            rows.append(f"| **Q** | **{chosen.q:+.2f}** |")
+            self.rec.log(
+                "policy/contributions",
+                rr.TextDocument("\n".join(rows), media_type=rr.MediaType.MARKDOWN),
+            )
         target = self.region_centres.get(ch.region)
         if target is not None and self.pose is not None:
             # The chosen target, a line from the robot to the region (thesis Fig. 7.8).
