@@ -10,9 +10,11 @@
 #   --rtf X           real-time factor; 0 = as fast as possible (default 1)
 #   --duration S      stop cleanly after S sim seconds (default: run until Ctrl-C)
 #   --filter TYPE     tracker filter: region (default) or bootstrap
-#   --policy NAME     who decides: manual (the thesis' manual policy, default), sarsa (Smoothed
-#                     Sarsa with the weights of --weights) or none (you publish /robot/command)
-#   --weights FILE    the sarsa policy's weights (default config/policy/learned.yaml)
+#   --policy NAME     who decides: sarsa (Smoothed Sarsa with the weights of --weights, default),
+#                     manual (the thesis' manual policy) or none (you publish /robot/command)
+#   --weights FILE    the sarsa policy's weights (default config/policy/learned.yaml, shipped)
+#   --learn           sarsa: keep learning online (Smoothed Sarsa backups); the weights are saved
+#                     to RUN_DIR/weights.online.yaml when the run stops
 #   --record NAME     also record every graph topic into bags/NAME (rosbag2 MCAP); a path with a
 #                     '/' records there instead
 #   --replay BAG      replay a recorded run's sensing (sim topics and /observations) from BAG,
@@ -30,9 +32,9 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$ROOT"
 
 WEIGHTS="$ROOT/config/policy/learned.yaml"
-OFFICE=default SCENARIO="" POLICY=manual SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY="" RERUN=""
-RERUN_FILE="" WEB_PORT=9090 GRPC_PORT=9876
-usage() { sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; }
+OFFICE=default SCENARIO="" POLICY=sarsa SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY="" RERUN=""
+RERUN_FILE="" WEB_PORT=9090 GRPC_PORT=9876 LEARN=false
+usage() { sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//'; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --office) OFFICE="$2"; shift 2 ;;
@@ -47,6 +49,7 @@ while [[ $# -gt 0 ]]; do
     --record) RECORD="$2"; shift 2 ;;
     --replay) REPLAY="$(realpath "$2")"; shift 2 ;;
     --rerun) RERUN=viewer; shift ;;
+    --learn) LEARN=true; shift ;;
     --rerun-save) RERUN=save; RERUN_FILE="$(realpath -m "$2")"; shift 2 ;;
     --rerun-web) RERUN=connect; shift ;;
     --web-port) WEB_PORT="$2"; shift 2 ;;
@@ -208,6 +211,8 @@ policy:
   ros__parameters:
     policy: "$POLICY"
     weights: "$WEIGHTS"
+    learning: $LEARN
+    weights_out: "$RUN_DIR_ABS/weights.online.yaml"
 recorder:
   ros__parameters:
     use_sim_time: true

@@ -2,7 +2,8 @@
 policy:
   ros__parameters:
     use_sim_time: true
-    policy: manual
+    policy: sarsa
+    weights: config/policy/learned.yaml  # relative to the working directory; run.sh passes its own
     believe: 0.5
     move_s: 60.0
     cost_per_s: 1.0

@@ -301,25 +301,19 @@ def test_rerun_web_serves_on_loopback_only(run_sh, tmp_path):
 
 
 def test_a_fresh_policy_node_on_a_bags_recorded_inputs_reproduces_every_choice(run_sh, tmp_path):
-    """The sarsa policy (hand-set weights: act where the entity is believed, mind the distance)
-    runs in the graph with a recording; then, for every recorded /policy/decision, a fresh
-    policy_node with the same weights and no learning, given the /beliefs, /odom and /tasks the
-    decision names, chooses the same action."""
+    """The default run (the learned policy, the shipped weights) with a recording; then, for
+    every recorded /policy/decision, a fresh policy_node with the same weights and no learning,
+    given the /beliefs, /odom and /tasks the decision names, chooses the same action with the
+    same Q for every candidate."""
     from errand_interfaces.msg import BeliefArray, OfficeMap, PolicyDecision, TaskQueue
     from nav_msgs.msg import Odometry
 
-    from errand.policy.features import FEATURES
-    from errand.policy.weights import save_weights
     from errand_ros import conversions as cv
     from errand_ros.policy_node import PolicyNode
 
-    w = np.zeros(len(FEATURES))
-    w[FEATURES.index("p_entity_act")], w[FEATURES.index("distance")] = 5.0, -1.0
-    w[FEATURES.index("p_over_distance")] = 2.0
-    weights = save_weights(tmp_path / "w.yaml", w)
+    weights = ROOT / "config" / "policy" / "learned.yaml"
     bag = tmp_path / "rec"
-    run = run_sh("--rtf", "10", "--duration", "120", "--policy", "sarsa",
-                 "--weights", str(weights), "--record", str(bag),
+    run = run_sh("--rtf", "10", "--duration", "120", "--record", str(bag),
                  "--run-dir", str(tmp_path / "logs"))  # fmt: skip
     assert run.proc.wait(timeout=240) == 0, run.output()
     by_stamp = {"/beliefs": {}, "/odom": {}, "/tasks": {}}

@@ -8,6 +8,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 from graphutil import ROOT, alive
 
@@ -199,8 +200,9 @@ def test_the_task_queue_survives_kill_9_with_every_accepted_task(run_sh, tmp_pat
 def test_the_default_run_delivers_its_tasks_and_one_added_with_the_cli(
     run_sh, tmp_path, domain_env
 ):
-    """./run.sh as it starts by default (the default office, default_three_tasks, the manual
-    policy), at real-time factor 10: a task added during the run is delivered with the rest."""
+    """./run.sh as it starts by default (the default office, default_three_tasks, the learned
+    policy with the shipped weights), at real-time factor 10: a task added during the run is
+    delivered with the rest."""
     run = run_sh("--rtf", "10", "--run-dir", str(tmp_path / "logs"))
     run.wait_for(r"started policy")
 
@@ -230,12 +232,14 @@ def test_the_default_run_delivers_its_tasks_and_one_added_with_the_cli(
         time.sleep(3.0)
         status = tasks()
     assert status == dict.fromkeys(("mug", "stapler", "book", "laptop"), "delivered"), status
+    assert "sarsa: weights" in (tmp_path / "logs" / "policy.log").read_text()
     run.proc.send_signal(signal.SIGINT)
     assert run.proc.wait(timeout=30) == 0, run.output()
 
 
 def test_twin_corridor_two_tasks_are_delivered_in_the_node_graph(run_sh, tmp_path):
-    """The second office, through every node: both tasks delivered (the task queue's log)."""
+    """The second office, through every node, the learned policy by default: both tasks
+    delivered (the task queue's log)."""
     scenario = ROOT / "config" / "scenarios" / "twin_corridor_two_tasks.yaml"
     run = run_sh("--scenario", str(scenario), "--rtf", "10", "--run-dir", str(tmp_path / "logs"))
     run.wait_for(r"started policy")
@@ -245,5 +249,24 @@ def test_twin_corridor_two_tasks_are_delivered_in_the_node_graph(run_sh, tmp_pat
         time.sleep(1.0)
     assert log.read_text().count(": delivered") == 2, log.read_text()
     assert "failed" not in log.read_text()
+    assert "sarsa: weights" in (tmp_path / "logs" / "policy.log").read_text()
     run.proc.send_signal(signal.SIGINT)
     assert run.proc.wait(timeout=30) == 0, run.output()
+
+
+def test_learning_online_in_the_graph_saves_weights_backed_up_on_smoothed_beliefs(
+    run_sh, tmp_path
+):
+    """./run.sh --learn: the learned policy keeps learning; its delayed backups get the tracker's
+    smoothed beliefs from /tracker/smoothed_at, and the weights are saved when the run stops."""
+    from errand.policy.weights import load_weights
+
+    logs = tmp_path / "logs"
+    run = run_sh("--rtf", "10", "--duration", "200", "--learn", "--run-dir", str(logs))
+    assert run.proc.wait(timeout=180) == 0, run.output()
+    shipped, _ = load_weights(ROOT / "config" / "policy" / "learned.yaml")
+    online, trained = load_weights(logs / "weights.online.yaml")
+    assert trained["online_backups"] >= 3, trained
+    assert trained["online_smoothed_answers"] >= 1, trained
+    assert not np.array_equal(online, shipped)
+    assert "saved the weights learned online" in (logs / "policy.log").read_text()

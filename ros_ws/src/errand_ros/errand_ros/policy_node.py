@@ -55,6 +55,7 @@ class PolicyNode(Node):
         self.agent = Agent(policy, self.reward) if policy is not None else None
         self._answers: dict = {}  # /tracker/smoothed_at answers, by the stamp asked about
         self._asking = None  # (stamp, wall time asked)
+        self.smoothed_answers = 0  # of them found
         self._smoothed_cli = self.create_client(SmoothedBeliefs, "/tracker/smoothed_at")
         self._odom_stamp = self._tasks_stamp = None
         self._ended_wall = None
@@ -107,6 +108,7 @@ class PolicyNode(Node):
     def _answered(self, stamp: float, future) -> None:
         res = future.result()
         self._answers[stamp] = cv.beliefs_dict(res.beliefs) if res and res.found else None
+        self.smoothed_answers += self._answers[stamp] is not None
         self._maybe_decide()
 
     def destroy_node(self):
@@ -115,7 +117,8 @@ class PolicyNode(Node):
         policy = getattr(self.agent, "policy", None)
         if self._p["policy"] == "sarsa" and self._p["learning"] and policy is not None:
             out = self._p["weights_out"] or Path(self._p["weights"]).with_suffix(".online.yaml")
-            done = {"online_decisions": len(policy.learner.td_errors)}
+            done = {"online_backups": len(policy.learner.td_errors),
+                    "online_smoothed_answers": self.smoothed_answers}  # fmt: skip
             save_weights(out, policy.weights, {**self.trained, **done})
             self.get_logger().info(f"saved the weights learned online to {out}")
         return super().destroy_node()
