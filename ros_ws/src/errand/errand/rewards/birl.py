@@ -1,0 +1,264 @@
+"""Bayesian inverse reinforcement learning (thesis ch. 2): the posterior over state rewards given
+an expert's demonstrations, sampled by GridWalk or PolicyWalk (Fig. 2.3, 2.4).
+
+**Likelihood.** For demonstrations (s_i, a_i) and confidence alpha,
+
+    P(D | R) = prod_i exp(alpha Q*(s_i, a_i; R)) / sum_b exp(alpha Q*(s_i, b; R)).
+
+The per-state normaliser Z_i(R) depends on R and is kept (the thesis drops it from the posterior;
+without it the posterior is not the one the likelihood defines).
+
+**Rewards** lie on the grid R_min, R_min + delta, ..., R_max in every state; a chain moves one
+state's reward by +-delta (a symmetric proposal: a step off the grid is a rejected move),
+accepted with min(1, P(R') / P(R)).
+
+**Priors** (log densities up to a constant, :func:`make_prior`): uniform; gaussian (sigma);
+laplace (b); beta (a, b) on R rescaled to [0, 1] by the grid's ends; ising (J, H over the edges
+of a lattice or of the MDP's transition graph: log p = J sum_edges R_i R_j + H sum_i R_i; J > 0
+favours neighbours alike, J < 0 -- anti-ferromagnetic -- neighbours different).
+
+**GridWalk** solves the MDP for every proposal. **PolicyWalk** keeps the current optimal policy
+pi: for a proposal R' it evaluates Q^pi(R') by one linear solve and re-solves (policy iteration,
+warm-started from pi) only when pi is no longer optimal under R'. ``Sampler.solves`` counts the
+solves (policy iterations) each made.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .mdp import MDP, policy_evaluation, policy_iteration, q_from_v
+
+PRIORS = ("uniform", "gaussian", "laplace", "beta", "ising")
+SAMPLERS = ("policywalk", "gridwalk")
+
+
+@dataclass(frozen=True)
+class RewardGrid:
+    lo: float = -1.0
+    hi: float = 1.0
+    step: float = 0.5
+
+    def __post_init__(self):
+        if not self.hi > self.lo:
+            raise ValueError(f"reward range [{self.lo}, {self.hi}] is empty")
+        if not 0 < self.step <= self.hi - self.lo:
+            raise ValueError(f"step {self.step} is out of range (0, {self.hi - self.lo}]")
+
+    @property
+    def values(self) -> np.ndarray:
+        n = int(round((self.hi - self.lo) / self.step)) + 1
+        return self.lo + self.step * np.arange(n)
+
+
+def lattice_edges(rows: int, cols: int) -> list[tuple[int, int]]:
+    out = []
+    for r in range(rows):
+        for c in range(cols):
+            s = r * cols + c
+            if c + 1 < cols:
+                out.append((s, s + 1))
+            if r + 1 < rows:
+                out.append((s, s + cols))
+    return out
+
+
+def transition_edges(mdp: MDP) -> list[tuple[int, int]]:
+    """Pairs of distinct states one step apart under some action."""
+    reach = (mdp.P > 0).any(axis=0)
+    reach = reach | reach.T
+    return [(i, j) for i in range(mdp.n_states) for j in range(i + 1, mdp.n_states) if reach[i, j]]
+
+
+def make_prior(name: str, grid: RewardGrid, mdp: MDP | None = None, **kw):
+    """The log prior of R, (S,) -> float, up to a constant (see the module docstring)."""
+    if name == "uniform":
+        return lambda R: 0.0
+    if name == "gaussian":
+        sigma = float(kw.get("sigma", 1.0))
+        return lambda R: float(-0.5 * np.sum((R / sigma) ** 2))
+    if name == "laplace":
+        b = float(kw.get("b", 1.0))
+        return lambda R: float(-np.sum(np.abs(R)) / b)
+    if name == "beta":
+        a, b = float(kw.get("a", 0.5)), float(kw.get("b", 0.5))
+        eps = 1e-3  # the grid's ends would be infinitely likely for a or b < 1
+
+        def beta(R):
+            x = np.clip((R - grid.lo) / (grid.hi - grid.lo), eps, 1 - eps)
+            return float(np.sum((a - 1) * np.log(x) + (b - 1) * np.log1p(-x)))
+
+        return beta
+    if name == "ising":
+        J, H = float(kw.get("J", 1.0)), float(kw.get("H", 0.0))
+        if mdp is None:
+            raise ValueError("the ising prior needs the MDP (its lattice or transition graph)")
+        edges = lattice_edges(*mdp.lattice) if mdp.lattice else transition_edges(mdp)
+        ii = np.array([e[0] for e in edges], dtype=int)
+        jj = np.array([e[1] for e in edges], dtype=int)
+        return lambda R: float(J * np.sum(R[ii] * R[jj]) + H * np.sum(R))
+    raise ValueError(f"unknown prior {name!r}: expected one of {', '.join(PRIORS)}")
+
+
+def log_likelihood(Q: np.ndarray, demos: np.ndarray, alpha: float) -> float:
+    """sum_i alpha Q(s_i, a_i) - log sum_b exp(alpha Q(s_i, b)); ``demos`` (n, 2) int."""
+    z = alpha * Q[demos[:, 0]]
+    m = z.max(axis=1, keepdims=True)
+    lse = m[:, 0] + np.log(np.exp(z - m).sum(axis=1))
+    return float(np.sum(z[np.arange(len(demos)), demos[:, 1]] - lse))
+
+
+def optimal_q(mdp: MDP, R: np.ndarray, pi0=None):
+    pi, V, _ = policy_iteration(mdp, R, pi0)
+    return q_from_v(mdp, R, V), pi
+
+
+@dataclass
+class Sampler:
+    """One Markov chain over the reward grid (GridWalk or PolicyWalk)."""
+
+    mdp: MDP
+    demos: np.ndarray  # (n, 2) state and action indices
+    grid: RewardGrid
+    log_prior: object
+    alpha: float = 1.0
+    kind: str = "policywalk"
+    rng: np.random.Generator = field(default_factory=np.random.default_rng)
+    solves: int = 0
+    accepted: int = 0
+    steps: int = 0
+
+    def __post_init__(self):
+        if self.kind not in SAMPLERS:
+            raise ValueError(f"unknown sampler {self.kind!r}: expected one of {SAMPLERS}")
+        self.demos = np.asarray(self.demos, dtype=int).reshape(-1, 2)
+        if len(self.demos) == 0:
+            raise ValueError("no demonstrations")
+        vals = self.grid.values
+        self.idx = self.rng.integers(len(vals), size=self.mdp.n_states)
+        self.R = vals[self.idx]
+        self.Q, self.pi = optimal_q(self.mdp, self.R)
+        self.solves = 1
+        self.logp = self._logp(self.R, self.Q)
+
+    def _logp(self, R, Q) -> float:
+        return log_likelihood(Q, self.demos, self.alpha) + self.log_prior(R)
+
+    def step(self) -> np.ndarray:
+        vals = self.grid.values
+        s = int(self.rng.integers(self.mdp.n_states))
+        j = self.idx[s] + (1 if self.rng.uniform() < 0.5 else -1)
+        self.steps += 1
+        if not 0 <= j < len(vals):  # off the grid: a rejected move
+            return self.R
+        idx = self.idx.copy()
+        idx[s] = j
+        R = vals[idx]
+        self.last_proposal, self.last_pi = R, self.pi
+        if self.kind == "gridwalk":
+            Q, pi = optimal_q(self.mdp, R)
+            self.solves += 1
+        else:
+            Q = q_from_v(self.mdp, R, policy_evaluation(self.mdp, R, self.pi))
+            S = np.arange(self.mdp.n_states)
+            if np.any(Q.max(axis=1) > Q[S, self.pi] + 1e-12):  # pi no longer optimal
+                Q, pi = optimal_q(self.mdp, R, self.pi)
+                self.solves += 1
+            else:
+                pi = self.pi
+        logp = self._logp(R, Q)
+        if np.log(self.rng.uniform()) < logp - self.logp:
+            self.idx, self.R, self.Q, self.pi, self.logp = idx, R, Q, pi, logp
+            self.accepted += 1
+        return self.R
+
+
+@dataclass
+class Posterior:
+    samples: np.ndarray  # (chains, kept, S)
+    acceptance_rate: float
+    solves: int
+    steps: int
+
+    @property
+    def mean(self) -> np.ndarray:
+        return self.samples.reshape(-1, self.samples.shape[-1]).mean(axis=0)
+
+    @property
+    def std(self) -> np.ndarray:
+        return self.samples.reshape(-1, self.samples.shape[-1]).std(axis=0)
+
+    def r_hat(self) -> np.ndarray:
+        """Gelman-Rubin potential scale reduction per state (1 = converged; NaN for one chain)."""
+        m, n, _ = self.samples.shape
+        if m < 2 or n < 2:
+            return np.full(self.samples.shape[-1], np.nan)
+        means = self.samples.mean(axis=1)
+        W = self.samples.var(axis=1, ddof=1).mean(axis=0)
+        B = n * means.var(axis=0, ddof=1)
+        var = (n - 1) / n * W + B / n
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return np.where(W > 0, np.sqrt(var / W), 1.0)
+
+    def ess(self) -> np.ndarray:
+        """Effective sample size per state (initial positive sequence of autocorrelations)."""
+        m, n, S = self.samples.shape
+        out = np.zeros(S)
+        for s in range(S):
+            x = self.samples[:, :, s]
+            x = x - x.mean()
+            var = np.mean(x * x)
+            if var == 0:
+                out[s] = m * n
+                continue
+            tau = 1.0
+            for lag in range(1, n):
+                rho = np.mean(x[:, lag:] * x[:, :-lag]) / var
+                if rho <= 0:
+                    break
+                tau += 2 * rho
+            out[s] = m * n / tau
+        return out
+
+
+def sample_posterior(mdp: MDP, demos, grid: RewardGrid, prior="uniform", sampler="policywalk",
+                     alpha: float = 1.0, steps: int = 2000, chains: int = 2, burn_in: int = 500,
+                     thin: int = 1, seed: int = 0, prior_args=None,
+                     progress=None) -> Posterior:  # fmt: skip
+    """``chains`` chains of ``steps`` steps each, the first ``burn_in`` dropped, every ``thin``-th
+    kept. ``progress(n)`` is called after every n steps (a progress bar)."""
+    if burn_in >= steps:
+        raise ValueError(f"burn-in {burn_in} must be below the steps {steps}")
+    log_prior = make_prior(prior, grid, mdp, **(prior_args or {}))
+    rngs = np.random.default_rng(seed).spawn(chains)
+    kept, acc, solves, total = [], 0, 0, 0
+    for c in range(chains):
+        ch = Sampler(mdp, demos, grid, log_prior, alpha, sampler, rngs[c])
+        out = []
+        for i in range(steps):
+            R = ch.step()
+            if i >= burn_in and (i - burn_in) % thin == 0:
+                out.append(R.copy())
+            if progress is not None and (i + 1) % 100 == 0:
+                progress(100)
+        kept.append(out)
+        acc, solves, total = acc + ch.accepted, solves + ch.solves, total + ch.steps
+    return Posterior(np.array(kept), acc / max(1, total), solves, total)
+
+
+def exact_posterior(mdp: MDP, demos, grid: RewardGrid, prior="uniform", alpha: float = 1.0,
+                    prior_args=None):  # fmt: skip
+    """Every reward vector of the grid and its posterior probability (enumeration; tiny MDPs)."""
+    import itertools
+
+    demos = np.asarray(demos, dtype=int).reshape(-1, 2)
+    log_prior = make_prior(prior, grid, mdp, **(prior_args or {}))
+    vals = grid.values
+    Rs = np.array(list(itertools.product(vals, repeat=mdp.n_states)))
+    logp = np.array(
+        [log_likelihood(optimal_q(mdp, R)[0], demos, alpha) + log_prior(R) for R in Rs]
+    )
+    p = np.exp(logp - logp.max())
+    return Rs, p / p.sum()
