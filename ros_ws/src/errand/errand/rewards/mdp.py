@@ -43,16 +43,24 @@ class MDP:
         return len(self.actions)
 
 
+def _sa(R) -> np.ndarray:
+    """A state reward (S,) or a state-action reward (S, A), as (S, 1) or (S, A)."""
+    R = np.asarray(R, dtype=float)
+    return R[:, None] if R.ndim == 1 else R
+
+
 def q_from_v(mdp: MDP, R: np.ndarray, V: np.ndarray) -> np.ndarray:
-    """(S, A) Q(s, a) = R(s) + gamma * E[V(s') | s, a]."""
-    return np.asarray(R, dtype=float)[:, None] + mdp.gamma * (mdp.P @ V).T
+    """(S, A) Q(s, a) = R(s) (or R(s, a)) + gamma * E[V(s') | s, a]."""
+    return _sa(R) + mdp.gamma * (mdp.P @ V).T
 
 
 def policy_evaluation(mdp: MDP, R: np.ndarray, pi: np.ndarray) -> np.ndarray:
-    """V^pi by the linear solve (I - gamma P_pi) V = R; ``pi`` (S,) action indices."""
+    """V^pi by the linear solve (I - gamma P_pi) V = R_pi; ``pi`` (S,) action indices."""
     S = mdp.n_states
-    P_pi = mdp.P[np.asarray(pi), np.arange(S), :]
-    return np.linalg.solve(np.eye(S) - mdp.gamma * P_pi, np.asarray(R, dtype=float))
+    pi = np.asarray(pi)
+    P_pi = mdp.P[pi, np.arange(S), :]
+    R_pi = np.broadcast_to(_sa(R), (S, mdp.n_actions))[np.arange(S), pi]
+    return np.linalg.solve(np.eye(S) - mdp.gamma * P_pi, R_pi)
 
 
 def greedy(Q: np.ndarray) -> np.ndarray:
