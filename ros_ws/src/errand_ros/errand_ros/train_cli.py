@@ -314,6 +314,9 @@ def add_parser(sub) -> None:
     train = sub.add_parser("train", help="learn a policy headless").add_subparsers(
         dest="what", required=True
     )
+    from errand.rewards.cli import add_parsers
+
+    add_parsers(train)  # birl, brs
     p = train.add_parser("policy", help="Smoothed Sarsa weights (config/policy/NAME.yaml)")
     p.add_argument("--episodes", type=int, default=4000)
     p.add_argument("--workers", type=int, default=2)
