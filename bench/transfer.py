@@ -25,6 +25,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -55,7 +56,8 @@ def write_scenario(path: Path, seed: int, n: int) -> None:
 def graph_run(seed: int, n: int, weights: str, rtf: float, limit_s: float, work: Path) -> dict:
     """One run of the node graph; its deliveries' sim times and its decision latencies."""
     run_dir = work / f"seed{seed}"
-    run_dir.mkdir(parents=True, exist_ok=True)
+    shutil.rmtree(run_dir, ignore_errors=True)  # a stale log would read as this run's deliveries
+    run_dir.mkdir(parents=True)
     scenario = run_dir / "scenario.yaml"
     write_scenario(scenario, seed, n)
     cmd = [str(ROOT / "run.sh"), "--scenario", str(scenario), "--policy", "sarsa",
