@@ -23,6 +23,10 @@ class RunSh:
             stdout=self._f,
             stderr=subprocess.STDOUT,
             start_new_session=True,
+            # A shell started with SIGINT ignored (a background job of a non-interactive shell,
+            # as `nohup bash .ci/run &` is) passes that on, and bash cannot trap a signal ignored
+            # on entry: run.sh gets SIGINT's default back, as from a terminal.
+            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
         )
 
     def output(self) -> str:
