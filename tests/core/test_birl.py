@@ -95,3 +95,20 @@ def test_bad_sampler_settings_are_refused():
         Sampler(mdp, [], grid, make_prior("uniform", grid))
     with pytest.raises(ValueError, match="step 3.0 is out of range"):
         RewardGrid(-1.0, 1.0, 3.0)
+
+
+def test_policywalk_and_gridwalk_walk_the_same_chain_from_the_same_seed():
+    """Both compute the proposal's exact Q* (PolicyWalk's Q^pi is Q* while pi stays optimal), so
+    the same random draws make the same moves; PolicyWalk only solves less."""
+    rng = np.random.default_rng(7)
+    mdp = random_mdp(15, 3, rng, gamma=0.9)
+    grid = RewardGrid(-1.0, 1.0, 0.1)
+    _, pi = value_iteration(mdp, rng.choice(grid.values, size=15))
+    demos = np.array([(s, pi[s]) for s in range(15)])
+    chains = {}
+    for kind in ("policywalk", "gridwalk"):
+        ch = Sampler(mdp, demos, grid, make_prior("uniform", grid), 5.0, kind,
+                     np.random.default_rng(11))  # fmt: skip
+        chains[kind] = (np.array([ch.step().copy() for _ in range(500)]), ch.solves)
+    np.testing.assert_array_equal(chains["policywalk"][0], chains["gridwalk"][0])
+    assert chains["policywalk"][1] < chains["gridwalk"][1] / 2
