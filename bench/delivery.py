@@ -82,6 +82,17 @@ SARSA = "sarsa"
 _WEIGHTS: dict = {}
 
 
+def sarsa_policy(office, world):
+    """The learned policy of ``_WEIGHTS['path']`` (greedy) for this office."""
+    from errand.policy.sarsa import SarsaPolicy
+    from errand.policy.weights import load_weights
+    from errand_ros.train_cli import office_geometry
+
+    if "w" not in _WEIGHTS:
+        _WEIGHTS["w"] = load_weights(_WEIGHTS["path"])[0]
+    return SarsaPolicy(office_geometry(office, world), _WEIGHTS["w"])
+
+
 def run_episode(job) -> dict:
     """One episode: (office, n, seed, arm) -> its figures; the arm is a filter (the manual policy
     on it) or SARSA (the learned policy of ``_WEIGHTS['path']``, region filter)."""
@@ -109,20 +120,7 @@ def run_episode(job) -> dict:
     scenario = generate_scenario(office, seed, n, objects="tasks")
     world = World(apply_scenario(office, scenario), scenario, SimConfig(physics_dt=PHYSICS_DT))
     tasks = [(t.object_id, t.person_id, t.priority) for t in scenario.tasks]
-    policy = ManualPolicy()
-    if filt == SARSA:
-        from errand.policy.features import OfficeGeometry
-        from errand.policy.sarsa import SarsaPolicy
-        from errand.policy.weights import load_weights
-
-        if "w" not in _WEIGHTS:
-            _WEIGHTS["w"] = load_weights(_WEIGHTS["path"])[0]
-        geo = OfficeGeometry.build(
-            [(r.name, r.mean, r.covariance) for r in office.regions],
-            np.asarray(office.walls),
-            world.region_graph(),
-        )
-        policy = SarsaPolicy(geo, _WEIGHTS["w"])
+    policy = sarsa_policy(office, world) if filt == SARSA else ManualPolicy()
     t0 = time.perf_counter()
     r = run_delivery(
         world,
@@ -344,9 +342,6 @@ def thesis_example_episode(job) -> dict:
 
     from errand.episode import run_delivery
     from errand.policy import ManualPolicy
-    from errand.policy.features import OfficeGeometry
-    from errand.policy.sarsa import SarsaPolicy
-    from errand.policy.weights import load_weights
     from errand.tracking import FilterConfig
     from office_sim import CONFIG_DIR, SimConfig, World, apply_scenario, load_office, office_path
     from office_sim.scenario import load_scenario
@@ -354,13 +349,7 @@ def thesis_example_episode(job) -> dict:
     scenario = replace(load_scenario(THESIS_EXAMPLE), seed=seed)
     office = load_office(office_path(scenario.office, CONFIG_DIR))
     world = World(apply_scenario(office, scenario), scenario, SimConfig(physics_dt=PHYSICS_DT))
-    policy = ManualPolicy()
-    if arm == SARSA:
-        geo = OfficeGeometry.build(
-            [(r.name, r.mean, r.covariance) for r in office.regions],
-            np.asarray(office.walls), world.region_graph(),
-        )  # fmt: skip
-        policy = SarsaPolicy(geo, load_weights(_WEIGHTS["path"])[0])
+    policy = sarsa_policy(office, world) if arm == SARSA else ManualPolicy()
     tasks = [(t.object_id, t.person_id, t.priority) for t in scenario.tasks]
     r = run_delivery(world, tasks, policy, rng=np.random.default_rng([seed, 7]),
                      config=FilterConfig(PARTICLES), time_limit_s=TIME_LIMIT_S)  # fmt: skip

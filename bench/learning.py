@@ -49,9 +49,17 @@ def training_cost(curve: list[dict]) -> dict:
     }
 
 
+def run_summary(curve_json: dict) -> dict:
+    """A run's evaluation points (without their weights and per-scenario totals), the manual
+    policy on the same scenarios, and its training cost."""
+    points = [{"episode": p["episode"], "mean_total_s": p["mean_total_s"],
+               "wall_s": p.get("wall_s")} for p in curve_json["curve"]]  # fmt: skip
+    return {"curve": points, "manual_on_training_eval_s": curve_json["manual"]["mean_total_s"],
+            "training_cost": training_cost(curve_json["curve"])}  # fmt: skip
+
+
 def eval_job(job) -> float:
     spec, weights, settings, policy = job
-    sys.path.insert(0, str(ROOT / "ros_ws" / "src" / "errand_ros"))
     from errand_ros.train_cli import run_one
 
     return run_one((spec, weights, settings, 0.0, False, policy))["total_s"]
@@ -108,16 +116,7 @@ def main():
                 "run_dir": arms[arm],
                 "k": c["settings"]["k"],
                 "state_mode": c["settings"]["state_mode"],
-                "curve": [
-                    {
-                        "episode": p["episode"],
-                        "mean_total_s": p["mean_total_s"],
-                        "wall_s": p.get("wall_s"),
-                    }
-                    for p in c["curve"]
-                ],  # fmt: skip
-                "manual_on_training_eval_s": c["manual"]["mean_total_s"],
-                "training_cost": training_cost(c["curve"]),
+                **run_summary(c),
             }
             for arm, c in curves.items()
         },
@@ -127,16 +126,7 @@ def main():
     if a.main:
         out["main_run"] = {
             "run_dir": a.main,
-            "curve": [
-                {
-                    "episode": p["episode"],
-                    "mean_total_s": p["mean_total_s"],
-                    "wall_s": p.get("wall_s"),
-                }
-                for p in main_curve["curve"]
-            ],  # fmt: skip
-            "manual_on_training_eval_s": main_curve["manual"]["mean_total_s"],
-            "training_cost": training_cost(main_curve["curve"]),
+            **run_summary(main_curve),
         }
     for arm, v in final.items():
         extra = "".join(f", {k} {v[k]['mean']:+.1f} {v[k]['ci95']}" for k in v if k != "total_s")

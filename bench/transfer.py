@@ -101,8 +101,8 @@ def graph_run(seed: int, n: int, weights: str, rtf: float, limit_s: float, work:
     }
 
 
-def headless_run(seed: int, n: int, weights: str) -> dict:
-    delivery._WEIGHTS.update(path=weights, sha256=delivery.file_sha256(weights))
+def headless_run(seed: int, n: int) -> dict:
+    """bench/delivery.py's episode of the learned policy (its weights set in ``main``)."""
     r = delivery.run_episode(("default", n, seed, delivery.SARSA))
     return {"total_s": r["total_s"], "finished": r["finished"]}
 
@@ -123,7 +123,8 @@ def main() -> None:
         sys.exit(f"--weights {a.weights}: no such file")
     out = Path(a.out)
     ckpt = out.with_name(out.stem + ".checkpoint.jsonl")
-    cfg = {"weights_sha256": delivery.file_sha256(a.weights), "tasks": a.tasks, "rtf": a.rtf,
+    delivery._WEIGHTS.update(path=a.weights, sha256=delivery.file_sha256(a.weights))
+    cfg = {"weights_sha256": delivery._WEIGHTS["sha256"], "tasks": a.tasks, "rtf": a.rtf,
            "limit_s": a.limit_s}  # fmt: skip
     done = {}
     if a.resume and ckpt.exists():
@@ -142,7 +143,7 @@ def main() -> None:
             if seed in done:
                 continue
             row = graph_run(seed, a.tasks, a.weights, a.rtf, a.limit_s, work)
-            row["headless"] = headless_run(seed, a.tasks, a.weights)
+            row["headless"] = headless_run(seed, a.tasks)
             done[seed] = row
             f.write(json.dumps(row) + "\n")
             f.flush()

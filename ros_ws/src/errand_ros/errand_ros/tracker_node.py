@@ -148,10 +148,9 @@ class TrackerNode(Node):
         at = tr.smoothed_at(t) if tr is not None else None
         response.found = at is not None
         if at is not None:  # stamped with the update in force at t, k updates back
-            times = tr.update_times
-            k = sum(1 for s in times if s > t + 1e-9)
+            stamp, k = tr.update_in_force(t)
             response.beliefs = cv.belief_array_msg(
-                cv.to_time(times[-1 - k]), cv.to_time(times[-1]), k, tr.ids,
+                cv.to_time(stamp), cv.to_time(tr.update_times[-1]), k, tr.ids,
                 tr.regions.names, [at[e] for e in tr.ids], held=tr.held, delivered=tr.delivered,
             )  # fmt: skip
         return response

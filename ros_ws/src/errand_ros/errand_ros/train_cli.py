@@ -45,11 +45,11 @@ def _office(name: str, gen_seed: int):
 _GEOMETRY: dict = {}
 
 
-def _world_and_geometry(office, scenario):
+def office_geometry(office, world):
+    """The office's feature geometry (errand.policy.features.OfficeGeometry), built once per
+    office name in a process: its regions, walls, the world's region graph and camera range."""
     from errand.policy.features import OfficeGeometry
-    from office_sim import SimConfig, World, apply_scenario
 
-    world = World(apply_scenario(office, scenario), scenario, SimConfig(physics_dt=PHYSICS_DT))
     geo = _GEOMETRY.get(office.name)
     if geo is None:
         geo = OfficeGeometry.build(
@@ -61,7 +61,14 @@ def _world_and_geometry(office, scenario):
         if len(_GEOMETRY) > 64:
             _GEOMETRY.clear()
         _GEOMETRY[office.name] = geo
-    return world, geo
+    return geo
+
+
+def _world_and_geometry(office, scenario):
+    from office_sim import SimConfig, World, apply_scenario
+
+    world = World(apply_scenario(office, scenario), scenario, SimConfig(physics_dt=PHYSICS_DT))
+    return world, office_geometry(office, world)
 
 
 def episode_spec(seed: int, index: int, offices, sizes) -> dict:

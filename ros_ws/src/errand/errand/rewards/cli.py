@@ -20,21 +20,14 @@ from pathlib import Path
 import numpy as np
 
 from .birl import PRIORS, SAMPLERS, RewardGrid, sample_posterior
-from .mdp import MDP, MDPError, load_mdp, value_iteration
+from .mdp import MDP, MDPError, load_mdp, read_yaml, value_iteration
 
 
 def load_demos(path: str | Path, mdp: MDP) -> np.ndarray:
     """(n, 2) state and action indices from ``demonstrations: [[s, a], ...]`` or
     ``trajectories: [[[s, a], ...], ...]``; unknown names and an empty set are refused."""
-    import yaml
-
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text())
-    except OSError as exc:
-        raise MDPError(f"{path}: cannot read: {exc.strerror}") from None
-    except yaml.YAMLError as exc:
-        raise MDPError(f"{path}: not YAML: {exc}") from None
+    data = read_yaml(path)
     if not isinstance(data, dict) or not ({"demonstrations", "trajectories"} & set(data)):
         raise MDPError(f"{path}: demonstrations: missing (or trajectories)")
     pairs = []

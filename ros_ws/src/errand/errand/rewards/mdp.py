@@ -137,19 +137,24 @@ def _err(path, key, reason) -> MDPError:
     return MDPError(f"{path}: {key}: {reason}")
 
 
-def load_mdp(path: str | Path) -> MDP:
-    """An MDP from YAML: ``states``, ``actions``, ``gamma``, ``transitions: {action: {state:
-    {next: p}}}`` (a missing (action, state) stays put; every row sums to 1), optional
-    ``features``, ``reward``, ``lattice``."""
+def read_yaml(path: Path):
+    """A YAML file's contents; an unreadable file or bad YAML is an MDPError naming the file."""
     import yaml
 
-    path = Path(path)
     try:
-        data = yaml.safe_load(path.read_text())
+        return yaml.safe_load(path.read_text())
     except OSError as exc:
         raise MDPError(f"{path}: cannot read: {exc.strerror}") from None
     except yaml.YAMLError as exc:
         raise MDPError(f"{path}: not YAML: {exc}") from None
+
+
+def load_mdp(path: str | Path) -> MDP:
+    """An MDP from YAML: ``states``, ``actions``, ``gamma``, ``transitions: {action: {state:
+    {next: p}}}`` (a missing (action, state) stays put; every row sums to 1), optional
+    ``features``, ``reward``, ``lattice``."""
+    path = Path(path)
+    data = read_yaml(path)
     if not isinstance(data, dict):
         raise _err(path, "<top>", "expected a mapping")
     for key in ("states", "actions", "gamma", "transitions"):

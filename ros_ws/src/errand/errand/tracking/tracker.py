@@ -145,20 +145,24 @@ class Tracker:
             return None
         return self._times[-1 - k], self.filter.smoothed(k)
 
-    def smoothed_at(self, t: float) -> dict | None:
-        """{entity: P(region)} at the update in force at time ``t`` (the latest stamped at or
-        before it), smoothed by every update since; the filtered belief when it is the latest.
-        None when that update is older than the lag covers (or came before the first)."""
-        times = list(self._times)
+    def update_in_force(self, t: float) -> tuple[float, int] | None:
+        """(stamp, k) of the update in force at time ``t`` (the latest stamped at or before it),
+        k the updates since; None when it is older than the lag covers (or came before the
+        first)."""
+        times = self._times
         if not times or t < times[0] - 1e-9:
             return None
-        k = sum(1 for s in times if s > t + 1e-9)  # updates after the one in force at t
-        if k == 0:
-            probs = self.filter.region_probabilities()
-        elif k > self.filter.config.lag:
+        k = sum(1 for s in times if s > t + 1e-9)
+        return (times[-1 - k], k) if k <= self.filter.config.lag else None
+
+    def smoothed_at(self, t: float) -> dict | None:
+        """{entity: P(region)} at the update in force at time ``t``, smoothed by every update
+        since; the filtered belief when it is the latest. None where ``update_in_force`` is."""
+        at = self.update_in_force(t)
+        if at is None:
             return None
-        else:
-            probs = self.filter.smoothed(k)
+        k = at[1]
+        probs = self.filter.region_probabilities() if k == 0 else self.filter.smoothed(k)
         return {eid: probs[i] for i, eid in enumerate(self.ids)}
 
 
