@@ -124,6 +124,7 @@ def spin_node(node_factory, args=None) -> int:
         if executor is not None:
             executor.shutdown()
         rclpy.try_shutdown()
-        for s, h in previous.items():
-            signal.signal(s, h)
+        if stop["signal"] is None:  # stopped by a signal, the process is ending: a second one
+            for s, h in previous.items():  # (a supervisor's and a process group's) is harmless
+                signal.signal(s, h)
     return code
