@@ -308,7 +308,8 @@ def test_a_fresh_policy_node_on_a_bags_recorded_inputs_reproduces_every_choice(r
     from errand_interfaces.msg import BeliefArray, OfficeMap, PolicyDecision, TaskQueue
     from nav_msgs.msg import Odometry
 
-    from errand_ros import conversions as cv
+    from errand_ros.msg_common import to_sec
+    from errand_ros.msg_robot import command_msg
     from errand_ros.policy_node import PolicyNode
 
     weights = ROOT / "config" / "policy" / "learned.yaml"
@@ -343,9 +344,9 @@ def test_a_fresh_policy_node_on_a_bags_recorded_inputs_reproduces_every_choice(r
                 by_stamp["/beliefs"][key(d.beliefs_stamp)],
                 by_stamp["/odom"][key(d.odom_stamp)],
                 by_stamp["/tasks"][key(d.tasks_stamp)],
-                list(d.task_ids), list(d.held), cv.to_sec(d.header.stamp),
+                list(d.task_ids), list(d.held), to_sec(d.header.stamp),
             )  # fmt: skip
-            mine = cv.command_msg(again.chosen, d.header.stamp)
+            mine = command_msg(again.chosen, d.header.stamp)
             theirs = d.chosen
             assert (mine.type, mine.region, mine.object_id, mine.person_id) == (
                 theirs.type, theirs.region, theirs.object_id, theirs.person_id,

@@ -19,8 +19,9 @@ import numpy as np
 from errand import policy
 from errand.policy.features import FEATURES
 from errand.policy.weights import save_weights
-from errand_ros import conversions as cv
 from errand_ros import graph
+from errand_ros.msg_common import constant_names, to_sec, to_time
+from errand_ros.msg_office import office_msg
 from errand_ros.params import ParameterError
 from errand_ros.policy_node import PolicyNode
 from office_sim import make_world
@@ -28,9 +29,9 @@ from office_sim import make_world
 
 def test_the_policys_action_and_event_codes_are_the_message_constants():
     assert {policy.ACTION_NAMES[k]: k for k in policy.ACTION_NAMES} == {
-        n: v for v, n in cv.constant_names(RobotCommand).items() if n != "STOP"
+        n: v for v, n in constant_names(RobotCommand).items() if n != "STOP"
     }
-    events = {n: v for v, n in cv.constant_names(RobotEvent).items()}
+    events = {n: v for v, n in constant_names(RobotEvent).items()}
     assert events == {n: getattr(policy, f"EVENT_{n}") for n in events}
 
 
@@ -55,7 +56,7 @@ def serve_one_task(harness, node):
     everyone else in lab_desk, an odometry, then a queue of one task (mug -> alice); return the
     /robot/command and /policy/decision lists that fill as it decides."""
     w = make_world("default", seed=0)
-    office = cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0))
+    office = office_msg(w.office, w.region_graph(), to_time(0.0))
     src = harness.add(rclpy.create_node("world", context=harness.context))
     pubs = {t: src.create_publisher(graph.TOPICS[t].msg_class, t, graph.TOPICS[t].qos)
             for t in ("/office", "/beliefs", "/tasks", "/odom")}  # fmt: skip
@@ -178,7 +179,7 @@ def learning_node_with_a_fake_tracker(harness, tmp_path, *extra):
     asked = []
 
     def answer(request, response):
-        asked.append(cv.to_sec(request.stamp))
+        asked.append(to_sec(request.stamp))
         names = list(node.regions[0])
         response.found = True
         for e in node.beliefs.beliefs:
@@ -208,7 +209,7 @@ def test_learning_asks_the_tracker_for_the_smoothed_belief_of_the_decision_k_bac
     commands, decisions = serve_one_task(harness, node)
     assert harness.spin_until(lambda: decisions)
     assert not asked  # the first decision has no decision k back
-    first = cv.to_sec(decisions[0].header.stamp)
+    first = to_sec(decisions[0].header.stamp)
     events.publish(RobotEvent(type=RobotEvent.FAILED, command_id=commands[0].command_id))
     assert harness.spin_until(lambda: len(decisions) >= 2)
     assert asked == [pytest.approx(first)]
@@ -229,7 +230,7 @@ def test_mu_smoothing_asks_the_tracker_for_every_decision_in_the_window(harness,
     for n in (2, 3):
         events.publish(RobotEvent(type=RobotEvent.FAILED, command_id=commands[-1].command_id))
         assert harness.spin_until(lambda: len(decisions) >= n)
-    stamps = [cv.to_sec(d.header.stamp) for d in decisions]
+    stamps = [to_sec(d.header.stamp) for d in decisions]
     # before decision 2: decision 1's stamp; before decision 3: decisions 1 and 2's
     assert sorted(asked) == pytest.approx(sorted([stamps[0], stamps[0], stamps[1]]))
     first = node.agent.policy.learner.steps[0]

@@ -17,9 +17,12 @@ from errand_interfaces.msg import (
     TaskQueue,
 )
 
-from errand_ros import conversions as cv
 from errand_ros.graph import TOPICS
-from errand_ros.rerun_log import LOGGED, RerunLogger, blueprint, room_label_anchor
+from errand_ros.msg_common import to_time
+from errand_ros.msg_office import occupancy_grid_msg, office_msg
+from errand_ros.msg_sensors import entity_states_msg, laser_scan_msg, odometry_msg
+from errand_ros.rerun_blueprint import blueprint, room_label_anchor
+from errand_ros.rerun_log import LOGGED, RerunLogger
 from office_sim import make_world
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -28,20 +31,24 @@ ROOT = Path(__file__).resolve().parents[2]
 def test_every_topic_has_a_logger_and_the_recording_verifies(tmp_path):
     assert LOGGED and all(hasattr(RerunLogger, f"_log_{TOPICS[t].rerun}") for t in LOGGED)
     w = make_world("default", seed=0)
-    office = cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0))
+    office = office_msg(w.office, w.region_graph(), to_time(0.0))
     rec = rr.RecordingStream("errand-test")
     out = tmp_path / "t.rrd"
     rec.save(out, default_blueprint=blueprint([e.id for e in office.entities]))
     log = RerunLogger(rec)
     assert log.log("/office", office, 0.0)
-    assert log.log("/map", cv.occupancy_grid_msg(w.map_grid, cv.to_time(0.0)), 0.0)
-    assert log.log("/odom", cv.odometry_msg(w.robot_pose(), (0.0, 0.0), cv.to_time(0.5)), 0.5)
+    assert log.log("/map", occupancy_grid_msg(w.map_grid, to_time(0.0)), 0.0)
+    assert log.log("/odom", odometry_msg(w.robot_pose(), (0.0, 0.0), to_time(0.5)), 0.5)
     ranges, _ = w.laser_scan()
     assert log.log(
-        "/scan", cv.laser_scan_msg(w.config.laser, ranges, cv.to_time(0.5), "laser_link", 0.1), 0.5
+        "/scan",
+        laser_scan_msg(
+            w.config.laser, ranges, stamp=to_time(0.5), frame="laser_link", scan_period_s=0.1
+        ),
+        0.5,
     )
     assert log.log(
-        "/ground_truth/entities", cv.entity_states_msg(w.ground_truth(), cv.to_time(0.5)), 0.5
+        "/ground_truth/entities", entity_states_msg(w.ground_truth(), to_time(0.5)), 0.5
     )
     assert log.log(
         "/robot/events", RobotEvent(type=1, command_id=3, region="attic", reason="unknown"), 0.6
@@ -91,7 +98,7 @@ class Capture:
 
 def test_each_belief_bar_is_an_entity_named_after_its_region_coloured_by_room():
     w = make_world("default", seed=0)
-    office = cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0))
+    office = office_msg(w.office, w.region_graph(), to_time(0.0))
     cap = Capture()
     log = RerunLogger(cap)
     log.log("/office", office, 0.0)

@@ -10,7 +10,8 @@ from nav_msgs.msg import Odometry
 from rclpy.serialization import serialize_message
 
 from errand.bags import BagWriter, qos_yaml
-from errand_ros import conversions as cv
+from errand_ros.msg_common import to_time
+from errand_ros.msg_office import office_msg
 from errand_ros.reward_task import bag_pairs
 from office_sim import make_world
 
@@ -19,7 +20,7 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def write_run(path):
     w = make_world("default", seed=0)
-    office = cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0))
+    office = office_msg(w.office, w.region_graph(), to_time(0.0))
     means = {r.name: r.mean for r in w.office.regions}
     with BagWriter(path) as bag:
         bag.add_topic("/office", "errand_interfaces/msg/OfficeMap",
@@ -32,10 +33,10 @@ def write_run(path):
                  (3.0, "lab_desk", RobotCommand.DELIVER, "lab_desk", ["mug"])]  # fmt: skip
         for t, at, kind, region, held in steps:
             odom = Odometry()
-            odom.header.stamp = cv.to_time(t)
+            odom.header.stamp = to_time(t)
             odom.pose.pose.position.x, odom.pose.pose.position.y = map(float, means[at])
             bag.write("/odom", serialize_message(odom), int(t * 1e9))
-            d = PolicyDecision(odom_stamp=cv.to_time(t), held=held)
+            d = PolicyDecision(odom_stamp=to_time(t), held=held)
             d.chosen.type, d.chosen.region = kind, region
             bag.write("/policy/decision", serialize_message(d), int(t * 1e9) + 1)
     return path

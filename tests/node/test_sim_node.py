@@ -174,7 +174,7 @@ def test_malformed_office_is_refused_at_start(context, tmp_path):
 
 
 def test_the_simulators_command_and_event_codes_are_the_message_constants():
-    from errand_ros.conversions import constant_names
+    from errand_ros.msg_common import constant_names
     from office_sim import commands
 
     assert constant_names(RobotCommand) == commands.COMMAND_NAMES

@@ -9,14 +9,14 @@ from errand_interfaces.srv import AddTask, CancelTask
 from rclpy.parameter import Parameter
 
 from errand import tasks
-from errand_ros import conversions as cv
-from errand_ros import graph
+from errand_ros import graph, msg_office
+from errand_ros.msg_common import constant_names, to_time
 from errand_ros.task_queue_node import TaskQueueNode
 from office_sim import make_world
 
 
 def test_the_queues_statuses_are_the_message_constants():
-    names = {v: n.removeprefix("STATUS_") for v, n in cv.constant_names(Task).items()}
+    names = {v: n.removeprefix("STATUS_") for v, n in constant_names(Task).items()}
     assert names == {getattr(tasks, n): n for n in names.values()}
 
 
@@ -51,7 +51,7 @@ class Client:
 
     def event(self, etype, obj, person="", t=5.0):
         ev = RobotEvent(type=etype, object_id=obj, person_id=person)
-        ev.header.stamp = cv.to_time(t)
+        ev.header.stamp = to_time(t)
         self.events.publish(ev)
 
     def statuses(self):
@@ -70,7 +70,7 @@ def start(harness, journal):
 @pytest.fixture
 def office_msg():
     w = make_world("default", seed=0)
-    return cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0))
+    return msg_office.office_msg(w.office, w.region_graph(), to_time(0.0))
 
 
 def test_tasks_are_added_followed_through_events_and_cancelled(harness, tmp_path, office_msg):

@@ -9,7 +9,8 @@ from errand_interfaces.srv import SmoothedBeliefs
 from nodeutil import Recorder
 from rclpy.parameter import Parameter
 
-from errand_ros import conversions as cv
+from errand_ros.msg_common import to_sec, to_time
+from errand_ros.msg_office import office_msg
 from errand_ros.observation_node import ObservationNode
 from errand_ros.params import ParameterError
 from errand_ros.sim_node import SimNode
@@ -72,10 +73,10 @@ def test_beliefs_follow_each_observation_and_smoothed_ones_lag_k_updates(harness
     # A smoothed belief is stamped with the update three before the newest it incorporated
     # (three 0.5 s updates back, 1.5 s, unless the observation node skipped a frame under load:
     # so it is checked against the updates' own stamps, not the clock).
-    updates = [cv.to_sec(m.header.stamp) for m in rec.msgs["/beliefs"]]
+    updates = [to_sec(m.header.stamp) for m in rec.msgs["/beliefs"]]
     lagged = 0
     for m in rec.msgs["/beliefs/smoothed"]:
-        t, newest = cv.to_sec(m.header.stamp), cv.to_sec(m.observation_stamp)
+        t, newest = to_sec(m.header.stamp), to_sec(m.observation_stamp)
         assert m.lag == 3 and newest - t >= 1.5 - 1e-6
         if newest in updates and updates.index(newest) >= 3:
             assert t == pytest.approx(updates[updates.index(newest) - 3])
@@ -99,13 +100,13 @@ def test_beliefs_follow_each_observation_and_smoothed_ones_lag_k_updates(harness
     past = rec.msgs["/beliefs"][-6].header.stamp  # five updates back, at least
     res = ask(past)
     assert res.found and res.beliefs.lag >= 5 and res.beliefs.header.stamp == past
-    assert cv.to_sec(res.beliefs.observation_stamp) - cv.to_sec(past) == pytest.approx(
+    assert to_sec(res.beliefs.observation_stamp) - to_sec(past) == pytest.approx(
         0.5 * res.beliefs.lag
     )
     assert [b.entity_id for b in res.beliefs.beliefs] == ids
     for b in res.beliefs.beliefs:
         assert sum(b.region_probabilities) == pytest.approx(1.0)
-    assert not ask(cv.to_time(0.0)).found  # before the first update
+    assert not ask(to_time(0.0)).found  # before the first update
 
 
 def test_tracker_refuses_an_unknown_filter_type(context):
@@ -136,7 +137,6 @@ def test_tracker_refuses_parameters_outside_the_filter_configs_ranges(
 def tracker_with_office(harness, source_name):
     """A tracker of 100 particles per entity that got the default office over DDS from a node
     ``source_name`` of this test, and that node."""
-    from errand_ros import conversions as cv
     from errand_ros import graph
     from office_sim import make_world
 
@@ -149,7 +149,7 @@ def tracker_with_office(harness, source_name):
     )
     source = harness.add(rclpy.create_node(source_name, context=harness.context))
     office_pub = source.create_publisher(OfficeMap, "/office", graph.LATCHED)
-    office_pub.publish(cv.office_msg(w.office, w.region_graph(), cv.to_time(0.0)))
+    office_pub.publish(office_msg(w.office, w.region_graph(), to_time(0.0)))
     assert harness.spin_until(lambda: tracker.tracker is not None)
     return tracker, source, w
 
@@ -158,7 +158,6 @@ def test_tracker_warns_and_survives_bad_observations(harness):
     """/office and four observations over DDS (one publisher, reliable: in order): one older than
     the last is dropped, one with a NaN rejected, and the tracker carries on."""
     from errand_interfaces.msg import Detection
-    from errand_ros import conversions as cv
 
     tracker, source, w = tracker_with_office(harness, "observation_source")
     obs_pub = source.create_publisher(EntityObservations, "/observations", 10)
@@ -168,7 +167,7 @@ def test_tracker_warns_and_survives_bad_observations(harness):
 
     def obs(t, x=1.0):
         m = EntityObservations()
-        m.header.stamp = cv.to_time(t)
+        m.header.stamp = to_time(t)
         m.angle_min, m.angle_increment, m.range_max_m = -0.5, 0.016, 4.0
         m.visible_ranges = [2.0] * 64
         m.sigma_along_m, m.sigma_across_m, m.miss_probability = 0.15, 0.08, 0.1
@@ -189,7 +188,6 @@ def test_tracker_warns_and_survives_bad_observations(harness):
 
 def test_picked_up_and_delivered_objects_are_flagged_in_the_beliefs(harness):
     from errand_interfaces.msg import RobotEvent
-    from errand_ros import conversions as cv
     from errand_ros import graph
 
     tracker, source, _ = tracker_with_office(harness, "event_source")
@@ -204,7 +202,7 @@ def test_picked_up_and_delivered_objects_are_flagged_in_the_beliefs(harness):
     assert harness.spin_until(lambda: tracker.tracker.pending_events == 2)
     assert not tracker.tracker.held.any()
     m = EntityObservations()
-    m.header.stamp = cv.to_time(1.0)
+    m.header.stamp = to_time(1.0)
     m.angle_min, m.angle_increment, m.range_max_m = -0.5, 0.016, 4.0
     m.visible_ranges = [2.0] * 64
     m.sigma_along_m, m.sigma_across_m, m.miss_probability = 0.15, 0.08, 0.1

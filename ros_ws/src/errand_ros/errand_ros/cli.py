@@ -100,7 +100,8 @@ def cmd_rerun(a) -> int:
 
     from errand.bags import BagError, iter_messages
     from errand_ros.graph import message_class
-    from errand_ros.rerun_log import LOGGED, RerunLogger, blueprint, office_bounds
+    from errand_ros.rerun_blueprint import blueprint, office_bounds
+    from errand_ros.rerun_log import LOGGED, RerunLogger
 
     info = bag_info(a.bag)
     if not info.topics:

@@ -13,8 +13,10 @@ from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
 
 from errand.observation import ObservationModel, detect
-from errand_ros import conversions as cv
 from errand_ros import graph
+from errand_ros.msg_common import BASE_FRAME, CAMERA_FRAME, compose, quaternion_yaw, to_ns, to_sec
+from errand_ros.msg_observations import observations_msg
+from errand_ros.msg_office import entity_infos
 from errand_ros.params import Param, build, declare
 from errand_ros.runtime import spin_node
 
@@ -57,27 +59,27 @@ class ObservationNode(Node):
         )
 
     def _on_office(self, msg: OfficeMap):
-        self._entities = cv.entity_infos(msg)
+        self._entities = entity_infos(msg)
         self.get_logger().info(f"office '{msg.name}': {len(self._entities)} entities")
 
     def _on_tf_static(self, msg: TFMessage):
         for tf in msg.transforms:
-            if tf.header.frame_id == cv.BASE_FRAME and tf.child_frame_id == cv.CAMERA_FRAME:
+            if tf.header.frame_id == BASE_FRAME and tf.child_frame_id == CAMERA_FRAME:
                 t = tf.transform
                 self._camera_offset = np.array(
-                    [t.translation.x, t.translation.y, cv.quaternion_yaw(t.rotation)]
+                    [t.translation.x, t.translation.y, quaternion_yaw(t.rotation)]
                 )
 
     def _on_odom(self, msg: Odometry):
         p = msg.pose.pose
         self._odom.append(
             (
-                cv.to_ns(msg.header.stamp),
-                np.array([p.position.x, p.position.y, cv.quaternion_yaw(p.orientation)]),
+                to_ns(msg.header.stamp),
+                np.array([p.position.x, p.position.y, quaternion_yaw(p.orientation)]),
             )
         )
         # Scans that arrived before the odometry of their instant can be processed now.
-        while self._pending and cv.to_ns(self._pending[0].header.stamp) <= self._odom[-1][0]:
+        while self._pending and to_ns(self._pending[0].header.stamp) <= self._odom[-1][0]:
             self._process(self._pending.popleft())
 
     def _pose_at(self, stamp_ns: int):
@@ -90,17 +92,17 @@ class ObservationNode(Node):
     def _on_depth(self, msg: LaserScan):
         if self._entities is None or self._camera_offset is None:
             return
-        if not self._odom or self._odom[-1][0] < cv.to_ns(msg.header.stamp):
+        if not self._odom or self._odom[-1][0] < to_ns(msg.header.stamp):
             self._pending.append(msg)  # /odom for this instant has not arrived yet
             return
         self._process(msg)
 
     def _process(self, msg: LaserScan):
-        pose = self._pose_at(cv.to_ns(msg.header.stamp))
+        pose = self._pose_at(to_ns(msg.header.stamp))
         if pose is None:
             self.dropped_no_pose += 1  # scan older than every odometry message kept
             return
-        sensor = cv.compose(pose, self._camera_offset)
+        sensor = compose(pose, self._camera_offset)
         dets, fov = detect(
             np.asarray(msg.ranges),
             np.asarray(msg.intensities),
@@ -113,12 +115,19 @@ class ObservationNode(Node):
             rng=self.rng,
         )
         self._pub.publish(
-            cv.observations_msg(dets, fov, pose, msg.range_max, self.model, msg.header.stamp)
+            observations_msg(
+                dets,
+                fov=fov,
+                robot_pose=pose,
+                range_max=msg.range_max,
+                model=self.model,
+                stamp=msg.header.stamp,
+            )
         )
         self.published += 1
         if self.published == 1:
             self.get_logger().info(
-                f"first /observations at sim t={cv.to_sec(msg.header.stamp):.2f} s"
+                f"first /observations at sim t={to_sec(msg.header.stamp):.2f} s"
             )
 
 

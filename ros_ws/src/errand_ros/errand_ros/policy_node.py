@@ -12,8 +12,12 @@ from rclpy.node import Node
 from errand.policy import POLICIES, Agent, PolicyState
 from errand.policy.sarsa import SarsaConfig, SarsaPolicy
 from errand.policy.weights import WeightsError, load_weights, save_weights
-from errand_ros import conversions as cv
 from errand_ros import graph
+from errand_ros.msg_beliefs import beliefs_dict
+from errand_ros.msg_common import to_time
+from errand_ros.msg_office import office_geometry
+from errand_ros.msg_robot import command_msg, decision_msg
+from errand_ros.msg_tasks import task_views
 from errand_ros.params import ParameterError, build, declare
 from errand_ros.policy_params import PARAMS, reward_from
 from errand_ros.runtime import log_stats_ms, spin_node
@@ -90,7 +94,7 @@ class PolicyNode(Node):
         if self.agent is None:  # sarsa: the office's geometry, once
             p = self._p
             policy = SarsaPolicy(
-                cv.office_geometry(msg), self.weights, self.sarsa, epsilon=p["epsilon"],
+                office_geometry(msg), self.weights, self.sarsa, epsilon=p["epsilon"],
                 learning=p["learning"], rng=np.random.default_rng(p["seed"]),
                 smoothed=self._smoothed.pop,
             )  # fmt: skip
@@ -122,7 +126,7 @@ class PolicyNode(Node):
         return super().destroy_node()
 
     def _on_tasks(self, msg):
-        self.tasks = cv.task_views(msg)
+        self.tasks = task_views(msg)
         self._tasks_stamp = msg.header.stamp
         self._maybe_decide()
 
@@ -139,16 +143,14 @@ class PolicyNode(Node):
 
     def state(self, beliefs_msg, robot_xy, tasks, t: float) -> PolicyState:
         """A decision's state (what the robot holds is the agent's to fill in)."""
-        return PolicyState(
-            t, robot_xy, *self.regions, cv.beliefs_dict(beliefs_msg), (), tuple(tasks)
-        )
+        return PolicyState(t, robot_xy, *self.regions, beliefs_dict(beliefs_msg), (), tuple(tasks))
 
     def replay(self, beliefs_msg, odom_msg, tasks_msg, task_ids, held, t: float):
         """The decision this node's policy makes on recorded inputs (the messages a recorded
         /policy/decision names, its task ids and held objects), with no learning and no command
         sent: for checking that recorded choices are reproduced."""
         pos = odom_msg.pose.pose.position
-        tasks = [v for v in cv.task_views(tasks_msg) if v.id in set(task_ids)]
+        tasks = [v for v in task_views(tasks_msg) if v.id in set(task_ids)]
         state = self.state(beliefs_msg, np.array([pos.x, pos.y]), tasks, t)
         return self.agent.policy.decide(replace(state, held=tuple(held)))
 
@@ -165,9 +167,9 @@ class PolicyNode(Node):
         decision = self.agent.decide(self.state(self.beliefs, self.robot_xy, self.tasks, t))
         if decision is None:
             return
-        stamp = cv.to_time(t)
-        command = cv.command_msg(decision.chosen, stamp)
-        msg = cv.decision_msg(decision, stamp)
+        stamp = to_time(t)
+        command = command_msg(decision.chosen, stamp)
+        msg = decision_msg(decision, stamp)
         msg.beliefs_stamp, msg.odom_stamp = self.beliefs.header.stamp, self._odom_stamp
         msg.tasks_stamp, msg.task_ids, msg.held = self._tasks_stamp, task_ids, held
         self._pub_decision.publish(msg)

@@ -5,10 +5,11 @@ from __future__ import annotations
 import rerun as rr
 from rclpy.node import Node
 
-from errand_ros import conversions as cv
 from errand_ros import graph
+from errand_ros.msg_common import to_sec
 from errand_ros.params import Param, ParameterError, declare
-from errand_ros.rerun_log import LOGGED, RerunLogger, blueprint
+from errand_ros.rerun_blueprint import blueprint
+from errand_ros.rerun_log import LOGGED, RerunLogger
 from errand_ros.runtime import spin_node
 
 PARAMS = [
@@ -54,7 +55,7 @@ class RerunNode(Node):
 
     def _on(self, topic, msg):
         stamp = getattr(getattr(msg, "header", None), "stamp", None)
-        t = cv.to_sec(stamp) if stamp is not None else self.get_clock().now().nanoseconds * 1e-9
+        t = to_sec(stamp) if stamp is not None else self.get_clock().now().nanoseconds * 1e-9
         self.logger.log(topic, msg, t)
         if topic == "/office":
             self.rec.send_blueprint(blueprint(self.logger.entity_ids, self.logger.bounds))

@@ -9,8 +9,8 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from std_msgs.msg import Empty
 
-from errand_ros import conversions as cv
 from errand_ros import graph
+from errand_ros.msg_robot import command_from_msg, event_msg
 from errand_ros.params import Param, ParameterError, build, declare
 from errand_ros.runtime import spin_node
 from errand_ros.sim_outputs import PUBLISHED, Pacer, SimOutputs
@@ -173,7 +173,7 @@ class SimNode(Node):
     def _step(self):
         w = self.world
         for ev in w.step():
-            self._pubs["/robot/events"].publish(cv.event_msg(ev))
+            self._pubs["/robot/events"].publish(event_msg(ev))
         for topic, msg in self.outputs.after_step():
             self._pubs[topic].publish(msg)
         if w.step_count % self._log_steps == 0:
@@ -184,8 +184,8 @@ class SimNode(Node):
             raise SystemExit(0)
 
     def _on_command(self, msg):
-        for ev in self.world.command(cv.command_from_msg(msg)):
-            out = cv.event_msg(ev)
+        for ev in self.world.command(command_from_msg(msg)):
+            out = event_msg(ev)
             if out.type == RobotEvent.FAILED:
                 self.get_logger().warn(f"command {msg.command_id} failed: {ev.reason}")
             self._pubs["/robot/events"].publish(out)

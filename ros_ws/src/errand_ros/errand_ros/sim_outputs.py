@@ -9,7 +9,17 @@ import time
 from rosgraph_msgs.msg import Clock as ClockMsg
 from tf2_msgs.msg import TFMessage
 
-from errand_ros import conversions as cv
+from errand_ros.msg_common import (
+    BASE_FRAME,
+    CAMERA_FRAME,
+    LASER_FRAME,
+    MAP_FRAME,
+    ODOM_FRAME,
+    to_time,
+    transform,
+)
+from errand_ros.msg_office import occupancy_grid_msg, office_msg
+from errand_ros.msg_sensors import entity_states_msg, laser_scan_msg, odometry_msg
 from errand_ros.params import ParameterError
 
 #: Every topic the simulator node publishes.
@@ -50,16 +60,14 @@ class SimOutputs:
     def latched(self) -> list[tuple[str, object]]:
         """/map, /office and /tf_static (base_link -> laser_link, camera_link)."""
         w = self.world
-        stamp = cv.to_time(w.t)
+        stamp = to_time(w.t)
         sensors = [
-            cv.transform(cv.BASE_FRAME, cv.LASER_FRAME, 0.0, 0.0, 0.0, stamp),
-            cv.transform(
-                cv.BASE_FRAME, cv.CAMERA_FRAME, w.config.camera_offset_m, 0.0, 0.0, stamp
-            ),
+            transform(BASE_FRAME, LASER_FRAME, stamp=stamp),
+            transform(BASE_FRAME, CAMERA_FRAME, stamp=stamp, x=w.config.camera_offset_m),
         ]
         return [
-            ("/map", cv.occupancy_grid_msg(w.map_grid, stamp)),
-            ("/office", cv.office_msg(w.office, w.region_graph(), stamp)),
+            ("/map", occupancy_grid_msg(w.map_grid, stamp)),
+            ("/office", office_msg(w.office, w.region_graph(), stamp)),
             ("/tf_static", TFMessage(transforms=sensors)),
         ]
 
@@ -67,29 +75,38 @@ class SimOutputs:
         """/clock every step; /odom with /tf, /scan, /depth/scan and /ground_truth/entities when
         their period divides the step count."""
         w = self.world
-        k, stamp = w.step_count, cv.to_time(w.t)
+        k, stamp = w.step_count, to_time(w.t)
         out = [("/clock", ClockMsg(clock=stamp))]
         due = {rate for rate, n in self.steps.items() if k % n == 0}
         if "odom_rate_hz" in due:
             pose = w.robot_pose()
-            out.append(("/odom", cv.odometry_msg(pose, w.robot_twist(), stamp)))
+            out.append(("/odom", odometry_msg(pose, w.robot_twist(), stamp)))
             odom = [
-                cv.transform(cv.MAP_FRAME, cv.ODOM_FRAME, 0.0, 0.0, 0.0, stamp),
-                cv.transform(cv.ODOM_FRAME, cv.BASE_FRAME, pose[0], pose[1], pose[2], stamp),
+                transform(MAP_FRAME, ODOM_FRAME, stamp=stamp),
+                transform(ODOM_FRAME, BASE_FRAME, stamp=stamp, x=pose[0], y=pose[1], yaw=pose[2]),
             ]
             out.append(("/tf", TFMessage(transforms=odom)))
         if "laser_rate_hz" in due:
             ranges, _ = w.laser_scan()
             period = self.period_s["laser_rate_hz"]
-            msg = cv.laser_scan_msg(w.config.laser, ranges, stamp, cv.LASER_FRAME, period)
+            msg = laser_scan_msg(
+                w.config.laser, ranges, stamp=stamp, frame=LASER_FRAME, scan_period_s=period
+            )
             out.append(("/scan", msg))
         if "depth_rate_hz" in due:
             ranges, labels = w.depth_scan()
             period = self.period_s["depth_rate_hz"]
-            msg = cv.laser_scan_msg(w.config.depth, ranges, stamp, cv.CAMERA_FRAME, period, labels)
+            msg = laser_scan_msg(
+                w.config.depth,
+                ranges,
+                stamp=stamp,
+                frame=CAMERA_FRAME,
+                scan_period_s=period,
+                intensities=labels,
+            )
             out.append(("/depth/scan", msg))
         if "ground_truth_rate_hz" in due:
-            out.append(("/ground_truth/entities", cv.entity_states_msg(w.ground_truth(), stamp)))
+            out.append(("/ground_truth/entities", entity_states_msg(w.ground_truth(), stamp)))
         return out
 
 

@@ -7,7 +7,8 @@ import time
 
 from errand_interfaces.srv import SmoothedBeliefs
 
-from errand_ros import conversions as cv
+from errand_ros.msg_beliefs import beliefs_dict
+from errand_ros.msg_common import to_time
 
 
 class SmoothedBeliefsClient:
@@ -34,7 +35,7 @@ class SmoothedBeliefsClient:
             return time.perf_counter() - self._asking[1] < self.WAIT_S
         self._asking = (need, time.perf_counter())
         for stamp in need:
-            future = self._cli.call_async(SmoothedBeliefs.Request(stamp=cv.to_time(stamp)))
+            future = self._cli.call_async(SmoothedBeliefs.Request(stamp=to_time(stamp)))
             future.add_done_callback(lambda f, stamp=stamp: self._answered(stamp, f))
         return True
 
@@ -43,6 +44,6 @@ class SmoothedBeliefsClient:
 
     def _answered(self, stamp: float, future) -> None:
         res = future.result()
-        self._answers[stamp] = cv.beliefs_dict(res.beliefs) if res and res.found else None
+        self._answers[stamp] = beliefs_dict(res.beliefs) if res and res.found else None
         self.found += self._answers[stamp] is not None
         self._on_answer()

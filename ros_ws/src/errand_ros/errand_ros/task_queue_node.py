@@ -7,8 +7,9 @@ from errand_interfaces.srv import AddTask, CancelTask
 from rclpy.node import Node
 
 from errand.tasks import STATUS_NAMES, TaskError, TaskQueue
-from errand_ros import conversions as cv
 from errand_ros import graph
+from errand_ros.msg_common import to_sec, to_time
+from errand_ros.msg_tasks import task_queue_msg
 from errand_ros.params import Param, ParameterError, declare
 from errand_ros.runtime import spin_node
 
@@ -123,7 +124,7 @@ class TaskQueueNode(Node):
     def _on_event(self, msg):
         if self.queue is None:
             return
-        t = cv.to_sec(msg.header.stamp)
+        t = to_sec(msg.header.stamp)
         if msg.type == RobotEvent.PICKED_UP:
             changed = self.queue.picked_up(msg.object_id, t)
         elif msg.type == RobotEvent.DELIVERED:
@@ -138,7 +139,7 @@ class TaskQueueNode(Node):
 
     def _publish(self):
         if self.queue is not None:
-            self._pub.publish(cv.task_queue_msg(self.queue.tasks, cv.to_time(self._now())))
+            self._pub.publish(task_queue_msg(self.queue.tasks, to_time(self._now())))
 
 
 def main(args=None):

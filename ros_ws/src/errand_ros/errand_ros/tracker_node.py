@@ -11,8 +11,11 @@ from errand_interfaces.srv import SmoothedBeliefs
 from rclpy.node import Node
 
 from errand.tracking import FILTER_TYPES, FilterConfig, Tracker
-from errand_ros import conversions as cv
 from errand_ros import graph
+from errand_ros.msg_beliefs import belief_array_msg
+from errand_ros.msg_common import to_sec, to_time
+from errand_ros.msg_observations import tracker_observation
+from errand_ros.msg_office import tracking_models_from_msg
 from errand_ros.params import Param, build, declare
 from errand_ros.runtime import drain_until_quiet, spin_node
 
@@ -72,7 +75,7 @@ class TrackerNode(Node):
         )
 
     def _on_office(self, msg: OfficeMap):
-        regions, priors = cv.tracking_models_from_msg(msg)
+        regions, priors = tracking_models_from_msg(msg)
         self.tracker = Tracker(
             regions,
             priors,
@@ -89,7 +92,7 @@ class TrackerNode(Node):
         """PICKED_UP: the object is with the robot; DELIVERED: with its person (thesis 7.5)."""
         if self.tracker is None:
             return
-        t = cv.to_sec(msg.header.stamp)
+        t = to_sec(msg.header.stamp)
         if msg.type == RobotEvent.PICKED_UP and self.tracker.picked_up(msg.object_id, t):
             self.get_logger().info(f"'{msg.object_id}' is with the robot")
         elif msg.type == RobotEvent.DELIVERED and self.tracker.delivered_to(msg.object_id, t):
@@ -106,7 +109,7 @@ class TrackerNode(Node):
             self.waiting_for_office += 1
             return
         try:
-            res = self.tracker.process(cv.tracker_observation(msg))
+            res = self.tracker.process(tracker_observation(msg))
         except ValueError as exc:
             self.get_logger().warn(str(exc))
             return
@@ -122,43 +125,44 @@ class TrackerNode(Node):
         n = self._p["particle_subsample"]
         sub = tr.filter.subsample(n) if n > 0 else None
         self._pub.publish(
-            cv.belief_array_msg(
-                msg.header.stamp,
-                msg.header.stamp,
-                0,
-                tr.ids,
-                names,
-                res.probabilities,
-                sub,
-                tr.last_seen,
-                tr.held,
-                tr.delivered,
+            belief_array_msg(
+                stamp=msg.header.stamp,
+                newest=msg.header.stamp,
+                lag=0,
+                ids=tr.ids,
+                names=names,
+                probabilities=res.probabilities,
+                subsample=sub,
+                last_seen=tr.last_seen,
+                held=tr.held,
+                delivered=tr.delivered,
             )
         )
         sm = tr.smoothed(self.publish_lag)
         if sm is not None:
             self._pub_smoothed.publish(
-                cv.belief_array_msg(
-                    cv.to_time(sm[0]),
-                    msg.header.stamp,
-                    self.publish_lag,
-                    tr.ids,
-                    names,
-                    sm[1],
+                belief_array_msg(
+                    stamp=to_time(sm[0]),
+                    newest=msg.header.stamp,
+                    lag=self.publish_lag,
+                    ids=tr.ids,
+                    names=names,
+                    probabilities=sm[1],
                     held=tr.held,
                     delivered=tr.delivered,
                 )
             )
 
     def _on_smoothed_at(self, request, response):
-        tr, t = self.tracker, cv.to_sec(request.stamp)
+        tr, t = self.tracker, to_sec(request.stamp)
         at = tr.smoothed_at(t) if tr is not None else None
         response.found = at is not None
         if at is not None:  # stamped with the update in force at t, k updates back
             stamp, k = tr.update_in_force(t)
-            response.beliefs = cv.belief_array_msg(
-                cv.to_time(stamp), cv.to_time(tr.update_times[-1]), k, tr.ids,
-                tr.regions.names, [at[e] for e in tr.ids], held=tr.held, delivered=tr.delivered,
+            response.beliefs = belief_array_msg(
+                stamp=to_time(stamp), newest=to_time(tr.update_times[-1]), lag=k, ids=tr.ids,
+                names=tr.regions.names, probabilities=[at[e] for e in tr.ids], held=tr.held,
+                delivered=tr.delivered,
             )  # fmt: skip
         return response
 
