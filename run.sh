@@ -109,7 +109,7 @@ fi
 if [[ -z "$SCENARIO" && -z "$REPLAY" ]]; then
   # One generated scenario for every node of the run (the sim's world, the task queue's tasks).
   SCENARIO="$RUN_DIR_ABS/scenario.yaml"
-  python -m office_sim.scenario --office "$OFFICE" --seed "$([[ $SEED -ge 0 ]] && echo "$SEED" || echo 0)" \
+  python -m office_sim scenario --office "$OFFICE" --seed "$([[ $SEED -ge 0 ]] && echo "$SEED" || echo 0)" \
     --out "$SCENARIO" || exit 2
 fi
 LIB="$ROOT/ros_ws/install/errand_ros/lib/errand_ros"

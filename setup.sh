@@ -54,9 +54,10 @@ fi
 
 echo "setup.sh: installing requirements.txt"
 "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check -r requirements.txt
-echo "setup.sh: installing the pure packages (office_sim, errand)"
+echo "setup.sh: installing the pure packages (errand_spec, office_sim, errand, errand_lab)"
 "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation \
-  -e sim -e ros_ws/src/errand > "$VENV/.errand-pip-editable.log" 2>&1 || {
+  -e ros_ws/src/errand_spec -e sim -e ros_ws/src/errand -e ros_ws/src/errand_lab \
+  > "$VENV/.errand-pip-editable.log" 2>&1 || {
     cat "$VENV/.errand-pip-editable.log" >&2; exit 1; }
 
 echo "setup.sh: colcon build of ros_ws"

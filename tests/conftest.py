@@ -1,7 +1,8 @@
 """Shared set-up: the pure packages on sys.path (also without the editable installs), fixtures.
 
-Tiers: core/ (errand, no ROS), sim/ (office_sim, no ROS), node/ (in-process rclpy), graph/
-(processes over DDS). simworld.py beside this file builds small offices for core and sim tests."""
+Tiers: core/ (errand, no ROS), sim/ (office_sim, no ROS), lab/ (errand_lab: headless episodes and
+the trainers), node/ (in-process rclpy), graph/ (processes over DDS). simworld.py beside this file
+builds small offices for core and sim tests."""
 
 import sys
 from pathlib import Path
@@ -10,7 +11,8 @@ import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-for p in (ROOT / "sim", ROOT / "ros_ws" / "src" / "errand"):
+SRC = ROOT / "ros_ws" / "src"
+for p in (ROOT / "sim", SRC / "errand_spec", SRC / "errand", SRC / "errand_lab"):
     if str(p) not in sys.path:
         sys.path.insert(0, str(p))
 

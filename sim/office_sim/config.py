@@ -1,12 +1,12 @@
 """The simulator's parameters: one frozen dataclass, each field with its range and description
-(:mod:`office_sim.spec`)."""
+(:mod:`errand_spec`)."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 from .sensors import ScanConfig, depth_config, laser_config
-from .spec import check_fields, spec
+from errand_spec import check_fields, spec
 
 
 @dataclass(frozen=True)

@@ -9,7 +9,7 @@ wall and 1.6 m from each other). Three to five people, each with a home region (
 there, the rest on one or two other regions) and rare transitions between them; ten objects, each
 on one or two regions. The same seed gives the same office.
 
-    python -m office_sim.generate --seed 3 --out office.yaml
+    python -m office_sim office --seed 3 --out office.yaml
 """
 
 from __future__ import annotations
@@ -111,23 +111,3 @@ def _region(name, room, mean, sx, sy) -> dict:
 def load_generated(seed: int) -> Office:
     """The generated office of ``seed``, parsed and checked like a shipped one."""
     return parse_office(generate_office(seed), f"<generated office seed={seed}>")
-
-
-def main(argv=None) -> int:
-    import argparse
-    from pathlib import Path
-
-    import yaml
-
-    ap = argparse.ArgumentParser(prog="python -m office_sim.generate", description=__doc__)
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--out", required=True)
-    a = ap.parse_args(argv)
-    data = generate_office(a.seed)
-    parse_office(data, a.out)
-    Path(a.out).write_text(yaml.safe_dump(data, sort_keys=False))
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

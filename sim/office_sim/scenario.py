@@ -251,34 +251,3 @@ def scenario_to_dict(s: Scenario) -> dict:
         {"object": t.object_id, "person": t.person_id, "priority": t.priority} for t in s.tasks
     ]
     return out
-
-
-def main(argv=None) -> int:
-    """``python -m office_sim.scenario --office NAME --seed N [--num-tasks K] --out FILE``: write
-    the scenario the simulator would generate, so that every node of a run reads the same one."""
-    import argparse
-
-    import yaml
-
-    from . import CONFIG_DIR
-    from .office import load_office, office_path
-
-    ap = argparse.ArgumentParser(prog="python -m office_sim.scenario", description=main.__doc__)
-    ap.add_argument("--office", default="default")
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--num-tasks", type=int, default=3)
-    ap.add_argument("--config-dir", default=str(CONFIG_DIR))
-    ap.add_argument("--out", required=True)
-    a = ap.parse_args(argv)
-    try:
-        office = load_office(office_path(a.office, a.config_dir))
-        scenario = generate_scenario(office, a.seed, a.num_tasks)
-    except ValueError as exc:
-        print(f"office_sim.scenario: {exc}", file=__import__("sys").stderr)
-        return 2
-    Path(a.out).write_text(yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False))
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -10,7 +10,7 @@ from dataclasses import MISSING, dataclass
 
 import numpy as np
 
-from .spec import check_fields, spec
+from errand_spec import check_fields, spec
 
 
 @dataclass(frozen=True)

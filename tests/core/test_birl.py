@@ -12,7 +12,7 @@ from errand.rewards.birl import (
     make_prior,
     sample_posterior,
 )
-from errand.rewards.mdp import MDP, policy_evaluation, random_mdp, value_iteration
+from errand.mdp import MDP, policy_evaluation, random_mdp, value_iteration
 
 
 def tiny_mdp():

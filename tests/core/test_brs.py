@@ -3,7 +3,7 @@
 import numpy as np
 
 from errand.rewards.brs import brs, q_learning
-from errand.rewards.mdp import gridworld, q_from_v, value_iteration
+from errand.mdp import gridworld, q_from_v, value_iteration
 
 
 def test_the_brs_mean_reward_keeps_the_original_optimal_policy_on_the_9_state_gridworld():

@@ -17,7 +17,7 @@ from errand.rewards.delivery import (
     delivery_mdp,
     region_graph_distances,
 )
-from errand.rewards.mdp import MDPError, value_iteration
+from errand.mdp import MDPError, value_iteration
 
 
 def office():

@@ -13,7 +13,7 @@ from errand.rewards.knowledge import (
     knowledge_prior_args,
     load_kb,
 )
-from errand.rewards.mdp import MDPError, value_iteration
+from errand.mdp import MDPError, value_iteration
 
 KB = [("goal", "HasPrerequisite", "a", 4.0), ("a", "UsedFor", "b", 2.0),
       ("goal", "RelatedTo", "b", 1.0), ("b", "AtLocation", "c", 4.0),
@@ -102,7 +102,7 @@ def test_the_games_are_mdps_whose_optimal_policy_reaches_the_absorbing_goal(game
 
 @pytest.mark.parametrize("game", [BANANA, FLASHLIGHT], ids=["banana", "flashlight"])
 def test_the_shipped_game_files_are_the_games(game):
-    from errand.rewards.mdp import load_mdp
+    from errand.mdp import load_mdp
 
     shipped = load_mdp(f"config/mdps/{game.name}.yaml")
     mdp = game_mdp(game)

@@ -1,5 +1,12 @@
-"""The layering rules: office_sim and errand never import rclpy; errand never imports pymunk;
-neither of the two imports the other or errand_ros; no node module imports another node module."""
+"""The layering rules, read from the sources' imports:
+
+- errand_spec imports the standard library only; office_sim and errand never import rclpy, each
+  other, errand_lab or errand_ros; errand never imports pymunk;
+- errand_lab (headless experiments) imports no rclpy, no ROS message package and no errand_ros;
+- bench/ imports nothing from errand_ros;
+- no node module imports another node module;
+- no two project files import each other, directly or in a loop.
+"""
 
 import ast
 import subprocess
@@ -9,10 +16,25 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-NODES = ROOT / "ros_ws" / "src" / "errand_ros" / "errand_ros"
+SRC = ROOT / "ros_ws" / "src"
+NODES = SRC / "errand_ros" / "errand_ros"
+ROS = {"rclpy", "errand_interfaces", "rosgraph_msgs", "std_msgs", "sensor_msgs", "nav_msgs",
+       "geometry_msgs", "diagnostic_msgs", "builtin_interfaces", "tf2_msgs"}  # fmt: skip
+#: Package directory -> its import root.
+PACKAGES = {
+    SRC / "errand_spec" / "errand_spec": "errand_spec",
+    ROOT / "sim" / "office_sim": "office_sim",
+    SRC / "errand" / "errand": "errand",
+    SRC / "errand_lab" / "errand_lab": "errand_lab",
+    NODES: "errand_ros",
+}
 LAYERS = {
-    ROOT / "sim" / "office_sim": {"rclpy", "errand", "errand_ros"},
-    ROOT / "ros_ws" / "src" / "errand" / "errand": {"rclpy", "pymunk", "office_sim", "errand_ros"},
+    SRC / "errand_spec" / "errand_spec": ROS
+    | {"numpy", "scipy", "pymunk", "yaml", "office_sim", "errand", "errand_lab", "errand_ros"},
+    ROOT / "sim" / "office_sim": ROS | {"errand", "errand_lab", "errand_ros"},
+    SRC / "errand" / "errand": ROS | {"pymunk", "office_sim", "errand_lab", "errand_ros"},
+    SRC / "errand_lab" / "errand_lab": ROS | {"errand_ros"},
+    ROOT / "bench": {"errand_ros"},
 }
 
 
@@ -55,17 +77,106 @@ def test_no_node_imports_another_node():
     assert not bad
 
 
+def module_files() -> dict[str, Path]:
+    """Every project module by dotted name (a package by its ``__init__``)."""
+    out = {}
+    for pkg_dir, root in PACKAGES.items():
+        for f in pkg_dir.rglob("*.py"):
+            parts = [root, *f.relative_to(pkg_dir).with_suffix("").parts]
+            if parts[-1] == "__init__":
+                parts = parts[:-1]
+            out[".".join(parts)] = f
+    return out
+
+
+def import_graph() -> dict[str, set[str]]:
+    """module -> the project modules it imports (relative imports resolved; ``from p import
+    m`` counts m when it is a module, else p)."""
+    files = module_files()
+    graph = {}
+    for name, f in files.items():
+        is_pkg = f.name == "__init__.py"
+        here = name.split(".") if is_pkg else name.split(".")[:-1]
+        deps = set()
+        for node in ast.walk(ast.parse(f.read_text(), str(f))):
+            if isinstance(node, ast.Import):
+                targets = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                base = here[: len(here) - node.level + 1] if node.level else []
+                mod = ".".join(base + ([node.module] if node.module else []))
+                targets = [f"{mod}.{a.name}" if f"{mod}.{a.name}" in files else mod
+                           for a in node.names]  # fmt: skip
+            else:
+                continue
+            deps |= {t for t in targets if t in files and t != name}
+        graph[name] = deps
+    return graph
+
+
+def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected components of more than one module (Tarjan)."""
+    index, low, stack, on, out = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+
+    sys.setrecursionlimit(10_000)
+    for v in graph:
+        if v not in index:
+            visit(v)
+    return out
+
+
+def test_no_two_project_files_import_each_other():
+    graph = import_graph()
+    assert len(graph) > 80
+    assert cycles(graph) == []
+
+
+def test_the_cycle_check_finds_a_loop():
+    assert cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
+
+
+def test_no_private_name_is_imported_across_files():
+    bad = []
+    for name, f in module_files().items():
+        for node in ast.walk(ast.parse(f.read_text(), str(f))):
+            if isinstance(node, ast.ImportFrom):
+                bad += [f"{name}: {a.name}" for a in node.names
+                        if a.name.startswith("_") and a.name != "__future__"]  # fmt: skip
+    assert bad == []
+
+
 def test_importing_everything_loads_no_rclpy():
     code = (
         "import sys, pkgutil, importlib\n"
-        "import office_sim, errand\n"
-        "for pkg in (office_sim, errand):\n"
+        "import errand_spec, office_sim, errand, errand_lab\n"
+        "for pkg in (office_sim, errand, errand_lab):\n"
         "    for m in pkgutil.walk_packages(pkg.__path__, pkg.__name__ + '.'):\n"
         "        importlib.import_module(m.name)\n"
         "assert 'rclpy' not in sys.modules, 'rclpy was imported'\n"
         "print('ok')\n"
     )
-    env_path = [str(ROOT / "sim"), str(ROOT / "ros_ws" / "src" / "errand")]
+    env_path = [str(SRC / "errand_spec"), str(ROOT / "sim"), str(SRC / "errand"),
+                str(SRC / "errand_lab")]  # fmt: skip
     out = subprocess.run(
         [sys.executable, "-c", code],
         capture_output=True,

@@ -1,10 +1,10 @@
-"""errand.rewards.mdp: solving, evaluating, generating and reading tabular MDPs."""
+"""errand.mdp: solving, evaluating, generating and reading tabular MDPs."""
 
 import numpy as np
 import pytest
 import yaml
 
-from errand.rewards import (
+from errand.mdp import (
     MDPError,
     gridworld,
     load_mdp,

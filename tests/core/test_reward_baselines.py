@@ -3,7 +3,7 @@
 import numpy as np
 
 from errand.rewards.baselines import lp_irl, potential_shaping
-from errand.rewards.mdp import gridworld, random_mdp, value_iteration
+from errand.mdp import gridworld, random_mdp, value_iteration
 
 
 def test_lp_irl_finds_a_reward_under_which_the_expert_is_optimal():

@@ -12,7 +12,8 @@ from rclpy.serialization import serialize_message
 from errand.bags import BagWriter, qos_yaml
 from errand_ros.msg_common import to_time
 from errand_ros.msg_office import office_msg
-from errand_ros.reward_task import bag_pairs
+from errand_lab.reward_task import bag_pairs
+from errand_ros.bag_cli import decode
 from office_sim import make_world
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -44,7 +45,7 @@ def write_run(path):
 
 def test_a_recorded_runs_decisions_are_demonstrations_of_the_abstract_task(tmp_path):
     bag = write_run(tmp_path / "run")
-    assert bag_pairs(bag) == [("kitchen_counter/seek", "pick_up"),
+    assert bag_pairs(bag, decode) == [("kitchen_counter/seek", "pick_up"),
                               ("kitchen_counter/carry", "go_lab_desk"),
                               ("lab_desk/carry", "deliver")]  # fmt: skip
     out = tmp_path / "delivery_birl.yaml"

@@ -3,7 +3,8 @@
 import numpy as np
 
 from office_sim import SimConfig, World, apply_scenario, generate_scenario
-from office_sim.generate import generate_office, load_generated, main
+from office_sim.__main__ import main
+from office_sim.generate import generate_office, load_generated
 
 
 def test_thirty_generated_offices_parse_and_differ():
@@ -26,4 +27,4 @@ def test_a_generated_office_runs_a_scenario_with_everyone_in_free_space(tmp_path
     ij = world.map_grid.cell(np.array([[e.x, e.y] for e in world.ground_truth()]))
     assert free[ij[:, 0], ij[:, 1]].all()  # every person and object stands in free space
     out = tmp_path / "office.yaml"
-    assert main(["--seed", "2", "--out", str(out)]) == 0 and out.stat().st_size > 1000
+    assert main(["office", "--seed", "2", "--out", str(out)]) == 0 and out.stat().st_size > 1000

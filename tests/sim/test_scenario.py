@@ -1,5 +1,8 @@
 """Scenario files and the seeded random scenario generator."""
 
+import subprocess
+import sys
+
 import pytest
 from simworld import CONFIG
 
@@ -19,11 +22,16 @@ def test_shipped_scenarios_build_worlds(path):
         assert {e.id: e.region for e in w.ground_truth()}[eid] == region
 
 
-def test_the_generated_scenario_written_for_a_run_is_the_one_the_simulator_generates(tmp_path):
-    from office_sim.scenario import main
+def office_sim_cli(*args):
+    """``python -m office_sim ARGS`` as run.sh runs it."""
+    return subprocess.run([sys.executable, "-m", "office_sim", *args], capture_output=True,
+                          text=True, timeout=120)  # fmt: skip
 
+
+def test_the_generated_scenario_written_for_a_run_is_the_one_the_simulator_generates(tmp_path):
     out = tmp_path / "scenario.yaml"
-    assert main(["--office", "default", "--seed", "7", "--out", str(out)]) == 0
+    run = office_sim_cli("scenario", "--office", "default", "--seed", "7", "--out", str(out))
+    assert run.returncode == 0 and run.stdout == "" and run.stderr == ""  # not even a warning
     written = load_scenario(out)
     generated = generate_scenario(load_office(CONFIG / "offices" / "default.yaml"), 7, 3)
     assert scenario_to_dict(written) == scenario_to_dict(generated)
@@ -31,7 +39,8 @@ def test_the_generated_scenario_written_for_a_run_is_the_one_the_simulator_gener
     a.run(5.0)
     b.run(5.0)
     assert a.ground_truth() == b.ground_truth()
-    assert main(["--office", "nowhere", "--out", str(out)]) == 2
+    bad = office_sim_cli("scenario", "--office", "nowhere", "--out", str(out))
+    assert bad.returncode == 2 and "nowhere" in bad.stderr
 
 
 def test_generator_is_seeded_and_valid():

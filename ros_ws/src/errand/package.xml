@@ -6,6 +6,7 @@
   <description>errand's core library: observation model, tracking, policy, rewards. Imports no rclpy.</description>
   <maintainer email="errand@example.com">errand developers</maintainer>
   <license>Apache-2.0</license>
+  <exec_depend>errand_spec</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <test_depend>python3-pytest</test_depend>

@@ -10,7 +10,7 @@ setup(
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
     ],
-    install_requires=["numpy", "scipy", "PyYAML"],
+    install_requires=["errand_spec", "numpy", "scipy", "PyYAML"],
     zip_safe=True,
     maintainer="errand developers",
     maintainer_email="errand@example.com",

@@ -8,6 +8,8 @@
   <license>Apache-2.0</license>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>errand</exec_depend>
+  <exec_depend>errand_lab</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>errand_interfaces</exec_depend>
   <exec_depend>tf2_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>

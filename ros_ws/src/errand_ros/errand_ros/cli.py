@@ -1,169 +1,30 @@
-"""errand: the command line.
+"""errand: the command line. It dispatches to the verbs' own modules.
 
-errand bag record BAG [--topics T ...] [--chunk-kib N]   record the graph (Ctrl-C finalises)
-errand bag info BAG                                       topics, counts, duration, problems
-errand bag recover BAG [--out DIR]                        a cut-off recording -> a valid bag
-errand bag play BAG [--rate X] [--start S] [--topics T ...] [--loop]
-errand rerun BAG [-o FILE.rrd]                            a bag -> a Rerun recording
-errand task add OBJECT PERSON [--priority P] | cancel ID | list | watch   the task queue
+errand bag record|info|recover|play ...   bags (errand_ros.bag_cli)
+errand rerun BAG [-o FILE.rrd]            a bag -> a Rerun recording (errand_ros.bag_cli)
+errand task add|cancel|list|watch ...     the running graph's task queue (errand_ros.task_cli)
+errand train policy|birl|brs ...          the headless trainers (errand_lab.cli)
+
+``errand VERB --help`` lists every option with its default.
 """
 
 from __future__ import annotations
 
 import argparse
-import sys
 
-from errand.bags import BagError, bag_info, recover
-
-
-def _ros_args(params: dict) -> list[str]:
-    out = ["--ros-args"]
-    for k, v in params.items():
-        if isinstance(v, list):
-            v = "[" + ",".join(f"'{x}'" for x in v) + "]"
-        elif isinstance(v, bool):
-            v = "true" if v else "false"
-        out += ["-p", f"{k}:={v}"]
-    return out
-
-
-def cmd_info(a) -> int:
-    info = bag_info(a.bag)
-    print(f"bag:       {info.path}")
-    if info.mcap:
-        print(f"file:      {info.mcap.name} ({info.mcap.stat().st_size / 1e6:.2f} MB)")
-    print(f"duration:  {info.duration_s:.3f} s   messages: {info.message_count}")
-    if info.topics:
-        width = max(len(t) for t in info.topics)
-        counted = any(t.lost is not None for t in info.topics.values())
-        print(
-            f"  {'topic':<{width}}  {'messages':>8}  " + ("    lost  " if counted else "") + "type"
-        )
-        for t in sorted(info.topics.values(), key=lambda t: t.name):
-            lost = (f"{t.lost:>8}  " if t.lost is not None else f"{'?':>8}  ") if counted else ""
-            print(f"  {t.name:<{width}}  {t.count:>8}  {lost}{t.type}")
-    for p in info.problems:
-        print(f"problem:   {p}")
-    return 0 if info.ok else 1
-
-
-def cmd_recover(a) -> int:
-    try:
-        dst, n, stop = recover(a.bag, a.out)
-    except BagError as exc:
-        print(f"errand bag recover: {exc}", file=sys.stderr)
-        return 1
-    print(
-        f"recovered {n} complete messages into {dst}"
-        + (f" (the scan stopped at: {stop})" if stop else "")
-    )
-    return 0
-
-
-def cmd_record(a) -> int:
-    from errand_ros.recorder_node import RecorderNode
-    from errand_ros.runtime import spin_node
-
-    params = {
-        "bag": a.bag,
-        "topics": a.topics or ["graph"],
-        "chunk_size_kib": a.chunk_kib,
-        "use_sim_time": True,
-    }
-    return spin_node(RecorderNode, _ros_args(params))
-
-
-def cmd_play(a) -> int:
-    info = bag_info(a.bag)
-    if not info.topics:
-        print(f"errand bag play: {'; '.join(info.problems) or 'no messages'}", file=sys.stderr)
-        return 1
-    from errand_ros.player_node import PlayerNode
-    from errand_ros.runtime import spin_node
-
-    params = {
-        "bag": a.bag,
-        "rate": float(a.rate),
-        "start_offset_s": float(a.start),
-        "topics": a.topics or ["all"],
-        "loop": a.loop,
-    }
-    if a.stats:
-        params["stats_file"] = a.stats
-    return spin_node(PlayerNode, _ros_args(params))
-
-
-def cmd_rerun(a) -> int:
-    """Offline conversion: every loggable topic of the bag, at its recorded log time."""
-    import rerun as rr
-    from rclpy.serialization import deserialize_message
-
-    from errand.bags import BagError, iter_messages
-    from errand_ros.graph import message_class
-    from errand_ros.rerun_blueprint import blueprint, office_bounds
-    from errand_ros.rerun_log import LOGGED, RerunLogger
-
-    info = bag_info(a.bag)
-    if not info.topics:
-        print(f"errand rerun: {'; '.join(info.problems) or 'no messages'}", file=sys.stderr)
-        return 1
-    out = a.output or str(info.path.parent / f"{info.path.name}.rrd")
-    ids, bounds = [], None
-    try:
-        for _, ty, data, _, _ in iter_messages(a.bag, {"/office"}):
-            office = deserialize_message(data, message_class(ty))
-            ids, bounds = [e.id for e in office.entities], office_bounds(office)
-            break
-        rec = rr.RecordingStream("errand")
-        rec.save(out, default_blueprint=blueprint(ids, bounds))
-        logger = RerunLogger(rec)
-        classes = {}
-        for topic, ty, data, log_ns, _ in iter_messages(a.bag, set(LOGGED)):
-            msg = deserialize_message(data, classes.setdefault(ty, message_class(ty)))
-            logger.log(topic, msg, log_ns * 1e-9)
-        rec.flush()
-        rec.disconnect()  # writes the .rrd footer
-    except BagError as exc:
-        print(f"errand rerun: {exc}", file=sys.stderr)
-        return 1
-    print(f"wrote {out}: {sum(logger.counts.values())} messages {logger.counts}")
-    return 0
+from errand_lab.cli import HelpFormatter
+from errand_lab.cli import add_parsers as add_train_parsers
+from errand_ros import bag_cli, task_cli
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="errand", description="errand command line")
-    sub = ap.add_subparsers(dest="cmd", required=True)
-    bag = sub.add_parser("bag", help="record, inspect, recover and play bags").add_subparsers(
-        dest="verb", required=True
+    ap = argparse.ArgumentParser(
+        prog="errand", description=__doc__.split("\n\n")[1], formatter_class=HelpFormatter
     )
-    p = bag.add_parser("info", help="topics, counts, duration and problems of a bag")
-    p.add_argument("bag")
-    p.set_defaults(fn=cmd_info)
-    p = bag.add_parser("recover", help="make a cut-off recording a valid bag")
-    p.add_argument("bag")
-    p.add_argument("--out", help="directory of the recovered bag (default BAG_recovered)")
-    p.set_defaults(fn=cmd_recover)
-    p = bag.add_parser("record", help="record the graph's topics")
-    p.add_argument("bag")
-    p.add_argument("--topics", nargs="+", help="'graph' (default), 'all', or topic names")
-    p.add_argument("--chunk-kib", type=int, default=64)
-    p.set_defaults(fn=cmd_record)
-    p = bag.add_parser("play", help="replay a bag with its recorded timing")
-    p.add_argument("bag")
-    p.add_argument("--rate", type=float, default=1.0)
-    p.add_argument("--start", type=float, default=0.0, help="start offset, recorded seconds")
-    p.add_argument("--topics", nargs="+")
-    p.add_argument("--loop", action="store_true")
-    p.add_argument("--stats", help="write playback timing statistics (JSON) here")
-    p.set_defaults(fn=cmd_play)
-    p = sub.add_parser("rerun", help="convert a bag to a Rerun recording (.rrd)")
-    p.add_argument("bag")
-    p.add_argument("-o", "--output", help="the .rrd to write (default BAG.rrd beside the bag)")
-    p.set_defaults(fn=cmd_rerun)
-    from errand_ros import task_cli, train_cli
-
-    task_cli.add_parser(sub)
-    train_cli.add_parser(sub)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    bag_cli.add_parsers(sub, HelpFormatter)
+    task_cli.add_parser(sub, HelpFormatter)
+    add_train_parsers(sub, decode=bag_cli.decode)
     a = ap.parse_args(argv)
     return a.fn(a)
 

@@ -62,7 +62,7 @@ def reward_from(p: dict):
     bad file raises ValueError naming the parameter."""
     from errand.policy import Reward, ShapedReward
     from errand.rewards.delivery import StateReward
-    from errand.rewards.mdp import MDPError
+    from errand.mdp import MDPError
 
     shaped = ShapedReward(
         **{e: p[f"shaped_reward.{e}"] for e in ShapedReward.__dataclass_fields__}

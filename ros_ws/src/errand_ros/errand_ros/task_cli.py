@@ -139,19 +139,20 @@ def _shutdown(node) -> None:
     rclpy.try_shutdown()
 
 
-def add_parser(sub) -> None:
-    task = sub.add_parser("task", help="add, cancel, list or watch tasks").add_subparsers(
-        dest="verb", required=True
-    )
-    p = task.add_parser("add", help="ask the task queue to deliver OBJECT to PERSON")
-    p.add_argument("object")
-    p.add_argument("person")
+def add_parser(sub, formatter) -> None:
+    task = sub.add_parser(
+        "task", help="add, cancel, list or watch tasks", formatter_class=formatter
+    ).add_subparsers(dest="verb", required=True)
+    p = task.add_parser("add", help="ask the task queue to deliver OBJECT to PERSON",
+                        formatter_class=formatter)  # fmt: skip
+    p.add_argument("object", help="the object's id (the office's objects)")
+    p.add_argument("person", help="the person's id (the office's people)")
     p.add_argument("--priority", type=float, default=1.0, help="reward on delivery, > 0")
     p.set_defaults(fn=cmd_add)
-    p = task.add_parser("cancel", help="cancel an open task")
-    p.add_argument("id", type=int)
+    p = task.add_parser("cancel", help="cancel an open task", formatter_class=formatter)
+    p.add_argument("id", type=int, help="the task's id (errand task list)")
     p.set_defaults(fn=cmd_cancel)
-    p = task.add_parser("list", help="print the queue")
+    p = task.add_parser("list", help="print the queue", formatter_class=formatter)
     p.set_defaults(fn=cmd_list)
-    p = task.add_parser("watch", help="print the queue on every change")
+    p = task.add_parser("watch", help="print the queue on every change", formatter_class=formatter)
     p.set_defaults(fn=lambda a: cmd_list(a, watch=True))

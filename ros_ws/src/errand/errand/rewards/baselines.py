@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .mdp import MDP
+from ..mdp import MDP
 
 
 def expert_policy(mdp: MDP, demos) -> dict[int, int]:

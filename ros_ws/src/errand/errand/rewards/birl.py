@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .mdp import MDP, policy_evaluation, policy_iteration, q_from_v
+from ..mdp import MDP, policy_evaluation, policy_iteration, q_from_v
 
 PRIORS = ("uniform", "gaussian", "laplace", "beta", "ising", "knowledge")
 SAMPLERS = ("policywalk", "gridwalk")

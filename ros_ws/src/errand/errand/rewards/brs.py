@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .birl import Posterior, RewardGrid, sample_posterior
-from .mdp import MDP, policy_iteration
+from ..mdp import MDP, policy_iteration
 
 
 @dataclass

@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .mdp import MDP, MDPError, read_yaml
+from ..mdp import MDP, MDPError, read_yaml
 
 REACH_M = 5.0
 DONE = "done"

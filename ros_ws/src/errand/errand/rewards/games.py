@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .mdp import MDP
+from ..mdp import MDP
 
 
 @dataclass(frozen=True)
@@ -217,7 +217,7 @@ def main(argv=None) -> int:
 
     import yaml
 
-    from .mdp import mdp_yaml
+    from ..mdp import mdp_yaml
 
     argv = sys.argv[1:] if argv is None else argv
     if len(argv) != 1:

@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .mdp import MDP, MDPError, read_yaml
+from ..mdp import MDP, MDPError, read_yaml
 
 DEFAULT_KB = "config/knowledge/conceptnet_small.yaml"
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from errand.rewards.mdp import MDP, q_from_v, value_iteration
+from ..mdp import MDP, q_from_v, value_iteration
 
 
 class ProblemError(ValueError):

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from errand.rewards.mdp import MDP, gridworld, random_mdp
+from ..mdp import MDP, gridworld, random_mdp
 
 from .pomdp import POMDP, ProblemError, check_probability
 

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from errand.rewards.mdp import value_iteration
+from ..mdp import value_iteration
 
 from .pomdp import POMDP, check_probability
 

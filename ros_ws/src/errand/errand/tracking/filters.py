@@ -53,7 +53,7 @@ from ..observation import (
     log_likelihood_not_observed,
     log_likelihood_observed,
 )
-from ..spec import check_fields, spec
+from errand_spec import check_fields, spec
 from .models import EntityPrior, RegionSet
 from .resampling import effective_sample_size, systematic_rows
 

@@ -13,12 +13,11 @@ wrote: ``ros__parameters`` YAML under one node key (``--node``), with ``states``
 ``reward_std``, ``policy`` (the optimal action of the mean reward, per state), ``acceptance_rate``
 and ``r_hat``. Bad input (a file, a key and the reason) exits 2 and writes nothing.
 
-``--task NAME`` replaces ``--mdp`` (and BIRL's ``--demos``) with a task of the robot that the
-caller provides (``add_parsers(train, tasks)``: errand_ros gives ``delivery``,
-:mod:`errand_ros.reward_task`). ``--prior knowledge`` (BRS) needs the goal's concept
-(``--goal``, or the MDP file's ``goal``) and the file's ``features`` (a feature's concept:
-``--concepts f=c,...``, else the file's ``concepts``, else its name with spaces), over the
-knowledge base ``--kb``.
+``--task NAME`` replaces ``--mdp`` (and BIRL's ``--demos``) with a task of the robot
+(``add_parsers(train, tasks)``; :mod:`errand_lab.reward_task` gives ``delivery``).
+``--prior knowledge`` (BRS) needs the goal's concept (``--goal``, or the MDP file's ``goal``) and
+the file's ``features`` (a feature's concept: ``--concepts f=c,...``, else the file's
+``concepts``, else its name with spaces), over the knowledge base ``--kb``.
 """
 
 from __future__ import annotations
@@ -28,37 +27,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .birl import PRIORS, SAMPLERS, RewardGrid, sample_posterior
-from .mdp import MDP, MDPError, load_mdp, read_yaml, value_iteration
-
-
-def load_demos(path: str | Path, mdp: MDP) -> np.ndarray:
-    """(n, 2) state and action indices from ``demonstrations: [[s, a], ...]`` or
-    ``trajectories: [[[s, a], ...], ...]``; unknown names and an empty set are refused."""
-    path = Path(path)
-    data = read_yaml(path)
-    if not isinstance(data, dict) or not ({"demonstrations", "trajectories"} & set(data)):
-        raise MDPError(f"{path}: demonstrations: missing (or trajectories)")
-    pairs = []
-    if "demonstrations" in data:
-        pairs += [("demonstrations", i, p) for i, p in enumerate(data["demonstrations"] or [])]
-    for t, traj in enumerate(data.get("trajectories") or []):
-        pairs += [(f"trajectories[{t}]", i, p) for i, p in enumerate(traj or [])]
-    if not pairs:
-        raise MDPError(f"{path}: demonstrations: empty")
-    si = {s: i for i, s in enumerate(mdp.states)}
-    ai = {a: i for i, a in enumerate(mdp.actions)}
-    out = []
-    for key, i, p in pairs:
-        if not isinstance(p, list) or len(p) != 2:
-            raise MDPError(f"{path}: {key}[{i}]: expected [state, action], got {p!r}")
-        s, a = str(p[0]), str(p[1])
-        if s not in si:
-            raise MDPError(f"{path}: {key}[{i}]: unknown state {s!r}")
-        if a not in ai:
-            raise MDPError(f"{path}: {key}[{i}]: unknown action {a!r}")
-        out.append((si[s], ai[a]))
-    return np.array(out, dtype=int)
+from errand.mdp import MDP, MDPError, load_demos, load_mdp, policy_iteration, value_iteration
+from errand.rewards.birl import PRIORS, SAMPLERS, RewardGrid, sample_posterior
 
 
 def _write(out: Path, node: str, mdp: MDP, post, extra: dict) -> None:
@@ -82,7 +52,7 @@ def _write(out: Path, node: str, mdp: MDP, post, extra: dict) -> None:
 
 
 def _knowledge_args(a, mdp: MDP) -> dict:
-    from .knowledge import knowledge_prior_args
+    from errand.rewards.knowledge import knowledge_prior_args
 
     goal = a.goal or mdp.goal
     if not goal:
@@ -159,8 +129,6 @@ def cmd_birl(a) -> int:
 
 def cmd_brs(a) -> int:
     def evidence(mdp: MDP, task) -> np.ndarray:
-        from .mdp import policy_iteration
-
         if mdp.reward is None:
             raise MDPError(f"{a.mdp or a.task}: reward: missing (BRS shapes the MDP's own reward)")
         pi, _, _ = policy_iteration(mdp, mdp.reward)
@@ -173,17 +141,19 @@ def cmd_brs(a) -> int:
     return _run(a, evidence)
 
 
-def add_parsers(train, tasks: dict | None = None) -> None:
+def add_parsers(train, tasks: dict | None = None, formatter=None) -> None:
     """``birl`` and ``brs`` under ``./errand train``; ``tasks`` {name: task} for ``--task``."""
-    from .knowledge import DEFAULT_KB
+    from errand.rewards.knowledge import DEFAULT_KB
 
     tasks = tasks or {}
     for what, fn, default_prior in (("birl", cmd_birl, "uniform"), ("brs", cmd_brs, "ising")):
         p = train.add_parser(
-            what, help=f"{what.upper()} on an MDP file or a task (errand.rewards)"
-        )
+            what, help=f"{what.upper()} on an MDP file or a task (errand.rewards)",
+            description=__doc__.split("\n\n")[0], formatter_class=formatter,
+        )  # fmt: skip
         p.add_argument("--mdp", help="an MDP file (docs/rewards.md)")
-        p.add_argument("--task", choices=sorted(tasks) or None, help="a task of the robot")
+        p.add_argument("--task", choices=sorted(tasks) or None,
+                       help="a task of the robot instead of --mdp")  # fmt: skip
         if what == "birl":
             p.add_argument("--demos", help="demonstrations file (required with --mdp)")
         else:
@@ -191,26 +161,42 @@ def add_parsers(train, tasks: dict | None = None) -> None:
             p.add_argument("--goal", help="--prior knowledge: the goal's concept")
             p.add_argument("--concepts", help="--prior knowledge: FEATURE=CONCEPT,...")
             p.add_argument("--kb", default=DEFAULT_KB, help="--prior knowledge: knowledge base")
-            p.add_argument("--threshold", type=float, default=0.1, help="relevance threshold")
-            p.add_argument("--kappa", type=float, default=2.0, help="knowledge prior strength")
+            p.add_argument("--threshold", type=float, default=0.1,
+                           help="--prior knowledge: a concept's relevance threshold")  # fmt: skip
+            p.add_argument("--kappa", type=float, default=2.0,
+                           help="--prior knowledge: the prior's strength")  # fmt: skip
         for task in tasks.values():
             task.add_arguments(p, what)
-        p.add_argument("--prior", default=default_prior, help="|".join(PRIORS))
-        p.add_argument("--sampler", default="policywalk", choices=SAMPLERS)
-        p.add_argument("--alpha", type=float, default=5.0 if what == "brs" else 1.0)
-        p.add_argument("--reward-range", type=float, nargs=2, default=[-1.0, 1.0])
-        p.add_argument("--step", type=float, default=0.5)
-        p.add_argument("--steps", type=int, default=4000)
-        p.add_argument("--burn-in", type=int, default=1000)
-        p.add_argument("--thin", type=int, default=1)
-        p.add_argument("--chains", type=int, default=2)
-        p.add_argument("--seed", type=int, default=0)
-        p.add_argument("--J", type=float, default=-0.5 if what == "brs" else 0.5)
-        p.add_argument("--H", type=float, default=0.2 if what == "brs" else 0.0)
-        p.add_argument("--sigma", type=float, default=1.0)
-        p.add_argument("--b", type=float, default=1.0)
-        p.add_argument("--beta-a", type=float, default=0.5)
-        p.add_argument("--beta-b", type=float, default=0.5)
+        p.add_argument("--prior", default=default_prior,
+                       help="the prior over rewards: " + ", ".join(PRIORS))  # fmt: skip
+        p.add_argument("--sampler", default="policywalk", choices=SAMPLERS,
+                       help="the MCMC sampler")  # fmt: skip
+        p.add_argument(
+            "--alpha",
+            type=float,
+            default=5.0 if what == "brs" else 1.0,
+            help="the likelihood's confidence in the evidence (Boltzmann alpha)",
+        )
+        p.add_argument("--reward-range", type=float, nargs=2, default=[-1.0, 1.0],
+                       metavar=("LO", "HI"), help="the reward grid's bounds")  # fmt: skip
+        p.add_argument("--step", type=float, default=0.5, help="the reward grid's spacing")
+        p.add_argument("--steps", type=int, default=4000, help="MCMC steps per chain")
+        p.add_argument("--burn-in", type=int, default=1000, help="steps dropped from each chain")
+        p.add_argument("--thin", type=int, default=1, help="keep every this many steps")
+        p.add_argument("--chains", type=int, default=2, help="independent chains (for R-hat)")
+        p.add_argument("--seed", type=int, default=0, help="seed of the chains")
+        p.add_argument(
+            "--J",
+            type=float,
+            default=-0.5 if what == "brs" else 0.5,
+            help="--prior ising: coupling (negative: anti-ferromagnetic)",
+        )
+        p.add_argument("--H", type=float, default=0.2 if what == "brs" else 0.0,
+                       help="--prior ising: external field")  # fmt: skip
+        p.add_argument("--sigma", type=float, default=1.0, help="--prior gaussian: its std")
+        p.add_argument("--b", type=float, default=1.0, help="--prior laplace: its scale")
+        p.add_argument("--beta-a", type=float, default=0.5, help="--prior beta: a")
+        p.add_argument("--beta-b", type=float, default=0.5, help="--prior beta: b")
         p.add_argument("--node", default="reward", help="the node key of the output")
         p.add_argument(
             "--out", help="output (default with --task: the task's config/rewards file)"

@@ -13,8 +13,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from errand.mdp import MDPError, load_demos
 from errand.rewards.delivery import DONE, abstract_action, abstract_state, delivery_mdp
-from errand.rewards.mdp import MDPError
+
+from .episode import load_office_named, make_episode, make_policy, run_episode
 
 
 class Recording:
@@ -34,54 +36,38 @@ class Recording:
         return d
 
 
-def _office(name: str):
-    from errand_ros.train_cli import _office as load
-
-    return load(name, 0)
-
-
 def episode_pairs(office_name: str, policy_name: str, episodes: int, seed: int, weights=None,
                   sizes=(2, 3, 4)) -> list[tuple[str, str]]:  # fmt: skip
     """The (state, action) pairs of ``episodes`` headless episodes of the named policy."""
-    from errand.episode import run_delivery
-    from errand.policy import ManualPolicy
-    from errand.policy.sarsa import SarsaConfig, SarsaPolicy
-    from errand.tracking import FilterConfig
-    from errand_ros.train_cli import _world_and_geometry
-    from office_sim import generate_scenario
-
-    office = _office(office_name)
     pairs = []
     for i in range(episodes):
         rng = np.random.default_rng([seed, i, 10])
         n = int(sizes[int(rng.integers(len(sizes)))])
-        scenario = generate_scenario(office, int(rng.integers(1_000_000)), n, objects="tasks")
-        world, geo = _world_and_geometry(office, scenario)
-        if policy_name == "manual":
-            inner = ManualPolicy()
-        else:
-            inner = SarsaPolicy(geo, weights, SarsaConfig(), epsilon=0.0, learning=False,
-                                rng=rng.spawn(1)[0])  # fmt: skip
-        policy = Recording(inner)
-        run_delivery(world, [(t.object_id, t.person_id, t.priority) for t in scenario.tasks],
-                     policy, rng=rng, config=FilterConfig(300), time_limit_s=1800.0)  # fmt: skip
+        episode = make_episode(office_name, seed=int(rng.integers(1_000_000)), n_tasks=n)
+        policy = Recording(
+            make_policy(
+                policy_name,
+                episode,
+                weights=weights,
+                rng=None if policy_name == "manual" else rng.spawn(1)[0],
+            )
+        )
+        run_episode(episode, policy, rng=rng, particles=300, time_limit_s=1800.0)
         pairs += policy.pairs
     return pairs
 
 
-def bag_pairs(path) -> list[tuple[str, str]]:
-    """The (state, action) pairs of a recorded run's /policy/decision messages."""
+def bag_pairs(path, decode) -> list[tuple[str, str]]:
+    """The (state, action) pairs of a recorded run's /policy/decision messages; ``decode(type,
+    data)`` deserialises a message (errand_ros gives it: the lab imports no ROS)."""
     from types import SimpleNamespace
-
-    from rclpy.serialization import deserialize_message
 
     from errand.bags import iter_messages
     from errand.policy.core import Action
-    from errand_ros.graph import message_class
 
-    names, means, odom, decisions, classes = None, None, {}, [], {}
+    names, means, odom, decisions = None, None, {}, []
     for topic, ty, data, _, _ in iter_messages(path, {"/office", "/odom", "/policy/decision"}):
-        msg = deserialize_message(data, classes.setdefault(ty, message_class(ty)))
+        msg = decode(ty, data)
         if topic == "/office" and names is None:
             names = tuple(r.name for r in msg.regions)
             means = np.array([[r.mean_x, r.mean_y] for r in msg.regions])
@@ -111,40 +97,56 @@ def bag_pairs(path) -> list[tuple[str, str]]:
 
 
 class DeliveryTask:
+    """The delivery task for ``--task delivery``; ``decode`` (type, data) -> message reads a
+    bag's messages for ``--bag`` (None: bags cannot be read, as without ROS)."""
+
     name = "delivery"
+
+    def __init__(self, decode=None):
+        self.decode = decode
 
     @staticmethod
     def add_arguments(p, what: str) -> None:
         g = p.add_argument_group("--task delivery")
-        g.add_argument("--office", default="default", help="office name (config/offices)")
+        g.add_argument("--office", default="default",
+                       help="office name (config/offices) or an office file")  # fmt: skip
         if what == "birl":
             g.add_argument("--bag", help="demonstrations: a recorded run's /policy/decision")
             g.add_argument("--episodes", type=int, default=20,
                            help="demonstrations: headless episodes of --from-policy")  # fmt: skip
-            g.add_argument("--from-policy", default="manual", choices=("manual", "sarsa"))
+            g.add_argument(
+                "--from-policy",
+                default="manual",
+                choices=("manual", "sarsa"),
+                help="demonstrations: the policy of the headless episodes",
+            )
             g.add_argument("--weights", default="config/policy/learned.yaml",
                            help="--from-policy sarsa: its weights")  # fmt: skip
-            g.add_argument("--demo-seed", type=int, default=0)
+            g.add_argument(
+                "--demo-seed",
+                type=int,
+                default=0,
+                help="demonstrations: seed of the headless episodes",
+            )
 
     @staticmethod
     def mdp(a):
         try:
-            office = _office(a.office)
+            office = load_office_named(a.office)
         except Exception as exc:  # noqa: BLE001  (the office loader's own error says why)
             raise MDPError(f"--office {a.office}: {exc}") from None
         return delivery_mdp(office)
 
-    @staticmethod
-    def demos(a, mdp) -> np.ndarray:
-        from errand.rewards.cli import load_demos
-
+    def demos(self, a, mdp) -> np.ndarray:
         if a.demos:
             return load_demos(a.demos, mdp)
         if a.bag:
             from errand.bags import BagError
 
+            if self.decode is None:
+                raise MDPError("--bag needs the ROS message types: run it as ./errand train")
             try:
-                pairs = bag_pairs(a.bag)
+                pairs = bag_pairs(a.bag, self.decode)
             except BagError as exc:
                 raise MDPError(f"--bag: {exc}") from None
             source = f"--bag {a.bag}"
@@ -171,4 +173,6 @@ class DeliveryTask:
         return f"config/rewards/delivery_{what}.yaml"
 
 
-TASKS = {"delivery": DeliveryTask}
+def tasks(decode=None) -> dict:
+    """The robot's tasks for ``--task`` (``decode`` reads bags; see :class:`DeliveryTask`)."""
+    return {"delivery": DeliveryTask(decode)}

@@ -1,4 +1,5 @@
-"""Tabular MDPs for the reward trainers (thesis ch. 2 and 4): solving, evaluating, generating,
+"""Tabular MDPs, shared by the reward trainers (thesis ch. 2 and 4, :mod:`errand.rewards`) and
+smoothed RL's problems (ch. 5 and 6, :mod:`errand.smoothed_rl`): solving, evaluating, generating,
 reading.
 
 An :class:`MDP` has S states, A actions, transitions ``P[a, s, s']`` and a discount ``gamma``;
@@ -8,8 +9,9 @@ is solved for many rewards. Q(s, a) = R(s) + gamma * sum_s' P[a, s, s'] V(s').
 - :func:`value_iteration`, :func:`policy_iteration` (warm-startable from a policy),
   :func:`policy_evaluation` (a linear solve), :func:`q_from_v`;
 - :func:`random_mdp` (N states, sparse random transitions), :func:`gridworld`;
-- :func:`load_mdp`: the YAML format of docs/rewards.md, every error naming the file, the key and
-  the reason.
+- :func:`load_mdp`, :func:`load_demos`: the YAML formats of docs/rewards.md (an MDP, and BIRL's
+  demonstrations on it), every error naming the file, the key and the reason; :func:`mdp_yaml`
+  writes the first.
 """
 
 from __future__ import annotations
@@ -237,6 +239,35 @@ def load_mdp(path: str | Path) -> MDP:
         states, actions, P, gamma, {str(k): v for k, v in features.items()}, reward, lattice,
         {str(k): str(v) for k, v in concepts.items()}, goal,
     )  # fmt: skip
+
+
+def load_demos(path: str | Path, mdp: MDP) -> np.ndarray:
+    """(n, 2) state and action indices from ``demonstrations: [[s, a], ...]`` or
+    ``trajectories: [[[s, a], ...], ...]``; unknown names and an empty set are refused."""
+    path = Path(path)
+    data = read_yaml(path)
+    if not isinstance(data, dict) or not ({"demonstrations", "trajectories"} & set(data)):
+        raise MDPError(f"{path}: demonstrations: missing (or trajectories)")
+    pairs = []
+    if "demonstrations" in data:
+        pairs += [("demonstrations", i, p) for i, p in enumerate(data["demonstrations"] or [])]
+    for t, traj in enumerate(data.get("trajectories") or []):
+        pairs += [(f"trajectories[{t}]", i, p) for i, p in enumerate(traj or [])]
+    if not pairs:
+        raise MDPError(f"{path}: demonstrations: empty")
+    si = {s: i for i, s in enumerate(mdp.states)}
+    ai = {a: i for i, a in enumerate(mdp.actions)}
+    out = []
+    for key, i, p in pairs:
+        if not isinstance(p, list) or len(p) != 2:
+            raise MDPError(f"{path}: {key}[{i}]: expected [state, action], got {p!r}")
+        s, a = str(p[0]), str(p[1])
+        if s not in si:
+            raise MDPError(f"{path}: {key}[{i}]: unknown state {s!r}")
+        if a not in ai:
+            raise MDPError(f"{path}: {key}[{i}]: unknown action {a!r}")
+        out.append((si[s], ai[a]))
+    return np.array(out, dtype=int)
 
 
 def mdp_yaml(mdp: MDP) -> dict:

@@ -5,9 +5,9 @@ A field made with :func:`spec` carries ``metadata`` {"range": (lo, hi), "open": 
 its parameters from the same metadata (``errand_ros.params.Param.from_field``), so each range is
 written once, beside the field.
 
-This one file serves office_sim (``office_sim/spec.py``) and errand (``errand/spec.py`` is a
-symbolic link to it): the two packages may not import each other, and the convention must be the
-same in both. It imports nothing but the standard library.
+This package serves office_sim and errand (``from errand_spec import spec, check_fields``): the
+two may not import each other, and the convention must be the same in both. It imports nothing
+but the standard library.
 """
 
 from __future__ import annotations

@@ -1,1 +1,0 @@
-../../../../sim/office_sim/spec.py

@@ -1,0 +1,405 @@
+"""Train the Smoothed Sarsa policy's weights headless (thesis 6.2, 7.5): ``./errand train policy``.
+
+Episodes run over seeded generated scenarios (n tasks drawn from ``sizes``) in the default
+office, twin_corridor and generated offices, on ``workers`` processes, in rounds: every worker
+runs one episode from the current weights, learning as it goes, and the round's weights are the
+mean of the workers' (parameter averaging). Each episode's office, scenario and seeds are a pure
+function of (``seed``, episode index), so a run is deterministic for a seed and a worker count.
+Every ``eval_every`` episodes the greedy policy (no exploration, no learning) is evaluated on
+fixed scenarios, with the manual policy's figure on the same scenarios beside it. The run
+directory holds a checkpoint after every round (``--resume`` goes on from it), ``curve.json``
+and ``curve.png``; the weights go to ``config/policy/NAME.yaml``.
+
+Read top to bottom: the settings, what one episode is, the training loop, the command line.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+import time
+from dataclasses import asdict, dataclass, field, fields
+from pathlib import Path
+
+import numpy as np
+
+from errand.policy.sarsa import SarsaConfig
+
+from .episode import GENERATED, ROOT, SHIPPED_OFFICES, make_episode, make_policy, run_episode
+from .fanout import FanOut
+
+#: The offices training draws from; ``generated`` is a new generated office per episode.
+OFFICES = (*SHIPPED_OFFICES, GENERATED)
+#: The evaluation scenarios' sizes.
+EVAL_SIZES = (2, 4, 6)
+#: The tracker updates every 0.5 s (the graph's 2 Hz observations).
+UPDATE_PERIOD_S = 0.5
+
+
+def parse_sizes(text: str) -> tuple[int, ...]:
+    """``1-10`` or ``2,4`` -> the task counts."""
+    if "-" in text:
+        lo, hi = (int(x) for x in text.split("-"))
+        return tuple(range(lo, hi + 1))
+    return tuple(int(x) for x in text.split(","))
+
+
+def _opt(default, help: str, **kw):
+    return field(default=default, metadata={"help": help, **kw})
+
+
+@dataclass(frozen=True)
+class TrainSettings:
+    """Everything a training run's result depends on (a checkpoint resumes only with the same
+    settings, ``episodes`` aside). Each field is a ``--option`` of ``./errand train policy``."""
+
+    episodes: int = _opt(4000, "training episodes in all")
+    workers: int = _opt(2, "worker processes (episodes per parameter-averaging round)")
+    seed: int = _opt(0, "seed of the episodes' offices, scenarios and draws")
+    smoothing: str = _opt(
+        "k",
+        "k: backups delayed k decisions (Algorithm 3); mu: mu-smoothing with variability "
+        "traces (Algorithm 4)",
+        choices=("k", "mu"),
+    )
+    k: int = _opt(2, "backup delay, decisions (0 = plain Sarsa)")
+    mu: float = _opt(0.9, "smoothing mu: the traces' decay")
+    alpha: float = _opt(0.05, "step size (normalised LMS)")
+    gamma: float = _opt(0.995, "discount per sim second")
+    state_mode: str = _opt(
+        "most_likely", "the smoothed state backed up on", choices=("most_likely", "belief")
+    )
+    epsilon: float = _opt(0.3, "exploration probability at the start")
+    epsilon_min: float = _opt(0.02, "exploration probability after the decay")
+    epsilon_episodes: int = _opt(2000, "episodes over which epsilon decays linearly")
+    particles: int = _opt(300, "tracker particles per entity")
+    lag_s: float = _opt(120.0, "tracker smoothing lag, sim seconds (covers k decisions)")
+    time_limit_s: float = _opt(1800.0, "an episode stops after this many sim seconds")
+    offices: tuple[str, ...] = _opt(
+        OFFICES, "offices to draw from, comma-separated (generated: a new one per episode)",
+        parse=lambda s: tuple(s.split(",")),
+    )  # fmt: skip
+    sizes: tuple[int, ...] = _opt(
+        tuple(range(1, 11)), "task counts to draw from: 1-10 or 2,4", parse=parse_sizes
+    )
+    eval_every: int = _opt(200, "evaluate the greedy policy every this many episodes")
+    eval_seeds: int = _opt(10, "evaluation scenarios per size (sizes 2, 4, 6)")
+    shaped_reward: str = _opt("", "a trained reward file (config/rewards/*.yaml) to add")
+    shaped_scale: float = _opt(10.0, "the shaped reward times this")
+
+    def __post_init__(self):
+        self.sarsa_config()  # the learner's own checks (k, mu, alpha, gamma, state_mode)
+        for name in ("episodes", "workers", "eval_every", "eval_seeds", "particles"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"--{name.replace('_', '-')} must be >= 1")
+        unknown = [o for o in self.offices if o not in OFFICES]
+        if unknown:
+            raise ValueError(f"--offices: unknown office {unknown[0]!r} (known: "
+                             f"{', '.join(OFFICES)})")  # fmt: skip
+
+    def sarsa_config(self) -> SarsaConfig:
+        return SarsaConfig(k=self.k, alpha=self.alpha, gamma=self.gamma,
+                           state_mode=self.state_mode, smoothing=self.smoothing,
+                           mu=self.mu)  # fmt: skip
+
+    @property
+    def lag_updates(self) -> int:
+        return int(np.ceil(self.lag_s / UPDATE_PERIOD_S))
+
+    def epsilon_at(self, episode: int) -> float:
+        frac = min(1.0, episode / max(1, self.epsilon_episodes))
+        return float(self.epsilon + (self.epsilon_min - self.epsilon) * frac)
+
+    def resumable(self) -> dict:
+        """The settings a checkpoint must match (JSON types)."""
+        d = json.loads(json.dumps(asdict(self)))
+        d.pop("episodes")
+        return d
+
+
+def settings_from(d: dict) -> TrainSettings:
+    """The settings of a checkpoint or a ``curve.json``, also one written before ``lag_s``,
+    ``smoothing`` and ``mu`` were settings (they take their defaults, ``lag_updates`` its
+    seconds)."""
+    d = dict(d)
+    if "lag_updates" in d and "lag_s" not in d:
+        d["lag_s"] = d["lag_updates"] * UPDATE_PERIOD_S
+    kw = {f.name: d[f.name] for f in fields(TrainSettings) if f.name in d}
+    for name in ("offices", "sizes"):
+        if name in kw:
+            kw[name] = tuple(kw[name])
+    return TrainSettings(**kw)
+
+
+# ---------------------------------------------------------------- one episode
+@dataclass(frozen=True)
+class EpisodeSpec:
+    """The office, size and seeds of one episode."""
+
+    office: str
+    gen_seed: int
+    n: int
+    scenario_seed: int
+    episode_seed: int
+
+
+def training_spec(seed: int, index: int, offices, sizes) -> EpisodeSpec:
+    """Training episode ``index`` of a run of ``seed`` (a pure function of both)."""
+    rng = np.random.default_rng([seed, index, 77])
+    office = str(offices[int(rng.integers(len(offices)))])
+    return EpisodeSpec(
+        office=office,
+        gen_seed=int(rng.integers(1_000_000)) if office == GENERATED else 0,
+        n=int(sizes[int(rng.integers(len(sizes)))]),
+        scenario_seed=int(rng.integers(1_000_000)),
+        episode_seed=int(rng.integers(2**31)),
+    )
+
+
+def evaluation_specs(n_seeds: int) -> list[EpisodeSpec]:
+    """The fixed evaluation scenarios: ``n_seeds`` per size of EVAL_SIZES, in the default office
+    and twin_corridor alternately."""
+    return [
+        EpisodeSpec(SHIPPED_OFFICES[i % 2], 0, n, 900_000 + i, 800_000 + 10 * i + n)
+        for i in range(n_seeds)
+        for n in EVAL_SIZES
+    ]
+
+
+@dataclass(frozen=True)
+class EpisodeJob:
+    """One episode for a worker: what it runs, from which weights, and how."""
+
+    spec: EpisodeSpec
+    settings: TrainSettings
+    weights: tuple[float, ...] | None  # None: the manual policy
+    epsilon: float = 0.0
+    learning: bool = False
+
+
+_REWARDS: dict = {}
+
+
+def task_reward(settings: TrainSettings):
+    """The learner's reward: the task's (priorities, time), plus the shaped reward of
+    ``settings.shaped_reward`` over the abstract states, loaded once per process."""
+    from errand.policy import Reward
+    from errand.rewards.delivery import StateReward
+
+    if not settings.shaped_reward:
+        return Reward()
+    key = (settings.shaped_reward, settings.shaped_scale)
+    if key not in _REWARDS:
+        state_reward = StateReward.load(settings.shaped_reward, settings.shaped_scale)
+        _REWARDS[key] = Reward(state_reward=state_reward)
+    return _REWARDS[key]
+
+
+def run_job(job: EpisodeJob) -> dict:
+    """One episode of ``job``: its figures, and the weights it ends with when it learned."""
+    s, spec = job.settings, job.spec
+    episode = make_episode(spec.office, seed=spec.scenario_seed, n_tasks=spec.n,
+                           gen_seed=spec.gen_seed)  # fmt: skip
+    rng = np.random.default_rng(spec.episode_seed)
+    if job.weights is None:
+        policy = make_policy("manual", episode)
+    else:
+        policy = make_policy("sarsa", episode, weights=np.array(job.weights),
+                             config=s.sarsa_config(), epsilon=job.epsilon,
+                             learning=job.learning, rng=rng.spawn(1)[0])  # fmt: skip
+    out = run_episode(episode, policy, rng=rng, particles=s.particles,
+                      lag_updates=s.lag_updates, time_limit_s=s.time_limit_s,
+                      reward=task_reward(s))  # fmt: skip
+    return {
+        "weights": policy.weights.tolist() if job.weights is not None else None,
+        "total_s": out.total_s,
+        "finished": out.finished,
+        "return": out.result.total_reward,
+        "decisions": len(out.result.decisions),
+        "wall_s": out.wall_s,
+        "td": float(np.mean(np.abs(policy.learner.td_errors))) if job.learning else None,
+    }
+
+
+def evaluate(fan: FanOut, settings: TrainSettings, weights, specs) -> dict:
+    """The greedy policy of ``weights`` (None: the manual policy) on ``specs``."""
+    w = None if weights is None else tuple(weights)
+    rows = fan.map(run_job, [EpisodeJob(s, settings, w) for s in specs])
+    return {
+        "mean_total_s": float(np.mean([r["total_s"] for r in rows])),
+        "unfinished": int(sum(not r["finished"] for r in rows)),
+        "episodes": len(rows),
+        "totals_s": [r["total_s"] for r in rows],  # per evaluation scenario, in order
+    }
+
+
+# ---------------------------------------------------------------- the training loop
+@dataclass
+class Checkpoint:
+    """A run's state after a round: written to RUN_DIR/checkpoint.json (atomically)."""
+
+    settings: dict
+    episode: int
+    weights: list
+    curve: list
+    manual: dict | None = None
+    wall_s: float = 0.0
+
+    def save(self, path: Path) -> None:
+        tmp = path.with_suffix(".tmp")
+        tmp.write_text(json.dumps(asdict(self)))
+        os.replace(tmp, path)
+
+
+def train(settings: TrainSettings, run_dir: Path, init_weights: np.ndarray,
+          resume: bool = False, log=print) -> Checkpoint:  # fmt: skip
+    """Train from ``init_weights`` (or the run directory's checkpoint, ``resume``) until
+    ``settings.episodes``; returns the final state. ``ValueError`` when the checkpoint was
+    written with other settings."""
+    from tqdm import tqdm
+
+    run_dir.mkdir(parents=True, exist_ok=True)
+    path = run_dir / "checkpoint.json"
+    if resume and path.exists():
+        state = Checkpoint(**json.loads(path.read_text()))
+        if state.settings != settings.resumable():
+            raise ValueError(f"{path} was written with {state.settings}; run without --resume "
+                             "to start over")  # fmt: skip
+        log(f"resuming {path} at episode {state.episode}")
+    else:
+        state = Checkpoint(settings.resumable(), 0, list(map(float, init_weights)), [])
+    specs = evaluation_specs(settings.eval_seeds)
+    t_start = time.perf_counter() - state.wall_s
+    with FanOut(settings.workers) as fan:
+        if state.manual is None:
+            state.manual = evaluate(fan, settings, None, specs)
+        if not state.curve:
+            state.curve.append({"episode": 0, "wall_s": 0.0, "weights": list(state.weights),
+                                **evaluate(fan, settings, state.weights, specs)})  # fmt: skip
+        bar = tqdm(total=settings.episodes, initial=state.episode, unit="ep", dynamic_ncols=True,
+                   disable=None)  # fmt: skip
+        recent: list[float] = []
+        while state.episode < settings.episodes:
+            # One round: every worker learns from the same weights; their mean goes on.
+            e0 = state.episode
+            n = min(settings.workers, settings.episodes - e0)
+            jobs = [
+                EpisodeJob(training_spec(settings.seed, e0 + i, settings.offices, settings.sizes),
+                           settings, tuple(state.weights), settings.epsilon_at(e0 + i), True)
+                for i in range(n)
+            ]  # fmt: skip
+            rows = fan.map(run_job, jobs)
+            state.weights = np.mean([r["weights"] for r in rows], axis=0).tolist()
+            state.episode = e0 + n
+            recent = (recent + [r["total_s"] for r in rows])[-50:]
+            bar.update(n)
+            bar.set_postfix(recent_total_s=f"{np.mean(recent):.0f}",
+                            eps=f"{settings.epsilon_at(e0):.2f}")  # fmt: skip
+            if bar.disable and state.episode // 50 > e0 // 50:  # no terminal: a line now and then
+                elapsed = time.perf_counter() - t_start
+                eps = settings.epsilon_at(e0)
+                log(f"  {state.episode}/{settings.episodes} episodes, {elapsed:.0f} s, recent "
+                    f"total {np.mean(recent):.0f} s, epsilon {eps:.2f}")  # fmt: skip
+            # Evaluate the greedy policy every eval_every episodes, and at the end.
+            every = settings.eval_every
+            if state.episode // every > e0 // every or state.episode == settings.episodes:
+                state.curve.append(
+                    {"episode": state.episode, "wall_s": time.perf_counter() - t_start,
+                     "weights": list(state.weights),
+                     **evaluate(fan, settings, state.weights, specs)}
+                )  # fmt: skip
+                c = state.curve[-1]
+                log(f"evaluation at {c['episode']}: {c['mean_total_s']:.1f} s mean total "
+                    f"(manual {state.manual['mean_total_s']:.1f} s), "
+                    f"{c['unfinished']} unfinished")  # fmt: skip
+            state.wall_s = time.perf_counter() - t_start
+            state.save(path)
+        bar.close()
+    return state
+
+
+def write_curve(run_dir: Path, state: Checkpoint) -> None:
+    """RUN_DIR/curve.json and curve.png: the greedy evaluations against the manual policy."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    (run_dir / "curve.json").write_text(
+        json.dumps({"settings": state.settings, "curve": state.curve,
+                    "manual": state.manual, "wall_s": state.wall_s}, indent=1)
+    )  # fmt: skip
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    ax.plot([c["episode"] for c in state.curve], [c["mean_total_s"] for c in state.curve],
+            marker="o", ms=3, label="Smoothed Sarsa, greedy")  # fmt: skip
+    ax.axhline(state.manual["mean_total_s"], color="k", ls="--", label="manual")
+    ax.set(xlabel="training episodes", ylabel="mean total completion time, s",
+           title="evaluation scenarios (n = 2, 4, 6)")  # fmt: skip
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(run_dir / "curve.png", dpi=80)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------- the command line
+def add_parser(train_sub, formatter) -> None:
+    """``policy`` under ``./errand train``: one option per TrainSettings field, and the run's."""
+    p = train_sub.add_parser(
+        "policy", help="Smoothed Sarsa weights (config/policy/NAME.yaml)",
+        description=__doc__.split("\n\n")[0], formatter_class=formatter,
+    )  # fmt: skip
+    for f in fields(TrainSettings):
+        meta, flag = f.metadata, "--" + f.name.replace("_", "-")
+        if "parse" in meta:  # a tuple: its default as it is written on the command line
+            shown = ",".join(map(str, f.default))
+            if f.name == "sizes":
+                shown = f"{f.default[0]}-{f.default[-1]}"
+            p.add_argument(flag, type=meta["parse"], default=shown, help=meta["help"])
+        else:
+            p.add_argument(flag, type=type(f.default), default=f.default, help=meta["help"],
+                           choices=meta.get("choices"))  # fmt: skip
+    p.add_argument("--name", default="learned", help="the weights' name: config/policy/NAME.yaml")
+    p.add_argument("--out", help="the weights file (default: config/policy/NAME.yaml)")
+    p.add_argument("--run-dir", help="checkpoint and curve (default: runs/train-NAME)")
+    p.add_argument("--resume", action="store_true", help="go on from the run dir's checkpoint")
+    p.add_argument("--init", help="start from these weights (a weights file; default: zeros)")
+    p.set_defaults(fn=cmd_train_policy)
+
+
+def cmd_train_policy(a) -> int:
+    from errand.policy.sarsa import zero_weights
+    from errand.policy.weights import WeightsError, load_weights, save_weights
+    from errand.mdp import MDPError
+
+    try:
+        settings = TrainSettings(**{f.name: getattr(a, f.name) for f in fields(TrainSettings)})
+        if settings.shaped_reward:
+            try:
+                task_reward(settings)
+            except (MDPError, OSError) as exc:
+                raise ValueError(f"--shaped-reward: {exc}") from None
+        init = load_weights(a.init)[0] if a.init else zero_weights()
+        run_dir = Path(a.run_dir or ROOT / "runs" / f"train-{a.name}")
+        state = train(settings, run_dir, init, a.resume)
+    except (ValueError, WeightsError) as exc:
+        print(f"errand train policy: {exc}", file=sys.stderr)
+        return 2
+    out = Path(a.out or ROOT / "config" / "policy" / f"{a.name}.yaml")
+    trained = {
+        "episodes": state.episode,
+        "wall_s": round(state.wall_s, 1),
+        "final_eval_total_s": state.curve[-1]["mean_total_s"],
+        "manual_eval_total_s": state.manual["mean_total_s"],
+        **{k: v for k, v in state.settings.items() if k not in ("offices", "sizes")},
+        "offices": list(settings.offices),
+        "sizes": list(settings.sizes),
+    }
+    save_weights(out, state.weights, trained)
+    write_curve(run_dir, state)
+    final, manual = state.curve[-1]["mean_total_s"], state.manual["mean_total_s"]
+    print(f"wrote {out} ({state.episode} episodes, {state.wall_s:.0f} s); evaluation: "
+          f"{final:.1f} s mean total completion time, manual {manual:.1f} s")  # fmt: skip
+    print(f"learning curve: {run_dir / 'curve.json'} and curve.png")
+    print(f"use it: ./run.sh --policy sarsa --weights {out}")
+    return 0
