@@ -7,13 +7,13 @@
   ``errand bag play`` at rates 1 and 10; the lateness of each publication against its recorded log
   time (scaled by the rate).
 
-    python bench/bags.py [--quick]      (writes bench/results/bags.json and .png)
+    python bench/bags.py [--quick]      (writes bench/results/bags.json and .png; --quick:
+                                         runs/bench/bags-quick.json, bench/common.py's rule)
 """
 
 from __future__ import annotations
 
 import json
-import os
 import shutil
 import signal
 import subprocess
@@ -22,7 +22,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from common import ROOT, arguments, header, write
+from common import ROOT, arguments, header, ros_env, start_graph, write
 
 PUBLISHER = r"""
 import sys, time
@@ -53,17 +53,13 @@ node.destroy_node(); rclpy.try_shutdown()
 """
 
 
-def env(domain: int) -> dict:
-    return dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-
-
 def record_rate(rate: float, n: int, beams: int, domain: int, tmp: Path) -> dict:
     from errand.bags import bag_info
 
     bag = tmp / f"bench_{int(rate)}_{beams}"
     rec = subprocess.Popen(
         [str(ROOT / "errand"), "bag", "record", str(bag), "--topics", "/bench"],
-        env=env(domain),
+        env=ros_env(domain),
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
         text=True,
@@ -71,7 +67,7 @@ def record_rate(rate: float, n: int, beams: int, domain: int, tmp: Path) -> dict
     time.sleep(1.5)
     pub = subprocess.run(
         [sys.executable, "-c", PUBLISHER, str(rate), str(n), str(beams)],
-        env=env(domain),
+        env=ros_env(domain),
         capture_output=True,
         text=True,
         timeout=600,
@@ -95,25 +91,26 @@ def record_rate(rate: float, n: int, beams: int, domain: int, tmp: Path) -> dict
     }
 
 
+def recorder_sweep(rates, seconds: float, beams: int, domain: int, tmp: Path) -> list[dict]:
+    """record_rate at each rate for ``seconds`` (domains ``domain``, ``domain`` + 1, ...)."""
+    rows = []
+    for i, r in enumerate(rates):
+        s = record_rate(r, int(r * seconds), beams, domain + i, tmp)
+        rows.append(s)
+        print(
+            f"recorder, {s['message_bytes']} B messages: "
+            f"{s['achieved_msgs_per_s']:.0f} msg/s offered "
+            f"({s['mb_per_s']:.1f} MB/s), {s['recorded']}/{s['sent']} recorded"
+        )
+    return rows
+
+
 def player_timing(tmp: Path, domain: int, sim_s: float, rates) -> dict:
     bag = tmp / "graph"
-    subprocess.run(
-        [
-            str(ROOT / "run.sh"),
-            "--rtf",
-            "1",
-            "--duration",
-            str(sim_s),
-            "--record",
-            str(bag),
-            "--run-dir",
-            str(tmp / "rec-logs"),
-        ],
-        env=env(domain),
-        check=True,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-    )
+    args = ["--rtf", 1, "--duration", sim_s, "--record", bag, "--run-dir", tmp / "rec-logs"]
+    graph = start_graph(*args, env=ros_env(domain))
+    if graph.wait() != 0:
+        raise subprocess.CalledProcessError(graph.returncode, ["run.sh", *map(str, args)])
     out = {}
     for rate in rates:
         stats = tmp / f"play_{rate}.json"
@@ -128,7 +125,7 @@ def player_timing(tmp: Path, domain: int, sim_s: float, rates) -> dict:
                 "--stats",
                 str(stats),
             ],
-            env=env(domain + 1),
+            env=ros_env(domain + 1),
             check=True,
             stdout=subprocess.DEVNULL,
             stderr=subprocess.DEVNULL,
@@ -143,23 +140,9 @@ def main():
     tmp = Path(tempfile.mkdtemp(prefix="errand-bench-bags-"))
     rates = [1000, 4000] if a.quick else [1000, 2000, 4000, 8000, 16000]
     seconds = 2.0 if a.quick else 5.0
-    small, large = [], []
-    for i, r in enumerate(rates):
-        small.append(record_rate(r, int(r * seconds), 360, 180 + i, tmp))
-        s = small[-1]
-        print(
-            f"recorder, {s['message_bytes']} B messages: "
-            f"{s['achieved_msgs_per_s']:.0f} msg/s offered "
-            f"({s['mb_per_s']:.1f} MB/s), {s['recorded']}/{s['sent']} recorded"
-        )
-    for i, r in enumerate([200, 800] if a.quick else [200, 400, 800, 1600]):
-        large.append(record_rate(r, int(r * seconds), 16000, 190 + i, tmp))
-        s = large[-1]
-        print(
-            f"recorder, {s['message_bytes']} B messages: "
-            f"{s['achieved_msgs_per_s']:.0f} msg/s offered "
-            f"({s['mb_per_s']:.1f} MB/s), {s['recorded']}/{s['sent']} recorded"
-        )
+    small = recorder_sweep(rates, seconds, 360, 180, tmp)
+    large = recorder_sweep([200, 800] if a.quick else [200, 400, 800, 1600], seconds, 16000, 190,
+                           tmp)  # fmt: skip
     best_small = max(
         [s for s in small if s["lost"] == 0], key=lambda s: s["achieved_msgs_per_s"], default=None
     )

@@ -33,7 +33,12 @@ policy along 10 trajectories of 15 steps from random states; BIRL with the Ising
 and Gaussian (sigma 1) priors, same chains and seeds (2 chains x 30000 steps, alpha 5; 5 reward
 draws): reward loss as above, and centred (both rewards less their mean).
 
-    python bench/birl.py [--quick] [--parts walk,fig25,fig27,fig29]
+    python bench/birl.py [--quick] [--parts walk,fig25,fig27,fig29] [--out FILE]
+
+A full run writes bench/results/birl.json and .png; one with ``--parts`` updates those parts there
+and keeps the others (that is how the full figures are assembled; fig25's rows are checkpointed
+in ``birl.fig25_rows.jsonl`` beside it). A ``--quick`` run writes runs/bench/birl-quick.json
+(bench/common.py's rule).
 """
 
 from __future__ import annotations
@@ -42,13 +47,20 @@ import os
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-import argparse  # noqa: E402
 import json  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
-from common import RESULTS, header, mean_ci95, pin_to_one_core, write  # noqa: E402
+from common import (  # noqa: E402
+    header,
+    mean_ci95,
+    parser,
+    pin_to_one_core,
+    previous,
+    results_path,
+    run_parts,
+)
 
 N_STATES = 100
 STEPS = 1000
@@ -312,14 +324,12 @@ def fig29(quick: bool) -> dict:
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--quick", action="store_true")
+    ap = parser(__doc__)
     ap.add_argument("--parts", default="walk,fig25,fig27,fig29")
-    ap.add_argument("--out", default=str(RESULTS / "birl.json"))
     a = ap.parse_args()
     pin_to_one_core()
-    path = Path(a.out)
-    out = json.loads(path.read_text()) if path.exists() and not a.quick else {}
+    path = results_path("birl", a.out, ["quick"] if a.quick else [])
+    out = previous(path, fresh=a.quick)
     if "policywalk_vs_gridwalk" in out:  # the first version's key
         out["walk"] = out.pop("policywalk_vs_gridwalk")
     out.update(header("birl"))
@@ -328,21 +338,13 @@ def main():
         "walk": {"solves_ratio": 10.0, "time_ratio": 5.0},
         "fig25": "BIRL lower reward and policy loss than LP IRL at every N",
     }
-    for part in a.parts.split(","):
-        t0 = time.perf_counter()
-        if part == "walk":
-            out["walk"] = walk(a.quick)
-        elif part == "fig25":
-            out["fig25"] = fig25(a.quick, path.with_name(path.stem + ".fig25_rows.jsonl"))
-        elif part == "fig27":
-            out["fig27"] = fig27(a.quick)
-        elif part == "fig29":
-            out["fig29"] = fig29(a.quick)
-        else:
-            raise SystemExit(f"unknown part {part!r}")
-        out.setdefault("wall_s", {})[part] = time.perf_counter() - t0
-        write(out, path, plot)
-        print(f"{part}: done in {time.perf_counter() - t0:.0f} s", flush=True)
+    rows = path.with_name(path.stem + ".fig25_rows.jsonl")
+    run_parts(out, a.parts, {
+        "walk": lambda: {"walk": walk(a.quick)},
+        "fig25": lambda: {"fig25": fig25(a.quick, rows)},
+        "fig27": lambda: {"fig27": fig27(a.quick)},
+        "fig29": lambda: {"fig29": fig29(a.quick)},
+    }, path, plot)  # fmt: skip
 
 
 def plot(out, plt):

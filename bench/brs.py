@@ -29,7 +29,12 @@ episodes on 12 fixed scenarios (``--eval-seeds 4``). Measured: the episodes each
 episodes with shaping, and a final policy no worse. Each run checkpoints (``runs/brs-delivery-*``)
 and resumes.
 
-    python bench/brs.py [--quick] [--parts fig43,fig46,delivery]
+    python bench/brs.py [--quick] [--parts fig43,fig46,delivery] [--out FILE]
+
+A full run writes bench/results/brs.json and .png; one with ``--parts`` updates those parts there
+and keeps the others (that is how the full figures are assembled). A ``--quick`` run writes
+runs/bench/brs-quick.json (bench/common.py's rule; its delivery runs are
+``runs/brs-delivery-quick-*``).
 """
 
 from __future__ import annotations
@@ -38,13 +43,10 @@ import os
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-import argparse  # noqa: E402
-import json  # noqa: E402
 import time  # noqa: E402
-from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
-from common import RESULTS, header, mean_ci95, write  # noqa: E402
+from common import header, mean_ci95, parser, previous, results_path, run_parts  # noqa: E402
 
 BUDGETS = (500, 1000, 2000, 4000, 8000, 16000)
 #: BRS's confidence on the random MDPs: 5 in the first run kept the original optimal policy (value
@@ -196,42 +198,37 @@ def delivery(quick: bool) -> dict:
     return out
 
 
+def fig43(quick: bool) -> dict:
+    """fig43_model on every model, summarised per learner, arm and budget."""
+    n = 4 if quick else 100
+    rows = [fig43_model(s, quick) for s in range(n)]
+    budgets = list(BUDGETS[: len(rows[0]["zero/original"])])
+    res = {"models": n, "budgets": budgets}
+    res["brs_optimal_fraction"] = mean_ci95([r["brs_optimal_fraction"] for r in rows])
+    for lr_ in LEARNERS:
+        for arm in ("original", "brs", "potential"):
+            k = f"{lr_}/{arm}"
+            res[k] = [mean_ci95([r[k][i] for r in rows]) for i in range(len(budgets))]
+        res[f"{lr_}/brs_minus_original"] = [
+            mean_ci95([r[f"{lr_}/brs"][i] - r[f"{lr_}/original"][i] for r in rows])
+            for i in range(len(budgets))
+        ]
+    return res
+
+
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--quick", action="store_true")
+    ap = parser(__doc__)
     ap.add_argument("--parts", default="fig43,fig46")
-    ap.add_argument("--out", default=str(RESULTS / "brs.json"))
     a = ap.parse_args()
-    path = Path(a.out)
-    out = json.loads(path.read_text()) if path.exists() and not a.quick else {}
+    path = results_path("brs", a.out, ["quick"] if a.quick else [])
+    out = previous(path, fresh=a.quick)
     out.update(header("brs"))
     out["command"] = "python bench/brs.py" + (" --quick" if a.quick else "")
-    for part in a.parts.split(","):
-        t0 = time.perf_counter()
-        if part == "fig43":
-            n = 4 if a.quick else 100
-            rows = [fig43_model(s, a.quick) for s in range(n)]
-            budgets = list(BUDGETS[: len(rows[0]["zero/original"])])
-            res = {"models": n, "budgets": budgets}
-            res["brs_optimal_fraction"] = mean_ci95([r["brs_optimal_fraction"] for r in rows])
-            for lr_ in LEARNERS:
-                for arm in ("original", "brs", "potential"):
-                    k = f"{lr_}/{arm}"
-                    res[k] = [mean_ci95([r[k][i] for r in rows]) for i in range(len(budgets))]
-                res[f"{lr_}/brs_minus_original"] = [
-                    mean_ci95([r[f"{lr_}/brs"][i] - r[f"{lr_}/original"][i] for r in rows])
-                    for i in range(len(budgets))
-                ]
-            out["fig43"] = res
-        elif part == "fig46":
-            out["fig46"] = {g: fig46_game(g, a.quick) for g in ("banana", "flashlight")}
-        elif part == "delivery":
-            out["delivery"] = delivery(a.quick)
-        else:
-            raise SystemExit(f"unknown part {part!r}")
-        out.setdefault("wall_s", {})[part] = time.perf_counter() - t0
-        write(out, path, plot)
-        print(f"{part}: done in {time.perf_counter() - t0:.0f} s", flush=True)
+    run_parts(out, a.parts, {
+        "fig43": lambda: {"fig43": fig43(a.quick)},
+        "fig46": lambda: {"fig46": {g: fig46_game(g, a.quick) for g in ("banana", "flashlight")}},
+        "delivery": lambda: {"delivery": delivery(a.quick)},
+    }, path, plot)  # fmt: skip
 
 
 def plot(out, plt):

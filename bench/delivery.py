@@ -26,6 +26,12 @@ Episodes run on two worker processes; every finished episode is appended to a ch
 (``delivery.checkpoint.jsonl`` beside the output, flushed and fsync'd) and ``--resume`` goes on
 from it, so an interrupted run loses at most the episodes in flight.
 
+Only a run with the full settings (FULL: 100 seeds, ``--sarsa`` on every seed, 30 unseen-office
+seeds; the committed command is in bench/results/delivery.json) writes bench/results/delivery.json
+and .png. A ``--quick`` run, or one short of FULL (e.g. ``--seeds 5``), writes
+runs/bench/delivery-HOW.json (``delivery-seeds5-no-sarsa.json``), its checkpoint beside it
+(bench/common.py's rule); ``--out`` chooses another file.
+
     python bench/delivery.py [--quick] [--seeds N] [--workers W] [--resume] [--sarsa WEIGHTS]
 """
 
@@ -42,7 +48,15 @@ from multiprocessing import Pool  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
-from common import ROOT, header, mean_ci95, write  # noqa: E402
+from common import (  # noqa: E402
+    RESULTS,
+    ROOT,
+    header,
+    mean_ci95,
+    parser,
+    results_path,
+    write,
+)
 
 OFFICES = ("default", "twin_corridor")
 SIZES = (2, 4, 6, 8, 10)
@@ -86,7 +100,7 @@ def sarsa_policy(office, world):
     """The learned policy of ``_WEIGHTS['path']`` (greedy) for this office."""
     from errand.policy.sarsa import SarsaPolicy
     from errand.policy.weights import load_weights
-    from errand_ros.train_cli import office_geometry
+    from errand_lab.episode import office_geometry
 
     if "w" not in _WEIGHTS:
         _WEIGHTS["w"] = load_weights(_WEIGHTS["path"])[0]
@@ -535,15 +549,32 @@ def report(summary: dict) -> None:
 
 
 # ---------------------------------------------------------------- main
-def main():
-    import argparse
+#: The committed figures' settings (bench/results/delivery.json): 100 seeds per size, the learned
+#: policy on every seed, 30 seeds per size on the unseen office.
+FULL = {"seeds": 100, "unseen_seeds": 30}
 
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--quick", action="store_true", help="3 seeds, n = 2 and 4 (a smoke test)")
-    ap.add_argument("--seeds", type=int, default=None, help="seeds per size (default 100)")
+
+def short_of_full(a, seeds: int) -> list[str]:
+    """How a run with these arguments falls short of FULL (bench/common.py's rule: any such run
+    writes under runs/bench/, not the committed figures)."""
+    if a.quick:
+        return ["quick"]
+    short = [f"seeds{seeds}"] if seeds < FULL["seeds"] else []
+    if not a.sarsa:
+        short.append("no-sarsa")
+    elif a.sarsa_seeds is not None and a.sarsa_seeds < seeds:
+        short.append(f"sarsa-seeds{a.sarsa_seeds}")
+    if a.sarsa and a.unseen_seeds < FULL["unseen_seeds"]:
+        short.append(f"unseen-seeds{a.unseen_seeds}")
+    return short
+
+
+def main():
+    ap = parser(__doc__)
+    seeds_help = f"seeds per size (default {FULL['seeds']}; --quick: 3, n = 2 and 4)"
+    ap.add_argument("--seeds", type=int, default=None, help=seeds_help)
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
-    ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "delivery.json"))
     ap.add_argument("--sarsa", help="also run the learned policy of this weights file (Table 7.2)")
     ap.add_argument("--sarsa-seeds", type=int, default=None, help="seeds of the sarsa arm")
     ap.add_argument("--unseen-seeds", type=int, default=0, help="seeds per size, unseen office")
@@ -551,17 +582,16 @@ def main():
     ap.add_argument("--markdown", action="store_true", help="print the README tables of --out")
     a = ap.parse_args()
     if a.markdown:
-        print(markdown(json.loads(Path(a.out).read_text())))
+        print(markdown(json.loads(Path(a.out or RESULTS / "delivery.json").read_text())))
         return
     sha = file_sha256(a.sarsa) if a.sarsa else None
     arms = FILTERS + ((SARSA,) if a.sarsa else ())
-    seeds = a.seeds if a.seeds is not None else (3 if a.quick else 100)
+    seeds = a.seeds if a.seeds is not None else (3 if a.quick else FULL["seeds"])
     sizes = (2, 4) if a.quick else SIZES
     if seeds < 1 or a.workers < 1:
         ap.error("--seeds and --workers must be >= 1")
     cfg = config(seeds, sizes, OFFICES)
-    out = Path(a.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
+    out = results_path("delivery", a.out, short_of_full(a, seeds))
     ckpt = out.with_name(out.stem + ".checkpoint.jsonl")
     done = read_checkpoint(ckpt, cfg, sha) if a.resume and ckpt.exists() else {}
     if not a.resume or not ckpt.exists():

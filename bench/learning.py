@@ -15,7 +15,10 @@ the trainer's fixed evaluation scenarios, its weights, the wall time so far) and
   time and 95 % intervals, and each arm against Smoothed Sarsa.
 
     python bench/learning.py --run smoothed=runs/train-s400 --run sarsa_k0=runs/train-k0 \\
-        --run belief=runs/train-belief [--main runs/train-learned] [--seeds 10]
+        --run belief=runs/train-belief [--main runs/train-learned] [--seeds 10] [--out FILE]
+
+With 10 seeds or more it writes bench/results/learning.json and .png; with fewer,
+runs/bench/learning-seedsN.json (bench/common.py's rule).
 """
 
 from __future__ import annotations
@@ -27,10 +30,13 @@ from multiprocessing import Pool
 from pathlib import Path
 
 import numpy as np
-from common import ROOT, header, mean_ci95, write
+from common import header, mean_ci95, parser, results_path, write
 
 SIZES = (2, 4, 6)
 WITHIN = 0.02
+#: Fresh scenario seeds per size of the committed figures; a run with fewer writes under
+#: runs/bench/ (bench/common.py's rule).
+SEEDS = 10
 
 
 def training_cost(curve: list[dict]) -> dict:
@@ -60,23 +66,22 @@ def run_summary(curve_json: dict) -> dict:
 
 def eval_job(job) -> float:
     spec, weights, settings, policy = job
-    from errand_ros.train_cli import run_one
+    from errand_lab.train_policy import EpisodeJob, EpisodeSpec, run_job, settings_from
 
-    return run_one((spec, weights, settings, 0.0, False, policy))["total_s"]
+    w = tuple(weights) if policy == "sarsa" else None
+    return run_job(EpisodeJob(EpisodeSpec(**spec), settings_from(settings), w))["total_s"]
 
 
 def main():
-    import argparse
-
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = parser(__doc__, quick=False)
     ap.add_argument(
         "--run", action="append", required=True, help="ARM=RUN_DIR (first: the reference)"
     )
     ap.add_argument("--main", help="the shipped weights' run dir (its curve and training cost)")
-    ap.add_argument("--seeds", type=int, default=10)
+    ap.add_argument("--seeds", type=int, default=SEEDS)
     ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "learning.json"))
     a = ap.parse_args()
+    path = results_path("learning", a.out, [f"seeds{a.seeds}"] if a.seeds < SEEDS else [])
     arms = dict(r.split("=", 1) for r in a.run)
     curves = {k: json.loads((Path(v) / "curve.json").read_text()) for k, v in arms.items()}
     if a.main:
@@ -133,7 +138,7 @@ def main():
         print(f"{arm:>10}: {v['total_s']['mean']:.1f} s {v['total_s']['ci95']}{extra}")
     for arm, v in out["arms"].items():
         print(f"{arm:>10}: training cost {v['training_cost']}")
-    write(out, a.out, plot)
+    write(out, path, plot)
 
 
 def plot(out, plt):

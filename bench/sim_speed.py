@@ -7,7 +7,8 @@
     seconds, as the sim logs it) and whether every depth scan after the first 10 % of sim time
     became an observation (the two nodes' own published counts).
 
-    python bench/sim_speed.py [--quick]     (writes bench/results/sim_speed.json and .png)
+    python bench/sim_speed.py [--quick]     (writes bench/results/sim_speed.json and .png;
+                                            --quick: runs/bench/sim_speed-quick.json)
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from common import ROOT, arguments, header, pin_to_one_core, write
+from common import ROOT, arguments, header, pin_to_one_core, ros_env, start_graph, write
 
 #: The default office's first five objects (the figures before it grew to ten for
 #: bench/delivery.py were measured with these).
@@ -75,7 +76,6 @@ def over_dds(target: float, sim_s: float, domain: int) -> dict:
     from rclpy.node import Node
     from sensor_msgs.msg import LaserScan
 
-    env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
     ctx = rclpy.Context()
     rclpy.init(context=ctx, domain_id=domain)
     node = Node("bench_probe", context=ctx)
@@ -96,20 +96,8 @@ def over_dds(target: float, sim_s: float, domain: int) -> dict:
     ex = SingleThreadedExecutor(context=ctx)
     ex.add_node(node)
     run_dir = Path("/tmp") / f"errand-bench-{os.getpid()}-{target}"
-    proc = subprocess.Popen(
-        [
-            str(ROOT / "run.sh"),
-            "--rtf",
-            str(target),
-            "--duration",
-            str(sim_s),
-            "--run-dir",
-            str(run_dir),
-        ],
-        cwd=ROOT,
-        env=env,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
+    proc = start_graph(
+        "--rtf", target, "--duration", sim_s, "--run-dir", run_dir, env=ros_env(domain)
     )
     while proc.poll() is None:
         ex.spin_once(timeout_sec=0.01)

@@ -37,7 +37,11 @@ Target: mu-smoothed Sarsa ahead of Sarsa(0) and Sarsa(0.9) at every delay, withi
 evaluation every 40 episodes on 12 fixed scenarios, n = 2, 4, 6): the training curves and the
 final evaluation's completion time per n, paired by scenario.
 
-    python bench/smoothed_rl.py [--quick] [--parts curves,tables,theorem,dmc,delivery]
+    python bench/smoothed_rl.py [--quick] [--parts curves,tables,theorem,dmc,delivery] [--out F]
+
+A full run writes bench/results/smoothed_rl.json and .png; one with ``--parts`` updates those
+parts there and keeps the others (that is how the full figures are assembled). A ``--quick`` run
+writes runs/bench/smoothed_rl-quick.json, its rows beside it (bench/common.py's rule).
 """
 
 from __future__ import annotations
@@ -50,7 +54,16 @@ from multiprocessing import Pool
 from pathlib import Path
 
 import numpy as np
-from common import ROOT, header, mean_ci95, train_delivery_policy, write
+from common import (
+    ROOT,
+    header,
+    mean_ci95,
+    parser,
+    previous,
+    results_path,
+    run_parts,
+    train_delivery_policy,
+)
 
 THETAS = (1.0, 0.99, 0.95, 0.9, 0.8, 0.0)
 CURVE_METHODS = {
@@ -345,7 +358,7 @@ def delivery_run(arm: str, seed: int, cfg: dict, quick: bool) -> dict:
 def delivery(cfg: dict, quick: bool) -> dict:
     from concurrent.futures import ThreadPoolExecutor
 
-    from errand_ros.train_cli import EVAL_SIZES
+    from errand_lab.train_policy import EVAL_SIZES
 
     jobs = [(arm, s) for s in cfg["delivery_seeds"] for arm in ("k", "mu")]
     with ThreadPoolExecutor(2) as ex:  # two runs at a time, one core each
@@ -437,49 +450,46 @@ def plot(out, plt):
     return fig
 
 
-def main():
-    import argparse
+def curves_part(cfg: dict, rows_path: Path, workers: int) -> dict:
+    """The figures at the top; "curves" keeps what they share."""
+    c = curves(cfg, rows_path, workers)
+    return {"curves": c, **{fig: c.pop(fig) for fig in FIGS}}
 
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--quick", action="store_true", help="a few minutes, the same keys")
+
+def tables_part(cfg: dict, rows_path: Path, workers: int) -> dict:
+    t = tables(cfg, rows_path, workers)
+    return {"tables": t, "table_6_1": t.pop("table_6_1_belief_space"),
+            "table_6_2": t.pop("table_6_2_amdp")}  # fmt: skip
+
+
+def main():
+    ap = parser(__doc__)
     ap.add_argument("--parts", default="curves,tables,theorem,dmc,delivery")
     ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "smoothed_rl.json"))
     a = ap.parse_args()
     cfg = SETTINGS["quick" if a.quick else "full"]
-    path = Path(a.out)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    rows_path = path.with_name(path.stem + (".quick" if a.quick else "") + ".rows.jsonl")
+    path = results_path("smoothed_rl", a.out, ["quick"] if a.quick else [])
+    # a quick run's rows are its own (and dropped when it starts), even with --out naming the
+    # full run's file
+    stem = path.stem.removesuffix("-quick") + ("-quick" if a.quick else "")
+    rows_path = path.with_name(stem + ".rows.jsonl")
     if a.quick and rows_path.exists():
         rows_path.unlink()
-    out = json.loads(path.read_text()) if path.exists() and not a.quick else {}
+    out = previous(path, fresh=a.quick)
     out.update(header("smoothed_rl"))
     out["command"] = " ".join(["python", "bench/smoothed_rl.py", *sys.argv[1:]])
     out["quick"] = a.quick
     out["settings"] = cfg
     t0 = time.perf_counter()
-    for part in a.parts.split(","):
-        p0 = time.perf_counter()
-        print(f"== {part}", flush=True)
-        if part == "curves":
-            out["curves"] = curves(cfg, rows_path, a.workers)
-            for fig in FIGS:  # the figures at the top; "curves" keeps what they share
-                out[fig] = out["curves"].pop(fig)
-        elif part == "tables":
-            out["tables"] = tables(cfg, rows_path, a.workers)
-            out["table_6_1"] = out["tables"].pop("table_6_1_belief_space")
-            out["table_6_2"] = out["tables"].pop("table_6_2_amdp")
-        elif part == "theorem":
-            out["theorem_5_2"] = theorem(cfg)
-        elif part == "dmc":
-            out["delayed_mountain_car"] = dmc(cfg, rows_path, a.workers)
-        elif part == "delivery":
-            out["delivery"] = delivery(cfg, a.quick)
-        else:
-            sys.exit(f"unknown part {part!r}")
-        out.setdefault("wall_s", {})[part] = time.perf_counter() - p0  # this call's (rows
-        # read back from the checkpoint cost nothing: each part's compute_s sums its runs)
-        write(out, path, plot)  # after every part: nothing done is lost
+    # a part's wall_s is this call's (rows read back from the checkpoint cost nothing: each
+    # part's compute_s sums its runs)
+    run_parts(out, a.parts, {
+        "curves": lambda: curves_part(cfg, rows_path, a.workers),
+        "tables": lambda: tables_part(cfg, rows_path, a.workers),
+        "theorem": lambda: {"theorem_5_2": theorem(cfg)},
+        "dmc": lambda: {"delayed_mountain_car": dmc(cfg, rows_path, a.workers)},
+        "delivery": lambda: {"delivery": delivery(cfg, a.quick)},
+    }, path, plot)  # fmt: skip
     print(f"done in {time.perf_counter() - t0:.0f} s")
     report(out)
 

@@ -13,18 +13,18 @@
   marginal about update i - k against the filtered one at update i - k, paired per seed, for every
   entity and for people alone (the entities that walk between regions).
 
-    python bench/tracker.py [--quick]     (writes bench/results/tracker.json and .png)
+    python bench/tracker.py [--quick]     (writes bench/results/tracker.json and .png; --quick:
+                                          runs/bench/tracker-quick.json, bench/common.py's rule)
 """
 
 from __future__ import annotations
 
 import os
-import subprocess
 import time
 from multiprocessing import Pool
 
 import numpy as np
-from common import ROOT, arguments, header, mean_se, pin_to_one_core, write
+from common import arguments, header, mean_se, pin_to_one_core, ros_env, start_graph, write
 
 COUNTS = (100, 300, 1000)
 KINDS = ("region", "bootstrap")
@@ -103,7 +103,6 @@ def latency(sim_s: float, domain: int) -> dict:
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.node import Node
 
-    env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
     ctx = rclpy.Context()
     rclpy.init(context=ctx, domain_id=domain)
     node = Node("latency_probe", context=ctx)
@@ -123,19 +122,10 @@ def latency(sim_s: float, domain: int) -> dict:
     )
     ex = SingleThreadedExecutor(context=ctx)
     ex.add_node(node)
-    proc = subprocess.Popen(
-        [
-            str(ROOT / "run.sh"),
-            "--duration",
-            str(sim_s),
-            "--run-dir",
-            f"/tmp/errand-bench-tracker-{os.getpid()}",
-        ],
-        cwd=ROOT,
-        env=env,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-    )
+    proc = start_graph(
+        "--duration", sim_s, "--run-dir", f"/tmp/errand-bench-tracker-{os.getpid()}",
+        env=ros_env(domain),
+    )  # fmt: skip
     while proc.poll() is None:
         ex.spin_once(timeout_sec=0.005)
     ex.shutdown()
@@ -354,6 +344,15 @@ def fmt(st: dict) -> str:
     return f"{st['mean']:.3f}" + (f" +- {st['se']:.3f}" if st["se"] is not None else "")
 
 
+def losses(v: dict) -> str:
+    """Log loss and top-1, overall and of entities unseen for over 300 s, of a summary entry."""
+    long = v["by_since_seen"][-1]
+    return (
+        f"log loss {fmt(v['log_loss'])}, top-1 {fmt(v['top1'])}; "
+        f"unseen > 300 s: log loss {fmt(long['log_loss'])}, top-1 {fmt(long['top1'])}"
+    )
+
+
 def main():
     a = arguments("tracker", __doc__)
 
@@ -378,20 +377,13 @@ def main():
     acc = summarise(runs)
     diff = paired(runs)
     for name, v in acc.items():
-        long = v["by_since_seen"][-1]
         print(
-            f"accuracy {name:>14}: log loss {fmt(v['log_loss'])}, top-1 {fmt(v['top1'])}; "
-            f"unseen > 300 s: log loss {fmt(long['log_loss'])}, top-1 {fmt(long['top1'])} "
-            f"(n={long['n']}); never seen: log loss {fmt(v['never_seen']['log_loss'])}"
+            f"accuracy {name:>14}: {losses(v)} (n={v['by_since_seen'][-1]['n']}); "
+            f"never seen: log loss {fmt(v['never_seen']['log_loss'])}"
         )
     for n, v in diff.items():
-        long = v["by_since_seen"][-1]
-        print(
-            f"region - bootstrap at {n:>4}: log loss {fmt(v['log_loss'])}, "
-            f"top-1 {fmt(v['top1'])}; "
-            f"unseen > 300 s: log loss {fmt(long['log_loss'])}, top-1 {fmt(long['top1'])}"
-        )
-    s_seeds = (1, 2) if a.quick else (1, 2, 3, 4, 5, 6)
+        print(f"region - bootstrap at {n:>4}: {losses(v)}")
+    s_seeds = seeds
     s_duration = 120.0 if a.quick else 600.0
     with Pool(2) as pool:
         s_runs = pool.map(

@@ -18,6 +18,10 @@ Graph runs go one at a time (each is seven processes); each finished run is appe
 ``transfer.checkpoint.jsonl`` beside the output, and ``--resume`` goes on from it.
 
     python bench/transfer.py --weights config/policy/learned.yaml [--scenarios 20] [--resume]
+
+With 20 scenarios or more it writes bench/results/transfer.json and .png; with fewer,
+runs/bench/transfer-scenariosN.json, its checkpoint beside it (bench/common.py's rule); ``--out``
+chooses another file.
 """
 
 from __future__ import annotations
@@ -33,11 +37,14 @@ import time
 from pathlib import Path
 
 import numpy as np
-from common import ROOT, header, mean_ci95, write
+from common import ROOT, header, mean_ci95, parser, results_path, start_graph, write
 
 import delivery
 
 TARGETS = {"graph_within_pct_of_headless": 10.0, "latency_p95_ms": 20.0}
+#: The committed figures' scenarios; a run with fewer writes under runs/bench/ (bench/common.py's
+#: rule).
+SCENARIOS = 20
 DELIVERED = re.compile(r"task (\d+): delivered at sim ([0-9.]+) s")
 LATENCY = re.compile(r"decision at [0-9.]+ s \(([0-9.]+) ms after the event\)")
 
@@ -60,14 +67,12 @@ def graph_run(seed: int, n: int, weights: str, rtf: float, limit_s: float, work:
     run_dir.mkdir(parents=True)
     scenario = run_dir / "scenario.yaml"
     write_scenario(scenario, seed, n)
-    cmd = [str(ROOT / "run.sh"), "--scenario", str(scenario), "--policy", "sarsa",
-           "--weights", weights, "--rtf", str(rtf),
-           "--run-dir", str(run_dir / "logs")]  # fmt: skip
     env = {**os.environ, "ROS_DOMAIN_ID": os.environ.get("TRANSFER_DOMAIN_ID", "87")}
     t0 = time.monotonic()
-    proc = subprocess.Popen(
-        cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-        start_new_session=True,
+    proc = start_graph(
+        "--scenario", scenario, "--policy", "sarsa", "--weights", weights, "--rtf", rtf,
+        "--run-dir", run_dir / "logs", env=env, stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT, text=True, start_new_session=True,
     )  # fmt: skip
     log = run_dir / "logs" / "task_queue.log"
     deadline = t0 + 60.0 + limit_s / rtf
@@ -108,20 +113,18 @@ def headless_run(seed: int, n: int) -> dict:
 
 
 def main() -> None:
-    import argparse
-
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = parser(__doc__, quick=False)
     ap.add_argument("--weights", default=str(ROOT / "config" / "policy" / "learned.yaml"))
-    ap.add_argument("--scenarios", type=int, default=20)
+    ap.add_argument("--scenarios", type=int, default=SCENARIOS)
     ap.add_argument("--tasks", type=int, default=3)
     ap.add_argument("--rtf", type=float, default=10.0)
     ap.add_argument("--limit-s", type=float, default=1500.0, help="sim seconds per run")
     ap.add_argument("--resume", action="store_true")
-    ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "transfer.json"))
     a = ap.parse_args()
     if not Path(a.weights).is_file():
         sys.exit(f"--weights {a.weights}: no such file")
-    out = Path(a.out)
+    short = [f"scenarios{a.scenarios}"] if a.scenarios < SCENARIOS else []
+    out = results_path("transfer", a.out, short)
     ckpt = out.with_name(out.stem + ".checkpoint.jsonl")
     delivery._WEIGHTS.update(path=a.weights, sha256=delivery.file_sha256(a.weights))
     cfg = {"weights_sha256": delivery._WEIGHTS["sha256"], "tasks": a.tasks, "rtf": a.rtf,

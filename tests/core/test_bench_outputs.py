@@ -1,0 +1,103 @@
+"""bench/common.py's rule of where a benchmark run writes (only a run with the full settings
+writes the committed bench/results/), and the parts loop the benchmarks share."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+BENCH = ROOT / "bench"
+sys.path.insert(0, str(BENCH))
+
+import common  # noqa: E402
+
+
+@pytest.mark.parametrize(
+    "out,short,expected",
+    [
+        (None, [], "results/tracker.json"),
+        (None, ["quick"], "runs/tracker-quick.json"),
+        (None, ["seeds5", "no-sarsa"], "runs/tracker-seeds5-no-sarsa.json"),
+        ("elsewhere/t.json", ["quick"], "elsewhere/t.json"),  # an explicit --out is respected
+        ("elsewhere/t.json", [], "elsewhere/t.json"),
+    ],
+)
+def test_only_a_run_with_the_full_settings_writes_the_committed_figures(
+    out, short, expected, tmp_path, monkeypatch
+):
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(common, "RESULTS", tmp_path / "results")
+    monkeypatch.setattr(common, "RUNS", tmp_path / "runs")
+    path = common.results_path("tracker", out, short)
+    assert path.resolve() == tmp_path / expected and path.parent.is_dir()
+
+
+def test_the_committed_and_run_folders_are_apart_and_runs_is_ignored():
+    assert common.RESULTS == ROOT / "bench" / "results"
+    assert not common.RUNS.is_relative_to(common.RESULTS)
+    ignored = subprocess.run(
+        ["git", "check-ignore", "-q", str(common.RUNS / "x-quick.json")], cwd=ROOT
+    )
+    assert ignored.returncode == 0
+
+
+def run_bench(tmp_path: Path, script: str, *args: str) -> subprocess.CompletedProcess:
+    """``python bench/SCRIPT ARGS`` with the committed folder and the run folder moved under
+    tmp_path (module attributes set before the script's main runs)."""
+    code = (
+        "import sys, runpy; from pathlib import Path\n"
+        f"sys.path.insert(0, {str(BENCH)!r}); import common\n"
+        f"common.RESULTS = Path({str(tmp_path / 'results')!r})\n"
+        f"common.RUNS = Path({str(tmp_path / 'runs')!r})\n"
+        f"sys.argv = [{script!r}, *{list(args)!r}]\n"
+        f"runpy.run_path({str(BENCH / script)!r}, run_name='__main__')\n"
+    )
+    return subprocess.run(
+        [sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120
+    )
+
+
+@pytest.mark.parametrize(
+    "script,args,name",
+    [
+        ("birl.py", ("--quick", "--parts", "walk"), "birl"),
+        ("smoothed_rl.py", ("--quick", "--parts", "theorem"), "smoothed_rl"),
+    ],
+)
+def test_a_quick_run_writes_under_runs_and_says_so(tmp_path, script, args, name):
+    (tmp_path / "results").mkdir()
+    r = run_bench(tmp_path, script, *args)
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert list((tmp_path / "results").iterdir()) == []  # the committed figures untouched
+    written = tmp_path / "runs" / f"{name}-quick.json"
+    assert json.loads(written.read_text())["benchmark"] == name
+    assert written.with_suffix(".png").is_file()
+    assert str(written) in r.stdout
+
+
+def test_an_unknown_part_is_refused_naming_the_known_ones_before_any_runs(tmp_path):
+    ran = []
+    with pytest.raises(SystemExit, match=r"unknown part 'b' \(known: a, c\)"):
+        common.run_parts(
+            {}, "a,b", {"a": lambda: ran.append("a") or {}, "c": dict}, tmp_path / "x.json", None
+        )
+    assert ran == []
+
+
+def test_run_parts_keeps_each_parts_keys_and_time_and_writes_after_each(tmp_path):
+    path = tmp_path / "x.json"
+    seen = []
+
+    def plot(out, plt):
+        seen.append(json.loads(path.read_text()))
+        return plt.figure()
+
+    out = {"old": 1}
+    common.run_parts(out, "a,c", {"a": lambda: {"a": 1, "a2": 2}, "c": lambda: {"c": 3}}, path,
+                     plot)  # fmt: skip
+    assert [set(s) for s in seen] == [{"old", "a", "a2", "wall_s"}, {"old", "a", "a2", "c",
+                                                                     "wall_s"}]  # fmt: skip
+    assert set(out["wall_s"]) == {"a", "c"}
