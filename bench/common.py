@@ -161,6 +161,17 @@ def mean_ci95(values) -> dict:
     return {**st, "ci95": [st["mean"] - h, st["mean"] + h]}
 
 
+def yerr(stats) -> list:
+    """Matplotlib's error bars (below, above) of each mean of ``stats`` (dicts of
+    :func:`mean_ci95`): to its 95 % interval, none where the interval is missing (one seed)."""
+    below, above = [], []
+    for st in stats:
+        lo, hi = st["ci95"]
+        below.append(st["mean"] - lo if lo is not None else 0.0)
+        above.append(hi - st["mean"] if hi is not None else 0.0)
+    return [below, above]
+
+
 def train_delivery_policy(run_dir: Path, episodes: int, seed: int, eval_every: int,
                           eval_seeds: int, extra=()) -> dict:  # fmt: skip
     """One ``./errand train policy`` run of the delivery benchmarks (the default office, sizes

@@ -56,6 +56,7 @@ from common import (  # noqa: E402
     parser,
     results_path,
     write,
+    yerr,
 )
 
 OFFICES = ("default", "twin_corridor")
@@ -462,11 +463,15 @@ def markdown(out: dict) -> str:
               "|---|---|---|---|---|---|"]  # fmt: skip
     for office, per in out["action_outcomes"].items():
         for kind, o in per.items():
-            rate = o["success_rate_when_there"]
+            rate, (lo, hi) = o["success_rate_when_there"], o["ci95"]
             lines.append(
                 f"| {office} | {kind} | {o['succeeded_when_there']}/{o['entity_there']} "
-                f"(**{100 * rate:.1f} %**) | {100 * o['ci95'][0]:.1f}–{100 * o['ci95'][1]:.1f} % "
-                f"| {o['attempts']} | {o['walking_out_of_it']} "
+                + (
+                    f"(**{100 * rate:.1f} %**) | {100 * lo:.1f}–{100 * hi:.1f} % "
+                    if rate is not None
+                    else "| - "
+                )
+                + f"| {o['attempts']} | {o['walking_out_of_it']} "
                 f"({o['succeeded_when_walking_out']}) |"
             )
     tables = {**out.get("table_7_2", {}), **out.get("table_7_2_unseen_office", {})}
@@ -666,18 +671,15 @@ def plot(out, plt):
     for office, per in out["fig_7_5"].items():
         ns = [int(n) for n in per]
         for f in FILTERS:
-            m = [per[str(n)][f]["total_s"]["mean"] for n in ns]
-            lo = [m_ - per[str(n)][f]["total_s"]["ci95"][0] for m_, n in zip(m, ns)]
-            hi = [per[str(n)][f]["total_s"]["ci95"][1] - m_ for m_, n in zip(m, ns)]
+            st = [per[str(n)][f]["total_s"] for n in ns]
             axes[0].errorbar(
-                np.array(ns) + (0.1 if f == "bootstrap" else -0.1), m, yerr=[lo, hi],
-                ls=styles[office], color=colors[f], marker="o", ms=3, capsize=2,
+                np.array(ns) + (0.1 if f == "bootstrap" else -0.1), [x["mean"] for x in st],
+                yerr=yerr(st), ls=styles[office], color=colors[f], marker="o", ms=3, capsize=2,
                 label=f"{office}, {f}",
             )  # fmt: skip
         d = [per[str(n)]["bootstrap_minus_region_s"] for n in ns]
         axes[1].errorbar(
-            ns, [x["mean"] for x in d],
-            yerr=[[x["mean"] - x["ci95"][0] for x in d], [x["ci95"][1] - x["mean"] for x in d]],
+            ns, [x["mean"] for x in d], yerr=yerr(d),
             ls=styles[office], color="k", marker="o", ms=3, capsize=2, label=office,
         )  # fmt: skip
         sp = out["speed_one_core"][office]
@@ -697,14 +699,11 @@ def plot(out, plt):
     for i, (office, per) in enumerate(tables.items()):
         ns = [int(n) for n in per if per[n]["pairs"]]
         for arm, key_, mk in (("manual", "manual_total_s", "o"), ("sarsa", "sarsa_total_s", "s")):
-            m = [per[str(n)][key_]["mean"] for n in ns]
-            ci = [[c if c is not None else a for c in per[str(n)][key_]["ci95"]]
-                  for a, n in zip(m, ns)]  # fmt: skip
+            st = [per[str(n)][key_] for n in ns]
             axes[3].errorbar(
-                np.array(ns) + (0.1 if arm == "sarsa" else -0.1), m,
-                yerr=[[a - c[0] for a, c in zip(m, ci)], [c[1] - a for a, c in zip(m, ci)]],
-                color=f"C{i}", ls="-" if arm == "sarsa" else ":", marker=mk, ms=3, capsize=2,
-                label=f"{office}, {arm}",
+                np.array(ns) + (0.1 if arm == "sarsa" else -0.1), [x["mean"] for x in st],
+                yerr=yerr(st), color=f"C{i}", ls="-" if arm == "sarsa" else ":", marker=mk,
+                ms=3, capsize=2, label=f"{office}, {arm}",
             )  # fmt: skip
     if tables:
         axes[3].set(xlabel="tasks", ylabel="total completion time, s",

@@ -30,7 +30,7 @@ from multiprocessing import Pool
 from pathlib import Path
 
 import numpy as np
-from common import header, mean_ci95, parser, results_path, write
+from common import header, mean_ci95, parser, results_path, write, yerr
 
 SIZES = (2, 4, 6)
 WITHIN = 0.02
@@ -157,11 +157,9 @@ def plot(out, plt):
                 title="greedy evaluation during training")  # fmt: skip
     axes[0].set_ylim(0, min(800, axes[0].get_ylim()[1]))
     names = list(out["final_paired"])
-    m = [out["final_paired"][k]["total_s"]["mean"] for k in names]
-    ci = [out["final_paired"][k]["total_s"]["ci95"] for k in names]
-    err = [[x - c[0] for x, c in zip(m, ci)], [c[1] - x for x, c in zip(m, ci)]]
+    st = [out["final_paired"][k]["total_s"] for k in names]
     colors = ["gray"] + [f"C{i}" for i in range(len(names) - 1)]
-    axes[1].bar(names, m, yerr=err, capsize=3, color=colors)
+    axes[1].bar(names, [x["mean"] for x in st], yerr=yerr(st), capsize=3, color=colors)
     n = out["evaluation"]["scenarios"]
     axes[1].set(ylabel="mean total completion, s", title=f"final weights, {n} fresh scenarios")
     axes[0].legend(fontsize=7)

@@ -1,5 +1,6 @@
 """bench/common.py's rule of where a benchmark run writes (only a run with the full settings
-writes the committed bench/results/), and the parts loop the benchmarks share."""
+writes the committed bench/results/), the parts loop the benchmarks share, and bench/delivery.py's
+summary, plot and tables on a single seed (no 95 % interval)."""
 
 import json
 import subprocess
@@ -13,6 +14,7 @@ BENCH = ROOT / "bench"
 sys.path.insert(0, str(BENCH))
 
 import common  # noqa: E402
+import delivery  # noqa: E402
 
 
 @pytest.mark.parametrize(
@@ -101,3 +103,26 @@ def test_run_parts_keeps_each_parts_keys_and_time_and_writes_after_each(tmp_path
     assert [set(s) for s in seen] == [{"old", "a", "a2", "wall_s"}, {"old", "a", "a2", "c",
                                                                      "wall_s"}]  # fmt: skip
     assert set(out["wall_s"]) == {"a", "c"}
+
+
+def episode(office, n, seed, filt, total):
+    return {"office": office, "n": n, "seed": seed, "filter": filt, "finished": True,
+            "unfinished_tasks": 0, "total_s": total, "sum_s": total, "duration_s": total,
+            "decisions": 3, "wall_s": 0.5,
+            "attempts": [[2, True, False, True, ""], [3, True, False, True, ""]]}  # fmt: skip
+
+
+def test_delivery_summary_plot_and_tables_take_one_seed(tmp_path):
+    cfg = delivery.config(1, (2, 4), delivery.OFFICES)
+    rows = [episode(o, n, 0, f, 100.0 + 10 * n + (5 if f == "bootstrap" else 0))
+            for o in delivery.OFFICES for n in (2, 4) for f in delivery.FILTERS]  # fmt: skip
+    summary = delivery.summarise(rows, cfg)
+    assert summary["fig_7_5"]["default"]["2"]["region"]["total_s"]["ci95"] == [None, None]
+    summary["speed_one_core"] = {
+        o: {str(n): {f: {"episodes": 1, "episodes_per_s": 2.0} for f in delivery.FILTERS}
+            for n in (2, 4)} for o in delivery.OFFICES
+    }  # fmt: skip
+    common.write(summary, tmp_path / "delivery.json", delivery.plot)
+    assert (tmp_path / "delivery.png").is_file()
+    table = delivery.markdown(summary)
+    assert "| default | 2 | 120 | 125 | **5.0** |" in table
