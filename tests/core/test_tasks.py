@@ -1,8 +1,9 @@
 """errand.tasks: the queue's state machine, its refusals, and the journal."""
 
-import math
+import re
 
 import pytest
+from task_requests import BAD_REQUESTS
 
 from errand.tasks import CANCELLED, DELIVERED, FAILED, PENDING, PICKED_UP, TaskError, TaskQueue
 
@@ -55,27 +56,18 @@ def test_cancel_an_open_task_but_not_an_unknown_or_finished_one():
         q.cancel(a.id, t=5.0)
 
 
-@pytest.mark.parametrize(
-    "obj,person,priority,reason",
-    [
-        ("teapot", "alice", 1.0, "unknown object 'teapot' \\(known: mug, book, laptop\\)"),
-        ("mug", "zed", 1.0, "unknown person 'zed'"),
-        ("", "alice", 1.0, "must not be empty"),
-        ("mug", "", 1.0, "must not be empty"),
-        ("mug", "alice", 0.0, "priority must be a finite number > 0, got 0.0"),
-        ("mug", "alice", -2.0, "priority must be a finite number > 0"),
-        ("mug", "alice", math.inf, "priority must be a finite number > 0, got inf"),
-        ("mug", "alice", math.nan, "priority must be a finite number > 0, got nan"),
-        ("book", "dave", 1.0, "'book' already has an open task \\(1\\)"),
-    ],
-)
+#: Beyond the shared table: the refusal lists the objects the queue knows.
+NAMES_THE_KNOWN = ("teapot", "alice", 1.0, "unknown object 'teapot' (known: mug, book, laptop)")
+
+
+@pytest.mark.parametrize("obj,person,priority,reason", BAD_REQUESTS + [NAMES_THE_KNOWN])
 def test_bad_requests_are_refused_with_the_reason_and_change_nothing(
     tmp_path, obj, person, priority, reason
 ):
     q = queue(tmp_path / "j.jsonl")
     q.add("book", "alice", 1.0, t=0.0)
     before = (q.tasks, (tmp_path / "j.jsonl").read_text())
-    with pytest.raises(TaskError, match=reason):
+    with pytest.raises(TaskError, match=re.escape(reason)):
         q.add(obj, person, priority, t=1.0)
     assert (q.tasks, (tmp_path / "j.jsonl").read_text()) == before
 

@@ -1,12 +1,11 @@
 """task_queue_node in-process: services, refusals, /tasks, robot events, the journal."""
 
-import math
-
 import pytest
 import rclpy
 from errand_interfaces.msg import RobotEvent, Task, TaskQueue
 from errand_interfaces.srv import AddTask, CancelTask
 from rclpy.parameter import Parameter
+from task_requests import BAD_REQUESTS
 
 from errand import tasks
 from errand_ros import graph, msg_office
@@ -95,19 +94,7 @@ def test_tasks_are_added_followed_through_events_and_cancelled(harness, tmp_path
     assert not again.accepted and "already cancelled" in again.reason
 
 
-@pytest.mark.parametrize(
-    "obj,person,priority,reason",
-    [
-        ("teapot", "alice", 1.0, "unknown object 'teapot'"),
-        ("mug", "zed", 1.0, "unknown person 'zed'"),
-        ("", "alice", 1.0, "must not be empty"),
-        ("mug", "alice", 0.0, "priority must be a finite number > 0"),
-        ("mug", "alice", -1.0, "priority must be a finite number > 0"),
-        ("mug", "alice", math.inf, "priority must be a finite number > 0"),
-        ("mug", "alice", math.nan, "priority must be a finite number > 0"),
-        ("book", "alice", 1.0, "'book' already has an open task (1)"),
-    ],
-)
+@pytest.mark.parametrize("obj,person,priority,reason", BAD_REQUESTS)
 def test_bad_requests_are_refused_with_the_reason_and_the_queue_unchanged(
     harness, tmp_path, office_msg, obj, person, priority, reason
 ):
