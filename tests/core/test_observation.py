@@ -5,11 +5,11 @@ import numpy as np
 import pytest
 from simworld import make_box_world
 
+from errand.episode.tracking import observe
 from errand.observation import (
     EntityInfo,
     FieldOfView,
     ObservationModel,
-    detect,
     fov_mass,
     log_likelihood_not_observed,
     log_likelihood_observed,
@@ -36,22 +36,10 @@ def entities(w):
 
 
 def run_detector(w, model, n, rng):
-    ranges, labels = w.depth_scan()
-    cfg = w.config.depth
-    return [
-        detect(
-            ranges,
-            labels,
-            sensor_pose=w.camera_pose(),
-            angle_min=cfg.angle_min_rad,
-            angle_increment=cfg.angle_increment_rad,
-            range_max=cfg.range_max_m,
-            entities=entities(w),
-            model=model,
-            rng=rng,
-        )[0]
-        for _ in range(n)
-    ]
+    """The detections of ``n`` depth scans (the camera does not move and has no noise), as the
+    headless runner makes them (errand.episode.tracking.observe)."""
+    infos = entities(w)
+    return [observe(w, infos, model, rng)[0] for _ in range(n)]
 
 
 def test_detection_errors_have_the_configured_covariance(rng):
