@@ -56,7 +56,7 @@ def serve_one_task(harness, node):
     everyone else in lab_desk, an odometry, then a queue of one task (mug -> alice); return the
     /robot/command and /policy/decision lists that fill as it decides."""
     w = make_world("default", seed=0)
-    office = office_msg(w.office, w.region_graph(), to_time(0.0))
+    office = office_msg(w, to_time(0.0))
     src = harness.add(rclpy.create_node("world", context=harness.context))
     pubs = {t: src.create_publisher(graph.TOPICS[t].msg_class, t, graph.TOPICS[t].qos)
             for t in ("/office", "/beliefs", "/tasks", "/odom")}  # fmt: skip

@@ -31,7 +31,7 @@ ROOT = Path(__file__).resolve().parents[2]
 def test_every_topic_has_a_logger_and_the_recording_verifies(tmp_path):
     assert LOGGED and all(hasattr(RerunLogger, f"_log_{TOPICS[t].rerun}") for t in LOGGED)
     w = make_world("default", seed=0)
-    office = office_msg(w.office, w.region_graph(), to_time(0.0))
+    office = office_msg(w, to_time(0.0))
     rec = rr.RecordingStream("errand-test")
     out = tmp_path / "t.rrd"
     rec.save(out, default_blueprint=blueprint([e.id for e in office.entities]))
@@ -98,7 +98,7 @@ class Capture:
 
 def test_each_belief_bar_is_an_entity_named_after_its_region_coloured_by_room():
     w = make_world("default", seed=0)
-    office = office_msg(w.office, w.region_graph(), to_time(0.0))
+    office = office_msg(w, to_time(0.0))
     cap = Capture()
     log = RerunLogger(cap)
     log.log("/office", office, 0.0)

@@ -21,7 +21,7 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def write_run(path):
     w = make_world("default", seed=0)
-    office = office_msg(w.office, w.region_graph(), to_time(0.0))
+    office = office_msg(w, to_time(0.0))
     means = {r.name: r.mean for r in w.office.regions}
     with BagWriter(path) as bag:
         bag.add_topic("/office", "errand_interfaces/msg/OfficeMap",

@@ -149,7 +149,7 @@ def tracker_with_office(harness, source_name):
     )
     source = harness.add(rclpy.create_node(source_name, context=harness.context))
     office_pub = source.create_publisher(OfficeMap, "/office", graph.LATCHED)
-    office_pub.publish(office_msg(w.office, w.region_graph(), to_time(0.0)))
+    office_pub.publish(office_msg(w, to_time(0.0)))
     assert harness.spin_until(lambda: tracker.tracker is not None)
     return tracker, source, w
 

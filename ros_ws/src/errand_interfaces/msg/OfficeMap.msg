@@ -8,3 +8,5 @@ Door[] doors
 Region[] regions
 RegionEdge[] region_graph
 EntityModel[] entities
+# The depth camera's range, m: what the policy's visibility features assume (the simulator's).
+float64 camera_range_m

@@ -20,9 +20,12 @@ from errand.observation import EntityInfo
 from errand_ros.msg_common import MAP_FRAME
 
 
-def office_msg(office, region_graph, stamp: Time) -> OfficeMap:
-    """office_sim Office (+ region graph edges (a, b, distance_m)) -> OfficeMap."""
+def office_msg(world, stamp: Time) -> OfficeMap:
+    """The office of an office_sim ``World``: its Office, region graph (edges (a, b,
+    distance_m)) and depth camera range -> OfficeMap."""
+    office, region_graph = world.office, world.region_graph()
     msg = OfficeMap()
+    msg.camera_range_m = float(world.config.depth.range_max_m)
     msg.header.stamp = stamp
     msg.header.frame_id = MAP_FRAME
     msg.name = office.name
@@ -107,11 +110,14 @@ def tracking_models_from_msg(office: OfficeMap):
 
 
 def office_geometry(msg):
-    """An OfficeMap's regions, walls and region graph as errand.policy's OfficeGeometry."""
+    """An OfficeMap's regions, walls, region graph and camera range as errand.policy's
+    OfficeGeometry (the headless runs build the same from the World:
+    errand_lab.episode.office_geometry; a test holds the two equal)."""
     from errand.policy.features import OfficeGeometry
 
     return OfficeGeometry.build(
         [(r.name, (r.mean_x, r.mean_y), np.reshape(r.covariance, (2, 2))) for r in msg.regions],
         [(w.x0, w.y0, w.x1, w.y1) for w in msg.walls],
         [(e.a, e.b, e.distance_m) for e in msg.region_graph],
+        camera_range_m=msg.camera_range_m,
     )

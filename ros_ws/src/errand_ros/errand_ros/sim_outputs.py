@@ -67,7 +67,7 @@ class SimOutputs:
         ]
         return [
             ("/map", occupancy_grid_msg(w.map_grid, stamp)),
-            ("/office", office_msg(w.office, w.region_graph(), stamp)),
+            ("/office", office_msg(w, stamp)),
             ("/tf_static", TFMessage(transforms=sensors)),
         ]
 

@@ -79,12 +79,14 @@ class OfficeGeometry:
         regions,
         walls,
         edges,
-        camera_range_m: float = 4.0,
+        *,
+        camera_range_m: float,
         samples: int = 200,
         seed: int = 0,
     ) -> "OfficeGeometry":
         """``regions`` [(name, mean (2,), covariance (2, 2))], ``walls`` [(x0, y0, x1, y1)],
-        ``edges`` [(a, b, path length m)] (the region graph). Deterministic for a seed."""
+        ``edges`` [(a, b, path length m)] (the region graph), ``camera_range_m`` the depth
+        camera's range (the simulator's: /office carries it). Deterministic for a seed."""
         from scipy.sparse import csr_matrix
         from scipy.sparse.csgraph import shortest_path
 
