@@ -69,7 +69,7 @@ STEP = 0.05  # the reward grid's delta: -1, -0.95, ..., 1 (41 values per state)
 
 def sampler_run(seed: int, kind: str, steps: int) -> dict:
     from errand.rewards.birl import RewardGrid, Sampler, make_prior
-    from errand.rewards.mdp import random_mdp, value_iteration
+    from errand.mdp import random_mdp, value_iteration
 
     rng = np.random.default_rng(seed)
     mdp = random_mdp(N_STATES, 4, rng, gamma=0.9)
@@ -137,7 +137,7 @@ def q_expert(mdp, R, rng) -> np.ndarray:
 
 
 def k_step_expert(mdp, R, k: int = 3) -> np.ndarray:
-    from errand.rewards.mdp import q_from_v
+    from errand.mdp import q_from_v
 
     V = np.zeros(mdp.n_states)
     for _ in range(k):
@@ -146,7 +146,7 @@ def k_step_expert(mdp, R, k: int = 3) -> np.ndarray:
 
 
 def losses(mdp, R, R_hat) -> dict:
-    from errand.rewards.mdp import policy_evaluation, value_iteration
+    from errand.mdp import policy_evaluation, value_iteration
 
     V, _ = value_iteration(mdp, R)
     _, pi_hat = value_iteration(mdp, R_hat)
@@ -159,7 +159,7 @@ def losses(mdp, R, R_hat) -> dict:
 def fig25_row(N: int, seed: int, expert: str, steps: int) -> dict:
     from errand.rewards.baselines import lp_irl
     from errand.rewards.birl import RewardGrid, sample_posterior
-    from errand.rewards.mdp import random_mdp
+    from errand.mdp import random_mdp
 
     rng = np.random.default_rng([seed, N, 25])
     mdp = random_mdp(N, 4, rng, gamma=0.9)
@@ -219,7 +219,7 @@ def fig25(quick: bool, rows_path: Path) -> dict:
 
 def fig27(quick: bool) -> dict:
     from errand.rewards.birl import RewardGrid, sample_posterior
-    from errand.rewards.mdp import gridworld, value_iteration
+    from errand.mdp import gridworld, value_iteration
 
     g = gridworld(4, 4, gamma=0.9, slip=0.2)
     R = np.zeros(16)
@@ -278,7 +278,7 @@ def ising_draw(mdp, values, J, rng, sweeps=200) -> np.ndarray:
 def fig29(quick: bool) -> dict:
     from errand.rewards.birl import RewardGrid, sample_posterior
     from errand.rewards.games import GAMES, game_mdp
-    from errand.rewards.mdp import MDP, value_iteration
+    from errand.mdp import MDP, value_iteration
 
     grid = RewardGrid(-1.0, 1.0, 1.0)
     out = {}

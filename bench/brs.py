@@ -64,7 +64,7 @@ def fig43_model(seed: int, quick: bool) -> dict:
     from errand.rewards.birl import RewardGrid
     from errand.rewards.brs import brs, q_learning
     from errand.rewards.baselines import potential_shaping
-    from errand.rewards.mdp import policy_evaluation, random_mdp, value_iteration
+    from errand.mdp import policy_evaluation, random_mdp, value_iteration
 
     rng = np.random.default_rng([seed, 43])
     mdp = random_mdp(25, 4, rng, gamma=0.9)
@@ -105,7 +105,7 @@ def fig46_game(name: str, quick: bool) -> dict:
     from errand.rewards.brs import brs, q_learning
     from errand.rewards.games import GAMES, game_mdp, goal_states
     from errand.rewards.knowledge import knowledge_prior_args
-    from errand.rewards.mdp import policy_evaluation, value_iteration
+    from errand.mdp import policy_evaluation, value_iteration
 
     g = GAMES[name]
     mdp = game_mdp(g)
