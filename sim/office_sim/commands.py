@@ -15,7 +15,15 @@
   a task asked for is the task queue's business (``errand.tasks``).
 - ``STOP``: abandon the current command (it ends FAILED "preempted") and stand still.
 
-A new command preempts the running one. Unknown names give FAILED with the reason at once.
+A new command preempts the running one. A command the robot cannot even try is refused: FAILED at
+once with the reason and ``refused`` set (unknown names, hands full, an object already held or
+delivered, a delivery of an object not held); repeating it unchanged is refused again until the
+robot's state changes. A region the planner cannot reach is an ordinary failure (FAILED at once,
+not refused: a person may walk out of it).
+
+The robot is the one owner of what it holds: every event carries ``held`` after it, and
+:meth:`CommandRunner.state` (the simulator's ``/robot/state``) says what it holds, which command
+runs, the last command id it was sent and every hand-over so far.
 The codes equal errand_interfaces/RobotCommand and RobotEvent's constants (a test checks it).
 """
 
@@ -68,6 +76,33 @@ class Event:
     task_id: int = 0
     reason: str = ""
     elapsed_s: float = 0.0
+    #: The objects the robot holds after this event (the robot is their one owner).
+    held: tuple[str, ...] = ()
+    #: FAILED at once because the robot could not even try the command (see the module docstring).
+    refused: bool = False
+
+
+@dataclass(frozen=True)
+class Handover:
+    """An object handed to a person, at sim time ``t``."""
+
+    object_id: str
+    person_id: str
+    t: float
+
+
+@dataclass(frozen=True)
+class RobotState:
+    """What the robot holds and does: the command running (0: none) and its type, the last
+    command id it was sent, every hand-over so far, and how many objects it can hold."""
+
+    t: float
+    held: tuple[str, ...]
+    running_id: int
+    running_type: int
+    last_command_id: int
+    handovers: tuple[Handover, ...]
+    carry_capacity: int
 
 
 class CommandRunner:
@@ -92,12 +127,23 @@ class CommandRunner:
         self._start = 0.0
         self._approach: Approach | None = None
         self.held: list[str] = []
+        self.handovers: list[Handover] = []
+        self.last_command_id = 0
+
+    def state(self) -> RobotState:
+        """What the robot holds and does now (see :class:`RobotState`)."""
+        cur = self.current or Command(STOP)
+        return RobotState(
+            self.clock(), tuple(self.held), cur.command_id, cur.type, self.last_command_id,
+            tuple(self.handovers), self.config.carry_capacity,
+        )  # fmt: skip
 
     def command(self, cmd: Command) -> list[Event]:
         """Start ``cmd`` (preempting the running one). Returns the events it causes at once."""
+        self.last_command_id = max(self.last_command_id, cmd.command_id)
         err = self.validate(cmd)
         if err:
-            return [self._event(FAILED, cmd, reason=err)]
+            return [self._event(FAILED, cmd, reason=err, refused=True)]
         events = []
         if self.current is not None:
             events.append(
@@ -110,7 +156,7 @@ class CommandRunner:
             return events + [self._event(DONE, cmd)]
         refusal = self._refusal(cmd)
         if refusal:
-            return events + [self._event(FAILED, cmd, reason=refusal)]
+            return events + [self._event(FAILED, cmd, reason=refusal, refused=True)]
         self.current, self._start = cmd, self.clock()
         goal = self._means[self.office.region_index[cmd.region]] if cmd.region else None
         if goal is not None:
@@ -272,7 +318,7 @@ class CommandRunner:
                 return path
         return None
 
-    def _event(self, etype: int, cmd: Command, reason: str = "") -> Event:
+    def _event(self, etype: int, cmd: Command, reason: str = "", refused: bool = False) -> Event:
         t = self.clock()
         elapsed = t - self._start if cmd is self.current else 0.0
         return Event(
@@ -286,6 +332,8 @@ class CommandRunner:
             cmd.task_id,
             reason,
             elapsed,
+            tuple(self.held),
+            refused,
         )
 
     def _finish(self, etype: int, reason: str = "") -> Event:
@@ -328,4 +376,5 @@ class CommandRunner:
             return self._finish(FAILED, reason)
         self.held.remove(cmd.object_id)
         ents.hand_over(ents.object_ids.index(cmd.object_id), pi)
+        self.handovers.append(Handover(cmd.object_id, cmd.person_id, self.clock()))
         return self._finish(DELIVERED)

@@ -120,6 +120,10 @@ class World:
         """Ids of the objects the robot holds."""
         return self.commands.held
 
+    def robot_state(self):
+        """What the robot holds and does (:class:`office_sim.commands.RobotState`)."""
+        return self.commands.state()
+
     def robot_pose(self) -> np.ndarray:
         return self.robot.pose()
 

@@ -5,9 +5,11 @@ import rclpy
 from errand_interfaces.msg import (
     Belief,
     BeliefArray,
+    Handover,
     PolicyDecision,
     RobotCommand,
     RobotEvent,
+    RobotState,
     Task,
     TaskQueue,
 )
@@ -51,15 +53,16 @@ def test_bad_parameters_are_refused_at_start(context, name, value, reason):
     assert reason in str(err.value)
 
 
-def serve_one_task(harness, node):
+def serve_one_task(harness, node, robot=None):
     """Publish to ``node`` the default office, beliefs certain of the mug in kitchen_counter and
-    everyone else in lab_desk, an odometry, then a queue of one task (mug -> alice); return the
-    /robot/command and /policy/decision lists that fill as it decides."""
+    everyone else in lab_desk, an odometry, the robot's state (``robot``, default: idle, empty
+    hands), then a queue of one task (mug -> alice); return the /robot/command and
+    /policy/decision lists that fill as it decides."""
     w = make_world("default", seed=0)
     office = office_msg(w, to_time(0.0))
     src = harness.add(rclpy.create_node("world", context=harness.context))
     pubs = {t: src.create_publisher(graph.TOPICS[t].msg_class, t, graph.TOPICS[t].qos)
-            for t in ("/office", "/beliefs", "/tasks", "/odom")}  # fmt: skip
+            for t in ("/office", "/beliefs", "/tasks", "/odom", "/robot/state")}  # fmt: skip
     commands, decisions = [], []
     src.create_subscription(RobotCommand, "/robot/command", commands.append, 10)
     src.create_subscription(PolicyDecision, "/policy/decision", decisions.append, 10)
@@ -70,9 +73,13 @@ def serve_one_task(harness, node):
         p[names.index("kitchen_counter" if e.id == "mug" else "lab_desk")] = 1.0
         beliefs.beliefs.append(Belief(entity_id=e.id, region_probabilities=p))
     assert harness.spin_until(lambda: pubs["/tasks"].get_subscription_count() == 1)
-    for topic, msg in (("/office", office), ("/beliefs", beliefs), ("/odom", Odometry())):
+    robot = robot or RobotState(carry_capacity=1)
+    for topic, msg in (("/office", office), ("/beliefs", beliefs), ("/odom", Odometry()),
+                       ("/robot/state", robot)):  # fmt: skip
         pubs[topic].publish(msg)
-    harness.spin_until(lambda: None not in (node.beliefs, node.regions, node.agent))
+    harness.spin_until(
+        lambda: None not in (node.beliefs, node.regions, node.agent, node.robot.state)
+    )
     pubs["/tasks"].publish(
         TaskQueue(tasks=[Task(id=1, object_id="mug", person_id="alice", priority=3.0)])
     )
@@ -237,3 +244,48 @@ def test_mu_smoothing_asks_the_tracker_for_every_decision_in_the_window(harness,
     assert first.t == pytest.approx(stamps[0])
     assert first.phi[FEATURES.index("p_entity")] == 0.0  # re-estimated on the answer
     assert len(node.agent.policy.learner.td_errors) == 2  # two one-step backups so far
+
+
+def test_a_restarted_policy_takes_over_the_running_command_and_what_the_robot_holds(harness):
+    """A policy node that starts while the robot runs command 7 (sent by the node it replaces)
+    and holds the mug waits for command 7 to end, then delivers the mug, as command 8."""
+    node = harness.add(PolicyNode(context=harness.context))
+    running = RobotState(held=["mug"], running_id=7, running_type=RobotCommand.MOVE_TO,
+                         last_command_id=7, carry_capacity=1)  # fmt: skip
+    commands, decisions = serve_one_task(harness, node, running)
+    assert not harness.spin_until(lambda: commands, timeout_s=2.0)  # command 7 still runs
+    src = harness.add(rclpy.create_node("robot", context=harness.context))
+    events = src.create_publisher(RobotEvent, "/robot/events", graph.TOPICS["/robot/events"].qos)
+    assert harness.spin_until(lambda: events.get_subscription_count() >= 1)
+    events.publish(RobotEvent(type=RobotEvent.DONE, command_id=7, held=["mug"]))
+    assert harness.spin_until(lambda: commands and decisions)
+    c = commands[0]
+    assert (c.command_id, c.type, c.object_id, c.person_id) == (8, RobotCommand.DELIVER, "mug",
+                                                                 "alice")  # fmt: skip
+    assert list(decisions[0].held) == ["mug"]
+
+
+def test_a_command_the_robot_refused_is_not_sent_again_in_the_same_state(harness):
+    """The only candidate, PICK_UP mug @ kitchen_counter, is refused: the node sends nothing
+    more (it decides every 0.5 sim s while idle) until the robot's state changes."""
+    node = harness.add(PolicyNode(context=harness.context))
+    commands, decisions = serve_one_task(harness, node)
+    assert harness.spin_until(lambda: commands)
+    src = harness.add(rclpy.create_node("robot", context=harness.context))
+    events = src.create_publisher(RobotEvent, "/robot/events", graph.TOPICS["/robot/events"].qos)
+    state = src.create_publisher(RobotState, "/robot/state", graph.TOPICS["/robot/state"].qos)
+    assert harness.spin_until(lambda: events.get_subscription_count() >= 1)
+    first = commands[0]
+    assert first.type == RobotCommand.PICK_UP and first.region == "kitchen_counter"
+    events.publish(RobotEvent(type=RobotEvent.FAILED, command_id=first.command_id,
+                              command_type=first.type, object_id="mug", refused=True,
+                              reason="hands full (holding folder)"))  # fmt: skip
+    assert not harness.spin_until(lambda: len(commands) >= 2, timeout_s=3.0)
+    # The robot's state changes (here: it hands something over): the command may be tried again.
+    handed = RobotState(carry_capacity=1, last_command_id=first.command_id)
+    handed.header.stamp = to_time(1.0)
+    handed.handovers.append(Handover(object_id="stapler", person_id="carol"))
+    state.publish(handed)
+    assert harness.spin_until(lambda: len(commands) >= 2)
+    assert (commands[1].type, commands[1].region) == (first.type, first.region)
+    assert commands[1].command_id == first.command_id + 1

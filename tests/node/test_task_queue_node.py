@@ -69,7 +69,7 @@ def start(harness, journal):
 @pytest.fixture
 def office_msg():
     w = make_world("default", seed=0)
-    return msg_office.office_msg(w.office, w.region_graph(), to_time(0.0))
+    return msg_office.office_msg(w, to_time(0.0))
 
 
 def test_tasks_are_added_followed_through_events_and_cancelled(harness, tmp_path, office_msg):

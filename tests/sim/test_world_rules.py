@@ -69,6 +69,7 @@ def test_unknown_names_fail_at_once_and_the_sim_keeps_running(cmd, reason):
     w = world_with()
     evs = w.command(cmd)
     assert len(evs) == 1 and evs[0].type == FAILED and reason in evs[0].reason
+    assert evs[0].refused  # repeating it cannot change the answer
     t0 = w.t
     w.run(1.0)
     assert w.t == pytest.approx(t0 + 1.0) and not w.busy()
@@ -111,6 +112,7 @@ def test_a_command_the_robot_cannot_even_try_fails_at_once(setup, cmd, reason):
     setup(w)
     evs = w.command(cmd)
     assert [e.type for e in evs] == [FAILED] and reason in evs[0].reason and not w.busy()
+    assert evs[0].refused
 
 
 def test_pick_up_of_a_held_object_fails():
@@ -259,3 +261,27 @@ def test_the_second_look_is_taken_in_the_regions_own_room():
         if done:
             break
     assert done[0].type == PICKED_UP, done[0]
+
+
+def test_the_robot_reports_what_it_holds_runs_and_handed_over():
+    """The robot is the one owner of "held": every event carries it, and the robot's state says
+    what it holds, which command runs, the last command id and every hand-over."""
+    w = world_with(tasks=())
+    s0 = w.robot_state()
+    assert (s0.held, s0.running_id, s0.last_command_id, s0.handovers) == ((), 0, 0, ())
+    w.set_robot_pose([2.0, 3.0, 3.14])
+    started = w.command(Command(PICK_UP, 10, object_id="cup"))
+    assert not started[0].refused and w.robot_state().running_id == 10
+    picked = run_until_event(w, {PICKED_UP, FAILED})
+    assert picked.type == PICKED_UP and picked.held == ("cup",)
+    assert (w.robot_state().held, w.robot_state().running_id) == (("cup",), 0)
+    w.set_robot_pose([3.8, 3.0, 0.0])
+    w.command(Command(DELIVER, 12, object_id="cup", person_id="alice", region="east"))
+    done = run_until_event(w, {DELIVERED, FAILED})
+    assert done.type == DELIVERED and done.held == ()
+    s1 = w.robot_state()
+    assert s1.last_command_id == 12 and s1.held == ()
+    assert [(h.object_id, h.person_id) for h in s1.handovers] == [("cup", "alice")]
+    assert s1.handovers[0].t == pytest.approx(done.t)
+    again = w.command(Command(PICK_UP, 13, object_id="cup"))
+    assert again[0].refused and "already delivered" in again[0].reason

@@ -37,6 +37,8 @@ set(msg_files
   msg/TaskQueue.msg
   msg/RobotCommand.msg
   msg/RobotEvent.msg
+  msg/Handover.msg
+  msg/RobotState.msg
   msg/ActionValue.msg
   msg/PolicyDecision.msg
 )

@@ -17,3 +17,8 @@ uint32 task_id
 string reason
 # Sim seconds from the command's start to this event.
 float64 elapsed_s
+# The objects the robot holds after this event (the robot is their one owner).
+string[] held
+# FAILED at once because the robot could not even try the command (unknown names, hands full,
+# already held or delivered, not holding): repeating it unchanged is refused again.
+bool refused

@@ -81,6 +81,8 @@ TOPICS: dict[str, Topic] = {
         ),
         Topic("/robot/command", "errand_interfaces/msg/RobotCommand", reliable(10)),
         Topic("/robot/events", "errand_interfaces/msg/RobotEvent", reliable(100), "event"),
+        # What the robot holds and does (its one owner is the simulator): latched.
+        Topic("/robot/state", "errand_interfaces/msg/RobotState", latched(10)),
         Topic(
             "/observations",
             "errand_interfaces/msg/EntityObservations",

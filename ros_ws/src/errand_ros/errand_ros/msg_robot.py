@@ -1,11 +1,19 @@
-"""The robot family: RobotCommand, RobotEvent and PolicyDecision, to and from core types."""
+"""The robot family: RobotCommand, RobotEvent, RobotState and PolicyDecision, to and from core
+types."""
 
 from __future__ import annotations
 
 from builtin_interfaces.msg import Time
-from errand_interfaces.msg import ActionValue, PolicyDecision, RobotCommand, RobotEvent
+from errand_interfaces.msg import (
+    ActionValue,
+    Handover,
+    PolicyDecision,
+    RobotCommand,
+    RobotEvent,
+    RobotState,
+)
 
-from errand_ros.msg_common import MAP_FRAME, to_time
+from errand_ros.msg_common import MAP_FRAME, to_sec, to_time
 
 
 def command_from_msg(msg: RobotCommand):
@@ -35,7 +43,31 @@ def event_msg(ev) -> RobotEvent:
     msg.task_id = int(ev.task_id)
     msg.reason = ev.reason
     msg.elapsed_s = float(ev.elapsed_s)
+    msg.held = list(ev.held)
+    msg.refused = bool(ev.refused)
     return msg
+
+
+def robot_state_msg(state) -> RobotState:
+    """office_sim RobotState -> RobotState."""
+    msg = RobotState()
+    msg.header.stamp = to_time(state.t)
+    msg.header.frame_id = MAP_FRAME
+    msg.held = list(state.held)
+    msg.running_id = int(state.running_id)
+    msg.running_type = int(state.running_type)
+    msg.last_command_id = int(state.last_command_id)
+    msg.handovers = [
+        Handover(object_id=h.object_id, person_id=h.person_id, stamp=to_time(h.t))
+        for h in state.handovers
+    ]
+    msg.carry_capacity = int(state.carry_capacity)
+    return msg
+
+
+def handovers(msg: RobotState) -> dict[str, tuple[str, float]]:
+    """A RobotState's hand-overs as {object: (person, sim time)}."""
+    return {h.object_id: (h.person_id, to_sec(h.stamp)) for h in msg.handovers}
 
 
 def command_msg(action, stamp: Time) -> RobotCommand:

@@ -9,17 +9,17 @@ from pathlib import Path
 import numpy as np
 from rclpy.node import Node
 
-from errand.policy import POLICIES, Agent, PolicyState
-from errand.policy.sarsa import SarsaConfig, SarsaPolicy
-from errand.policy.weights import WeightsError, load_weights, save_weights
+from errand.policy import Agent, PolicyState
+from errand.policy.weights import save_weights
 from errand_ros import graph
 from errand_ros.msg_beliefs import beliefs_dict
 from errand_ros.msg_common import to_time
 from errand_ros.msg_office import office_geometry
 from errand_ros.msg_robot import command_msg, decision_msg
 from errand_ros.msg_tasks import task_views
-from errand_ros.params import ParameterError, build, declare
-from errand_ros.policy_params import PARAMS, reward_from
+from errand_ros.params import declare
+from errand_ros.policy_params import PARAMS, sarsa_for, setup_from, shaped_reward_warning
+from errand_ros.robot_view import RobotView
 from errand_ros.runtime import log_stats_ms, spin_node
 from errand_ros.smoothed_client import SmoothedBeliefsClient
 
@@ -28,7 +28,8 @@ class PolicyNode(Node):
     """Decides the robot's next command whenever its previous one ends.
 
     ROS Parameters: see ``PARAMS`` (read-only).
-    Subscribers: /office (regions), /beliefs, /tasks, /odom, /robot/events.
+    Subscribers: /office (regions), /beliefs, /tasks, /odom, /robot/events, /robot/state (what
+    the robot holds and runs: a restarted node takes over from it).
     Publishers: /robot/command, /policy/decision (candidates with their scores, the choice, the
     reward since the previous decision). Idles while the queue has no open task.
     Service client (sarsa, learning, smoothing k > 0 or mu): /tracker/smoothed_at, the smoothed
@@ -39,22 +40,11 @@ class PolicyNode(Node):
     def __init__(self, **kwargs):
         super().__init__("policy", **kwargs)
         p = declare(self, PARAMS)
-        try:
-            self.reward = reward_from(p)
-            if p["policy"] == "sarsa":
-                if not p["weights"]:
-                    raise ValueError("parameter 'weights' is empty: policy sarsa needs a file")
-                self.weights, self.trained = load_weights(p["weights"])
-                self.sarsa = build(SarsaConfig, p)
-                policy = None  # built when /office gives the geometry
-            else:
-                policy = POLICIES[p["policy"]](believe=p["believe"], move_s=p["move_s"])
-        except WeightsError as exc:
-            raise ParameterError(f"parameter 'weights': {exc}") from None
-        except ValueError as exc:
-            raise ParameterError(str(exc)) from None
+        self.setup = setup_from(p)
+        self.reward = self.setup.reward
         self._p = p
-        self.agent = Agent(policy, self.reward) if policy is not None else None
+        self.agent = Agent(self.setup.policy, self.reward) if self.setup.policy else None
+        self.robot = RobotView()
         self._smoothed = SmoothedBeliefsClient(self, self._maybe_decide)
         self._odom_stamp = self._tasks_stamp = None
         self._ended_wall = None
@@ -70,6 +60,7 @@ class PolicyNode(Node):
         graph.subscribe(self, "/tasks", self._on_tasks)
         graph.subscribe(self, "/odom", self._on_odom)
         graph.subscribe(self, "/robot/events", self._on_event)
+        graph.subscribe(self, "/robot/state", self._on_robot_state)
         self.create_timer(p["decide_period_s"], self._maybe_decide)
         if self.reward.state_reward is not None:
             sr = self.reward.state_reward
@@ -83,22 +74,13 @@ class PolicyNode(Node):
             tuple(r.name for r in msg.regions),
             np.array([[r.mean_x, r.mean_y] for r in msg.regions]).reshape(-1, 2),
         )
-        sr = self.reward.state_reward
-        if sr is not None:
-            missing = sr.missing_regions(self.regions[0])
-            if missing:
-                self.get_logger().warning(
-                    f"shaped reward {sr.source} has no state for {len(missing)} of the office's "
-                    f"{len(self.regions[0])} regions ({', '.join(missing[:3])}...): they earn 0"
-                )
+        if warning := shaped_reward_warning(self.reward, self.regions[0]):
+            self.get_logger().warning(warning)
         if self.agent is None:  # sarsa: the office's geometry, once
             p = self._p
-            policy = SarsaPolicy(
-                office_geometry(msg), self.weights, self.sarsa, epsilon=p["epsilon"],
-                learning=p["learning"], rng=np.random.default_rng(p["seed"]),
-                smoothed=self._smoothed.pop,
-            )  # fmt: skip
+            policy = sarsa_for(self.setup, p, office_geometry(msg), self._smoothed.pop)
             self.agent = Agent(policy, self.reward)
+            self._resume()
             how = f"k {p['k']}" if p["smoothing"] == "k" else f"mu {p['mu']}"
             self.get_logger().info(
                 f"sarsa: weights {p['weights']}, learning {p['learning']}, smoothing {how}"
@@ -121,7 +103,7 @@ class PolicyNode(Node):
             out = self._p["weights_out"] or Path(self._p["weights"]).with_suffix(".online.yaml")
             done = {"online_backups": len(policy.learner.td_errors),
                     "online_smoothed_answers": self._smoothed.found}  # fmt: skip
-            save_weights(out, policy.weights, {**self.trained, **done})
+            save_weights(out, policy.weights, {**self.setup.trained, **done})
             self.get_logger().info(f"saved the weights learned online to {out}")
         return super().destroy_node()
 
@@ -136,14 +118,34 @@ class PolicyNode(Node):
 
     def _on_event(self, msg):
         if self.agent is not None and self.agent.on_event(
-            msg.type, msg.command_id, msg.object_id, msg.person_id, self.tasks
-        ):
+            msg.type, msg.command_id, msg.object_id, msg.person_id, self.tasks,
+            refused=msg.refused,
+        ):  # fmt: skip
             self._ended_wall = time.perf_counter()
+            self.robot.wait_for(msg)
             self._maybe_decide()
 
+    def _on_robot_state(self, msg):
+        if self.robot.update(msg):
+            self._resume()
+        self._maybe_decide()
+
+    def _resume(self):
+        """A (re)started node takes over the robot as it is: it waits for the command running
+        (sent by the node it replaces) and numbers its commands after the robot's last one."""
+        s = self.robot.state
+        if self.agent is not None and s is not None:
+            self.agent.resume(s.running_id, s.last_command_id)
+            if s.running_id or s.held:
+                self.get_logger().info(
+                    f"taking over: command {s.running_id or '-'} running, holding "
+                    f"{', '.join(s.held) or 'nothing'}"
+                )
+
     def state(self, beliefs_msg, robot_xy, tasks, t: float) -> PolicyState:
-        """A decision's state (what the robot holds is the agent's to fill in)."""
-        return PolicyState(t, robot_xy, *self.regions, beliefs_dict(beliefs_msg), (), tuple(tasks))
+        """A decision's state; what the robot holds and has handed over is the robot's report."""
+        return PolicyState(t, robot_xy, *self.regions, beliefs_dict(beliefs_msg), self.robot.held,
+                           tuple(tasks), self.robot.handed_over)  # fmt: skip
 
     def replay(self, beliefs_msg, odom_msg, tasks_msg, task_ids, held, t: float):
         """The decision this node's policy makes on recorded inputs (the messages a recorded
@@ -159,11 +161,12 @@ class PolicyNode(Node):
             return
         if self.beliefs is None or self.robot_xy is None or not self.tasks:
             return
-        if self._smoothed_due():
+        if not self.robot.ready or self._smoothed_due():
             return
         t = self.get_clock().now().nanoseconds * 1e-9
-        task_ids = [t_.id for t_ in self.tasks if t_.object_id not in self.agent.delivered]
-        held = list(self.agent.held)
+        handed = set(self.robot.handed_over)
+        task_ids = [t_.id for t_ in self.tasks if t_.object_id not in handed]
+        held = list(self.robot.held)
         decision = self.agent.decide(self.state(self.beliefs, self.robot_xy, self.tasks, t))
         if decision is None:
             return

@@ -1,8 +1,13 @@
-"""The parameters of policy_node (each with its range; read-only), and the reward they define."""
+"""The parameters of policy_node (each with its range; read-only), and the reward and policy they
+define."""
 
 from __future__ import annotations
 
-from errand_ros.params import Param
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from errand_ros.params import Param, ParameterError, build
 
 PARAMS = [
     Param(
@@ -74,3 +79,58 @@ def reward_from(p: dict):
         except (MDPError, OSError) as exc:
             raise ValueError(f"parameter 'shaped_reward.file': {exc}") from None
     return Reward(p["cost_per_s"], shaped, state_reward)
+
+
+@dataclass
+class PolicySetup:
+    """What policy_node decides with: the reward, and the policy (None for sarsa until /office
+    gives the geometry: :func:`sarsa_for`), its weights and learner settings."""
+
+    reward: object
+    policy: object = None
+    weights: object = None
+    trained: dict = field(default_factory=dict)
+    sarsa: object = None
+
+
+def setup_from(p: dict) -> PolicySetup:
+    """The reward and policy of the parameters ``p``; a bad value raises ParameterError naming
+    the parameter."""
+    from errand.policy import POLICIES
+    from errand.policy.sarsa import SarsaConfig
+    from errand.policy.weights import WeightsError, load_weights
+
+    try:
+        out = PolicySetup(reward_from(p))
+        if p["policy"] == "sarsa":
+            if not p["weights"]:
+                raise ValueError("parameter 'weights' is empty: policy sarsa needs a file")
+            out.weights, out.trained = load_weights(p["weights"])
+            out.sarsa = build(SarsaConfig, p)
+        else:
+            out.policy = POLICIES[p["policy"]](believe=p["believe"], move_s=p["move_s"])
+    except WeightsError as exc:
+        raise ParameterError(f"parameter 'weights': {exc}") from None
+    except ValueError as exc:
+        raise ParameterError(str(exc)) from None
+    return out
+
+
+def sarsa_for(setup: PolicySetup, p: dict, geometry, smoothed):
+    """The learned policy on the office's ``geometry``; ``smoothed`` gives it smoothed beliefs."""
+    from errand.policy.sarsa import SarsaPolicy
+
+    return SarsaPolicy(
+        geometry, setup.weights, setup.sarsa, epsilon=p["epsilon"], learning=p["learning"],
+        rng=np.random.default_rng(p["seed"]), smoothed=smoothed,
+    )  # fmt: skip
+
+
+def shaped_reward_warning(reward, region_names) -> str:
+    """Why the shaped reward file fits the office badly ("" when it fits)."""
+    sr = reward.state_reward
+    missing = sr.missing_regions(region_names) if sr is not None else []
+    if not missing:
+        return ""
+    return (f"shaped reward {sr.source} has no state for {len(missing)} of the office's "
+            f"{len(region_names)} regions ({', '.join(missing[:3])}...): they earn 0")  # fmt: skip

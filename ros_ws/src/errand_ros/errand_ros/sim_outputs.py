@@ -19,13 +19,14 @@ from errand_ros.msg_common import (
     transform,
 )
 from errand_ros.msg_office import occupancy_grid_msg, office_msg
+from errand_ros.msg_robot import event_msg, robot_state_msg
 from errand_ros.msg_sensors import entity_states_msg, laser_scan_msg, odometry_msg
 from errand_ros.params import ParameterError
 
 #: Every topic the simulator node publishes.
 PUBLISHED = (
     *("/clock", "/map", "/office", "/scan", "/depth/scan", "/odom", "/tf", "/tf_static"),
-    *("/ground_truth/entities", "/robot/events"),
+    *("/ground_truth/entities", "/robot/events", "/robot/state"),
 )
 #: Rate parameter -> the topics published at that rate.
 RATES = {
@@ -58,7 +59,7 @@ class SimOutputs:
         self.period_s = {rate: 1.0 / p[rate] for rate in RATES}
 
     def latched(self) -> list[tuple[str, object]]:
-        """/map, /office and /tf_static (base_link -> laser_link, camera_link)."""
+        """/robot/state, /map, /office and /tf_static (base_link -> laser_link, camera_link)."""
         w = self.world
         stamp = to_time(w.t)
         sensors = [
@@ -66,10 +67,17 @@ class SimOutputs:
             transform(BASE_FRAME, CAMERA_FRAME, stamp=stamp, x=w.config.camera_offset_m),
         ]
         return [
+            ("/robot/state", robot_state_msg(w.robot_state())),
             ("/map", occupancy_grid_msg(w.map_grid, stamp)),
             ("/office", office_msg(w, stamp)),
             ("/tf_static", TFMessage(transforms=sensors)),
         ]
+
+    def events(self, events) -> list[tuple[str, object]]:
+        """The robot's events as /robot/events, then the robot's state as it is after them on
+        /robot/state (nothing when there were none)."""
+        out = [("/robot/events", event_msg(ev)) for ev in events]
+        return out + [("/robot/state", robot_state_msg(self.world.robot_state()))] if out else []
 
     def after_step(self) -> list[tuple[str, object]]:
         """/clock every step; /odom with /tf, /scan, /depth/scan and /ground_truth/entities when

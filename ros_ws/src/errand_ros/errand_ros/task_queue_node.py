@@ -2,16 +2,21 @@
 
 from __future__ import annotations
 
-from errand_interfaces.msg import EntityModel, RobotEvent
+from errand_interfaces.msg import EntityModel, RobotCommand, RobotEvent
 from errand_interfaces.srv import AddTask, CancelTask
 from rclpy.node import Node
 
 from errand.tasks import STATUS_NAMES, TaskError, TaskQueue
 from errand_ros import graph
 from errand_ros.msg_common import to_sec, to_time
+from errand_ros.msg_robot import handovers
 from errand_ros.msg_tasks import task_queue_msg
 from errand_ros.params import Param, ParameterError, declare
 from errand_ros.runtime import spin_node
+
+#: A pick-up or delivery that ended without its outcome counts against the failure budget.
+FAILURES = (RobotEvent.FAILED, RobotEvent.TIMED_OUT)
+ACTS = (RobotCommand.PICK_UP, RobotCommand.DELIVER)
 
 PARAMS = [
     Param(
@@ -28,6 +33,13 @@ PARAMS = [
     Param(
         "publish_period_s", 1.0, "/tasks is published on change and this often, sim s", (0.1, 60.0)
     ),
+    Param(
+        "max_failed_acts",
+        8,
+        "failure budget: a task fails once this many of its pick-ups and deliveries have failed "
+        "or timed out (0 = no budget)",
+        (0, 1000),
+    ),
 ]
 
 
@@ -38,7 +50,8 @@ class TaskQueueNode(Node):
     Services: /tasks/add (errand_interfaces/AddTask), /tasks/cancel (CancelTask); a refusal
     answers accepted=false with the reason and changes nothing.
     Subscribers: /office (transient local: the objects and people a task may name),
-    /robot/events (PICKED_UP, DELIVERED).
+    /robot/events (PICKED_UP, DELIVERED; failed pick-ups and deliveries), /robot/state (transient
+    local: what the robot holds and every hand-over, so that a restarted queue catches up).
     Publishers: /tasks (reliable, transient local), on every change and every publish_period_s.
     """
 
@@ -62,6 +75,8 @@ class TaskQueueNode(Node):
         self._pub = graph.publisher(self, "/tasks")
         graph.subscribe(self, "/office", self._on_office)
         graph.subscribe(self, "/robot/events", self._on_event)
+        graph.subscribe(self, "/robot/state", self._on_robot_state)
+        self._robot = None  # the latest /robot/state, applied once the office is known
         self.create_service(AddTask, "/tasks/add", self._on_add)
         self.create_service(CancelTask, "/tasks/cancel", self._on_cancel)
         self.create_timer(p["publish_period_s"], self._publish)
@@ -76,7 +91,8 @@ class TaskQueueNode(Node):
             return
         objects = [e.id for e in msg.entities if e.kind == EntityModel.KIND_OBJECT]
         people = [e.id for e in msg.entities if e.kind == EntityModel.KIND_PERSON]
-        self.queue = TaskQueue(objects, people, self._p["journal"] or None)
+        budget = self._p["max_failed_acts"] or None
+        self.queue = TaskQueue(objects, people, self._p["journal"] or None, budget)
         for problem in self.queue.problems:
             self.get_logger().error(problem)
         replayed = len(self.queue.tasks)
@@ -88,6 +104,8 @@ class TaskQueueNode(Node):
             f"loaded from the scenario, {len(self.queue.open_tasks())} open"
         )
         self._publish()
+        if self._robot is not None:
+            self._on_robot_state(self._robot)
 
     def _on_add(self, request, response):
         try:
@@ -129,12 +147,26 @@ class TaskQueueNode(Node):
             changed = self.queue.picked_up(msg.object_id, t)
         elif msg.type == RobotEvent.DELIVERED:
             changed = self.queue.delivered(msg.object_id, msg.person_id, t)
+        elif msg.type in FAILURES and msg.command_type in ACTS:
+            changed = self.queue.act_failed(msg.object_id, msg.reason, t, msg.refused)
         else:
             return
-        if changed is not None:
+        self._changed([changed] if changed is not None else [], t)
+
+    def _on_robot_state(self, msg):
+        """The robot's own report: catch up with hand-overs and pick-ups missed while down."""
+        self._robot = msg
+        if self.queue is not None:
+            t = to_sec(msg.header.stamp)
+            self._changed(self.queue.robot_reported(msg.held, handovers(msg), t), t)
+
+    def _changed(self, tasks, t: float):
+        for task in tasks:
+            why = f": {task.reason}" if task.reason else ""
             self.get_logger().info(
-                f"task {changed.id}: {STATUS_NAMES[changed.status]} at sim {t:.2f} s"
+                f"task {task.id}: {STATUS_NAMES[task.status]} at sim {t:.2f} s{why}"
             )
+        if tasks:
             self._publish()
 
     def _publish(self):

@@ -2,10 +2,10 @@
 and a policy composed in one process, faster than real time, with no DDS.
 
 The same core objects the nodes use: ``world`` is duck-typed (office_sim's ``World``: ``step``,
-``command``, ``busy``, ``depth_scan``, ``camera_pose``, ``robot_pose``, ``held``, ``office``,
-``config``); the depth camera is read every ``observe_period_s`` (the graph's 2 Hz) and fed to the
-tracker, the robot's events go to the task queue and the tracker as the nodes route them, and a
-decision is made whenever the previous command has ended.
+``command``, ``busy``, ``depth_scan``, ``camera_pose``, ``robot_pose``, ``robot_state``,
+``office``, ``config``); the depth camera is read every ``observe_period_s`` (the graph's 2 Hz)
+and fed to the tracker, the robot's events go to the task queue and the tracker as the nodes route
+them, and a decision is made whenever the previous command has ended.
 """
 
 from __future__ import annotations
@@ -173,12 +173,15 @@ def _route(events, queue: TaskQueue, tracker: Tracker, agent: Agent, result) -> 
     """Events to the agent, the task queue and the tracker, as the nodes route them."""
     for ev in events:
         views = _views(queue)
-        agent.on_event(ev.type, ev.command_id, ev.object_id, ev.person_id, views)
+        agent.on_event(ev.type, ev.command_id, ev.object_id, ev.person_id, views,
+                       refused=ev.refused)  # fmt: skip
         if ev.type in OUTCOMES:
             result.outcomes.append(ev)
             for a in result.attempts[-1:]:
                 if a.command_id == ev.command_id and a.outcome < 0:
                     a.outcome, a.reason = ev.type, ev.reason
+        if ev.type in (EVENT_FAILED, EVENT_TIMED_OUT) and ev.command_type in (PICK_UP, DELIVER):
+            queue.act_failed(ev.object_id, ev.reason, ev.t, ev.refused)
         if ev.type == EVENT_PICKED_UP:
             queue.picked_up(ev.object_id, ev.t)
             tracker.picked_up(ev.object_id, ev.t)
@@ -197,15 +200,17 @@ def _views(queue: TaskQueue) -> tuple[TaskView, ...]:
 
 
 def policy_state(world, tracker: Tracker, queue: TaskQueue) -> PolicyState:
-    """The state of a decision, from the tracker's filtered beliefs, the queue and the robot."""
+    """The state of a decision, from the tracker's filtered beliefs, the queue and the robot's
+    own report of what it holds and has handed over (``world.robot_state()``)."""
     probs = tracker.filter.region_probabilities()
-    tasks = _views(queue)
+    robot = world.robot_state()
     return PolicyState(
         world.t,
         world.robot_pose()[:2],
         tuple(tracker.regions.names),
         tracker.regions.means,
         {eid: probs[i] for i, eid in enumerate(tracker.ids)},
-        tuple(world.held),
-        tasks,
+        robot.held,
+        _views(queue),
+        tuple(h.object_id for h in robot.handovers),
     )

@@ -1,6 +1,7 @@
 """The decision loop around a policy, shared by policy_node and the headless runner: decision
-epochs when the agent's own command ends, what the robot holds, the reward since the last
-decision."""
+epochs when the agent's own command ends, the reward since the last decision, and the commands
+the robot refused. What the robot holds is the robot's to say (``PolicyState.held``, from
+/robot/state or the World): the agent keeps no copy."""
 
 from __future__ import annotations
 
@@ -30,32 +31,41 @@ class Agent:
     """Feeds ``policy`` its decision epochs and rewards.
 
     ``on_event`` takes every robot event; ``decide`` is due when ``idle`` (no command of the
-    agent's running). A DELIVERED of a task's object to its person earns the task's priority.
+    agent's running). A DELIVERED of a task's object to its person earns the task's priority. A
+    command the robot refused is not proposed again while the robot's state (what it holds, what
+    it has handed over) is the one it was refused in.
     """
 
     def __init__(self, policy: Policy, reward: Reward = Reward()):
         self.policy, self.reward = policy, reward
-        self.held: list[str] = []
-        self.delivered: set[str] = set()  # objects handed over (before the queue says so)
         self.pending_id = 0  # the command the agent waits on (0 = none)
         self.next_id = 1
         self.last_t: float | None = None
         self._priorities: list[float] = []
         self._events: list[str] = []
+        self._pending: tuple = ((), ())  # (action key, robot state key) of the pending command
+        self.refused: dict[tuple, tuple] = {}  # action key -> the robot state it was refused in
+
+    def resume(self, running_id: int, last_command_id: int) -> None:
+        """Take over from an earlier agent (a restarted node): wait for the robot's running
+        command ``running_id`` (0: none) to end, and number new commands after
+        ``last_command_id``."""
+        self.pending_id = int(running_id)
+        self.next_id = max(self.next_id, int(last_command_id) + 1)
 
     @property
     def idle(self) -> bool:
         return self.pending_id == 0
 
-    def on_event(self, etype: int, command_id: int, object_id: str, person_id: str, tasks) -> bool:
-        """Note one robot event; ``tasks`` the open tasks (TaskView) it may complete. True when it
-        ended the agent's pending command (a decision is due)."""
-        if etype == EVENT_PICKED_UP and object_id not in self.held:
-            self.held.append(object_id)
-        elif etype == EVENT_DELIVERED:
-            if object_id in self.held:
-                self.held.remove(object_id)
-            self.delivered.add(object_id)
+    def on_event(self, etype: int, command_id: int, object_id: str, person_id: str, tasks, *,
+                 refused: bool = False) -> bool:  # fmt: skip
+        """Note one robot event (``refused``: the robot refused the command at once); ``tasks``
+        the open tasks (TaskView) it may complete. True when it ended the agent's pending command
+        (a decision is due)."""
+        if refused and command_id and command_id == self.pending_id:
+            action, state = self._pending
+            self.refused[action] = state
+        if etype == EVENT_DELIVERED:
             self._priorities += [
                 t.priority for t in tasks if t.object_id == object_id and t.person_id == person_id
             ]
@@ -67,12 +77,15 @@ class Agent:
         return False
 
     def decide(self, state: PolicyState) -> Decision | None:
-        """A decision at ``state.t`` (tasks whose object was already handed over are left out);
-        None when there is nothing to do. The chosen action carries its command id."""
+        """A decision at ``state.t`` (tasks whose object was already handed over are left out,
+        and the commands refused in this robot state); None when there is nothing to do. The
+        chosen action carries its command id."""
         from dataclasses import replace
 
-        tasks = tuple(t for t in state.tasks if t.object_id not in self.delivered)
-        state = replace(state, tasks=tasks, held=tuple(self.held))
+        key = (tuple(sorted(state.held)), tuple(sorted(state.handed_over)))
+        self.refused = {a: k for a, k in self.refused.items() if k == key}
+        tasks = tuple(t for t in state.tasks if t.object_id not in state.handed_over)
+        state = replace(state, tasks=tasks, excluded=frozenset(self.refused))
         elapsed = 0.0 if self.last_t is None else state.t - self.last_t
         reward = self.reward(elapsed, self._priorities, self._events, state)
         d = self.policy.decide(state, reward, elapsed)
@@ -83,6 +96,7 @@ class Agent:
         self.last_t = state.t
         d.candidates[d.chosen_index] = replace(d.chosen, command_id=self.next_id)
         self.pending_id, self.next_id = self.next_id, self.next_id + 1
+        self._pending = (d.chosen.key(), key)
         return d
 
     def finish(self, t: float) -> float:

@@ -42,6 +42,10 @@ class Action:
     duration_s: float = 0.0
     command_id: int = 0
 
+    def key(self) -> tuple:
+        """What the robot is asked to do (not which task or command asks it)."""
+        return (self.type, self.region, self.object_id, self.person_id)
+
     def label(self) -> str:
         who = " -> ".join(x for x in (self.object_id, self.person_id) if x)
         return f"{ACTION_NAMES[self.type]} {who} @ {self.region}".replace("  ", " ")
@@ -81,8 +85,11 @@ class PolicyState:
     robot_xy : (2,) robot position, map frame.
     region_names : (R,) the office's regions; ``region_means`` (R, 2).
     beliefs : entity id -> P(region) (R,), the tracker's (filtered or smoothed) belief.
-    held : ids of the objects the robot holds.
+    held : ids of the objects the robot holds (the robot's own report: /robot/state).
     tasks : the open tasks.
+    handed_over : ids of the objects the robot has handed over (before the queue may say so).
+    excluded : action keys (:meth:`Action.key`) the robot refused in this state; a policy never
+        proposes them (repeating a refused command cannot change the answer).
     """
 
     t: float
@@ -92,6 +99,8 @@ class PolicyState:
     beliefs: dict
     held: tuple[str, ...]
     tasks: tuple[TaskView, ...]
+    handed_over: tuple[str, ...] = ()
+    excluded: frozenset = frozenset()
 
 
 @dataclass
@@ -163,8 +172,12 @@ class Policy(ABC):
     def scores(self, state: PolicyState, candidates: list[Action]) -> np.ndarray:
         """One score per candidate (larger is better)."""
 
+    def allowed(self, state: PolicyState) -> list[Action]:
+        """The candidates, less those the robot refused in this state."""
+        return [a for a in self.candidates(state) if a.key() not in state.excluded]
+
     def decide(self, state: PolicyState, reward: float = 0.0, elapsed_s: float = 0.0):
-        cands = self.candidates(state)
+        cands = self.allowed(state)
         if not cands:
             return None
         scores = np.asarray(self.scores(state, cands), dtype=float)

@@ -250,7 +250,7 @@ class SarsaPolicy(Policy):
         return self._phis(state, candidates) @ self.weights
 
     def decide(self, state: PolicyState, reward: float = 0.0, elapsed_s: float = 0.0):
-        cands = self.candidates(state)
+        cands = self.allowed(state)
         if not cands:
             return None
         phis = self._phis(state, cands)

@@ -11,14 +11,26 @@ status moves only forward::
 
 (ACTIVE, "the policy is working on it", is the policy's business and is not stored here.) The queue
 follows the robot's events: PICKED_UP of a task's object, DELIVERED of that object to the task's
-person (done) or to anyone else (failed, with the reason).
+person (done) or to anyone else (failed, with the reason). Every accepted task ends:
+
+- a pick-up or delivery of a task's object that the robot *refused* (it could not even try: hands
+  full, not holding it, already delivered) fails the task at once with the robot's reason;
+- with a failure budget (``max_failed_acts``), the task fails once that many of its pick-ups and
+  deliveries have failed or timed out, with the last reason;
+- an object the robot has already handed to someone cannot be taken back: a task for it is refused
+  at ``add`` with the reason.
+
+The robot's own report (``robot_reported``: what it holds and every hand-over, the simulator's
+/robot/state) reconciles the queue with what happened while it was not listening (a restarted
+queue that missed PICKED_UP or DELIVERED events).
 
 Journal
 -------
 Every accepted change is one JSON line ``{"op": "add" | "cancel" | "picked_up" | "delivered" |
-"failed", "id": ..., "t": ..., ...}``, flushed and fsync'd before the change is acknowledged, so a
-process that dies loses no accepted task. At start the journal is replayed through the same
-transitions; a malformed line is reported with file and line number, and the rest is replayed.
+"failed" | "act_failed", "id": ..., "t": ..., ...}``, flushed and fsync'd before the change is
+acknowledged, so a process that dies loses no accepted task. At start the journal is replayed
+through the same transitions; a malformed line is reported with file and line number, and the rest
+is replayed.
 """
 
 from __future__ import annotations
@@ -70,11 +82,19 @@ class TaskQueue:
     ----------
     objects, people : the ids a task may name.
     journal : the journal file (created if missing), or None to keep tasks in memory only.
+    max_failed_acts : the failure budget: a task fails once this many of its pick-ups and
+        deliveries have failed (None: no budget).
     """
 
-    def __init__(self, objects, people, journal: str | Path | None = None):
+    def __init__(self, objects, people, journal: str | Path | None = None,
+                 max_failed_acts: int | None = None):  # fmt: skip
+        if max_failed_acts is not None and max_failed_acts < 1:
+            raise ValueError(f"max_failed_acts must be >= 1 or None, got {max_failed_acts}")
         self.objects, self.people = tuple(objects), tuple(people)
+        self.max_failed_acts = max_failed_acts
         self._tasks: dict[int, Task] = {}
+        self.failed_acts: dict[int, int] = {}  # task id -> its failed pick-ups and deliveries
+        self.handed_over: dict[str, tuple[str, float]] = {}  # object -> (person, sim time)
         self.journal = Path(journal) if journal is not None else None
         self.problems: list[str] = []  # journal lines that could not be replayed
         if self.journal is not None:
@@ -136,6 +156,7 @@ class TaskQueue:
     def delivered(self, object_id: str, person_id: str, t: float) -> Task | None:
         """The robot handed ``object_id`` to ``person_id``: its task is DELIVERED when that is the
         task's person, FAILED (with the reason) otherwise."""
+        self.handed_over.setdefault(object_id, (person_id, float(t)))
         task = self._open_for(object_id)
         if task is None:
             return None
@@ -143,6 +164,37 @@ class TaskQueue:
             return self._apply({"op": "delivered", "id": task.id, "t": float(t)})
         reason = f"'{object_id}' was handed to '{person_id}', not to '{task.person_id}'"
         return self._apply({"op": "failed", "id": task.id, "t": float(t), "reason": reason})
+
+    def act_failed(self, object_id: str, reason: str, t: float, refused: bool = False):
+        """A pick-up or delivery of ``object_id`` failed (``refused``: the robot could not even try
+        it). Returns the task when it failed with it, else None."""
+        task = self._open_for(object_id)
+        if task is None:
+            return None
+        if refused:
+            why = f"the robot refused to serve it: {reason}"
+            return self._apply({"op": "failed", "id": task.id, "t": float(t), "reason": why})
+        self._apply({"op": "act_failed", "id": task.id, "t": float(t), "reason": reason})
+        n = self.failed_acts[task.id]
+        if self.max_failed_acts is not None and n >= self.max_failed_acts:
+            why = f"gave up after {n} failed pick-ups and deliveries (the last: {reason})"
+            return self._apply({"op": "failed", "id": task.id, "t": float(t), "reason": why})
+        return None
+
+    def robot_reported(self, held, handovers: dict, t: float) -> list[Task]:
+        """The robot's own report: the objects it holds now and every hand-over {object: (person,
+        sim time)}. Open tasks catch up with what happened (a hand-over ends its task, a held
+        object's pending task is PICKED_UP). Returns the tasks that changed."""
+        changed = []
+        for obj, (person, t_handed) in handovers.items():
+            task = self.delivered(obj, person, t_handed)
+            if task is not None:
+                changed.append(task)
+        for obj in held:
+            task = self.picked_up(obj, t)
+            if task is not None:
+                changed.append(task)
+        return changed
 
     # ------------------------------------------------------------------ internals
     def _check_new(self, object_id, person_id, priority) -> None:
@@ -157,6 +209,10 @@ class TaskQueue:
         other = self._open_for(object_id)
         if other is not None:
             raise TaskError(f"'{object_id}' already has an open task ({other.id})")
+        if object_id in self.handed_over:
+            person, t = self.handed_over[object_id]
+            raise TaskError(f"'{object_id}' was handed to '{person}' at sim {t:.1f} s: it is with "
+                            "its person, and the robot cannot take an object back")  # fmt: skip
 
     def _open_for(self, object_id: str) -> Task | None:
         return next((t for t in self._tasks.values() if t.open and t.object_id == object_id), None)
@@ -192,6 +248,9 @@ class TaskQueue:
             return replace(task, status=CANCELLED, finished_s=t)
         if op == "failed":
             return replace(task, status=FAILED, finished_s=t, reason=str(r.get("reason", "")))
+        if op == "act_failed":
+            self.failed_acts[task.id] = self.failed_acts.get(task.id, 0) + 1
+            return task
         raise TaskError(f"unknown op '{op}'")
 
     def _replay(self) -> None:

@@ -1,0 +1,100 @@
+"""Every accepted task ends: a refused act fails its task, a failure budget, no task for an object
+that was handed over, the robot's own report reconciles a queue that missed events; and the
+agent never repeats a command the robot refused in the same state."""
+
+import numpy as np
+import pytest
+
+from errand.policy import Agent, ManualPolicy, PolicyState, TaskView
+from errand.policy.core import PICK_UP
+from errand.tasks import DELIVERED, FAILED, PENDING, PICKED_UP, TaskError, TaskQueue
+
+OBJECTS, PEOPLE = ("mug", "stapler", "book"), ("alice", "carol")
+
+
+def test_a_task_for_an_object_already_handed_over_is_refused_with_the_reason():
+    q = TaskQueue(OBJECTS, PEOPLE)
+    q.add("stapler", "carol", 2.0, t=0.0)
+    q.picked_up("stapler", t=10.0)
+    q.delivered("stapler", "carol", t=24.2)
+    with pytest.raises(TaskError, match=r"'stapler' was handed to 'carol' at sim 24.2 s: it is "
+                       r"with its person, and the robot cannot take an object back"):  # fmt: skip
+        q.add("stapler", "carol", 5.0, t=30.0)
+    # Also when the queue only learns it from the robot's report (a hand-over with no task).
+    q2 = TaskQueue(OBJECTS, PEOPLE)
+    q2.robot_reported((), {"book": ("alice", 3.0)}, t=4.0)
+    with pytest.raises(TaskError, match="'book' was handed to 'alice'"):
+        q2.add("book", "carol", 1.0, t=5.0)
+    assert q2.add("mug", "carol", 1.0, t=5.0).status == PENDING
+
+
+def test_a_refused_act_fails_its_task_at_once_with_the_robots_reason():
+    q = TaskQueue(OBJECTS, PEOPLE)
+    task = q.add("mug", "alice", 1.0, t=0.0)
+    failed = q.act_failed("mug", "hands full (holding folder)", t=3.0, refused=True)
+    assert failed.id == task.id and failed.status == FAILED
+    assert failed.reason == "the robot refused to serve it: hands full (holding folder)"
+    assert q.act_failed("mug", "again", t=4.0, refused=True) is None  # no open task any more
+
+
+def test_the_failure_budget_fails_a_task_with_the_last_reason_and_survives_a_restart(tmp_path):
+    journal = tmp_path / "tasks.jsonl"
+    q = TaskQueue(OBJECTS, PEOPLE, journal, max_failed_acts=3)
+    q.add("mug", "alice", 1.0, t=0.0)
+    assert q.act_failed("mug", "'mug' was not seen in region 'a'", t=1.0) is None
+    assert q.act_failed("mug", "'mug' was not seen in region 'b'", t=2.0) is None
+    assert q.open_tasks()[0].status == PENDING
+    q = TaskQueue(OBJECTS, PEOPLE, journal, max_failed_acts=3)  # restarted: the count is kept
+    assert q.failed_acts == {1: 2}
+    failed = q.act_failed("mug", "region 'c' is unreachable", t=3.0)
+    assert failed.status == FAILED and failed.reason == (
+        "gave up after 3 failed pick-ups and deliveries (the last: region 'c' is unreachable)"
+    )
+    assert TaskQueue(OBJECTS, PEOPLE, journal).tasks[0].status == FAILED
+    unlimited = TaskQueue(OBJECTS, PEOPLE)
+    unlimited.add("mug", "alice", 1.0, t=0.0)
+    for i in range(50):
+        assert unlimited.act_failed("mug", "not seen", t=float(i)) is None
+
+
+def test_the_robots_report_catches_a_queue_up_with_events_it_missed():
+    q = TaskQueue(OBJECTS, PEOPLE)
+    a = q.add("mug", "alice", 1.0, t=0.0)
+    b = q.add("stapler", "carol", 1.0, t=0.0)
+    c = q.add("book", "carol", 1.0, t=0.0)
+    q.picked_up("stapler", t=2.0)
+    # Missed: the mug picked up; the stapler handed to carol at 9 s; the book to alice at 12 s.
+    changed = q.robot_reported(("mug",), {"stapler": ("carol", 9.0), "book": ("alice", 12.0)}, 13)
+    assert {t.id for t in changed} == {a.id, b.id, c.id}
+    by = {t.id: t for t in q.tasks}
+    assert by[a.id].status == PICKED_UP
+    assert (by[b.id].status, by[b.id].finished_s) == (DELIVERED, 9.0)
+    assert by[c.id].status == FAILED and "handed to 'alice', not to 'carol'" in by[c.id].reason
+    assert q.robot_reported(("mug",), {"stapler": ("carol", 9.0)}, 14.0) == []  # idempotent
+
+
+def _state(held=(), handed_over=()):
+    beliefs = {"mug": np.array([1.0, 0.0]), "alice": np.array([0.0, 1.0])}
+    tasks = (TaskView(1, "mug", "alice", 1.0),)
+    return PolicyState(0.0, np.zeros(2), ("a", "b"), np.zeros((2, 2)), beliefs, tuple(held),
+                       tasks, tuple(handed_over))  # fmt: skip
+
+
+def test_the_agent_never_repeats_a_refused_command_in_the_same_robot_state():
+    agent = Agent(ManualPolicy())
+    d = agent.decide(_state())
+    assert (d.chosen.type, d.chosen.region) == (PICK_UP, "a")
+    assert agent.on_event(1, d.chosen.command_id, "mug", "", (), refused=True)  # FAILED
+    assert agent.decide(_state()) is None  # the only candidate was refused: nothing to do
+    again = agent.decide(_state(handed_over=("book",)))  # the state changed: try again
+    assert (again.chosen.type, again.chosen.region) == (PICK_UP, "a")
+    assert again.chosen.command_id == d.chosen.command_id + 1
+
+
+def test_the_agent_leaves_tasks_whose_object_was_handed_over_and_takes_over_a_command():
+    agent = Agent(ManualPolicy())
+    assert agent.decide(_state(handed_over=("mug",))) is None
+    agent.resume(running_id=7, last_command_id=9)
+    assert not agent.idle  # waits for command 7 to end
+    assert agent.on_event(0, 7, "", "", ())
+    assert agent.decide(_state()).chosen.command_id == 10

@@ -1,0 +1,74 @@
+"""task_queue_node and the robot's own report (/robot/state): a restarted queue catches up with a
+hand-over it missed, a task for an object already handed over is refused at AddTask, and failed
+pick-ups count against the failure budget."""
+
+import rclpy
+from errand_interfaces.msg import Handover, RobotCommand, RobotEvent, RobotState
+from rclpy.parameter import Parameter
+from test_task_queue_node import Client
+
+from errand import tasks
+from errand_ros import graph, msg_office
+from errand_ros.msg_common import to_time
+from errand_ros.task_queue_node import TaskQueueNode
+from office_sim import make_world
+
+
+def start(harness, journal, budget=8):
+    params = [Parameter("journal", value=str(journal)), Parameter("max_failed_acts", value=budget)]
+    return harness.add(TaskQueueNode(context=harness.context, parameter_overrides=params))
+
+
+def robot_state(held=(), handed=(), t=10.0):
+    msg = RobotState(held=list(held), carry_capacity=1)
+    msg.header.stamp = to_time(t)
+    msg.handovers = [Handover(object_id=o, person_id=p, stamp=to_time(s)) for o, p, s in handed]
+    return msg
+
+
+def test_a_queue_restarted_after_a_delivery_it_missed_catches_up_from_the_robot(harness, tmp_path):
+    journal = tmp_path / "tasks.jsonl"
+    client = Client(harness)
+    client.office.publish(msg_office.office_msg(make_world("default", seed=0), to_time(0.0)))
+    robot = client.node.create_publisher(
+        RobotState, "/robot/state", graph.TOPICS["/robot/state"].qos
+    )
+    node = start(harness, journal)
+    assert harness.spin_until(lambda: node.queue is not None)
+    assert client.add("mug", "alice").accepted and client.add("book", "bob").accepted
+    client.event(RobotEvent.PICKED_UP, "mug", t=4.0)
+    assert harness.spin_until(lambda: node.queue.get(1).status == tasks.PICKED_UP)
+    harness.nodes.remove(node)
+    harness.executor.remove_node(node)
+    node.destroy_node()
+    # While the queue is down: the mug is handed to alice and the book picked up (no one heard).
+    robot.publish(robot_state(held=["book"], handed=[("mug", "alice", 7.5)], t=9.0))
+    again = start(harness, journal)
+    assert harness.spin_until(lambda: again.queue is not None
+                              and again.queue.get(1).status == tasks.DELIVERED)  # fmt: skip
+    assert again.queue.get(1).finished_s == 7.5
+    assert again.queue.get(2).status == tasks.PICKED_UP
+    assert harness.spin_until(lambda: client.statuses() == {1: tasks.DELIVERED,
+                                                            2: tasks.PICKED_UP})  # fmt: skip
+    refused = client.add("mug", "alice", 5.0)
+    assert not refused.accepted and "'mug' was handed to 'alice' at sim 7.5 s" in refused.reason
+
+
+def test_failed_pick_ups_count_against_the_budget_and_end_the_task(harness, tmp_path):
+    client = Client(harness)
+    client.office.publish(msg_office.office_msg(make_world("default", seed=0), to_time(0.0)))
+    node = start(harness, tmp_path / "tasks.jsonl", budget=2)
+    assert harness.spin_until(lambda: node.queue is not None)
+    assert client.add("mug", "alice").accepted
+    for i, why in enumerate(("'mug' was not seen in region 'a'", "region 'b' is unreachable")):
+        ev = RobotEvent(type=RobotEvent.FAILED, command_type=RobotCommand.PICK_UP,
+                        object_id="mug", reason=why)  # fmt: skip
+        ev.header.stamp = to_time(5.0 + i)
+        client.events.publish(ev)
+    assert harness.spin_until(lambda: client.statuses().get(1) == tasks.FAILED)
+    reason = client.queues[-1].tasks[0].reason
+    assert (
+        reason == "gave up after 2 failed pick-ups and deliveries (the last: region 'b' is "
+        "unreachable)"
+    )
+    assert rclpy.ok(context=harness.context)
