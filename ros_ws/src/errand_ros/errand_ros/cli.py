@@ -3,6 +3,7 @@
 errand bag record|info|recover|play ...   bags (errand_ros.bag_cli)
 errand rerun BAG [-o FILE.rrd]            a bag -> a Rerun recording (errand_ros.bag_cli)
 errand task add|cancel|list|watch ...     the running graph's task queue (errand_ros.task_cli)
+errand doctor [--wait S]                  every node's health, OK/WARN/ERROR (errand_ros.doctor)
 errand train policy|birl|brs ...          the headless trainers (errand_lab.cli)
 
 ``errand VERB --help`` lists every option with its default.
@@ -14,7 +15,7 @@ import argparse
 
 from errand_lab.cli import HelpFormatter
 from errand_lab.cli import add_parsers as add_train_parsers
-from errand_ros import bag_cli, task_cli
+from errand_ros import bag_cli, doctor, task_cli
 
 
 def main(argv=None) -> int:
@@ -24,6 +25,7 @@ def main(argv=None) -> int:
     sub = ap.add_subparsers(dest="cmd", required=True)
     bag_cli.add_parsers(sub, HelpFormatter)
     task_cli.add_parser(sub, HelpFormatter)
+    doctor.add_parser(sub, HelpFormatter)
     add_train_parsers(sub, decode=bag_cli.decode)
     a = ap.parse_args(argv)
     return a.fn(a)

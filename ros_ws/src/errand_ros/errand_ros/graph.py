@@ -96,8 +96,15 @@ TOPICS: dict[str, Topic] = {
         Topic(
             "/policy/decision", "errand_interfaces/msg/PolicyDecision", reliable(10), "decision"
         ),
+        # Every node's health (health.py), once per wall second; latched, so that a late reader
+        # gets each node's last report at once.
+        Topic("/diagnostics", "diagnostic_msgs/msg/DiagnosticArray", LATCHED),
     )
 }
+
+#: What a 'graph' recording holds: the robot's data, not /diagnostics (the processes' state, on
+#: the wall clock; record it by name or with 'all').
+RECORDED = tuple(name for name in TOPICS if name != "/diagnostics")
 
 #: Topics of every ROS graph that are no errand data.
 IGNORED = frozenset({"/rosout", "/parameter_events"})

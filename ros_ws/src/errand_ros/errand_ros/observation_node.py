@@ -13,7 +13,7 @@ from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
 
 from errand.observation import ObservationModel, detect
-from errand_ros import graph
+from errand_ros import graph, health_reports
 from errand_ros.msg_common import BASE_FRAME, CAMERA_FRAME, compose, quaternion_yaw, to_ns, to_sec
 from errand_ros.msg_observations import observations_msg
 from errand_ros.msg_office import entity_infos
@@ -33,7 +33,7 @@ class ObservationNode(Node):
 
     ROS Parameters: see ``PARAMS`` (read-only).
     Subscribers: /office (transient local), /odom, /tf_static (base_link -> camera_link),
-    /depth/scan. Publishers: /observations.
+    /depth/scan. Publishers: /observations, /diagnostics (health_reports).
     """
 
     def __init__(self, **kwargs):
@@ -44,7 +44,7 @@ class ObservationNode(Node):
         self._entities = None
         self._camera_offset = None
         self._odom = deque(maxlen=p["odom_buffer"])  # (stamp_ns, pose)
-        self._pending = deque(maxlen=20)  # scans waiting for the odometry at their stamp
+        self.pending = deque(maxlen=20)  # scans waiting for the odometry at their stamp
         self.dropped_no_pose = 0
         self._pub = graph.publisher(self, "/observations")
         graph.subscribe(self, "/office", self._on_office)
@@ -52,6 +52,8 @@ class ObservationNode(Node):
         graph.subscribe(self, "/odom", self._on_odom)
         graph.subscribe(self, "/depth/scan", self._on_depth)
         self.published = 0
+        self.last_stamp = None  # of the last scan processed
+        self.health = health_reports.observation(self)
         self.get_logger().info(
             f"observation model: sigma along {self.model.sigma_along_m} m, across "
             f"{self.model.sigma_across_m} m, miss {self.model.miss_probability}, "
@@ -79,8 +81,8 @@ class ObservationNode(Node):
             )
         )
         # Scans that arrived before the odometry of their instant can be processed now.
-        while self._pending and to_ns(self._pending[0].header.stamp) <= self._odom[-1][0]:
-            self._process(self._pending.popleft())
+        while self.pending and to_ns(self.pending[0].header.stamp) <= self._odom[-1][0]:
+            self._process(self.pending.popleft())
 
     def _pose_at(self, stamp_ns: int):
         """The odometry pose at the scan's stamp: exact match, else the latest one before it."""
@@ -93,7 +95,7 @@ class ObservationNode(Node):
         if self._entities is None or self._camera_offset is None:
             return
         if not self._odom or self._odom[-1][0] < to_ns(msg.header.stamp):
-            self._pending.append(msg)  # /odom for this instant has not arrived yet
+            self.pending.append(msg)  # /odom for this instant has not arrived yet
             return
         self._process(msg)
 
@@ -125,6 +127,7 @@ class ObservationNode(Node):
             )
         )
         self.published += 1
+        self.last_stamp = msg.header.stamp
         if self.published == 1:
             self.get_logger().info(
                 f"first /observations at sim t={to_sec(msg.header.stamp):.2f} s"

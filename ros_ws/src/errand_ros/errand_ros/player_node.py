@@ -10,6 +10,7 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 
 from errand.bags import bag_info, iter_messages
+from errand_ros import health_reports
 from errand_ros.graph import message_class, qos_from_yaml
 from errand_ros.params import Param, ParameterError, declare
 from errand_ros.runtime import spin_node
@@ -29,7 +30,7 @@ class PlayerNode(Node):
     ``rate``, with each topic's recorded QoS. It is the clock: run it without use_sim_time and let
     the bag's /clock drive the others.
 
-    ROS Parameters: see ``PARAMS``. Publishers: every played topic.
+    ROS Parameters: see ``PARAMS``. Publishers: every played topic, /diagnostics.
     """
 
     def __init__(self, **kwargs):
@@ -66,6 +67,7 @@ class PlayerNode(Node):
         self.errors_ms: list[float] = []
         self._start_loop()
         self.create_timer(0.001, self._tick, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self.health = health_reports.player(self)
         self.get_logger().info(
             f"playing {len(wanted)} topics of {info.path} "
             f"({info.duration_s:.1f} s recorded) at rate {p['rate']}"

@@ -11,7 +11,7 @@ from rclpy.node import Node
 
 from errand.policy import Agent, PolicyState
 from errand.policy.weights import save_weights
-from errand_ros import graph
+from errand_ros import graph, health_reports
 from errand_ros.msg_beliefs import beliefs_dict
 from errand_ros.msg_common import to_time
 from errand_ros.msg_office import office_geometry
@@ -62,6 +62,7 @@ class PolicyNode(Node):
         graph.subscribe(self, "/robot/events", self._on_event)
         graph.subscribe(self, "/robot/state", self._on_robot_state)
         self.create_timer(p["decide_period_s"], self._maybe_decide)
+        self.health = health_reports.policy(self)
         if self.reward.state_reward is not None:
             sr = self.reward.state_reward
             self.get_logger().info(

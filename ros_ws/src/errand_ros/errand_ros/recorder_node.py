@@ -9,7 +9,7 @@ from rclpy.node import Node
 from std_msgs.msg import Empty
 
 from errand.bags import BagWriter, LossCounter, qos_yaml
-from errand_ros import graph
+from errand_ros import graph, health_reports
 from errand_ros.params import Param, ParameterError, declare
 from errand_ros.runtime import drain_until_quiet, spin_node
 
@@ -72,7 +72,10 @@ class RecorderNode(Node):
         topics = list(p["topics"])
         self._discover = topics == ["all"]
         known = {name: t.type for name, t in graph.TOPICS.items()}
-        wanted = known if topics in (["graph"], ["all"]) else {t: known.get(t) for t in topics}
+        if topics in (["graph"], ["all"]):  # 'all' also finds /diagnostics on discovery
+            wanted = {name: known[name] for name in graph.RECORDED}
+        else:
+            wanted = {t: known.get(t) for t in topics}
         for name, type_name in wanted.items():
             if type_name is not None:
                 self._subscribe(name, type_name)
@@ -88,6 +91,7 @@ class RecorderNode(Node):
             self._ready_timer = self.create_timer(
                 0.05, self._check_ready, clock=Clock(clock_type=ClockType.STEADY_TIME)
             )
+        self.health = health_reports.recorder(self)
         self.get_logger().info(f"recording {len(self._subs)} topics into {self.writer.dir}")
 
     def _check_ready(self):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import rerun as rr
 from rclpy.node import Node
 
-from errand_ros import graph
+from errand_ros import graph, health_reports
 from errand_ros.msg_common import to_sec
 from errand_ros.params import Param, ParameterError, declare
 from errand_ros.rerun_blueprint import blueprint
@@ -50,6 +50,7 @@ class RerunNode(Node):
         self._p = p
         for topic in LOGGED:
             graph.subscribe(self, topic, lambda m, t=topic: self._on(t, m), depth=50)
+        self.health = health_reports.rerun(self)
         where = {"save": p["file"], "connect": p["url"]}.get(p["mode"], "viewer")
         self.get_logger().info(f"logging {len(LOGGED)} topics to Rerun ({p['mode']}: {where})")
 

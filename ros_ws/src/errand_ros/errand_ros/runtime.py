@@ -97,7 +97,8 @@ def spin_node(node_factory, args=None) -> int:
     0.1 s slices and stops when the flag is set. (With rclpy's handlers a signal that landed at the
     wrong moment of an executor iteration could leave the process waiting forever.) The node is
     destroyed while the context is still valid, so its last log lines reach /rosout. A node with a
-    ``drain(executor)`` method gets to spin once more after the signal, to take what is queued.
+    ``drain(executor)`` method gets to spin once more after the signal, to take what is queued;
+    one with a ``health`` (``errand_ros.health.Health``) sends its last report, "stopped".
 
     Returns the process exit code: 0 on a clean stop, 2 when the node could not start.
     """
@@ -128,6 +129,8 @@ def spin_node(node_factory, args=None) -> int:
         code = int(exc.code or 0)
     finally:
         if node is not None:
+            if getattr(node, "health", None) is not None and rclpy.ok():
+                node.health.stop()  # a last report: stopped cleanly (peers forget the node)
             if node.__dict__.get("_counted"):
                 if rclpy.ok() and not flush_published(node):
                     node.get_logger().warn("some messages were not acknowledged before exit")

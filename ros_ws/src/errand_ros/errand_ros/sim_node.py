@@ -9,7 +9,7 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from std_msgs.msg import Empty
 
-from errand_ros import graph
+from errand_ros import graph, health_reports
 from errand_ros.msg_robot import command_from_msg
 from errand_ros.params import ParameterError, build, declare
 from errand_ros.runtime import spin_node
@@ -71,6 +71,7 @@ class SimNode(Node):
             )
         self._wait_since = time.monotonic()
         self.create_timer(0.002, self._tick, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self.health = health_reports.sim(self)
         self.get_logger().info(
             f"office '{self.world.office.name}', {len(self.world.office.entities)} entities, "
             f"real_time_factor {p['real_time_factor']}"

@@ -7,7 +7,7 @@ from errand_interfaces.srv import AddTask, CancelTask
 from rclpy.node import Node
 
 from errand.tasks import STATUS_NAMES, TaskError, TaskQueue
-from errand_ros import graph
+from errand_ros import graph, health_reports
 from errand_ros.msg_common import to_sec, to_time
 from errand_ros.msg_robot import handovers
 from errand_ros.msg_tasks import task_queue_msg
@@ -80,6 +80,7 @@ class TaskQueueNode(Node):
         self.create_service(AddTask, "/tasks/add", self._on_add)
         self.create_service(CancelTask, "/tasks/cancel", self._on_cancel)
         self.create_timer(p["publish_period_s"], self._publish)
+        self.health = health_reports.task_queue(self)
         where = p["journal"] or "memory only"
         self.get_logger().info(f"task queue, journal: {where}; waiting for /office")
 

@@ -11,7 +11,8 @@ from errand_interfaces.srv import SmoothedBeliefs
 from rclpy.node import Node
 
 from errand.tracking import FILTER_TYPES, FilterConfig, Tracker
-from errand_ros import graph
+from errand_ros import graph, health_reports
+from errand_ros.health import Stopwatch
 from errand_ros.msg_beliefs import belief_array_msg
 from errand_ros.msg_common import to_sec, to_time
 from errand_ros.msg_observations import tracker_observation
@@ -46,7 +47,7 @@ class TrackerNode(Node):
     Subscribers: /office (transient local), /observations, /robot/events (held and delivered
     objects).
     Publishers: /beliefs (filtered, at the observation's stamp), /beliefs/smoothed (fixed-lag
-    smoothed, stamped with the time ``lag`` updates back).
+    smoothed, stamped with the time ``lag`` updates back), /diagnostics (health_reports).
     Services: /tracker/smoothed_at (errand_interfaces/SmoothedBeliefs): the smoothed belief at a
     past stamp given everything observed so far, within ``max(lag, lag_s / update_period_s)``
     updates (the policy's delayed backups).
@@ -63,12 +64,14 @@ class TrackerNode(Node):
         self.tracker: Tracker | None = None
         self.waiting_for_office = 0
         self.observations_taken = 0  # every /observations message the callback got
+        self.update_time = Stopwatch()  # wall time of the filter's updates
         self._pub = graph.publisher(self, "/beliefs")
         self._pub_smoothed = graph.publisher(self, "/beliefs/smoothed")
         graph.subscribe(self, "/office", self._on_office)
         graph.subscribe(self, "/observations", self._on_observations, depth=50)
         graph.subscribe(self, "/robot/events", self._on_event)
         self.create_service(SmoothedBeliefs, "/tracker/smoothed_at", self._on_smoothed_at)
+        self.health = health_reports.tracker(self)
         self.get_logger().info(
             f"{p['filter_type']} filter, {p['particles_per_entity']} particles per "
             f"entity, lag {p['lag']} ({self.config.lag} updates kept); waiting for /office"
@@ -109,7 +112,8 @@ class TrackerNode(Node):
             self.waiting_for_office += 1
             return
         try:
-            res = self.tracker.process(tracker_observation(msg))
+            with self.update_time:
+                res = self.tracker.process(tracker_observation(msg))
         except ValueError as exc:
             self.get_logger().warn(str(exc))
             return
