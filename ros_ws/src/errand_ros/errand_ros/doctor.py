@@ -2,13 +2,14 @@
 
 errand doctor [--wait S]
 
-It listens to /diagnostics for ``--wait`` wall seconds, then prints one row per node: its level
-(OK, WARN or ERROR), why, and its key figures (health_reports.py says what each node reports).
-A node is ERROR when it says so, when it sent no report, or when its ``reports`` counter did not
-advance during the wait: a stopped or hung process. A process stopped with SIGSTOP answers no
-DDS discovery, so a new process never sees it; the doctor learns of it from the nodes that knew
-it (their ``seen/<node>`` values, health.py). Nodes named ``errand_*`` are command-line tools
-(``errand task``, other doctors) and are not checked.
+It listens to /diagnostics for ``--wait`` wall seconds (longer, up to 3 x ``--wait``, for a node
+it found late), then prints one row per node: its level (OK, WARN or ERROR), why, and its key
+figures (health_reports.py says what each node reports). A node is ERROR when it says so, when it
+sent no report, or when its ``reports`` counter did not advance during the wait: a stopped or hung
+process. A process stopped with SIGSTOP answers no DDS discovery, so a new process never sees it;
+the doctor learns of it from the nodes that knew it (their ``seen/<node>`` values, health.py).
+Nodes named ``errand_*`` are command-line tools (``errand task``, other doctors) and are not
+checked.
 
 Exit status: 1 when a row is ERROR, 2 when the graph has no node at all, 0 otherwise.
 """
@@ -144,7 +145,7 @@ def listen(wait_s: float) -> tuple[list[str], dict[str, Heard]]:
         node.create_subscription(DiagnosticArray, TOPIC, on_diagnostics, graph.latched(100))
         start = time.monotonic()
         now = start
-        while now < start + 3 * wait_s and (now < start + wait_s or undecided(now)):
+        while now < start + 3 * wait_s and (undecided(now) or now < start + wait_s):
             rclpy.spin_once(node, timeout_sec=0.1)
             now = time.monotonic()
         names = [n for n, _ in node.get_node_names_and_namespaces() if n != node.get_name()]
