@@ -122,9 +122,22 @@ RESPAWN="task_queue policy"
 start() {  # start NAME EXECUTABLE ARGS...
   local name="$1"; shift
   CMDS[$name]="$(printf '%q ' "$@")"
-  "$@" >> "$RUN_DIR/$name.log" 2>&1 &
+  if [[ $name == rerun_web ]]; then
+    "$@" >> "$RUN_DIR/$name.log" 2>&1 &
+  else
+    # A node starts with SIGTERM ignored until its entry point catches it (errand_ros.entry, a few
+    # ms in): a stop that comes while the interpreter itself is starting is not an exit 143;
+    # stop_all sends SIGTERM again until the node is gone.
+    (trap '' TERM; exec "$@") >> "$RUN_DIR/$name.log" 2>&1 &
+  fi
   PIDS[$name]=$!
   echo "run.sh: started $name (pid ${PIDS[$name]})"
+}
+
+ignores_term() {  # PID: the process ignores SIGTERM (bit 15 of SigIgn in /proc/PID/status)
+  local mask
+  mask=$(awk '/^SigIgn:/ {print $2}' "/proc/$1/status" 2>/dev/null) || return 1
+  [[ -n "$mask" ]] && (( (16#$mask >> 14) & 1 ))
 }
 
 stop_all() {
@@ -144,10 +157,24 @@ stop_all() {
     done
     [[ ${#group[@]} -eq 0 ]] && continue
     [[ $stage == recorder ]] && sleep 1
-    for name in "${group[@]}"; do kill -TERM "${PIDS[$name]}" 2>/dev/null; done
+    # A node still starting ignores SIGTERM (see start): it gets the signal again once it catches
+    # it, and only then (a second one while it exits would end it with 143).
+    declare -A unheard=()
+    for name in "${group[@]}"; do
+      unheard[$name]=0
+      ignores_term "${PIDS[$name]}" && unheard[$name]=1
+      kill -TERM "${PIDS[$name]}" 2>/dev/null
+    done
     deadline=$((SECONDS + 10))
     for name in "${group[@]}"; do
-      while kill -0 "${PIDS[$name]}" 2>/dev/null && (( SECONDS < deadline )); do sleep 0.1; done
+      while kill -0 "${PIDS[$name]}" 2>/dev/null && (( SECONDS < deadline )); do
+        if ignores_term "${PIDS[$name]}"; then
+          unheard[$name]=1
+        elif (( unheard[$name] )); then
+          kill -TERM "${PIDS[$name]}" 2>/dev/null; unheard[$name]=0
+        fi
+        sleep 0.05
+      done
       if kill -0 "${PIDS[$name]}" 2>/dev/null; then
         echo "run.sh: $name did not stop within 10 s; killing it" >&2
         kill -KILL "${PIDS[$name]}" 2>/dev/null
@@ -234,12 +261,14 @@ recorder:
     use_sim_time: true
     bag: "${BAG:-}"
     # Start the sim only once every producer of the run is matched (nothing is missed at start).
-    ready_when_matched: "/clock,/scan,/depth/scan,/odom,/tf,/ground_truth/entities,/robot/events,/observations,/beliefs,/beliefs/smoothed,/tasks$([[ "$POLICY" != none ]] && echo ,/robot/command,/policy/decision)"
+    ready_when_matched: "/scan,/depth/scan,/odom,/tf,/ground_truth/entities,/robot/events,/observations,/beliefs,/beliefs/smoothed,/tasks$([[ "$POLICY" != none ]] && echo ,/robot/command,/policy/decision)"
 player:
   ros__parameters:
     bag: "$REPLAY"
     rate: $(float "$RTF")
     topics: [${PLAYER_TOPICS:-"all"}]
+    # The live tracker's input: play nothing before it has subscribed.
+    wait_for_topics: ["/observations"]
 YAML
 cat >> "$RUN_DIR/overrides.yaml" <<YAML
 rerun:
@@ -262,7 +291,7 @@ if [[ -n "$RECORD" ]]; then
   echo "run.sh: recording into $BAG"
 fi
 if [[ -n "$REPLAY" ]]; then
-  # The bag's /clock drives sim time.
+  # The player's /clock (made from the bag's log times) drives sim time.
   start player "$LIB/player_node" --ros-args --params-file "$RUN_DIR/overrides.yaml"
   CLOCK_NODE=player
 else

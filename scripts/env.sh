@@ -9,6 +9,13 @@ case $- in *u*) _errand_u=1; set +u;; *) _errand_u=0;; esac
 source "$_ERRAND_ROOT/ros_ws/install/local_setup.bash"
 [[ $_errand_u == 1 ]] && set -u
 unset _errand_u
+# The ROS wheels' bootstrapper (a .pth) re-executes every Python process once with these library
+# paths; set them here, as it would, and each process starts once (faster, and a signal cannot
+# catch a node between the two starts).
+_errand_libs=("$_ERRAND_ROOT/.venv/lib" "$_ERRAND_ROOT"/.venv/lib/python3.12/site-packages/ros_*.libs)
+export LD_LIBRARY_PATH="$(IFS=:; echo "${_errand_libs[*]}")${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+export _ROS_WHEELS_BOOTSTRAP_COMPLETE=1
+unset _errand_libs
 export ERRAND_ROOT="$_ERRAND_ROOT"
 export PYTHONUNBUFFERED=1
 export RCUTILS_COLORIZED_OUTPUT=0

@@ -86,13 +86,25 @@ def test_run_sh_duration_60_serves_every_topic_at_its_rate_to_an_outside_client(
     assert mine[:1] == [5] and mine[1] in (0, 2), seen["events"]
 
 
+NODES = ("sim", "observation", "tracker", "task_queue", "policy")
+
+
+@pytest.mark.parametrize("when", ["starting", "running"])
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
-def test_a_signal_stops_every_node_cleanly(run_sh, tmp_path, sig):
-    run = run_sh("--run-dir", str(tmp_path / "logs"))
-    run.wait_for(r"started tracker")
-    time.sleep(4.0)
+def test_a_signal_stops_every_node_cleanly(run_sh, tmp_path, sig, when):
+    """Whether the nodes are still starting (importing: seconds on a loaded machine) or all
+    running, a signal to run.sh stops every one of them with status 0."""
+    logs = tmp_path / "logs"
+    run = run_sh("--run-dir", str(logs))
+    run.wait_for(r"started policy")
+    if when == "running":  # every node has logged its first line
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and not all(
+            (logs / f"{n}.log").exists() and (logs / f"{n}.log").stat().st_size for n in NODES
+        ):
+            time.sleep(0.1)
     pids = run.pids()
-    assert set(pids) == {"sim", "observation", "tracker", "task_queue", "policy"}
+    assert set(pids) == set(NODES)
     run.proc.send_signal(sig)
     assert run.proc.wait(timeout=20) == 0, run.output()
     assert "stopped (status 0)" in run.output()

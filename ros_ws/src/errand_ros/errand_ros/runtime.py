@@ -100,15 +100,17 @@ def spin_node(node_factory, args=None) -> int:
     ``drain(executor)`` method gets to spin once more after the signal, to take what is queued;
     one with a ``health`` (``errand_ros.health.Health``) sends its last report, "stopped".
 
-    Returns the process exit code: 0 on a clean stop, 2 when the node could not start.
+    A signal before this is called (the node still importing) ends the process at once, status 0
+    (:mod:`errand_ros.entry`). Returns the process exit code: 0 on a clean stop, 2 when the node
+    could not start.
     """
     stop = {"signal": None}
 
     def on_signal(signum, _frame):
         stop["signal"] = signum
 
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     previous = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     node = None
     executor = None
     code = 0
