@@ -35,7 +35,7 @@ BEST_EFFORT = qos.QoSProfile(depth=100, reliability=qos.ReliabilityPolicy.BEST_E
 RELIABLE = qos.QoSProfile(depth=100, reliability=qos.ReliabilityPolicy.RELIABLE)
 
 TOPICS = {
-    "/clock": (Clock, BEST_EFFORT),
+    "/clock": (Clock, RELIABLE),  # what a default (reliable) subscription gets
     "/map": (OccupancyGrid, LATCHED),
     "/office": (OfficeMap, LATCHED),
     "/scan": (LaserScan, BEST_EFFORT),

@@ -37,6 +37,9 @@ def test_a_five_minute_recording_at_rtf_10_holds_every_message_sent(run_sh, tmp_
     assert info.ok, info.problems
     sent = published_counts(logs)
     assert sent["/clock"] == 30000 and sent["/scan"] == 3000
+    # /clock is not recorded (the player makes it from the log times): every other topic is.
+    assert "/clock" not in info.topics
+    del sent["/clock"]
     # The decision layer is in the bag: the queue, the commands and the policy's decisions.
     for topic in ("/tasks", "/robot/command", "/policy/decision"):
         assert topic in info.topics and info.topics[topic].count > 0, topic
@@ -249,7 +252,6 @@ def test_play_honours_rate_start_offset_topic_selection_and_loop(run_sh, domain_
             "10",
             "--topics",
             "/scan",
-            "/clock",
             "--loop",
         ],
         env=domain_env,
@@ -271,6 +273,10 @@ def test_play_honours_rate_start_offset_topic_selection_and_loop(run_sh, domain_
     rclpy.try_shutdown(context=ctx)
     stamps = [s for _, s in got["/scan"]]
     assert got["/odom"] == 0  # not selected
+    # /clock is not in the bag: the player makes it from the log times, from 10 s on, and it
+    # starts again with every loop.
+    assert got["/clock"] and min(got["/clock"]) >= 9
+    assert sum(1 for a, b in zip(got["/clock"], got["/clock"][1:]) if b < a) >= 2
     # The first 10 recorded seconds (log time, receive time at the recorder) are skipped.
     info = bag_info(bag)
     log_time = {}

@@ -9,7 +9,10 @@ topics whose ``rerun`` names a :class:`~errand_ros.rerun_log.RerunLogger` method
 QoS (REP-2003): the sensor streams are best effort (``qos_profile_sensor_data``), maps and the
 office description latched (reliable, transient local, depth 1: ``LATCHED``, defined here only,
 ``/tasks`` the same with depth 10),
-``/clock`` best effort depth 1 like rclcpp's ``ClocksQoS``, everything else reliable.
+``/clock`` reliable depth 1 (a reliable writer serves rclpy's best-effort time source, rclcpp's
+``ClockQoS``, and a default reliable subscription alike; a lagging reader gets the newest time, not
+a backlog), everything else reliable. ``/clock`` is not recorded: the player makes it anew from
+the bag's log times (``ros2 bag play --clock``), decision 55.
 """
 
 from __future__ import annotations
@@ -34,7 +37,7 @@ def latched(depth: int = 1) -> qos.QoSProfile:
 
 
 LATCHED = latched(1)
-CLOCK = qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.BEST_EFFORT)
+CLOCK = qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.RELIABLE)
 SENSOR = qos.qos_profile_sensor_data
 
 
@@ -81,8 +84,9 @@ TOPICS: dict[str, Topic] = {
         ),
         Topic("/robot/command", "errand_interfaces/msg/RobotCommand", reliable(10)),
         Topic("/robot/events", "errand_interfaces/msg/RobotEvent", reliable(100), "event"),
-        # What the robot holds and does (its one owner is the simulator): latched.
-        Topic("/robot/state", "errand_interfaces/msg/RobotState", latched(10)),
+        # What the robot holds and does (its one owner is the simulator): latched, depth 1, so
+        # that a (re)starting node gets the robot as it is now, not a backlog of what it was.
+        Topic("/robot/state", "errand_interfaces/msg/RobotState", LATCHED),
         Topic(
             "/observations",
             "errand_interfaces/msg/EntityObservations",
@@ -103,8 +107,9 @@ TOPICS: dict[str, Topic] = {
 }
 
 #: What a 'graph' recording holds: the robot's data, not /diagnostics (the processes' state, on
-#: the wall clock; record it by name or with 'all').
-RECORDED = tuple(name for name in TOPICS if name != "/diagnostics")
+#: the wall clock) nor /clock (the player makes it from the bag's log times); record either by
+#: name or with 'all'.
+RECORDED = tuple(name for name in TOPICS if name not in ("/diagnostics", "/clock"))
 
 #: Topics of every ROS graph that are no errand data.
 IGNORED = frozenset({"/rosout", "/parameter_events"})

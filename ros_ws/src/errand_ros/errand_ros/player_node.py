@@ -1,4 +1,4 @@
-"""player_node: replay a bag with its recorded timing; /clock comes from the bag."""
+"""player_node: replay a bag with its recorded timing; /clock is made from the bag's log times."""
 
 from __future__ import annotations
 
@@ -8,10 +8,12 @@ import time
 import numpy as np
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
+from rosgraph_msgs.msg import Clock as ClockMsg
 
 from errand.bags import bag_info, iter_messages
-from errand_ros import health_reports
+from errand_ros import graph, health_reports
 from errand_ros.graph import message_class, qos_from_yaml
+from errand_ros.msg_common import to_time
 from errand_ros.params import Param, ParameterError, declare
 from errand_ros.runtime import spin_node
 
@@ -22,13 +24,26 @@ PARAMS = [
     Param("topics", ["all"], "topics to play: 'all', or a list of names"),
     Param("loop", False, "start again at the end"),
     Param("stats_file", "", "write timing statistics (JSON) here when done"),
+    Param(
+        "clock_rate_hz",
+        100.0,
+        "publish /clock from the bag's log times this often (recorded time) and before every "
+        "message, as ros2 bag play --clock does; 0 = play the bag's own /clock, if it has one",
+        (0.0, 10000.0),
+    ),
+    Param(
+        "wait_for_topics",
+        [""],
+        "before playing, wait (at most 30 wall s) until each of these topics has a subscriber "
+        "(the live nodes' inputs: nothing played is missed at the start)",
+    ),
 ]
 
 
 class PlayerNode(Node):
     """Publishes a bag's messages (serialized, as recorded) at their recorded log times scaled by
-    ``rate``, with each topic's recorded QoS. It is the clock: run it without use_sim_time and let
-    the bag's /clock drive the others.
+    ``rate``, with each topic's recorded QoS. It is the clock: run it without use_sim_time; it
+    publishes /clock from the bag's log times (``clock_rate_hz``), or plays the bag's own.
 
     ROS Parameters: see ``PARAMS``. Publishers: every played topic, /diagnostics.
     """
@@ -56,13 +71,23 @@ class PlayerNode(Node):
                 f"parameter 'topics': {sorted(unknown)} not in the bag "
                 f"(it has {sorted(info.topics)})"
             )
+        self._make_clock = p["clock_rate_hz"] > 0
+        if self._make_clock:
+            wanted.discard("/clock")  # made anew, not played
+            self._clock_pub = self.create_publisher(ClockMsg, "/clock", graph.CLOCK)
+            self._clock_period_ns = int(1e9 / p["clock_rate_hz"])
+        self._clock_ns = -1
         self.topics = wanted
+        self._waiting = [t for t in p["wait_for_topics"] if t]
         self._pubs = {}
         for name in sorted(wanted):
             t = info.topics[name]
             self._pubs[name] = self.create_publisher(
                 message_class(t.type), name, qos_from_yaml(t.offered_qos_profiles)
             )
+        # A live node's input that the bag does not hold has nothing to wait for.
+        self._waiting = [t for t in self._waiting if t in self._pubs]
+        self._wait_since = time.monotonic()
         self.published = {n: 0 for n in wanted}
         self.errors_ms: list[float] = []
         self._start_loop()
@@ -79,17 +104,41 @@ class PlayerNode(Node):
             self.info.path, self.topics, start_ns=(self.info.start_ns + offset) if offset else None
         )
         self._next = next(self._it, None)
+        self._clock_ns = -1  # a loop starts the recorded time again
         self._t0_bag = self._next[3] if self._next else 0
         self._t0_wall = time.monotonic() + 0.5  # give subscribers a moment to match
 
+    def _ready(self) -> bool:
+        """Every topic of ``wait_for_topics`` has a subscriber (or 30 wall s have passed)."""
+        missing = [t for t in self._waiting if self._pubs[t].get_subscription_count() < 1]
+        if missing and time.monotonic() - self._wait_since < 30.0:
+            return False
+        if missing:
+            self.get_logger().warn(f"no subscriber on {missing} after 30 s; playing anyway")
+        self._waiting = []
+        self._t0_wall = time.monotonic() + 0.5
+        return True
+
+    def _clock_to(self, bag_ns: int) -> None:
+        if self._make_clock and bag_ns > self._clock_ns:
+            self._clock_ns = bag_ns
+            self._clock_pub.publish(ClockMsg(clock=to_time(bag_ns * 1e-9)))
+
     def _tick(self):
+        if self._waiting and not self._ready():
+            return
         now = time.monotonic()
         rate = self._p["rate"]
+        if self._make_clock and now > self._t0_wall:  # the recorded time between messages
+            bag_now = self._t0_bag + int((now - self._t0_wall) * rate * 1e9)
+            if bag_now - self._clock_ns >= self._clock_period_ns:
+                self._clock_to(bag_now)
         while self._next is not None:
             topic, _, data, log_ns, _ = self._next
             due = self._t0_wall + (log_ns - self._t0_bag) * 1e-9 / rate
             if due > now:
                 return
+            self._clock_to(log_ns)
             self._pubs[topic].publish(data)
             self.errors_ms.append((time.monotonic() - due) * 1e3)
             self.published[topic] += 1
