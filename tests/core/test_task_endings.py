@@ -31,30 +31,41 @@ def test_a_task_for_an_object_already_handed_over_is_refused_with_the_reason():
 def test_a_refused_act_fails_its_task_at_once_with_the_robots_reason():
     q = TaskQueue(OBJECTS, PEOPLE)
     task = q.add("mug", "alice", 1.0, t=0.0)
-    failed = q.act_failed("mug", "hands full (holding folder)", t=3.0, refused=True)
+    failed = q.command_failed(task.id, "mug", "hands full (holding folder)", t=3.0, refused=True)
     assert failed.id == task.id and failed.status == FAILED
     assert failed.reason == "the robot refused to serve it: hands full (holding folder)"
-    assert q.act_failed("mug", "again", t=4.0, refused=True) is None  # no open task any more
+    assert q.command_failed(task.id, "mug", "again", t=4.0, refused=True) is None  # not open
 
 
 def test_the_failure_budget_fails_a_task_with_the_last_reason_and_survives_a_restart(tmp_path):
     journal = tmp_path / "tasks.jsonl"
     q = TaskQueue(OBJECTS, PEOPLE, journal, max_failed_acts=3)
     q.add("mug", "alice", 1.0, t=0.0)
-    assert q.act_failed("mug", "'mug' was not seen in region 'a'", t=1.0) is None
-    assert q.act_failed("mug", "'mug' was not seen in region 'b'", t=2.0) is None
+    assert q.command_failed(1, "mug", "'mug' was not seen in region 'a'", t=1.0) is None
+    assert q.command_failed(1, "", "region 'b' is unreachable", t=2.0) is None  # a move
     assert q.open_tasks()[0].status == PENDING
     q = TaskQueue(OBJECTS, PEOPLE, journal, max_failed_acts=3)  # restarted: the count is kept
     assert q.failed_acts == {1: 2}
-    failed = q.act_failed("mug", "region 'c' is unreachable", t=3.0)
+    failed = q.command_failed(0, "mug", "region 'c' is unreachable", t=3.0)  # by its object
     assert failed.status == FAILED and failed.reason == (
-        "gave up after 3 failed pick-ups and deliveries (the last: region 'c' is unreachable)"
+        "gave up after 3 failed commands (the last: region 'c' is unreachable)"
     )
     assert TaskQueue(OBJECTS, PEOPLE, journal).tasks[0].status == FAILED
     unlimited = TaskQueue(OBJECTS, PEOPLE)
     unlimited.add("mug", "alice", 1.0, t=0.0)
     for i in range(50):
-        assert unlimited.act_failed("mug", "not seen", t=float(i)) is None
+        assert unlimited.command_failed(1, "mug", "not seen", t=float(i)) is None
+
+
+def test_what_counts_against_the_budget():
+    from errand.tasks import failed_command
+
+    FAILED_, TIMED_OUT, DONE = 1, 2, 0
+    MOVE_TO, PICK_UP_, DELIVER = 1, 2, 3
+    assert all(failed_command(FAILED_, c) for c in (MOVE_TO, PICK_UP_, DELIVER))
+    assert failed_command(TIMED_OUT, PICK_UP_) and failed_command(TIMED_OUT, DELIVER)
+    assert not failed_command(TIMED_OUT, MOVE_TO)  # "move towards r for t s": its normal end
+    assert not failed_command(DONE, MOVE_TO)
 
 
 def test_the_robots_report_catches_a_queue_up_with_events_it_missed():

@@ -54,7 +54,7 @@ def test_a_queue_restarted_after_a_delivery_it_missed_catches_up_from_the_robot(
     assert not refused.accepted and "'mug' was handed to 'alice' at sim 7.5 s" in refused.reason
 
 
-def test_failed_pick_ups_count_against_the_budget_and_end_the_task(harness, tmp_path):
+def test_failed_commands_count_against_the_budget_and_end_the_task(harness, tmp_path):
     client = Client(harness)
     client.office.publish(msg_office.office_msg(make_world("default", seed=0), to_time(0.0)))
     node = start(harness, tmp_path / "tasks.jsonl", budget=2)
@@ -67,8 +67,5 @@ def test_failed_pick_ups_count_against_the_budget_and_end_the_task(harness, tmp_
         client.events.publish(ev)
     assert harness.spin_until(lambda: client.statuses().get(1) == tasks.FAILED)
     reason = client.queues[-1].tasks[0].reason
-    assert (
-        reason == "gave up after 2 failed pick-ups and deliveries (the last: region 'b' is "
-        "unreachable)"
-    )
+    assert reason == "gave up after 2 failed commands (the last: region 'b' is unreachable)"
     assert rclpy.ok(context=harness.context)

@@ -127,21 +127,26 @@ class PolicyNode(Node):
             self._maybe_decide()
 
     def _on_robot_state(self, msg):
-        if self.robot.update(msg):
+        self.robot.update(msg)
+        if self.agent is not None and self.agent.last_t is None:  # no decision of its own yet
             self._resume()
         self._maybe_decide()
 
     def _resume(self):
-        """A (re)started node takes over the robot as it is: it waits for the command running
-        (sent by the node it replaces) and numbers its commands after the robot's last one."""
+        """A (re)started node takes over the robot as it is now (/robot/state): it waits for the
+        command running (sent by the node it replaces) and numbers its commands after the
+        robot's last one."""
         s = self.robot.state
-        if self.agent is not None and s is not None:
-            self.agent.resume(s.running_id, s.last_command_id)
-            if s.running_id or s.held:
-                self.get_logger().info(
-                    f"taking over: command {s.running_id or '-'} running, holding "
-                    f"{', '.join(s.held) or 'nothing'}"
-                )
+        if self.agent is None or s is None:
+            return
+        self.agent.resume(s.running_id, s.last_command_id)
+        took = (s.running_id, tuple(s.held))
+        if any(took) and took != getattr(self, "_took", None):
+            self._took = took
+            self.get_logger().info(
+                f"taking over: command {s.running_id or '-'} running, holding "
+                f"{', '.join(s.held) or 'nothing'}"
+            )
 
     def state(self, beliefs_msg, robot_xy, tasks, t: float) -> PolicyState:
         """A decision's state; what the robot holds and has handed over is the robot's report."""

@@ -15,13 +15,10 @@ class RobotView:
         self.state = None  # the latest errand_interfaces/RobotState
         self._after_ns = -1  # an event's stamp the state must have caught up with
 
-    def update(self, msg) -> bool:
-        """A /robot/state message; True for the first one (a node that just started learns
-        what runs and what is held)."""
-        first = self.state is None
-        if first or to_ns(msg.header.stamp) >= to_ns(self.state.header.stamp):
+    def update(self, msg) -> None:
+        """A /robot/state message (kept when it is not older than the one held)."""
+        if self.state is None or to_ns(msg.header.stamp) >= to_ns(self.state.header.stamp):
             self.state = msg
-        return first
 
     def wait_for(self, event) -> None:
         """Decide only once the state reflects ``event`` (the simulator publishes it right after

@@ -2,21 +2,17 @@
 
 from __future__ import annotations
 
-from errand_interfaces.msg import EntityModel, RobotCommand, RobotEvent
+from errand_interfaces.msg import EntityModel, RobotEvent
 from errand_interfaces.srv import AddTask, CancelTask
 from rclpy.node import Node
 
-from errand.tasks import STATUS_NAMES, TaskError, TaskQueue
+from errand.tasks import STATUS_NAMES, TaskError, TaskQueue, failed_command
 from errand_ros import graph, health_reports
 from errand_ros.msg_common import to_sec, to_time
 from errand_ros.msg_robot import handovers
 from errand_ros.msg_tasks import task_queue_msg
 from errand_ros.params import Param, ParameterError, declare
 from errand_ros.runtime import spin_node
-
-#: A pick-up or delivery that ended without its outcome counts against the failure budget.
-FAILURES = (RobotEvent.FAILED, RobotEvent.TIMED_OUT)
-ACTS = (RobotCommand.PICK_UP, RobotCommand.DELIVER)
 
 PARAMS = [
     Param(
@@ -36,8 +32,8 @@ PARAMS = [
     Param(
         "max_failed_acts",
         8,
-        "failure budget: a task fails once this many of its pick-ups and deliveries have failed "
-        "or timed out (0 = no budget)",
+        "failure budget: a task fails once this many of its commands have failed (pick-ups and "
+        "deliveries that failed or timed out, moves that failed) (0 = no budget)",
         (0, 1000),
     ),
 ]
@@ -50,7 +46,7 @@ class TaskQueueNode(Node):
     Services: /tasks/add (errand_interfaces/AddTask), /tasks/cancel (CancelTask); a refusal
     answers accepted=false with the reason and changes nothing.
     Subscribers: /office (transient local: the objects and people a task may name),
-    /robot/events (PICKED_UP, DELIVERED; failed pick-ups and deliveries), /robot/state (transient
+    /robot/events (PICKED_UP, DELIVERED; failed commands), /robot/state (transient
     local: what the robot holds and every hand-over, so that a restarted queue catches up).
     Publishers: /tasks (reliable, transient local), on every change and every publish_period_s.
     """
@@ -148,8 +144,10 @@ class TaskQueueNode(Node):
             changed = self.queue.picked_up(msg.object_id, t)
         elif msg.type == RobotEvent.DELIVERED:
             changed = self.queue.delivered(msg.object_id, msg.person_id, t)
-        elif msg.type in FAILURES and msg.command_type in ACTS:
-            changed = self.queue.act_failed(msg.object_id, msg.reason, t, msg.refused)
+        elif failed_command(msg.type, msg.command_type):
+            changed = self.queue.command_failed(
+                msg.task_id, msg.object_id, msg.reason, t, msg.refused
+            )
         else:
             return
         self._changed([changed] if changed is not None else [], t)

@@ -29,7 +29,7 @@ from ..policy import (
     Reward,
     TaskView,
 )
-from ..tasks import TaskQueue
+from ..tasks import TaskQueue, failed_command
 from ..tracking import FilterConfig, Tracker, TrackerObservation
 from .tracking import observe, office_models
 
@@ -180,8 +180,8 @@ def _route(events, queue: TaskQueue, tracker: Tracker, agent: Agent, result) -> 
             for a in result.attempts[-1:]:
                 if a.command_id == ev.command_id and a.outcome < 0:
                     a.outcome, a.reason = ev.type, ev.reason
-        if ev.type in (EVENT_FAILED, EVENT_TIMED_OUT) and ev.command_type in (PICK_UP, DELIVER):
-            queue.act_failed(ev.object_id, ev.reason, ev.t, ev.refused)
+        if failed_command(ev.type, ev.command_type):
+            queue.command_failed(ev.task_id, ev.object_id, ev.reason, ev.t, ev.refused)
         if ev.type == EVENT_PICKED_UP:
             queue.picked_up(ev.object_id, ev.t)
             tracker.picked_up(ev.object_id, ev.t)

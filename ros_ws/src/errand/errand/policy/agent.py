@@ -49,7 +49,7 @@ class Agent:
     def resume(self, running_id: int, last_command_id: int) -> None:
         """Take over from an earlier agent (a restarted node): wait for the robot's running
         command ``running_id`` (0: none) to end, and number new commands after
-        ``last_command_id``."""
+        ``last_command_id``. Called again with a newer report, the newer one holds."""
         self.pending_id = int(running_id)
         self.next_id = max(self.next_id, int(last_command_id) + 1)
 

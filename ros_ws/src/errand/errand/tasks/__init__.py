@@ -12,6 +12,7 @@ from .queue import (
     Task,
     TaskError,
     TaskQueue,
+    failed_command,
 )
 
 __all__ = [
@@ -26,4 +27,5 @@ __all__ = [
     "Task",
     "TaskError",
     "TaskQueue",
+    "failed_command",
 ]

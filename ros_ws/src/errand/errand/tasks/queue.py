@@ -13,10 +13,11 @@ status moves only forward::
 follows the robot's events: PICKED_UP of a task's object, DELIVERED of that object to the task's
 person (done) or to anyone else (failed, with the reason). Every accepted task ends:
 
-- a pick-up or delivery of a task's object that the robot *refused* (it could not even try: hands
-  full, not holding it, already delivered) fails the task at once with the robot's reason;
-- with a failure budget (``max_failed_acts``), the task fails once that many of its pick-ups and
-  deliveries have failed or timed out, with the last reason;
+- a command for a task that the robot *refused* (it could not even try: hands full, not holding
+  the object, already delivered) fails the task at once with the robot's reason;
+- with a failure budget (``max_failed_acts``), the task fails once that many of its commands have
+  failed (a pick-up or delivery that failed or timed out, a move that failed: a region the robot
+  cannot reach), with the last reason;
 - an object the robot has already handed to someone cannot be taken back: a task for it is refused
   at ``add`` with the reason.
 
@@ -54,6 +55,14 @@ STATUS_NAMES = {
 OPEN = frozenset({PENDING, ACTIVE, PICKED_UP})
 
 
+def failed_command(event_type: int, command_type: int) -> bool:
+    """A robot event that counts against its task's failure budget: FAILED of any command, and
+    TIMED_OUT of a pick-up or delivery (a move's TIMED_OUT is its normal end: "move towards r for
+    t seconds"). The codes are errand_interfaces' RobotEvent and RobotCommand constants."""
+    failed, timed_out, pick_up, deliver = 1, 2, 2, 3
+    return event_type == failed or (event_type == timed_out and command_type in (pick_up, deliver))
+
+
 class TaskError(ValueError):
     """A request the queue refuses; the message is the reason."""
 
@@ -82,8 +91,8 @@ class TaskQueue:
     ----------
     objects, people : the ids a task may name.
     journal : the journal file (created if missing), or None to keep tasks in memory only.
-    max_failed_acts : the failure budget: a task fails once this many of its pick-ups and
-        deliveries have failed (None: no budget).
+    max_failed_acts : the failure budget: a task fails once this many of its commands have failed
+        (None: no budget).
     """
 
     def __init__(self, objects, people, journal: str | Path | None = None,
@@ -93,7 +102,7 @@ class TaskQueue:
         self.objects, self.people = tuple(objects), tuple(people)
         self.max_failed_acts = max_failed_acts
         self._tasks: dict[int, Task] = {}
-        self.failed_acts: dict[int, int] = {}  # task id -> its failed pick-ups and deliveries
+        self.failed_acts: dict[int, int] = {}  # task id -> its failed commands
         self.handed_over: dict[str, tuple[str, float]] = {}  # object -> (person, sim time)
         self.journal = Path(journal) if journal is not None else None
         self.problems: list[str] = []  # journal lines that could not be replayed
@@ -165,10 +174,13 @@ class TaskQueue:
         reason = f"'{object_id}' was handed to '{person_id}', not to '{task.person_id}'"
         return self._apply({"op": "failed", "id": task.id, "t": float(t), "reason": reason})
 
-    def act_failed(self, object_id: str, reason: str, t: float, refused: bool = False):
-        """A pick-up or delivery of ``object_id`` failed (``refused``: the robot could not even try
-        it). Returns the task when it failed with it, else None."""
-        task = self._open_for(object_id)
+    def command_failed(self, task_id: int, object_id: str, reason: str, t: float,
+                       refused: bool = False) -> Task | None:  # fmt: skip
+        """A command for task ``task_id`` (0: the open task of ``object_id``) failed (``refused``:
+        the robot could not even try it). Returns the task when it failed with it, else None."""
+        task = self._tasks.get(task_id) if task_id else None
+        if task is None or not task.open:
+            task = self._open_for(object_id) if object_id else None
         if task is None:
             return None
         if refused:
@@ -177,7 +189,7 @@ class TaskQueue:
         self._apply({"op": "act_failed", "id": task.id, "t": float(t), "reason": reason})
         n = self.failed_acts[task.id]
         if self.max_failed_acts is not None and n >= self.max_failed_acts:
-            why = f"gave up after {n} failed pick-ups and deliveries (the last: {reason})"
+            why = f"gave up after {n} failed commands (the last: {reason})"
             return self._apply({"op": "failed", "id": task.id, "t": float(t), "reason": why})
         return None
 

@@ -1,0 +1,190 @@
+"""Every accepted task ends, through the real graph: a task for an object already delivered is
+refused with the reason, a policy killed while the robot carries an object is respawned and takes
+over, a task queue killed at several moments of a delivery (one while the robot delivers) loses no
+outcome, and a task whose object the robot cannot reach fails by the failure budget."""
+
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+import rclpy
+from graphutil import ROOT, alive
+
+pytestmark = pytest.mark.graph
+
+DATA = Path(__file__).with_name("data")
+DEFAULT_TASKS = ("mug", "stapler", "book")
+
+
+class Graph:
+    """The command line against one running graph: the task list, as a user reads it."""
+
+    def __init__(self, run, env):
+        self.run, self.env = run, env
+
+    def errand(self, *args):
+        return subprocess.run([str(ROOT / "errand"), "task", *args], env=self.env,
+                              capture_output=True, text=True, timeout=120)  # fmt: skip
+
+    def tasks(self) -> dict:
+        """{object: (status, reason)} from ./errand task list."""
+        out = self.errand("list")
+        rows = {}
+        for line in out.stdout.splitlines()[1:]:
+            cells = line.split(None, 7)
+            if len(cells) >= 5:
+                status = " ".join(cells[4:6]) if cells[4] == "picked" else cells[4]
+                rows[cells[1]] = (status, line)
+        return rows
+
+    def until(self, condition, timeout_s=200.0, what=""):
+        """Poll the task list until ``condition(tasks)``; the last list."""
+        deadline = time.monotonic() + timeout_s
+        tasks = self.tasks()
+        while not condition(tasks):
+            if time.monotonic() > deadline or self.run.proc.poll() is not None:
+                raise AssertionError(f"{what}: {tasks}\n{self.run.output()[-3000:]}")
+            time.sleep(1.0)
+            tasks = self.tasks()
+        return tasks
+
+    def all_delivered(self, objects=DEFAULT_TASKS):
+        return self.until(lambda t: all(t.get(o, ("",))[0] == "delivered" for o in objects),
+                          what="every task delivered")  # fmt: skip
+
+    def kill(self, name, sig="KILL") -> int:
+        pid = self.run.pids()[name]
+        subprocess.run(["kill", f"-{sig}", str(pid)], check=True)
+        return pid
+
+    def respawned(self, name, old_pid):
+        self.run.wait_for(rf"started {name} \(pid (?!{old_pid}\))", timeout_s=120)
+
+    def stop(self):
+        self.run.proc.send_signal(signal.SIGINT)
+        assert self.run.proc.wait(timeout=60) == 0, self.run.output()[-3000:]
+
+
+def start(run_sh, domain_env, tmp_path, *args) -> Graph:
+    run = run_sh("--rtf", "10", "--run-dir", str(tmp_path / "logs"), *args)
+    run.wait_for(r"started task_queue")
+    g = Graph(run, domain_env)
+    g.until(lambda t: len(t) > 0, what="the queue's tasks")
+    return g
+
+
+class RobotState:
+    """The latched /robot/state, read by an outside rclpy node of the test's domain."""
+
+    def __init__(self, env):
+        from errand_interfaces.msg import RobotState as Msg
+
+        from errand_ros import graph
+
+        self.ctx = rclpy.Context()
+        rclpy.init(context=self.ctx, domain_id=int(env["ROS_DOMAIN_ID"]))
+        self.node = rclpy.create_node("state_probe", context=self.ctx)
+        self.last = None
+        graph.subscribe(self.node, "/robot/state", lambda m: setattr(self, "last", m))
+        from rclpy.executors import SingleThreadedExecutor
+
+        self.ex = SingleThreadedExecutor(context=self.ctx)
+        self.ex.add_node(self.node)
+        self.msg_type = Msg
+
+    def until(self, condition, timeout_s=120.0):
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            self.ex.spin_once(timeout_sec=0.05)
+            if self.last is not None and condition(self.last):
+                return self.last
+        raise AssertionError(f"/robot/state never met the condition: {self.last}")
+
+    def close(self):
+        self.ex.shutdown()
+        self.node.destroy_node()
+        rclpy.try_shutdown(context=self.ctx)
+
+
+def test_a_task_for_an_object_already_delivered_is_refused_with_the_reason(
+    run_sh, domain_env, tmp_path
+):
+    g = start(run_sh, domain_env, tmp_path)
+    g.until(lambda t: t["stapler"][0] == "delivered", what="the stapler delivered")
+    again = g.errand("add", "stapler", "carol", "--priority", "5")
+    assert again.returncode == 1, again
+    assert "'stapler' was handed to 'carol' at sim" in again.stderr
+    assert "cannot take an object back" in again.stderr
+    g.all_delivered()
+    assert set(g.tasks()) == set(DEFAULT_TASKS)  # nothing accepted that no one would serve
+    g.stop()
+
+
+def test_a_policy_killed_while_the_robot_carries_is_respawned_and_every_task_delivered(
+    run_sh, domain_env, tmp_path
+):
+    g = start(run_sh, domain_env, tmp_path)
+    probe = RobotState(domain_env)
+    try:
+        # Killed while the robot carries an object (a pick-up ends and its decision is due).
+        probe.until(lambda m: len(m.held) == 1)
+        old = g.kill("policy")
+    finally:
+        probe.close()
+    g.run.wait_for(r"node 'policy' died with status -?\d+; respawning it")
+    g.respawned("policy", old)
+    g.all_delivered()
+    log = (tmp_path / "logs" / "policy.log").read_text()
+    assert "taking over" in log and "hands full" not in log
+    assert alive(g.run.pids()["sim"])
+    g.stop()
+
+
+@pytest.mark.parametrize("moment", ["pending", "delivered_while_down", "just_delivered"])
+def test_a_queue_killed_at_any_moment_of_a_delivery_loses_no_outcome(
+    run_sh, domain_env, tmp_path, moment
+):
+    g = start(run_sh, domain_env, tmp_path)
+    probe = RobotState(domain_env)
+    try:
+        if moment == "delivered_while_down":
+            # The queue stops hearing anything once the robot holds an object; the robot delivers
+            # it while the queue is stopped; then the queue is killed and respawned.
+            held = probe.until(lambda m: len(m.held) == 1).held[0]
+            g.kill("task_queue", "STOP")
+            state = probe.until(lambda m: any(h.object_id == held for h in m.handovers))
+            handed = next(h for h in state.handovers if h.object_id == held)
+        elif moment == "just_delivered":
+            probe.until(lambda m: len(m.handovers) == 1)
+        old = g.kill("task_queue")
+        g.run.wait_for(r"node 'task_queue' died with status -?\d+; respawning it")
+        g.respawned("task_queue", old)
+        tasks = g.all_delivered()
+        if moment == "delivered_while_down":
+            finished = float(tasks[held][1].split()[6])  # the list's "finished" column
+            assert finished == pytest.approx(handed.stamp.sec + handed.stamp.nanosec * 1e-9,
+                                             abs=0.05)  # fmt: skip
+    finally:
+        if probe is not None:
+            probe.close()
+    g.stop()
+
+
+def test_a_task_whose_object_cannot_be_reached_fails_by_the_failure_budget(
+    run_sh, domain_env, tmp_path
+):
+    """The key lies in a room with no door: the manual policy's pick-ups fail at once ("region
+    'safe' is unreachable"); after the budget (8) the task ends FAILED with that reason, and the
+    pen's task is delivered."""
+    g = start(run_sh, domain_env, tmp_path, "--policy", "manual",
+              "--office", str(DATA / "vault_office.yaml"),
+              "--scenario", str(DATA / "vault_two_tasks.yaml"))  # fmt: skip
+    tasks = g.until(lambda t: t["key"][0] == "failed" and t["pen"][0] == "delivered",
+                    what="the key failed and the pen delivered")  # fmt: skip
+    assert (
+        "gave up after 8 failed commands (the last: region 'safe' is unreachable)"
+        in (tasks["key"][1])
+    )
+    g.stop()
