@@ -140,8 +140,8 @@ def main():
     tmp = Path(tempfile.mkdtemp(prefix="errand-bench-bags-"))
     rates = [1000, 4000] if a.quick else [1000, 2000, 4000, 8000, 16000]
     seconds = 2.0 if a.quick else 5.0
-    small = recorder_sweep(rates, seconds, 360, 180, tmp)
-    large = recorder_sweep([200, 800] if a.quick else [200, 400, 800, 1600], seconds, 16000, 190,
+    small = recorder_sweep(rates, seconds, 360, 30, tmp)
+    large = recorder_sweep([200, 800] if a.quick else [200, 400, 800, 1600], seconds, 16000, 45,
                            tmp)  # fmt: skip
     best_small = max(
         [s for s in small if s["lost"] == 0], key=lambda s: s["achieved_msgs_per_s"], default=None
@@ -149,7 +149,7 @@ def main():
     best_large = max(
         [s for s in large if s["lost"] == 0], key=lambda s: s["mb_per_s"], default=None
     )
-    play = player_timing(tmp, 200, 20.0 if a.quick else 60.0, [1.0, 10.0])
+    play = player_timing(tmp, 60, 20.0 if a.quick else 60.0, [1.0, 10.0])
     for rate, st in play.items():
         e = st["timing_error_ms"]
         print(

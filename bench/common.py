@@ -94,7 +94,9 @@ def run_parts(out: dict, parts: str, runners: dict, path: Path, plot) -> None:
 
 def ros_env(domain: int) -> dict:
     """This process's environment with ROS_DOMAIN_ID ``domain`` and discovery on this host
-    only."""
+    only. On Linux only ids 0-101 and 215-232 keep clear of the ephemeral ports."""
+    if not (0 <= domain <= 101 or 215 <= domain <= 232):
+        raise ValueError(f"ROS_DOMAIN_ID {domain} is outside 0-101 and 215-232")
     return dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
 
 

@@ -185,7 +185,7 @@ def main():
     for i, tgt in enumerate(targets):
         wall_goal = 4.0 if a.quick else 10.0
         duration = max(30.0, wall_goal * (tgt if tgt > 0 else 60.0))
-        r = over_dds(tgt, duration, domain=150 + i)
+        r = over_dds(tgt, duration, domain=215 + i)
         dds.append(r)
         print(
             f"(b) target {tgt:>5}: achieved {r['achieved']:6.1f}, "

@@ -363,7 +363,7 @@ def main():
             f"({v['entities']} entities x {v['particles_per_entity']}, "
             f"{v['ms_per_update']:.2f} ms/update)"
         )
-    lat = latency(20.0 if a.quick else 120.0, domain=171)
+    lat = latency(20.0 if a.quick else 120.0, domain=225)
     print(
         f"latency /observations -> /beliefs: median {lat['median_ms']:.1f} ms, "
         f"p95 {lat['p95_ms']:.1f} ms, "

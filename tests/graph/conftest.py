@@ -14,7 +14,9 @@ def domain_env():
     """Environment of the test run with a domain id of this test's own."""
     base = int(os.environ.get("ROS_DOMAIN_ID", "0"))
     env = dict(os.environ)
-    env["ROS_DOMAIN_ID"] = str(100 + (base + next(_ids)) % 130)
+    # Linux keeps domain ids 0-101 and 215-232 clear of the ephemeral ports (ROS' guidance);
+    # test.sh takes the run's id in 10-89, the graph tests take theirs in 215-232.
+    env["ROS_DOMAIN_ID"] = str(215 + (base + next(_ids)) % 18)
     env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     return env
 

@@ -18,7 +18,8 @@ def test_observations_follow_the_depth_scans_with_fov_and_detections(harness):
         SimNode(
             context=harness.context,
             parameter_overrides=[
-                Parameter("real_time_factor", value=20.0),
+                # Fast enough, and slow enough for one executor on a loaded 2-core machine.
+                Parameter("real_time_factor", value=5.0),
                 Parameter("seed", value=1),
             ],
         )

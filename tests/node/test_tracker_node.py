@@ -23,7 +23,8 @@ def test_beliefs_follow_each_observation_and_smoothed_ones_lag_k_updates(harness
         SimNode(
             context=harness.context,
             parameter_overrides=[
-                Parameter("real_time_factor", value=20.0),
+                # Fast enough, and slow enough for one executor on a loaded 2-core machine.
+                Parameter("real_time_factor", value=5.0),
                 Parameter("seed", value=2),
             ],
         )
@@ -100,9 +101,14 @@ def test_beliefs_follow_each_observation_and_smoothed_ones_lag_k_updates(harness
     past = rec.msgs["/beliefs"][-6].header.stamp  # five updates back, at least
     res = ask(past)
     assert res.found and res.beliefs.lag >= 5 and res.beliefs.header.stamp == past
-    assert to_sec(res.beliefs.observation_stamp) - to_sec(past) == pytest.approx(
-        0.5 * res.beliefs.lag
+    # Its lag counts the tracker's updates from the stamp to the newest one it incorporated
+    # (0.5 s apart unless the observation node skipped a frame: the updates' own stamps).
+    newest = to_sec(res.beliefs.observation_stamp)
+    assert harness.spin_until(
+        lambda: newest in [to_sec(m.header.stamp) for m in rec.msgs["/beliefs"]]
     )
+    updates = [to_sec(m.header.stamp) for m in rec.msgs["/beliefs"]]
+    assert updates.index(newest) - updates.index(to_sec(past)) == res.beliefs.lag
     assert [b.entity_id for b in res.beliefs.beliefs] == ids
     for b in res.beliefs.beliefs:
         assert sum(b.region_probabilities) == pytest.approx(1.0)
