@@ -82,6 +82,23 @@ def test_per_region_resampling_leaves_every_region_total_weight_unchanged(rng):
             np.testing.assert_allclose(seg, seg[0], rtol=1e-12)
 
 
+def test_resampling_a_region_whose_mass_has_all_but_underflowed_keeps_it_finite(rng):
+    """A region ruled out for a long time: its particles' weights are at the edge of underflow
+    (one of them the smallest double, the rest 0). Sharing that mass equally among the region's
+    particles underflows in linear space (mass / size = 0: log(0)); in log space it stays."""
+    f = RegionFilter(REGIONS, [entity()], FilterConfig(300, resample_threshold=0.5), rng)
+    b = np.flatnonzero(f.region[0] == 1)
+    logw = np.full((1, 300), np.log(1 / 200))
+    logw[0, b] = -np.inf
+    logw[0, b[0]] = np.log(5e-324)  # the smallest positive double
+    f.logw = logw
+    with np.errstate(divide="raise"):  # log(0) raises instead of warning
+        f.resample()
+    assert np.all(np.isfinite(f.logw[0, b]))
+    # The region keeps its mass, equally shared (in log space; per particle it underflows).
+    np.testing.assert_allclose(f.logw[0, b], np.log(5e-324) - np.log(b.size))
+
+
 def test_resampling_happens_only_where_the_region_weight_variance_calls_for_it(rng):
     f = RegionFilter(REGIONS, [entity()], FilterConfig(300, resample_threshold=0.5), rng)
     a, b = f.region[0] == 0, f.region[0] == 1

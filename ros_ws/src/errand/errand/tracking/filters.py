@@ -447,7 +447,13 @@ class RegionFilter(BeliefFilter):
         j = seg.draw(targets, e, r, w)
         self.xy[e, i] = self.xy[e, j]
         self.hist[:, e, i] = self.hist[:, e, j]
-        self.logw[e, i] = np.log(mass[e, r] / seg.size[e, r])
+        share = mass[e, r] / seg.size[e, r]  # W_r / M_r
+        with np.errstate(divide="ignore"):
+            logw = np.log(share)
+        # For a region all but ruled out, W_r / M_r underflows to 0: take it in log space there.
+        under = share == 0.0
+        logw[under] = np.log(mass[e, r][under]) - np.log(seg.size[e, r][under])
+        self.logw[e, i] = logw
 
     def region_probabilities(self) -> np.ndarray:
         return self.seg.sums(np.exp(self.logw))
