@@ -59,18 +59,19 @@ from common import (  # noqa: E402
     yerr,
 )
 
+import errand_lab.episode as lab_episode  # noqa: E402
+
 OFFICES = ("default", "twin_corridor")
 SIZES = (2, 4, 6, 8, 10)
 FILTERS = ("region", "bootstrap")
 #: Particles per entity: the count the training issue's episodes will use.
 PARTICLES = 300
-#: The headless physics step. The graph's simulator steps at 0.01 s; 0.05 s gave the same
-#: completion times within 1.5 s on four seeds of default_three_tasks and is 1.8x faster.
-PHYSICS_DT = 0.05
+#: The headless physics step (errand_lab.episode's: 0.05 s, decision 33).
+PHYSICS_DT = lab_episode.PHYSICS_DT
 TIME_LIMIT_S = 3600.0
 SPEED_SEEDS = 10
 THESIS_SEEDS = 10
-#: The generated office no training run uses (train_cli draws generated seeds in [0, 10^6)).
+#: The generated office no training run uses (errand_lab.train_policy draws them in [0, 10^6)).
 UNSEEN_OFFICE_SEED = 1_000_003
 UNSEEN = f"generated-{UNSEEN_OFFICE_SEED}"
 TARGETS = {"success_rate_entity_there": 0.95, "episodes_per_s_per_core_n2": 2.0}
@@ -97,71 +98,46 @@ SARSA = "sarsa"
 _WEIGHTS: dict = {}
 
 
-def sarsa_policy(office, world):
-    """The learned policy of ``_WEIGHTS['path']`` (greedy) for this office."""
-    from errand.policy.sarsa import SarsaPolicy
+def policy_for(arm: str, episode):
+    """The arm's policy: the manual one (on a filter), or the learned policy of
+    ``_WEIGHTS['path']``, greedy."""
     from errand.policy.weights import load_weights
-    from errand_lab.episode import office_geometry
 
+    if arm != SARSA:
+        return lab_episode.make_policy("manual", episode)
     if "w" not in _WEIGHTS:
         _WEIGHTS["w"] = load_weights(_WEIGHTS["path"])[0]
-    return SarsaPolicy(office_geometry(office, world), _WEIGHTS["w"])
+    return lab_episode.make_policy("sarsa", episode, weights=_WEIGHTS["w"])
 
 
 def run_episode(job) -> dict:
     """One episode: (office, n, seed, arm) -> its figures; the arm is a filter (the manual policy
     on it) or SARSA (the learned policy of ``_WEIGHTS['path']``, region filter)."""
     office_name, n, seed, filt = job
-    from errand.episode import run_delivery
-    from errand.policy import ManualPolicy
-    from errand.tracking import FilterConfig
-    from office_sim import (
-        CONFIG_DIR,
-        SimConfig,
-        World,
-        apply_scenario,
-        generate_scenario,
-        load_office,
-        office_path,
-    )
-
-    if office_name not in _OFFICES and office_name.startswith("generated-"):
-        from office_sim.generate import load_generated
-
-        _OFFICES[office_name] = load_generated(int(office_name.split("-", 1)[1]))
-    elif office_name not in _OFFICES:
-        _OFFICES[office_name] = load_office(office_path(office_name, CONFIG_DIR))
+    if office_name not in _OFFICES:
+        _OFFICES[office_name] = lab_episode.load_office_named(office_name)
     office = _OFFICES[office_name]
-    scenario = generate_scenario(office, seed, n, objects="tasks")
-    world = World(apply_scenario(office, scenario), scenario, SimConfig(physics_dt=PHYSICS_DT))
-    tasks = [(t.object_id, t.person_id, t.priority) for t in scenario.tasks]
-    policy = sarsa_policy(office, world) if filt == SARSA else ManualPolicy()
-    t0 = time.perf_counter()
-    r = run_delivery(
-        world,
-        tasks,
-        policy,
-        rng=np.random.default_rng([seed, n]),
-        filter_type="region" if filt == SARSA else filt,
-        config=FilterConfig(PARTICLES),
+    ep = lab_episode.make_episode(office, seed=seed, n_tasks=n, physics_dt=PHYSICS_DT)
+    out = lab_episode.run_episode(
+        ep, policy_for(filt, ep), rng=np.random.default_rng([seed, n]),
+        filter_type="region" if filt == SARSA else filt, particles=PARTICLES,
         time_limit_s=TIME_LIMIT_S,
-    )
-    wall = time.perf_counter() - t0
-    times = np.array(list(r.completion_s.values()))
+    )  # fmt: skip
+    r = out.result
     return {
         "office": office_name,
         "n": n,
         "seed": seed,
         "filter": filt,
         **({"weights_sha256": _WEIGHTS["sha256"]} if filt == SARSA else {}),
-        "finished": bool(r.finished),
-        "unfinished_tasks": int((~np.isfinite(times)).sum()),
+        "finished": out.finished,
+        "unfinished_tasks": out.unfinished_tasks,
         # censored at the time limit when a task was not finished (counted in "unfinished")
-        "total_s": float(np.where(np.isfinite(times), times, TIME_LIMIT_S).max()),
-        "sum_s": float(np.where(np.isfinite(times), times, TIME_LIMIT_S).sum()),
+        "total_s": out.total_s,
+        "sum_s": out.sum_s,
         "duration_s": float(r.duration_s),
         "decisions": len(r.decisions),
-        "wall_s": wall,
+        "wall_s": out.wall_s,
         "attempts": [
             [
                 a.type,
@@ -353,28 +329,18 @@ def thesis_example_episode(job) -> dict:
     """The thesis' example (7.5.2, config/scenarios/thesis_example.yaml): (arm, seed) -> total
     completion time and the order the tasks were delivered in."""
     arm, seed = job
-    from dataclasses import replace
-
-    from errand.episode import run_delivery
-    from errand.policy import ManualPolicy
-    from errand.tracking import FilterConfig
-    from office_sim import CONFIG_DIR, SimConfig, World, apply_scenario, load_office, office_path
-    from office_sim.scenario import load_scenario
-
-    scenario = replace(load_scenario(THESIS_EXAMPLE), seed=seed)
-    office = load_office(office_path(scenario.office, CONFIG_DIR))
-    world = World(apply_scenario(office, scenario), scenario, SimConfig(physics_dt=PHYSICS_DT))
-    policy = sarsa_policy(office, world) if arm == SARSA else ManualPolicy()
-    tasks = [(t.object_id, t.person_id, t.priority) for t in scenario.tasks]
-    r = run_delivery(world, tasks, policy, rng=np.random.default_rng([seed, 7]),
-                     config=FilterConfig(PARTICLES), time_limit_s=TIME_LIMIT_S)  # fmt: skip
+    scenario = lab_episode.scenario_with_seed(THESIS_EXAMPLE, seed)
+    ep = lab_episode.make_episode(scenario.office, scenario, physics_dt=PHYSICS_DT)
+    out = lab_episode.run_episode(ep, policy_for(arm, ep), rng=np.random.default_rng([seed, 7]),
+                          particles=PARTICLES, time_limit_s=TIME_LIMIT_S)  # fmt: skip
+    r = out.result
     times = {k: v for k, v in r.completion_s.items()}
     order = sorted(times, key=lambda k: times[k])
     return {
         "arm": arm,
         "seed": seed,
-        "finished": bool(r.finished),
-        "total_s": float(max(min(v, TIME_LIMIT_S) for v in times.values())),
+        "finished": out.finished,
+        "total_s": out.total_s,
         "first_delivered": str(order[0]),
     }
 

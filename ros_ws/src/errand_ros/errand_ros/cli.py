@@ -18,7 +18,8 @@ from errand_lab.cli import add_parsers as add_train_parsers
 from errand_ros import bag_cli, doctor, task_cli
 
 
-def main(argv=None) -> int:
+def parser() -> argparse.ArgumentParser:
+    """The whole command line: every verb and its options."""
     ap = argparse.ArgumentParser(
         prog="errand", description=__doc__.split("\n\n")[1], formatter_class=HelpFormatter
     )
@@ -27,7 +28,11 @@ def main(argv=None) -> int:
     task_cli.add_parser(sub, HelpFormatter)
     doctor.add_parser(sub, HelpFormatter)
     add_train_parsers(sub, decode=bag_cli.decode)
-    a = ap.parse_args(argv)
+    return ap
+
+
+def main(argv=None) -> int:
+    a = parser().parse_args(argv)
     return a.fn(a)
 
 
