@@ -15,7 +15,7 @@ The thresholds (WARN only for real trouble; ``./run.sh`` at real-time factors 1 
 - ``RTF_WARN``: the sim achieves less than this fraction of the real-time factor asked for.
 - ``LATENCY_WARN_MS``: the policy's median decision latency (wall ms from the event that ended
   a command to the next command) of its last 5 decisions.
-- the recorder lost messages of a reliable topic (best-effort ``/clock`` losses are counted,
+- the recorder lost messages of a reliable topic (a best-effort topic's losses are counted,
   not warned about); the task queue's journal had lines it could not replay.
 """
 

@@ -1,0 +1,49 @@
+"""errand_lab's one episode runner: offices by name, generated seed or file; completion times
+capped at the time limit; the policy trainer's settings read back from an older run's files."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from errand.policy import ManualPolicy
+from errand_lab.episode import load_office_named, make_episode, make_policy, run_episode
+from errand_lab.train_policy import TrainSettings, settings_from
+
+DATA = Path(__file__).resolve().parents[1] / "graph" / "data"
+
+
+@pytest.mark.parametrize("office", ["default", "twin_corridor", "generated-7",
+                                    str(DATA / "vault_office.yaml")])  # fmt: skip
+def test_an_office_by_name_generated_seed_or_file(office):
+    ep = make_episode(office, seed=2, n_tasks=2)
+    assert len(ep.tasks) == 2 and ep.geometry.names == tuple(r.name for r in ep.office.regions)
+    assert ep.office.name == load_office_named(office).name
+
+
+def test_an_unfinished_task_counts_as_the_time_limit():
+    ep = make_episode(DATA / "vault_office.yaml", DATA / "vault_two_tasks.yaml")
+    out = run_episode(ep, ManualPolicy(), rng=np.random.default_rng(0), time_limit_s=60.0)
+    assert not out.finished and out.unfinished_tasks == 2  # the key is out of reach
+    assert out.total_s == 60.0 and out.sum_s == 120.0
+    assert np.isnan(out.result.total_completion_s)  # the raw result keeps NaN
+
+
+def test_an_unknown_policy_is_refused_by_name():
+    with pytest.raises(ValueError, match="unknown policy 'oracle'"):
+        make_policy("oracle", make_episode("default", seed=0, n_tasks=1))
+
+
+def test_settings_written_before_lag_s_and_mu_read_back():
+    old = {"k": 2, "alpha": 0.05, "gamma": 0.995, "state_mode": "most_likely", "particles": 300,
+           "lag_updates": 240, "time_limit_s": 1800.0, "offices": ["default", "generated"],
+           "sizes": [1, 2, 3], "seed": 0, "workers": 2, "epsilon": 0.3, "epsilon_min": 0.02,
+           "epsilon_episodes": 500, "eval_every": 100, "eval_seeds": 6}  # fmt: skip
+    s = settings_from(old)
+    assert s.lag_s == 120.0 and s.lag_updates == 240 and s.smoothing == "k" and s.mu == 0.9
+    assert s.offices == ("default", "generated") and s.sizes == (1, 2, 3)
+    assert settings_from(s.resumable()) == TrainSettings(**{**s.resumable(), "episodes": 4000,
+                                                             "offices": s.offices,
+                                                             "sizes": s.sizes})  # fmt: skip
+    with pytest.raises(ValueError, match="unknown office 'mars'"):
+        TrainSettings(offices=("mars",))
