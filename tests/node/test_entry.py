@@ -23,31 +23,30 @@ def loaded(pid: int, library: str) -> bool:
     return library in Path(f"/proc/{pid}/maps").read_text()
 
 
-@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
-def test_a_node_signalled_while_importing_exits_0_at_once(sig, tmp_path):
-    log = tmp_path / "tracker.log"
+def signalled(sig, log: Path, when) -> int:
+    """Start a tracker node, wait until ``when(pid)`` (polled), send ``sig``: its exit status."""
     with open(log, "w") as out:
         proc = subprocess.Popen([str(LIB / "errand_ros" / "tracker_node")], stdout=out,
                                 stderr=subprocess.STDOUT)  # fmt: skip
         deadline = time.monotonic() + 60
-        while not caught(proc.pid) and time.monotonic() < deadline:
+        while not when(proc.pid) and time.monotonic() < deadline:
             time.sleep(0.002)
         # The handler is in place before rclpy is even loaded (it takes a second or more).
-        assert not loaded(proc.pid, "librcl.so")
+        assert when is not caught or not loaded(proc.pid, "librcl.so")
         proc.send_signal(sig)
-        rc = proc.wait(timeout=60)
-    assert rc == 0 and log.read_text() == ""  # stopped before it started anything
+        return proc.wait(timeout=60)
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
+def test_a_node_signalled_while_importing_exits_0_at_once(sig, tmp_path):
+    log = tmp_path / "tracker.log"
+    assert signalled(sig, log, caught) == 0
+    assert log.read_text() == ""  # stopped before it started anything
 
 
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
 def test_a_spinning_node_signalled_stops_cleanly(sig, tmp_path):
     log = tmp_path / "tracker.log"
-    with open(log, "w") as out:
-        proc = subprocess.Popen([str(LIB / "errand_ros" / "tracker_node")], stdout=out,
-                                stderr=subprocess.STDOUT)  # fmt: skip
-        deadline = time.monotonic() + 60
-        while "waiting for /office" not in log.read_text() and time.monotonic() < deadline:
-            time.sleep(0.01)
-        proc.send_signal(sig)
-        rc = proc.wait(timeout=60)
-    assert rc == 0 and "waiting for /office" in log.read_text(), log.read_text()
+    spinning = lambda _pid: "waiting for /office" in log.read_text()  # noqa: E731
+    assert signalled(sig, log, spinning) == 0
+    assert "waiting for /office" in log.read_text(), log.read_text()
