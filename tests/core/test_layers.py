@@ -28,6 +28,7 @@ PACKAGES = {
     SRC / "errand_lab" / "errand_lab": "errand_lab",
     NODES: "errand_ros",
 }
+PACKAGES_BY_ROOT = {root: path for path, root in PACKAGES.items()}
 LAYERS = {
     SRC / "errand_spec" / "errand_spec": ROS
     | {"numpy", "scipy", "pymunk", "yaml", "office_sim", "errand", "errand_lab", "errand_ros"},
@@ -163,6 +164,17 @@ def test_no_private_name_is_imported_across_files():
                 bad += [f"{name}: {a.name}" for a in node.names
                         if a.name.startswith("_") and a.name != "__future__"]  # fmt: skip
     assert bad == []
+
+
+def test_the_core_imports_itself_one_way_relatively():
+    """One import style in errand: its modules import each other relatively."""
+    core = PACKAGES_BY_ROOT["errand"]
+    absolute = {
+        str(f.relative_to(ROOT))
+        for f in core.rglob("*.py")
+        if any(m == "errand" or m.startswith("errand.") for m in imported_modules(f))
+    }
+    assert absolute == set()  # fmt: skip
 
 
 def test_importing_everything_loads_no_rclpy():

@@ -105,7 +105,7 @@ def abstract_state(state, delivered: bool = False) -> str:
 
 
 def abstract_action(state, action) -> str:
-    from errand.policy.core import DELIVER, PICK_UP
+    from ..policy.core import DELIVER, PICK_UP
 
     here = nearest_region(state.robot_xy, state.region_names, state.region_means)
     if action.type in (PICK_UP, DELIVER) and action.region == here:

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from errand.policy.smoothing import KSmoothing, Learner, MuSmoothing, Step, trace_window
+from ..policy.smoothing import KSmoothing, Learner, MuSmoothing, Step, trace_window
 
 from .pomdp import POMDP, BeliefTracker, ProblemError, check_probability, mls
 

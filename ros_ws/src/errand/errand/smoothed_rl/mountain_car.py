@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from errand.policy.smoothing import KSmoothing, Learner, MuSmoothing, Step
+from ..policy.smoothing import KSmoothing, Learner, MuSmoothing, Step
 
 from .pomdp import ProblemError, check_probability
 
