@@ -325,7 +325,8 @@ def fig29(quick: bool) -> dict:
 
 def main():
     ap = parser(__doc__)
-    ap.add_argument("--parts", default="walk,fig25,fig27,fig29")
+    ap.add_argument("--parts", default="walk,fig25,fig27,fig29",
+                    help="the parts to run, comma-separated")  # fmt: skip
     a = ap.parse_args()
     pin_to_one_core()
     path = results_path("birl", a.out, ["quick"] if a.quick else [])

@@ -218,7 +218,7 @@ def fig43(quick: bool) -> dict:
 
 def main():
     ap = parser(__doc__)
-    ap.add_argument("--parts", default="fig43,fig46")
+    ap.add_argument("--parts", default="fig43,fig46", help="the parts to run, comma-separated")
     a = ap.parse_args()
     path = results_path("brs", a.out, ["quick"] if a.quick else [])
     out = previous(path, fresh=a.quick)

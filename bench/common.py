@@ -51,7 +51,9 @@ def results_path(name: str, out: str | None, short_of_full=()) -> Path:
 def parser(doc: str, quick: bool = True) -> argparse.ArgumentParser:
     """A benchmark's command line: ``--quick`` (a smoke run of the same keys, if the benchmark
     has one) and ``--out``; the benchmark adds its own options."""
-    ap = argparse.ArgumentParser(description=doc.splitlines()[0])
+    ap = argparse.ArgumentParser(
+        description=doc.splitlines()[0], formatter_class=argparse.ArgumentDefaultsHelpFormatter
+    )
     if quick:
         ap.add_argument("--quick", action="store_true", help="short runs (a smoke test)")
     ap.add_argument("--out", default=None,

@@ -158,7 +158,12 @@ def quiet_worker(weights: str | None = None, sha: str | None = None) -> None:
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     if weights:
-        _WEIGHTS.update(path=weights, sha256=sha)
+        use_weights(weights, sha)
+
+
+def use_weights(path: str, sha: str) -> None:
+    """The learned arm's weights file (and its SHA-256) in this process."""
+    _WEIGHTS.update(path=path, sha256=sha)
 
 
 def file_sha256(path: str) -> str:
@@ -544,7 +549,7 @@ def main():
     ap = parser(__doc__)
     seeds_help = f"seeds per size (default {FULL['seeds']}; --quick: 3, n = 2 and 4)"
     ap.add_argument("--seeds", type=int, default=None, help=seeds_help)
-    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--workers", type=int, default=2, help="worker processes")
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
     ap.add_argument("--sarsa", help="also run the learned policy of this weights file (Table 7.2)")
     ap.add_argument("--sarsa-seeds", type=int, default=None, help="seeds of the sarsa arm")

@@ -78,8 +78,8 @@ def main():
         "--run", action="append", required=True, help="ARM=RUN_DIR (first: the reference)"
     )
     ap.add_argument("--main", help="the shipped weights' run dir (its curve and training cost)")
-    ap.add_argument("--seeds", type=int, default=SEEDS)
-    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--seeds", type=int, default=SEEDS, help="evaluation scenarios per size")
+    ap.add_argument("--workers", type=int, default=2, help="worker processes")
     a = ap.parse_args()
     path = results_path("learning", a.out, [f"seeds{a.seeds}"] if a.seeds < SEEDS else [])
     arms = dict(r.split("=", 1) for r in a.run)

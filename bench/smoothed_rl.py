@@ -464,8 +464,9 @@ def tables_part(cfg: dict, rows_path: Path, workers: int) -> dict:
 
 def main():
     ap = parser(__doc__)
-    ap.add_argument("--parts", default="curves,tables,theorem,dmc,delivery")
-    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--parts", default="curves,tables,theorem,dmc,delivery",
+                    help="the parts to run, comma-separated")  # fmt: skip
+    ap.add_argument("--workers", type=int, default=2, help="worker processes")
     a = ap.parse_args()
     cfg = SETTINGS["quick" if a.quick else "full"]
     path = results_path("smoothed_rl", a.out, ["quick"] if a.quick else [])

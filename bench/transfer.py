@@ -37,7 +37,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from common import ROOT, header, mean_ci95, parser, results_path, start_graph, write
+from common import ROOT, header, mean_ci95, parser, results_path, ros_env, start_graph, write
 
 import delivery
 
@@ -67,7 +67,7 @@ def graph_run(seed: int, n: int, weights: str, rtf: float, limit_s: float, work:
     run_dir.mkdir(parents=True)
     scenario = run_dir / "scenario.yaml"
     write_scenario(scenario, seed, n)
-    env = {**os.environ, "ROS_DOMAIN_ID": os.environ.get("TRANSFER_DOMAIN_ID", "87")}
+    env = ros_env(int(os.environ.get("TRANSFER_DOMAIN_ID", "87")))
     t0 = time.monotonic()
     proc = start_graph(
         "--scenario", scenario, "--policy", "sarsa", "--weights", weights, "--rtf", rtf,
@@ -114,20 +114,32 @@ def headless_run(seed: int, n: int) -> dict:
 
 def main() -> None:
     ap = parser(__doc__, quick=False)
-    ap.add_argument("--weights", default=str(ROOT / "config" / "policy" / "learned.yaml"))
-    ap.add_argument("--scenarios", type=int, default=SCENARIOS)
-    ap.add_argument("--tasks", type=int, default=3)
-    ap.add_argument("--rtf", type=float, default=10.0)
+    ap.add_argument("--weights", default=str(ROOT / "config" / "policy" / "learned.yaml"),
+                    help="the learned policy's weights file")  # fmt: skip
+    ap.add_argument("--scenarios", type=int, default=SCENARIOS, help="scenarios, each run twice")
+    ap.add_argument("--tasks", type=int, default=3, help="tasks per scenario")
+    ap.add_argument("--rtf", type=float, default=10.0, help="the graph's real-time factor")
     ap.add_argument("--limit-s", type=float, default=1500.0, help="sim seconds per run")
-    ap.add_argument("--resume", action="store_true")
+    ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
     a = ap.parse_args()
     if not Path(a.weights).is_file():
         sys.exit(f"--weights {a.weights}: no such file")
+    # Anything but the committed command's settings is a reduced run (written under runs/bench/).
     short = [f"scenarios{a.scenarios}"] if a.scenarios < SCENARIOS else []
+    short += [
+        f"{k}{v:g}"
+        for k, v, full in (
+            ("tasks", a.tasks, 3),
+            ("rtf", a.rtf, 10.0),
+            ("limit", a.limit_s, 1500.0),
+        )
+        if v != full
+    ]
     out = results_path("transfer", a.out, short)
     ckpt = out.with_name(out.stem + ".checkpoint.jsonl")
-    delivery._WEIGHTS.update(path=a.weights, sha256=delivery.file_sha256(a.weights))
-    cfg = {"weights_sha256": delivery._WEIGHTS["sha256"], "tasks": a.tasks, "rtf": a.rtf,
+    sha = delivery.file_sha256(a.weights)
+    delivery.use_weights(a.weights, sha)
+    cfg = {"weights_sha256": sha, "tasks": a.tasks, "rtf": a.rtf,
            "limit_s": a.limit_s}  # fmt: skip
     done = {}
     if a.resume and ckpt.exists():

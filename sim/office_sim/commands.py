@@ -92,9 +92,25 @@ class Handover:
 
 
 @dataclass(frozen=True)
+class Refusal:
+    """A command the robot refused at sim time ``t`` (for its task ``task_id``), and why."""
+
+    command_id: int
+    task_id: int
+    object_id: str
+    reason: str
+    t: float
+
+
+#: How many of its latest refusals the robot's state keeps.
+REFUSALS_KEPT = 16
+
+
+@dataclass(frozen=True)
 class RobotState:
     """What the robot holds and does: the command running (0: none) and its type, the last
-    command id it was sent, every hand-over so far, and how many objects it can hold."""
+    command id it was sent, every hand-over so far, how many objects it can hold, and its latest
+    refusals (``REFUSALS_KEPT``)."""
 
     t: float
     held: tuple[str, ...]
@@ -103,6 +119,7 @@ class RobotState:
     last_command_id: int
     handovers: tuple[Handover, ...]
     carry_capacity: int
+    refusals: tuple[Refusal, ...] = ()
 
 
 class CommandRunner:
@@ -128,6 +145,7 @@ class CommandRunner:
         self._approach: Approach | None = None
         self.held: list[str] = []
         self.handovers: list[Handover] = []
+        self.refusals: list[Refusal] = []
         self.last_command_id = 0
 
     def state(self) -> RobotState:
@@ -135,7 +153,7 @@ class CommandRunner:
         cur = self.current or Command(STOP)
         return RobotState(
             self.clock(), tuple(self.held), cur.command_id, cur.type, self.last_command_id,
-            tuple(self.handovers), self.config.carry_capacity,
+            tuple(self.handovers), self.config.carry_capacity, tuple(self.refusals),
         )  # fmt: skip
 
     def command(self, cmd: Command) -> list[Event]:
@@ -320,6 +338,9 @@ class CommandRunner:
 
     def _event(self, etype: int, cmd: Command, reason: str = "", refused: bool = False) -> Event:
         t = self.clock()
+        if refused:
+            self.refusals = [*self.refusals, Refusal(cmd.command_id, cmd.task_id, cmd.object_id,
+                                                     reason, t)][-REFUSALS_KEPT:]  # fmt: skip
         elapsed = t - self._start if cmd is self.current else 0.0
         return Event(
             etype,

@@ -109,3 +109,38 @@ def test_the_agent_leaves_tasks_whose_object_was_handed_over_and_takes_over_a_co
     assert not agent.idle  # waits for command 7 to end
     assert agent.on_event(0, 7, "", "", ())
     assert agent.decide(_state()).chosen.command_id == 10
+
+
+def test_a_restarted_queue_still_refuses_a_task_for_an_object_handed_over(tmp_path):
+    journal = tmp_path / "tasks.jsonl"
+    q = TaskQueue(OBJECTS, PEOPLE, journal)
+    q.add("stapler", "carol", 2.0, t=0.0)
+    q.add("book", "carol", 1.0, t=0.0)
+    q.delivered("stapler", "carol", t=24.2)
+    q.delivered("book", "alice", t=30.0)  # to someone else: its task fails
+    again = TaskQueue(OBJECTS, PEOPLE, journal)  # the journal says who has what
+    for obj, person in (("stapler", "carol"), ("book", "alice")):
+        with pytest.raises(TaskError, match=f"'{obj}' was handed to '{person}'"):
+            again.add(obj, "carol", 5.0, t=40.0)
+
+
+def test_the_robots_refusals_reach_a_queue_that_missed_them():
+    q = TaskQueue(OBJECTS, PEOPLE)
+    mug, book = q.add("mug", "alice", 1.0, t=0.0), q.add("book", "carol", 1.0, t=0.0)
+    refusals = [(mug.id, "mug", "hands full (holding folder)", 5.0), (0, "stapler", "no", 6.0),
+                (book.id, "book", "already holding 'book'", 7.0)]  # fmt: skip
+    changed = q.robot_reported(("book",), {}, 8.0, refusals)
+    by = {t.id: t for t in q.tasks}
+    assert by[mug.id].status == FAILED and "hands full" in by[mug.id].reason
+    assert by[book.id].status == PICKED_UP  # held: refused "already holding", still served
+    assert {t.id for t in changed} == {mug.id, book.id}
+    assert q.robot_reported(("book",), {}, 9.0, refusals) == []  # the same report again
+
+
+def test_a_failure_of_a_closed_task_is_charged_to_no_other():
+    q = TaskQueue(OBJECTS, PEOPLE, max_failed_acts=1)
+    old = q.add("mug", "alice", 1.0, t=0.0)
+    q.cancel(old.id, t=1.0)
+    new = q.add("mug", "carol", 1.0, t=2.0)
+    assert q.command_failed(old.id, "mug", "a late time-out of the old task", t=3.0) is None
+    assert q.get(new.id).status == PENDING and q.failed_acts.get(new.id, 0) == 0

@@ -45,5 +45,25 @@ def test_settings_written_before_lag_s_and_mu_read_back():
     assert settings_from(s.resumable()) == TrainSettings(**{**s.resumable(), "episodes": 4000,
                                                              "offices": s.offices,
                                                              "sizes": s.sizes})  # fmt: skip
-    with pytest.raises(ValueError, match="unknown office 'mars'"):
+    with pytest.raises(ValueError, match="no office 'mars'"):
         TrainSettings(offices=("mars",))
+
+
+def test_a_checkpoint_written_before_lag_s_and_mu_resumes(tmp_path):
+    from errand.policy.sarsa import zero_weights
+    from errand_lab.train_policy import Checkpoint, train
+
+    settings = TrainSettings(episodes=2, workers=1, eval_seeds=1)
+    old = settings.resumable()
+    old["lag_updates"] = settings.lag_updates  # as the first trainer wrote it
+    for key in ("lag_s", "smoothing", "mu", "shaped_reward", "shaped_scale"):
+        old.pop(key)
+    done = {"mean_total_s": 1.0, "unfinished": 0, "episodes": 3, "totals_s": [1.0] * 3}
+    Checkpoint(old, 2, list(zero_weights()), [{"episode": 2, **done}], done).save(
+        tmp_path / "checkpoint.json"
+    )
+    state = train(settings, tmp_path, zero_weights(), resume=True, log=lambda *_: None)
+    assert state.episode == 2 and state.settings == old  # resumed, nothing run again
+    with pytest.raises(ValueError, match="run without --resume"):
+        train(TrainSettings(episodes=2, workers=1, eval_seeds=1, k=0), tmp_path,
+              zero_weights(), resume=True, log=lambda *_: None)  # fmt: skip

@@ -283,5 +283,7 @@ def test_the_robot_reports_what_it_holds_runs_and_handed_over():
     assert s1.last_command_id == 12 and s1.held == ()
     assert [(h.object_id, h.person_id) for h in s1.handovers] == [("cup", "alice")]
     assert s1.handovers[0].t == pytest.approx(done.t)
-    again = w.command(Command(PICK_UP, 13, object_id="cup"))
+    again = w.command(Command(PICK_UP, 13, object_id="cup", task_id=4))
     assert again[0].refused and "already delivered" in again[0].reason
+    [refusal] = w.robot_state().refusals  # kept in the state, for a queue that was down
+    assert (refusal.command_id, refusal.task_id, refusal.object_id) == (13, 4, "cup")

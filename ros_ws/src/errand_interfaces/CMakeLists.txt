@@ -38,6 +38,7 @@ set(msg_files
   msg/RobotCommand.msg
   msg/RobotEvent.msg
   msg/Handover.msg
+  msg/Refusal.msg
   msg/RobotState.msg
   msg/ActionValue.msg
   msg/PolicyDecision.msg

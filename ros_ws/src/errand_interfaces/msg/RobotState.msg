@@ -12,3 +12,5 @@ uint32 last_command_id
 Handover[] handovers
 # How many objects the robot can hold at once.
 uint8 carry_capacity
+# Its latest refusals (at most 16), oldest first: a queue that was down learns of them.
+Refusal[] refusals

@@ -114,6 +114,15 @@ def load_office_named(name: str | Path | Office, gen_seed: int | None = None) ->
     return load_office(office_path(name, CONFIG_DIR))
 
 
+def office_exists(name: str) -> bool:
+    """``name`` names an office ``load_office_named`` can load (a file is checked to exist)."""
+    if name == GENERATED or (
+        name.startswith(GENERATED + "-") and name[len(GENERATED) + 1 :].isdigit()
+    ):
+        return True
+    return office_path(name, CONFIG_DIR).is_file()
+
+
 _GEOMETRY: dict = {}
 
 

@@ -26,7 +26,15 @@ import numpy as np
 
 from errand.policy.sarsa import SarsaConfig
 
-from .episode import GENERATED, ROOT, SHIPPED_OFFICES, make_episode, make_policy, run_episode
+from .episode import (
+    GENERATED,
+    ROOT,
+    SHIPPED_OFFICES,
+    make_episode,
+    make_policy,
+    office_exists,
+    run_episode,
+)
 from .fanout import FanOut
 
 #: The offices training draws from; ``generated`` is a new generated office per episode.
@@ -93,10 +101,10 @@ class TrainSettings:
         for name in ("episodes", "workers", "eval_every", "eval_seeds", "particles"):
             if getattr(self, name) < 1:
                 raise ValueError(f"--{name.replace('_', '-')} must be >= 1")
-        unknown = [o for o in self.offices if o not in OFFICES]
+        unknown = [o for o in self.offices if o != GENERATED and not office_exists(o)]
         if unknown:
-            raise ValueError(f"--offices: unknown office {unknown[0]!r} (known: "
-                             f"{', '.join(OFFICES)})")  # fmt: skip
+            raise ValueError(f"--offices: no office {unknown[0]!r} (config/offices/NAME.yaml, "
+                             f"or {GENERATED})")  # fmt: skip
 
     def sarsa_config(self) -> SarsaConfig:
         return SarsaConfig(k=self.k, alpha=self.alpha, gamma=self.gamma,
@@ -263,7 +271,8 @@ def train(settings: TrainSettings, run_dir: Path, init_weights: np.ndarray,
     path = run_dir / "checkpoint.json"
     if resume and path.exists():
         state = Checkpoint(**json.loads(path.read_text()))
-        if state.settings != settings.resumable():
+        # read through settings_from: a checkpoint written before lag_s and mu were settings
+        if settings_from(state.settings).resumable() != settings.resumable():
             raise ValueError(f"{path} was written with {state.settings}; run without --resume "
                              "to start over")  # fmt: skip
         log(f"resuming {path} at episode {state.episode}")

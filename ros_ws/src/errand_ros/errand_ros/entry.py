@@ -14,14 +14,14 @@ import os
 import signal
 
 
-def _stop_before_start(_signum, _frame) -> None:
+def stop_before_start(_signum, _frame) -> None:
     os._exit(0)  # nothing was started: no participant, no file, nothing to flush
 
 
 def _entry(module: str):
     def main(args=None):
         for s in (signal.SIGINT, signal.SIGTERM):
-            signal.signal(s, _stop_before_start)
+            signal.signal(s, stop_before_start)
         return importlib.import_module(f"errand_ros.{module}").main(args)
 
     main.__name__ = module

@@ -8,6 +8,7 @@ from errand_interfaces.msg import (
     ActionValue,
     Handover,
     PolicyDecision,
+    Refusal,
     RobotCommand,
     RobotEvent,
     RobotState,
@@ -62,7 +63,17 @@ def robot_state_msg(state) -> RobotState:
         for h in state.handovers
     ]
     msg.carry_capacity = int(state.carry_capacity)
+    msg.refusals = [
+        Refusal(command_id=int(r.command_id), task_id=int(r.task_id), object_id=r.object_id,
+                reason=r.reason, stamp=to_time(r.t))
+        for r in state.refusals
+    ]  # fmt: skip
     return msg
+
+
+def refusals(msg: RobotState) -> list[tuple[int, str, str, float]]:
+    """A RobotState's refusals as (task id, object, reason, sim time)."""
+    return [(r.task_id, r.object_id, r.reason, to_sec(r.stamp)) for r in msg.refusals]
 
 
 def handovers(msg: RobotState) -> dict[str, tuple[str, float]]:

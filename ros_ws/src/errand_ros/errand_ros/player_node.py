@@ -131,6 +131,8 @@ class PlayerNode(Node):
         rate = self._p["rate"]
         if self._make_clock and now > self._t0_wall:  # the recorded time between messages
             bag_now = self._t0_bag + int((now - self._t0_wall) * rate * 1e9)
+            if self._next is not None:  # never ahead of the next message still to go out
+                bag_now = min(bag_now, self._next[3])
             if bag_now - self._clock_ns >= self._clock_period_ns:
                 self._clock_to(bag_now)
         while self._next is not None:

@@ -12,6 +12,7 @@ import rclpy
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.signals import SignalHandlerOptions
 
+from errand_ros.entry import stop_before_start
 from errand_ros.params import ParameterError
 
 
@@ -145,5 +146,7 @@ def spin_node(node_factory, args=None) -> int:
         rclpy.try_shutdown()
         if stop["signal"] is None:  # stopped by a signal, the process is ending: a second one
             for s, h in previous.items():  # (a supervisor's and a process group's) is harmless
-                signal.signal(s, h)
+                # errand_ros.entry's handler ends a process with 0: it is for a node that has
+                # not started, never for one whose exit status is being decided
+                signal.signal(s, signal.SIG_DFL if h is stop_before_start else h)
     return code

@@ -9,7 +9,7 @@ from rclpy.node import Node
 from errand.tasks import STATUS_NAMES, TaskError, TaskQueue, failed_command
 from errand_ros import graph, health_reports
 from errand_ros.msg_common import to_sec, to_time
-from errand_ros.msg_robot import handovers
+from errand_ros.msg_robot import handovers, refusals
 from errand_ros.msg_tasks import task_queue_msg
 from errand_ros.params import Param, ParameterError, declare
 from errand_ros.runtime import spin_node
@@ -146,7 +146,7 @@ class TaskQueueNode(Node):
             changed = self.queue.delivered(msg.object_id, msg.person_id, t)
         elif failed_command(msg.type, msg.command_type):
             changed = self.queue.command_failed(
-                msg.task_id, msg.object_id, msg.reason, t, msg.refused
+                msg.task_id, msg.object_id, msg.reason, t, msg.refused, msg.held
             )
         else:
             return
@@ -157,7 +157,8 @@ class TaskQueueNode(Node):
         self._robot = msg
         if self.queue is not None:
             t = to_sec(msg.header.stamp)
-            self._changed(self.queue.robot_reported(msg.held, handovers(msg), t), t)
+            report = self.queue.robot_reported(msg.held, handovers(msg), t, refusals(msg))
+            self._changed(report, t)
 
     def _changed(self, tasks, t: float):
         for task in tasks:

@@ -112,8 +112,3 @@ class Agent:
             end(reward, elapsed)
         self.last_t = t
         return reward
-
-    def refused(self, command_id: int) -> None:
-        """The command was refused at once (its FAILED came back with the command itself)."""
-        if command_id == self.pending_id:
-            self.pending_id = 0

@@ -90,6 +90,9 @@ class OfficeGeometry:
         from scipy.sparse import csr_matrix
         from scipy.sparse.csgraph import shortest_path
 
+        if not camera_range_m > 0:  # an OfficeMap that lacks it (an older bag's) says 0
+            raise ValueError(f"camera_range_m must be > 0, got {camera_range_m}")
+
         names = tuple(r[0] for r in regions)
         means = np.array([r[1] for r in regions], dtype=float).reshape(-1, 2)
         covs = np.array([r[2] for r in regions], dtype=float).reshape(-1, 2, 2)

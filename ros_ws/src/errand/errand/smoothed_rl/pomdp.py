@@ -1,7 +1,7 @@
 """Small discrete POMDPs (thesis ch. 5 and 6): the model, a Bayes filter (the belief tracker), its
 fixed-lag smoother, and the most-likely-state (MLS) and QMDP heuristics.
 
-A :class:`POMDP` is an MDP (:class:`errand.rewards.mdp.MDP`: ``P[a, s, s']``, ``gamma``) with a
+A :class:`POMDP` is an MDP (:class:`errand.mdp.MDP`: ``P[a, s, s']``, ``gamma``) with a
 state-action reward ``R[s, a]``, an observation model ``Z[s, o]`` = P(o | the state reached is s)
 and a start distribution ``b0``. At each step the agent in (hidden) s_t takes a_t, earns
 R[s_t, a_t], the state moves to s_{t+1} ~ P[a_t, s_t] and o_{t+1} ~ Z[s_{t+1}] is observed;

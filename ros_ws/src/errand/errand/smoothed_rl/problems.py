@@ -50,7 +50,7 @@ def random_amdp(
     n_states: int, theta: float, rng: np.random.Generator, n_actions: int = 4, gamma: float = 0.9,
     r_max: float = 1.0,
 ) -> POMDP:  # fmt: skip
-    """A random MDP (``errand.rewards.mdp.random_mdp``, 3 successors per (s, a)) with rewards
+    """A random MDP (``errand.mdp.random_mdp``, 3 successors per (s, a)) with rewards
     uniform in [0, r_max] per (s, a), observed as an AMDP of accuracy theta."""
     if not (isinstance(n_states, int) and n_states >= 2):
         raise ProblemError(f"n_states={n_states} must be an integer >= 2")
@@ -84,7 +84,7 @@ def biased_observation(rows: int, cols: int, theta: float, bias: str) -> np.ndar
 def biased_gridworld(
     theta: float, bias: str, size: int = 5, slip: float = 0.1, gamma: float = 0.95
 ) -> POMDP:
-    """A size x size grid (``errand.rewards.mdp.gridworld``: north, south, west, east, the
+    """A size x size grid (``errand.mdp.gridworld``: north, south, west, east, the
     intended move with probability 1 - slip), the goal in the north-east corner: moving into it
     earns 1 and ends the episode (the goal is absorbing, with reward 0). Starts anywhere but the
     goal. The sensor is biased towards ``bias`` (:func:`biased_observation`)."""

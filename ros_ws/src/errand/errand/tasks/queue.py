@@ -42,6 +42,8 @@ import os
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+from ..policy.core import DELIVER, EVENT_FAILED, EVENT_TIMED_OUT, PICK_UP
+
 #: Statuses, equal to errand_interfaces/Task's STATUS_* constants (a node test checks it).
 PENDING, ACTIVE, PICKED_UP, DELIVERED, CANCELLED, FAILED = 0, 1, 2, 3, 4, 5
 STATUS_NAMES = {
@@ -58,9 +60,10 @@ OPEN = frozenset({PENDING, ACTIVE, PICKED_UP})
 def failed_command(event_type: int, command_type: int) -> bool:
     """A robot event that counts against its task's failure budget: FAILED of any command, and
     TIMED_OUT of a pick-up or delivery (a move's TIMED_OUT is its normal end: "move towards r for
-    t seconds"). The codes are errand_interfaces' RobotEvent and RobotCommand constants."""
-    failed, timed_out, pick_up, deliver = 1, 2, 2, 3
-    return event_type == failed or (event_type == timed_out and command_type in (pick_up, deliver))
+    t seconds")."""
+    return event_type == EVENT_FAILED or (
+        event_type == EVENT_TIMED_OUT and command_type in (PICK_UP, DELIVER)
+    )
 
 
 class TaskError(ValueError):
@@ -172,18 +175,20 @@ class TaskQueue:
         if person_id == task.person_id:
             return self._apply({"op": "delivered", "id": task.id, "t": float(t)})
         reason = f"'{object_id}' was handed to '{person_id}', not to '{task.person_id}'"
-        return self._apply({"op": "failed", "id": task.id, "t": float(t), "reason": reason})
+        return self._apply({"op": "failed", "id": task.id, "t": float(t), "reason": reason,
+                            "handed_to": person_id})  # fmt: skip
 
     def command_failed(self, task_id: int, object_id: str, reason: str, t: float,
-                       refused: bool = False) -> Task | None:  # fmt: skip
-        """A command for task ``task_id`` (0: the open task of ``object_id``) failed (``refused``:
-        the robot could not even try it). Returns the task when it failed with it, else None."""
-        task = self._tasks.get(task_id) if task_id else None
+                       refused: bool = False, held=()) -> Task | None:  # fmt: skip
+        """A command for task ``task_id`` failed (0: a command of no task, for the open task of
+        ``object_id``); ``refused``: the robot could not even try it, ``held`` what the robot
+        holds. Returns the task when it failed with it, else None."""
+        task = self._tasks.get(task_id) if task_id else self._open_for(object_id)
         if task is None or not task.open:
-            task = self._open_for(object_id) if object_id else None
-        if task is None:
             return None
         if refused:
+            if task.object_id in held:  # "already holding": the task is in hand, not lost
+                return None
             why = f"the robot refused to serve it: {reason}"
             return self._apply({"op": "failed", "id": task.id, "t": float(t), "reason": why})
         self._apply({"op": "act_failed", "id": task.id, "t": float(t), "reason": reason})
@@ -193,10 +198,11 @@ class TaskQueue:
             return self._apply({"op": "failed", "id": task.id, "t": float(t), "reason": why})
         return None
 
-    def robot_reported(self, held, handovers: dict, t: float) -> list[Task]:
-        """The robot's own report: the objects it holds now and every hand-over {object: (person,
-        sim time)}. Open tasks catch up with what happened (a hand-over ends its task, a held
-        object's pending task is PICKED_UP). Returns the tasks that changed."""
+    def robot_reported(self, held, handovers: dict, t: float, refusals=()) -> list[Task]:
+        """The robot's own report: the objects it holds now, every hand-over {object: (person,
+        sim time)} and its latest refusals [(task id, object, reason, sim time)]. Open tasks
+        catch up with what happened (a hand-over ends its task, a held object's pending task is
+        PICKED_UP, a refusal fails its task). Returns the tasks that changed."""
         changed = []
         for obj, (person, t_handed) in handovers.items():
             task = self.delivered(obj, person, t_handed)
@@ -206,10 +212,15 @@ class TaskQueue:
             task = self.picked_up(obj, t)
             if task is not None:
                 changed.append(task)
+        for task_id, obj, reason, t_refused in refusals:
+            if task_id:  # a refusal of no task fails none
+                task = self.command_failed(task_id, obj, reason, t_refused, True, held)
+                if task is not None:
+                    changed.append(task)
         return changed
 
     # ------------------------------------------------------------------ internals
-    def _check_new(self, object_id, person_id, priority) -> None:
+    def _check_new(self, object_id, person_id, priority, replaying: bool = False) -> None:
         if not object_id or not person_id:
             raise TaskError("object_id and person_id must not be empty")
         if object_id not in self.objects:
@@ -221,7 +232,7 @@ class TaskQueue:
         other = self._open_for(object_id)
         if other is not None:
             raise TaskError(f"'{object_id}' already has an open task ({other.id})")
-        if object_id in self.handed_over:
+        if object_id in self.handed_over and not replaying:  # what was accepted, replays
             person, t = self.handed_over[object_id]
             raise TaskError(f"'{object_id}' was handed to '{person}' at sim {t:.1f} s: it is with "
                             "its person, and the robot cannot take an object back")  # fmt: skip
@@ -255,10 +266,13 @@ class TaskQueue:
         if op == "picked_up":
             return replace(task, status=PICKED_UP, picked_up_s=t)
         if op == "delivered":
+            self.handed_over.setdefault(task.object_id, (task.person_id, t))
             return replace(task, status=DELIVERED, finished_s=t)
         if op == "cancel":
             return replace(task, status=CANCELLED, finished_s=t)
         if op == "failed":
+            if r.get("handed_to"):
+                self.handed_over.setdefault(task.object_id, (str(r["handed_to"]), t))
             return replace(task, status=FAILED, finished_s=t, reason=str(r.get("reason", "")))
         if op == "act_failed":
             self.failed_acts[task.id] = self.failed_acts.get(task.id, 0) + 1
@@ -277,7 +291,7 @@ class TaskQueue:
                 if not isinstance(record, dict):
                     raise TaskError("not a JSON object")
                 if record.get("op") == "add":
-                    self._check_new(record["object"], record["person"], record["priority"])
+                    self._check_new(record["object"], record["person"], record["priority"], True)
                 self._apply(record, write=False)
             except (ValueError, KeyError, TypeError) as exc:
                 what = f"missing key {exc}" if isinstance(exc, KeyError) else str(exc)
