@@ -76,10 +76,13 @@ def start(run_sh, domain_env, tmp_path, *args) -> Graph:
 
 
 class RobotState:
-    """The latched /robot/state, read by an outside rclpy node of the test's domain."""
+    """The latched /robot/state, read by an outside rclpy node of the test's domain, spun in a
+    thread of its own so that no state goes by unseen while the test waits on other things."""
 
     def __init__(self, env):
-        from errand_interfaces.msg import RobotState as Msg
+        import threading
+
+        from rclpy.executors import SingleThreadedExecutor
 
         from errand_ros import graph
 
@@ -87,23 +90,30 @@ class RobotState:
         rclpy.init(context=self.ctx, domain_id=int(env["ROS_DOMAIN_ID"]))
         self.node = rclpy.create_node("state_probe", context=self.ctx)
         self.last = None
-        graph.subscribe(self.node, "/robot/state", lambda m: setattr(self, "last", m))
-        from rclpy.executors import SingleThreadedExecutor
-
+        self.seen = threading.Condition()
+        graph.subscribe(self.node, "/robot/state", self._on_state, depth=0)  # keep all
         self.ex = SingleThreadedExecutor(context=self.ctx)
         self.ex.add_node(self.node)
-        self.msg_type = Msg
+        self.thread = threading.Thread(target=self.ex.spin, daemon=True)
+        self.thread.start()
+
+    def _on_state(self, msg):
+        with self.seen:
+            self.last = msg
+            self.seen.notify_all()
 
     def until(self, condition, timeout_s=120.0):
-        deadline = time.monotonic() + timeout_s
-        while time.monotonic() < deadline:
-            self.ex.spin_once(timeout_sec=0.05)
-            if self.last is not None and condition(self.last):
-                return self.last
-        raise AssertionError(f"/robot/state never met the condition: {self.last}")
+        """The first state (the latest at each arrival) that meets ``condition``."""
+        with self.seen:
+            met = self.seen.wait_for(lambda: self.last is not None and condition(self.last),
+                                     timeout=timeout_s)  # fmt: skip
+            if not met:
+                raise AssertionError(f"/robot/state never met the condition: {self.last}")
+            return self.last
 
     def close(self):
         self.ex.shutdown()
+        self.thread.join(timeout=10)
         self.node.destroy_node()
         rclpy.try_shutdown(context=self.ctx)
 
@@ -129,7 +139,7 @@ def test_a_policy_killed_while_the_robot_carries_is_respawned_and_every_task_del
     probe = RobotState(domain_env)
     try:
         # Killed while the robot carries an object (a pick-up ends and its decision is due).
-        probe.until(lambda m: len(m.held) == 1)
+        probe.until(lambda m: len(m.held) >= 1)
         old = g.kill("policy")
     finally:
         probe.close()
@@ -152,12 +162,12 @@ def test_a_queue_killed_at_any_moment_of_a_delivery_loses_no_outcome(
         if moment == "delivered_while_down":
             # The queue stops hearing anything once the robot holds an object; the robot delivers
             # it while the queue is stopped; then the queue is killed and respawned.
-            held = probe.until(lambda m: len(m.held) == 1).held[0]
+            held = probe.until(lambda m: len(m.held) >= 1).held[0]
             g.kill("task_queue", "STOP")
             state = probe.until(lambda m: any(h.object_id == held for h in m.handovers))
             handed = next(h for h in state.handovers if h.object_id == held)
         elif moment == "just_delivered":
-            probe.until(lambda m: len(m.handovers) == 1)
+            probe.until(lambda m: len(m.handovers) >= 1)
         old = g.kill("task_queue")
         g.run.wait_for(r"node 'task_queue' died with status -?\d+; respawning it")
         g.respawned("task_queue", old)
