@@ -280,6 +280,8 @@ def train(settings: TrainSettings, run_dir: Path, init_weights: np.ndarray,
         state = Checkpoint(settings.resumable(), 0, list(map(float, init_weights)), [])
     specs = evaluation_specs(settings.eval_seeds)
     t_start = time.perf_counter() - state.wall_s
+    if state.manual is not None and state.curve and state.episode >= settings.episodes:
+        return state  # a finished run, resumed: nothing to run
     with FanOut(settings.workers) as fan:
         if state.manual is None:
             state.manual = evaluate(fan, settings, None, specs)
