@@ -3,6 +3,7 @@ refused with the reason, a policy killed while the robot carries an object is re
 over, a task queue killed at several moments of a delivery (one while the robot delivers) loses no
 outcome, and a task whose object the robot cannot reach fails by the failure budget."""
 
+import re
 import signal
 import subprocess
 import time
@@ -147,7 +148,15 @@ def test_a_policy_killed_while_the_robot_carries_is_respawned_and_every_task_del
     g.respawned("policy", old)
     g.all_delivered()
     log = (tmp_path / "logs" / "policy.log").read_text()
-    assert "taking over" in log and "hands full" not in log
+    before, after = log.split("run.sh: respawn 1")
+    ids = [[int(x) for x in re.findall(r"decision at [0-9.]+ s[^:]*: #(\d+)", part)]
+           for part in (before, after)]  # fmt: skip
+    # The new node numbers its commands after the robot's last one (it may have come up after
+    # the robot finished the carry, on a loaded machine: then there is nothing to take over).
+    assert ids[0] and ids[1] and ids[1][0] > max(ids[0]), ids
+    sim = (tmp_path / "logs" / "sim.log").read_text()
+    refusals = ("hands full", "already holding", "already delivered", "not holding")
+    assert not [r for r in refusals if r in log or r in sim]
     assert alive(g.run.pids()["sim"])
     g.stop()
 

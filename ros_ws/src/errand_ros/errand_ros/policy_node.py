@@ -188,7 +188,8 @@ class PolicyNode(Node):
             self._ended_wall = None
             latency = f" ({self.latency_ms[-1]:.2f} ms after the event)"
         self._pub_cmd.publish(command)
-        self.get_logger().info(f"decision at {t:.1f} s{latency}: {decision.chosen.label()}")
+        c = decision.chosen
+        self.get_logger().info(f"decision at {t:.1f} s{latency}: #{c.command_id} {c.label()}")
 
 
 def main(args=None):
