@@ -11,7 +11,9 @@
 #   --duration S      stop cleanly after S sim seconds (default: run until Ctrl-C)
 #   --filter TYPE     tracker filter: region (default) or bootstrap
 #   --policy NAME     who decides: sarsa (Smoothed Sarsa with the weights of --weights, default),
-#                     manual (the thesis' manual policy) or none (you publish /robot/command)
+#                     manual (the thesis' manual policy), pouct (POUCT planning on the tracker's
+#                     beliefs) or none (you publish /robot/command)
+#   --pouct-time S    pouct: wall seconds of search a decision (default 0.5)
 #   --weights FILE    the sarsa policy's weights (default config/policy/learned.yaml, shipped)
 #   --learn           sarsa: keep learning online (Smoothed Sarsa backups); the weights are saved
 #                     to RUN_DIR/weights.online.yaml when the run stops
@@ -37,9 +39,10 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$ROOT"
 
 WEIGHTS="$ROOT/config/policy/learned.yaml"
+POUCT_TIME=0.5
 OFFICE=default SCENARIO="" POLICY=sarsa SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY="" RERUN=""
 RERUN_FILE="" WEB_PORT=9090 GRPC_PORT=9876 LEARN=false SMOOTHING=k SHAPED="" SHAPED_SCALE=10.0
-usage() { sed -n '2,34p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,36p' "$0" | sed 's/^# \{0,1\}//'; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --office) OFFICE="$2"; shift 2 ;;
@@ -51,6 +54,7 @@ while [[ $# -gt 0 ]]; do
     --filter) FILTER="$2"; shift 2 ;;
     --policy) POLICY="$2"; shift 2 ;;
     --weights) WEIGHTS="$(realpath -m "$2")"; shift 2 ;;
+    --pouct-time) POUCT_TIME="$2"; shift 2 ;;
     --record) RECORD="$2"; shift 2 ;;
     --replay) REPLAY="$(realpath "$2")"; shift 2 ;;
     --rerun) RERUN=viewer; shift ;;
@@ -68,12 +72,13 @@ while [[ $# -gt 0 ]]; do
 done
 num() { [[ "$2" =~ ^-?[0-9]+([.][0-9]+)?$ ]] || { echo "run.sh: $1 must be a number, got '$2'" >&2; exit 2; }; }
 num --seed "$SEED"; num --rtf "$RTF"; num --duration "$DURATION"; num --shaped-scale "$SHAPED_SCALE"
+num --pouct-time "$POUCT_TIME"
 [[ -z "$SHAPED" || -f "$SHAPED" ]] || {
   echo "run.sh: --shaped-reward $SHAPED: no such file (train one: ./errand train brs --task delivery)" >&2; exit 2; }
 [[ "$SMOOTHING" == k || "$SMOOTHING" == mu ]] || {
   echo "run.sh: --smoothing must be k or mu, got '$SMOOTHING'" >&2; exit 2; }
-[[ "$POLICY" == manual || "$POLICY" == sarsa || "$POLICY" == none ]] || {
-  echo "run.sh: --policy must be manual, sarsa or none, got '$POLICY'" >&2; exit 2; }
+[[ "$POLICY" == manual || "$POLICY" == sarsa || "$POLICY" == pouct || "$POLICY" == none ]] || {
+  echo "run.sh: --policy must be manual, sarsa, pouct or none, got '$POLICY'" >&2; exit 2; }
 [[ "$POLICY" != sarsa || -f "$WEIGHTS" ]] || {
   echo "run.sh: --weights $WEIGHTS: no such file (train one: ./errand train policy)" >&2; exit 2; }
 [[ "$SEED" =~ ^-?[0-9]+$ ]] || { echo "run.sh: --seed must be an integer, got '$SEED'" >&2; exit 2; }
@@ -256,6 +261,8 @@ policy:
     shaped_reward:
       file: "$SHAPED"
       scale: $(float "$SHAPED_SCALE")
+    pouct:
+      planning_time_s: $(float "$POUCT_TIME")
 recorder:
   ros__parameters:
     use_sim_time: true

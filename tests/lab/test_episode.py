@@ -30,8 +30,8 @@ def test_an_unfinished_task_counts_as_the_time_limit():
 
 
 def test_an_unknown_policy_is_refused_by_name():
-    with pytest.raises(ValueError, match="unknown policy 'oracle'"):
-        make_policy("oracle", make_episode("default", seed=0, n_tasks=1))
+    with pytest.raises(ValueError, match="unknown policy 'psychic'"):
+        make_policy("psychic", make_episode("default", seed=0, n_tasks=1))
 
 
 def test_settings_written_before_lag_s_and_mu_read_back():

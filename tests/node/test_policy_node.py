@@ -41,7 +41,7 @@ def test_the_policys_action_and_event_codes_are_the_message_constants():
     "name,value,reason",
     [
         ("believe", 0.0, "'believe' = 0.0 is out of range [0.01, 1.0]"),
-        ("policy", "oracle", "'policy' = 'oracle' is not one of {manual, sarsa}"),
+        ("policy", "oracle", "'policy' = 'oracle' is not one of {manual, sarsa, pouct}"),
         ("shaped_reward.failed", float("nan"), "shaped_reward.failed"),
         ("smoothing", "nu", "'smoothing' = 'nu' is not one of {k, mu}"),
         ("mu", 1.0, "'mu' = 1.0"),
@@ -289,3 +289,35 @@ def test_a_command_the_robot_refused_is_not_sent_again_in_the_same_state(harness
     assert harness.spin_until(lambda: len(commands) >= 2)
     assert (commands[1].type, commands[1].region) == (first.type, first.region)
     assert commands[1].command_id == first.command_id + 1
+
+
+def test_the_pouct_policy_plans_on_the_beliefs_and_shows_every_candidates_value_and_visits(
+    harness,
+):
+    params = [Parameter("policy", value="pouct"), Parameter("pouct.num_sims", value=300),
+              Parameter("pouct.planning_time_s", value=0.0)]  # fmt: skip
+    node = harness.add(PolicyNode(context=harness.context, parameter_overrides=params))
+    commands, decisions = serve_one_task(harness, node)
+    assert harness.spin_until(lambda: commands and decisions)
+    d = decisions[0]
+    assert list(d.feature_names) == ["value", "visits"]
+    visits = [int(c.contributions[1]) for c in d.candidates]
+    assert sum(visits) >= 250  # the root's share of 300 simulations
+    # Beliefs certain of the mug in kitchen_counter: it picks it up there.
+    assert (commands[0].type, commands[0].object_id, commands[0].region) == (
+        RobotCommand.PICK_UP,
+        "mug",
+        "kitchen_counter",
+    )
+
+
+@pytest.mark.parametrize("name,value,reason", [
+    ("pouct.max_depth", 0, "'pouct.max_depth' = 0 is out of range [1, 200]"),
+    ("pouct.rollout", "greedy", "'pouct.rollout' = 'greedy' is not one of {manual, random}"),
+    ("pouct.exploration_const", -1.0, "'pouct.exploration_const' = -1.0 is out of range"),
+])  # fmt: skip
+def test_bad_pouct_parameters_are_refused_at_start(context, name, value, reason):
+    params = [Parameter("policy", value="pouct"), Parameter(name, value=value)]
+    with pytest.raises(ParameterError) as err:
+        PolicyNode(context=context, parameter_overrides=params)
+    assert reason in str(err.value)

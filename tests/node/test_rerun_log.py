@@ -150,3 +150,20 @@ def test_a_learned_decision_shows_each_candidates_q_and_the_chosen_ones_feature_
     assert {"policy/q/PICK_UP_mug_lab_desk", "policy/q/PICK_UP_book_lab_desk"} <= set(cap.logged)
     doc = cap.logged["policy/contributions"].text.as_arrow_array().to_pylist()[0]
     assert "| distance | +0.00 |" in doc and "**-1.00**" in doc
+
+
+def test_a_pouct_decision_shows_each_candidates_value_and_visit_count():
+    cap = Capture()
+    log = RerunLogger(cap)
+    cand = [
+        ActionValue(action=RobotCommand(type=2, object_id="mug", region="lab_desk"), q=-30.0,
+                    contributions=[-30.0, 120.0]),
+        ActionValue(action=RobotCommand(type=1, region="kitchen_table"), q=float("nan"),
+                    contributions=[float("nan"), 0.0]),
+    ]  # fmt: skip
+    log.log("/policy/decision", PolicyDecision(candidates=cand, chosen=cand[0].action,
+                                               chosen_index=0, feature_names=["value", "visits"]),
+            1.0)  # fmt: skip
+    doc = cap.logged["policy/contributions"].text.as_arrow_array().to_pylist()[0]
+    assert "| **PICK_UP mug @ lab_desk** | -30.0 | 120 |" in doc
+    assert "| MOVE_TO @ kitchen_table | - | 0 |" in doc  # never visited

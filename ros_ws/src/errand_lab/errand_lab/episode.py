@@ -175,16 +175,30 @@ def make_policy(
     epsilon: float = 0.0,
     learning: bool = False,
     rng: np.random.Generator | None = None,
+    pouct=None,
 ):
-    """The policy ``name`` for ``episode``: ``manual`` (thesis 7.5.2) or ``sarsa`` (Smoothed
-    Sarsa with ``weights``, on the episode's geometry; ``rng`` draws its exploration)."""
+    """The policy ``name`` for ``episode``: ``manual`` (thesis 7.5.2), ``sarsa`` (Smoothed Sarsa
+    with ``weights``, on the episode's geometry; ``rng`` draws its exploration), ``oracle`` (the
+    ground-truth reference, :mod:`errand_lab.oracle`) or ``pouct`` (POUCT with the
+    ``PouctConfig`` ``pouct`` on the tracker's beliefs; ``rng`` draws its particles)."""
     if name == "manual":
         return ManualPolicy()
     if name == "sarsa":
         return SarsaPolicy(
             episode.geometry, weights, config, epsilon=epsilon, learning=learning, rng=rng
         )
-    raise ValueError(f"unknown policy {name!r} (known: manual, sarsa)")
+    if name == "oracle":  # the reference: it reads the episode's ground truth
+        from .oracle import OraclePolicy
+
+        return OraclePolicy(episode.world)
+    if name == "pouct":  # the planner on the tracker's beliefs
+        from errand.episode import office_models
+        from errand.policy.pouct import PouctConfig, PouctPolicy
+
+        _, priors, _ = office_models(episode.world.office)
+        people = {p.id: p for p, e in zip(priors, episode.world.office.entities) if e.kind == 1}
+        return PouctPolicy(episode.geometry, people, pouct or PouctConfig(), rng=rng)
+    raise ValueError(f"unknown policy {name!r} (known: manual, sarsa, oracle, pouct)")
 
 
 def scenario_with_seed(scenario: Scenario | str | Path, seed: int) -> Scenario:
@@ -204,9 +218,11 @@ def run_episode(
     lag_updates: int | None = None,
     time_limit_s: float = 1800.0,
     reward: Reward = Reward(),
+    charge_thinking: bool = True,
 ) -> Outcome:
     """Run ``policy`` on ``episode`` until its tasks are finished or ``time_limit_s`` passes;
-    the tracker has ``particles`` per entity (and ``lag_updates`` of smoothing ancestry)."""
+    the tracker has ``particles`` per entity (and ``lag_updates`` of smoothing ancestry); a
+    planner's thinking is charged to the sim clock (``charge_thinking``)."""
     config = FilterConfig(particles)
     if lag_updates is not None:
         config = FilterConfig(particles, lag=lag_updates)
@@ -220,5 +236,6 @@ def run_episode(
         config=config,
         time_limit_s=time_limit_s,
         reward=reward,
+        charge_thinking=charge_thinking,
     )
     return Outcome(result, time_limit_s, time.perf_counter() - t0)

@@ -14,11 +14,10 @@ from errand.policy.weights import save_weights
 from errand_ros import graph, health_reports
 from errand_ros.msg_beliefs import beliefs_dict
 from errand_ros.msg_common import to_time
-from errand_ros.msg_office import office_geometry
 from errand_ros.msg_robot import command_msg, decision_msg
 from errand_ros.msg_tasks import task_views
 from errand_ros.params import declare
-from errand_ros.policy_params import PARAMS, sarsa_for, setup_from, shaped_reward_warning
+from errand_ros.policy_params import PARAMS, policy_for_office, setup_from, shaped_reward_warning
 from errand_ros.robot_view import RobotView
 from errand_ros.runtime import log_stats_ms, spin_node
 from errand_ros.smoothed_client import SmoothedBeliefsClient
@@ -77,15 +76,11 @@ class PolicyNode(Node):
         )
         if warning := shaped_reward_warning(self.reward, self.regions[0]):
             self.get_logger().warning(warning)
-        if self.agent is None:  # sarsa: the office's geometry, once
-            p = self._p
-            policy = sarsa_for(self.setup, p, office_geometry(msg), self._smoothed.pop)
+        if self.agent is None:  # sarsa, pouct: the office's geometry, once
+            policy, what = policy_for_office(self.setup, self._p, msg, self._smoothed.pop)
             self.agent = Agent(policy, self.reward)
             self._resume()
-            how = f"k {p['k']}" if p["smoothing"] == "k" else f"mu {p['mu']}"
-            self.get_logger().info(
-                f"sarsa: weights {p['weights']}, learning {p['learning']}, smoothing {how}"
-            )
+            self.get_logger().info(what)
 
     def _smoothed_due(self) -> bool:
         """Learning: ask the tracker for the smoothed beliefs the next backup needs; True while

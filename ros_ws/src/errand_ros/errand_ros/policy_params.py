@@ -7,14 +7,20 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from errand.policy.pouct import ROLLOUTS, PouctConfig
 from errand_ros.params import Param, ParameterError, build
+
+#: PouctConfig field -> parameter (its own cost_per_s is the reward's).
+POUCT_PARAMS = {f: f"pouct.{f}" for f in PouctConfig.__dataclass_fields__
+                if f not in ("cost_per_s", "rollout")}  # fmt: skip
 
 PARAMS = [
     Param(
         "policy",
         "manual",
-        "the policy that decides (manual: thesis 7.5.2; sarsa: Smoothed Sarsa, learned weights)",
-        choices=("manual", "sarsa"),
+        "the policy that decides (manual: thesis 7.5.2; sarsa: Smoothed Sarsa, learned weights; "
+        "pouct: POUCT planning on the tracker's beliefs)",
+        choices=("manual", "sarsa", "pouct"),
     ),
     Param("weights", "", "sarsa: the weights file (config/policy/*.yaml)"),
     Param("weights_out", "", "sarsa, learning: saved here on shutdown ('' = WEIGHTS.online.yaml)"),
@@ -37,7 +43,11 @@ PARAMS = [
         "sarsa: the smoothed state backed up on",
         choices=("most_likely", "belief"),
     ),  # fmt: skip
-    Param("seed", 0, "sarsa: seed of the exploration draws", (0, 2**31 - 1)),
+    Param(
+        "seed", 0, "sarsa: seed of the exploration draws; pouct: of its particles", (0, 2**31 - 1)
+    ),
+    *(Param.from_field(PouctConfig, f, n) for f, n in POUCT_PARAMS.items()),
+    Param("pouct.rollout", "manual", "pouct: the rollouts' policy", choices=ROLLOUTS),
     Param("believe", 0.5, "manual: pick up / deliver where P(entity in r) >= this", (0.01, 1.0)),
     Param(
         "move_s",
@@ -91,6 +101,7 @@ class PolicySetup:
     weights: object = None
     trained: dict = field(default_factory=dict)
     sarsa: object = None
+    pouct: object = None
 
 
 def setup_from(p: dict) -> PolicySetup:
@@ -107,6 +118,9 @@ def setup_from(p: dict) -> PolicySetup:
                 raise ValueError("parameter 'weights' is empty: policy sarsa needs a file")
             out.weights, out.trained = load_weights(p["weights"])
             out.sarsa = build(SarsaConfig, p)
+        elif p["policy"] == "pouct":
+            fields = {**POUCT_PARAMS, "cost_per_s": "cost_per_s", "rollout": "pouct.rollout"}
+            out.pouct = build(PouctConfig, p, fields)
         else:
             out.policy = POLICIES[p["policy"]](believe=p["believe"], move_s=p["move_s"])
     except WeightsError as exc:
@@ -116,14 +130,30 @@ def setup_from(p: dict) -> PolicySetup:
     return out
 
 
-def sarsa_for(setup: PolicySetup, p: dict, geometry, smoothed):
-    """The learned policy on the office's ``geometry``; ``smoothed`` gives it smoothed beliefs."""
+def policy_for_office(setup: PolicySetup, p: dict, office, smoothed):
+    """The policy that waited for /office (``office``, an OfficeMap): the learned one on the
+    office's geometry (``smoothed`` gives it smoothed beliefs), or POUCT on the geometry and the
+    people's region transition models; and a line that says which."""
+    from errand.policy.pouct import PouctPolicy
     from errand.policy.sarsa import SarsaPolicy
+    from errand_ros.msg_office import office_geometry, tracking_models_from_msg
 
-    return SarsaPolicy(
-        geometry, setup.weights, setup.sarsa, epsilon=p["epsilon"], learning=p["learning"],
-        rng=np.random.default_rng(p["seed"]), smoothed=smoothed,
+    rng = np.random.default_rng(p["seed"])
+    if setup.pouct is not None:
+        _, priors = tracking_models_from_msg(office)
+        kinds = {e.id: e.kind for e in office.entities}
+        people = {e.id: e for e in priors if kinds[e.id] == 1}
+        c = setup.pouct
+        budget = f"{c.num_sims} simulations" if c.num_sims > 0 else f"{c.planning_time_s} s"
+        return PouctPolicy(office_geometry(office), people, c, rng=rng), (
+            f"pouct: {budget} a decision, depth {c.max_depth}, {c.rollout} rollouts"
+        )
+    policy = SarsaPolicy(
+        office_geometry(office), setup.weights, setup.sarsa, epsilon=p["epsilon"],
+        learning=p["learning"], rng=rng, smoothed=smoothed,
     )  # fmt: skip
+    how = f"k {p['k']}" if p["smoothing"] == "k" else f"mu {p['mu']}"
+    return policy, f"sarsa: weights {p['weights']}, learning {p['learning']}, smoothing {how}"
 
 
 def shaped_reward_warning(reward, region_names) -> str:

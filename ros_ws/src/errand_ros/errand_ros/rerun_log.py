@@ -22,10 +22,12 @@ from errand_ros.graph import TOPICS
 from errand_ros.msg_common import constant_names, quaternion_yaw
 from errand_ros.rerun_blueprint import office_bounds, palette, region_colors, region_ellipse
 from errand_ros.rerun_blueprint import room_label_anchor
+from errand_ros.rerun_decision import reasons
 
 #: The graph topics the bridge logs (those whose graph table entry names a logger).
 LOGGED = tuple(name for name, t in TOPICS.items() if t.rerun)
 
+MARKDOWN = rr.MediaType.MARKDOWN
 EVENT_NAMES = constant_names(RobotEvent)
 COMMAND_NAMES = constant_names(RobotCommand)
 TASK_STATUS = {
@@ -265,17 +267,9 @@ class RerunLogger:
             what = "_".join(x for x in (a.object_id, a.region) if x) or str(i)
             self.rec.log(f"policy/q/{COMMAND_NAMES.get(a.type, a.type)}_{what}", rr.Scalars(c.q))
         ch = msg.chosen
-        chosen = msg.candidates[msg.chosen_index] if msg.candidates else None
-        if chosen is not None and len(chosen.contributions) == len(msg.feature_names) > 0:
-            # The learned policy's reasons: each feature's term w_i phi_i of the chosen Q.
-            rows = ["| feature | w·φ |", "|---|---|"] + [
-                f"| {n} | {v:+.2f} |" for n, v in zip(msg.feature_names, chosen.contributions)
-            ]
-            rows.append(f"| **Q** | **{chosen.q:+.2f}** |")
-            self.rec.log(
-                "policy/contributions",
-                rr.TextDocument("\n".join(rows), media_type=rr.MediaType.MARKDOWN),
-            )
+        text = reasons(msg)
+        if text is not None:
+            self.rec.log("policy/contributions", rr.TextDocument(text, media_type=MARKDOWN))
         target = self.region_centres.get(ch.region)
         if target is not None and self.pose is not None:
             # The chosen target, a line from the robot to the region (thesis Fig. 7.8).

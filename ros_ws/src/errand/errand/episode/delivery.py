@@ -109,9 +109,12 @@ def run_delivery(
     reward: Reward = Reward(),
     time_limit_s: float = 1800.0,
     observe_period_s: float = 0.5,
+    charge_thinking: bool = True,
 ) -> EpisodeResult:
     """Run ``policy`` on ``world`` until every task of ``tasks`` [(object, person, priority)] is
-    finished or ``time_limit_s`` sim seconds pass."""
+    finished or ``time_limit_s`` sim seconds pass. A decision that took thinking
+    (``Decision.think_s``, a planner's wall time) is sent that many sim seconds later, the robot
+    standing still meanwhile, as it does in the graph (``charge_thinking``)."""
     regions, priors, infos = office_models(world.office)
     seeds = rng.spawn(2)
     tracker = Tracker(regions, priors, filter_type, config, rng=seeds[0])
@@ -126,6 +129,7 @@ def run_delivery(
     agent = Agent(policy, reward)
     steps = max(1, int(round(observe_period_s / world.config.physics_dt)))
     result = EpisodeResult({t.id: float("nan") for t in added})
+    thinking = None  # (decision, sim time its command goes out)
     while world.t < time_limit_s - 1e-9:
         if agent.idle:
             if not queue.open_tasks():
@@ -135,12 +139,17 @@ def run_delivery(
             if decision is None:
                 break
             result.decisions.append(decision)
+            think = decision.think_s if charge_thinking else 0.0
+            thinking = (decision, world.t + think)
+        if thinking is not None and world.t >= thinking[1] - 1e-9:
+            decision, thinking = thinking[0], None
             _attempt(world, decision.chosen, result)
             _route(world.command(decision.chosen), queue, tracker, agent, result)
-        # Step to the next observation instant, or until the command ends (a decision is due).
+        # Step to the next observation instant, until the command ends (a decision is due) or
+        # the thinking is over (the command is due).
         for _ in range(steps - world.step_count % steps):
             _route(world.step(), queue, tracker, agent, result)
-            if agent.idle:
+            if agent.idle or thinking is not None and world.t >= thinking[1] - 1e-9:
                 break
         if world.step_count % steps == 0:
             dets, fov = observe(world, infos, model, seeds[1])

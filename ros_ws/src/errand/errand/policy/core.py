@@ -114,6 +114,8 @@ class Decision:
     elapsed_s: float = 0.0
     td_error: float = 0.0
     contributions: dict = field(default_factory=dict)
+    #: Wall seconds the policy thought (a planner's search; a headless episode charges them).
+    think_s: float = 0.0
 
     @property
     def chosen(self) -> Action:

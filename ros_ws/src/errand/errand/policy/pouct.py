@@ -1,0 +1,395 @@
+"""POUCT: a Monte-Carlo tree search planner (pomdp-py's ``POUCT``) on the tracker's beliefs, the
+reference a user would pick instead of Smoothed Sarsa. The tracker stays the one belief: each
+decision draws particles from its region probabilities (``agent.set_belief``), plans, and takes
+the best root action; POUCT never updates the belief itself.
+
+The model (macro actions, the same candidates as Smoothed Sarsa's):
+
+State
+    Where the robot is (its start, or the region its last action went to), what it holds, the
+    region of every entity the open tasks need (their objects not held, their persons), and which
+    tasks are open.
+Actions
+    MOVE_TO r, PICK_UP x @ r, DELIVER x -> y @ r for every open task over the regions its entity
+    may be in (P > ``p_min``, and always the most likely): the same set as
+    ``SarsaPolicy.candidates``. A PICK_UP needs free hands; a DELIVER the task's object in hand.
+Transition
+    An action lasts its drive (the office's path distances over ``speed_mps``) and, for a pick-up
+    or a delivery, a look (one turn, ``turn_s``), the approach and the hand (``handle_s``); a
+    failed one looks twice; every command costs ``step_s`` more (it stops, a decision is made, it
+    starts again), so that a move right before an act in the same region is not free. Over that
+    time every person moves by their region transition matrix (the tracker's, from /office),
+    raised to the action's duration; objects stay unless held. A pick-up succeeds when the object
+    is in the region named, a delivery when the person is (at the end of the approach).
+Reward
+    Smoothed Sarsa's: the task's priority on delivery, minus ``cost_per_s`` per second.
+Observation
+    Whether the action succeeded, and which needed entities were seen in the region reached: all
+    of those there after a pick-up's or a delivery's look (a full turn), each with probability
+    ``move_sees`` after a move (the camera's 60 degrees on arrival).
+
+Rollouts follow the manual policy's rule on the simulated state (``rollout: manual``: serve the
+highest priority task where its entity is in that state, so a rollout's return is what finishing
+the tasks costs) or act at random (``rollout: random``, cut off at ``max_depth``).
+
+Thinking takes time: the planning budget is ``planning_time_s`` of wall time, or ``num_sims``
+simulations (reproducible); a headless episode charges the wall time of each decision to its sim
+clock (``Decision.think_s``). pomdp-py draws from Python's ``random``; it is seeded from the
+policy's generator before every search, so that a seed gives the same decisions for a
+``num_sims`` budget.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import pomdp_py
+from errand_spec import check_fields, spec
+
+from .core import DELIVER, MOVE_TO, PICK_UP, Action, Decision, Policy, PolicyState, serve
+from .core import needed_entity
+from .features import OfficeGeometry
+
+ROLLOUTS = ("manual", "random")
+
+
+@dataclass(frozen=True)
+class PouctConfig:
+    """The planner's parameters (each with its range; policy_node declares them)."""
+
+    planning_time_s: float = spec(0.5, 0.0, 60.0, "wall s of search a decision (0: num_sims)")
+    num_sims: int = spec(-1, -1, 10_000_000, "simulations per decision (-1: planning_time_s)")
+    max_depth: int = spec(24, 1, 200, "actions a simulation looks ahead (two a task, and more)")
+    exploration_const: float = spec(50.0, 0.0, 1e6, "UCB1's c (the returns' scale, reward units)")
+    num_particles: int = spec(200, 1, 100_000, "particles drawn from the tracker's belief")
+    discount: float = spec(1.0, 0.0, 1.0, "per action; 1 = the undiscounted sum to max_depth",
+                           lo_open=True)  # fmt: skip
+    p_min: float = spec(0.02, 0.0, 1.0, "a region is a candidate where P(entity) > this")
+    here_m: float = spec(1.0, 0.0, 100.0, "no move to a region whose mean is this near, m")
+    speed_mps: float = spec(0.8, 0.0, 5.0, "the robot's drive speed, m/s", lo_open=True)
+    turn_s: float = spec(4.2, 0.0, 60.0, "one look: a full turn on the spot, s")
+    handle_s: float = spec(1.0, 0.0, 60.0, "the approach's last metre and the grasp, s")
+    move_sees: float = spec(0.3, 0.0, 1.0, "chance a move's arrival view shows an entity there")
+    step_s: float = spec(2.0, 0.0, 60.0, "each command's own cost: stop, decide, start again, s")
+    cost_per_s: float = spec(1.0, 0.0, 1e6, "reward: cost per sim second")
+    rollout: str = "manual"
+
+    def __post_init__(self):
+        check_fields(self)
+        if self.rollout not in ROLLOUTS:
+            raise ValueError(f"rollout={self.rollout!r}: expected one of {', '.join(ROLLOUTS)}")
+        if self.planning_time_s <= 0 and self.num_sims < 1:
+            raise ValueError("give a budget: planning_time_s > 0 or num_sims >= 1")
+
+
+# ---------------------------------------------------------------- the POMDP's pieces
+class State(pomdp_py.State):
+    """``at``: the robot's region (-1: where it stands now); ``held``: task index of the object
+    in hand (-1: none); ``locs``: the region of each needed entity; ``open``: open task indices."""
+
+    __slots__ = ("at", "held", "locs", "open", "_hash")
+
+    def __init__(self, at: int, held: int, locs: tuple, open_: frozenset):
+        self.at, self.held, self.locs, self.open = at, held, locs, open_
+        self._hash = hash((at, held, locs, open_))
+
+    def __hash__(self):
+        return self._hash
+
+    def __eq__(self, other):
+        return isinstance(other, State) and (self.at, self.held, self.locs, self.open) == (
+            other.at, other.held, other.locs, other.open
+        )  # fmt: skip
+
+
+class MacroAction(pomdp_py.Action):
+    """One candidate: its kind, region index and task index (-1 for a move of no task)."""
+
+    def __init__(self, kind: int, region: int, task: int, action: Action):
+        self.kind, self.region, self.task, self.action = kind, region, task, action
+        self._key = (kind, region, task)
+
+    def __hash__(self):
+        return hash(self._key)
+
+    def __eq__(self, other):
+        return isinstance(other, MacroAction) and self._key == other._key
+
+    def __repr__(self):
+        return self.action.label()
+
+
+class Seen(pomdp_py.Observation):
+    """The action succeeded (``ok``), and which needed entities were in the region reached."""
+
+    def __init__(self, ok: bool, seen: tuple):
+        self.ok, self.seen = ok, seen
+        self._hash = hash((ok, seen))
+
+    def __hash__(self):
+        return self._hash
+
+    def __eq__(self, other):
+        return isinstance(other, Seen) and (self.ok, self.seen) == (other.ok, other.seen)
+
+
+@dataclass
+class Problem:
+    """One decision's POMDP: the tasks (objects, persons, priorities), the needed entities and
+    their models, the drive times, the candidate actions."""
+
+    tasks: list  # TaskView
+    entities: list[str]  # needed entities, indexed by State.locs
+    obj_slot: list[int]  # task -> slot of its object in locs (-1: held at the start)
+    person_slot: list[int]  # task -> slot of its person
+    moves: list  # slot -> callable(region, seconds, rng) -> region (people), None for objects
+    drive0: np.ndarray  # (R,) s from where the robot stands to each region
+    drive: np.ndarray  # (R, R) s between regions
+    actions: list[MacroAction]
+    here: frozenset  # regions whose mean is where the robot stands (a move there ends at once)
+
+
+class Model(pomdp_py.BlackboxModel):
+    """(s', o, r, 1) ~ G(s, a): see the module docstring."""
+
+    def __init__(self, problem: Problem, config: PouctConfig, rng: np.random.Generator):
+        self.p, self.c, self.rng = problem, config, rng
+
+    def duration(self, state: State, action: MacroAction, ok: bool) -> float:
+        c = self.c
+        drive = (
+            self.p.drive0[action.region] if state.at < 0 else self.p.drive[state.at, action.region]
+        )
+        if not np.isfinite(drive):
+            drive = 600.0  # unreachable by the office's graph: a long way round
+        if action.kind == MOVE_TO:
+            return float(c.step_s + drive)
+        looks = 1 if ok else 2
+        return float(c.step_s + drive + looks * c.turn_s + c.handle_s)
+
+    def sample(self, state: State, action: MacroAction):
+        p, c = self.p, self.c
+        if not state.open:  # every task done: nothing happens, nothing costs
+            return state, Seen(True, ()), 0.0, 1
+        locs = list(state.locs)
+        t = action.task
+        ok = True
+        if action.kind == PICK_UP:
+            ok = state.held < 0 and t in state.open and locs[p.obj_slot[t]] == action.region
+        elif action.kind == DELIVER:
+            ok = state.held == t and locs[p.person_slot[t]] == action.region
+        dt = self.duration(state, action, ok)
+        for slot, move in enumerate(p.moves):  # people walk while the robot acts
+            if move is not None:
+                locs[slot] = move(locs[slot], dt, self.rng)
+        held, open_, reward = state.held, state.open, -c.cost_per_s * dt
+        if action.kind == DELIVER and ok:
+            # the person may walk off during the approach: judged where they are at the end
+            ok = locs[p.person_slot[t]] == action.region
+            if ok:
+                held, open_ = -1, state.open - {t}
+                reward += p.tasks[t].priority
+        elif action.kind == PICK_UP and ok:
+            held = t
+        if action.kind == MOVE_TO:  # the camera's view on arrival: part of the region
+            see = c.move_sees
+            seen = tuple(r == action.region and self.rng.uniform() < see for r in locs)
+        else:  # a pick-up's or a delivery's look turns a full circle: the whole region
+            seen = tuple(r == action.region for r in locs)
+        return State(action.region, held, tuple(locs), open_), Seen(ok, seen), reward, 1
+
+
+class ActionSet(pomdp_py.RolloutPolicy):
+    """The candidates valid in a state: with the task's object in hand, its delivery and the
+    moves; with free hands, the pick-ups of open tasks and the moves."""
+
+    def __init__(self, problem: Problem):
+        self.p = problem
+
+    def get_all_actions(self, state=None, history=None):
+        if state is None:
+            return self.p.actions
+        # none valid (every task done, the robot where the only move goes): any, to no effect
+        return [a for a in self.p.actions if valid(a, state, self.p.here)] or self.p.actions
+
+    def rollout(self, state, history=None):
+        return random.choice(self.get_all_actions(state))
+
+
+class ManualRollout(ActionSet):
+    """The manual policy's rule on the simulated state: serve the highest priority open task (the
+    one in hand first) where its entity is in that state. A rollout so finishes the tasks in
+    about two actions each, and its return is what finishing them costs from there (with free
+    actions, a rollout cut off at the depth would favour whatever spends least time, such as a
+    short move that achieves nothing)."""
+
+    def __init__(self, problem: Problem):
+        super().__init__(problem)
+        self.by_key = {(a.task, a.kind, a.region): a for a in problem.actions if a.kind != MOVE_TO}
+
+    def rollout(self, state, history=None):
+        p = self.p
+        if state.held >= 0:
+            t, kind, slot = state.held, DELIVER, p.person_slot[state.held]
+        elif state.open:
+            t = max(state.open, key=lambda k: (p.tasks[k].priority, -k))
+            kind, slot = PICK_UP, p.obj_slot[t]
+        else:
+            return p.actions[0]
+        act = self.by_key.get((t, kind, state.locs[slot]))
+        if act is None:  # the entity is where no candidate goes: any valid action
+            return random.choice(self.get_all_actions(state))
+        return act
+
+
+def valid(a: MacroAction, s: State, here: frozenset = frozenset()) -> bool:
+    if a.kind == PICK_UP:
+        return s.held < 0 and a.task in s.open
+    if a.kind == DELIVER:
+        return s.held == a.task
+    # a move to where the robot is ends at once
+    return s.at != a.region and not (s.at < 0 and a.region in here)
+
+
+# ---------------------------------------------------------------- the policy
+class PouctPolicy(Policy):
+    """POUCT planning on particles of the tracker's belief (see the module docstring).
+
+    ``people`` maps each person's id to its ``errand.tracking.EntityPrior`` (region transition
+    matrix and period, from /office); ``geometry`` gives the drive distances.
+    """
+
+    name = "pouct"
+
+    def __init__(self, geometry: OfficeGeometry, people: dict, config: PouctConfig = PouctConfig(),
+                 *, rng: np.random.Generator | None = None):  # fmt: skip
+        self.geometry, self.config = geometry, config
+        self.people = people
+        self.rng = rng if rng is not None else np.random.default_rng(0)
+        self._powers: dict = {}
+        self.last: dict = {}
+
+    # a person's region after ``dt`` seconds: the transition matrix to the power dt / period
+    def _move(self, person: str):
+        prior = self.people[person]
+
+        def move(region: int, dt: float, rng: np.random.Generator) -> int:
+            n = max(0, int(round(dt / prior.period_s)))
+            key = (person, n)
+            P = self._powers.get(key)
+            if P is None:
+                P = np.linalg.matrix_power(prior.transition, n)
+                self._powers[key] = P = np.cumsum(P, axis=1)
+            return int(np.searchsorted(P[region], rng.uniform() * P[region, -1], side="right"))
+
+        return move
+
+    def candidates(self, state: PolicyState) -> list[Action]:
+        held = [t for t in state.tasks if t.object_id in state.held]
+        servable = held or [t for t in state.tasks if not t.picked_up]
+        out = []
+        for task in servable:
+            entity = needed_entity(task, state.held)
+            if entity not in state.beliefs:
+                continue
+            p = np.asarray(state.beliefs[entity], dtype=float)
+            regions = set(np.flatnonzero(p > self.config.p_min).tolist()) | {int(np.argmax(p))}
+            for r in sorted(regions):
+                name = state.region_names[r]
+                out.append(Action(MOVE_TO, name, task_id=task.id, duration_s=600.0))
+                out.append(serve(task, name, task.object_id in state.held))
+        return out
+
+    def problem(self, state: PolicyState) -> Problem:
+        """The POMDP of one decision: every open task, the candidate actions over all of them."""
+        names = list(state.region_names)
+        tasks = list(state.tasks)
+        entities, obj_slot, person_slot, moves = [], [], [], []
+        for task in tasks:
+            if task.object_id in state.held:
+                obj_slot.append(-1)
+            else:
+                obj_slot.append(len(entities))
+                entities.append(task.object_id)
+                moves.append(None)
+            person_slot.append(len(entities))
+            entities.append(task.person_id)
+            moves.append(self._move(task.person_id) if task.person_id in self.people else None)
+        actions, seen = [], set()
+        for i, task in enumerate(tasks):
+            for who, kind in ((task.object_id, PICK_UP), (task.person_id, DELIVER)):
+                if kind == PICK_UP and task.object_id in state.held or who not in state.beliefs:
+                    continue
+                p = np.asarray(state.beliefs[who], dtype=float)
+                for r in sorted(set(np.flatnonzero(p > self.config.p_min).tolist())
+                                | {int(np.argmax(p))}):  # fmt: skip
+                    act = serve(task, names[r], kind == DELIVER)
+                    actions.append(MacroAction(kind, r, i, act))
+                    if r not in seen:
+                        seen.add(r)
+                        actions.append(
+                            MacroAction(
+                                MOVE_TO, r, -1, Action(MOVE_TO, names[r], duration_s=600.0)
+                            )
+                        )
+        speed = self.config.speed_mps
+        dist0 = self.geometry.distance_from(state.robot_xy)
+        here = frozenset(np.flatnonzero(dist0 <= self.config.here_m).tolist())
+        return Problem(tasks, entities, obj_slot, person_slot, moves, dist0 / speed,
+                       self.geometry.path / speed, actions, here)  # fmt: skip
+
+    def particles(self, state: PolicyState, problem: Problem) -> list[State]:
+        """``num_particles`` states drawn from the tracker's (independent) beliefs."""
+        n = self.config.num_particles
+        R = len(state.region_names)
+        cols = []
+        for e in problem.entities:
+            p = np.asarray(state.beliefs.get(e, np.full(R, 1.0 / R)), dtype=float)
+            cols.append(self.rng.choice(R, size=n, p=p / p.sum()))
+        held = next((i for i, t in enumerate(problem.tasks) if t.object_id in state.held), -1)
+        open_ = frozenset(range(len(problem.tasks)))
+        locs = np.array(cols, dtype=int).T if cols else np.zeros((n, 0), dtype=int)
+        return [State(-1, held, tuple(int(x) for x in row), open_) for row in locs]
+
+    def decide(self, state: PolicyState, reward: float = 0.0, elapsed_s: float = 0.0):
+        problem = self.problem(state)
+        allowed = [a for a in problem.actions if a.action.key() not in state.excluded]
+        start = self.particles(state, problem)
+        if not allowed or not start or not start[0].open:
+            return None
+        problem.actions = allowed
+        c = self.config
+        random.seed(int(self.rng.integers(2**63)))
+        actions = ActionSet(problem) if c.rollout == "random" else ManualRollout(problem)
+        agent = pomdp_py.Agent(pomdp_py.Particles(start), actions,
+                               blackbox_model=Model(problem, c, self.rng))  # fmt: skip
+        planner = pomdp_py.POUCT(
+            max_depth=c.max_depth, planning_time=c.planning_time_s if c.num_sims < 1 else -1.0,
+            num_sims=c.num_sims, discount_factor=c.discount,
+            exploration_const=c.exploration_const, rollout_policy=actions,
+        )  # fmt: skip
+        t0 = time.perf_counter()
+        planner.plan(agent)
+        think = time.perf_counter() - t0
+        tree = agent.tree
+        at_root = [a for a in allowed if valid(a, start[0], problem.here) and tree[a] is not None]
+        if not at_root:
+            return None
+        visits = np.array([tree[a].num_visits for a in at_root])
+        values = np.array([tree[a].value if n else math.nan for a, n in zip(at_root, visits)])
+        # The best visited action (pomdp-py's argmax would take an unvisited one, valued 0,
+        # over every visited one here, where returns are negative).
+        i = int(np.nanargmax(values)) if np.isfinite(values).any() else 0
+        self.last = {"sims": planner.last_num_sims, "think_s": think}
+        return Decision(
+            state.t, [a.action for a in at_root], values, i, False, reward, elapsed_s, 0.0,
+            {"names": ["value", "visits"],
+             "values": [[float(v), float(n)] for v, n in zip(values, visits)]}, think,
+        )  # fmt: skip
+
+    def scores(self, state, candidates):  # the search scores them: see decide
+        raise NotImplementedError("PouctPolicy scores its candidates by search (decide)")

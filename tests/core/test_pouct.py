@@ -1,0 +1,121 @@
+"""POUCT's model against hand-worked cases, the search against the obvious answer, and its
+parameters refused with the name and the range."""
+
+import numpy as np
+import pytest
+
+from errand.policy import PolicyState, TaskView
+from errand.policy.core import DELIVER, MOVE_TO, PICK_UP
+from errand.policy.features import OfficeGeometry
+from errand.policy.pouct import Model, MacroAction, PouctConfig, PouctPolicy, State
+from errand.tracking.models import EntityPrior
+
+# Three regions on a line, 8 m apart, joined a - b - c; the robot stands at a.
+REGIONS = [("a", (0.0, 0.0), np.eye(2) * 0.1), ("b", (8.0, 0.0), np.eye(2) * 0.1),
+           ("c", (16.0, 0.0), np.eye(2) * 0.1)]  # fmt: skip
+GEO = OfficeGeometry.build(REGIONS, [], [(0, 1, 8.0), (1, 2, 8.0)], camera_range_m=4.0)
+STAY = EntityPrior("ann", np.array([0.0, 0.0, 1.0]), np.eye(3), 1.0)
+TASK = TaskView(1, "cup", "ann", 5.0)
+CONFIG = PouctConfig(num_sims=2000, planning_time_s=0.0, speed_mps=1.0, turn_s=4.0,
+                     handle_s=1.0, step_s=2.0, cost_per_s=1.0)  # fmt: skip
+
+
+def state(beliefs, held=(), tasks=(TASK,)):
+    return PolicyState(0.0, np.zeros(2), ("a", "b", "c"), GEO.means, beliefs, tuple(held),
+                       tuple(tasks))  # fmt: skip
+
+
+CERTAIN = {"cup": np.array([0.0, 1.0, 0.0]), "ann": np.array([0.0, 0.0, 1.0])}
+
+
+def model_of(beliefs=CERTAIN, held=(), people=None, config=CONFIG):
+    policy = PouctPolicy(GEO, people or {"ann": STAY}, config, rng=np.random.default_rng(1))
+    problem = policy.problem(state(beliefs, held))
+    return policy, problem, Model(problem, config, np.random.default_rng(2))
+
+
+def action(problem, kind, region):
+    return next(a for a in problem.actions if a.kind == kind and a.region == region)
+
+
+def test_a_pick_up_where_the_object_is_takes_its_drive_a_look_and_the_hand():
+    _, problem, model = model_of()
+    s = State(-1, -1, (1, 2), frozenset({0}))  # the cup in b, ann in c, the robot at a
+    s2, o, r, n = model.sample(s, action(problem, PICK_UP, 1))
+    # 2 (step) + 8 m at 1 m/s + 4 (one look) + 1 (hand) = 15 s
+    assert (s2.held, s2.at, o.ok, r, n) == (0, 1, True, -15.0, 1)
+    assert o.seen == (True, False)  # the look shows the cup in b, not ann
+
+
+def test_a_pick_up_where_the_object_is_not_looks_twice_and_fails():
+    _, problem, model = model_of({"cup": np.array([0.5, 0.0, 0.5]), **{"ann": CERTAIN["ann"]}})
+    s = State(-1, -1, (0, 2), frozenset({0}))  # the cup is in a, the robot tries c
+    s2, o, r, _ = model.sample(s, action(problem, PICK_UP, 2))
+    assert (s2.held, s2.at, o.ok) == (-1, 2, False)
+    assert r == -(2 + 16 + 2 * 4 + 1)
+
+
+def test_a_delivery_to_the_person_where_she_is_earns_the_priority_and_ends_the_task():
+    _, problem, model = model_of(held=("cup",))
+    s = State(1, 0, (2,), frozenset({0}))  # holding the cup at b; ann in c
+    s2, o, r, _ = model.sample(s, action(problem, DELIVER, 2))
+    assert (s2.held, s2.open, o.ok) == (-1, frozenset(), True)
+    assert r == pytest.approx(5.0 - (2 + 8 + 4 + 1))
+    s3, _, r3, n3 = model.sample(s2, action(problem, DELIVER, 2))  # nothing left to do
+    assert (s3, r3, n3) == (s2, 0.0, 1)
+
+
+def test_people_move_by_their_matrix_over_the_actions_duration():
+    walks = EntityPrior("ann", np.array([0.0, 0.0, 1.0]), np.array([[0.0, 1.0, 0.0]] * 3), 1.0)
+    config = PouctConfig(num_sims=10, planning_time_s=0.0, move_sees=1.0, speed_mps=1.0)
+    _, problem, model = model_of(people={"ann": walks}, config=config)
+    s = State(-1, -1, (1, 2), frozenset({0}))
+    s2, o, _, _ = model.sample(s, action(problem, MOVE_TO, 1))  # P^n: ann is in b after any n
+    assert s2.locs == (1, 1) and o.seen == (True, True)  # a move that sees all (move_sees = 1)
+
+
+def test_with_a_certain_belief_and_a_large_budget_it_takes_the_oracles_action():
+    """One task, the cup certainly in b and ann in c: the oracle's route is PICK_UP @ b, then
+    DELIVER @ c; so is POUCT's first choice (no move first: a move costs its own step)."""
+    policy = PouctPolicy(GEO, {"ann": STAY}, CONFIG, rng=np.random.default_rng(3))
+    d = policy.decide(state(CERTAIN))
+    assert (d.chosen.type, d.chosen.region, d.chosen.object_id) == (PICK_UP, "b", "cup")
+    assert d.contributions["names"] == ["value", "visits"]
+    visits = [v[1] for v in d.contributions["values"]]
+    assert sum(visits) > 1000 and d.think_s > 0
+    held = PouctPolicy(GEO, {"ann": STAY}, CONFIG, rng=np.random.default_rng(3))
+    d2 = held.decide(state(CERTAIN, held=("cup",), tasks=(TaskView(1, "cup", "ann", 5.0, True),)))
+    assert (d2.chosen.type, d2.chosen.region) == (DELIVER, "c")
+
+
+def test_a_num_sims_budget_gives_the_same_decisions_for_a_seed():
+    beliefs = {"cup": np.array([0.4, 0.3, 0.3]), "ann": np.array([0.2, 0.3, 0.5])}
+    config = PouctConfig(num_sims=300, planning_time_s=0.0)
+    a, b = (PouctPolicy(GEO, {"ann": STAY}, config, rng=np.random.default_rng(9)).decide(
+        state(beliefs)) for _ in range(2))  # fmt: skip
+    assert a.chosen == b.chosen and np.array_equal(a.scores, b.scores, equal_nan=True)
+
+
+@pytest.mark.parametrize("kw,reason", [
+    ({"planning_time_s": -1.0}, "planning_time_s=-1.0 is out of range [0, 60]"),
+    ({"max_depth": 0}, "max_depth=0 is out of range [1, 200]"),
+    ({"num_particles": 0}, "num_particles=0 is out of range [1, 100000]"),
+    ({"exploration_const": -1.0}, "exploration_const=-1.0 is out of range"),
+    ({"rollout": "greedy"}, "rollout='greedy': expected one of manual, random"),
+    ({"planning_time_s": 0.0, "num_sims": -1}, "give a budget"),
+])  # fmt: skip
+def test_bad_parameters_are_refused_with_the_name_and_the_range(kw, reason):
+    with pytest.raises(ValueError) as err:
+        PouctConfig(**kw)
+    assert reason in str(err.value)
+
+
+def test_a_move_to_where_the_robot_stands_is_no_candidate():
+    _, problem, _ = model_of()
+    moves = [a.region for a in problem.actions if a.kind == MOVE_TO]
+    assert 0 in problem.here and 1 in moves and 2 in moves
+    policy = PouctPolicy(GEO, {"ann": STAY}, PouctConfig(num_sims=200, planning_time_s=0.0),
+                         rng=np.random.default_rng(0))  # fmt: skip
+    d = policy.decide(state(CERTAIN))
+    assert all(not (c.type == MOVE_TO and c.region == "a") for c in d.candidates)
+    assert isinstance(problem.actions[0], MacroAction)
