@@ -96,13 +96,25 @@ _OFFICES: dict = {}
 #: A learned policy's arm (``--sarsa WEIGHTS``): Smoothed Sarsa, greedy, on the region filter.
 SARSA = "sarsa"
 _WEIGHTS: dict = {}
+#: The reference arms (``--oracle``, ``--pouct-seeds``), on the region filter: the ground-truth
+#: oracle, and POUCT with a budget of wall seconds a decision (charged to the sim clock).
+ORACLE = "oracle"
+POUCT = {"pouct@0.1s": 0.1, "pouct@1s": 1.0}
+#: The arms the references table compares, as it names them (the manual policy is "region").
+COMPARED = {"manual": "region", "sarsa": SARSA, **{k: k for k in POUCT}, "oracle": ORACLE}
 
 
-def policy_for(arm: str, episode):
-    """The arm's policy: the manual one (on a filter), or the learned policy of
-    ``_WEIGHTS['path']``, greedy."""
+def policy_for(arm: str, episode, rng=None):
+    """The arm's policy: the manual one (on a filter), the learned policy of
+    ``_WEIGHTS['path']`` (greedy), the oracle, or POUCT (``rng`` draws its particles)."""
+    from errand.policy.pouct import PouctConfig
     from errand.policy.weights import load_weights
 
+    if arm == ORACLE:
+        return lab_episode.make_policy("oracle", episode)
+    if arm in POUCT:
+        return lab_episode.make_policy("pouct", episode, rng=rng,
+                                       pouct=PouctConfig(planning_time_s=POUCT[arm]))  # fmt: skip
     if arm != SARSA:
         return lab_episode.make_policy("manual", episode)
     if "w" not in _WEIGHTS:
@@ -119,9 +131,9 @@ def run_episode(job) -> dict:
     office = _OFFICES[office_name]
     ep = lab_episode.make_episode(office, seed=seed, n_tasks=n, physics_dt=PHYSICS_DT)
     out = lab_episode.run_episode(
-        ep, policy_for(filt, ep), rng=np.random.default_rng([seed, n]),
-        filter_type="region" if filt == SARSA else filt, particles=PARTICLES,
-        time_limit_s=TIME_LIMIT_S,
+        ep, policy_for(filt, ep, np.random.default_rng([seed, n, 5])),
+        rng=np.random.default_rng([seed, n]), filter_type=filt if filt in FILTERS else "region",
+        particles=PARTICLES, time_limit_s=TIME_LIMIT_S,
     )  # fmt: skip
     r = out.result
     return {
@@ -138,6 +150,9 @@ def run_episode(job) -> dict:
         "duration_s": float(r.duration_s),
         "decisions": len(r.decisions),
         "wall_s": out.wall_s,
+        "path_m": round(r.path_m, 2),
+        "decide_ms": [round(1000 * x, 2) for x in r.decide_s],
+        "think_s": round(sum(d.think_s for d in r.decisions), 3),
         "attempts": [
             [
                 a.type,
@@ -327,6 +342,60 @@ def table_7_2(rows: list[dict], cfg: dict, weights: str, sha: str) -> dict:
     return out
 
 
+def bootstrap_share(man, pol, ora, rng, draws: int = 2000) -> list:
+    """95 % percentile interval of (mean manual - mean policy) / (mean manual - mean oracle),
+    resampling the paired seeds."""
+    man, pol, ora = (np.asarray(x, dtype=float) for x in (man, pol, ora))
+    idx = rng.integers(0, len(man), size=(draws, len(man)))
+    gap = man[idx].mean(axis=1) - ora[idx].mean(axis=1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        share = (man[idx].mean(axis=1) - pol[idx].mean(axis=1)) / gap
+    share = share[np.isfinite(share)]
+    return [float(np.percentile(share, 2.5)), float(np.percentile(share, 97.5))] if share.size \
+        else [None, None]  # fmt: skip
+
+
+def references(rows: list[dict], cfg: dict) -> dict:
+    """Every compared arm against the manual policy and the oracle, per office and size, on the
+    seeds the arm ran (all paired with manual and oracle): total completion time, the oracle's
+    gap (manual - oracle) / manual, the share of it the arm captures (manual - arm) /
+    (manual - oracle) with a bootstrap interval, failed pick-ups and deliveries per episode, the
+    path driven, and the wall time a decision took (median, p95)."""
+    by = {(r["office"], r["n"], r["seed"], r["filter"]): r for r in rows}
+    rng = np.random.default_rng(0)
+    out = {}
+    for office in cfg["offices"]:
+        out[office] = {}
+        for n in cfg["sizes"]:
+            cell = {}
+            for name, arm in COMPARED.items():
+                seeds = [s for s in range(cfg["seeds"]) if all(
+                    (office, n, s, a) in by for a in ("region", ORACLE, arm))]  # fmt: skip
+                if not seeds:
+                    continue
+                get = {a: [by[(office, n, s, a)]["total_s"] for s in seeds]
+                       for a in ("region", ORACLE, arm)}  # fmt: skip
+                rs = [by[(office, n, s, arm)] for s in seeds]
+                ms = [x for r in rs for x in r.get("decide_ms", [])]
+                man, ora, pol = np.mean(get["region"]), np.mean(get[ORACLE]), np.mean(get[arm])
+                cell[name] = {
+                    "pairs": len(seeds),
+                    "total_s": mean_ci95(get[arm]),
+                    "oracle_gap": float((man - ora) / man) if man else None,
+                    "share_captured": float((man - pol) / (man - ora)) if man != ora else None,
+                    "share_ci95": bootstrap_share(get["region"], get[arm], get[ORACLE], rng),
+                    "failed_acts": float(
+                        np.mean([sum(1 for a in r["attempts"] if not a[3]) for r in rs])
+                    ),  # fmt: skip
+                    "path_m": float(np.mean([r.get("path_m", np.nan) for r in rs])),
+                    "decide_ms_median": float(np.median(ms)) if ms else None,
+                    "decide_ms_p95": float(np.percentile(ms, 95)) if ms else None,
+                    "unfinished": int(sum(not r["finished"] for r in rs)),
+                }
+            out[office][str(n)] = cell
+    return out
+
+
 THESIS_EXAMPLE = ROOT / "config" / "scenarios" / "thesis_example.yaml"
 
 
@@ -475,6 +544,30 @@ def markdown(out: dict) -> str:
             lines.append(
                 f"| {arm} | {ci(ex[arm]['total_s'])} | {first} | {ex['thesis_s'][arm]:.0f} |"
             )
+    refs = out.get("references")
+    if refs:
+        lines += ["", "| office | n | policy | seeds | total completion, s | share of the "
+                  "oracle's gap captured | failed acts / episode | path, m | decision, ms "
+                  "(median / p95) |", "|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+        for office, per in refs.items():
+            for n, cell in per.items():
+                gap = cell.get("oracle", {}).get("oracle_gap")
+                for name, e in cell.items():
+                    lo, hi = e["share_ci95"]
+                    share = (
+                        "-"
+                        if e["share_captured"] is None or name in ("manual", "oracle")
+                        else f"**{100 * e['share_captured']:.0f} %**"
+                        + (f" [{100 * lo:.0f}, {100 * hi:.0f}]" if lo is not None else "")
+                    )
+                    if name == "oracle" and gap is not None:
+                        share = f"(gap {100 * gap:.0f} % of manual)"
+                    med, p95 = e["decide_ms_median"], e["decide_ms_p95"]
+                    lines.append(
+                        f"| {office} | {n} | {name} | {e['pairs']} | {ci(e['total_s'])} | "
+                        f"{share} | {e['failed_acts']:.2f} | {e['path_m']:.0f} | "
+                        f"{med:.1f} / {p95:.1f} |"
+                    )  # fmt: skip
     sizes = list(next(iter(out["speed_one_core"].values())))
     lines += ["", "| office | filter | " + " | ".join(f"n = {n}" for n in sizes) + " |",
               "|---|---|" + "---|" * len(sizes)]  # fmt: skip
@@ -527,7 +620,7 @@ def report(summary: dict) -> None:
 # ---------------------------------------------------------------- main
 #: The committed figures' settings (bench/results/delivery.json): 100 seeds per size, the learned
 #: policy on every seed, 30 seeds per size on the unseen office.
-FULL = {"seeds": 100, "unseen_seeds": 30}
+FULL = {"seeds": 100, "unseen_seeds": 30, "pouct_seeds": 30}
 
 
 def short_of_full(a, seeds: int) -> list[str]:
@@ -542,6 +635,10 @@ def short_of_full(a, seeds: int) -> list[str]:
         short.append(f"sarsa-seeds{a.sarsa_seeds}")
     if a.sarsa and a.unseen_seeds < FULL["unseen_seeds"]:
         short.append(f"unseen-seeds{a.unseen_seeds}")
+    if not a.oracle:
+        short.append("no-oracle")
+    if a.pouct_seeds < FULL["pouct_seeds"]:
+        short.append(f"pouct-seeds{a.pouct_seeds}")
     return short
 
 
@@ -554,6 +651,9 @@ def main():
     ap.add_argument("--sarsa", help="also run the learned policy of this weights file (Table 7.2)")
     ap.add_argument("--sarsa-seeds", type=int, default=None, help="seeds of the sarsa arm")
     ap.add_argument("--unseen-seeds", type=int, default=0, help="seeds per size, unseen office")
+    ap.add_argument("--oracle", action="store_true", help="also run the ground-truth oracle")
+    ap.add_argument("--pouct-seeds", type=int, default=0,
+                    help="seeds per size of the POUCT arms (0.1 s, 1 s a decision)")  # fmt: skip
     ap.add_argument("--skip-speed", action="store_true", help="keep --out's one-core figures")
     ap.add_argument("--markdown", action="store_true", help="print the README tables of --out")
     a = ap.parse_args()
@@ -561,7 +661,8 @@ def main():
         print(markdown(json.loads(Path(a.out or RESULTS / "delivery.json").read_text())))
         return
     sha = file_sha256(a.sarsa) if a.sarsa else None
-    arms = FILTERS + ((SARSA,) if a.sarsa else ())
+    arms = FILTERS + ((SARSA,) if a.sarsa else ()) + ((ORACLE,) if a.oracle else ())
+    arms += tuple(POUCT) if a.pouct_seeds > 0 else ()
     seeds = a.seeds if a.seeds is not None else (3 if a.quick else FULL["seeds"])
     sizes = (2, 4) if a.quick else SIZES
     if seeds < 1 or a.workers < 1:
@@ -582,6 +683,7 @@ def main():
     ]
     sarsa_seeds = seeds if a.sarsa_seeds is None else min(seeds, a.sarsa_seeds)
     jobs = [j for j in jobs if j[3] != SARSA or j[2] < sarsa_seeds]
+    jobs = [j for j in jobs if j[3] not in POUCT or j[2] < a.pouct_seeds]
     if a.sarsa and a.unseen_seeds:
         jobs += [
             (UNSEEN, n, s, f)
@@ -610,7 +712,10 @@ def main():
     except KeyboardInterrupt:
         sys.exit(f"interrupted: {len(done)} episodes in {ckpt}; go on with --resume")
     rows = list(done.values())
-    summary = summarise([r for r in rows if r["filter"] != SARSA and r["office"] in OFFICES], cfg)
+    shipped = [r for r in rows if r["office"] in OFFICES]
+    summary = summarise([r for r in shipped if r["filter"] in FILTERS], cfg)
+    if a.oracle:
+        summary["references"] = references(shipped, cfg)
     if a.sarsa:
         summary["table_7_2"] = table_7_2(rows, cfg, a.sarsa, sha)
         if a.unseen_seeds:
@@ -636,7 +741,13 @@ def main():
 def plot(out, plt):
     tables = {**out.get("table_7_2", {}), **out.get("table_7_2_unseen_office", {})}
     tables = {k: v for k, v in tables.items() if isinstance(v, dict)}
-    fig, axes = plt.subplots(1, 4 if tables else 3, figsize=(20 if tables else 15, 4))
+    refs = out.get("references")
+    ncols = 4 if tables else 3
+    fig, grid = plt.subplots(2 if refs else 1, ncols, figsize=(5 * ncols, 8 if refs else 4),
+                             squeeze=False)  # fmt: skip
+    axes = grid[0]
+    if refs:
+        plot_references(refs, grid[1], plt)
     colors = {"region": "tab:blue", "bootstrap": "tab:orange"}
     styles = {"default": "-", "twin_corridor": "--"}
     for office, per in out["fig_7_5"].items():
@@ -682,6 +793,40 @@ def plot(out, plt):
     for ax in axes:
         ax.legend(fontsize=7)
     return fig
+
+
+def plot_references(refs: dict, axes, plt) -> None:
+    """Total completion time by size for every compared arm; the share of the oracle's gap each
+    captures against the wall time it takes a decision (quality against thinking time)."""
+    markers = {"manual": "o", "sarsa": "s", "pouct@0.1s": "^", "pouct@1s": "v", "oracle": "*"}
+    styles = {"default": "-", "twin_corridor": "--"}
+    for office, per in refs.items():
+        ns = [int(n) for n in per]
+        for i, name in enumerate(markers):
+            pts = [(n, per[str(n)][name]) for n in ns if name in per[str(n)]]
+            if not pts:
+                continue
+            axes[0].plot([n for n, _ in pts], [e["total_s"]["mean"] for _, e in pts],
+                         ls=styles.get(office, ":"), marker=markers[name], color=f"C{i}",
+                         label=f"{office}, {name}")  # fmt: skip
+            if name in ("manual", "oracle"):
+                continue
+            xs = [e["decide_ms_median"] for _, e in pts]
+            ys = [100 * e["share_captured"] for _, e in pts if e["share_captured"] is not None]
+            if len(ys) == len(xs):
+                axes[1].scatter(xs, ys, marker=markers[name], color=f"C{i}",
+                                label=f"{office}, {name}")  # fmt: skip
+    axes[0].set(xlabel="tasks", ylabel="total completion time, s",
+                title="manual, learned, POUCT and the oracle")  # fmt: skip
+    axes[1].axhline(0, color="gray", lw=1)
+    axes[1].axhline(100, color="gray", ls=":", lw=1)
+    axes[1].set(xscale="log", xlabel="decision time, ms (median)",
+                ylabel="share of the oracle's gap captured, %",
+                title="quality against thinking time (one point a size)")  # fmt: skip
+    for ax in axes[:2]:
+        ax.legend(fontsize=6)
+    for ax in axes[2:]:
+        ax.axis("off")
 
 
 if __name__ == "__main__":

@@ -10,6 +10,7 @@ them, and a decision is made whenever the previous command has ended.
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -76,6 +77,10 @@ class EpisodeResult:
     outcomes: list = field(default_factory=list)
     attempts: list = field(default_factory=list)
     duration_s: float = 0.0
+    #: Wall seconds of each decision (the policy's own time, a planner's search included).
+    decide_s: list = field(default_factory=list)
+    #: Metres the robot drove.
+    path_m: float = 0.0
     finished: bool = False
     #: The reward after the last decision, to the end (its decisions carry the rest).
     final_reward: float = 0.0
@@ -135,7 +140,9 @@ def run_delivery(
             if not queue.open_tasks():
                 result.finished = True
                 break
+            t0 = time.perf_counter()
             decision = agent.decide(policy_state(world, tracker, queue))
+            result.decide_s.append(time.perf_counter() - t0)
             if decision is None:
                 break
             result.decisions.append(decision)
@@ -155,6 +162,7 @@ def run_delivery(
             dets, fov = observe(world, infos, model, seeds[1])
             tracker.process(TrackerObservation(world.t, fov, model, tuple(dets)))
     result.duration_s = world.t
+    result.path_m = float(getattr(world, "trajectory_length_m", 0.0))
     result.final_reward = agent.finish(world.t)
     return result
 

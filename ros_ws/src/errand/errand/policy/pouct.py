@@ -356,6 +356,7 @@ class PouctPolicy(Policy):
         return [State(-1, held, tuple(int(x) for x in row), open_) for row in locs]
 
     def decide(self, state: PolicyState, reward: float = 0.0, elapsed_s: float = 0.0):
+        t0 = time.perf_counter()  # all of it is thinking: the model, the particles, the search
         problem = self.problem(state)
         allowed = [a for a in problem.actions if a.action.key() not in state.excluded]
         start = self.particles(state, problem)
@@ -372,9 +373,7 @@ class PouctPolicy(Policy):
             num_sims=c.num_sims, discount_factor=c.discount,
             exploration_const=c.exploration_const, rollout_policy=actions,
         )  # fmt: skip
-        t0 = time.perf_counter()
         planner.plan(agent)
-        think = time.perf_counter() - t0
         tree = agent.tree
         at_root = [a for a in allowed if valid(a, start[0], problem.here) and tree[a] is not None]
         if not at_root:
@@ -384,6 +383,7 @@ class PouctPolicy(Policy):
         # The best visited action (pomdp-py's argmax would take an unvisited one, valued 0,
         # over every visited one here, where returns are negative).
         i = int(np.nanargmax(values)) if np.isfinite(values).any() else 0
+        think = time.perf_counter() - t0
         self.last = {"sims": planner.last_num_sims, "think_s": think}
         return Decision(
             state.t, [a.action for a in at_root], values, i, False, reward, elapsed_s, 0.0,
