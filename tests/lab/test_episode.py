@@ -67,3 +67,24 @@ def test_a_checkpoint_written_before_lag_s_and_mu_resumes(tmp_path):
     with pytest.raises(ValueError, match="run without --resume"):
         train(TrainSettings(episodes=2, workers=1, eval_seeds=1, k=0), tmp_path,
               zero_weights(), resume=True, log=lambda *_: None)  # fmt: skip
+
+
+def test_a_decisions_thinking_is_charged_to_the_sim_clock():
+    """A policy that thinks 7 s a decision: its first command starts 7 sim s after the start,
+    the robot standing still meanwhile; uncharged, it starts at once."""
+
+    class Slow(ManualPolicy):
+        def decide(self, state, reward=0.0, elapsed_s=0.0):
+            d = super().decide(state, reward, elapsed_s)
+            if d is not None:
+                d.think_s = 7.0
+            return d
+
+    starts = {}
+    for charge in (True, False):
+        ep = make_episode("default", seed=2, n_tasks=1)
+        out = run_episode(ep, Slow(), rng=np.random.default_rng(2), charge_thinking=charge)
+        first = next(e for e in out.result.outcomes)
+        starts[charge] = first.t - first.elapsed_s  # when its command started
+        assert out.finished
+    assert starts[True] == pytest.approx(7.0, abs=0.06) and starts[False] == pytest.approx(0.0)
