@@ -19,3 +19,7 @@ unset _errand_libs
 export ERRAND_ROOT="$_ERRAND_ROOT"
 export PYTHONUNBUFFERED=1
 export RCUTILS_COLORIZED_OUTPUT=0
+# Fast DDS over UDP only (no shared-memory transport): a node that is stopped (SIGSTOP, a debugger)
+# or killed must not leave the others' shared-memory ports full or stale; over UDP the reliable
+# protocol resends once it runs again (decision 61). A user's own choice is kept.
+export FASTDDS_BUILTIN_TRANSPORTS="${FASTDDS_BUILTIN_TRANSPORTS:-UDPv4}"
