@@ -20,7 +20,8 @@ seeds too (the first ``--sarsa-seeds`` of them), and Table 7.2 (manual - sarsa, 
 reported; the manual episodes of an earlier run are taken from its checkpoint (``--resume``).
 ``--unseen-seeds N`` adds the same comparison on an office used in no training: the generated
 office of seed UNSEEN_OFFICE_SEED (training draws its generated offices' seeds below 10^6), N
-seeds per size. ``--skip-speed`` keeps the one-core speed figures of the existing result file.
+seeds per size. ``--skip-speed`` keeps the one-core speed figures of the existing result file (of
+bench/results/delivery.json for a new ``--out``).
 
 Episodes run on two worker processes; every finished episode is appended to a checkpoint
 (``delivery.checkpoint.jsonl`` beside the output, flushed and fsync'd) and ``--resume`` goes on
@@ -654,7 +655,8 @@ def main():
     ap.add_argument("--oracle", action="store_true", help="also run the ground-truth oracle")
     ap.add_argument("--pouct-seeds", type=int, default=0,
                     help="seeds per size of the POUCT arms (0.1 s, 1 s a decision)")  # fmt: skip
-    ap.add_argument("--skip-speed", action="store_true", help="keep --out's one-core figures")
+    ap.add_argument("--skip-speed", action="store_true",
+                    help="keep one-core figures: --out's, else the committed run's")  # fmt: skip
     ap.add_argument("--markdown", action="store_true", help="print the README tables of --out")
     a = ap.parse_args()
     if a.markdown:
@@ -722,8 +724,9 @@ def main():
             unseen = {**cfg, "offices": [UNSEEN], "seeds": a.unseen_seeds}
             summary["table_7_2_unseen_office"] = table_7_2(rows, unseen, a.sarsa, sha)
         summary["thesis_example"] = example
-    if a.skip_speed and out.exists():
-        summary["speed_one_core"] = json.loads(out.read_text())["speed_one_core"]
+    kept = out if out.exists() else RESULTS / "delivery.json"  # a new --out keeps the full run's
+    if a.skip_speed and kept.exists():
+        summary["speed_one_core"] = json.loads(kept.read_text())["speed_one_core"]
     else:
         summary["speed_one_core"] = speed_one_core(min(SPEED_SEEDS, seeds), sizes)
     report(summary)
@@ -731,6 +734,7 @@ def main():
         **header("delivery"),
         "command": "python bench/delivery.py " + " ".join(sys.argv[1:]),
         "config": cfg,
+        "short_of_full": short_of_full(a, seeds),
         "wall_s_this_run": time.perf_counter() - t0,
         **summary,
         "targets": TARGETS,

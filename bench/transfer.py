@@ -1,4 +1,5 @@
-"""Transfer: the learned policy in the full node graph against headless, on the same scenarios.
+"""Transfer: the learned policy (or POUCT) in the full node graph against headless, on the same
+scenarios.
 
 For each of ``--scenarios`` seeded scenarios (the default office, ``--tasks`` tasks each,
 ``generate_scenario(office, seed, n, objects="tasks")`` as bench/delivery.py draws them), written
@@ -18,8 +19,13 @@ Graph runs go one at a time (each is seven processes); each finished run is appe
 ``transfer.checkpoint.jsonl`` beside the output, and ``--resume`` goes on from it.
 
     python bench/transfer.py --weights config/policy/learned.yaml [--scenarios 20] [--resume]
+    python bench/transfer.py --policy pouct        # 10 scenarios at rtf 1, 0.5 s a decision
 
-With 20 scenarios or more it writes bench/results/transfer.json and .png; with fewer,
+``--policy pouct`` runs POUCT (``--pouct-time`` wall seconds a decision) in the graph and headless,
+where each decision's wall time is charged to the sim clock: at real-time factor 1 the graph's
+robot idles for the same time while the node plans, so both count thinking alike. With the
+committed settings (sarsa: 20 scenarios at rtf 10; pouct: 10 at rtf 1, 0.5 s) it writes
+bench/results/transfer.json (transfer_pouct.json) and .png; with fewer,
 runs/bench/transfer-scenariosN.json, its checkpoint beside it (bench/common.py's rule); ``--out``
 chooses another file.
 """
@@ -42,9 +48,10 @@ from common import ROOT, header, mean_ci95, parser, results_path, ros_env, start
 import delivery
 
 TARGETS = {"graph_within_pct_of_headless": 10.0, "latency_p95_ms": 20.0}
-#: The committed figures' scenarios; a run with fewer writes under runs/bench/ (bench/common.py's
-#: rule).
-SCENARIOS = 20
+#: The committed figures' settings per policy; any other run writes under runs/bench/
+#: (bench/common.py's rule).
+FULL = {"sarsa": {"scenarios": 20, "rtf": 10.0}, "pouct": {"scenarios": 10, "rtf": 1.0}}
+POUCT_TIME_S = 0.5
 DELIVERED = re.compile(r"task (\d+): delivered at sim ([0-9.]+) s")
 LATENCY = re.compile(r"decision at [0-9.]+ s \(([0-9.]+) ms after the event\)")
 
@@ -60,7 +67,7 @@ def write_scenario(path: Path, seed: int, n: int) -> None:
     path.write_text(yaml.safe_dump(scenario_to_dict(scenario), sort_keys=False))
 
 
-def graph_run(seed: int, n: int, weights: str, rtf: float, limit_s: float, work: Path) -> dict:
+def graph_run(seed: int, n: int, policy: list, rtf: float, limit_s: float, work: Path) -> dict:
     """One run of the node graph; its deliveries' sim times and its decision latencies."""
     run_dir = work / f"seed{seed}"
     shutil.rmtree(run_dir, ignore_errors=True)  # a stale log would read as this run's deliveries
@@ -70,7 +77,7 @@ def graph_run(seed: int, n: int, weights: str, rtf: float, limit_s: float, work:
     env = ros_env(int(os.environ.get("TRANSFER_DOMAIN_ID", "87")))
     t0 = time.monotonic()
     proc = start_graph(
-        "--scenario", scenario, "--policy", "sarsa", "--weights", weights, "--rtf", rtf,
+        "--scenario", scenario, *policy, "--rtf", rtf,
         "--run-dir", run_dir / "logs", env=env, stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT, text=True, start_new_session=True,
     )  # fmt: skip
@@ -106,41 +113,80 @@ def graph_run(seed: int, n: int, weights: str, rtf: float, limit_s: float, work:
     }
 
 
-def headless_run(seed: int, n: int) -> dict:
-    """bench/delivery.py's episode of the learned policy (its weights set in ``main``)."""
-    r = delivery.run_episode(("default", n, seed, delivery.SARSA))
-    return {"total_s": r["total_s"], "finished": r["finished"]}
+def headless_run(seed: int, n: int, pouct_s: float | None = None) -> dict:
+    """bench/delivery.py's episode of the learned policy (its weights set in ``main``), or of
+    POUCT with ``pouct_s`` a decision (its thinking charged to the sim clock)."""
+    if pouct_s is None:
+        r = delivery.run_episode(("default", n, seed, delivery.SARSA))
+        return {"total_s": r["total_s"], "finished": r["finished"]}
+    from errand.policy.pouct import PouctConfig
+    from errand_lab import episode as lab
+
+    ep = lab.make_episode("default", seed=seed, n_tasks=n, physics_dt=delivery.PHYSICS_DT)
+    policy = lab.make_policy("pouct", ep, rng=np.random.default_rng([seed, n, 5]),
+                             pouct=PouctConfig(planning_time_s=pouct_s))  # fmt: skip
+    out = lab.run_episode(
+        ep,
+        policy,
+        rng=np.random.default_rng([seed, n]),
+        particles=delivery.PARTICLES,
+        time_limit_s=delivery.TIME_LIMIT_S,
+    )
+    return {"total_s": out.total_s, "finished": out.finished}
 
 
 def main() -> None:
     ap = parser(__doc__, quick=False)
     ap.add_argument("--weights", default=str(ROOT / "config" / "policy" / "learned.yaml"),
                     help="the learned policy's weights file")  # fmt: skip
-    ap.add_argument("--scenarios", type=int, default=SCENARIOS, help="scenarios, each run twice")
+    ap.add_argument(
+        "--policy",
+        default="sarsa",
+        choices=("sarsa", "pouct"),
+        help="the policy compared: sarsa (--weights) or pouct (--pouct-time)",
+    )
+    ap.add_argument("--pouct-time", type=float, default=POUCT_TIME_S,
+                    help="pouct: wall seconds a decision")  # fmt: skip
+    ap.add_argument("--scenarios", type=int, default=None,
+                    help="scenarios, each run twice (default: sarsa 20, pouct 10)")  # fmt: skip
     ap.add_argument("--tasks", type=int, default=3, help="tasks per scenario")
-    ap.add_argument("--rtf", type=float, default=10.0, help="the graph's real-time factor")
+    ap.add_argument(
+        "--rtf",
+        type=float,
+        default=None,
+        help="the graph's real-time factor (default: sarsa 10, pouct 1)",
+    )
     ap.add_argument("--limit-s", type=float, default=1500.0, help="sim seconds per run")
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
     a = ap.parse_args()
-    if not Path(a.weights).is_file():
+    full = FULL[a.policy]
+    a.scenarios = full["scenarios"] if a.scenarios is None else a.scenarios
+    a.rtf = full["rtf"] if a.rtf is None else a.rtf
+    if a.policy == "sarsa" and not Path(a.weights).is_file():
         sys.exit(f"--weights {a.weights}: no such file")
     # Anything but the committed command's settings is a reduced run (written under runs/bench/).
-    short = [f"scenarios{a.scenarios}"] if a.scenarios < SCENARIOS else []
+    short = [f"scenarios{a.scenarios}"] if a.scenarios < full["scenarios"] else []
     short += [
         f"{k}{v:g}"
-        for k, v, full in (
+        for k, v, want in (
             ("tasks", a.tasks, 3),
-            ("rtf", a.rtf, 10.0),
+            ("rtf", a.rtf, full["rtf"]),
             ("limit", a.limit_s, 1500.0),
+            ("pouct", a.pouct_time if a.policy == "pouct" else POUCT_TIME_S, POUCT_TIME_S),
         )
-        if v != full
+        if v != want
     ]
-    out = results_path("transfer", a.out, short)
+    out = results_path("transfer" if a.policy == "sarsa" else "transfer_pouct", a.out, short)
     ckpt = out.with_name(out.stem + ".checkpoint.jsonl")
-    sha = delivery.file_sha256(a.weights)
-    delivery.use_weights(a.weights, sha)
-    cfg = {"weights_sha256": sha, "tasks": a.tasks, "rtf": a.rtf,
-           "limit_s": a.limit_s}  # fmt: skip
+    if a.policy == "sarsa":
+        sha = delivery.file_sha256(a.weights)
+        delivery.use_weights(a.weights, sha)
+        policy = ["--policy", "sarsa", "--weights", a.weights]
+        cfg = {"weights_sha256": sha}
+    else:
+        policy = ["--policy", "pouct", "--pouct-time", str(a.pouct_time)]
+        cfg = {"policy": "pouct", "pouct_time_s": a.pouct_time}
+    cfg.update(tasks=a.tasks, rtf=a.rtf, limit_s=a.limit_s)
     done = {}
     if a.resume and ckpt.exists():
         lines = ckpt.read_text().splitlines()
@@ -151,14 +197,16 @@ def main() -> None:
             done[row["seed"]] = row
     else:
         ckpt.write_text(json.dumps(cfg) + "\n")
-    work = ROOT / "runs" / "transfer"
+    work = ROOT / "runs" / ("transfer" if a.policy == "sarsa" else "transfer_pouct")
     t0 = time.perf_counter()
     with ckpt.open("a") as f:
         for seed in range(a.scenarios):
             if seed in done:
                 continue
-            row = graph_run(seed, a.tasks, a.weights, a.rtf, a.limit_s, work)
-            row["headless"] = headless_run(seed, a.tasks)
+            row = graph_run(seed, a.tasks, policy, a.rtf, a.limit_s, work)
+            row["headless"] = headless_run(
+                seed, a.tasks, a.pouct_time if a.policy == "pouct" else None
+            )
             done[seed] = row
             f.write(json.dumps(row) + "\n")
             f.flush()
@@ -173,7 +221,12 @@ def main() -> None:
     result = {
         **header("transfer"),
         "command": "python bench/transfer.py " + " ".join(sys.argv[1:]),
-        "config": {**cfg, "weights": a.weights, "scenarios": len(rows), "office": "default"},
+        "config": {
+            **cfg,
+            **({"weights": a.weights} if a.policy == "sarsa" else {}),
+            "scenarios": len(rows),
+            "office": "default",
+        },  # fmt: skip
         "wall_s_this_run": time.perf_counter() - t0,
         "graph_total_s": mean_ci95(graph),
         "headless_total_s": mean_ci95(head),
