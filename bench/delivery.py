@@ -194,13 +194,15 @@ def key(job) -> str:
 
 # ---------------------------------------------------------------- checkpoint
 def read_checkpoint(path: Path, cfg: dict, sarsa_sha: str | None = None) -> dict:
-    """Finished episodes by key; refuses a checkpoint written with another configuration. Rows
-    of the learned policy's arm count only if they were run with the same weights (``sarsa_sha``,
-    the weights file's SHA-256)."""
+    """Finished episodes by key; refuses a checkpoint written with another configuration (the
+    number of seeds aside: an episode is the same whichever run it was part of, so a run with more
+    seeds goes on from one with fewer, and one with fewer takes its seeds from one with more).
+    Rows of the learned policy's arm count only if they were run with the same weights
+    (``sarsa_sha``, the weights file's SHA-256)."""
     done = {}
     with path.open() as f:
         first = json.loads(f.readline() or "{}")
-        if first.get("config") != cfg:
+        if {**first.get("config", {}), "seeds": None} != {**cfg, "seeds": None}:
             sys.exit(
                 f"{path}: written with {first.get('config')}, not {cfg}; "
                 "run without --resume to start over"
@@ -675,12 +677,14 @@ def main():
     done = read_checkpoint(ckpt, cfg, sha) if a.resume and ckpt.exists() else {}
     if not a.resume or not ckpt.exists():
         ckpt.write_text(json.dumps({"config": cfg}) + "\n")
-    # Largest episodes first, so that the two workers finish together.
+    # Seed by seed, each seed's largest episodes first (so that the two workers finish together):
+    # a run stopped early has its first seeds done in every cell, and goes on with --resume (or
+    # is summarised with --resume --seeds K, K its seeds done).
     jobs = [
         (office, n, s, f)
+        for s in range(seeds)
         for n in sorted(sizes, reverse=True)
         for office in OFFICES
-        for s in range(seeds)
         for f in arms
     ]
     sarsa_seeds = seeds if a.sarsa_seeds is None else min(seeds, a.sarsa_seeds)
@@ -713,7 +717,8 @@ def main():
                 example = thesis_example(pool, THESIS_SEEDS)
     except KeyboardInterrupt:
         sys.exit(f"interrupted: {len(done)} episodes in {ckpt}; go on with --resume")
-    rows = list(done.values())
+    wanted = {key(j) for j in jobs}
+    rows = [r for k, r in done.items() if k in wanted]  # a checkpoint may hold more seeds
     shipped = [r for r in rows if r["office"] in OFFICES]
     summary = summarise([r for r in shipped if r["filter"] in FILTERS], cfg)
     if a.oracle:
