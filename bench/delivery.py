@@ -113,9 +113,11 @@ def policy_for(arm: str, episode, rng=None):
 
     if arm == ORACLE:
         return lab_episode.make_policy("oracle", episode)
-    if arm in POUCT:
-        return lab_episode.make_policy("pouct", episode, rng=rng,
-                                       pouct=PouctConfig(planning_time_s=POUCT[arm]))  # fmt: skip
+    if arm in POUCT or arm.startswith("pouct@"):  # "pouct@0.1s", or "pouct@0.1s/belief"
+        budget, _, rollout = arm.removeprefix("pouct@").partition("/")
+        cfg = PouctConfig(planning_time_s=float(budget.removesuffix("s")),
+                          **({"rollout": rollout} if rollout else {}))  # fmt: skip
+        return lab_episode.make_policy("pouct", episode, rng=rng, pouct=cfg)
     if arm != SARSA:
         return lab_episode.make_policy("manual", episode)
     if "w" not in _WEIGHTS:

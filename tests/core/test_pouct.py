@@ -7,7 +7,8 @@ import pytest
 from errand.policy import PolicyState, TaskView
 from errand.policy.core import DELIVER, MOVE_TO, PICK_UP
 from errand.policy.features import OfficeGeometry
-from errand.policy.pouct import Model, MacroAction, PouctConfig, PouctPolicy, State
+from errand.policy.pouct import BeliefRollout, Model, MacroAction, PouctConfig, PouctPolicy
+from errand.policy.pouct import Seen, State
 from errand.tracking.models import EntityPrior
 
 # Three regions on a line, 8 m apart, joined a - b - c; the robot stands at a.
@@ -101,7 +102,7 @@ def test_a_num_sims_budget_gives_the_same_decisions_for_a_seed():
     ({"max_depth": 0}, "max_depth=0 is out of range [1, 200]"),
     ({"num_particles": 0}, "num_particles=0 is out of range [1, 100000]"),
     ({"exploration_const": -1.0}, "exploration_const=-1.0 is out of range"),
-    ({"rollout": "greedy"}, "rollout='greedy': expected one of manual, random"),
+    ({"rollout": "greedy"}, "rollout='greedy': expected one of manual, belief, random"),
     ({"planning_time_s": 0.0, "num_sims": -1}, "give a budget"),
 ])  # fmt: skip
 def test_bad_parameters_are_refused_with_the_name_and_the_range(kw, reason):
@@ -119,3 +120,18 @@ def test_a_move_to_where_the_robot_stands_is_no_candidate():
     d = policy.decide(state(CERTAIN))
     assert all(not (c.type == MOVE_TO and c.region == "a") for c in d.candidates)
     assert isinstance(problem.actions[0], MacroAction)
+
+
+def test_the_belief_rollout_serves_by_the_belief_not_by_the_state_it_is_given():
+    beliefs = {"cup": np.array([0.2, 0.5, 0.3]), "ann": CERTAIN["ann"]}  # likeliest b, then c
+    policy, problem, _ = model_of(beliefs)
+    roll = BeliefRollout(problem, policy.order(state(beliefs), problem))
+    s = State(-1, -1, (2, 2), frozenset({0}))  # the cup is really in c
+    b, c = action(problem, PICK_UP, 1), action(problem, PICK_UP, 2)
+    assert roll.rollout(s, ()) == b  # the manual rule on the state would go to c at once
+    looked_in_b = ((b, Seen(False, (False, False))),)
+    assert roll.rollout(s, looked_in_b) == c  # looked in b and did not see it: the next likeliest
+    seen_in_c = ((action(problem, MOVE_TO, 2), Seen(True, (True, False))),)
+    assert roll.rollout(State(2, -1, (2, 2), frozenset({0})), seen_in_c) == c
+    seen_in_a = ((action(problem, MOVE_TO, 0), Seen(True, (True, False))),)  # a sighting wins
+    assert roll.rollout(s, seen_in_a) == action(problem, PICK_UP, 0)

@@ -30,7 +30,12 @@ Observation
 
 Rollouts follow the manual policy's rule on the simulated state (``rollout: manual``: serve the
 highest priority task where its entity is in that state, so a rollout's return is what finishing
-the tasks costs) or act at random (``rollout: random``, cut off at ``max_depth``).
+the tasks costs), the same rule without looking at the state (``rollout: belief``: where the
+history last saw the entity, else the regions in order of the decision's belief, skipping those
+the history looked in and did not see it: the manual policy's own rule), or act at random
+(``rollout: random``, cut off at ``max_depth``). A rollout that reads the state knows where
+everything is from the first step, so it values a move that finds nothing and a look that finds
+the entity alike, and the search wanders (decision 62).
 
 Thinking takes time: the planning budget is ``planning_time_s`` of wall time, or ``num_sims``
 simulations (reproducible); a headless episode charges the wall time of each decision to its sim
@@ -54,7 +59,7 @@ from .core import DELIVER, MOVE_TO, PICK_UP, Action, Decision, Policy, PolicySta
 from .core import needed_entity
 from .features import OfficeGeometry
 
-ROLLOUTS = ("manual", "random")
+ROLLOUTS = ("manual", "belief", "random")
 
 
 @dataclass(frozen=True)
@@ -246,6 +251,43 @@ class ManualRollout(ActionSet):
         return act
 
 
+class BeliefRollout(ManualRollout):
+    """The manual policy's rule without the state's secrets: the highest priority open task (the
+    one in hand first), at the region the history last saw its entity in, else at the likeliest
+    region by the decision's belief (``order``: slot -> regions, likeliest first) that the
+    history has not looked in without seeing it; when every one was tried, the likeliest again."""
+
+    def __init__(self, problem: Problem, order: list[list[int]]):
+        super().__init__(problem)
+        self.order = order
+
+    def rollout(self, state, history=None):
+        p = self.p
+        if state.held >= 0:
+            t, kind, slot = state.held, DELIVER, p.person_slot[state.held]
+        elif state.open:
+            t = max(state.open, key=lambda k: (p.tasks[k].priority, -k))
+            kind, slot = PICK_UP, p.obj_slot[t]
+        else:
+            return p.actions[0]
+        seen_at, looked = None, set()
+        for a, o in history or ():
+            if not isinstance(o, Seen) or not o.seen:
+                continue
+            if o.seen[slot]:
+                seen_at = a.region
+            elif a.kind != MOVE_TO:  # a full look there, without it
+                looked.add(a.region)
+                seen_at = None if seen_at == a.region else seen_at
+        go = [r for r in self.order[slot] if (t, kind, r) in self.by_key]
+        if seen_at is not None and (t, kind, seen_at) in self.by_key:
+            return self.by_key[(t, kind, seen_at)]
+        left = [r for r in go if r not in looked] or go
+        if not left:  # no candidate serves it: any valid action
+            return random.choice(self.get_all_actions(state))
+        return self.by_key[(t, kind, left[0])]
+
+
 def valid(a: MacroAction, s: State, here: frozenset = frozenset()) -> bool:
     if a.kind == PICK_UP:
         return s.held < 0 and a.task in s.open
@@ -355,6 +397,15 @@ class PouctPolicy(Policy):
         locs = np.array(cols, dtype=int).T if cols else np.zeros((n, 0), dtype=int)
         return [State(-1, held, tuple(int(x) for x in row), open_) for row in locs]
 
+    def order(self, state: PolicyState, problem: Problem) -> list[list[int]]:
+        """Each needed entity's regions, likeliest first by the tracker's belief."""
+        R = len(state.region_names)
+        out = []
+        for e in problem.entities:
+            p = np.asarray(state.beliefs.get(e, np.full(R, 1.0 / R)), dtype=float)
+            out.append([int(r) for r in np.argsort(-p, kind="stable")])
+        return out
+
     def decide(self, state: PolicyState, reward: float = 0.0, elapsed_s: float = 0.0):
         t0 = time.perf_counter()  # all of it is thinking: the model, the particles, the search
         problem = self.problem(state)
@@ -365,7 +416,10 @@ class PouctPolicy(Policy):
         problem.actions = allowed
         c = self.config
         random.seed(int(self.rng.integers(2**63)))
-        actions = ActionSet(problem) if c.rollout == "random" else ManualRollout(problem)
+        if c.rollout == "belief":
+            actions = BeliefRollout(problem, self.order(state, problem))
+        else:
+            actions = ActionSet(problem) if c.rollout == "random" else ManualRollout(problem)
         agent = pomdp_py.Agent(pomdp_py.Particles(start), actions,
                                blackbox_model=Model(problem, c, self.rng))  # fmt: skip
         planner = pomdp_py.POUCT(
