@@ -131,10 +131,8 @@ def test_delivery_summary_plot_and_tables_take_one_seed(tmp_path):
 def test_a_delivery_checkpoint_serves_a_run_of_more_or_fewer_seeds_but_no_other_settings(tmp_path):
     ckpt = tmp_path / "delivery.checkpoint.jsonl"
     rows = [{"office": "default", "n": 2, "seed": s, "filter": "region"} for s in range(3)]
-    ckpt.write_text(
-        "\n".join(json.dumps(x) for x in [{"config": delivery.config(3, (2,), ["default"])}, *rows])
-        + "\n"
-    )
+    header = {"config": delivery.config(3, (2,), ["default"])}
+    ckpt.write_text("\n".join(json.dumps(x) for x in [header, *rows]) + "\n")
     for seeds in (1, 3, 30):  # the same episodes, whichever run they were part of
         done = delivery.read_checkpoint(ckpt, delivery.config(seeds, (2,), ["default"]))
         assert sorted(done) == [f"default/2/{s}/region" for s in range(3)]

@@ -313,7 +313,8 @@ def test_the_pouct_policy_plans_on_the_beliefs_and_shows_every_candidates_value_
 
 @pytest.mark.parametrize("name,value,reason", [
     ("pouct.max_depth", 0, "'pouct.max_depth' = 0 is out of range [1, 200]"),
-    ("pouct.rollout", "greedy", "'pouct.rollout' = 'greedy' is not one of {manual, belief, random}"),
+    ("pouct.rollout", "greedy",
+     "'pouct.rollout' = 'greedy' is not one of {manual, belief, random}"),
     ("pouct.exploration_const", -1.0, "'pouct.exploration_const' = -1.0 is out of range"),
 ])  # fmt: skip
 def test_bad_pouct_parameters_are_refused_at_start(context, name, value, reason):
