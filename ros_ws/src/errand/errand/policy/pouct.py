@@ -236,15 +236,22 @@ class ManualRollout(ActionSet):
         super().__init__(problem)
         self.by_key = {(a.task, a.kind, a.region): a for a in problem.actions if a.kind != MOVE_TO}
 
-    def rollout(self, state, history=None):
+    def served(self, state) -> tuple[int, int, int] | None:
+        """The task the manual rule serves next (the one in hand, else the highest priority open
+        one), its act (PICK_UP or DELIVER) and the slot of the entity it needs; None when none."""
         p = self.p
         if state.held >= 0:
-            t, kind, slot = state.held, DELIVER, p.person_slot[state.held]
-        elif state.open:
+            return state.held, DELIVER, p.person_slot[state.held]
+        if state.open:
             t = max(state.open, key=lambda k: (p.tasks[k].priority, -k))
-            kind, slot = PICK_UP, p.obj_slot[t]
-        else:
-            return p.actions[0]
+            return t, PICK_UP, p.obj_slot[t]
+        return None
+
+    def rollout(self, state, history=None):
+        serve = self.served(state)
+        if serve is None:
+            return self.p.actions[0]
+        t, kind, slot = serve
         act = self.by_key.get((t, kind, state.locs[slot]))
         if act is None:  # the entity is where no candidate goes: any valid action
             return random.choice(self.get_all_actions(state))
@@ -262,14 +269,10 @@ class BeliefRollout(ManualRollout):
         self.order = order
 
     def rollout(self, state, history=None):
-        p = self.p
-        if state.held >= 0:
-            t, kind, slot = state.held, DELIVER, p.person_slot[state.held]
-        elif state.open:
-            t = max(state.open, key=lambda k: (p.tasks[k].priority, -k))
-            kind, slot = PICK_UP, p.obj_slot[t]
-        else:
-            return p.actions[0]
+        serve = self.served(state)
+        if serve is None:
+            return self.p.actions[0]
+        t, kind, slot = serve
         seen_at, looked = None, set()
         for a, o in history or ():
             if not isinstance(o, Seen) or not o.seen:
@@ -286,6 +289,12 @@ class BeliefRollout(ManualRollout):
         if not left:  # no candidate serves it: any valid action
             return random.choice(self.get_all_actions(state))
         return self.by_key[(t, kind, left[0])]
+
+
+def belief_of(state: PolicyState, entity: str) -> np.ndarray:
+    """The tracker's region probabilities of ``entity`` (uniform when it has none)."""
+    R = len(state.region_names)
+    return np.asarray(state.beliefs.get(entity, np.full(R, 1.0 / R)), dtype=float)
 
 
 def valid(a: MacroAction, s: State, here: frozenset = frozenset()) -> bool:
@@ -390,7 +399,7 @@ class PouctPolicy(Policy):
         R = len(state.region_names)
         cols = []
         for e in problem.entities:
-            p = np.asarray(state.beliefs.get(e, np.full(R, 1.0 / R)), dtype=float)
+            p = belief_of(state, e)
             cols.append(self.rng.choice(R, size=n, p=p / p.sum()))
         held = next((i for i, t in enumerate(problem.tasks) if t.object_id in state.held), -1)
         open_ = frozenset(range(len(problem.tasks)))
@@ -399,10 +408,9 @@ class PouctPolicy(Policy):
 
     def order(self, state: PolicyState, problem: Problem) -> list[list[int]]:
         """Each needed entity's regions, likeliest first by the tracker's belief."""
-        R = len(state.region_names)
         out = []
         for e in problem.entities:
-            p = np.asarray(state.beliefs.get(e, np.full(R, 1.0 / R)), dtype=float)
+            p = belief_of(state, e)
             out.append([int(r) for r in np.argsort(-p, kind="stable")])
         return out
 
