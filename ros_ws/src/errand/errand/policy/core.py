@@ -75,6 +75,22 @@ def serve(task: TaskView, region: str, holding: bool) -> Action:
     return Action(PICK_UP, region, task.object_id, task_id=task.id)
 
 
+def candidate_regions(state: PolicyState, p_min: float) -> list[tuple[TaskView, int]]:
+    """The tasks a policy can serve now (the one in hand, else every task not picked up) with
+    each region, in index order, where the entity it needs next is likelier than ``p_min``, or
+    is likeliest; a task whose entity has no belief is left out."""
+    held = [t for t in state.tasks if t.object_id in state.held]
+    out = []
+    for task in held or [t for t in state.tasks if not t.picked_up]:
+        entity = needed_entity(task, state.held)
+        if entity not in state.beliefs:
+            continue
+        p = np.asarray(state.beliefs[entity], dtype=float)
+        regions = set(np.flatnonzero(p > p_min).tolist()) | {int(np.argmax(p))}
+        out += [(task, r) for r in sorted(regions)]
+    return out
+
+
 @dataclass(frozen=True)
 class PolicyState:
     """What a decision is made on.

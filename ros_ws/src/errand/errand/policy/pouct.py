@@ -56,7 +56,7 @@ import pomdp_py
 from errand_spec import check_fields, spec
 
 from .core import DELIVER, MOVE_TO, PICK_UP, Action, Decision, Policy, PolicyState, serve
-from .core import needed_entity
+from .core import candidate_regions
 from .features import OfficeGeometry
 
 ROLLOUTS = ("manual", "belief", "random")
@@ -340,19 +340,11 @@ class PouctPolicy(Policy):
         return move
 
     def candidates(self, state: PolicyState) -> list[Action]:
-        held = [t for t in state.tasks if t.object_id in state.held]
-        servable = held or [t for t in state.tasks if not t.picked_up]
         out = []
-        for task in servable:
-            entity = needed_entity(task, state.held)
-            if entity not in state.beliefs:
-                continue
-            p = np.asarray(state.beliefs[entity], dtype=float)
-            regions = set(np.flatnonzero(p > self.config.p_min).tolist()) | {int(np.argmax(p))}
-            for r in sorted(regions):
-                name = state.region_names[r]
-                out.append(Action(MOVE_TO, name, task_id=task.id, duration_s=600.0))
-                out.append(serve(task, name, task.object_id in state.held))
+        for task, r in candidate_regions(state, self.config.p_min):
+            name = state.region_names[r]
+            out.append(Action(MOVE_TO, name, task_id=task.id, duration_s=600.0))
+            out.append(serve(task, name, task.object_id in state.held))
         return out
 
     def problem(self, state: PolicyState) -> Problem:

@@ -30,7 +30,7 @@ from typing import Callable
 
 import numpy as np
 
-from .core import MOVE_TO, Action, Decision, Policy, PolicyState, needed_entity, serve
+from .core import MOVE_TO, Action, Decision, Policy, PolicyState, candidate_regions, serve
 from .features import FEATURES, OfficeGeometry, features
 from .smoothing import KSmoothing, Learner, MuSmoothing, Step
 
@@ -226,21 +226,13 @@ class SarsaPolicy(Policy):
         return self.learner.weights
 
     def candidates(self, state: PolicyState) -> list[Action]:
-        held = [t for t in state.tasks if t.object_id in state.held]
-        servable = held or [t for t in state.tasks if not t.picked_up]
         dist = self.geometry.distance_from(state.robot_xy)
         out = []
-        for task in servable:
-            entity = needed_entity(task, state.held)
-            if entity not in state.beliefs:
-                continue
-            p = np.asarray(state.beliefs[entity], dtype=float)
-            regions = set(np.flatnonzero(p > self.p_min).tolist()) | {int(np.argmax(p))}
-            for r in sorted(regions):
-                name = state.region_names[r]
-                if dist[r] > self.here_m:
-                    out.append(Action(MOVE_TO, name, task_id=task.id, duration_s=self.move_s))
-                out.append(serve(task, name, task.object_id in state.held))
+        for task, r in candidate_regions(state, self.p_min):
+            name = state.region_names[r]
+            if dist[r] > self.here_m:
+                out.append(Action(MOVE_TO, name, task_id=task.id, duration_s=self.move_s))
+            out.append(serve(task, name, task.object_id in state.held))
         return out
 
     def _phis(self, state: PolicyState, candidates: list[Action]) -> np.ndarray:
