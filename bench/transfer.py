@@ -116,23 +116,9 @@ def graph_run(seed: int, n: int, policy: list, rtf: float, limit_s: float, work:
 def headless_run(seed: int, n: int, pouct_s: float | None = None) -> dict:
     """bench/delivery.py's episode of the learned policy (its weights set in ``main``), or of
     POUCT with ``pouct_s`` a decision (its thinking charged to the sim clock)."""
-    if pouct_s is None:
-        r = delivery.run_episode(("default", n, seed, delivery.SARSA))
-        return {"total_s": r["total_s"], "finished": r["finished"]}
-    from errand.policy.pouct import PouctConfig
-    from errand_lab import episode as lab
-
-    ep = lab.make_episode("default", seed=seed, n_tasks=n, physics_dt=delivery.PHYSICS_DT)
-    policy = lab.make_policy("pouct", ep, rng=np.random.default_rng([seed, n, 5]),
-                             pouct=PouctConfig(planning_time_s=pouct_s))  # fmt: skip
-    out = lab.run_episode(
-        ep,
-        policy,
-        rng=np.random.default_rng([seed, n]),
-        particles=delivery.PARTICLES,
-        time_limit_s=delivery.TIME_LIMIT_S,
-    )
-    return {"total_s": out.total_s, "finished": out.finished}
+    arm = delivery.SARSA if pouct_s is None else f"pouct@{pouct_s:g}s"
+    r = delivery.run_episode(("default", n, seed, arm))
+    return {"total_s": r["total_s"], "finished": r["finished"]}
 
 
 def main() -> None:
