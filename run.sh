@@ -3,7 +3,7 @@
 #
 #   ./run.sh [--office NAME] [--scenario FILE] [--seed N] [--rtf X] [--duration S] [--run-dir DIR]
 #
-#   --office NAME     office under config/offices (default: default)
+#   --office NAME     office under config/offices (default: default), or an office file (.yaml)
 #   --scenario FILE   scenario YAML (default: config/scenarios/default_three_tasks.yaml in the
 #                     default office; in another office a random scenario from the seed)
 #   --seed N          seed of the simulator and the nodes (default: the scenario's, 0 if generated)
@@ -45,7 +45,7 @@ RERUN_FILE="" WEB_PORT=9090 GRPC_PORT=9876 LEARN=false SMOOTHING=k SHAPED="" SHA
 usage() { sed -n '2,36p' "$0" | sed 's/^# \{0,1\}//'; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
-    --office) OFFICE="$2"; shift 2 ;;
+    --office) OFFICE="$2"; [[ "$2" == *.yaml || "$2" == *.yml ]] && OFFICE="$(realpath -m "$2")"; shift 2 ;;
     --scenario) SCENARIO="$(realpath "$2")"; shift 2 ;;
     --seed) SEED="$2"; shift 2 ;;
     --rtf) RTF="$2"; shift 2 ;;

@@ -125,7 +125,7 @@ def test_the_geometry_has_path_distances_and_visibility_through_walls():
 
 
 def test_features_of_a_pick_up_read_the_belief_the_map_and_the_task():
-    from errand.policy import PICK_UP, TaskView
+    from errand.policy import DELIVER, MOVE_TO, PICK_UP, TaskView
     from errand.policy.features import FEATURES, features
 
     geo = toy_geometry()
@@ -142,6 +142,22 @@ def test_features_of_a_pick_up_read_the_belief_the_map_and_the_task():
     assert f["info_entity"] == pytest.approx(0.75)  # b sees all of b, none of a
     assert f["info_tasks"] == pytest.approx((0.75 + 0.0) / 2)
     assert f["others_waiting"] == pytest.approx(0.1)
+    # issue 19's: the belief-weighted travel (1 m to a, 6.5 m to b), the spread of mug's belief,
+    # the expected distance from b to ann (5.5 m to a, 0 to b), what a failed pick-up costs, and
+    # what is seen on the way a -> b (a's view of a, b's of b: all of mug's mass)
+    assert f["expected_distance"] == pytest.approx(0.25 * 0.1 + 0.75 * 0.65)
+    assert f["entropy"] == pytest.approx(-(0.25 * np.log(0.25) + 0.75 * np.log(0.75)) / np.log(2))
+    assert f["pair_distance"] == pytest.approx(0.5 * 0.55)
+    assert f["fail_cost"] == pytest.approx(0.25 * 1.65)
+    assert f["info_route"] == pytest.approx(1.0)
+    # a move there: no failure to pay for; holding mug: no delivery leg still to go
+    g = dict(zip(FEATURES, features(s, Action(MOVE_TO, "b", task_id=1), geo)))
+    assert g["fail_cost"] == 0.0 and g["pair_distance"] == pytest.approx(0.275)
+    held = PolicyState(0.0, s.robot_xy, s.region_names, s.region_means, s.beliefs, ("mug",),
+                       tasks)  # fmt: skip
+    h = dict(zip(FEATURES, features(held, Action(DELIVER, "a", "mug", "ann", task_id=1), geo)))
+    assert h["pair_distance"] == 0.0 and h["entropy"] == pytest.approx(1.0)
+    assert h["p_entity"] == 0.5 and h["fail_cost"] == pytest.approx(0.5 * 1.1)
 
 
 def test_the_stamps_needed_are_the_ones_the_next_decision_asks_for():

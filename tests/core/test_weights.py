@@ -16,6 +16,19 @@ def test_weights_round_trip_exactly(tmp_path):
     assert trained == {"episodes": 12, "seed": 3}
 
 
+def test_a_file_of_fewer_features_loads_by_name_and_the_rest_weigh_nothing(tmp_path):
+    """The weights shipped before issue 19 name 14 features: they decide as they did."""
+    from errand.policy.features import BASIC_FEATURES
+
+    p = tmp_path / "old.yaml"
+    names = list(reversed(BASIC_FEATURES))
+    p.write_text(yaml.safe_dump({"features": names, "weights": list(range(1, 15))}))
+    w, _ = load_weights(p)
+    assert len(w) == len(FEATURES) > len(BASIC_FEATURES)
+    assert w[FEATURES.index("bias")] == 14 and w[FEATURES.index("others_waiting")] == 1
+    assert not w[len(BASIC_FEATURES) :].any()
+
+
 def write(tmp_path, data):
     p = tmp_path / "bad.yaml"
     p.write_text(yaml.safe_dump(data) if not isinstance(data, str) else data)
@@ -29,8 +42,11 @@ def write(tmp_path, data):
         ({"features": list(FEATURES), "weights": [0.0] * (len(FEATURES) - 1) + [".nan"]},
          "must be numbers|not finite"),
         ({"features": list(FEATURES), "weights": [0.0] * (len(FEATURES) - 1) + [float("nan")]},
-         r"weights of \['others_waiting'\] are not finite"),
-        ({"features": ["bias"], "weights": [0.0]}, "are not this build's"),
+         rf"weights of \['{FEATURES[-1]}'\] are not finite"),
+        ({"features": ["bias", "nearness"], "weights": [0.0, 1.0]},
+         r"features \['nearness'\] are not this build's"),
+        ({"features": ["bias", "bias"], "weights": [0.0, 1.0]}, "named more than once"),
+        ({"features": ["bias", "move"], "weights": [0.0]}, "1 weights, expected 2"),
         ({"weights": [0.0]}, "expected a mapping with 'features' and 'weights'"),
         ("weights: [1, 2", "not YAML"),
     ],

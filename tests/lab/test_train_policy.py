@@ -2,6 +2,7 @@
 learning curve, determinism for a seed and a worker count, and --resume."""
 
 import json
+import re
 import subprocess
 from pathlib import Path
 
@@ -58,3 +59,52 @@ def test_bad_training_settings_are_refused_with_the_reason():
         capture_output=True, text=True, timeout=300,
     )  # fmt: skip
     assert out.returncode == 2 and "alpha=0.0 is out of range" in out.stderr
+
+
+@pytest.mark.timeout(900)
+def test_training_for_your_own_office_file_reports_it_against_manual_and_the_shipped_weights(
+    tmp_path,
+):
+    office = tmp_path / "my_office.yaml"
+    subprocess.run([str(ROOT / ".venv" / "bin" / "python"), "-m", "office_sim", "office",
+                    "--seed", "4242", "--out", str(office)], check=True, cwd=ROOT)  # fmt: skip
+    out = subprocess.run(
+        [str(ROOT / "errand"), "train", "policy", "--office", str(office), "--episodes", "2",
+         "--eval-every", "2", "--eval-seeds", "1", "--held-back", "1", "--sizes", "1,2",
+         "--out", str(tmp_path / "mine.yaml"), "--run-dir", str(tmp_path / "run")],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
+    assert f"held-back scenarios of {office}" in out.stdout
+    assert f"--office {office}" in out.stdout  # how to run the graph on it
+    report = json.loads((tmp_path / "run" / "report.json").read_text())
+    assert report["office"] == str(office) and report["scenarios"] == 3  # n = 2, 4, 6
+    assert set(report["arms"]) == {"manual", "shipped", "trained"}
+    for arm in ("shipped", "trained"):
+        row = report["arms"][arm]
+        assert row["manual_minus_s"]["n"] == 3
+        assert row["manual_minus_s"]["mean"] == pytest.approx(
+            report["arms"]["manual"]["total_s"]["mean"] - row["total_s"]["mean"]
+        )
+    _, trained = load_weights(tmp_path / "mine.yaml")
+    assert trained["offices"] == [str(office)] and trained["init"].endswith("learned.yaml")
+    assert set(trained["held_back"]) == {"manual", "shipped", "trained"}
+    # Its evaluation ran in that office, never in the shipped ones.
+    curve = json.loads((tmp_path / "run" / "curve.json").read_text())
+    assert curve["settings"]["offices"] == [str(office)]
+
+
+@pytest.mark.parametrize(
+    "content,reason",
+    [(None, "--office .*bad.yaml: no such file"), ("walls: [1, 2\n", "--office .*bad.yaml: .+")],
+)
+def test_an_office_file_that_cannot_be_trained_for_is_refused_with_the_reason(
+    tmp_path, content, reason
+):
+    f = tmp_path / "bad.yaml"
+    if content is not None:
+        f.write_text(content)
+    out = subprocess.run([str(ROOT / "errand"), "train", "policy", "--office", str(f)],
+                         capture_output=True, text=True, timeout=300)  # fmt: skip
+    assert out.returncode == 2 and re.search(reason, out.stderr), out.stderr
+    assert "--office" in out.stderr and "Traceback" not in out.stderr

@@ -163,3 +163,33 @@ def test_objects_may_not_have_transitions():
     data = _mutate(lambda d: d["objects"][0].update(transitions={"from": {}}))
     with pytest.raises(OfficeError, match="objects move only when carried"):
         parse_office(data, "<x>")
+
+
+def _check(*args):
+    import subprocess
+    import sys
+
+    return subprocess.run([sys.executable, "-m", "office_sim", "check", *map(str, args)],
+                          capture_output=True, text=True, timeout=300)  # fmt: skip
+
+
+def test_office_check_passes_the_shipped_offices_and_names_what_a_walled_off_room_lacks(tmp_path):
+    import yaml
+
+    from office_sim import CONFIG_DIR
+
+    for name in ("default", "twin_corridor"):
+        ok = _check(name)
+        assert ok.returncode == 0 and "every region reachable" in ok.stdout, ok.stderr
+    # The lab's door removed and its gap walled up: its regions cannot be driven to, and the
+    # region graph falls in two.
+    data = yaml.safe_load((CONFIG_DIR / "offices" / "default.yaml").read_text())
+    data["doors"] = [d for d in data["doors"] if d["name"] != "lab_door"]
+    data["walls"].append([2, 2, 3, 2])
+    f = tmp_path / "walled.yaml"
+    f.write_text(yaml.safe_dump(data))
+    bad = _check(f)
+    assert bad.returncode == 1, bad.stdout + bad.stderr
+    assert "region 'lab_bench': the robot cannot drive to" in bad.stderr
+    assert "the region graph has 2 parts" in bad.stderr and "lab_bench, lab_desk" in bad.stderr
+    assert _check(tmp_path / "missing.yaml").returncode == 2

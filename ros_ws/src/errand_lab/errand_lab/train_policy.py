@@ -165,11 +165,28 @@ def training_spec(seed: int, index: int, offices, sizes) -> EpisodeSpec:
     )
 
 
-def evaluation_specs(n_seeds: int) -> list[EpisodeSpec]:
-    """The fixed evaluation scenarios: ``n_seeds`` per size of EVAL_SIZES, in the default office
-    and twin_corridor alternately."""
+def evaluation_offices(offices) -> tuple[str, ...]:
+    """The offices the evaluation scenarios are in: the named (not generated) offices trained
+    on, or the shipped ones when only generated offices are."""
+    return tuple(o for o in offices if o != GENERATED) or SHIPPED_OFFICES
+
+
+def evaluation_specs(n_seeds: int, offices=SHIPPED_OFFICES) -> list[EpisodeSpec]:
+    """The fixed evaluation scenarios: ``n_seeds`` per size of EVAL_SIZES, in ``offices`` in
+    turn (by default the default office and twin_corridor alternately)."""
     return [
-        EpisodeSpec(SHIPPED_OFFICES[i % 2], 0, n, 900_000 + i, 800_000 + 10 * i + n)
+        EpisodeSpec(offices[i % len(offices)], 0, n, 900_000 + i, 800_000 + 10 * i + n)
+        for i in range(n_seeds)
+        for n in EVAL_SIZES
+    ]
+
+
+def held_back_specs(office: str, n_seeds: int) -> list[EpisodeSpec]:
+    """Scenarios of ``office`` that training never runs and its evaluation never reads:
+    training draws scenario seeds below 1,000,000 and the evaluation's are 900,000 + i; these
+    are 2,000,000 + i. ``n_seeds`` per size of EVAL_SIZES."""
+    return [
+        EpisodeSpec(office, 0, n, 2_000_000 + i, 3_000_000 + 10 * i + n)
         for i in range(n_seeds)
         for n in EVAL_SIZES
     ]
@@ -278,7 +295,7 @@ def train(settings: TrainSettings, run_dir: Path, init_weights: np.ndarray,
         log(f"resuming {path} at episode {state.episode}")
     else:
         state = Checkpoint(settings.resumable(), 0, list(map(float, init_weights)), [])
-    specs = evaluation_specs(settings.eval_seeds)
+    specs = evaluation_specs(settings.eval_seeds, evaluation_offices(settings.offices))
     t_start = time.perf_counter() - state.wall_s
     if state.manual is not None and state.curve and state.episode >= settings.episodes:
         return state  # a finished run, resumed: nothing to run
@@ -353,6 +370,65 @@ def write_curve(run_dir: Path, state: Checkpoint) -> None:
     plt.close(fig)
 
 
+# ---------------------------------------------------------------- your own office
+#: ``--office FILE``: the settings that differ, unless given (a run that fits in 15 minutes on
+#: two cores for an office the size of the shipped ones; docs/policy.md, "Your own office").
+OFFICE_PRESET = {"episodes": 400, "eval_every": 100, "epsilon_episodes": 300}
+#: What an ``--office`` run starts from, and is reported against.
+SHIPPED_WEIGHTS = ROOT / "config" / "policy" / "learned.yaml"
+
+
+def _t_interval(values) -> dict:
+    from scipy import stats
+
+    v = np.asarray(values, dtype=float)
+    mean = float(v.mean())
+    if len(v) < 2:
+        return {"mean": mean, "n": len(v), "ci95": [None, None]}
+    h = float(stats.t.ppf(0.975, len(v) - 1) * v.std(ddof=1) / np.sqrt(len(v)))
+    return {"mean": mean, "n": len(v), "ci95": [mean - h, mean + h]}
+
+
+def held_back_report(settings: TrainSettings, office: str, arms: dict, n_seeds: int) -> dict:
+    """Each arm (name -> (weights or None for the manual policy, its state_mode)) on the held-back
+    scenarios of ``office`` (:func:`held_back_specs`): mean total completion time [95 %] and each
+    learned arm's paired difference from manual (manual - arm: > 0 is faster than manual)."""
+    specs = held_back_specs(office, n_seeds)
+    totals = {}
+    with FanOut(settings.workers) as fan:
+        for name, (weights, mode) in arms.items():
+            s = settings if mode is None else TrainSettings(
+                **{**{f.name: getattr(settings, f.name) for f in fields(TrainSettings)},
+                   "state_mode": mode})  # fmt: skip
+            totals[name] = evaluate(fan, s, weights, specs)["totals_s"]
+    man = np.array(totals["manual"])
+    out = {"office": office, "scenarios": len(specs), "sizes": list(EVAL_SIZES), "arms": {}}
+    for name, t in totals.items():
+        row = {"total_s": _t_interval(t)}
+        if name != "manual":
+            row["manual_minus_s"] = _t_interval(man - np.array(t))
+            row["faster_than_manual_pct"] = 100.0 * row["manual_minus_s"]["mean"] / man.mean()
+        out["arms"][name] = row
+    return out
+
+
+def format_report(rep: dict) -> str:
+    def ci(st):
+        lo, hi = st["ci95"]
+        return f"{st['mean']:.1f}" + (f" [{lo:.1f}, {hi:.1f}]" if lo is not None else "")
+
+    sizes = ", ".join(map(str, rep["sizes"]))
+    lines = [f"held-back scenarios of {rep['office']} ({rep['scenarios']}: n = {sizes}), "
+             "total completion time, s [95 %]:"]  # fmt: skip
+    for name, row in rep["arms"].items():
+        line = f"  {name:>8}: {ci(row['total_s'])}"
+        if "manual_minus_s" in row:
+            line += (f"; manual - {name}, paired: {ci(row['manual_minus_s'])} "
+                     f"({row['faster_than_manual_pct']:+.1f} %)")  # fmt: skip
+        lines.append(line)
+    return "\n".join(lines)
+
+
 # ---------------------------------------------------------------- the command line
 def add_parser(train_sub, formatter) -> None:
     """``policy`` under ``./errand train``: one option per TrainSettings field, and the run's."""
@@ -367,15 +443,46 @@ def add_parser(train_sub, formatter) -> None:
             if f.name == "sizes":
                 shown = f"{f.default[0]}-{f.default[-1]}"
             p.add_argument(flag, type=meta["parse"], default=shown, help=meta["help"])
+        elif f.name in OFFICE_PRESET:  # None: the field's default, or --office's
+            p.add_argument(flag, type=type(f.default), default=None,
+                           help=f"{meta['help']} (default: {f.default}; with --office "
+                                f"{OFFICE_PRESET[f.name]})")  # fmt: skip
         else:
             p.add_argument(flag, type=type(f.default), default=f.default, help=meta["help"],
                            choices=meta.get("choices"))  # fmt: skip
-    p.add_argument("--name", default="learned", help="the weights' name: config/policy/NAME.yaml")
+    p.add_argument("--office", metavar="FILE",
+                   help="train for this office file alone, from the shipped weights (unless "
+                        "--init), in about 15 minutes on two cores, and report the result "
+                        "against the manual policy and the shipped weights on its held-back "
+                        "scenarios; the weights go to config/policy/STEM.yaml")  # fmt: skip
+    p.add_argument("--held-back", type=int, default=10,
+                   help="--office: held-back scenarios per size (n = 2, 4, 6)")  # fmt: skip
+    p.add_argument("--name", help="the weights' name: config/policy/NAME.yaml (default: learned; "
+                                  "with --office, the file's stem)")  # fmt: skip
     p.add_argument("--out", help="the weights file (default: config/policy/NAME.yaml)")
     p.add_argument("--run-dir", help="checkpoint and curve (default: runs/train-NAME)")
     p.add_argument("--resume", action="store_true", help="go on from the run dir's checkpoint")
-    p.add_argument("--init", help="start from these weights (a weights file; default: zeros)")
+    p.add_argument("--init", help="start from these weights (a weights file; default: zeros, "
+                                  "with --office the shipped weights)")  # fmt: skip
     p.set_defaults(fn=cmd_train_policy)
+
+
+def _office_file(path: str) -> str:
+    """The office file of ``--office``, checked to load; ValueError with the reason."""
+    from .episode import load_office_named
+
+    f = Path(path).expanduser().resolve()
+    if f.suffix not in (".yaml", ".yml"):
+        raise ValueError(f"--office {path}: expected an office file (.yaml)")
+    if not f.is_file():
+        raise ValueError(f"--office {path}: no such file")
+    try:
+        office = load_office_named(str(f))
+        if not office.people or not office.objects:
+            raise ValueError("it has no people or no objects to deliver")
+    except Exception as exc:  # the parser names the file and key
+        raise ValueError(f"--office {path}: {exc}") from None
+    return str(f)
 
 
 def cmd_train_policy(a) -> int:
@@ -384,19 +491,31 @@ def cmd_train_policy(a) -> int:
     from errand.mdp import MDPError
 
     try:
-        settings = TrainSettings(**{f.name: getattr(a, f.name) for f in fields(TrainSettings)})
+        given = {f.name: getattr(a, f.name) for f in fields(TrainSettings)}
+        defaults = TrainSettings.__dataclass_fields__
+        for name, value in OFFICE_PRESET.items():
+            if given[name] is None:
+                given[name] = value if a.office else defaults[name].default
+        office = _office_file(a.office) if a.office else None
+        if office:
+            given["offices"] = (office,)
+            if a.held_back < 1:
+                raise ValueError("--held-back must be >= 1")
+        settings = TrainSettings(**given)
         if settings.shaped_reward:
             try:
                 task_reward(settings)
             except (MDPError, OSError) as exc:
                 raise ValueError(f"--shaped-reward: {exc}") from None
-        init = load_weights(a.init)[0] if a.init else zero_weights()
-        run_dir = Path(a.run_dir or ROOT / "runs" / f"train-{a.name}")
+        init_file = a.init or (str(SHIPPED_WEIGHTS) if office else None)
+        init = load_weights(init_file)[0] if init_file else zero_weights()
+        name = a.name or (Path(office).stem if office else "learned")
+        run_dir = Path(a.run_dir or ROOT / "runs" / f"train-{name}")
         state = train(settings, run_dir, init, a.resume)
     except (ValueError, WeightsError) as exc:
         print(f"errand train policy: {exc}", file=sys.stderr)
         return 2
-    out = Path(a.out or ROOT / "config" / "policy" / f"{a.name}.yaml")
+    out = Path(a.out or ROOT / "config" / "policy" / f"{name}.yaml")
     trained = {
         "episodes": state.episode,
         "wall_s": round(state.wall_s, 1),
@@ -406,11 +525,26 @@ def cmd_train_policy(a) -> int:
         "offices": list(settings.offices),
         "sizes": list(settings.sizes),
     }
+    if init_file:
+        trained["init"] = str(init_file)
+    report = None
+    if office:
+        shipped_w, shipped_t = load_weights(SHIPPED_WEIGHTS)
+        arms = {"manual": (None, None), "shipped": (shipped_w, shipped_t.get("state_mode")),
+                "trained": (state.weights, None)}  # fmt: skip
+        report = held_back_report(settings, office, arms, a.held_back)
+        (run_dir / "report.json").write_text(json.dumps(report, indent=1))
+        trained["held_back"] = {k: round(v["total_s"]["mean"], 1)
+                                for k, v in report["arms"].items()}  # fmt: skip
     save_weights(out, state.weights, trained)
     write_curve(run_dir, state)
     final, manual = state.curve[-1]["mean_total_s"], state.manual["mean_total_s"]
     print(f"wrote {out} ({state.episode} episodes, {state.wall_s:.0f} s); evaluation: "
           f"{final:.1f} s mean total completion time, manual {manual:.1f} s")  # fmt: skip
     print(f"learning curve: {run_dir / 'curve.json'} and curve.png")
-    print(f"use it: ./run.sh --policy sarsa --weights {out}")
+    if report:
+        print(format_report(report))
+        print(f"report: {run_dir / 'report.json'}")
+    how = f" --office {office}" if office else ""
+    print(f"use it: ./run.sh --policy sarsa --weights {out}{how}")
     return 0

@@ -8,7 +8,9 @@ planner's path lengths):
   whose edges are the simulator's planner distances);
 - ``visibility[r, q]``: the fraction of region q's Gaussian mass that a robot standing at region
   r's mean can see, turning on the spot: samples of q within the depth camera's range with no
-  wall between (raycasting against the walls).
+  wall between (raycasting against the walls);
+- ``route_visibility[s, r, q]``: the most of region q's mass seen from any region on the shortest
+  path s -> r (both ends included): what a robot going from s to r would see of q on the way.
 
 The features of an action a = (type, region r, task) in a state s are office-independent in form
 (distances in units of 10 m, priorities in units of 10), so weights learned in one office apply in
@@ -39,7 +41,16 @@ FEATURES = (
     "info_entity",
     "info_tasks",
     "others_waiting",
+    # issue 19: what lets a linear Q tell a good search from a bad one (docs/policy.md)
+    "expected_distance",
+    "entropy",
+    "pair_distance",
+    "fail_cost",
+    "info_route",
 )
+#: The features of the weights shipped before issue 19; a weights file may name a subset of
+#: FEATURES (those it leaves out weigh 0, so such a file decides as it did).
+BASIC_FEATURES = FEATURES[:14]
 DIST_UNIT_M = 10.0
 PRIORITY_UNIT = 10.0
 
@@ -72,6 +83,7 @@ class OfficeGeometry:
     path: np.ndarray  # (R, R) m
     visibility: np.ndarray  # (R, R) in [0, 1]
     walls: np.ndarray  # (W, 4)
+    route_visibility: np.ndarray | None = None  # (R, R, R) in [0, 1]; built by build()
 
     @classmethod
     def build(
@@ -101,9 +113,10 @@ class OfficeGeometry:
         if edges:
             a, b, w = (np.array(x) for x in zip(*edges))
             graph = csr_matrix((w, (a.astype(int), b.astype(int))), shape=(n, n))
-            path = shortest_path(graph, directed=False)
+            path, pred = shortest_path(graph, directed=False, return_predecessors=True)
         else:
             path = np.where(np.eye(n, dtype=bool), 0.0, np.inf)
+            pred = np.full((n, n), -9999)
         rng = np.random.default_rng(seed)
         vis = np.zeros((n, n))
         for q in range(n):
@@ -112,7 +125,7 @@ class OfficeGeometry:
                 src = np.broadcast_to(means[r], pts.shape)
                 near = np.hypot(*(pts - means[r]).T) <= camera_range_m
                 vis[r, q] = float((near & ~_segments_cross(src, pts, walls)).mean())
-        return cls(names, means, path, vis, walls)
+        return cls(names, means, path, vis, walls, _route_visibility(vis, pred))
 
     def distance_from(self, xy) -> np.ndarray:
         """(R,) path distance from the point ``xy`` to every region mean: through the region
@@ -123,6 +136,35 @@ class OfficeGeometry:
         sight = ~_segments_cross(np.broadcast_to(xy, self.means.shape), self.means, self.walls)
         via = np.flatnonzero(sight) if sight.any() else np.array([int(np.argmin(direct))])
         return (direct[via, None] + self.path[via]).min(axis=0)
+
+
+def _route_visibility(vis: np.ndarray, pred: np.ndarray) -> np.ndarray:
+    """(R, R, R): out[s, r, q] = max of vis[k, q] over the regions k on the shortest path from s
+    to r (``pred``, scipy's predecessors; an unreachable r: r alone)."""
+    n = len(vis)
+    out = np.zeros((n, n, n))
+    for s in range(n):
+        for r in range(n):
+            best, k = vis[r].copy(), r
+            while k != s and pred[s, k] >= 0:
+                k = int(pred[s, k])
+                np.maximum(best, vis[k], out=best)
+            out[s, r] = best
+    return out
+
+
+def _entropy(p: np.ndarray) -> float:
+    """Shannon entropy of p over its R regions / log R: 0 certain, 1 uniform."""
+    if len(p) < 2:
+        return 0.0
+    q = p[p > 0]
+    q = q / q.sum() if q.sum() > 0 else q
+    return float(-(q * np.log(q)).sum() / np.log(len(p))) if len(q) else 0.0
+
+
+def _capped(d_m: np.ndarray) -> np.ndarray:
+    """Distances in units of DIST_UNIT_M, unreachable ones (inf) as 10 units."""
+    return np.where(np.isfinite(d_m), d_m / DIST_UNIT_M, 10.0)
 
 
 def features(state: PolicyState, action: Action, geo: OfficeGeometry, dist=None) -> np.ndarray:
@@ -143,6 +185,21 @@ def features(state: PolicyState, action: Action, geo: OfficeGeometry, dist=None)
     seen = [geo.visibility[ri] @ np.asarray(state.beliefs[e]) for e in needs if e in state.beliefs]
     info_t = float(np.mean(seen)) if seen else 0.0
     pod = p / (1.0 + d)
+    # issue 19's features
+    dist_u = _capped(np.asarray(dist, dtype=float))
+    mass = p_e.sum()
+    exp_d = float(p_e @ dist_u / mass) if mass > 0 else 10.0
+    pair = 0.0
+    if task is not None and task.object_id not in state.held and task.person_id in state.beliefs:
+        p_person = np.asarray(state.beliefs[task.person_id], dtype=float)
+        if p_person.sum() > 0:
+            pair = float(p_person @ _capped(geo.path[ri]) / p_person.sum())
+    fail = float(act) * (1.0 - p) * (1.0 + d)
+    if geo.route_visibility is not None:
+        here = int(np.argmin(dist)) if np.isfinite(dist).any() else ri
+        route = float(geo.route_visibility[here, ri] @ p_e)
+    else:
+        route = info_e
     return np.array(
         [
             1.0,
@@ -159,5 +216,10 @@ def features(state: PolicyState, action: Action, geo: OfficeGeometry, dist=None)
             info_e,
             info_t,
             (len(state.tasks) - 1) / 10.0,
+            exp_d,
+            _entropy(p_e),
+            pair,
+            fail,
+            route,
         ]
     )

@@ -5,9 +5,12 @@ weights, and what trained them.
     weights: [0.12, -3.4, ...]
     trained: {episodes: 4000, seed: 0, ...}
 
-Loading checks everything and says what is wrong: a missing file, a feature list that is not this
-build's (names or order), a weight count that does not match, a weight that is not a finite
-number.
+Loading checks everything and says what is wrong: a missing file, a feature this build does not
+compute (or one named twice), a weight count that does not match the names, a weight that is not a
+finite number. A file may name a subset of this build's features, in any order (the weights
+shipped before issue 19 name its first 14): each weight goes to its feature by name, and the
+features the file leaves out weigh 0, so such a file decides as it did. Saving writes every
+feature.
 """
 
 from __future__ import annotations
@@ -48,19 +51,28 @@ def load_weights(path: str | Path) -> tuple[np.ndarray, dict]:
         raise WeightsError(f"{path}: not YAML ({exc})") from None
     if not isinstance(data, dict) or "weights" not in data or "features" not in data:
         raise WeightsError(f"{path}: expected a mapping with 'features' and 'weights'")
-    if list(data["features"]) != list(FEATURES):
+    names = data["features"]
+    if not isinstance(names, list) or not all(isinstance(x, str) for x in names):
+        raise WeightsError(f"{path}: 'features' must be a list of feature names")
+    unknown = [x for x in names if x not in FEATURES]
+    if unknown:
         raise WeightsError(
-            f"{path}: features {data['features']} are not this build's {list(FEATURES)}"
+            f"{path}: features {unknown} are not this build's (it computes {list(FEATURES)})"
         )
+    twice = sorted({x for x in names if names.count(x) > 1})
+    if twice:
+        raise WeightsError(f"{path}: features {twice} are named more than once")
     raw = data["weights"]
-    if not isinstance(raw, list) or len(raw) != len(FEATURES):
+    if not isinstance(raw, list) or len(raw) != len(names):
         n = len(raw) if isinstance(raw, list) else "no list of"
-        raise WeightsError(f"{path}: {n} weights, expected {len(FEATURES)}")
+        raise WeightsError(f"{path}: {n} weights, expected {len(names)} (one per feature named)")
     try:
-        w = np.array([float(x) for x in raw])
+        given = np.array([float(x) for x in raw])
     except (TypeError, ValueError):
         raise WeightsError(f"{path}: weights must be numbers, got {raw}") from None
-    bad = [FEATURES[i] for i in np.flatnonzero(~np.isfinite(w))]
+    bad = [names[i] for i in np.flatnonzero(~np.isfinite(given))]
     if bad:
         raise WeightsError(f"{path}: weights of {bad} are not finite")
+    w = np.zeros(len(FEATURES))
+    w[[FEATURES.index(x) for x in names]] = given
     return w, dict(data.get("trained") or {})
