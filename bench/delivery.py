@@ -109,6 +109,7 @@ def policy_for(arm: str, episode, rng=None):
     """The arm's policy: the manual one (on a filter), the learned policy of
     ``_WEIGHTS['path']`` (greedy), the oracle, or POUCT (``rng`` draws its particles)."""
     from errand.policy.pouct import PouctConfig
+    from errand.policy.sarsa import SarsaConfig
     from errand.policy.weights import load_weights
 
     if arm == ORACLE:
@@ -120,9 +121,11 @@ def policy_for(arm: str, episode, rng=None):
         return lab_episode.make_policy("pouct", episode, rng=rng, pouct=cfg)
     if arm != SARSA:
         return lab_episode.make_policy("manual", episode)
-    if "w" not in _WEIGHTS:
-        _WEIGHTS["w"] = load_weights(_WEIGHTS["path"])[0]
-    return lab_episode.make_policy("sarsa", episode, weights=_WEIGHTS["w"])
+    if "w" not in _WEIGHTS:  # the state mode it was trained in (the thesis' most_likely if none)
+        _WEIGHTS["w"], trained = load_weights(_WEIGHTS["path"])
+        _WEIGHTS["config"] = SarsaConfig(state_mode=trained.get("state_mode", "most_likely"))
+    return lab_episode.make_policy("sarsa", episode, weights=_WEIGHTS["w"],
+                                   config=_WEIGHTS["config"])  # fmt: skip
 
 
 def run_episode(job) -> dict:

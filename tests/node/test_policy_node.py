@@ -322,3 +322,17 @@ def test_bad_pouct_parameters_are_refused_at_start(context, name, value, reason)
     with pytest.raises(ParameterError) as err:
         PolicyNode(context=context, parameter_overrides=params)
     assert reason in str(err.value)
+
+
+@pytest.mark.parametrize(
+    "param,trained,expected",
+    [("", {"state_mode": "belief"}, "belief"), ("", {}, "most_likely"),
+     ("most_likely", {"state_mode": "belief"}, "most_likely")],
+)  # fmt: skip
+def test_the_state_mode_is_the_weights_files_unless_the_parameter_names_one(
+    harness, tmp_path, param, trained, expected
+):
+    path = save_weights(tmp_path / "w.yaml", np.zeros(len(FEATURES)), trained)
+    params = sarsa_params(path) + ([Parameter("state_mode", value=param)] if param else [])
+    node = harness.add(PolicyNode(context=harness.context, parameter_overrides=params))
+    assert node.setup.sarsa.state_mode == expected

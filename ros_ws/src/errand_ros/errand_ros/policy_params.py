@@ -39,9 +39,11 @@ PARAMS = [
     Param("epsilon", 0.0, "sarsa: exploration probability", (0.0, 1.0)),
     Param(
         "state_mode",
-        "most_likely",
-        "sarsa: the smoothed state backed up on",
-        choices=("most_likely", "belief"),
+        "",
+        "sarsa: the belief Q reads and backs up on (most_likely: every entity certain of its "
+        "most likely region; belief: the marginals); '' = the weights file's trained.state_mode "
+        "(most_likely when it names none)",
+        choices=("", "most_likely", "belief"),
     ),  # fmt: skip
     Param(
         "seed", 0, "sarsa: seed of the exploration draws; pouct: of its particles", (0, 2**31 - 1)
@@ -117,7 +119,8 @@ def setup_from(p: dict) -> PolicySetup:
             if not p["weights"]:
                 raise ValueError("parameter 'weights' is empty: policy sarsa needs a file")
             out.weights, out.trained = load_weights(p["weights"])
-            out.sarsa = build(SarsaConfig, p)
+            mode = p["state_mode"] or out.trained.get("state_mode", "most_likely")
+            out.sarsa = build(SarsaConfig, {**p, "state_mode": mode})
         elif p["policy"] == "pouct":
             fields = {**POUCT_PARAMS, "cost_per_s": "cost_per_s", "rollout": "pouct.rollout"}
             out.pouct = build(PouctConfig, p, fields)
@@ -153,7 +156,8 @@ def policy_for_office(setup: PolicySetup, p: dict, office, smoothed):
         learning=p["learning"], rng=rng, smoothed=smoothed,
     )  # fmt: skip
     how = f"k {p['k']}" if p["smoothing"] == "k" else f"mu {p['mu']}"
-    return policy, f"sarsa: weights {p['weights']}, learning {p['learning']}, smoothing {how}"
+    return policy, (f"sarsa: weights {p['weights']}, state {setup.sarsa.state_mode}, "
+                    f"learning {p['learning']}, smoothing {how}")  # fmt: skip
 
 
 def shaped_reward_warning(reward, region_names) -> str:
