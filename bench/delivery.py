@@ -25,7 +25,9 @@ bench/results/delivery.json for a new ``--out``).
 
 Episodes run on two worker processes; every finished episode is appended to a checkpoint
 (``delivery.checkpoint.jsonl`` beside the output, flushed and fsync'd) and ``--resume`` goes on
-from it, so an interrupted run loses at most the episodes in flight.
+from it, so an interrupted run loses at most the episodes in flight. Checkpoints are not committed
+(.gitignore), but a packed copy beside them is (``NAME.checkpoint.jsonl.gz``, the references
+run's): ``--resume`` on a fresh clone unpacks it and goes on from its episodes.
 
 Only a run with the full settings (FULL: 100 seeds, ``--sarsa`` on every seed, 30 unseen-office
 seeds; the committed command is in bench/results/delivery.json) writes bench/results/delivery.json
@@ -222,6 +224,19 @@ def read_checkpoint(path: Path, cfg: dict, sarsa_sha: str | None = None) -> dict
                 continue
             done[key((row["office"], row["n"], row["seed"], row["filter"]))] = row
     return done
+
+
+def unpack_checkpoint(ckpt: Path) -> bool:
+    """With no checkpoint ``ckpt`` but a packed one beside it (``ckpt.gz``, committed), unpack it
+    there; True when it did."""
+    import gzip
+
+    packed = ckpt.with_name(ckpt.name + ".gz")
+    if ckpt.exists() or not packed.exists():
+        return False
+    ckpt.write_bytes(gzip.decompress(packed.read_bytes()))
+    print(f"going on from {packed} (unpacked to {ckpt})")
+    return True
 
 
 def append(f, row: dict) -> None:
@@ -679,6 +694,8 @@ def main():
     cfg = config(seeds, sizes, OFFICES)
     out = results_path("delivery", a.out, short_of_full(a, seeds))
     ckpt = out.with_name(out.stem + ".checkpoint.jsonl")
+    if a.resume:
+        unpack_checkpoint(ckpt)
     done = read_checkpoint(ckpt, cfg, sha) if a.resume and ckpt.exists() else {}
     if not a.resume or not ckpt.exists():
         ckpt.write_text(json.dumps({"config": cfg}) + "\n")

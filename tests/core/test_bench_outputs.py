@@ -138,3 +138,19 @@ def test_a_delivery_checkpoint_serves_a_run_of_more_or_fewer_seeds_but_no_other_
         assert sorted(done) == [f"default/2/{s}/region" for s in range(3)]
     with pytest.raises(SystemExit, match="written with"):  # other sizes: other episodes
         delivery.read_checkpoint(ckpt, delivery.config(3, (2, 4), ["default"]))
+
+
+def test_a_packed_delivery_checkpoint_is_unpacked_once_and_never_over_a_live_one(tmp_path):
+    import gzip
+
+    ckpt = tmp_path / "delivery_references.checkpoint.jsonl"
+    rows = [{"config": delivery.config(3, (2,), ["default"])},
+            {"office": "default", "n": 2, "seed": 0, "filter": "region"}]  # fmt: skip
+    packed = ckpt.with_name(ckpt.name + ".gz")
+    packed.write_bytes(gzip.compress(("\n".join(map(json.dumps, rows)) + "\n").encode()))
+    assert delivery.unpack_checkpoint(ckpt)
+    done = delivery.read_checkpoint(ckpt, delivery.config(3, (2,), ["default"]))
+    assert sorted(done) == ["default/2/0/region"]
+    ckpt.write_text(ckpt.read_text() + json.dumps({**rows[1], "seed": 1}) + "\n")
+    assert not delivery.unpack_checkpoint(ckpt)  # the live one, with its new row, stays
+    assert len(delivery.read_checkpoint(ckpt, delivery.config(3, (2,), ["default"]))) == 2
