@@ -154,3 +154,50 @@ def test_a_packed_delivery_checkpoint_is_unpacked_once_and_never_over_a_live_one
     ckpt.write_text(ckpt.read_text() + json.dumps({**rows[1], "seed": 1}) + "\n")
     assert not delivery.unpack_checkpoint(ckpt)  # the live one, with its new row, stays
     assert len(delivery.read_checkpoint(ckpt, delivery.config(3, (2,), ["default"]))) == 2
+
+
+def _row(office, n, seed, arm, total, failed=0, sha=None):
+    attempts = [[2, True, False, False, "not seen"]] * failed + [[2, True, False, True, ""]]
+    return {"office": office, "n": n, "seed": seed, "filter": arm, "total_s": total,
+            "finished": True, "attempts": attempts, "decide_ms": [1.0, 3.0],
+            **({"weights_sha256": sha} if sha else {})}  # fmt: skip
+
+
+def test_the_learned_policy_bench_scores_each_arm_against_manual_and_the_oracle(tmp_path):
+    """Seed by seed: manual 100 / 110, the oracle 60 / 70, the arm 80 / 90: it captures half of
+    the gap; rows of another weights file, or of another episode setting, are not read."""
+    import argparse
+
+    import learned_policy as lp
+
+    rows = []
+    for s, (m, o, x) in enumerate([(100, 60, 80), (110, 70, 90)]):
+        rows += [_row("default", 2, s, "region", m, failed=1), _row("default", 2, s, "oracle", o),
+                 _row("default", 2, s, "v2", x, sha="abc")]  # fmt: skip
+    rows.append(_row("default", 2, 0, "v2", 10.0, sha="old"))  # an older file's row
+    ckpt = tmp_path / "c.jsonl"
+    cfg = {"particles_per_entity": 300, "physics_dt_s": 0.05, "time_limit_s": 3600.0}
+    ckpt.write_text("\n".join(json.dumps(r) for r in [{"config": cfg}, *rows]) + "\n")
+    by = lp.read_rows(ckpt, cfg, {"v2": "abc"}, "test")
+    assert by[("default", 2, 0, "v2")]["total_s"] == 80
+    with pytest.raises(SystemExit, match="its episodes were run with"):
+        lp.read_rows(ckpt, {**cfg, "particles_per_entity": 1000}, {"v2": "abc"}, "test")
+    a = argparse.Namespace(seeds=2, sizes=(2,), unseen_offices=0, unseen_seeds=0)
+    out = lp.summarise(by, ["v2"], a)
+    e = out["shipped_offices"]["default"]["2"]["v2"]
+    assert e["pairs"] == 2 and e["share_captured"] == pytest.approx(0.5)
+    assert e["manual_minus_s"]["mean"] == pytest.approx(20.0)
+    assert (e["failed_acts"], e["manual_failed_acts"]) == (0.0, 1.0)
+    assert e["oracle_gap"] == pytest.approx(40 / 105)
+    v = out["verdict"]["v2"]
+    assert v["share_min_shipped"] == pytest.approx(0.5) and not v["share_shipped_met"]
+    assert v["failed_acts_met"] and v["decide_ms_p95_max"] == pytest.approx(3.0)
+    assert "| default | 2 | v2 | 2 |" in lp.markdown(out) and "**50 %**" in lp.markdown(out)
+
+
+def test_the_learned_policy_bench_refuses_a_bad_arm_naming_it():
+    for arm, reason in [("v2", "expected NAME=WEIGHTS"), ("oracle=config/policy/learned.yaml",
+                        "is taken"), ("v2=nothing.yaml", "no such weights file")]:  # fmt: skip
+        out = subprocess.run([sys.executable, str(BENCH / "learned_policy.py"), "--arm", arm],
+                             capture_output=True, text=True, cwd=ROOT, timeout=300)  # fmt: skip
+        assert out.returncode == 2 and reason in out.stderr, out.stderr
