@@ -86,8 +86,13 @@ def test_training_for_your_own_office_file_reports_it_against_manual_and_the_shi
         assert row["manual_minus_s"]["mean"] == pytest.approx(
             report["arms"]["manual"]["total_s"]["mean"] - row["total_s"]["mean"]
         )
-    _, trained = load_weights(tmp_path / "mine.yaml")
+    w, trained = load_weights(tmp_path / "mine.yaml")
     assert trained["offices"] == [str(office)] and trained["init"].endswith("learned.yaml")
+    # --office keeps the best evaluated weights (the shipped ones it started from included)
+    curve = json.loads((tmp_path / "run" / "curve.json").read_text())["curve"]
+    best = min(curve, key=lambda c: (c["mean_total_s"], c["episode"]))
+    assert trained["keep"] == "best" and trained["kept_episode"] == best["episode"]
+    np.testing.assert_allclose(w, best["weights"])
     assert set(trained["held_back"]) == {"manual", "shipped", "trained"}
     # Its evaluation ran in that office, never in the shipped ones.
     curve = json.loads((tmp_path / "run" / "curve.json").read_text())

@@ -93,6 +93,14 @@ class TrainSettings:
     )
     eval_every: int = _opt(200, "evaluate the greedy policy every this many episodes")
     eval_seeds: int = _opt(10, "evaluation scenarios per size (sizes 2, 4, 6)")
+    keep: str = _opt(
+        "last",
+        "the weights written: last (the run's end) or best (the evaluation with the lowest mean "
+        "total completion time, the starting weights included; the evaluation scenarios then "
+        "choose them, so judge them on others: bench/learned_policy.py, or --office's held-back "
+        "report)",
+        choices=("last", "best"),
+    )
     shaped_reward: str = _opt("", "a trained reward file (config/rewards/*.yaml) to add")
     shaped_scale: float = _opt(10.0, "the shaped reward times this")
 
@@ -120,9 +128,11 @@ class TrainSettings:
         return float(self.epsilon + (self.epsilon_min - self.epsilon) * frac)
 
     def resumable(self) -> dict:
-        """The settings a checkpoint must match (JSON types)."""
+        """The settings a checkpoint must match (JSON types): all but the episode count and which
+        weights are written."""
         d = json.loads(json.dumps(asdict(self)))
         d.pop("episodes")
+        d.pop("keep")  # which weights are written, not how they are trained
         return d
 
 
@@ -347,6 +357,14 @@ def train(settings: TrainSettings, run_dir: Path, init_weights: np.ndarray,
     return state
 
 
+def kept_evaluation(state: Checkpoint, keep: str) -> dict:
+    """The evaluation whose weights a run writes: the last, or the best (lowest mean total
+    completion time; the earliest of equals)."""
+    if keep == "last":
+        return {**state.curve[-1], "weights": list(state.weights)}
+    return min(state.curve, key=lambda c: (c["mean_total_s"], c["episode"]))
+
+
 def write_curve(run_dir: Path, state: Checkpoint) -> None:
     """RUN_DIR/curve.json and curve.png: the greedy evaluations against the manual policy."""
     import matplotlib
@@ -373,7 +391,7 @@ def write_curve(run_dir: Path, state: Checkpoint) -> None:
 # ---------------------------------------------------------------- your own office
 #: ``--office FILE``: the settings that differ, unless given (a run that fits in 15 minutes on
 #: two cores for an office the size of the shipped ones; docs/policy.md, "Your own office").
-OFFICE_PRESET = {"episodes": 400, "eval_every": 100, "epsilon_episodes": 300}
+OFFICE_PRESET = {"episodes": 400, "eval_every": 100, "epsilon_episodes": 300, "keep": "best"}
 #: What an ``--office`` run starts from, and is reported against.
 SHIPPED_WEIGHTS = ROOT / "config" / "policy" / "learned.yaml"
 
@@ -516,11 +534,15 @@ def cmd_train_policy(a) -> int:
         print(f"errand train policy: {exc}", file=sys.stderr)
         return 2
     out = Path(a.out or ROOT / "config" / "policy" / f"{name}.yaml")
+    kept = kept_evaluation(state, settings.keep)
     trained = {
         "episodes": state.episode,
         "wall_s": round(state.wall_s, 1),
         "final_eval_total_s": state.curve[-1]["mean_total_s"],
         "manual_eval_total_s": state.manual["mean_total_s"],
+        "keep": settings.keep,
+        "kept_episode": kept["episode"],
+        "kept_eval_total_s": kept["mean_total_s"],
         **{k: v for k, v in state.settings.items() if k not in ("offices", "sizes")},
         "offices": list(settings.offices),
         "sizes": list(settings.sizes),
@@ -531,16 +553,20 @@ def cmd_train_policy(a) -> int:
     if office:
         shipped_w, shipped_t = load_weights(SHIPPED_WEIGHTS)
         arms = {"manual": (None, None), "shipped": (shipped_w, shipped_t.get("state_mode")),
-                "trained": (state.weights, None)}  # fmt: skip
+                "trained": (kept["weights"], None)}  # fmt: skip
         report = held_back_report(settings, office, arms, a.held_back)
         (run_dir / "report.json").write_text(json.dumps(report, indent=1))
         trained["held_back"] = {k: round(v["total_s"]["mean"], 1)
                                 for k, v in report["arms"].items()}  # fmt: skip
-    save_weights(out, state.weights, trained)
+    save_weights(out, kept["weights"], trained)
     write_curve(run_dir, state)
-    final, manual = state.curve[-1]["mean_total_s"], state.manual["mean_total_s"]
-    print(f"wrote {out} ({state.episode} episodes, {state.wall_s:.0f} s); evaluation: "
-          f"{final:.1f} s mean total completion time, manual {manual:.1f} s")  # fmt: skip
+    final, manual = kept["mean_total_s"], state.manual["mean_total_s"]
+    which = (
+        f"the evaluation at episode {kept['episode']}" if settings.keep == "best" else "the end"
+    )
+    print(f"wrote {out} ({state.episode} episodes, {state.wall_s:.0f} s; the weights of "
+          f"{which}); evaluation: {final:.1f} s mean total completion time, manual "
+          f"{manual:.1f} s")  # fmt: skip
     print(f"learning curve: {run_dir / 'curve.json'} and curve.png")
     if report:
         print(format_report(report))
