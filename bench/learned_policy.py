@@ -16,9 +16,10 @@ of scenarios:
 Episodes are ``bench/delivery.py``'s own (``delivery.run_episode``: the same scenario, seeds,
 particles, physics step and time limit), so its manual and oracle rows are these: ``--reuse
 CHECKPOINT`` (a ``delivery.py`` checkpoint, or its packed ``.gz``) takes them from there instead
-of running them again. Every episode this bench runs goes to its checkpoint
-(``learned_policy.checkpoint.jsonl`` beside the output), an arm's rows tagged with its weights
-file's SHA-256 (a changed file's rows are run again); ``--resume`` goes on from it.
+of running them again, and its learned arm's episodes too for the arm of the same weights file.
+Every episode this bench runs goes to its checkpoint (``learned_policy.checkpoint.jsonl`` beside
+the output), an arm's rows tagged with its weights file's SHA-256 (a changed file's rows are run
+again); ``--resume`` goes on from it.
 
 The targets are the issue's: in both shipped offices at every n, a share >= 60 % with the
 interval of manual - arm above zero, and failed acts no more than manual's; in every unseen
@@ -93,9 +94,11 @@ def key(office, n, seed, arm) -> tuple:
 # ---------------------------------------------------------------- rows
 def read_rows(path: Path, cfg: dict, shas: dict, what: str) -> dict:
     """The rows of a checkpoint (plain or ``.gz``) by key: manual and oracle rows, and each arm's
-    rows run with its current weights (``shas``: arm -> SHA-256). A file written with other
+    rows run with its current weights (``shas``: arm -> SHA-256; a ``delivery.py`` checkpoint's
+    learned-arm rows count as the arm whose file they were run with). A file written with other
     episode settings is refused."""
     opener = gzip.open if path.suffix == ".gz" else open
+    by_sha = {sha: arm for arm, sha in shas.items()}
     out = {}
     with opener(path, "rt") as f:
         first = json.loads(f.readline() or "{}").get("config", {})
@@ -109,6 +112,9 @@ def read_rows(path: Path, cfg: dict, shas: dict, what: str) -> dict:
                 print(f"{path}:{i}: unreadable line skipped (an interrupted write)")
                 continue
             arm = r["filter"]
+            if arm == delivery.SARSA:  # delivery.py's learned arm: an arm's, if the same file
+                arm = by_sha.get(r.get("weights_sha256"), "")
+                r = {**r, "filter": arm}
             if arm in (MANUAL, ORACLE) or (arm in shas and r.get("weights_sha256") == shas[arm]):
                 out[key(r["office"], r["n"], r["seed"], arm)] = r
     return out
@@ -277,7 +283,7 @@ def main() -> None:
         action="append",
         default=[],
         metavar="CHECKPOINT",
-        help="take manual and oracle episodes from a bench/delivery.py checkpoint",
+        help="take manual, oracle and same-weights episodes from a bench/delivery.py checkpoint",
     )
     ap.add_argument("--workers", type=int, default=2, help="worker processes")
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
@@ -326,7 +332,7 @@ def main() -> None:
             p = Path(path + ".gz")
         if not p.exists():
             ap.error(f"--reuse {path}: no such checkpoint")
-        got = read_rows(p, cfg, {}, f"--reuse {path}")
+        got = read_rows(p, cfg, shas, f"--reuse {path}")
         reused.update({k: r for k, r in got.items() if k not in done})
     cells = [(o, n, a.seeds) for n in sorted(a.sizes, reverse=True) for o in SHIPPED]
     cells += [(o, n, a.unseen_seeds) for n in UNSEEN_SIZES

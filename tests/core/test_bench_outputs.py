@@ -175,11 +175,14 @@ def test_the_learned_policy_bench_scores_each_arm_against_manual_and_the_oracle(
         rows += [_row("default", 2, s, "region", m, failed=1), _row("default", 2, s, "oracle", o),
                  _row("default", 2, s, "v2", x, sha="abc")]  # fmt: skip
     rows.append(_row("default", 2, 0, "v2", 10.0, sha="old"))  # an older file's row
+    rows.append(_row("default", 4, 0, "sarsa", 50.0, sha="abc"))  # delivery.py's, same file
+    rows.append(_row("default", 4, 1, "sarsa", 50.0, sha="old"))  # ... another file
     ckpt = tmp_path / "c.jsonl"
     cfg = {"particles_per_entity": 300, "physics_dt_s": 0.05, "time_limit_s": 3600.0}
     ckpt.write_text("\n".join(json.dumps(r) for r in [{"config": cfg}, *rows]) + "\n")
     by = lp.read_rows(ckpt, cfg, {"v2": "abc"}, "test")
     assert by[("default", 2, 0, "v2")]["total_s"] == 80
+    assert by[("default", 4, 0, "v2")]["total_s"] == 50 and ("default", 4, 1, "v2") not in by
     with pytest.raises(SystemExit, match="its episodes were run with"):
         lp.read_rows(ckpt, {**cfg, "particles_per_entity": 1000}, {"v2": "abc"}, "test")
     a = argparse.Namespace(seeds=2, sizes=(2,), unseen_offices=0, unseen_seeds=0)
