@@ -10,8 +10,8 @@ of scenarios:
 
 - the shipped offices (default, twin_corridor), n = 2, 4, 6, 8, 10, ``--seeds`` per size;
 - ``--unseen-offices`` generated offices that no training run draws (training's generated offices
-  have seeds below 10^6; these are generated-2000000, -2000001, ...), n = 4 and 8,
-  ``--unseen-seeds`` per size.
+  have seeds below 10^6; these are generated-2000000, generated_two_sided-2000001,
+  generated-2000002, ..., the two layouts in turn), n = 4 and 8, ``--unseen-seeds`` per size.
 
 Episodes are ``bench/delivery.py``'s own (``delivery.run_episode``: the same scenario, seeds,
 particles, physics step and time limit), so its manual and oracle rows are these: ``--reuse
@@ -64,7 +64,10 @@ TARGETS = {"share_shipped_min": 0.60, "share_unseen_mean_min": 0.40, "decide_ms_
 
 
 def unseen_offices(k: int) -> list[str]:
-    return [f"generated-{UNSEEN_BASE + i}" for i in range(k)]
+    """``k`` generated offices of seeds UNSEEN_BASE, UNSEEN_BASE + 1, ..., the layouts in turn
+    (rooms north of a corridor; rooms on both sides of one)."""
+    kinds = ("generated", "generated_two_sided")
+    return [f"{kinds[i % 2]}-{UNSEEN_BASE + i}" for i in range(k)]
 
 
 def config(a) -> dict:

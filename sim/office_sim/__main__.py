@@ -2,7 +2,7 @@
 an office file.
 
     python -m office_sim scenario --office NAME --seed N [--num-tasks K] --out FILE
-    python -m office_sim office --seed N --out FILE
+    python -m office_sim office --seed N [--layout corridor|two_sided] --out FILE
     python -m office_sim check FILE
 
 ``scenario`` writes the scenario the simulator would generate on the office from the seed, so
@@ -22,7 +22,7 @@ from pathlib import Path
 import yaml
 
 from . import CONFIG_DIR
-from .generate import generate_office
+from .generate import LAYOUTS, generate_office
 from .office import load_office, office_path, parse_office
 from .scenario import generate_scenario, scenario_to_dict
 
@@ -39,7 +39,7 @@ def scenario(a) -> int:
 
 
 def office(a) -> int:
-    data = generate_office(a.seed)
+    data = generate_office(a.seed, a.layout)
     parse_office(data, a.out)
     Path(a.out).write_text(yaml.safe_dump(data, sort_keys=False))
     return 0
@@ -115,6 +115,12 @@ def main(argv=None) -> int:
     p = sub.add_parser("office", help="a generated office",
                        formatter_class=argparse.ArgumentDefaultsHelpFormatter)  # fmt: skip
     p.add_argument("--seed", type=int, default=0, help="the office's seed")
+    p.add_argument(
+        "--layout",
+        default="corridor",
+        choices=LAYOUTS,
+        help="corridor: rooms north of a corridor; two_sided: rooms on both sides",
+    )
     p.add_argument("--out", required=True, help="the office file to write")
     p.set_defaults(fn=office)
     p = sub.add_parser("check", help="check an office file (what a run needs)",

@@ -1,15 +1,22 @@
 """Generated offices: random layouts of the shipped offices' kind, so that a policy trained on many
 maps does not learn one (``./errand train policy``).
 
-``generate_office(seed)`` gives an office mapping (the YAML form of ``config/offices/*.yaml``),
-checked by the same parser as the shipped ones. Layout: a corridor 2 m deep along the south wall
-and three to six rooms north of it (4-6 m wide, 5-7 m deep), a 1 m door from each room into the
-corridor; one corridor region per room, one to three regions per room (at least 0.9 m from every
-wall and 1.6 m from each other). Three to five people, each with a home region (prior 0.6-0.8
-there, the rest on one or two other regions) and rare transitions between them; ten objects, each
-on one or two regions. The same seed gives the same office.
+``generate_office(seed, layout)`` gives an office mapping (the YAML form of
+``config/offices/*.yaml``), checked by the same parser as the shipped ones. Layouts:
 
-    python -m office_sim office --seed 3 --out office.yaml
+- ``corridor`` (the default): a corridor 2 m deep along the south wall and three to six rooms north
+  of it (4-6 m wide, 5-7 m deep), a 1 m door from each room into the corridor, one corridor
+  region per room;
+- ``two_sided``: a corridor 2 m deep across the middle of a 14-30 m wide office, two to five rooms
+  on each side (4.5-6.5 m deep, at least 3.5 m wide), a 1 m door from each into the corridor, one
+  corridor region per south room: four to ten rooms and longer walks.
+
+Either way one to three regions per room (at least 0.9 m from every wall and 1.6 m from each
+other); three to five people, each with a home region (prior 0.6-0.8 there, the rest on one or
+two other regions) and rare transitions between them; ten objects, each on one or two regions.
+The same seed and layout give the same office.
+
+    python -m office_sim office --seed 3 [--layout two_sided] --out office.yaml
 """
 
 from __future__ import annotations
@@ -18,14 +25,61 @@ import numpy as np
 
 from .office import Office, parse_office
 
+#: The layouts: ``corridor`` (the rooms north of a corridor along the south wall) and
+#: ``two_sided`` (rooms on both sides of a corridor across the middle).
+LAYOUTS = ("corridor", "two_sided")
 CORRIDOR_M = 2.0
 MARGIN_M = 0.9
 PEOPLE_NAMES = ("ann", "ben", "cat", "dan", "eve")
 OBJECT_NAMES = ("cup", "pen", "book", "box", "key", "bag", "hat", "map", "tin", "jar")
 
 
-def generate_office(seed: int) -> dict:
-    rng = np.random.default_rng([seed, 1042])
+def generate_office(seed: int, layout: str = "corridor") -> dict:
+    """The office mapping of ``seed`` in ``layout`` (LAYOUTS)."""
+    if layout not in LAYOUTS:
+        raise ValueError(f"layout {layout!r}: expected one of {', '.join(LAYOUTS)}")
+    if layout == "corridor":
+        rng = np.random.default_rng([seed, 1042])
+        walls, rooms, doors, regions = _corridor_layout(rng)
+        name = f"generated_{seed}"
+    else:
+        rng = np.random.default_rng([seed, 2042])
+        walls, rooms, doors, regions = _two_sided_layout(rng)
+        name = f"generated_{layout}_{seed}"
+    people, objects = _population(rng, regions)
+    start = regions[0]["mean"]
+    return {
+        "name": name,
+        "walls": walls,
+        "rooms": rooms,
+        "doors": doors,
+        "regions": regions,
+        "people": people,
+        "objects": objects,
+        "robot": {"start": [start[0], start[1], 0.0]},
+    }
+
+
+def _room_regions(rng, name, x0, x1, y0, y1) -> list[dict]:
+    """One to three regions in the room [x0, x1] x [y0, y1], MARGIN_M from its walls and 1.6 m
+    from each other."""
+    out, placed = [], []
+    for j in range(int(rng.integers(1, 4))):
+        for _ in range(50):
+            xy = [rng.uniform(x0 + MARGIN_M, x1 - MARGIN_M),
+                  rng.uniform(y0 + MARGIN_M, y1 - MARGIN_M)]  # fmt: skip
+            if all(np.hypot(xy[0] - p[0], xy[1] - p[1]) >= 1.6 for p in placed):
+                placed.append(xy)
+                break
+        else:
+            continue
+        sx, sy = rng.uniform(0.05, 0.25, 2)
+        out.append(_region(f"{name}_r{j}", name, xy, sx, sy))
+    return out
+
+
+def _corridor_layout(rng):
+    """A corridor 2 m deep along the south wall, three to six rooms north of it."""
     n_rooms = int(rng.integers(3, 7))
     widths = rng.uniform(4.0, 6.0, n_rooms).round(1)
     depth = round(float(rng.uniform(5.0, 7.0)), 1)
@@ -48,19 +102,58 @@ def generate_office(seed: int) -> dict:
         if i > 0:
             walls.append([x0, 2, x0, height])
         regions.append(_region(f"corridor_{i}", "corridor", [(x0 + x1) / 2, 1.0], 0.6, 0.05))
-        placed = []
-        for j in range(int(rng.integers(1, 4))):
-            for _ in range(50):
-                xy = [rng.uniform(x0 + MARGIN_M, x1 - MARGIN_M),
-                      rng.uniform(2 + MARGIN_M, height - MARGIN_M)]  # fmt: skip
-                if all(np.hypot(xy[0] - p[0], xy[1] - p[1]) >= 1.6 for p in placed):
-                    placed.append(xy)
-                    break
-            else:
-                continue
-            sx, sy = rng.uniform(0.05, 0.25, 2)
-            regions.append(_region(f"{name}_r{j}", name, xy, sx, sy))
+        regions += _room_regions(rng, name, x0, x1, 2.0, height)
     walls.append([x_prev, 2, width, 2])
+    return walls, rooms, doors, regions
+
+
+def _two_sided_layout(rng):
+    """A corridor 2 m deep across the middle, two to five rooms on each side of it (the sides
+    partitioned independently over the same width): four to ten rooms, longer walks."""
+    width = round(float(rng.uniform(14.0, 30.0)), 1)
+    south, north = (round(float(rng.uniform(4.5, 6.5)), 1) for _ in range(2))
+    y0, y1 = south, south + CORRIDOR_M  # the corridor's south and north walls
+    height = y1 + north
+    walls = [[0, 0, width, 0], [width, 0, width, height], [width, height, 0, height]]
+    walls.append([0, height, 0, 0])
+    rooms = [{"name": "corridor", "polygon": [[0, y0], [width, y0], [width, y1], [0, y1]]}]
+    doors, regions = [], []
+    mid = (y0 + y1) / 2
+    k = 0
+    for side, (ry0, ry1, wall_y) in (("s", (0.0, y0, y0)), ("n", (y1, height, y1))):
+        n_rooms = int(np.clip(round(width / rng.uniform(4.0, 6.0)), 2, 5))
+        cuts = np.sort(rng.uniform(0.0, 1.0, n_rooms - 1))
+        xs = np.concatenate([[0.0], cuts, [1.0]]) * width
+        # every room at least 3.5 m wide: spread the cuts evenly where they come too close
+        if np.diff(xs).min() < 3.5:
+            xs = np.linspace(0.0, width, n_rooms + 1)
+        xs = xs.round(1)
+        x_prev = 0.0
+        for i in range(n_rooms):
+            x0, x1 = float(xs[i]), float(xs[i + 1])
+            name = f"room_{side}{i}"
+            rooms.append({"name": name,
+                          "polygon": [[x0, ry0], [x1, ry0], [x1, ry1], [x0, ry1]]})  # fmt: skip
+            door = round(float(rng.uniform(x0 + 0.8, x1 - 1.8)), 1)
+            walls.append([x_prev, wall_y, door, wall_y])
+            x_prev = door + 1.0
+            doors.append({"name": f"{name}_door", "rooms": [name, "corridor"],
+                          "segment": [door, wall_y, door + 1.0, wall_y]})  # fmt: skip
+            if i > 0:
+                walls.append([x0, ry0, x0, ry1])
+            if side == "s":  # one corridor region per south room's stretch of corridor
+                regions.append(_region(f"corridor_{k}", "corridor", [(x0 + x1) / 2, mid],
+                                       0.6, 0.05))  # fmt: skip
+                k += 1
+            regions += _room_regions(rng, name, x0, x1, ry0, ry1)
+        walls.append([x_prev, wall_y, width, wall_y])
+    return walls, rooms, doors, regions
+
+
+def _population(rng, regions):
+    """Three to five people, each with a home region in a room (prior 0.6-0.8 there, the rest on
+    one or two other regions) and rare transitions between them; ten objects, each on one or two
+    regions."""
     names = [r["name"] for r in regions]
     in_rooms = [r["name"] for r in regions if r["room"] != "corridor"]
     people = []
@@ -86,17 +179,7 @@ def generate_office(seed: int) -> dict:
             a = round(float(rng.uniform(0.4, 0.8)), 2)
             prior = {spots[0]: a, spots[1]: round(1 - a, 2)}
         objects.append({"id": oid, "prior": prior})
-    start = regions[0]["mean"]
-    return {
-        "name": f"generated_{seed}",
-        "walls": walls,
-        "rooms": rooms,
-        "doors": doors,
-        "regions": regions,
-        "people": people,
-        "objects": objects,
-        "robot": {"start": [start[0], start[1], 0.0]},
-    }
+    return people, objects
 
 
 def _region(name, room, mean, sx, sy) -> dict:
@@ -108,6 +191,7 @@ def _region(name, room, mean, sx, sy) -> dict:
     }
 
 
-def load_generated(seed: int) -> Office:
-    """The generated office of ``seed``, parsed and checked like a shipped one."""
-    return parse_office(generate_office(seed), f"<generated office seed={seed}>")
+def load_generated(seed: int, layout: str = "corridor") -> Office:
+    """The generated office of ``seed`` in ``layout``, parsed and checked like a shipped one."""
+    how = "" if layout == "corridor" else f" layout={layout}"
+    return parse_office(generate_office(seed, layout), f"<generated office seed={seed}{how}>")

@@ -14,11 +14,30 @@ DATA = Path(__file__).resolve().parents[1] / "graph" / "data"
 
 
 @pytest.mark.parametrize("office", ["default", "twin_corridor", "generated-7",
+                                    "generated_two_sided-7",
                                     str(DATA / "vault_office.yaml")])  # fmt: skip
 def test_an_office_by_name_generated_seed_or_file(office):
     ep = make_episode(office, seed=2, n_tasks=2)
     assert len(ep.tasks) == 2 and ep.geometry.names == tuple(r.name for r in ep.office.regions)
     assert ep.office.name == load_office_named(office).name
+
+
+def test_generated_office_names_say_their_layout_and_training_draws_each_kind():
+    from errand_lab.episode import generated_kind, office_exists
+    from errand_lab.train_policy import training_spec
+
+    assert generated_kind("generated-7") == ("corridor", 7)
+    assert generated_kind("generated_two_sided") == ("two_sided", None)
+    assert generated_kind("generated-x") is None and generated_kind("default") is None
+    assert load_office_named("generated_two_sided-7").name == "generated_two_sided_7"
+    assert load_office_named("generated_two_sided", gen_seed=7).name == "generated_two_sided_7"
+    assert office_exists("generated_two_sided-3") and not office_exists("generated_three-3")
+    offices = ("default", "generated_two_sided")
+    TrainSettings(offices=offices)  # accepted
+    specs = [training_spec(0, i, offices, (2,)) for i in range(20)]
+    kinds = {s.office for s in specs}
+    assert kinds == set(offices)
+    assert all((s.gen_seed > 0) == (s.office == "generated_two_sided") for s in specs)
 
 
 def test_an_unfinished_task_counts_as_the_time_limit():

@@ -28,3 +28,22 @@ def test_a_generated_office_runs_a_scenario_with_everyone_in_free_space(tmp_path
     assert free[ij[:, 0], ij[:, 1]].all()  # every person and object stands in free space
     out = tmp_path / "office.yaml"
     assert main(["office", "--seed", "2", "--out", str(out)]) == 0 and out.stat().st_size > 1000
+
+
+def test_two_sided_offices_parse_pass_the_check_and_are_larger():
+    """The second layout: rooms on both sides of a middle corridor, every region reachable and
+    the region graph in one part (office_sim check), more rooms than the corridor layout's."""
+    from office_sim.__main__ import office_problems
+    from office_sim.scenario import Scenario
+
+    rooms = []
+    for seed in range(12):
+        office = load_generated(seed, "two_sided")
+        assert 4 <= len(office.rooms) - 1 <= 10 and len(office.objects) == 10
+        sc = Scenario(office=office.name, seed=0)
+        world = World(apply_scenario(office, sc), sc, SimConfig(physics_dt=0.05))
+        assert office_problems(office, world) == [], seed
+        rooms.append(len(office.rooms) - 1)
+    assert np.mean(rooms) > 6 and len(set(rooms)) > 2
+    assert generate_office(3, "two_sided") == generate_office(3, "two_sided")
+    assert generate_office(3, "two_sided") != generate_office(3)

@@ -47,6 +47,21 @@ PHYSICS_DT = 0.05
 #: The shipped offices, and the prefix of a generated one (``generated-SEED``).
 SHIPPED_OFFICES = ("default", "twin_corridor")
 GENERATED = "generated"
+#: The generated offices' kinds, by the layout office_sim.generate draws: ``generated`` (rooms
+#: north of a corridor) and ``generated_two_sided`` (rooms on both sides of one). ``KIND`` is a
+#: new office per training episode, ``KIND-SEED`` the office of that seed.
+GENERATED_KINDS = {GENERATED: "corridor", f"{GENERATED}_two_sided": "two_sided"}
+
+
+def generated_kind(name: str) -> tuple[str, int | None] | None:
+    """(layout, seed or None) of a generated office's name (``KIND`` or ``KIND-SEED``), None for
+    any other name."""
+    kind, sep, seed = name.partition("-")
+    if kind not in GENERATED_KINDS or (sep and not seed.isdigit()):
+        return None
+    return GENERATED_KINDS[kind], (int(seed) if sep else None)
+
+
 #: The repository (config/, runs/); where the package is installed elsewhere, the working
 #: directory.
 ROOT = CONFIG_DIR.parent if CONFIG_DIR.is_dir() else Path.cwd()
@@ -102,23 +117,22 @@ class Outcome:
 
 
 def load_office_named(name: str | Path | Office, gen_seed: int | None = None) -> Office:
-    """An office by name (``config/offices/NAME.yaml``), YAML path, ``generated-SEED``, or
-    ``generated`` with ``gen_seed``; an ``Office`` is returned as it is."""
+    """An office by name (``config/offices/NAME.yaml``), YAML path, a generated one
+    (``generated-SEED``, ``generated_two_sided-SEED``, or the kind alone with ``gen_seed``); an
+    ``Office`` is returned as it is."""
     if isinstance(name, Office):
         return name
     name = str(name)
-    if name == GENERATED:
-        return load_generated(int(gen_seed or 0))
-    if name.startswith(GENERATED + "-") and name[len(GENERATED) + 1 :].isdigit():
-        return load_generated(int(name[len(GENERATED) + 1 :]))
+    gen = generated_kind(name)
+    if gen is not None:
+        layout, seed = gen
+        return load_generated(int(gen_seed or 0) if seed is None else seed, layout)
     return load_office(office_path(name, CONFIG_DIR))
 
 
 def office_exists(name: str) -> bool:
     """``name`` names an office ``load_office_named`` can load (a file is checked to exist)."""
-    if name == GENERATED or (
-        name.startswith(GENERATED + "-") and name[len(GENERATED) + 1 :].isdigit()
-    ):
+    if generated_kind(name) is not None:
         return True
     return office_path(name, CONFIG_DIR).is_file()
 

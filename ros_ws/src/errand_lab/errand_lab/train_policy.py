@@ -28,6 +28,7 @@ from errand.policy.sarsa import SarsaConfig
 
 from .episode import (
     GENERATED,
+    GENERATED_KINDS,
     ROOT,
     SHIPPED_OFFICES,
     make_episode,
@@ -109,10 +110,10 @@ class TrainSettings:
         for name in ("episodes", "workers", "eval_every", "eval_seeds", "particles"):
             if getattr(self, name) < 1:
                 raise ValueError(f"--{name.replace('_', '-')} must be >= 1")
-        unknown = [o for o in self.offices if o != GENERATED and not office_exists(o)]
+        unknown = [o for o in self.offices if not office_exists(o)]
         if unknown:
             raise ValueError(f"--offices: no office {unknown[0]!r} (config/offices/NAME.yaml, "
-                             f"or {GENERATED})")  # fmt: skip
+                             f"a file, or {' or '.join(GENERATED_KINDS)})")  # fmt: skip
 
     def sarsa_config(self) -> SarsaConfig:
         return SarsaConfig(k=self.k, alpha=self.alpha, gamma=self.gamma,
@@ -168,7 +169,7 @@ def training_spec(seed: int, index: int, offices, sizes) -> EpisodeSpec:
     office = str(offices[int(rng.integers(len(offices)))])
     return EpisodeSpec(
         office=office,
-        gen_seed=int(rng.integers(1_000_000)) if office == GENERATED else 0,
+        gen_seed=int(rng.integers(1_000_000)) if office in GENERATED_KINDS else 0,
         n=int(sizes[int(rng.integers(len(sizes)))]),
         scenario_seed=int(rng.integers(1_000_000)),
         episode_seed=int(rng.integers(2**31)),
@@ -178,7 +179,7 @@ def training_spec(seed: int, index: int, offices, sizes) -> EpisodeSpec:
 def evaluation_offices(offices) -> tuple[str, ...]:
     """The offices the evaluation scenarios are in: the named (not generated) offices trained
     on, or the shipped ones when only generated offices are."""
-    return tuple(o for o in offices if o != GENERATED) or SHIPPED_OFFICES
+    return tuple(o for o in offices if o not in GENERATED_KINDS) or SHIPPED_OFFICES
 
 
 def evaluation_specs(n_seeds: int, offices=SHIPPED_OFFICES) -> list[EpisodeSpec]:
