@@ -179,7 +179,10 @@ def summarise(by: dict, arms: list[str], a) -> dict:
         unseen_ok = bool(ucells) and all(faster) and (mean_share or 0) >= TARGETS[
             "share_unseen_mean_min"]  # fmt: skip
         verdict[arm] = {
-            "share_min_shipped": min((c["share_captured"] for c in cells), default=None),
+            "share_min_shipped": min(
+                (c["share_captured"] for c in cells if c["share_captured"] is not None),
+                default=None,
+            ),
             "share_shipped_met": bool(cells) and all(share_ok),
             "failed_acts_met": bool(cells) and all(fails_ok),
             "unseen_faster_in": int(sum(faster)),
@@ -225,7 +228,8 @@ def plot(out, plt):
         ax = axes[j]
         for i, arm in enumerate(arms):
             per = out["shipped_offices"][office]
-            ns = [int(n) for n in per if arm in per[n]]
+            ns = [int(n) for n, c in per.items()
+                  if arm in c and c[arm]["share_captured"] is not None]  # fmt: skip
             es = [per[str(n)][arm] for n in ns]
             y = [100 * e["share_captured"] for e in es]
             lo = [100 * (e["share_captured"] - (e["share_ci95"][0] or e["share_captured"]))

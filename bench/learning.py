@@ -95,9 +95,12 @@ def main():
     ]  # fmt: skip
     t0 = time.perf_counter()
     jobs = [(s, None, settings, "manual") for s in specs]
+    from errand.policy.weights import full_weights
+
     for arm, c in curves.items():
         st = c["settings"]
-        jobs += [(s, c["curve"][-1]["weights"], st, "sarsa") for s in specs]
+        w = list(full_weights(c["curve"][-1]["weights"]))  # a run of 14 features, too
+        jobs += [(s, w, st, "sarsa") for s in specs]
     with Pool(a.workers) as pool:
         totals = pool.map(eval_job, jobs)
     per = {"manual": totals[: len(specs)]}

@@ -8,8 +8,8 @@ maps does not learn one (``./errand train policy``).
   of it (4-6 m wide, 5-7 m deep), a 1 m door from each room into the corridor, one corridor
   region per room;
 - ``two_sided``: a corridor 2 m deep across the middle of a 14-30 m wide office, two to five rooms
-  on each side (4.5-6.5 m deep, at least 3.5 m wide), a 1 m door from each into the corridor, one
-  corridor region per south room: four to ten rooms and longer walks.
+  on each side (4.5-6.5 m deep, about 3.5 m wide at least), a 1 m door from each into the
+  corridor, one corridor region per south room: four to ten rooms and longer walks.
 
 Either way one to three regions per room (at least 0.9 m from every wall and 1.6 m from each
 other); three to five people, each with a home region (prior 0.6-0.8 there, the rest on one or

@@ -68,7 +68,7 @@ def test_settings_written_before_lag_s_and_mu_read_back():
         TrainSettings(offices=("mars",))
 
 
-def test_a_checkpoint_written_before_lag_s_and_mu_resumes(tmp_path):
+def test_a_checkpoint_written_before_lag_s_mu_and_the_new_features_resumes(tmp_path):
     from errand.policy.sarsa import zero_weights
     from errand_lab.train_policy import Checkpoint, train
 
@@ -78,11 +78,13 @@ def test_a_checkpoint_written_before_lag_s_and_mu_resumes(tmp_path):
     for key in ("lag_s", "smoothing", "mu", "shaped_reward", "shaped_scale"):
         old.pop(key)
     done = {"mean_total_s": 1.0, "unfinished": 0, "episodes": 3, "totals_s": [1.0] * 3}
-    Checkpoint(old, 2, list(zero_weights()), [{"episode": 2, **done}], done).save(
-        tmp_path / "checkpoint.json"
-    )
+    from errand.policy.features import BASIC_FEATURES, FEATURES
+
+    w14 = [0.5] * len(BASIC_FEATURES)  # written before issue 19's features
+    Checkpoint(old, 2, w14, [{"episode": 2, **done}], done).save(tmp_path / "checkpoint.json")
     state = train(settings, tmp_path, zero_weights(), resume=True, log=lambda *_: None)
     assert state.episode == 2 and state.settings == old  # resumed, nothing run again
+    assert state.weights == w14 + [0.0] * (len(FEATURES) - len(BASIC_FEATURES))
     with pytest.raises(ValueError, match="run without --resume"):
         train(TrainSettings(episodes=2, workers=1, eval_seeds=1, k=0), tmp_path,
               zero_weights(), resume=True, log=lambda *_: None)  # fmt: skip

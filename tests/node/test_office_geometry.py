@@ -24,7 +24,7 @@ def test_the_graph_and_headless_runs_build_the_same_geometry(office, range_m):
     assert msg.camera_range_m == world.config.depth.range_max_m
     graph, headless = geometry_from_msg(msg), office_geometry(ep.office, world)
     assert graph.names == headless.names
-    for field in ("means", "path", "visibility", "walls"):
+    for field in ("means", "path", "visibility", "walls", "route_visibility"):
         np.testing.assert_array_equal(getattr(graph, field), getattr(headless, field))
     if range_m is not None:  # and the range matters: a shorter camera sees less
         assert headless.visibility.sum() < ep.geometry.visibility.sum()

@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from errand.policy.sarsa import SarsaConfig
+from errand.policy.weights import full_weights
 
 from .episode import (
     GENERATED,
@@ -110,6 +111,8 @@ class TrainSettings:
         for name in ("episodes", "workers", "eval_every", "eval_seeds", "particles"):
             if getattr(self, name) < 1:
                 raise ValueError(f"--{name.replace('_', '-')} must be >= 1")
+        if self.keep not in ("last", "best"):
+            raise ValueError(f"--keep {self.keep!r}: expected last or best")
         unknown = [o for o in self.offices if not office_exists(o)]
         if unknown:
             raise ValueError(f"--offices: no office {unknown[0]!r} (config/offices/NAME.yaml, "
@@ -299,6 +302,7 @@ def train(settings: TrainSettings, run_dir: Path, init_weights: np.ndarray,
     path = run_dir / "checkpoint.json"
     if resume and path.exists():
         state = Checkpoint(**json.loads(path.read_text()))
+        state.weights = list(map(float, full_weights(state.weights)))  # one of 14 features
         # read through settings_from: a checkpoint written before lag_s and mu were settings
         if settings_from(state.settings).resumable() != settings.resumable():
             raise ValueError(f"{path} was written with {state.settings}; run without --resume "
@@ -463,7 +467,7 @@ def add_parser(train_sub, formatter) -> None:
                 shown = f"{f.default[0]}-{f.default[-1]}"
             p.add_argument(flag, type=meta["parse"], default=shown, help=meta["help"])
         elif f.name in OFFICE_PRESET:  # None: the field's default, or --office's
-            p.add_argument(flag, type=type(f.default), default=None,
+            p.add_argument(flag, type=type(f.default), default=None, choices=meta.get("choices"),
                            help=f"{meta['help']} (default: {f.default}; with --office "
                                 f"{OFFICE_PRESET[f.name]})")  # fmt: skip
         else:
@@ -517,6 +521,8 @@ def cmd_train_policy(a) -> int:
                 given[name] = value if a.office else defaults[name].default
         office = _office_file(a.office) if a.office else None
         if office:
+            if tuple(given["offices"]) != OFFICES:
+                raise ValueError("--office trains for that office alone: leave out --offices")
             given["offices"] = (office,)
             if a.held_back < 1:
                 raise ValueError("--held-back must be >= 1")
@@ -529,6 +535,8 @@ def cmd_train_policy(a) -> int:
         init_file = a.init or (str(SHIPPED_WEIGHTS) if office else None)
         init = load_weights(init_file)[0] if init_file else zero_weights()
         name = a.name or (Path(office).stem if office else "learned")
+        if office and not a.name and name == Path(SHIPPED_WEIGHTS).stem:
+            name += "_office"  # never over the shipped weights
         run_dir = Path(a.run_dir or ROOT / "runs" / f"train-{name}")
         state = train(settings, run_dir, init, a.resume)
     except (ValueError, WeightsError) as exc:
@@ -553,7 +561,8 @@ def cmd_train_policy(a) -> int:
     report = None
     if office:
         shipped_w, shipped_t = load_weights(SHIPPED_WEIGHTS)
-        arms = {"manual": (None, None), "shipped": (shipped_w, shipped_t.get("state_mode")),
+        shipped_mode = shipped_t.get("state_mode") or "most_likely"
+        arms = {"manual": (None, None), "shipped": (shipped_w, shipped_mode),
                 "trained": (kept["weights"], None)}  # fmt: skip
         report = held_back_report(settings, office, arms, a.held_back)
         (run_dir / "report.json").write_text(json.dumps(report, indent=1))

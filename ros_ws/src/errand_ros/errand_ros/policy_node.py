@@ -98,7 +98,8 @@ class PolicyNode(Node):
         if self._p["policy"] == "sarsa" and self._p["learning"] and policy is not None:
             out = self._p["weights_out"] or Path(self._p["weights"]).with_suffix(".online.yaml")
             done = {"online_backups": len(policy.learner.td_errors),
-                    "online_smoothed_answers": self._smoothed.found}  # fmt: skip
+                    "online_smoothed_answers": self._smoothed.found,
+                    "state_mode": self.setup.sarsa.state_mode}  # fmt: skip
             save_weights(out, policy.weights, {**self.setup.trained, **done})
             self.get_logger().info(f"saved the weights learned online to {out}")
         return super().destroy_node()

@@ -119,7 +119,7 @@ def setup_from(p: dict) -> PolicySetup:
             if not p["weights"]:
                 raise ValueError("parameter 'weights' is empty: policy sarsa needs a file")
             out.weights, out.trained = load_weights(p["weights"])
-            mode = p["state_mode"] or out.trained.get("state_mode", "most_likely")
+            mode = p["state_mode"] or out.trained.get("state_mode") or "most_likely"
             out.sarsa = build(SarsaConfig, {**p, "state_mode": mode})
         elif p["policy"] == "pouct":
             fields = {**POUCT_PARAMS, "cost_per_s": "cost_per_s", "rollout": "pouct.rollout"}

@@ -163,8 +163,8 @@ def _entropy(p: np.ndarray) -> float:
 
 
 def _capped(d_m: np.ndarray) -> np.ndarray:
-    """Distances in units of DIST_UNIT_M, unreachable ones (inf) as 10 units."""
-    return np.where(np.isfinite(d_m), d_m / DIST_UNIT_M, 10.0)
+    """Distances in units of DIST_UNIT_M, at most 10 units (unreachable ones, inf, too)."""
+    return np.where(np.isfinite(d_m), np.minimum(d_m / DIST_UNIT_M, 10.0), 10.0)
 
 
 def features(state: PolicyState, action: Action, geo: OfficeGeometry, dist=None) -> np.ndarray:

@@ -20,11 +20,20 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from .features import FEATURES
+from .features import BASIC_FEATURES, FEATURES
 
 
 class WeightsError(ValueError):
     pass
+
+
+def full_weights(w) -> np.ndarray:
+    """A weight vector of this build's FEATURES from one of FEATURES or of the 14 BASIC_FEATURES
+    (a checkpoint or curve written before issue 19: the features it lacks weigh 0)."""
+    w = np.asarray(w, dtype=float)
+    if w.shape == (len(BASIC_FEATURES),):
+        w = np.concatenate([w, np.zeros(len(FEATURES) - len(BASIC_FEATURES))])
+    return w
 
 
 def save_weights(path: str | Path, weights, trained: dict | None = None) -> Path:
