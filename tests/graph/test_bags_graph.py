@@ -289,9 +289,13 @@ def test_play_honours_rate_start_offset_topic_selection_and_loop(run_sh, domain_
     # Rate 2: 10 recorded seconds take 5 wall seconds, then the loop starts again at 10 s.
     restarts = sum(1 for a, b in zip(stamps, stamps[1:]) if b < a)
     assert restarts >= 2, stamps[:5]
-    first_pass = got["/scan"][: stamps.index(max(stamps)) + 1]
-    (w0, s0), (w1, s1) = first_pass[0], first_pass[-1]
-    assert (s1 - s0) / (w1 - w0) == pytest.approx(2.0, rel=0.1)
+    # The rate is the slope of the stamps against the wall times they arrived at, fitted over the
+    # whole first pass: one message delivered late on a loaded machine moves an end point, not
+    # the fit.
+    first_pass = np.array(got["/scan"][: stamps.index(max(stamps)) + 1])
+    assert len(first_pass) > 20
+    slope = np.polyfit(first_pass[:, 0], first_pass[:, 1], 1)[0]
+    assert slope == pytest.approx(2.0, rel=0.1)
 
 
 def test_rerun_web_serves_on_loopback_only(run_sh, tmp_path):
