@@ -1,0 +1,83 @@
+features:
+- bias
+- move
+- pick_up
+- deliver
+- p_entity
+- p_entity_act
+- distance
+- p_over_distance
+- priority
+- priority_p_over_distance
+- holding
+- info_entity
+- info_tasks
+- others_waiting
+- expected_distance
+- entropy
+- pair_distance
+- fail_cost
+- info_route
+weights:
+- -60.30841876263499
+- -23.682107541339818
+- -26.656023708959353
+- -9.970287512335705
+- -2.919544080376113
+- 5.320638605288245
+- -2.780004756187947
+- 1.865596212395012
+- -2.701137612399142
+- 9.980311195367543
+- -3.341272926249645
+- 1.2904561660015754
+- 36.399028342495725
+- -69.18242261062099
+- 0.0
+- 0.0
+- 0.0
+- 0.0
+- 0.0
+trained:
+  episodes: 600
+  wall_s: 1935.1
+  final_eval_total_s: 171.90333333333334
+  manual_eval_total_s: 163.31833333333336
+  keep: best
+  kept_episode: 0
+  kept_eval_total_s: 146.71166666666667
+  workers: 2
+  seed: 0
+  smoothing: k
+  k: 2
+  mu: 0.9
+  alpha: 0.05
+  gamma: 0.995
+  state_mode: belief
+  epsilon: 0.2
+  epsilon_min: 0.02
+  epsilon_episodes: 400
+  particles: 300
+  lag_s: 120.0
+  time_limit_s: 1800.0
+  eval_every: 100
+  eval_seeds: 10
+  shaped_reward: ''
+  shaped_scale: 10.0
+  offices:
+  - default
+  - twin_corridor
+  - generated
+  - generated_two_sided
+  sizes:
+  - 1
+  - 2
+  - 3
+  - 4
+  - 5
+  - 6
+  - 7
+  - 8
+  - 9
+  - 10
+  init: config/policy/learned.yaml
