@@ -200,6 +200,16 @@ def key(job) -> str:
 
 
 # ---------------------------------------------------------------- checkpoint
+def checkpoint_rows(f, path):
+    """The episode rows of an open checkpoint ``f`` after its header line, a line an interrupted
+    write left unreadable skipped with a message."""
+    for i, line in enumerate(f, start=2):
+        try:
+            yield json.loads(line)
+        except json.JSONDecodeError:
+            print(f"{path}:{i}: unreadable line skipped (an interrupted write)")
+
+
 def read_checkpoint(path: Path, cfg: dict, sarsa_sha: str | None = None) -> dict:
     """Finished episodes by key; refuses a checkpoint written with another configuration (the
     number of seeds aside: an episode is the same whichever run it was part of, so a run with more
@@ -214,12 +224,7 @@ def read_checkpoint(path: Path, cfg: dict, sarsa_sha: str | None = None) -> dict
                 f"{path}: written with {first.get('config')}, not {cfg}; "
                 "run without --resume to start over"
             )
-        for i, line in enumerate(f, start=2):
-            try:
-                row = json.loads(line)
-            except json.JSONDecodeError:
-                print(f"{path}:{i}: unreadable line skipped (an interrupted write)")
-                continue
+        for row in checkpoint_rows(f, path):
             if row["filter"] == SARSA and row.get("weights_sha256") != sarsa_sha:
                 continue
             done[key((row["office"], row["n"], row["seed"], row["filter"]))] = row

@@ -108,12 +108,7 @@ def read_rows(path: Path, cfg: dict, shas: dict, what: str) -> dict:
         mine = {k: first.get(k) for k in cfg}
         if mine != cfg:
             sys.exit(f"{path}: its episodes were run with {mine}, not {cfg} ({what})")
-        for i, line in enumerate(f, start=2):
-            try:
-                r = json.loads(line)
-            except json.JSONDecodeError:
-                print(f"{path}:{i}: unreadable line skipped (an interrupted write)")
-                continue
+        for r in delivery.checkpoint_rows(f, path):
             arm = r["filter"]
             if arm == delivery.SARSA:  # delivery.py's learned arm: an arm's, if the same file
                 arm = by_sha.get(r.get("weights_sha256"), "")
