@@ -19,7 +19,7 @@ import json
 import os
 import sys
 import time
-from dataclasses import asdict, dataclass, field, fields
+from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 
 import numpy as np
@@ -420,9 +420,7 @@ def held_back_report(settings: TrainSettings, office: str, arms: dict, n_seeds: 
     totals = {}
     with FanOut(settings.workers) as fan:
         for name, (weights, mode) in arms.items():
-            s = settings if mode is None else TrainSettings(
-                **{**{f.name: getattr(settings, f.name) for f in fields(TrainSettings)},
-                   "state_mode": mode})  # fmt: skip
+            s = settings if mode is None else replace(settings, state_mode=mode)
             totals[name] = evaluate(fan, s, weights, specs)["totals_s"]
     man = np.array(totals["manual"])
     out = {"office": office, "scenarios": len(specs), "sizes": list(EVAL_SIZES), "arms": {}}
