@@ -46,6 +46,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import time  # noqa: E402
 
 import numpy as np  # noqa: E402
+from errand_lab import fanout  # noqa: E402
 from common import header, mean_ci95, parser, previous, results_path, run_parts  # noqa: E402
 
 BUDGETS = (500, 1000, 2000, 4000, 8000, 16000)
@@ -150,7 +151,7 @@ def fig46_game(name: str, quick: bool) -> dict:
 DELIVERY = {"episodes": 200, "eval_every": 40, "eval_seeds": 4, "seeds": (0, 1), "scale": 10.0}
 
 
-def delivery_run(arm: str, seed: int, quick: bool) -> dict:
+def delivery_run(arm: str, seed: int, quick: bool, ray=None) -> dict:
     from common import ROOT, train_delivery_policy
 
     cfg = DELIVERY
@@ -161,7 +162,7 @@ def delivery_run(arm: str, seed: int, quick: bool) -> dict:
                  "--shaped-scale", str(cfg["scale"])]  # fmt: skip
     return train_delivery_policy(run_dir, 4 if quick else cfg["episodes"], seed,
                                  2 if quick else cfg["eval_every"],
-                                 1 if quick else cfg["eval_seeds"], extra)  # fmt: skip
+                                 1 if quick else cfg["eval_seeds"], extra, ray)  # fmt: skip
 
 
 def to_95(curve) -> int:
@@ -172,13 +173,13 @@ def to_95(curve) -> int:
     return int(curve[-1]["episode"])
 
 
-def delivery(quick: bool) -> dict:
+def delivery(quick: bool, ray=None) -> dict:
     from concurrent.futures import ThreadPoolExecutor
 
     seeds = (0,) if quick else DELIVERY["seeds"]
     jobs = [(arm, s) for s in seeds for arm in ("plain", "shaped")]
     with ThreadPoolExecutor(2) as ex:  # two runs at a time, one core each
-        curves = dict(zip(jobs, ex.map(lambda j: delivery_run(*j, quick), jobs)))
+        curves = dict(zip(jobs, ex.map(lambda j: delivery_run(*j, quick, ray), jobs)))
     out = {"settings": DELIVERY, "seeds": list(seeds), "runs": {}}
     for (arm, s), c in curves.items():
         curve = c["curve"] if isinstance(c, dict) else c
@@ -219,6 +220,7 @@ def fig43(quick: bool) -> dict:
 def main():
     ap = parser(__doc__)
     ap.add_argument("--parts", default="fig43,fig46", help="the parts to run, comma-separated")
+    fanout.add_ray_argument(ap)  # the delivery part's training runs
     a = ap.parse_args()
     path = results_path("brs", a.out, ["quick"] if a.quick else [])
     out = previous(path, fresh=a.quick)
@@ -227,7 +229,7 @@ def main():
     run_parts(out, a.parts, {
         "fig43": lambda: {"fig43": fig43(a.quick)},
         "fig46": lambda: {"fig46": {g: fig46_game(g, a.quick) for g in ("banana", "flashlight")}},
-        "delivery": lambda: {"delivery": delivery(a.quick)},
+        "delivery": lambda: {"delivery": delivery(a.quick, a.ray)},
     }, path, plot)  # fmt: skip
 
 

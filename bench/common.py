@@ -62,10 +62,16 @@ def parser(doc: str, quick: bool = True) -> argparse.ArgumentParser:
     return ap
 
 
-def arguments(name: str, doc: str) -> argparse.Namespace:
+def arguments(name: str, doc: str, fan_out: bool = False) -> argparse.Namespace:
     """``--quick`` and ``--out`` parsed, ``out`` resolved by :func:`results_path` (a quick run is
-    the only way these benchmarks fall short of their full settings)."""
-    a = parser(doc).parse_args()
+    the only way these benchmarks fall short of their full settings); with ``fan_out``, also
+    errand_lab.fanout's ``--workers`` and ``--ray``."""
+    ap = parser(doc)
+    if fan_out:
+        from errand_lab import fanout
+
+        fanout.add_arguments(ap)
+    a = ap.parse_args()
     a.out = str(results_path(name, a.out, ["quick"] if a.quick else []))
     return a
 
@@ -177,11 +183,12 @@ def yerr(stats) -> list:
 
 
 def train_delivery_policy(run_dir: Path, episodes: int, seed: int, eval_every: int,
-                          eval_seeds: int, extra=()) -> dict:  # fmt: skip
+                          eval_seeds: int, extra=(), ray: str | None = None) -> dict:  # fmt: skip
     """One ``./errand train policy`` run of the delivery benchmarks (the default office, sizes
     1-6, one core, epsilon decaying over the whole run, ``--resume``: a rerun goes on from its
     checkpoint), options ``extra`` added, its output appended to RUN_DIR.log; its curve.json.
-    Exits naming the log if the run fails."""
+    Exits naming the log if the run fails. ``ray`` (not None): the run's episodes on Ray
+    (``--ray ADDRESS``)."""
     import sys
 
     cmd = [str(ROOT / "errand"), "train", "policy", "--episodes", str(episodes), "--workers", "1",
@@ -189,6 +196,8 @@ def train_delivery_policy(run_dir: Path, episodes: int, seed: int, eval_every: i
            "--epsilon-episodes", str(episodes), "--eval-every", str(eval_every),
            "--eval-seeds", str(eval_seeds), "--run-dir", str(run_dir), "--out",
            str(run_dir / "weights.yaml"), "--resume", *extra]  # fmt: skip
+    if ray is not None:
+        cmd += ["--ray", ray] if ray else ["--ray"]
     log = run_dir.with_suffix(".log")
     run_dir.parent.mkdir(parents=True, exist_ok=True)
     with log.open("a") as f:

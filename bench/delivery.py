@@ -47,7 +47,6 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core per worker: no BLAS th
 import json  # noqa: E402
 import sys  # noqa: E402
 import time  # noqa: E402
-from multiprocessing import Pool  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
@@ -63,6 +62,7 @@ from common import (  # noqa: E402
 )
 
 import errand_lab.episode as lab_episode  # noqa: E402
+from errand_lab import fanout  # noqa: E402
 
 OFFICES = ("default", "twin_corridor")
 SIZES = (2, 4, 6, 8, 10)
@@ -447,8 +447,8 @@ def thesis_example_episode(job) -> dict:
     }
 
 
-def thesis_example(pool, seeds: int) -> dict:
-    rows = pool.map(
+def thesis_example(fan, seeds: int) -> dict:
+    rows = fan.map(
         thesis_example_episode, [(a, s) for a in ("region", SARSA) for s in range(seeds)]
     )
     out = {"scenario": str(THESIS_EXAMPLE.relative_to(ROOT)), "seeds": seeds, "thesis_s": {
@@ -674,7 +674,7 @@ def main():
     ap = parser(__doc__)
     seeds_help = f"seeds per size (default {FULL['seeds']}; --quick: 3, n = 2 and 4)"
     ap.add_argument("--seeds", type=int, default=None, help=seeds_help)
-    ap.add_argument("--workers", type=int, default=2, help="worker processes")
+    fanout.add_arguments(ap)
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
     ap.add_argument("--sarsa", help="also run the learned policy of this weights file (Table 7.2)")
     ap.add_argument("--sarsa-seeds", type=int, default=None, help="seeds of the sarsa arm")
@@ -731,19 +731,21 @@ def main():
     try:
         with (
             ckpt.open("a") as f,
-            Pool(a.workers, initializer=quiet_worker, initargs=(a.sarsa, sha)) as pool,
+            fanout.from_args(a, quiet_worker, (a.sarsa, sha)) as fan,
         ):
-            for i, row in enumerate(pool.imap_unordered(run_episode, todo, chunksize=1), 1):
+            for i, row in enumerate(fan.as_done(run_episode, todo), 1):
                 append(f, row)
                 done[key((row["office"], row["n"], row["seed"], row["filter"]))] = row
                 if i % 50 == 0 or i == len(todo):
                     el = time.perf_counter() - t0
                     print(f"  {i}/{len(todo)} episodes in {el:.0f} s ({i / el:.2f}/s)", flush=True)
         if a.sarsa:
-            with Pool(a.workers, initializer=quiet_worker, initargs=(a.sarsa, sha)) as pool:
-                example = thesis_example(pool, THESIS_SEEDS)
+            with fanout.from_args(a, quiet_worker, (a.sarsa, sha)) as fan:
+                example = thesis_example(fan, THESIS_SEEDS)
     except KeyboardInterrupt:
         sys.exit(f"interrupted: {len(done)} episodes in {ckpt}; go on with --resume")
+    except fanout.FanOutError as exc:
+        sys.exit(f"delivery: {exc}")
     wanted = {key(j) for j in jobs}
     rows = [r for k, r in done.items() if k in wanted]  # a checkpoint may hold more seeds
     shipped = [r for r in rows if r["office"] in OFFICES]

@@ -43,10 +43,10 @@ import gzip  # noqa: E402
 import json  # noqa: E402
 import sys  # noqa: E402
 import time  # noqa: E402
-from multiprocessing import Pool  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
+from errand_lab import fanout  # noqa: E402
 from common import header, mean_ci95, parser, results_path, write, yerr  # noqa: E402
 
 import delivery  # noqa: E402
@@ -287,7 +287,7 @@ def main() -> None:
         metavar="CHECKPOINT",
         help="take manual, oracle and same-weights episodes from a bench/delivery.py checkpoint",
     )
-    ap.add_argument("--workers", type=int, default=2, help="worker processes")
+    fanout.add_arguments(ap)
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
     ap.add_argument("--markdown", action="store_true", help="print the README table of --out")
     a = ap.parse_args()
@@ -349,8 +349,8 @@ def main() -> None:
           f"{len(todo)} to run on {a.workers} workers; checkpoint {ckpt}")  # fmt: skip
     t0 = time.perf_counter()
     try:
-        with ckpt.open("a") as f, Pool(a.workers, initializer=delivery.quiet_worker) as pool:
-            for i, row in enumerate(pool.imap_unordered(run, todo, chunksize=1), 1):
+        with ckpt.open("a") as f, fanout.from_args(a, delivery.quiet_worker) as fan:
+            for i, row in enumerate(fan.as_done(run, todo), 1):
                 delivery.append(f, row)
                 have[key(row["office"], row["n"], row["seed"], row["filter"])] = row
                 if i % 50 == 0 or i == len(todo):
@@ -358,6 +358,8 @@ def main() -> None:
                     print(f"  {i}/{len(todo)} episodes in {el:.0f} s ({i / el:.2f}/s)", flush=True)
     except KeyboardInterrupt:
         sys.exit(f"interrupted: the episodes so far are in {ckpt}; go on with --resume")
+    except fanout.FanOutError as exc:
+        sys.exit(f"learned_policy: {exc}")
     summary = summarise(have, list(arms), a)
     result = {
         **header("learned_policy"),

@@ -26,10 +26,10 @@ from __future__ import annotations
 import json
 import sys
 import time
-from multiprocessing import Pool
 from pathlib import Path
 
 import numpy as np
+from errand_lab import fanout
 from common import header, mean_ci95, parser, results_path, write, yerr
 
 SIZES = (2, 4, 6)
@@ -79,7 +79,7 @@ def main():
     )
     ap.add_argument("--main", help="the shipped weights' run dir (its curve and training cost)")
     ap.add_argument("--seeds", type=int, default=SEEDS, help="evaluation scenarios per size")
-    ap.add_argument("--workers", type=int, default=2, help="worker processes")
+    fanout.add_arguments(ap)
     a = ap.parse_args()
     path = results_path("learning", a.out, [f"seeds{a.seeds}"] if a.seeds < SEEDS else [])
     arms = dict(r.split("=", 1) for r in a.run)
@@ -101,8 +101,8 @@ def main():
         st = c["settings"]
         w = list(full_weights(c["curve"][-1]["weights"]))  # a run of 14 features, too
         jobs += [(s, w, st, "sarsa") for s in specs]
-    with Pool(a.workers) as pool:
-        totals = pool.map(eval_job, jobs)
+    with fanout.from_args(a) as fan:
+        totals = fan.map(eval_job, jobs)
     per = {"manual": totals[: len(specs)]}
     for i, arm in enumerate(curves):
         per[arm] = totals[(i + 1) * len(specs) : (i + 2) * len(specs)]

@@ -20,9 +20,9 @@ from __future__ import annotations
 
 import sys
 import time
-from multiprocessing import Pool
 
 import numpy as np
+from errand_lab import fanout
 from common import header, mean_ci95, parser, results_path, write
 
 import delivery
@@ -44,7 +44,7 @@ def main():
     ap.add_argument("--seeds", type=int, default=FULL["seeds"], help="seeds per office and size")
     ap.add_argument("--sizes", type=int, nargs="+", default=FULL["sizes"], help="tasks, each")
     ap.add_argument("--budget", type=float, default=FULL["budget"], help="wall s a decision")
-    ap.add_argument("--workers", type=int, default=2, help="worker processes")
+    fanout.add_arguments(ap)
     a = ap.parse_args()
     if a.seeds < 2 or a.workers < 1 or a.budget <= 0 or min(a.sizes) < 1:
         ap.error("--seeds must be >= 2, --workers >= 1, --budget > 0, --sizes >= 1")
@@ -59,8 +59,8 @@ def main():
         for arm in named.values()
     ]
     t0 = time.perf_counter()
-    with Pool(a.workers, initializer=delivery.quiet_worker) as pool:
-        rows = list(pool.imap_unordered(delivery.run_episode, jobs, chunksize=1))
+    with fanout.from_args(a, delivery.quiet_worker) as fan:
+        rows = list(fan.as_done(delivery.run_episode, jobs))
     by = {(r["office"], r["n"], r["seed"], r["filter"]): r for r in rows}
     cells = {}
     for office in delivery.OFFICES:

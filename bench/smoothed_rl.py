@@ -50,10 +50,10 @@ import json
 import os
 import sys
 import time
-from multiprocessing import Pool
 from pathlib import Path
 
 import numpy as np
+from errand_lab import fanout
 from common import (
     ROOT,
     header,
@@ -177,9 +177,10 @@ def _run(item):
     return key, {**p, "kind": kind, **row, "wall_s": time.perf_counter() - t0}
 
 
-def run_jobs(jobs: list, rows_path: Path, workers: int) -> dict:
+def run_jobs(jobs: list, rows_path: Path, workers) -> dict:
     """{key: row} for every (key, kind, params) job, those in ``rows_path`` read back, the rest
-    run (``workers`` processes) and appended as they finish."""
+    run (``workers``: a process count, or the parsed command line's --workers and --ray) and
+    appended as they finish."""
     done = {}
     if rows_path.exists():
         for line in rows_path.read_text().splitlines():
@@ -189,8 +190,9 @@ def run_jobs(jobs: list, rows_path: Path, workers: int) -> dict:
     todo = [j for j in jobs if j[0] not in done]
     if todo:
         print(f"{len(todo)} runs to go ({len(jobs) - len(todo)} checkpointed)", flush=True)
-        with Pool(workers) as pool, rows_path.open("a") as f:
-            for i, (key, row) in enumerate(pool.imap_unordered(_run, todo), 1):
+        fan = fanout.FanOut(workers) if isinstance(workers, int) else fanout.from_args(workers)
+        with fan, rows_path.open("a") as f:
+            for i, (key, row) in enumerate(fan.as_done(_run, todo), 1):
                 row["key"] = key
                 f.write(json.dumps(row) + "\n")
                 f.flush()
@@ -346,23 +348,23 @@ def dmc(cfg: dict, rows_path: Path, workers: int) -> dict:
     return out
 
 
-def delivery_run(arm: str, seed: int, cfg: dict, quick: bool) -> dict:
+def delivery_run(arm: str, seed: int, cfg: dict, quick: bool, ray=None) -> dict:
     run_dir = ROOT / "runs" / f"smoothed-delivery{'-quick' if quick else ''}-{arm}-{seed}"
     how = ["--smoothing", "k", "--k", "2"] if arm == "k" else ["--smoothing", "mu", "--mu", "0.9"]
     return train_delivery_policy(
         run_dir, cfg["delivery_episodes"], seed, cfg["delivery_eval_every"],
-        cfg["delivery_eval_seeds"], how,
+        cfg["delivery_eval_seeds"], how, ray,
     )  # fmt: skip
 
 
-def delivery(cfg: dict, quick: bool) -> dict:
+def delivery(cfg: dict, quick: bool, ray=None) -> dict:
     from concurrent.futures import ThreadPoolExecutor
 
     from errand_lab.train_policy import EVAL_SIZES
 
     jobs = [(arm, s) for s in cfg["delivery_seeds"] for arm in ("k", "mu")]
     with ThreadPoolExecutor(2) as ex:  # two runs at a time, one core each
-        curves = dict(zip(jobs, ex.map(lambda j: delivery_run(*j, cfg, quick), jobs)))
+        curves = dict(zip(jobs, ex.map(lambda j: delivery_run(*j, cfg, quick, ray), jobs)))
     out = {"settings": {k: v for k, v in cfg.items() if k.startswith("delivery")},
            "sizes": list(EVAL_SIZES), "runs": {}}  # fmt: skip
     by_size = {arm: {n: [] for n in EVAL_SIZES} for arm in ("k", "mu")}
@@ -466,7 +468,7 @@ def main():
     ap = parser(__doc__)
     ap.add_argument("--parts", default="curves,tables,theorem,dmc,delivery",
                     help="the parts to run, comma-separated")  # fmt: skip
-    ap.add_argument("--workers", type=int, default=2, help="worker processes")
+    fanout.add_arguments(ap)
     a = ap.parse_args()
     cfg = SETTINGS["quick" if a.quick else "full"]
     path = results_path("smoothed_rl", a.out, ["quick"] if a.quick else [])
@@ -485,11 +487,11 @@ def main():
     # a part's wall_s is this call's (rows read back from the checkpoint cost nothing: each
     # part's compute_s sums its runs)
     run_parts(out, a.parts, {
-        "curves": lambda: curves_part(cfg, rows_path, a.workers),
-        "tables": lambda: tables_part(cfg, rows_path, a.workers),
+        "curves": lambda: curves_part(cfg, rows_path, a),
+        "tables": lambda: tables_part(cfg, rows_path, a),
         "theorem": lambda: {"theorem_5_2": theorem(cfg)},
-        "dmc": lambda: {"delayed_mountain_car": dmc(cfg, rows_path, a.workers)},
-        "delivery": lambda: {"delivery": delivery(cfg, a.quick)},
+        "dmc": lambda: {"delayed_mountain_car": dmc(cfg, rows_path, a)},
+        "delivery": lambda: {"delivery": delivery(cfg, a.quick, a.ray)},
     }, path, plot)  # fmt: skip
     print(f"done in {time.perf_counter() - t0:.0f} s")
     report(out)

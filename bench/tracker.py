@@ -21,9 +21,9 @@ from __future__ import annotations
 
 import os
 import time
-from multiprocessing import Pool
 
 import numpy as np
+from errand_lab import fanout
 from common import arguments, header, mean_se, pin_to_one_core, ros_env, start_graph, write
 
 COUNTS = (100, 300, 1000)
@@ -354,7 +354,7 @@ def losses(v: dict) -> str:
 
 
 def main():
-    a = arguments("tracker", __doc__)
+    a = arguments("tracker", __doc__, fan_out=True)
 
     sp = speed(60 if a.quick else 400)
     for k, v in sp.items():
@@ -372,8 +372,8 @@ def main():
 
     seeds = (1, 2) if a.quick else (1, 2, 3, 4, 5, 6)
     duration = 120.0 if a.quick else 900.0
-    with Pool(2) as pool:
-        runs = pool.map(accuracy_run, [(s, duration) for s in seeds])
+    with fanout.from_args(a) as fan:
+        runs = fan.map(accuracy_run, [(s, duration) for s in seeds])
     acc = summarise(runs)
     diff = paired(runs)
     for name, v in acc.items():
@@ -385,8 +385,8 @@ def main():
         print(f"region - bootstrap at {n:>4}: {losses(v)}")
     s_seeds = seeds
     s_duration = 120.0 if a.quick else 600.0
-    with Pool(2) as pool:
-        s_runs = pool.map(
+    with fanout.from_args(a) as fan:
+        s_runs = fan.map(
             smoothing_run, [(s, lv, s_duration) for lv in SMOOTH_LIVELY for s in s_seeds]
         )
     smooth = summarise_smoothing(s_runs)

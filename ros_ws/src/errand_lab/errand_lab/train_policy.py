@@ -37,7 +37,7 @@ from .episode import (
     office_exists,
     run_episode,
 )
-from .fanout import FanOut
+from .fanout import FanOut, FanOutError, add_ray_argument
 
 #: The offices training draws from; ``generated`` is a new generated office per episode.
 OFFICES = (*SHIPPED_OFFICES, GENERATED)
@@ -292,10 +292,11 @@ class Checkpoint:
 
 
 def train(settings: TrainSettings, run_dir: Path, init_weights: np.ndarray,
-          resume: bool = False, log=print) -> Checkpoint:  # fmt: skip
+          resume: bool = False, log=print, ray: str | None = None) -> Checkpoint:  # fmt: skip
     """Train from ``init_weights`` (or the run directory's checkpoint, ``resume``) until
     ``settings.episodes``; returns the final state. ``ValueError`` when the checkpoint was
-    written with other settings."""
+    written with other settings. ``ray`` (None: local processes) is :class:`FanOut`'s: the
+    same settings train the same weights on either."""
     from tqdm import tqdm
 
     run_dir.mkdir(parents=True, exist_ok=True)
@@ -314,7 +315,7 @@ def train(settings: TrainSettings, run_dir: Path, init_weights: np.ndarray,
     t_start = time.perf_counter() - state.wall_s
     if state.manual is not None and state.curve and state.episode >= settings.episodes:
         return state  # a finished run, resumed: nothing to run
-    with FanOut(settings.workers) as fan:
+    with FanOut(settings.workers, ray=ray) as fan:
         if state.manual is None:
             state.manual = evaluate(fan, settings, None, specs)
         if not state.curve:
@@ -412,13 +413,15 @@ def _t_interval(values) -> dict:
     return {"mean": mean, "n": len(v), "ci95": [mean - h, mean + h]}
 
 
-def held_back_report(settings: TrainSettings, office: str, arms: dict, n_seeds: int) -> dict:
+def held_back_report(
+    settings: TrainSettings, office: str, arms: dict, n_seeds: int, ray: str | None = None
+) -> dict:
     """Each arm (name -> (weights or None for the manual policy, its state_mode)) on the held-back
     scenarios of ``office`` (:func:`held_back_specs`): mean total completion time [95 %] and each
     learned arm's paired difference from manual (manual - arm: > 0 is faster than manual)."""
     specs = held_back_specs(office, n_seeds)
     totals = {}
-    with FanOut(settings.workers) as fan:
+    with FanOut(settings.workers, ray=ray) as fan:
         for name, (weights, mode) in arms.items():
             s = settings if mode is None else replace(settings, state_mode=mode)
             totals[name] = evaluate(fan, s, weights, specs)["totals_s"]
@@ -483,6 +486,7 @@ def add_parser(train_sub, formatter) -> None:
     p.add_argument("--out", help="the weights file (default: config/policy/NAME.yaml)")
     p.add_argument("--run-dir", help="checkpoint and curve (default: runs/train-NAME)")
     p.add_argument("--resume", action="store_true", help="go on from the run dir's checkpoint")
+    add_ray_argument(p)
     p.add_argument("--init", help="start from these weights (a weights file; default: zeros, "
                                   "with --office the shipped weights)")  # fmt: skip
     p.set_defaults(fn=cmd_train_policy)
@@ -536,8 +540,8 @@ def cmd_train_policy(a) -> int:
         if office and not a.name and name == Path(SHIPPED_WEIGHTS).stem:
             name += "_office"  # never over the shipped weights
         run_dir = Path(a.run_dir or ROOT / "runs" / f"train-{name}")
-        state = train(settings, run_dir, init, a.resume)
-    except (ValueError, WeightsError) as exc:
+        state = train(settings, run_dir, init, a.resume, ray=a.ray)
+    except (ValueError, WeightsError, FanOutError) as exc:
         print(f"errand train policy: {exc}", file=sys.stderr)
         return 2
     out = Path(a.out or ROOT / "config" / "policy" / f"{name}.yaml")
@@ -562,7 +566,7 @@ def cmd_train_policy(a) -> int:
         shipped_mode = shipped_t.get("state_mode") or "most_likely"
         arms = {"manual": (None, None), "shipped": (shipped_w, shipped_mode),
                 "trained": (kept["weights"], None)}  # fmt: skip
-        report = held_back_report(settings, office, arms, a.held_back)
+        report = held_back_report(settings, office, arms, a.held_back, ray=a.ray)
         (run_dir / "report.json").write_text(json.dumps(report, indent=1))
         trained["held_back"] = {k: round(v["total_s"]["mean"], 1)
                                 for k, v in report["arms"].items()}  # fmt: skip

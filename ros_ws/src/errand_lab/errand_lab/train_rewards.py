@@ -30,6 +30,8 @@ import numpy as np
 from errand.mdp import MDP, MDPError, load_demos, load_mdp, policy_iteration, value_iteration
 from errand.rewards.birl import PRIORS, SAMPLERS, RewardGrid, sample_posterior
 
+from .fanout import FanOut, FanOutError, add_ray_argument
+
 
 def _write(out: Path, node: str, mdp: MDP, post, extra: dict) -> None:
     import yaml
@@ -87,8 +89,8 @@ def _run(a, demos_of) -> int:
         grid = RewardGrid(a.reward_range[0], a.reward_range[1], a.step)
         if a.burn_in >= a.steps:
             raise ValueError(f"--burn-in {a.burn_in} must be below --steps {a.steps}")
-        if a.chains < 1 or a.alpha <= 0:
-            raise ValueError("--chains must be >= 1 and --alpha > 0")
+        if a.chains < 1 or a.alpha <= 0 or a.workers < 1:
+            raise ValueError("--chains and --workers must be >= 1 and --alpha > 0")
         if a.prior not in PRIORS:
             raise ValueError(f"unknown prior {a.prior!r}: expected one of {', '.join(PRIORS)}")
         prior_args = {"ising": {"J": a.J, "H": a.H}, "gaussian": {"sigma": a.sigma},
@@ -100,9 +102,20 @@ def _run(a, demos_of) -> int:
         print(f"errand train {a.what}: {exc}", file=sys.stderr)
         return 2
     bar = tqdm(total=a.steps * a.chains, unit="step", disable=None, desc=a.what)
-    post = sample_posterior(mdp, demos, grid, a.prior, a.sampler, a.alpha, a.steps, a.chains,
-                            a.burn_in, a.thin, a.seed, prior_args, bar.update)  # fmt: skip
-    bar.close()
+    fan = None
+    try:
+        if a.workers > 1 or a.ray is not None:  # the chains at once (the same posterior)
+            fan = FanOut(min(a.workers, a.chains), ray=a.ray)
+        post = sample_posterior(mdp, demos, grid, a.prior, a.sampler, a.alpha, a.steps,
+                                a.chains, a.burn_in, a.thin, a.seed, prior_args, bar.update,
+                                map_chains=fan.imap if fan else None)  # fmt: skip
+    except FanOutError as exc:
+        print(f"errand train {a.what}: {exc}", file=sys.stderr)
+        return 2
+    finally:
+        if fan is not None:
+            fan.close()
+        bar.close()
     ess, rhat = post.ess(), post.r_hat()
     print(f"acceptance rate {post.acceptance_rate:.3f}; R-hat max {np.nanmax(rhat):.3f}; "
           f"ESS min {ess.min():.0f}; {post.solves} MDP solves in {post.steps} steps "
@@ -185,6 +198,13 @@ def add_parsers(train, tasks: dict | None = None, formatter=None) -> None:
         p.add_argument("--thin", type=int, default=1, help="keep every this many steps")
         p.add_argument("--chains", type=int, default=2, help="independent chains (for R-hat)")
         p.add_argument("--seed", type=int, default=0, help="seed of the chains")
+        p.add_argument(
+            "--workers",
+            type=int,
+            default=1,
+            help="chains run at once (1: one after another, in this process)",
+        )
+        add_ray_argument(p)
         p.add_argument(
             "--J",
             type=float,

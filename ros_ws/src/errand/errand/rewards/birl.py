@@ -240,27 +240,61 @@ class Posterior:
 
 def sample_posterior(mdp: MDP, demos, grid: RewardGrid, prior="uniform", sampler="policywalk",
                      alpha: float = 1.0, steps: int = 2000, chains: int = 2, burn_in: int = 500,
-                     thin: int = 1, seed: int = 0, prior_args=None,
-                     progress=None) -> Posterior:  # fmt: skip
+                     thin: int = 1, seed: int = 0, prior_args=None, progress=None,
+                     map_chains=None) -> Posterior:  # fmt: skip
     """``chains`` chains of ``steps`` steps each, the first ``burn_in`` dropped, every ``thin``-th
-    kept. ``progress(n)`` is called after every n steps (a progress bar)."""
+    kept. ``progress(n)`` is called after every n steps (a progress bar). Each chain has its own
+    generator (spawned from ``seed``), so ``map_chains`` (a ``map`` over worker processes, e.g.
+    ``FanOut.map``) may run them at once and gives the same posterior; progress then comes a
+    chain at a time."""
     if burn_in >= steps:
         raise ValueError(f"burn-in {burn_in} must be below the steps {steps}")
-    log_prior = make_prior(prior, grid, mdp, **(prior_args or {}))
+    make_prior(prior, grid, mdp, **(prior_args or {}))  # its errors here, not in a worker
     rngs = np.random.default_rng(seed).spawn(chains)
-    kept, acc, solves, total = [], 0, 0, 0
-    for c in range(chains):
-        ch = Sampler(mdp, demos, grid, log_prior, alpha, sampler, rngs[c])
-        out = []
-        for i in range(steps):
-            R = ch.step()
-            if i >= burn_in and (i - burn_in) % thin == 0:
-                out.append(R.copy())
-            if progress is not None and (i + 1) % 100 == 0:
-                progress(100)
-        kept.append(out)
-        acc, solves, total = acc + ch.accepted, solves + ch.solves, total + ch.steps
+    jobs = [ChainJob(mdp, demos, grid, prior, prior_args, alpha, sampler, rngs[c], steps,
+                     burn_in, thin) for c in range(chains)]  # fmt: skip
+    if map_chains is None:
+        results = [run_chain(j, progress) for j in jobs]
+    else:
+        results = []
+        for r in map_chains(run_chain, jobs):
+            results.append(r)
+            if progress is not None:
+                progress(steps - steps % 100)
+    kept = [r[0] for r in results]
+    acc, solves, total = (sum(r[i] for r in results) for i in (1, 2, 3))
     return Posterior(np.array(kept), acc / max(1, total), solves, total)
+
+
+@dataclass(frozen=True)
+class ChainJob:
+    """One MCMC chain of :func:`sample_posterior` (picklable: a worker process runs it)."""
+
+    mdp: MDP
+    demos: object
+    grid: RewardGrid
+    prior: str
+    prior_args: dict | None
+    alpha: float
+    sampler: str
+    rng: np.random.Generator
+    steps: int
+    burn_in: int
+    thin: int
+
+
+def run_chain(job: ChainJob, progress=None) -> tuple:
+    """(kept samples, accepted, MDP solves, steps) of one chain."""
+    log_prior = make_prior(job.prior, job.grid, job.mdp, **(job.prior_args or {}))
+    ch = Sampler(job.mdp, job.demos, job.grid, log_prior, job.alpha, job.sampler, job.rng)
+    out = []
+    for i in range(job.steps):
+        R = ch.step()
+        if i >= job.burn_in and (i - job.burn_in) % job.thin == 0:
+            out.append(R.copy())
+        if progress is not None and (i + 1) % 100 == 0:
+            progress(100)
+    return out, ch.accepted, ch.solves, ch.steps
 
 
 def exact_posterior(mdp: MDP, demos, grid: RewardGrid, prior="uniform", alpha: float = 1.0,
