@@ -32,6 +32,10 @@
 #   --web-port N      the web viewer's port (default 9090)
 #   --grpc-port N     the port of the viewer's gRPC proxy the bridge sends to (default 9876)
 #   --run-dir DIR     where the node logs go (default: runs/<date-time>)
+#   --nodes LIST      start only these nodes, comma-separated, of sim, observation, tracker,
+#                     task_queue, policy (default: all); the others run on other hosts of the same
+#                     ROS_DOMAIN_ID. A partial graph discovers over the subnet unless
+#                     ROS_AUTOMATIC_DISCOVERY_RANGE says otherwise (docs/scale.md)
 #
 # Exit status: 0 when every node stopped cleanly; otherwise non-zero, naming the node that died.
 set -uo pipefail
@@ -41,8 +45,9 @@ cd "$ROOT"
 WEIGHTS="$ROOT/config/policy/learned.yaml"
 POUCT_TIME=0.5
 OFFICE=default SCENARIO="" POLICY=sarsa SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY="" RERUN=""
+NODES="" ALL_NODES="sim observation tracker task_queue policy"
 RERUN_FILE="" WEB_PORT=9090 GRPC_PORT=9876 LEARN=false SMOOTHING=k SHAPED="" SHAPED_SCALE=10.0
-usage() { sed -n '2,36p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,40p' "$0" | sed 's/^# \{0,1\}//'; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --office) OFFICE="$2"; [[ "$2" == *.yaml || "$2" == *.yml ]] && OFFICE="$(realpath -m "$2")"; shift 2 ;;
@@ -66,6 +71,7 @@ while [[ $# -gt 0 ]]; do
     --rerun-web) RERUN=connect; shift ;;
     --web-port) WEB_PORT="$2"; shift 2 ;;
     --grpc-port) GRPC_PORT="$2"; shift 2 ;;
+    --nodes) NODES="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run.sh: unknown option '$1'" >&2; usage >&2; exit 2 ;;
   esac
@@ -98,16 +104,39 @@ if [[ "$RERUN" == connect ]]; then
   done
 fi
 float() { [[ "$1" == *.* ]] && echo "$1" || echo "$1.0"; }
+if [[ -n "$NODES" ]]; then
+  for n in ${NODES//,/ }; do
+    [[ " $ALL_NODES " == *" $n "* ]] || {
+      echo "run.sh: --nodes: unknown node '$n' (the nodes: ${ALL_NODES// /, })" >&2; exit 2; }
+  done
+  [[ -n "${NODES//,/}" ]] || { echo "run.sh: --nodes: name at least one node" >&2; exit 2; }
+  [[ -z "$REPLAY" ]] || { echo "run.sh: --nodes and --replay together are not supported" >&2; exit 2; }
+fi
+here() {  # here NAME: the node runs on this host (--nodes names it, or --nodes was not given)
+  [[ -z "$NODES" || ",$NODES," == *",$1,"* ]]
+}
 
 ./setup.sh || exit 1
 # shellcheck disable=SC1091
 source scripts/env.sh
-export ROS_AUTOMATIC_DISCOVERY_RANGE="${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}"
+if [[ "${ROS_SECURITY_ENABLE:-false}" == true ]]; then
+  # Every node would die creating its participant; say why once (docs/scale.md, "Who may add tasks").
+  echo "run.sh: ROS_SECURITY_ENABLE=true, but the Fast DDS of the pinned ROS wheels is built without its security libraries (DDS-Security needs -DSECURITY=ON); unset it, and keep the graph on a network you trust (docs/scale.md)" >&2
+  exit 2
+fi
+# The whole graph on this machine keeps discovery to it; a part of one (--nodes) looks for the rest
+# on the subnet. Either way ROS_AUTOMATIC_DISCOVERY_RANGE and ROS_STATIC_PEERS, if set, decide.
+if [[ -n "$NODES" ]]; then
+  export ROS_AUTOMATIC_DISCOVERY_RANGE="${ROS_AUTOMATIC_DISCOVERY_RANGE:-SUBNET}"
+else
+  export ROS_AUTOMATIC_DISCOVERY_RANGE="${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}"
+fi
 
 RUN_DIR="${RUN_DIR:-runs/$(date +%Y%m%d-%H%M%S)}"
 mkdir -p "$RUN_DIR"
 RUN_DIR_ABS="$(realpath "$RUN_DIR")"
-echo "run.sh: logs in $RUN_DIR (ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-0})"
+echo "run.sh: logs in $RUN_DIR (ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-0}, discovery $ROS_AUTOMATIC_DISCOVERY_RANGE${ROS_STATIC_PEERS:+, static peers $ROS_STATIC_PEERS})"
+[[ -n "$NODES" ]] && echo "run.sh: this host runs ${NODES//,/, }; the rest of the graph runs elsewhere"
 if [[ -z "$SCENARIO" && -z "$REPLAY" && "$OFFICE" == default ]]; then
   SCENARIO="$ROOT/config/scenarios/default_three_tasks.yaml"
 fi
@@ -302,13 +331,13 @@ if [[ -n "$REPLAY" ]]; then
   start player "$LIB/player_node" --ros-args --params-file "$RUN_DIR/overrides.yaml"
   CLOCK_NODE=player
 else
-  start sim "$LIB/sim_node" --ros-args $(params sim)
-  start observation "$LIB/observation_node" --ros-args $(params observation)
+  here sim && start sim "$LIB/sim_node" --ros-args $(params sim)
+  here observation && start observation "$LIB/observation_node" --ros-args $(params observation)
   CLOCK_NODE=sim
 fi
-start tracker "$LIB/tracker_node" --ros-args $(params tracker)
-[[ -z "$REPLAY" ]] && start task_queue "$LIB/task_queue_node" --ros-args $(params task_queue)
-[[ -z "$REPLAY" && "$POLICY" != none ]] && start policy "$LIB/policy_node" --ros-args $(params policy)
+here tracker && start tracker "$LIB/tracker_node" --ros-args $(params tracker)
+[[ -z "$REPLAY" ]] && here task_queue && start task_queue "$LIB/task_queue_node" --ros-args $(params task_queue)
+[[ -z "$REPLAY" && "$POLICY" != none ]] && here policy && start policy "$LIB/policy_node" --ros-args $(params policy)
 if [[ -n "$RERUN" ]]; then
   start rerun "$LIB/rerun_node" --ros-args $(params rerun)
   [[ "$RERUN" == save ]] && echo "run.sh: Rerun recording: $RERUN_FILE"

@@ -13,11 +13,11 @@ ROOT = Path(__file__).resolve().parents[2]
 class RunSh:
     """./run.sh in the background, with its output captured."""
 
-    def __init__(self, args, env, log):
+    def __init__(self, args, env, log, prefix=()):
         self.log = log
         self._f = open(log, "w")
         self.proc = subprocess.Popen(
-            [str(ROOT / "run.sh"), *args],
+            [*prefix, str(ROOT / "run.sh"), *args],  # prefix: e.g. ip netns exec NS
             cwd=ROOT,
             env=env,
             stdout=self._f,
