@@ -150,14 +150,16 @@ def _two_sided_layout(rng):
     return walls, rooms, doors, regions
 
 
-def _population(rng, regions):
-    """Three to five people, each with a home region in a room (prior 0.6-0.8 there, the rest on
-    one or two other regions) and rare transitions between them; ten objects, each on one or two
-    regions."""
+def _population(rng, regions, people_names=None, object_names=OBJECT_NAMES):
+    """Three to five people (or ``people_names``), each with a home region in a room (prior
+    0.6-0.8 there, the rest on one or two other regions) and rare transitions between them; ten
+    objects (or ``object_names``), each on one or two regions."""
     names = [r["name"] for r in regions]
     in_rooms = [r["name"] for r in regions if r["room"] != "corridor"]
     people = []
-    for pid in PEOPLE_NAMES[: int(rng.integers(3, 6))]:
+    if people_names is None:
+        people_names = PEOPLE_NAMES[: int(rng.integers(3, 6))]
+    for pid in people_names:
         home = str(rng.choice(in_rooms))
         pool = [n for n in names if n != home]
         others = [str(o) for o in rng.choice(pool, size=int(rng.integers(1, 3)), replace=False)]
@@ -171,7 +173,7 @@ def _population(rng, regions):
         people.append({"id": pid, "prior": prior,
                        "transitions": {"period_s": 1.0, "from": trans}})  # fmt: skip
     objects = []
-    for oid in OBJECT_NAMES:
+    for oid in object_names:
         spots = [str(s) for s in rng.choice(names, size=int(rng.integers(1, 3)), replace=False)]
         if len(spots) == 1:
             prior = {spots[0]: 1.0}
@@ -180,6 +182,54 @@ def _population(rng, regions):
             prior = {spots[0]: a, spots[1]: round(1 - a, 2)}
         objects.append({"id": oid, "prior": prior})
     return people, objects
+
+
+def generate_sized_office(seed: int, regions: int, people: int, objects: int) -> dict:
+    """An office of ``regions`` regions with ``people`` people and ``objects`` objects, for
+    measuring how costs grow (bench/scale.py): the ``two_sided`` kind with 5 m rooms in pairs
+    across the corridor, each pair a corridor region and two regions in each room (five regions
+    a pair; the last north rooms go without the regions beyond ``regions``). People are ``p0``,
+    ``p1``, ... and objects ``o0``, ``o1``, ..., placed as in the other layouts. The same
+    arguments give the same office."""
+    if regions < 5 or people < 1 or objects < 1:
+        raise ValueError("regions must be >= 5, people and objects >= 1")
+    rng = np.random.default_rng([seed, regions, people, objects, 3042])
+    pairs = -(-regions // 5)
+    width, depth = 5.0 * pairs, 5.0
+    y0, y1 = depth, depth + CORRIDOR_M
+    height = y1 + depth
+    walls = [[0, 0, width, 0], [width, 0, width, height], [width, height, 0, height],
+             [0, height, 0, 0]]  # fmt: skip
+    rooms = [{"name": "corridor", "polygon": [[0, y0], [width, y0], [width, y1], [0, y1]]}]
+    doors, regs = [], []
+    mid = (y0 + y1) / 2
+    for side, (ry0, ry1, wall_y) in (("s", (0.0, y0, y0)), ("n", (y1, height, y1))):
+        x_prev = 0.0
+        for i in range(pairs):
+            x0, x1 = 5.0 * i, 5.0 * (i + 1)
+            name = f"room_{side}{i}"
+            rooms.append({"name": name,
+                          "polygon": [[x0, ry0], [x1, ry0], [x1, ry1], [x0, ry1]]})  # fmt: skip
+            door = x0 + 2.0
+            walls.append([x_prev, wall_y, door, wall_y])
+            x_prev = door + 1.0
+            doors.append({"name": f"{name}_door", "rooms": [name, "corridor"],
+                          "segment": [door, wall_y, door + 1.0, wall_y]})  # fmt: skip
+            if i > 0:
+                walls.append([x0, ry0, x0, ry1])
+            if side == "s":
+                regs.append(_region(f"corridor_{i}", "corridor", [(x0 + x1) / 2, mid], 0.6, 0.05))
+            for j, xy in enumerate(([x0 + 1.4, ry0 + 1.5], [x0 + 3.6, ry1 - 1.5])):
+                regs.append(_region(f"{name}_r{j}", name, xy, *rng.uniform(0.05, 0.25, 2)))
+        walls.append([x_prev, wall_y, width, wall_y])
+    regs = regs[:regions]  # the last north rooms go without the regions beyond the count
+    names = [f"p{i}" for i in range(people)]
+    objs = [f"o{i}" for i in range(objects)]
+    ppl, things = _population(rng, regs, names, objs)
+    start = regs[0]["mean"]
+    return {"name": f"sized_{regions}r_{people}p_{objects}o_{seed}", "walls": walls,
+            "rooms": rooms, "doors": doors, "regions": regs, "people": ppl, "objects": things,
+            "robot": {"start": [start[0], start[1], 0.0]}}  # fmt: skip
 
 
 def _region(name, room, mean, sx, sy) -> dict:

@@ -67,6 +67,7 @@ def run_bench(tmp_path: Path, script: str, *args: str) -> subprocess.CompletedPr
     [
         ("birl.py", ("--quick", "--parts", "walk"), "birl"),
         ("smoothed_rl.py", ("--quick", "--parts", "theorem"), "smoothed_rl"),
+        ("scale.py", ("--quick", "--parts", "tracker,decisions", "--workers", "1"), "scale"),
     ],
 )
 def test_a_quick_run_writes_under_runs_and_says_so(tmp_path, script, args, name):

@@ -1,6 +1,7 @@
 """Generated offices: valid (the shipped offices' parser accepts them), seeded, and usable."""
 
 import numpy as np
+import pytest
 
 from office_sim import SimConfig, World, apply_scenario, generate_scenario
 from office_sim.__main__ import main
@@ -47,3 +48,23 @@ def test_two_sided_offices_parse_pass_the_check_and_are_larger():
     assert np.mean(rooms) > 6 and len(set(rooms)) > 2
     assert generate_office(3, "two_sided") == generate_office(3, "two_sided")
     assert generate_office(3, "two_sided") != generate_office(3)
+
+
+def test_sized_offices_have_the_counts_asked_for_and_pass_the_check():
+    """bench/scale.py's offices: exactly the regions, people and objects asked for, every region
+    reachable and the region graph in one part, the same office from the same arguments."""
+    from office_sim.__main__ import office_problems
+    from office_sim.generate import generate_sized_office
+    from office_sim.office import parse_office
+    from office_sim.scenario import Scenario
+
+    for regions, people, objects in ((5, 3, 7), (9, 10, 40), (23, 20, 100)):
+        office = parse_office(generate_sized_office(1, regions, people, objects), "sized")
+        assert len(office.regions) == regions
+        assert (len(office.people), len(office.objects)) == (people, objects)
+        sc = Scenario(office=office.name, seed=0)
+        world = World(apply_scenario(office, sc), sc, SimConfig(physics_dt=0.05))
+        assert office_problems(office, world) == [], regions
+    assert generate_sized_office(2, 9, 3, 4) == generate_sized_office(2, 9, 3, 4)
+    with pytest.raises(ValueError, match="regions must be >= 5"):
+        generate_sized_office(0, 4, 1, 1)

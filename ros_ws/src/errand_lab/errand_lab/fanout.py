@@ -211,7 +211,8 @@ class _RayBackend:
         if self._owns:
             if not address:  # an instance of this run's own: no token files in ~/.ray
                 os.environ.setdefault("RAY_AUTH_MODE", "disabled")
-            kw = {"address": address or None, "include_dashboard": False,
+            kw = {"address": address or "local",  # "local": a new instance, never a stale one
+                   "include_dashboard": False,
                   "log_to_driver": False, "configure_logging": False}  # fmt: skip
             if not address:
                 kw["num_cpus"] = max(workers, os.cpu_count() or 1)
