@@ -14,6 +14,7 @@
 #                     manual (the thesis' manual policy), pouct (POUCT planning on the tracker's
 #                     beliefs) or none (you publish /robot/command)
 #   --pouct-time S    pouct: wall seconds of search a decision (default 0.5)
+#   --pouct-sims N    pouct: N simulations a decision instead (reproducible; --pouct-time unused)
 #   --weights FILE    the sarsa policy's weights (default config/policy/learned.yaml, shipped)
 #   --learn           sarsa: keep learning online (Smoothed Sarsa backups); the weights are saved
 #                     to RUN_DIR/weights.online.yaml when the run stops
@@ -43,11 +44,11 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$ROOT"
 
 WEIGHTS="$ROOT/config/policy/learned.yaml"
-POUCT_TIME=0.5
+POUCT_TIME=0.5 POUCT_SIMS=-1
 OFFICE=default SCENARIO="" POLICY=sarsa SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY="" RERUN=""
 NODES="" ALL_NODES="sim observation tracker task_queue policy"
 RERUN_FILE="" WEB_PORT=9090 GRPC_PORT=9876 LEARN=false SMOOTHING=k SHAPED="" SHAPED_SCALE=10.0
-usage() { sed -n '2,40p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,41p' "$0" | sed 's/^# \{0,1\}//'; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --office) OFFICE="$2"; [[ "$2" == *.yaml || "$2" == *.yml ]] && OFFICE="$(realpath -m "$2")"; shift 2 ;;
@@ -60,6 +61,7 @@ while [[ $# -gt 0 ]]; do
     --policy) POLICY="$2"; shift 2 ;;
     --weights) WEIGHTS="$(realpath -m "$2")"; shift 2 ;;
     --pouct-time) POUCT_TIME="$2"; shift 2 ;;
+    --pouct-sims) POUCT_SIMS="$2"; shift 2 ;;
     --record) RECORD="$2"; shift 2 ;;
     --replay) REPLAY="$(realpath "$2")"; shift 2 ;;
     --rerun) RERUN=viewer; shift ;;
@@ -79,6 +81,8 @@ done
 num() { [[ "$2" =~ ^-?[0-9]+([.][0-9]+)?$ ]] || { echo "run.sh: $1 must be a number, got '$2'" >&2; exit 2; }; }
 num --seed "$SEED"; num --rtf "$RTF"; num --duration "$DURATION"; num --shaped-scale "$SHAPED_SCALE"
 num --pouct-time "$POUCT_TIME"
+[[ "$POUCT_SIMS" =~ ^(-1|[1-9][0-9]*)$ ]] || {
+  echo "run.sh: --pouct-sims must be a positive integer, got '$POUCT_SIMS'" >&2; exit 2; }
 [[ -z "$SHAPED" || -f "$SHAPED" ]] || {
   echo "run.sh: --shaped-reward $SHAPED: no such file (train one: ./errand train brs --task delivery)" >&2; exit 2; }
 [[ "$SMOOTHING" == k || "$SMOOTHING" == mu ]] || {
@@ -292,6 +296,7 @@ policy:
       scale: $(float "$SHAPED_SCALE")
     pouct:
       planning_time_s: $(float "$POUCT_TIME")
+      num_sims: $POUCT_SIMS
 recorder:
   ros__parameters:
     use_sim_time: true

@@ -112,7 +112,13 @@ def start_graph(*args, env: dict, **popen) -> subprocess.Popen:
     """``./run.sh ARGS`` (the node graph) as a child process in the repository root with
     ``env``; its output discarded unless ``popen`` (more ``subprocess.Popen`` arguments) says
     otherwise."""
-    popen = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL, **popen}
+    import signal
+
+    # A bench started with SIGINT ignored (nohup, a background job of a script) would pass that
+    # on, and bash cannot trap a signal ignored on entry: run.sh gets SIGINT's default back.
+    popen = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL,
+             "preexec_fn": lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+             **popen}  # fmt: skip
     return subprocess.Popen([str(ROOT / "run.sh"), *map(str, args)], cwd=ROOT, env=env, **popen)
 
 

@@ -23,7 +23,18 @@ Graph runs go one at a time (each is seven processes); each finished run is appe
 
 ``--policy pouct`` runs POUCT (``--pouct-time`` wall seconds a decision) in the graph and headless,
 where each decision's wall time is charged to the sim clock: at real-time factor 1 the graph's
-robot idles for the same time while the node plans, so both count thinking alike. With the
+robot idles for the same time while the node plans, so both count thinking alike. A wall-time
+budget makes POUCT's search differ from run to run (how many simulations fit), so
+``--pouct-sims N`` gives it N simulations a decision instead, and both the graph (``--seed`` of the
+scenario) and headless draw decision k's randomness from (seed, k) alone: the two differ only by
+what the graph does differently (its beliefs, its physics step, its timing), and the thinking
+itself: its wall time, charged to the sim clock, moves the world on by a few physics steps more
+or less from run to run, and the people's random walks part from there. Each headless episode
+runs ``--headless-repeats`` times (default 2 with ``--pouct-sims``), so the headless side's own
+spread is measured beside the graph's difference. Headless thinking is charged ``--rtf`` sim
+seconds a wall second, as the graph's robot idles at that factor, so a faster graph (rtf 5) runs
+more scenarios in the same time. Its committed figures are bench/results/transfer_pouct_sims.json
+(30 scenarios, rtf 5, 500 simulations). With the
 committed settings (sarsa: 20 scenarios at rtf 10; pouct: 10 at rtf 1, 0.5 s) it writes
 bench/results/transfer.json (transfer_pouct.json) and .png; with fewer,
 runs/bench/transfer-scenariosN.json, its checkpoint beside it (bench/common.py's rule); ``--out``
@@ -50,8 +61,13 @@ import delivery
 TARGETS = {"graph_within_pct_of_headless": 10.0, "latency_p95_ms": 20.0}
 #: The committed figures' settings per policy; any other run writes under runs/bench/
 #: (bench/common.py's rule).
-FULL = {"sarsa": {"scenarios": 20, "rtf": 10.0}, "pouct": {"scenarios": 10, "rtf": 1.0}}
+FULL = {
+    "sarsa": {"scenarios": 20, "rtf": 10.0},
+    "pouct": {"scenarios": 10, "rtf": 1.0},
+    "pouct_sims": {"scenarios": 30, "rtf": 5.0},
+}
 POUCT_TIME_S = 0.5
+POUCT_SIMS = 500
 DELIVERED = re.compile(r"task (\d+): delivered at sim ([0-9.]+) s")
 LATENCY = re.compile(r"decision at [0-9.]+ s \(([0-9.]+) ms after the event\)")
 
@@ -113,9 +129,24 @@ def graph_run(seed: int, n: int, policy: list, rtf: float, limit_s: float, work:
     }
 
 
-def headless_run(seed: int, n: int, pouct_s: float | None = None) -> dict:
+def headless_run(
+    seed: int, n: int, pouct_s: float | None = None, sims: int | None = None, rtf: float = 1.0
+) -> dict:
     """bench/delivery.py's episode of the learned policy (its weights set in ``main``), or of
-    POUCT with ``pouct_s`` a decision (its thinking charged to the sim clock)."""
+    POUCT with ``pouct_s`` a decision (its thinking charged to the sim clock), or with ``sims``
+    simulations a decision, each decision seeded as policy_node seeds it (``seed``, its index),
+    its thinking charged ``rtf`` sim seconds a wall second (the graph's robot at that factor)."""
+    if sims is not None:
+        import errand_lab.episode as lab
+        from errand.policy.pouct import PouctConfig
+
+        ep = lab.make_episode("default", seed=seed, n_tasks=n, physics_dt=delivery.PHYSICS_DT)
+        pol = lab.make_policy("pouct", ep, pouct=PouctConfig(num_sims=sims), seed=seed)
+        rng = np.random.default_rng([seed, n])
+        out = lab.run_episode(ep, pol, rng=rng, particles=delivery.PARTICLES,
+                              time_limit_s=delivery.TIME_LIMIT_S, charge_thinking=rtf)  # fmt: skip
+        return {"total_s": out.total_s, "finished": out.finished,
+                "decisions": len(out.result.decisions)}  # fmt: skip
     arm = delivery.SARSA if pouct_s is None else f"pouct@{pouct_s:g}s"
     r = delivery.run_episode(("default", n, seed, arm))
     return {"total_s": r["total_s"], "finished": r["finished"]}
@@ -133,6 +164,18 @@ def main() -> None:
     )
     ap.add_argument("--pouct-time", type=float, default=POUCT_TIME_S,
                     help="pouct: wall seconds a decision")  # fmt: skip
+    ap.add_argument(
+        "--pouct-sims",
+        type=int,
+        default=None,
+        help=f"pouct: simulations a decision instead (committed: {POUCT_SIMS})",
+    )
+    ap.add_argument(
+        "--headless-repeats",
+        type=int,
+        default=None,
+        help="headless episodes per scenario (default 1; 2 with --pouct-sims)",
+    )
     ap.add_argument("--scenarios", type=int, default=None,
                     help="scenarios, each run twice (default: sarsa 20, pouct 10)")  # fmt: skip
     ap.add_argument("--tasks", type=int, default=3, help="tasks per scenario")
@@ -145,7 +188,7 @@ def main() -> None:
     ap.add_argument("--limit-s", type=float, default=1500.0, help="sim seconds per run")
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
     a = ap.parse_args()
-    full = FULL[a.policy]
+    full = FULL["pouct_sims" if a.policy == "pouct" and a.pouct_sims else a.policy]
     a.scenarios = full["scenarios"] if a.scenarios is None else a.scenarios
     a.rtf = full["rtf"] if a.rtf is None else a.rtf
     if a.policy == "sarsa" and not Path(a.weights).is_file():
@@ -162,7 +205,15 @@ def main() -> None:
         )
         if v != want
     ]
-    out = results_path("transfer" if a.policy == "sarsa" else "transfer_pouct", a.out, short)
+    sims = a.pouct_sims if a.policy == "pouct" else None
+    if sims is not None:
+        if sims < 1:
+            sys.exit("--pouct-sims must be >= 1")
+        short = [s for s in short if not s.startswith("pouct")]
+        short += [f"sims{sims}"] if sims != POUCT_SIMS else []
+    repeats = a.headless_repeats or (2 if sims else 1)
+    name = {"sarsa": "transfer", "pouct": "transfer_pouct"}[a.policy] + ("_sims" if sims else "")
+    out = results_path(name, a.out, short)
     ckpt = out.with_name(out.stem + ".checkpoint.jsonl")
     if a.policy == "sarsa":
         sha = delivery.file_sha256(a.weights)
@@ -172,6 +223,9 @@ def main() -> None:
     else:
         policy = ["--policy", "pouct", "--pouct-time", str(a.pouct_time)]
         cfg = {"policy": "pouct", "pouct_time_s": a.pouct_time}
+        if sims:
+            policy = ["--policy", "pouct", "--pouct-sims", str(sims)]
+            cfg = {"policy": "pouct", "pouct_sims": sims, "headless_repeats": repeats}
     cfg.update(tasks=a.tasks, rtf=a.rtf, limit_s=a.limit_s)
     done = {}
     if a.resume and ckpt.exists():
@@ -189,10 +243,13 @@ def main() -> None:
         for seed in range(a.scenarios):
             if seed in done:
                 continue
-            row = graph_run(seed, a.tasks, policy, a.rtf, a.limit_s, work)
-            row["headless"] = headless_run(
-                seed, a.tasks, a.pouct_time if a.policy == "pouct" else None
-            )
+            seeded = ["--seed", str(seed)] if sims else []  # the scenario's seed, every node's
+            row = graph_run(seed, a.tasks, policy + seeded, a.rtf, a.limit_s, work)
+            heads = [headless_run(seed, a.tasks, a.pouct_time if a.policy == "pouct" else None,
+                                  sims, a.rtf) for _ in range(repeats)]  # fmt: skip
+            row["headless"] = heads[0]
+            if repeats > 1:
+                row["headless_repeats_total_s"] = [h["total_s"] for h in heads]
             done[seed] = row
             f.write(json.dumps(row) + "\n")
             f.flush()
@@ -221,6 +278,7 @@ def main() -> None:
         "graph_unfinished": int(sum(not r["finished"] for r in rows)),
         "headless_unfinished": int(sum(not r["headless"]["finished"] for r in rows)),
         "graph_unclean_exits": int(sum(r["exit_status"] != 0 for r in rows)),
+        **(self_spread(rows, hm) if repeats > 1 else {}),
         "latency_ms": {
             "decisions": int(lat.size),
             "median": float(np.median(lat)) if lat.size else None,
@@ -232,6 +290,11 @@ def main() -> None:
                 "seed": r["seed"],
                 "graph_total_s": r["total_s"],
                 "headless_total_s": r["headless"]["total_s"],
+                **(
+                    {"headless_repeats_total_s": r["headless_repeats_total_s"]}
+                    if "headless_repeats_total_s" in r
+                    else {}
+                ),
             }
             for r in rows
         ],  # fmt: skip
@@ -241,6 +304,19 @@ def main() -> None:
           f"decision latency median {result['latency_ms']['median']} ms, p95 "
           f"{result['latency_ms']['p95']} ms over {lat.size} decisions")  # fmt: skip
     write(result, out, plot)
+
+
+def self_spread(rows: list, headless_mean: float) -> dict:
+    """The headless side against itself: its second repeat minus its first, per scenario (what
+    the graph's difference should be read beside)."""
+    d = [r["headless_repeats_total_s"][1] - r["headless_repeats_total_s"][0] for r in rows]
+    return {"headless_repeat_minus_first_s": mean_ci95(d),
+            "headless_repeat_vs_first_pct": 100.0 * float(np.mean(d)) / headless_mean,
+            "headless_repeat_abs_diff_s": float(np.mean(np.abs(d))),
+            "graph_abs_diff_s": float(np.mean([abs(r["total_s"] - r["headless"]["total_s"])
+                                               for r in rows])),
+            "headless_repeats_identical": all(len(set(r["headless_repeats_total_s"])) == 1
+                                              for r in rows)}  # fmt: skip
 
 
 def plot(out, plt):

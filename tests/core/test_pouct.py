@@ -97,6 +97,23 @@ def test_a_num_sims_budget_gives_the_same_decisions_for_a_seed():
     assert a.chosen == b.chosen and np.array_equal(a.scores, b.scores, equal_nan=True)
 
 
+def test_with_a_seed_the_kth_decision_draws_from_the_seed_and_k_alone():
+    """A graph run and a headless one (or a restarted node) search alike at their k-th decision
+    on the same belief, whatever came before."""
+    beliefs = {"cup": np.array([0.4, 0.3, 0.3]), "ann": np.array([0.2, 0.3, 0.5])}
+    other = {"cup": np.array([0.1, 0.1, 0.8]), "ann": np.array([0.6, 0.3, 0.1])}
+    config = PouctConfig(num_sims=300, planning_time_s=0.0)
+    fresh = PouctPolicy(GEO, {"ann": STAY}, config, seed=4)
+    fresh.decide(state(beliefs))  # decision 0
+    second_a = fresh.decide(state(beliefs))  # decision 1 after a decision 0 on this belief
+    used = PouctPolicy(GEO, {"ann": STAY}, config, seed=4, rng=np.random.default_rng(77))
+    used.decide(state(other))  # decision 0 on another belief, from another generator
+    second_b = used.decide(state(beliefs))
+    assert np.array_equal(second_a.scores, second_b.scores, equal_nan=True)
+    first = PouctPolicy(GEO, {"ann": STAY}, config, seed=4).decide(state(beliefs))
+    assert not np.array_equal(first.scores, second_a.scores, equal_nan=True)  # k is drawn on
+
+
 @pytest.mark.parametrize("kw,reason", [
     ({"planning_time_s": -1.0}, "planning_time_s=-1.0 is out of range [0, 60]"),
     ({"max_depth": 0}, "max_depth=0 is out of range [1, 200]"),

@@ -190,11 +190,13 @@ def make_policy(
     learning: bool = False,
     rng: np.random.Generator | None = None,
     pouct=None,
+    seed: int | None = None,
 ):
     """The policy ``name`` for ``episode``: ``manual`` (thesis 7.5.2), ``sarsa`` (Smoothed Sarsa
     with ``weights``, on the episode's geometry; ``rng`` draws its exploration), ``oracle`` (the
     ground-truth reference, :mod:`errand_lab.oracle`) or ``pouct`` (POUCT with the
-    ``PouctConfig`` ``pouct`` on the tracker's beliefs; ``rng`` draws its particles)."""
+    ``PouctConfig`` ``pouct`` on the tracker's beliefs; ``rng`` draws its particles, or with
+    ``seed`` each decision's own generator, as policy_node's POUCT does)."""
     if name == "manual":
         return ManualPolicy()
     if name == "sarsa":
@@ -211,7 +213,7 @@ def make_policy(
 
         _, priors, _ = office_models(episode.world.office)
         people = {p.id: p for p, e in zip(priors, episode.world.office.entities) if e.kind == 1}
-        return PouctPolicy(episode.geometry, people, pouct or PouctConfig(), rng=rng)
+        return PouctPolicy(episode.geometry, people, pouct or PouctConfig(), rng=rng, seed=seed)
     raise ValueError(f"unknown policy {name!r} (known: manual, sarsa, oracle, pouct)")
 
 
@@ -232,11 +234,12 @@ def run_episode(
     lag_updates: int | None = None,
     time_limit_s: float = 1800.0,
     reward: Reward = Reward(),
-    charge_thinking: bool = True,
+    charge_thinking: bool | float = True,
 ) -> Outcome:
     """Run ``policy`` on ``episode`` until its tasks are finished or ``time_limit_s`` passes;
     the tracker has ``particles`` per entity (and ``lag_updates`` of smoothing ancestry); a
-    planner's thinking is charged to the sim clock (``charge_thinking``)."""
+    planner's thinking is charged to the sim clock (``charge_thinking``: X sim seconds a wall
+    second if a number, as the graph at real-time factor X)."""
     config = FilterConfig(particles)
     if lag_updates is not None:
         config = FilterConfig(particles, lag=lag_updates)

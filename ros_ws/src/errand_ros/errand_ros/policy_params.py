@@ -148,7 +148,8 @@ def policy_for_office(setup: PolicySetup, p: dict, office, smoothed):
         people = {e.id: e for e in priors if kinds[e.id] == 1}
         c = setup.pouct
         budget = f"{c.num_sims} simulations" if c.num_sims > 0 else f"{c.planning_time_s} s"
-        return PouctPolicy(office_geometry(office), people, c, rng=rng), (
+        # each decision's draws from (seed, its index): a restart or a headless run alike
+        return PouctPolicy(office_geometry(office), people, c, rng=rng, seed=p["seed"]), (
             f"pouct: {budget} a decision, depth {c.max_depth}, {c.rollout} rollouts"
         )
     policy = SarsaPolicy(

@@ -114,12 +114,13 @@ def run_delivery(
     reward: Reward = Reward(),
     time_limit_s: float = 1800.0,
     observe_period_s: float = 0.5,
-    charge_thinking: bool = True,
+    charge_thinking: bool | float = True,
 ) -> EpisodeResult:
     """Run ``policy`` on ``world`` until every task of ``tasks`` [(object, person, priority)] is
     finished or ``time_limit_s`` sim seconds pass. A decision that took thinking
     (``Decision.think_s``, a planner's wall time) is sent that many sim seconds later, the robot
-    standing still meanwhile, as it does in the graph (``charge_thinking``)."""
+    standing still meanwhile, as it does in the graph (``charge_thinking``; a number X charges X
+    sim seconds a wall second, as the graph does at real-time factor X)."""
     regions, priors, infos = office_models(world.office)
     seeds = rng.spawn(2)
     tracker = Tracker(regions, priors, filter_type, config, rng=seeds[0])
@@ -146,7 +147,7 @@ def run_delivery(
             if decision is None:
                 break
             result.decisions.append(decision)
-            think = decision.think_s if charge_thinking else 0.0
+            think = decision.think_s * float(charge_thinking)
             thinking = (decision, world.t + think)
         if thinking is not None and world.t >= thinking[1] - 1e-9:
             decision, thinking = thinking[0], None

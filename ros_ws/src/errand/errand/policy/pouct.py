@@ -311,16 +311,21 @@ class PouctPolicy(Policy):
     """POUCT planning on particles of the tracker's belief (see the module docstring).
 
     ``people`` maps each person's id to its ``errand.tracking.EntityPrior`` (region transition
-    matrix and period, from /office); ``geometry`` gives the drive distances.
+    matrix and period, from /office); ``geometry`` gives the drive distances. With ``seed``, the
+    k-th decision draws (its particles, its simulations) from ``default_rng([seed, k])`` alone,
+    so two runs that reach the same beliefs at their k-th decision search alike (a graph run and
+    a headless one, with a ``num_sims`` budget); without it, from ``rng`` in turn.
     """
 
     name = "pouct"
 
     def __init__(self, geometry: OfficeGeometry, people: dict, config: PouctConfig = PouctConfig(),
-                 *, rng: np.random.Generator | None = None):  # fmt: skip
+                 *, rng: np.random.Generator | None = None,
+                 seed: int | None = None):  # fmt: skip
         self.geometry, self.config = geometry, config
         self.people = people
         self.rng = rng if rng is not None else np.random.default_rng(0)
+        self.seed, self.decisions = seed, 0
         self._powers: dict = {}
         self.last: dict = {}
 
@@ -408,6 +413,9 @@ class PouctPolicy(Policy):
 
     def decide(self, state: PolicyState, reward: float = 0.0, elapsed_s: float = 0.0):
         t0 = time.perf_counter()  # all of it is thinking: the model, the particles, the search
+        if self.seed is not None:
+            self.rng = np.random.default_rng([self.seed, self.decisions])
+        self.decisions += 1
         problem = self.problem(state)
         allowed = [a for a in problem.actions if a.action.key() not in state.excluded]
         start = self.particles(state, problem)
