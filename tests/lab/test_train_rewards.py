@@ -59,6 +59,30 @@ def test_brs_shapes_the_mdps_own_reward(tmp_path):
     assert res.returncode == 0, res.stderr
     p = yaml.safe_load(out.read_text())["reward"]["ros__parameters"]
     assert p["prior"] == "ising" and p["policy"][:2] == ["right", "right"]
+    assert "keeps the optimal action in 3 of 3 evidence states" in res.stdout
+    assert p["keeps_optimal_policy"] is True and p["reward_point"] == "posterior_mean"
+
+
+def test_brs_writes_the_nearest_draw_that_keeps_the_policy_where_the_mean_does_not(tmp_path):
+    """A mean of rewards whose draws keep the optimal policy need not keep it: here one draw
+    keeps it (the reward at c) and three do not (at a); their mean pays most at a: every state
+    turns left.
+    The trainer writes the keeping draw; with none, nothing."""
+    import numpy as np
+
+    from errand.mdp import load_mdp
+    from errand.rewards.birl import Posterior
+    from errand_lab.train_rewards import changed_states, policy_keeping_point
+
+    mdp = load_mdp(files(tmp_path)[0])
+    evidence = np.array([[0, 1], [1, 1], [2, 1]])
+    keep, flip = [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]
+    post = Posterior(np.array([[keep, flip, flip, flip]]), 0.5, 0, 4)
+    assert changed_states(mdp, post.mean, evidence) == ["a", "b", "c"]
+    point, changed, (kept, distinct) = policy_keeping_point(mdp, post, evidence)
+    assert point.tolist() == keep and changed == ["a", "b", "c"] and (kept, distinct) == (1, 2)
+    none = Posterior(np.array([[flip, flip]]), 0.5, 0, 2)
+    assert policy_keeping_point(mdp, none, evidence)[0] is None
 
 
 @pytest.mark.parametrize(
@@ -101,9 +125,19 @@ def test_brs_with_the_knowledge_prior_reads_the_features_and_the_goal(tmp_path):
 
 def test_the_delivery_task_trains_from_the_office_and_from_episodes(tmp_path):
     out = tmp_path / "delivery_brs.yaml"
+    # 300 steps do not find a reward that keeps the optimal action everywhere: refused, after
+    # two more tries, naming the states, writing nothing
     res = errand("brs", "--task", "delivery", *TINY, "--out", str(out))
+    assert res.returncode == 2, res.stdout[-2000:]
+    assert "after 3 tries (alpha up to 20, 1200 steps a chain)" in res.stderr
+    assert "corridor_east/seek" in res.stderr and "nothing written" in res.stderr
+    assert "sampling again with alpha 10 and 600 steps a chain" in res.stdout
+    assert not out.exists()
+    res = errand("brs", "--task", "delivery", *TINY, "--allow-policy-change", "--out", str(out))
     assert res.returncode == 0, res.stderr
+    assert "BRS: the mean reward changes the optimal action in" in res.stdout
     p = yaml.safe_load(out.read_text())["reward"]["ros__parameters"]
+    assert p["keeps_optimal_policy"] is False
     assert p["task"] == "delivery" and p["states"][-1] == "done"
     assert "kitchen_counter/seek" in p["states"] and len(p["policy"]) == len(p["states"]) == 27
     assert all(a.startswith("go_") or a in ("pick_up", "deliver") for a in p["policy"])

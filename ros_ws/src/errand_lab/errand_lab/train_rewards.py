@@ -33,14 +33,17 @@ from errand.rewards.birl import PRIORS, SAMPLERS, RewardGrid, sample_posterior
 from .fanout import FanOut, FanOutError, add_ray_argument
 
 
-def _write(out: Path, node: str, mdp: MDP, post, extra: dict) -> None:
+def _write(out: Path, node: str, mdp: MDP, post, extra: dict, point=None) -> None:
+    """The output file; ``reward_mean`` is the reward the policy loads: the posterior mean, or
+    ``point`` where BRS chose a posterior draw instead (the mean then as ``posterior_mean``)."""
     import yaml
 
-    mean = post.mean
+    mean = post.mean if point is None else np.asarray(point, dtype=float)
     _, pi = value_iteration(mdp, mean)
     params = {
         "states": list(mdp.states),
         "reward_mean": [float(x) for x in mean],
+        **({"posterior_mean": [float(x) for x in post.mean]} if point is not None else {}),
         "reward_std": [float(x) for x in post.std],
         "policy": [mdp.actions[a] for a in pi],
         "acceptance_rate": float(post.acceptance_rate),
@@ -75,8 +78,6 @@ def _knowledge_args(a, mdp: MDP) -> dict:
 
 
 def _run(a, demos_of) -> int:
-    from tqdm import tqdm
-
     try:
         if (a.mdp is None) == (a.task is None):
             raise ValueError("give one of --mdp FILE and --task NAME")
@@ -101,32 +102,126 @@ def _run(a, demos_of) -> int:
     except (MDPError, ValueError, OSError) as exc:
         print(f"errand train {a.what}: {exc}", file=sys.stderr)
         return 2
-    bar = tqdm(total=a.steps * a.chains, unit="step", disable=None, desc=a.what)
+    alpha, steps, burn_in = a.alpha, a.steps, a.burn_in
+    tries = 1 + (BRS_RETRIES if a.what == "brs" and not a.allow_policy_change else 0)
+    report = []
+    for attempt in range(tries):
+        post = _sample(a, mdp, demos, grid, prior_args, alpha, steps, burn_in)
+        if post is None:
+            return 2
+        ess, rhat = post.ess(), post.r_hat()
+        print(f"acceptance rate {post.acceptance_rate:.3f}; R-hat max {np.nanmax(rhat):.3f}; "
+              f"ESS min {ess.min():.0f}; {post.solves} MDP solves in {post.steps} steps "
+              f"({a.sampler}, alpha {alpha:g})")  # fmt: skip
+        if tries == 1:
+            break
+        point, changed_by_mean, kept_draws = policy_keeping_point(mdp, post, demos)
+        report.append({"alpha": alpha, "steps": steps, "mean_changes": changed_by_mean,
+                       "draws_keeping_it": list(kept_draws)})  # fmt: skip
+        n_ev = len({int(s) for s, _ in demos})
+        print(f"BRS: the posterior mean keeps the optimal action in "
+              f"{n_ev - len(changed_by_mean)} of {n_ev} evidence states"
+              + (f" (changed in {', '.join(changed_by_mean)}); {kept_draws[0]} of "
+                 f"{kept_draws[1]} distinct posterior draws keep it in every one"
+                 if changed_by_mean else ""))  # fmt: skip
+        if not changed_by_mean:
+            point = None  # the mean itself
+            break
+        if point is not None:
+            print("BRS: writing the draw that keeps it nearest to the mean (reward_mean; the "
+                  "mean itself as posterior_mean)")  # fmt: skip
+            break
+        if attempt + 1 < tries:  # more confidence in the evidence, and a longer chain to mix it
+            alpha, steps, burn_in = alpha * 2, steps * 2, burn_in * 2
+            print(f"BRS: sampling again with alpha {alpha:g} and {steps} steps a chain")
+    else:
+        print(f"errand train brs: after {tries} tries (alpha up to {alpha:g}, {steps} steps a "
+              f"chain) neither the posterior mean nor any draw keeps the optimal action; the "
+              f"mean changes it in {', '.join(report[-1]['mean_changes'])}; nothing written "
+              f"(--allow-policy-change writes the mean anyway)", file=sys.stderr)  # fmt: skip
+        return 2
+    extra = {"prior": a.prior, "sampler": a.sampler, "alpha": alpha, "steps": steps,
+             "chains": a.chains, "seed": a.seed, "demonstrations": int(len(demos))}  # fmt: skip
+    if report:
+        extra["keeps_optimal_policy"] = True
+        extra["reward_point"] = "posterior_mean" if point is None else "nearest_keeping_draw"
+        extra["tries"] = report
+    elif a.what == "brs":
+        changed = changed_states(mdp, post.mean, demos)
+        extra["keeps_optimal_policy"] = not changed
+        if changed:
+            print(f"BRS: the mean reward changes the optimal action in {', '.join(changed)} "
+                  "(written: --allow-policy-change)")  # fmt: skip
+    if a.task:
+        extra["task"] = a.task
+    _write(Path(out), a.node, mdp, post, extra, point if report else None)
+    print(f"wrote {out} ({a.node}.ros__parameters: reward_mean over {mdp.n_states} states)")
+    return 0
+
+
+#: Times ``train brs`` samples again (alpha and the chain length doubled each time) while the
+#: mean reward changes an evidence state's optimal action.
+BRS_RETRIES = 2
+
+
+def changed_states(mdp: MDP, reward, evidence, q_true=None) -> list[str]:
+    """The evidence states (``evidence``: (state, optimal action) rows, the original optimal
+    policy) whose optimal action under ``reward`` is not optimal for the MDP's own reward
+    (ties count as kept)."""
+    Q = _q_true(mdp) if q_true is None else q_true
+    pi, _, _ = policy_iteration(mdp, np.asarray(reward, dtype=float))
+    out = []
+    for s in sorted({int(s) for s, _ in evidence}):
+        best = Q[s].max()
+        if Q[s, pi[s]] < best - 1e-9 * (1.0 + abs(best)):
+            out.append(mdp.states[s])
+    return out
+
+
+def _q_true(mdp: MDP) -> np.ndarray:
+    from errand.mdp import q_from_v
+
+    V, _ = value_iteration(mdp, mdp.reward)
+    return q_from_v(mdp, mdp.reward, V)
+
+
+def policy_keeping_point(mdp: MDP, post, evidence):
+    """(reward to write or None, evidence states the posterior mean changes, (distinct draws that
+    keep every evidence state's optimal action, distinct draws)). The mean when it keeps them
+    all; else the keeping draw nearest the mean (L2); None when no draw keeps them. A mean of
+    rewards whose draws each keep the policy need not keep it: where the original reward leaves
+    two actions nearly tied, the draws' shaping averages into a flip."""
+    Q = _q_true(mdp)
+    changed = changed_states(mdp, post.mean, evidence, Q)
+    draws = np.unique(post.samples.reshape(-1, post.samples.shape[-1]), axis=0)
+    if not changed:
+        return post.mean, [], (None, len(draws))
+    keeping = [d for d in draws if not changed_states(mdp, d, evidence, Q)]
+    if not keeping:
+        return None, changed, (0, len(draws))
+    best = min(keeping, key=lambda d: float(np.sum((d - post.mean) ** 2)))
+    return best, changed, (len(keeping), len(draws))
+
+
+def _sample(a, mdp, demos, grid, prior_args, alpha, steps, burn_in):
+    """One posterior (None, the reason printed, if the fan-out cannot run it)."""
+    from tqdm import tqdm
+
+    bar = tqdm(total=steps * a.chains, unit="step", disable=None, desc=a.what)
     fan = None
     try:
         if a.workers > 1 or a.ray is not None:  # the chains at once (the same posterior)
             fan = FanOut(min(a.workers, a.chains), ray=a.ray)
-        post = sample_posterior(mdp, demos, grid, a.prior, a.sampler, a.alpha, a.steps,
-                                a.chains, a.burn_in, a.thin, a.seed, prior_args, bar.update,
+        return sample_posterior(mdp, demos, grid, a.prior, a.sampler, alpha, steps, a.chains,
+                                burn_in, a.thin, a.seed, prior_args, bar.update,
                                 map_chains=fan.imap if fan else None)  # fmt: skip
     except FanOutError as exc:
         print(f"errand train {a.what}: {exc}", file=sys.stderr)
-        return 2
+        return None
     finally:
         if fan is not None:
             fan.close()
         bar.close()
-    ess, rhat = post.ess(), post.r_hat()
-    print(f"acceptance rate {post.acceptance_rate:.3f}; R-hat max {np.nanmax(rhat):.3f}; "
-          f"ESS min {ess.min():.0f}; {post.solves} MDP solves in {post.steps} steps "
-          f"({a.sampler})")  # fmt: skip
-    extra = {"prior": a.prior, "sampler": a.sampler, "alpha": a.alpha, "steps": a.steps,
-             "chains": a.chains, "seed": a.seed, "demonstrations": int(len(demos))}  # fmt: skip
-    if a.task:
-        extra["task"] = a.task
-    _write(Path(out), a.node, mdp, post, extra)
-    print(f"wrote {out} ({a.node}.ros__parameters: reward_mean over {mdp.n_states} states)")
-    return 0
 
 
 def cmd_birl(a) -> int:
@@ -218,6 +313,14 @@ def add_parsers(train, tasks: dict | None = None, formatter=None) -> None:
         p.add_argument("--beta-a", type=float, default=0.5, help="--prior beta: a")
         p.add_argument("--beta-b", type=float, default=0.5, help="--prior beta: b")
         p.add_argument("--node", default="reward", help="the node key of the output")
+        if what == "brs":
+            p.add_argument(
+                "--allow-policy-change",
+                action="store_true",
+                help="write the reward even where its mean changes an evidence state's optimal "
+                f"action (else brs samples again, alpha and steps doubled, {BRS_RETRIES} times "
+                "at most, then refuses)",
+            )
         p.add_argument(
             "--out", help="output (default with --task: the task's config/rewards file)"
         )
