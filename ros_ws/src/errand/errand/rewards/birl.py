@@ -130,6 +130,20 @@ def optimal_q(mdp: MDP, R: np.ndarray, pi0=None):
     return q_from_v(mdp, R, V), pi
 
 
+def _improve_from(mdp: MDP, R: np.ndarray, pi: np.ndarray, Q: np.ndarray):
+    """(Q*, pi*) by policy iteration from ``pi`` whose Q^pi is ``Q`` (its first evaluation done):
+    :func:`errand.mdp.policy_iteration`'s improvement rule (only where better by > 1e-12), one
+    linear solve per further policy."""
+    S = np.arange(mdp.n_states)
+    for _ in range(1000):
+        better = Q.max(axis=1) > Q[S, pi] + 1e-12
+        if not better.any():
+            return Q, pi
+        pi = np.where(better, Q.argmax(axis=1), pi)
+        Q = q_from_v(mdp, R, policy_evaluation(mdp, R, pi))
+    raise RuntimeError("policy iteration did not converge in 1000 iterations")
+
+
 @dataclass
 class Sampler:
     """One Markov chain over the reward grid (GridWalk or PolicyWalk)."""
@@ -158,6 +172,17 @@ class Sampler:
         self.solves = 1
         self.logp = self._logp(self.R, self.Q)
 
+    def _evaluator(self, pi: np.ndarray) -> np.ndarray:
+        """(I - gamma P_pi)^-1 for the chain's current policy (V^pi = it @ R for a state reward),
+        made again only when the policy changes."""
+        key = pi.tobytes()
+        if getattr(self, "_eval_key", None) != key:
+            S = self.mdp.n_states
+            P_pi = self.mdp.P[pi, np.arange(S), :]
+            self._eval_inv = np.linalg.inv(np.eye(S) - self.mdp.gamma * P_pi)
+            self._eval_key = key
+        return self._eval_inv
+
     def _logp(self, R, Q) -> float:
         return log_likelihood(Q, self.demos, self.alpha) + self.log_prior(R)
 
@@ -176,10 +201,11 @@ class Sampler:
             Q, pi = optimal_q(self.mdp, R)
             self.solves += 1
         else:
-            Q = q_from_v(self.mdp, R, policy_evaluation(self.mdp, R, self.pi))
+            # V^pi of the proposal from pi's cached (I - gamma P_pi)^-1: a product, no solve
+            Q = q_from_v(self.mdp, R, self._evaluator(self.pi) @ R)
             S = np.arange(self.mdp.n_states)
             if np.any(Q.max(axis=1) > Q[S, self.pi] + 1e-12):  # pi no longer optimal
-                Q, pi = optimal_q(self.mdp, R, self.pi)
+                Q, pi = _improve_from(self.mdp, R, self.pi, Q)
                 self.solves += 1
             else:
                 pi = self.pi
