@@ -13,8 +13,8 @@ most likely state (Algorithm 2, ``mls``; Fig. 6.1), Smoothed Q-learning with k =
 same seeds.
 
 **tables_6_1_6_2: observation models** (Fig. 6.5): the 5 x 5 gridworld (slip 0.1, gamma 0.95,
-goal in the north-east corner) whose sensor is right with probability theta = 0.7 and otherwise
-reads the cell one step N, E, W or S. A learner trained under each model (``train_episodes``
+goal in the north-east corner) whose sensor is right with probability theta = 0.8 (the thesis',
+section 6.4; and 0.7, ours, under ``by_theta``) and otherwise reads the cell one step N, E, W or S. A learner trained under each model (``train_episodes``
 episodes, epsilon 0.2) is tested greedily under each of the four (``test_episodes`` episodes from
 random starts, at most 100 steps): mean discounted return. Belief-space Q-learning (Q linear in
 the Bayes filter's belief, the filter on the training model; Table 6.1) and AMDP Q-learning
@@ -86,13 +86,13 @@ SETTINGS = {
     "full": {"curve_seeds": {"confounded": 10, "random_amdp": 5},
              "curve_steps": {"confounded": 20000, "random_amdp": 40000},
              "every": 500, "table_seeds": 10, "train_episodes": 500, "test_episodes": 200,
-             "table_theta": 0.7, "amdps": 100, "dmc_delays": [0, 2, 4, 6, 8, 10, 15, 20],
+             "table_thetas": [0.8, 0.7], "amdps": 100, "dmc_delays": [0, 2, 4, 6, 8, 10, 15, 20],
              "dmc_seeds": 8, "dmc_episodes": 100, "delivery_episodes": 200,
              "delivery_eval_every": 40, "delivery_eval_seeds": 4, "delivery_seeds": [0, 1]},
     "quick": {"curve_seeds": {"confounded": 2, "random_amdp": 1},
               "curve_steps": {"confounded": 3000, "random_amdp": 3000},
               "every": 500, "table_seeds": 2, "train_episodes": 100, "test_episodes": 30,
-              "table_theta": 0.7, "amdps": 10, "dmc_delays": [0, 4], "dmc_seeds": 2,
+              "table_thetas": [0.8, 0.7], "amdps": 10, "dmc_delays": [0, 4], "dmc_seeds": 2,
               "dmc_episodes": 15, "delivery_episodes": 4, "delivery_eval_every": 2,
               "delivery_eval_seeds": 1, "delivery_seeds": [0]},
 }  # fmt: skip
@@ -256,36 +256,53 @@ def curves(cfg: dict, rows_path: Path, workers: int) -> dict:
     return out
 
 
-def tables(cfg: dict, rows_path: Path, workers: int) -> dict:
+def tables(cfg: dict, rows_path: Path, workers) -> dict:
+    """Tables 6.1 and 6.2 at each of ``table_thetas``: the first is the thesis' (0.8, section
+    6.4), whose tables are the result; the others are ours (0.7, the sensor of our first runs),
+    kept as a harder case, their spreads under ``by_theta``."""
     from errand.smoothed_rl.problems import BIASES
 
     jobs = []
-    for learner in ("belief", "amdp"):
-        for train in BIASES:
-            for seed in range(cfg["table_seeds"]):
-                p = {"learner": learner, "train": train, "seed": seed,
-                     "theta": cfg["table_theta"], "train_episodes": cfg["train_episodes"],
-                     "test_episodes": cfg["test_episodes"]}  # fmt: skip
-                key = "/".join(map(str, ("table", learner, train, seed, cfg["train_episodes"],
-                                         cfg["test_episodes"])))  # fmt: skip
-                jobs.append((key, "table", p))
+    for theta in cfg["table_thetas"]:
+        for learner in ("belief", "amdp"):
+            for train in BIASES:
+                for seed in range(cfg["table_seeds"]):
+                    p = {"learner": learner, "train": train, "seed": seed, "theta": theta,
+                         "train_episodes": cfg["train_episodes"],
+                         "test_episodes": cfg["test_episodes"]}  # fmt: skip
+                    key = "/".join(map(str, ("table", learner, train, seed, cfg["train_episodes"],
+                                             cfg["test_episodes"], theta)))  # fmt: skip
+                    jobs.append((key, "table", p))
     rows = run_jobs(jobs, rows_path, workers)
-    out = {"theta": cfg["table_theta"], "models": list(BIASES), "runs": len(rows),
-           "compute_s": sum(r["wall_s"] for r in rows.values())}  # fmt: skip
-    for learner, name in (("belief", "table_6_1_belief_space"), ("amdp", "table_6_2_amdp")):
-        table, spreads = {}, []
-        for train in BIASES:
-            sel = [r for r in rows.values() if r["learner"] == learner and r["train"] == train]
-            table[train] = {test: mean_ci95([r["values"][test] for r in sel]) for test in BIASES}
-            # per seed: the spread over test models; then averaged over seeds
-            spreads += [max(r["values"].values()) - min(r["values"].values()) for r in sel]
-        out[name] = {"values": table, "spread": mean_ci95(spreads), "spreads": spreads}
-    b = out["table_6_1_belief_space"]["spreads"]
-    a = out["table_6_2_amdp"]["spreads"]
-    out["amdp_minus_belief_spread"] = mean_ci95([x - y for x, y in zip(a, b)])  # paired
-    out["target_met"] = (
-        out["table_6_2_amdp"]["spread"]["mean"] < (out["table_6_1_belief_space"]["spread"]["mean"])
-    )
+    out = {"by_theta": {}}
+    for theta in cfg["table_thetas"]:
+        mine = {k: r for k, r in rows.items() if r["theta"] == theta}
+        t = {"theta": theta, "models": list(BIASES), "runs": len(mine),
+             "compute_s": sum(r["wall_s"] for r in mine.values())}  # fmt: skip
+        for learner, name in (("belief", "table_6_1_belief_space"), ("amdp", "table_6_2_amdp")):
+            table, spreads = {}, []
+            for train in BIASES:
+                sel = [r for r in mine.values() if r["learner"] == learner and r["train"] == train]
+                table[train] = {test: mean_ci95([r["values"][test] for r in sel])
+                                for test in BIASES}  # fmt: skip
+                # per seed: the spread over test models; then averaged over seeds
+                spreads += [max(r["values"].values()) - min(r["values"].values()) for r in sel]
+            t[name] = {"values": table, "spread": mean_ci95(spreads), "spreads": spreads}
+        b = t["table_6_1_belief_space"]["spreads"]
+        a = t["table_6_2_amdp"]["spreads"]
+        t["amdp_minus_belief_spread"] = mean_ci95([x - y for x, y in zip(a, b)])  # paired
+        t["target_met"] = (
+            t["table_6_2_amdp"]["spread"]["mean"] < t["table_6_1_belief_space"]["spread"]["mean"]
+        )
+        if theta == cfg["table_thetas"][0]:
+            out.update(t)
+        else:
+            out["by_theta"][str(theta)] = {
+                "belief_spread": t["table_6_1_belief_space"]["spread"],
+                "amdp_spread": t["table_6_2_amdp"]["spread"],
+                "amdp_minus_belief_spread": t["amdp_minus_belief_spread"],
+                "target_met": t["target_met"],
+            }
     return out
 
 
