@@ -132,15 +132,9 @@ def _two_sided_layout(rng):
         for i in range(n_rooms):
             x0, x1 = float(xs[i]), float(xs[i + 1])
             name = f"room_{side}{i}"
-            rooms.append({"name": name,
-                          "polygon": [[x0, ry0], [x1, ry0], [x1, ry1], [x0, ry1]]})  # fmt: skip
             door = round(float(rng.uniform(x0 + 0.8, x1 - 1.8)), 1)
-            walls.append([x_prev, wall_y, door, wall_y])
-            x_prev = door + 1.0
-            doors.append({"name": f"{name}_door", "rooms": [name, "corridor"],
-                          "segment": [door, wall_y, door + 1.0, wall_y]})  # fmt: skip
-            if i > 0:
-                walls.append([x0, ry0, x0, ry1])
+            x_prev = _side_room(rooms, walls, doors, name, (x0, x1, ry0, ry1), wall_y, door,
+                                x_prev, i > 0)  # fmt: skip
             if side == "s":  # one corridor region per south room's stretch of corridor
                 regions.append(_region(f"corridor_{k}", "corridor", [(x0 + x1) / 2, mid],
                                        0.6, 0.05))  # fmt: skip
@@ -148,6 +142,20 @@ def _two_sided_layout(rng):
             regions += _room_regions(rng, name, x0, x1, ry0, ry1)
         walls.append([x_prev, wall_y, width, wall_y])
     return walls, rooms, doors, regions
+
+
+def _side_room(rooms, walls, doors, name, box, wall_y, door, x_prev, wall_west) -> float:
+    """A room [x0, x1] x [y0, y1] on the corridor wall at ``wall_y``, its 1 m door at ``door``:
+    the room, the corridor wall from ``x_prev`` to the door, the door, its west wall if
+    ``wall_west``; returns where the corridor wall goes on (past the door)."""
+    x0, x1, y0, y1 = box
+    rooms.append({"name": name, "polygon": [[x0, y0], [x1, y0], [x1, y1], [x0, y1]]})
+    walls.append([x_prev, wall_y, door, wall_y])
+    doors.append({"name": f"{name}_door", "rooms": [name, "corridor"],
+                  "segment": [door, wall_y, door + 1.0, wall_y]})  # fmt: skip
+    if wall_west:
+        walls.append([x0, y0, x0, y1])
+    return door + 1.0
 
 
 def _population(rng, regions, people_names=None, object_names=OBJECT_NAMES):
@@ -208,15 +216,8 @@ def generate_sized_office(seed: int, regions: int, people: int, objects: int) ->
         for i in range(pairs):
             x0, x1 = 5.0 * i, 5.0 * (i + 1)
             name = f"room_{side}{i}"
-            rooms.append({"name": name,
-                          "polygon": [[x0, ry0], [x1, ry0], [x1, ry1], [x0, ry1]]})  # fmt: skip
-            door = x0 + 2.0
-            walls.append([x_prev, wall_y, door, wall_y])
-            x_prev = door + 1.0
-            doors.append({"name": f"{name}_door", "rooms": [name, "corridor"],
-                          "segment": [door, wall_y, door + 1.0, wall_y]})  # fmt: skip
-            if i > 0:
-                walls.append([x0, ry0, x0, ry1])
+            x_prev = _side_room(rooms, walls, doors, name, (x0, x1, ry0, ry1), wall_y, x0 + 2.0,
+                                x_prev, i > 0)  # fmt: skip
             if side == "s":
                 regs.append(_region(f"corridor_{i}", "corridor", [(x0 + x1) / 2, mid], 0.6, 0.05))
             for j, xy in enumerate(([x0 + 1.4, ry0 + 1.5], [x0 + 3.6, ry1 - 1.5])):
