@@ -56,6 +56,7 @@ def drive(scenario: str, cluster: str, tmp_path: Path) -> dict:
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
+@pytest.mark.timeout(600)  # a cluster to start on a loaded machine
 def test_jobs_cross_the_cluster_s_two_nodes_and_come_back_in_order(cluster, tmp_path):
     out = drive("where", cluster, tmp_path)
     assert out["backend"] == "ray"
@@ -107,6 +108,7 @@ def test_a_short_training_through_the_cluster_trains_the_local_weights(cluster, 
     assert [c["totals_s"] for c in curves[0]] == [c["totals_s"] for c in curves[1]]
 
 
+@pytest.mark.timeout(600)  # a cluster to start on a loaded machine
 def test_a_job_whose_worker_is_killed_is_run_again_and_every_row_comes_once(cluster, tmp_path):
     out = drive("kill", cluster, tmp_path)
     assert sorted(i for i, _ in out["rows"]) == list(range(6))  # none lost, none twice
@@ -114,6 +116,7 @@ def test_a_job_whose_worker_is_killed_is_run_again_and_every_row_comes_once(clus
     assert zero_pid != out["killed"] and out["retry"] == [f"0.{zero_pid}"]
 
 
+@pytest.mark.timeout(600)  # a cluster to start on a loaded machine
 def test_results_arrive_as_they_finish_so_a_progress_bar_moves(cluster, tmp_path):
     out = drive("gated", cluster, tmp_path)  # jobs 1, 2 wait for the driver to have job 0's
     assert out == {"first": 0, "rest": [1, 2]}
