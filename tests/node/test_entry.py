@@ -3,6 +3,7 @@ on a loaded machine) stops at once with status 0; signalled once it spins, it st
 
 import signal
 import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -50,3 +51,27 @@ def test_a_spinning_node_signalled_stops_cleanly(sig, tmp_path):
     spinning = lambda _pid: "waiting for /office" in log.read_text()  # noqa: E731
     assert signalled(sig, log, spinning) == 0
     assert "waiting for /office" in log.read_text(), log.read_text()
+
+
+def test_a_teardown_that_hangs_ends_the_process_with_its_status(tmp_path):
+    """The DDS teardown after a stop is bounded (errand_ros.runtime.TEARDOWN_S): here the
+    context's shutdown never returns, and the process still ends, 0, saying why."""
+    script = tmp_path / "hang.py"
+    script.write_text(
+        "import os, signal, threading, time\n"
+        "import rclpy\n"
+        "from rclpy.node import Node\n"
+        "from errand_ros import runtime\n"
+        "rclpy.try_shutdown = lambda *a, **k: time.sleep(3600)  # a participant that never goes\n"
+        "def made():\n"
+        "    n = Node('hang_probe')\n"
+        "    threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGTERM)).start()\n"
+        "    return n\n"
+        "raise SystemExit(runtime.spin_node(made))\n"
+    )
+    t0 = time.monotonic()
+    out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                         timeout=120)  # fmt: skip
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert "teardown took over 5 s" in out.stderr
+    assert time.monotonic() - t0 < 60  # not the hour the shutdown would have taken

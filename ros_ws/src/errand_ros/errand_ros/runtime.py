@@ -4,12 +4,14 @@ spins a node and stops it cleanly on SIGINT/SIGTERM."""
 from __future__ import annotations
 
 import json
+import os
 import signal
 import sys
 import time
 
 import rclpy
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
 from errand_ros.entry import stop_before_start
@@ -91,6 +93,30 @@ def drain_until_quiet(executor, count, quiet_s: float = 0.3, limit_s: float = 8.
             total, last = now, time.monotonic()
 
 
+#: Seconds the DDS teardown (destroying the node's entities, the executor, the context and its
+#: participant) may take before the process ends anyway: with the flush's 3 s, inside run.sh's
+#: 10 s.
+TEARDOWN_S = 5.0
+
+
+def _bound_teardown(code: int) -> None:
+    """End the process with ``code`` if the DDS teardown hangs. Everything a node must not lose
+    is done by then (the queue's journal is fsync'd per change; a bag is closed, a recording
+    flushed, learned weights saved in ``destroy_node``); what hung is after it (twice in 30
+    graph stops under load, measured: the node had logged its published counts, its last line,
+    and had not exited 10 s later, when run.sh killed it)."""
+    import threading
+
+    def give_up():
+        print(f"[WARN] teardown took over {TEARDOWN_S:g} s (the DDS participant's destruction); "
+              "ending the process", file=sys.stderr, flush=True)  # fmt: skip
+        os._exit(code)
+
+    t = threading.Timer(TEARDOWN_S, give_up)
+    t.daemon = True
+    t.start()
+
+
 def spin_node(node_factory, args=None) -> int:
     """The canonical rclpy main: build, spin, shut down cleanly on SIGINT/SIGTERM.
 
@@ -140,7 +166,14 @@ def spin_node(node_factory, args=None) -> int:
                 log_published(node)
             if executor is not None:
                 executor.remove_node(node)
-            node.destroy_node()
+            own = type(node).destroy_node is not Node.destroy_node
+            if not own:  # nothing of the node's own left: the teardown is DDS's alone
+                _bound_teardown(code)
+            node.destroy_node()  # a node's own last work first: a bag closed, weights saved
+            if own:
+                _bound_teardown(code)
+        else:
+            _bound_teardown(code)
         if executor is not None:
             executor.shutdown()
         rclpy.try_shutdown()
