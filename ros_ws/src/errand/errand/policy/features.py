@@ -167,11 +167,32 @@ def _capped(d_m: np.ndarray) -> np.ndarray:
     return np.where(np.isfinite(d_m), np.minimum(d_m / DIST_UNIT_M, 10.0), 10.0)
 
 
-def features(state: PolicyState, action: Action, geo: OfficeGeometry, dist=None) -> np.ndarray:
-    """phi(s, a), ordered as FEATURES. ``dist``: (R,) distances from the robot (computed if not
-    given; pass it when scoring many actions of one state)."""
-    if dist is None:
-        dist = geo.distance_from(state.robot_xy)
+@dataclass(frozen=True)
+class StateContext:
+    """What :func:`features` computes from the state alone, once for all of a decision's
+    candidates: the robot's distances to every region and, per region, the mean belief mass of
+    the tasks' needed entities in its view (``info_t``)."""
+
+    dist: np.ndarray  # (R,)
+    info_t: np.ndarray  # (R,)
+
+
+def state_context(state: PolicyState, geo: OfficeGeometry) -> StateContext:
+    dist = geo.distance_from(state.robot_xy)
+    needs = [needed_entity(t, state.held) for t in state.tasks]
+    seen = [np.asarray(state.beliefs[e], dtype=float) for e in needs if e in state.beliefs]
+    info = (geo.visibility @ np.array(seen).T).mean(axis=1) if seen else np.zeros(len(geo.names))
+    return StateContext(dist, info)
+
+
+def features(state: PolicyState, action: Action, geo: OfficeGeometry, dist=None,
+             ctx: StateContext | None = None) -> np.ndarray:  # fmt: skip
+    """phi(s, a), ordered as FEATURES. ``ctx`` (:func:`state_context`, or ``dist``: (R,)
+    distances from the robot) is computed if not given: pass it when scoring many actions of
+    one state."""
+    if ctx is None:
+        ctx = state_context(state, geo)
+    dist = ctx.dist if dist is None else dist
     ri = geo.names.index(action.region)
     task = next((t for t in state.tasks if t.id == action.task_id), None)
     entity = needed_entity(task, state.held) if task is not None else ""
@@ -181,9 +202,7 @@ def features(state: PolicyState, action: Action, geo: OfficeGeometry, dist=None)
     prio = (task.priority if task is not None else 0.0) / PRIORITY_UNIT
     act = action.type in (PICK_UP, DELIVER)
     info_e = float(geo.visibility[ri] @ p_e)
-    needs = [needed_entity(t, state.held) for t in state.tasks]
-    seen = [geo.visibility[ri] @ np.asarray(state.beliefs[e]) for e in needs if e in state.beliefs]
-    info_t = float(np.mean(seen)) if seen else 0.0
+    info_t = float(ctx.info_t[ri])
     pod = p / (1.0 + d)
     # issue 19's features
     dist_u = _capped(np.asarray(dist, dtype=float))

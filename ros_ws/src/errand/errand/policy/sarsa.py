@@ -31,7 +31,7 @@ from typing import Callable
 import numpy as np
 
 from .core import MOVE_TO, Action, Decision, Policy, PolicyState, candidate_regions, serve
-from .features import FEATURES, OfficeGeometry, features
+from .features import FEATURES, OfficeGeometry, features, state_context
 from .smoothing import KSmoothing, Learner, MuSmoothing, Step
 
 
@@ -236,7 +236,13 @@ class SarsaPolicy(Policy):
         return out
 
     def _phis(self, state: PolicyState, candidates: list[Action]) -> np.ndarray:
-        return np.array([self.learner.phi_now(state, a) for a in candidates])
+        """phi of every candidate on the state in the learner's mode (its ``phi_now``), the
+        state's own part computed once."""
+        if self.learner.config.state_mode == "most_likely":
+            state = replace(state, beliefs=most_likely(state.beliefs))
+        ctx = state_context(state, self.geometry)
+        return np.array([features(state, a, self.geometry, ctx=ctx) for a in candidates],
+                        dtype=float).reshape(len(candidates), -1)  # fmt: skip
 
     def scores(self, state: PolicyState, candidates: list[Action]) -> np.ndarray:
         return self._phis(state, candidates) @ self.weights
