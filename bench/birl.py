@@ -17,7 +17,8 @@ near-converged Q-learner (Boltzmann, random starts, 200 N A steps) and a k-step 
 demonstrations. Reward loss: ||R_hat - R||_2 / sqrt(N); policy loss: ||V* - V^pi_hat||_1 / N
 (pi_hat optimal for R_hat, both values under the true R). Target: BIRL lower on both, at every N.
 Seeds: 5 per N, but one at N = 1000 (a step there costs a 1000 x 1000 solve, 0.13 s on one core;
-the JSON's ``cut``).
+the JSON's ``cut``). The rows run on ``--workers`` processes (or Ray, ``--ray``), each on its
+own seed's draws: the same rows on any number of workers.
 
 **fig27: posterior samples and means against the true distribution** (Fig. 2.7 / 2.8): a 4 x 4
 gridworld (slip 0.2, gamma 0.9) with rewards in {0, 1}, a true reward with 1 in two states, the
@@ -33,7 +34,8 @@ policy along 10 trajectories of 15 steps from random states; BIRL with the Ising
 and Gaussian (sigma 1) priors, same chains and seeds (2 chains x 30000 steps, alpha 5; 5 reward
 draws): reward loss as above, and centred (both rewards less their mean).
 
-    python bench/birl.py [--quick] [--parts walk,fig25,fig27,fig29] [--out FILE]
+    python bench/birl.py [--quick] [--parts walk,fig25,fig27,fig29] [--workers W] [--ray]
+        [--out FILE]
 
 A full run writes bench/results/birl.json and .png; one with ``--parts`` updates those parts there
 and keeps the others (that is how the full figures are assembled; fig25's rows are checkpointed
@@ -52,6 +54,7 @@ import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
+from errand_lab import fanout  # noqa: E402
 from common import (  # noqa: E402
     header,
     mean_ci95,
@@ -179,7 +182,11 @@ def fig25_row(N: int, seed: int, expert: str, steps: int) -> dict:
             "acceptance_rate": post.acceptance_rate}  # fmt: skip
 
 
-def fig25(quick: bool, rows_path: Path) -> dict:
+def _fig25_job(key) -> dict:
+    return fig25_row(*key)
+
+
+def fig25(quick: bool, rows_path: Path, fan) -> dict:
     plan = []
     for N in (10, 30) if quick else (10, 30, 100, 300, 1000):
         seeds = 1 if (quick or N == 1000) else 5
@@ -192,19 +199,18 @@ def fig25(quick: bool, rows_path: Path) -> dict:
         for line in rows_path.read_text().splitlines():
             r = json.loads(line)
             done[(r["N"], r["seed"], r["expert"], r["steps"])] = r
-    rows = []
-    for key in plan:
-        if key not in done:
-            done[key] = fig25_row(*key)
-            if not quick:
-                with rows_path.open("a") as f:
-                    f.write(json.dumps(done[key]) + "\n")
-            r = done[key]
-            print(f"fig25 N {key[0]} seed {key[1]} {key[2]}: reward loss BIRL "
-                  f"{r['birl']['reward_loss']:.3f} LP {r['lp']['reward_loss']:.3f}; policy loss "
-                  f"BIRL {r['birl']['policy_loss']:.3f} LP {r['lp']['policy_loss']:.3f} "
-                  f"({r['birl_s']:.0f} s)", flush=True)  # fmt: skip
-        rows.append(done[key])
+    todo = [key for key in plan if key not in done]
+    for r in fan.as_done(_fig25_job, todo):  # each row's draws are its own seed's
+        key = (r["N"], r["seed"], r["expert"], r["steps"])
+        done[key] = r
+        if not quick:
+            with rows_path.open("a") as f:
+                f.write(json.dumps(r) + "\n")
+        print(f"fig25 N {key[0]} seed {key[1]} {key[2]}: reward loss BIRL "
+              f"{r['birl']['reward_loss']:.3f} LP {r['lp']['reward_loss']:.3f}; policy loss "
+              f"BIRL {r['birl']['policy_loss']:.3f} LP {r['lp']['policy_loss']:.3f} "
+              f"({r['birl_s']:.0f} s)", flush=True)  # fmt: skip
+    rows = [done[key] for key in plan]
     out = {"rows": rows, "summary": {}}
     for expert in ("q_learning", "k_step"):
         for N in sorted({r["N"] for r in rows}):
@@ -327,8 +333,10 @@ def main():
     ap = parser(__doc__)
     ap.add_argument("--parts", default="walk,fig25,fig27,fig29",
                     help="the parts to run, comma-separated")  # fmt: skip
+    fanout.add_arguments(ap)  # fig25's rows
     a = ap.parse_args()
-    pin_to_one_core()
+    fan = fanout.from_args(a)  # its processes before the pin below: one core each, not one
+    pin_to_one_core()  # the walk's timings
     path = results_path("birl", a.out, ["quick"] if a.quick else [])
     out = previous(path, fresh=a.quick)
     if "policywalk_vs_gridwalk" in out:  # the first version's key
@@ -340,12 +348,13 @@ def main():
         "fig25": "BIRL lower reward and policy loss than LP IRL at every N",
     }
     rows = path.with_name(path.stem + ".fig25_rows.jsonl")
-    run_parts(out, a.parts, {
-        "walk": lambda: {"walk": walk(a.quick)},
-        "fig25": lambda: {"fig25": fig25(a.quick, rows)},
-        "fig27": lambda: {"fig27": fig27(a.quick)},
-        "fig29": lambda: {"fig29": fig29(a.quick)},
-    }, path, plot)  # fmt: skip
+    with fan:
+        run_parts(out, a.parts, {
+            "walk": lambda: {"walk": walk(a.quick)},
+            "fig25": lambda: {"fig25": fig25(a.quick, rows, fan)},
+            "fig27": lambda: {"fig27": fig27(a.quick)},
+            "fig29": lambda: {"fig29": fig29(a.quick)},
+        }, path, plot)  # fmt: skip
 
 
 def plot(out, plt):

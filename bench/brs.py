@@ -199,10 +199,19 @@ def delivery(quick: bool, ray=None) -> dict:
     return out
 
 
-def fig43(quick: bool) -> dict:
-    """fig43_model on every model, summarised per learner, arm and budget."""
+def _fig43_job(job) -> dict:
+    return fig43_model(*job)
+
+
+def _fig46_job(job) -> dict:
+    return fig46_game(*job)
+
+
+def fig43(quick: bool, fan) -> dict:
+    """fig43_model on every model (fanned out: each model's draws are its own seed's),
+    summarised per learner, arm and budget."""
     n = 4 if quick else 100
-    rows = [fig43_model(s, quick) for s in range(n)]
+    rows = fan.map(_fig43_job, [(s, quick) for s in range(n)])
     budgets = list(BUDGETS[: len(rows[0]["zero/original"])])
     res = {"models": n, "budgets": budgets}
     res["brs_optimal_fraction"] = mean_ci95([r["brs_optimal_fraction"] for r in rows])
@@ -220,17 +229,20 @@ def fig43(quick: bool) -> dict:
 def main():
     ap = parser(__doc__)
     ap.add_argument("--parts", default="fig43,fig46", help="the parts to run, comma-separated")
-    fanout.add_ray_argument(ap)  # the delivery part's training runs
+    fanout.add_arguments(ap)  # the models and games; the delivery part's training runs take --ray
     a = ap.parse_args()
     path = results_path("brs", a.out, ["quick"] if a.quick else [])
     out = previous(path, fresh=a.quick)
     out.update(header("brs"))
     out["command"] = "python bench/brs.py" + (" --quick" if a.quick else "")
-    run_parts(out, a.parts, {
-        "fig43": lambda: {"fig43": fig43(a.quick)},
-        "fig46": lambda: {"fig46": {g: fig46_game(g, a.quick) for g in ("banana", "flashlight")}},
-        "delivery": lambda: {"delivery": delivery(a.quick, a.ray)},
-    }, path, plot)  # fmt: skip
+    games = ("banana", "flashlight")
+    with fanout.from_args(a) as fan:
+        run_parts(out, a.parts, {
+            "fig43": lambda: {"fig43": fig43(a.quick, fan)},
+            "fig46": lambda: {"fig46": dict(zip(games, fan.map(_fig46_job,
+                                                             [(g, a.quick) for g in games])))},
+            "delivery": lambda: {"delivery": delivery(a.quick, a.ray)},
+        }, path, plot)  # fmt: skip
 
 
 def plot(out, plt):

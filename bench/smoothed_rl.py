@@ -12,15 +12,16 @@ most likely state (Algorithm 2, ``mls``; Fig. 6.1), Smoothed Q-learning with k =
 (Algorithm 3; Fig. 6.3) and mu-smoothed Q-learning with mu = 0.5, 0.9 (Algorithm 4; Fig. 6.4),
 same seeds.
 
-**tables_6_1_6_2: observation models** (Fig. 6.5): the 5 x 5 gridworld (slip 0.1, gamma 0.95,
-goal in the north-east corner) whose sensor is right with probability theta = 0.8 (the thesis',
-section 6.4; and 0.7, ours, under ``by_theta``) and otherwise reads the cell one step N, E, W or S. A learner trained under each model (``train_episodes``
-episodes, epsilon 0.2) is tested greedily under each of the four (``test_episodes`` episodes from
-random starts, at most 100 steps): mean discounted return. Belief-space Q-learning (Q linear in
-the Bayes filter's belief, the filter on the training model; Table 6.1) and AMDP Q-learning
-(Q-learning on the observation taken for the state, no model; Table 6.2). Spread: per training
-model, the largest minus the smallest value over the test models, averaged over training
-models. Target: the AMDP table's spread smaller than the belief-space one's.
+**tables_6_1_6_2: observation models** (Fig. 6.5): the 5 x 5 gridworld (slip 0.1, gamma 0.95, goal
+in the north-east corner) whose sensor is right with probability theta = 0.8 (the thesis', section
+6.4; and 0.7, ours, under ``by_theta``) and otherwise reads the cell one step N, E, W or S. A
+learner trained under each model (``train_episodes`` episodes, epsilon 0.2) is tested greedily
+under each of the four (``test_episodes`` episodes from random starts, at most 100 steps): mean
+discounted return. Belief-space Q-learning (Q linear in the Bayes filter's belief, the filter on
+the training model; Table 6.1) and AMDP Q-learning (Q-learning on the observation taken for the
+state, no model; Table 6.2). Spread: per training model, the largest minus the smallest value over
+the test models, averaged over training models. Target: the AMDP table's spread smaller than the
+belief-space one's.
 
 **theorem_5_2: the AMDP value bound**: 100 random 25-state AMDPs per theta (rewards uniform in
 [0, 1], gamma 0.9): the exact loss of the MDP's optimal policy run on observations, max_s V* -
