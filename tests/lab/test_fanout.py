@@ -138,6 +138,15 @@ def test_an_unreachable_head_is_one_line_naming_it(tmp_path):
         f"errand train policy: cannot reach the Ray head at 127.0.0.1:{port}: Connection refused"
     ]
     assert not (tmp_path / "w.yaml").exists()
+    bench = subprocess.run(
+        [PY, str(ROOT / "bench" / "pouct_rollouts.py"), "--seeds", "2", "--sizes", "2",
+         "--ray", f"127.0.0.1:{port}", "--out", str(tmp_path / "b.json")],
+        capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert bench.returncode == 2 and not (tmp_path / "b.json").exists()
+    assert bench.stderr.strip().splitlines() == [
+        f"pouct_rollouts.py: cannot reach the Ray head at 127.0.0.1:{port}: Connection refused"
+    ]
 
 
 def test_the_ray_backend_takes_module_level_functions_only():

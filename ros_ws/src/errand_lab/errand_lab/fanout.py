@@ -51,8 +51,13 @@ def add_ray_argument(ap) -> None:
 
 
 def from_args(a, initializer=None, initargs=()) -> FanOut:
-    """The fan-out a parsed command line (:func:`add_arguments`) asks for."""
-    return FanOut(a.workers, initializer, initargs, ray=getattr(a, "ray", None))
+    """The fan-out a parsed command line (:func:`add_arguments`) asks for; a backend that cannot
+    run (a head that does not answer) ends the command with one line naming it, exit 2."""
+    try:
+        return FanOut(a.workers, initializer, initargs, ray=getattr(a, "ray", None))
+    except FanOutError as exc:
+        print(f"{os.path.basename(sys.argv[0])}: {exc}", file=sys.stderr)
+        raise SystemExit(2) from None
 
 
 class FanOut:
