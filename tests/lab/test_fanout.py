@@ -157,15 +157,24 @@ def test_the_ray_backend_takes_module_level_functions_only():
 
 
 def test_birl_chains_fanned_out_give_the_sequential_posterior():
-    from errand.mdp import random_mdp
-    from errand.rewards.birl import RewardGrid, sample_posterior
-
-    mdp = random_mdp(4, 2, np.random.default_rng(0))
-    grid = RewardGrid(-1.0, 1.0, 0.5)
-    demos = np.array([[0, 1], [1, 1], [2, 0]])
-    seq = sample_posterior(mdp, demos, grid, steps=300, chains=3, burn_in=100, seed=3)
-    with FanOut(2) as fan:
-        par = sample_posterior(mdp, demos, grid, steps=300, chains=3, burn_in=100, seed=3,
-                               map_chains=fan.imap)  # fmt: skip
-    np.testing.assert_array_equal(seq.samples, par.samples)
-    assert (seq.acceptance_rate, seq.solves) == (par.acceptance_rate, par.solves)
+    """In a child process: a pool forked from this (by now multi-threaded) test process could
+    deadlock."""
+    code = (
+        "import numpy as np\n"
+        "from errand.mdp import random_mdp\n"
+        "from errand.rewards.birl import RewardGrid, sample_posterior\n"
+        "from errand_lab.fanout import FanOut\n"
+        "mdp = random_mdp(4, 2, np.random.default_rng(0))\n"
+        "grid = RewardGrid(-1.0, 1.0, 0.5)\n"
+        "demos = np.array([[0, 1], [1, 1], [2, 0]])\n"
+        "kw = dict(steps=300, chains=3, burn_in=100, seed=3)\n"
+        "seq = sample_posterior(mdp, demos, grid, **kw)\n"
+        "with FanOut(2) as fan:\n"
+        "    par = sample_posterior(mdp, demos, grid, map_chains=fan.imap, **kw)\n"
+        "assert np.array_equal(seq.samples, par.samples)\n"
+        "assert (seq.acceptance_rate, seq.solves) == (par.acceptance_rate, par.solves)\n"
+        "print('same', seq.samples.shape)\n"
+    )
+    out = subprocess.run([PY, "-c", code], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert out.stdout.strip() == "same (3, 200, 4)"
