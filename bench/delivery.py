@@ -744,8 +744,6 @@ def main():
                 example = thesis_example(fan, THESIS_SEEDS)
     except KeyboardInterrupt:
         sys.exit(f"interrupted: {len(done)} episodes in {ckpt}; go on with --resume")
-    except fanout.FanOutError as exc:
-        sys.exit(f"delivery: {exc}")
     wanted = {key(j) for j in jobs}
     rows = [r for k, r in done.items() if k in wanted]  # a checkpoint may hold more seeds
     shipped = [r for r in rows if r["office"] in OFFICES]

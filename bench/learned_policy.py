@@ -358,8 +358,6 @@ def main() -> None:
                     print(f"  {i}/{len(todo)} episodes in {el:.0f} s ({i / el:.2f}/s)", flush=True)
     except KeyboardInterrupt:
         sys.exit(f"interrupted: the episodes so far are in {ckpt}; go on with --resume")
-    except fanout.FanOutError as exc:
-        sys.exit(f"learned_policy: {exc}")
     summary = summarise(have, list(arms), a)
     result = {
         **header("learned_policy"),

@@ -180,8 +180,8 @@ def _run(item):
 
 def run_jobs(jobs: list, rows_path: Path, workers) -> dict:
     """{key: row} for every (key, kind, params) job, those in ``rows_path`` read back, the rest
-    run (``workers``: a process count, or the parsed command line's --workers and --ray) and
-    appended as they finish."""
+    run (``workers``: the parsed command line's --workers and --ray) and appended as they
+    finish."""
     done = {}
     if rows_path.exists():
         for line in rows_path.read_text().splitlines():
@@ -191,8 +191,7 @@ def run_jobs(jobs: list, rows_path: Path, workers) -> dict:
     todo = [j for j in jobs if j[0] not in done]
     if todo:
         print(f"{len(todo)} runs to go ({len(jobs) - len(todo)} checkpointed)", flush=True)
-        fan = fanout.FanOut(workers) if isinstance(workers, int) else fanout.from_args(workers)
-        with fan, rows_path.open("a") as f:
+        with fanout.from_args(workers) as fan, rows_path.open("a") as f:
             for i, (key, row) in enumerate(fan.as_done(_run, todo), 1):
                 row["key"] = key
                 f.write(json.dumps(row) + "\n")
@@ -204,7 +203,7 @@ def run_jobs(jobs: list, rows_path: Path, workers) -> dict:
 
 
 # -- the parts
-def curves(cfg: dict, rows_path: Path, workers: int) -> dict:
+def curves(cfg: dict, rows_path: Path, workers) -> dict:
     jobs = []
     for problem, n_seeds in cfg["curve_seeds"].items():
         for theta in THETAS:
@@ -323,7 +322,7 @@ def theorem(cfg: dict) -> dict:
     return out
 
 
-def dmc(cfg: dict, rows_path: Path, workers: int) -> dict:
+def dmc(cfg: dict, rows_path: Path, workers) -> dict:
     jobs = []
     for delay in cfg["dmc_delays"]:
         for method in DMC_METHODS:
@@ -470,13 +469,13 @@ def plot(out, plt):
     return fig
 
 
-def curves_part(cfg: dict, rows_path: Path, workers: int) -> dict:
+def curves_part(cfg: dict, rows_path: Path, workers) -> dict:
     """The figures at the top; "curves" keeps what they share."""
     c = curves(cfg, rows_path, workers)
     return {"curves": c, **{fig: c.pop(fig) for fig in FIGS}}
 
 
-def tables_part(cfg: dict, rows_path: Path, workers: int) -> dict:
+def tables_part(cfg: dict, rows_path: Path, workers) -> dict:
     t = tables(cfg, rows_path, workers)
     return {"tables": t, "table_6_1": t.pop("table_6_1_belief_space"),
             "table_6_2": t.pop("table_6_2_amdp")}  # fmt: skip

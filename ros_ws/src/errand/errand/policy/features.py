@@ -185,14 +185,13 @@ def state_context(state: PolicyState, geo: OfficeGeometry) -> StateContext:
     return StateContext(dist, info)
 
 
-def features(state: PolicyState, action: Action, geo: OfficeGeometry, dist=None,
+def features(state: PolicyState, action: Action, geo: OfficeGeometry,
              ctx: StateContext | None = None) -> np.ndarray:  # fmt: skip
-    """phi(s, a), ordered as FEATURES. ``ctx`` (:func:`state_context`, or ``dist``: (R,)
-    distances from the robot) is computed if not given: pass it when scoring many actions of
-    one state."""
+    """phi(s, a), ordered as FEATURES. ``ctx`` (:func:`state_context`) is computed if not
+    given: pass it when scoring many actions of one state."""
     if ctx is None:
         ctx = state_context(state, geo)
-    dist = ctx.dist if dist is None else dist
+    dist = ctx.dist
     ri = geo.names.index(action.region)
     task = next((t for t in state.tasks if t.id == action.task_id), None)
     entity = needed_entity(task, state.held) if task is not None else ""

@@ -169,6 +169,7 @@ class Sampler:
         self.idx = self.rng.integers(len(vals), size=self.mdp.n_states)
         self.R = vals[self.idx]
         self.Q, self.pi = optimal_q(self.mdp, self.R)
+        self._eval_key, self._eval_inv = None, None  # (I - gamma P_pi)^-1 of the policy keyed
         self.solves = 1
         self.logp = self._logp(self.R, self.Q)
 
@@ -176,7 +177,7 @@ class Sampler:
         """(I - gamma P_pi)^-1 for the chain's current policy (V^pi = it @ R for a state reward),
         made again only when the policy changes."""
         key = pi.tobytes()
-        if getattr(self, "_eval_key", None) != key:
+        if self._eval_key != key:
             S = self.mdp.n_states
             P_pi = self.mdp.P[pi, np.arange(S), :]
             self._eval_inv = np.linalg.inv(np.eye(S) - self.mdp.gamma * P_pi)
