@@ -260,6 +260,9 @@ if [[ -n "$REPLAY" ]]; then
                   | sed "s/.*/'&'/" | paste -sd, -)
 fi
 
+# The sim starts sim time once this host's other nodes are up (the scenario's tasks accepted at
+# t = 0, a policy there to act on them): the topics it waits for, as a YAML list ("" = none).
+quoted_list() { local out="" t; for t in "$@"; do out+="${out:+, }\"$t\""; done; echo "${out:-\"\"}"; }
 # Command-line settings as node-specific parameter files (a bare -p rule would lose to the
 # node-specific entries of config/params/*.yaml). They also record how this run was started.
 NODE_SEED=$([[ $SEED -ge 0 ]] && echo "$SEED" || echo 0)
@@ -272,7 +275,8 @@ sim:
     real_time_factor: $(float "$RTF")
     duration_s: $(float "$DURATION")
     wait_for_subscribers: $([[ -n "$RECORD" ]] && echo 1 || echo 0)
-    wait_for_topic: "$([[ -n "$RECORD" ]] && echo /recorder/ready)"
+    wait_for_topics: [$(quoted_list ${RECORD:+/recorder/ready} $(here task_queue && echo /tasks))]
+    wait_for_publishers: [$(quoted_list $(here observation && echo /observations) $(here tracker && echo /beliefs) $([[ "$POLICY" != none ]] && here policy && echo /robot/command))]
 observation:
   ros__parameters:
     seed: $NODE_SEED

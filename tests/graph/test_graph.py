@@ -1,6 +1,7 @@
 """The node graph as a user runs it: ./run.sh, an outside rclpy client, signals, failures."""
 
 import json
+import re
 import shutil
 import signal
 import subprocess
@@ -245,6 +246,13 @@ def test_the_default_run_delivers_its_tasks_and_one_added_with_the_cli(
         status = tasks()
     assert status == dict.fromkeys(("mug", "stapler", "book", "laptop"), "delivered"), status
     assert "sarsa: weights" in (tmp_path / "logs" / "policy.log").read_text()
+    # Sim time started once the rest of the graph was up: the scenario's tasks accepted at t = 0.
+    assert re.search(r"/tasks received, a publisher on /observations, a publisher on /beliefs, "
+                     r"a publisher on /robot/command: starting sim time",
+                     (tmp_path / "logs" / "sim.log").read_text())  # fmt: skip
+    journal = [json.loads(line) for line in (tmp_path / "logs" / "tasks.jsonl").open()]
+    added_at = {r["object"]: r["t"] for r in journal if r["op"] == "add"}
+    assert [added_at[o] for o in ("mug", "stapler", "book")] == [0.0, 0.0, 0.0], added_at
     run.proc.send_signal(signal.SIGINT)
     assert run.proc.wait(timeout=30) == 0, run.output()
 

@@ -179,3 +179,31 @@ def test_the_simulators_command_and_event_codes_are_the_message_constants():
 
     assert constant_names(RobotCommand) == commands.COMMAND_NAMES
     assert constant_names(RobotEvent) == commands.EVENT_NAMES
+
+
+def test_sim_time_waits_for_the_graph_it_is_told_to_wait_for(harness):
+    """wait_for_topics / wait_for_publishers: no step before a /tasks message and a publisher
+    on /robot/command (run.sh's whole graph), then sim time runs."""
+    from errand_interfaces.msg import TaskQueue
+
+    from errand_ros import graph
+
+    sim = harness.add(
+        SimNode(
+            context=harness.context,
+            parameter_overrides=FAST
+            + [
+                Parameter("wait_for_topics", value=["/tasks"]),
+                Parameter("wait_for_publishers", value=["/robot/command"]),
+            ],
+        )
+    )
+    other = harness.add(Recorder(harness.context, []))
+    harness.spin_until(lambda: False, 1.5)
+    assert sim.world.t == 0.0 and sim._waiting
+    other.create_publisher(RobotCommand, "/robot/command", 10)
+    harness.spin_until(lambda: False, 1.0)
+    assert sim.world.t == 0.0  # still no /tasks
+    pub = other.create_publisher(TaskQueue, "/tasks", graph.subscription_qos("/tasks"))
+    pub.publish(TaskQueue())
+    assert harness.spin_until(lambda: sim.world.t > 0.5, 30.0)

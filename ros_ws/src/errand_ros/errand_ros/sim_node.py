@@ -60,14 +60,18 @@ class SimNode(Node):
 
         self.pacer = Pacer(p["real_time_factor"], p["physics_dt"])
         self._log_steps = max(1, int(round(p["rtf_log_period_s"] / p["physics_dt"])))
-        self._waiting = p["wait_for_subscribers"] > 0 or bool(p["wait_for_topic"])
-        self._go_signal = not p["wait_for_topic"]
-        if p["wait_for_topic"]:
+        # Sim time starts once the graph is up (a scenario's tasks accepted at t = 0, the policy
+        # there to act on them), not while the other nodes are still starting.
+        self._await_msgs = {t for t in p["wait_for_topics"] if t}
+        self._await_pubs = [t for t in p["wait_for_publishers"] if t]
+        self._waiting = p["wait_for_subscribers"] > 0 or bool(self._await_msgs or self._await_pubs)
+        for topic in sorted(self._await_msgs):
+            known = graph.TOPICS.get(topic)
             self.create_subscription(
-                Empty,
-                p["wait_for_topic"],
-                lambda _m: setattr(self, "_go_signal", True),
-                graph.LATCHED,
+                known.msg_class if known else Empty,
+                topic,
+                lambda _m, topic=topic: self._await_msgs.discard(topic),
+                graph.subscription_qos(topic) if known else graph.LATCHED,
             )
         self._wait_since = time.monotonic()
         self.create_timer(0.002, self._tick, clock=Clock(clock_type=ClockType.STEADY_TIME))
@@ -80,15 +84,21 @@ class SimNode(Node):
     def _subscribers_ready(self) -> bool:
         streams = [pub for name, pub in self._pubs.items() if not graph.TOPICS[name].latched]
         need = self._p["wait_for_subscribers"]
-        if self._go_signal and all(pub.get_subscription_count() >= need for pub in streams):
-            self.get_logger().info(
-                f"every sensor topic has {need} subscriber(s)"
-                + (f", {self._p['wait_for_topic']} received" if self._p["wait_for_topic"] else "")
-                + "; starting"
-            )
+        no_pub = [t for t in self._await_pubs if self.count_publishers(t) < 1]
+        if (not self._await_msgs and not no_pub
+                and all(pub.get_subscription_count() >= need for pub in streams)):  # fmt: skip
+            waited = [f"{need} subscriber(s) on every sensor topic"] if need else []
+            waited += [f"{t} received" for t in self._p["wait_for_topics"] if t]
+            waited += [f"a publisher on {t}" for t in self._await_pubs]
+            if waited:
+                self.get_logger().info(f"{', '.join(waited)}: starting sim time")
             return True
         if time.monotonic() - self._wait_since > 30.0:
-            self.get_logger().warn("waited 30 s for subscribers; starting anyway")
+            missing = sorted(self._await_msgs) + [f"a publisher on {t}" for t in no_pub]
+            self.get_logger().warn(
+                f"waited 30 s for the graph ({', '.join(missing) or 'subscribers'} missing); "
+                "starting anyway"
+            )
             return True
         return False
 

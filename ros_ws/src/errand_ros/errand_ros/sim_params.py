@@ -62,10 +62,17 @@ PARAMS = [
         (0, 100),
     ),
     Param(
-        "wait_for_topic",
-        "",
-        "before stepping, wait (at most 30 wall s) for a latched message on this topic "
-        "(a recorder's /recorder/ready)",
+        "wait_for_topics",
+        [""],
+        "before stepping, wait (at most 30 wall s) for a latched message on each of these topics "
+        "(a recorder's /recorder/ready; /tasks: the task queue has the office and its tasks)",
+    ),
+    Param(
+        "wait_for_publishers",
+        [""],
+        "before stepping, wait (at most 30 wall s) until each of these topics has a publisher "
+        "(/robot/command: a policy is up; /beliefs: the tracker; /observations: the observation "
+        "node)",
     ),
     Param(
         "rtf_log_period_s",
