@@ -74,15 +74,29 @@ CURVE_METHODS = {
     "k4": {"k": 4},
     "mu05": {"smoothing": "mu", "mu": 0.5},
     "mu09": {"smoothing": "mu", "mu": 0.9},
+    "alg4_05": {"traces_mu": 0.5},  # Algorithm 4 as written (TracesQ); mu05/mu09: ours
+    "alg4_09": {"traces_mu": 0.9},
 }
 FIGS = {"fig_6_1": ("mls",), "fig_6_3": ("mls", "k1", "k2", "k4"),
-        "fig_6_4": ("mls", "mu05", "mu09")}  # fmt: skip
+        "fig_6_4": ("mls", "mu05", "mu09", "alg4_05", "alg4_09")}  # fmt: skip
+
+
+def fig_of(method: str) -> str:
+    return "fig_6_4" if method.startswith(("mu", "alg4")) else "fig_6_3"
+
+
 # Behaviour and step size: epsilon-greedy 0.1 on the two-state problem; on the random AMDPs,
 # where an epsilon-greedy walk leaves some states unvisited for tens of thousands of steps, the
 # uniformly random behaviour (Q-learning is off-policy: the estimate is still of Q*).
 CURVE_PROBLEMS = {"confounded": {"epsilon": 0.1, "alpha_tau": 2000.0},
                   "random_amdp": {"epsilon": 1.0, "alpha_tau": 20000.0}}  # fmt: skip
 DMC_METHODS = ("sarsa0", "sarsa09", "mbs", "mu05", "mu09")
+# As the thesis ran it (section 6.4): a 10 x 10 grid, 10 runs x 200 episodes, and Algorithm 4 as
+# written beside ours (decision 70).
+# Its delays are ours (the text does not give them), four of them: an episode on the coarse grid is
+# 3-10 times as long as on our tiles, and these runs cost 2-4 CPU-hours.
+DMC_THESIS = {"tilings": 1, "tiles": 10, "seeds": 10, "episodes": 200, "delays": [0, 4, 10, 20],
+              "methods": DMC_METHODS + ("alg4_05", "alg4_09")}  # fmt: skip
 SETTINGS = {
     "full": {"curve_seeds": {"confounded": 10, "random_amdp": 5},
              "curve_steps": {"confounded": 20000, "random_amdp": 40000},
@@ -110,9 +124,15 @@ def job_curve(p: dict) -> dict:
     else:
         pomdp = random_amdp(25, p["theta"], np.random.default_rng(1000 + p["seed"]))
     how = CURVE_PROBLEMS[p["problem"]]
-    cfg = TabularConfig(epsilon=how["epsilon"], alpha_tau=how["alpha_tau"],
-                        **CURVE_METHODS[p["method"]])  # fmt: skip
-    agent = SmoothedQ(pomdp, cfg, rng.spawn(1)[0])
+    method = CURVE_METHODS[p["method"]]
+    if "traces_mu" in method:
+        from errand.smoothed_rl.learners import TracesQ
+
+        agent = TracesQ(pomdp, method["traces_mu"], rng.spawn(1)[0], epsilon=how["epsilon"],
+                        alpha_tau=how["alpha_tau"])  # fmt: skip
+    else:
+        cfg = TabularConfig(epsilon=how["epsilon"], alpha_tau=how["alpha_tau"], **method)
+        agent = SmoothedQ(pomdp, cfg, rng.spawn(1)[0])
     d = run_continuing(pomdp, agent, p["steps"], rng, p["every"], pomdp.q_star())
     return {"distance": d["max"], "mean_distance": d["mean"]}
 
@@ -151,17 +171,27 @@ def job_table(p: dict) -> dict:
 
 
 def job_dmc(p: dict) -> dict:
-    from errand.smoothed_rl.mountain_car import MBS, DelayedSarsa, MuSmoothedSarsa, run_episode
+    from errand.smoothed_rl.mountain_car import (
+        MBS,
+        DelayedSarsa,
+        MuSmoothedSarsa,
+        TileCoder,
+        TracesSarsa,
+        run_episode,
+    )
 
     rng = np.random.default_rng([p["seed"], p["delay"]])
     arng = np.random.default_rng([p["seed"], p["delay"], 1])
     d, m = p["delay"], p["method"]
+    c = TileCoder(p.get("tilings", 8), p.get("tiles", 8))
     agent = {
-        "sarsa0": lambda: DelayedSarsa(0.0, arng),
-        "sarsa09": lambda: DelayedSarsa(0.9, arng),
-        "mbs": lambda: MBS(d, arng),
-        "mu05": lambda: MuSmoothedSarsa(d, 0.5, arng),
-        "mu09": lambda: MuSmoothedSarsa(d, 0.9, arng),
+        "sarsa0": lambda: DelayedSarsa(0.0, arng, coder=c),
+        "sarsa09": lambda: DelayedSarsa(0.9, arng, coder=c),
+        "mbs": lambda: MBS(d, arng, coder=c),
+        "mu05": lambda: MuSmoothedSarsa(d, 0.5, arng, coder=c),
+        "mu09": lambda: MuSmoothedSarsa(d, 0.9, arng, coder=c),
+        "alg4_05": lambda: TracesSarsa(d, 0.5, arng, coder=c),
+        "alg4_09": lambda: TracesSarsa(d, 0.9, arng, coder=c),
     }[m]()
     steps = [run_episode(agent, d, rng) for _ in range(p["episodes"])]
     return {"steps": steps, "mean_steps": float(np.mean(steps))}
@@ -322,32 +352,43 @@ def theorem(cfg: dict) -> dict:
     return out
 
 
-def dmc(cfg: dict, rows_path: Path, workers) -> dict:
+def dmc(cfg: dict, rows_path: Path, workers, thesis: bool = False) -> dict:
+    """Fig. 6.7: ours (8 tilings of 8 x 8, ``dmc_seeds`` x ``dmc_episodes``, DMC_METHODS) or,
+    ``thesis``, as section 6.4 ran it (DMC_THESIS; the quick run fewer seeds and episodes)."""
+    spec = {"tilings": 8, "tiles": 8, "seeds": cfg["dmc_seeds"], "episodes": cfg["dmc_episodes"],
+            "methods": DMC_METHODS}  # fmt: skip
+    if thesis:
+        spec = {**DMC_THESIS, **({"seeds": cfg["dmc_seeds"], "episodes": cfg["dmc_episodes"]}
+                                 if cfg["dmc_seeds"] < DMC_THESIS["seeds"] else {})}  # fmt: skip
+    methods, prefix = spec["methods"], ("dmc_thesis" if thesis else "dmc")
+    delays = [d for d in cfg["dmc_delays"] if d in spec.get("delays", cfg["dmc_delays"])]
     jobs = []
-    for delay in cfg["dmc_delays"]:
-        for method in DMC_METHODS:
-            for seed in range(cfg["dmc_seeds"]):
+    for delay in delays:
+        for method in methods:
+            for seed in range(spec["seeds"]):
                 p = {"delay": delay, "method": method, "seed": seed,
-                     "episodes": cfg["dmc_episodes"]}  # fmt: skip
-                jobs.append((f"dmc/{delay}/{method}/{seed}/{cfg['dmc_episodes']}", "dmc", p))
+                     "episodes": spec["episodes"]}  # fmt: skip
+                if thesis:
+                    p.update(tilings=spec["tilings"], tiles=spec["tiles"])
+                jobs.append((f"{prefix}/{delay}/{method}/{seed}/{spec['episodes']}", "dmc", p))
     rows = run_jobs(jobs, rows_path, workers)
-    out = {"delays": cfg["dmc_delays"], "episodes": cfg["dmc_episodes"],
-           "seeds": cfg["dmc_seeds"], "runs": len(rows),
+    out = {"delays": delays, "episodes": spec["episodes"], "seeds": spec["seeds"],
+           "tilings": spec["tilings"], "tiles": spec["tiles"], "runs": len(rows),
            "compute_s": sum(r["wall_s"] for r in rows.values())}  # fmt: skip
-    per = {m: {d: {} for d in cfg["dmc_delays"]} for m in DMC_METHODS}
+    per = {m: {d: {} for d in delays} for m in methods}
     for r in rows.values():
         per[r["method"]][r["delay"]][r["seed"]] = r["mean_steps"]
-    last = {m: {d: [] for d in cfg["dmc_delays"]} for m in DMC_METHODS}
+    last = {m: {d: [] for d in delays} for m in methods}
     for r in rows.values():
         last[r["method"]][r["delay"]].append(float(np.mean(r["steps"][-20:])))
-    for m in DMC_METHODS:
-        out[m] = [float(np.mean(list(per[m][d].values()))) for d in cfg["dmc_delays"]]
-        out[f"{m}_last20"] = [float(np.mean(last[m][d])) for d in cfg["dmc_delays"]]
-        out[f"{m}_ci95"] = [mean_ci95(list(per[m][d].values()))["ci95"] for d in cfg["dmc_delays"]]
+    for m in methods:
+        out[m] = [float(np.mean(list(per[m][d].values()))) for d in delays]
+        out[f"{m}_last20"] = [float(np.mean(last[m][d])) for d in delays]
+        out[f"{m}_ci95"] = [mean_ci95(list(per[m][d].values()))["ci95"] for d in delays]
     target = {}
-    for mu in ("mu05", "mu09"):
+    for mu in [m for m in methods if m.startswith(("mu", "alg4"))]:
         t = {}
-        for i, d in enumerate(cfg["dmc_delays"]):
+        for i, d in enumerate(delays):
             seeds = sorted(per[mu][d])
             vs = {o: mean_ci95([per[mu][d][s] - per[o][d][s] for s in seeds])
                   for o in ("sarsa0", "sarsa09", "mbs")}  # fmt: skip
@@ -409,12 +450,12 @@ def delivery(cfg: dict, quick: bool, ray=None) -> dict:
 
 
 def plot(out, plt):
-    fig, ax = plt.subplots(2, 3, figsize=(16, 9))
+    fig, ax = plt.subplots(2, 4, figsize=(21, 9))
     c = out.get("curves")
     if c:
         steps = c["steps"]["confounded"]
         for m in CURVE_METHODS:
-            ax[0, 0].plot(steps, out["fig_6_4" if m.startswith("mu") else "fig_6_3"]
+            ax[0, 0].plot(steps, out[fig_of(m)]
                           ["confounded"]["0.9"][m]["mean"], label=m)  # fmt: skip
         ax[0, 0].set(title="confounded, θ = 0.9: max|Q - Q*|", xlabel="steps")
         ax[0, 0].legend(fontsize=8)
@@ -422,7 +463,7 @@ def plot(out, plt):
             if problem not in out["fig_6_3"]:
                 continue
             for m in CURVE_METHODS:
-                fig_ = "fig_6_4" if m.startswith("mu") else "fig_6_3"
+                fig_ = fig_of(m)
                 key = "final" if problem == "confounded" else "final_mean_abs"
                 ys = [out[fig_][problem][str(t)][m][key]["mean"] for t in THETAS]
                 ax[0, 1].plot(range(len(THETAS)), ys, ls, marker="o", label=f"{problem} {m}")
@@ -451,13 +492,17 @@ def plot(out, plt):
         ax[1, 0].set_xticks(list(xs), [str(x) for x in THETAS])
         ax[1, 0].set(title="Theorem 5.2 on random AMDPs", xlabel="θ")
         ax[1, 0].legend()
-    d = out.get("delayed_mountain_car")
-    if d:
-        for m in DMC_METHODS:
-            ax[1, 1].plot(d["delays"], d[m], marker="o", label=m)
-        ax[1, 1].set(title="Delayed Mountain Car", xlabel="delay (steps)",
-                     ylabel="steps per episode")  # fmt: skip
-        ax[1, 1].legend(fontsize=8)
+    for a_, name, title in ((ax[1, 1], "delayed_mountain_car", "8 tilings of 8 x 8 (ours)"),
+                            (ax[1, 3], "delayed_mountain_car_thesis", "10 x 10 grid (thesis)")):
+        d = out.get(name)
+        if d:
+            for m in [m for m in DMC_THESIS["methods"] if m in d]:
+                a_.plot(d["delays"], d[m], marker="o", label=m)
+            a_.set(title=f"Delayed Mountain Car, {title}", xlabel="delay (steps)",
+                   ylabel="steps per episode")  # fmt: skip
+            a_.set_yscale("log")
+            a_.legend(fontsize=8)
+    ax[0, 3].axis("off")
     v = out.get("delivery")
     if v:
         for name, r in v["runs"].items():
@@ -483,7 +528,7 @@ def tables_part(cfg: dict, rows_path: Path, workers) -> dict:
 
 def main():
     ap = parser(__doc__)
-    ap.add_argument("--parts", default="curves,tables,theorem,dmc,delivery",
+    ap.add_argument("--parts", default="curves,tables,theorem,dmc,dmc_thesis,delivery",
                     help="the parts to run, comma-separated")  # fmt: skip
     fanout.add_arguments(ap)
     a = ap.parse_args()
@@ -508,6 +553,7 @@ def main():
         "tables": lambda: tables_part(cfg, rows_path, a),
         "theorem": lambda: {"theorem_5_2": theorem(cfg)},
         "dmc": lambda: {"delayed_mountain_car": dmc(cfg, rows_path, a)},
+        "dmc_thesis": lambda: {"delayed_mountain_car_thesis": dmc(cfg, rows_path, a, True)},
         "delivery": lambda: {"delivery": delivery(cfg, a.quick, a.ray)},
     }, path, plot)  # fmt: skip
     print(f"done in {time.perf_counter() - t0:.0f} s")
@@ -521,7 +567,7 @@ def report(out: dict) -> None:
             for key in ("final", "final_mean_abs"):
                 print(f"{key} {'max' if key == 'final' else 'mean'}|Q - Q*|, {problem}:")
                 for th in map(str, THETAS):
-                    row = {m: c["fig_6_4" if m.startswith("mu") else "fig_6_3"][problem][th][m]
+                    row = {m: c[fig_of(m)][problem][th][m]
                            [key]["mean"] for m in CURVE_METHODS}  # fmt: skip
                     print(f"  θ {th:>5}: " + "  ".join(f"{m} {v:.3f}" for m, v in row.items()))
     if "tables" in out:
@@ -535,13 +581,14 @@ def report(out: dict) -> None:
             v = th[k]
             print(f"theorem 5.2 θ {k}: bound {v['bound']:.3f}, max gap {v['max_gap']:.3f}, "
                   f"holds {v['holds']}")  # fmt: skip
-    if "delayed_mountain_car" in out:
-        d = out["delayed_mountain_car"]
-        for m in DMC_METHODS:
-            print(f"DMC {m:>8}: " + " ".join(f"{x:7.1f}" for x in d[m]))
-        print(
-            f"  target met: mu05 {d['target']['mu05']['met']}, mu09 {d['target']['mu09']['met']}"
-        )
+    for name in ("delayed_mountain_car", "delayed_mountain_car_thesis"):
+        if name in out:
+            d = out[name]
+            print(f"{name}: {d['tilings']} x {d['tiles']} x {d['tiles']} tiles, {d['seeds']} "
+                  f"runs x {d['episodes']} episodes" if "tilings" in d else name)  # fmt: skip
+            for m in [m for m in DMC_THESIS["methods"] if m in d]:
+                print(f"DMC {m:>8}: " + " ".join(f"{x:7.1f}" for x in d[m]))
+            print("  target met: " + ", ".join(f"{m} {v['met']}" for m, v in d["target"].items()))
     if "delivery" in out:
         v = out["delivery"]
         for n, st in v["final_by_n"].items():

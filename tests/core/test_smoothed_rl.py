@@ -13,6 +13,7 @@ from errand.smoothed_rl.learners import (
     SarsaLambda,
     SmoothedQ,
     TabularConfig,
+    TracesQ,
     _Rec,
     run_continuing,
     run_episode,
@@ -22,6 +23,7 @@ from errand.smoothed_rl.mountain_car import (
     DelayedSarsa,
     MuSmoothedSarsa,
     TileCoder,
+    TracesSarsa,
     mc_step,
 )
 from errand.smoothed_rl.mountain_car import run_episode as mc_episode
@@ -265,6 +267,31 @@ def test_delayed_mountain_car_agents_agree_without_delay_and_differ_with_it():
     assert steps["mbs", 3] != steps["sarsa0", 3] and steps["mu", 3] != steps["mbs", 3]
 
 
+def test_algorithm_4_on_mountain_car_with_mu_0_is_sarsa_0_on_the_estimates():
+    """TracesSarsa with mu = 0: each step's whole backup at once on the model's estimates, as
+    mu-smoothing with mu = 0 (and Sarsa(0) itself without delay); with mu > 0 a learner of its
+    own; on the 10 x 10 single tiling (the thesis' grid) and on 8 tilings."""
+    for coder in (TileCoder(1, 10), TileCoder()):
+        steps = {}
+        for name, make in {
+            "mu0": lambda d, r: MuSmoothedSarsa(d, 0.0, r, coder=coder),
+            "alg4_0": lambda d, r: TracesSarsa(d, 0.0, r, coder=coder),
+            "alg4_09": lambda d, r: TracesSarsa(d, 0.9, r, coder=coder),
+            "sarsa0": lambda d, r: DelayedSarsa(0.0, r, coder=coder),
+        }.items():
+            for d in (0, 3):
+                rng = np.random.default_rng(7)
+                agent = make(d, np.random.default_rng(8))
+                steps[name, d] = [mc_episode(agent, d, rng, max_steps=3000) for _ in range(3)]
+        assert steps["alg4_0", 0] == steps["sarsa0", 0] == steps["mu0", 0]
+        # Until an episode ends: then Algorithm 4 backs the last step up on the estimate it
+        # acted on, mu-smoothing on the states the end reveals.
+        assert steps["alg4_0", 3][:2] == steps["mu0", 3][:2]
+        assert steps["alg4_09", 3] != steps["alg4_0", 3]
+    with pytest.raises(ProblemError, match="mu=1.0 is out of range"):
+        TracesSarsa(2, 1.0, np.random.default_rng(0))
+
+
 def test_the_schedules_make_every_backup_once_on_the_final_estimates():
     """KSmoothing and MuSmoothing on a hand-made sequence of estimates (the increment is the sum
     of the two states' estimates; the terminal one, its state's alone)."""
@@ -337,3 +364,58 @@ def test_mu_smoothed_sarsa_is_sarsa_where_the_state_is_known_and_differs_where_i
                 assert (agent.schedule.corrections == 0) == (theta == 1.0)
     np.testing.assert_allclose(q[1.0, "mu"], q[1.0, "sarsa"])
     assert not np.allclose(q[0.8, "mu"], q[0.8, "sarsa"])
+
+
+class _ScriptedTracker:
+    """Observations taken for the state, and smoothed estimates the test sets (``est``)."""
+
+    def __init__(self):
+        self.est, self.first = {}, 0
+
+    def reset(self, o0):
+        self.t, self.obs = 0, [o0]
+        return np.eye(2)[o0]
+
+    def update(self, a, o):
+        self.t += 1
+        self.obs.append(o)
+        return np.eye(2)[o]
+
+    def mls_at(self, j):
+        return self.est.get(j, self.obs[j])
+
+
+def test_algorithm_4_as_written_on_a_case_worked_by_hand():
+    """Section 6.3's variability traces, gamma 0.5, mu 0.5, alpha 1, Q = (2, 4) at the start: the
+    reward part at once, the next state's value in (1 - mu) mu^k parts on its estimate at each
+    step (the estimate of s_1 revised from 1 to 0 after step 1), the revisit's truncation (eq.
+    6.3) and the closing at the end."""
+    from types import SimpleNamespace
+
+    pomdp = SimpleNamespace(n_states=2, n_actions=1, mdp=SimpleNamespace(gamma=0.5))
+    tr = _ScriptedTracker()
+    agent = TracesQ(pomdp, 0.5, np.random.default_rng(0), alpha=1.0, alpha_tau=1e18,
+                    epsilon=0.0, tol=0.01, tracker=tr)  # fmt: skip
+    agent.Q[:] = [[2.0], [4.0]]
+    agent.begin(0)
+    agent.observe(1.0, 1)  # (0, x): 1 - 2 + 0.5 * 0.5 * Q(1) = 0
+    np.testing.assert_allclose(agent.Q[:, 0], [2.0, 4.0])
+    tr.est[1] = 0  # s_1 smoothed: 0, not 1
+    agent.observe(0.0, 1)  # (0, x): + 0.5 * 0.25 * Q(0); (1, x): 0 - 4 + 0.25 * Q(1)
+    np.testing.assert_allclose(agent.Q[:, 0], [2.25, 1.0])
+    agent.end(2.0)  # (1, x) revisited: + 0.5 * 0.5 * Q(1) + 2 - 1; (0, x): 0.0625 + 0.0625 of Q(0)
+    np.testing.assert_allclose(agent.Q[:, 0], [2.25 + 0.125 * 2.25, 1.0 + 1.25])
+    assert agent.traces == {}
+
+
+def test_algorithm_4_with_mu_0_is_q_learning_on_the_filtered_most_likely_state():
+    pomdp = confounded(0.8)
+    q_learning = SmoothedQ(pomdp, TabularConfig(k=0, alpha=0.3, alpha_tau=50.0, epsilon=0.3),
+                           np.random.default_rng(1))  # fmt: skip
+    traces = TracesQ(pomdp, 0.0, np.random.default_rng(1), alpha=0.3, alpha_tau=50.0,
+                     epsilon=0.3)  # fmt: skip
+    for agent in (q_learning, traces):
+        run_continuing(pomdp, agent, 300, np.random.default_rng(2))
+    np.testing.assert_allclose(traces.Q, q_learning.Q)
+    with pytest.raises(ProblemError, match="mu=1.0 is out of range"):
+        TracesQ(pomdp, 1.0, np.random.default_rng(0))

@@ -277,6 +277,114 @@ class SarsaLambda:
         pass
 
 
+
+class TracesQ:
+    """Algorithm 4 as section 6.3 writes it: mu-smoothed Q-learning with replacing variability
+    traces, one per (state, action) (decision 70; :class:`SmoothedQ` with ``smoothing="mu"`` is
+    decision 50's reading, kept as ours).
+
+    At step t, with o_{t+1} seen and s_t = MLS(b_t) the *filtered* most likely state: the pair
+    (s_t, a_t) gets r_t - Q(s_t, a_t) at once, and every traced pair (s, a), visited at step nu,
+    gets gamma (1 - mu) mu^(t - nu) V(MLS(b^{t+1}_{nu+1})), its next state's estimate smoothed on
+    everything seen so far (V: max over actions, or with ``target="sarsa"`` the action taken next).
+    A revisit replaces the trace and truncates the previous visit's backup (eq. 6.3): the
+    remaining weight mu^(t - nu) goes on the estimate of that time. A trace whose remaining
+    weight falls below ``tol`` is closed the same way (the smoother's window ends there), and at
+    an episode's end every trace is closed on the final estimates. The increments of one step are
+    computed from the Q of that step's start, so with mu = 0 this is Q-learning on the filtered
+    most likely state (Algorithm 2)."""
+
+    def __init__(self, pomdp: POMDP, mu: float, rng: np.random.Generator, *, target: str = "q",
+                 alpha: float = 0.2, alpha_tau: float = 2000.0, epsilon: float = 0.1,
+                 tol: float = 0.05, tracker=None, learning: bool = True):  # fmt: skip
+        if not (np.isfinite(mu) and 0.0 <= mu < 1.0):
+            raise ProblemError(f"mu={mu} is out of range [0, 1)")
+        if target not in ("q", "sarsa"):
+            raise ProblemError(f"target={target!r}: expected q or sarsa")
+        if not 0.0 < alpha <= 1.0:
+            raise ProblemError(f"alpha={alpha} is out of range (0, 1]")
+        if not 0.0 < tol < 1.0:
+            raise ProblemError(f"tol={tol} is out of range (0, 1)")
+        self.pomdp, self.mu, self.rng, self.learning = pomdp, float(mu), rng, learning
+        self.target, self.alpha, self.alpha_tau, self.tol = target, alpha, alpha_tau, tol
+        self.epsilon = check_probability("epsilon", epsilon)
+        self.window = trace_window(self.mu, tol, 50)
+        self.tracker = tracker or BeliefTracker(pomdp, window=self.window + 2)
+        self.Q = np.zeros((pomdp.n_states, pomdp.n_actions))
+        self.t = 0  # steps learned from, for the step size
+        self.traces: dict[tuple[int, int], list] = {}  # (s, a) -> [nu, a_{nu+1}]
+
+    def _alpha(self) -> float:
+        return self.alpha * self.alpha_tau / (self.alpha_tau + self.t)
+
+    def _value(self, Q: np.ndarray, nu: int, a_next) -> float:
+        """V of the state after step nu, on its latest estimate (the oldest in the window if
+        it has left it)."""
+        tr = self.tracker
+        s = tr.mls_at(max(nu + 1, tr.first))
+        return float(Q[s].max() if self.target == "q" or a_next is None else Q[s, a_next])
+
+    def q_values(self, b: np.ndarray) -> np.ndarray:
+        return self.Q[mls(b)]
+
+    def _act(self, b: np.ndarray) -> int:
+        if self.learning and self.rng.uniform() < self.epsilon:
+            return int(self.rng.integers(self.pomdp.n_actions))
+        q = self.q_values(b)
+        best = np.flatnonzero(q >= q.max() - 1e-12)
+        return int(best[0] if len(best) == 1 else self.rng.choice(best))
+
+    def begin(self, o0: int) -> int:
+        b = self.tracker.reset(o0)
+        self.traces = {}
+        self._s, self._a = mls(b), self._act(b)
+        return self._a
+
+    def _learn(self, r: float, a_next, terminal: bool) -> None:
+        """Step t's backups (the body of Algorithm 4's loop); ``a_next`` is a_{t+1}."""
+        Q, g, mu, alpha = self.Q.copy(), self.pomdp.mdp.gamma, self.mu, self._alpha()
+        t, key = self.tracker.t - (0 if terminal else 1), (self._s, self._a)
+        dq = np.zeros_like(self.Q)
+        if key in self.traces:  # a revisit: the previous visit's backup truncated (eq. 6.3)
+            nu, an = self.traces.pop(key)
+            dq[key] += g * mu ** (t - nu) * self._value(Q, nu, an)
+        dq[key] += r - Q[key]
+        for (s, a), (nu, an) in self.traces.items():
+            dq[s, a] += g * (1.0 - mu) * mu ** (t - nu) * self._value(Q, nu, an)
+        if terminal:  # every trace closes on the final estimates; the last pair's next is 0
+            for (s, a), (nu, an) in self.traces.items():
+                dq[s, a] += g * mu ** (t - nu + 1) * self._value(Q, nu, an)
+            self.traces = {}
+        else:
+            dq[key] += g * (1.0 - mu) * self._value(Q, t, a_next)
+            self.traces[key] = [t, a_next]
+            for k in [k for k, (nu, _) in self.traces.items() if mu ** (t + 1 - nu) < self.tol]:
+                nu, an = self.traces.pop(k)  # past the window: the rest on this estimate
+                dq[k] += g * mu ** (t + 1 - nu) * self._value(Q, nu, an)
+        self.Q += alpha * dq
+
+    def observe(self, r: float, o: int) -> int:
+        b = self.tracker.update(self._a, o)
+        a_next = self._act(b)
+        if self.learning:
+            self.t += 1
+            self._learn(float(r), a_next, terminal=False)
+        self._s, self._a = mls(b), a_next
+        return a_next
+
+    def end(self, r: float) -> None:
+        if self.learning:
+            self._learn(float(r), None, terminal=True)
+
+    def cut(self) -> None:
+        """The episode was cut short (not terminal): every trace closes on the latest
+        estimates."""
+        if self.learning and self.traces:
+            Q, g, t = self.Q.copy(), self.pomdp.mdp.gamma, self.tracker.t
+            for (s, a), (nu, an) in self.traces.items():
+                self.Q[s, a] += self._alpha() * g * self.mu ** (t - nu) * self._value(Q, nu, an)
+        self.traces = {}
+
 def run_continuing(pomdp: POMDP, agent, n_steps: int, rng: np.random.Generator,
                    every: int = 100, q_star: np.ndarray | None = None) -> dict:  # fmt: skip
     """``n_steps`` of one unending episode; every ``every`` steps the distance to ``q_star`` (when

@@ -285,6 +285,99 @@ class MuSmoothedSarsa(_Tracked):
         self.schedule = MuSmoothing(self.learner, mu, tol=tol, max_lag=50)
 
 
+
+class _Schedule:
+    """The schedule interface (``step``, ``end``, ``clear``) of an agent that is its own."""
+
+    def __init__(self, step, end, clear):
+        self.step, self.end, self.clear = step, end, clear
+
+
+class TracesSarsa(_Tracked):
+    """Algorithm 4 as section 6.3 writes it (:class:`errand.smoothed_rl.learners.TracesQ`), on
+    the tile-coded Q: acts as MBS; each weight a step's (estimate, action) activates carries a
+    replacing variability trace. The step's r - Q(s_t, a_t), on the estimate of s_t it acted on,
+    is backed up at once; each traced weight, visited at step nu, then gets (1 - mu) mu^(t - nu)
+    Q(estimate of s_{nu+1} now, a_{nu+1}) at every step t, the rest of its weight on the estimate
+    of the time when the weight is active again (eq. 6.3), its trace falls below ``tol``, or the
+    episode ends (on the true states)."""
+
+    def __init__(self, delay: int, mu: float, rng, coder=None, alpha: float = 0.3,
+                 epsilon: float = 0.0, tol: float = 0.05):  # fmt: skip
+        super().__init__(delay, rng, coder, alpha, epsilon)
+        if not 0.0 <= mu < 1.0:
+            raise ProblemError(f"mu={mu} is out of range [0, 1)")
+        if not 0.0 < tol < 1.0:
+            raise ProblemError(f"tol={tol} is out of range (0, 1)")
+        self.mu, self.tol = float(mu), tol
+        self.schedule = _Schedule(self._step, self._end, self._cut)
+        self._clear()
+
+    def _clear(self) -> None:
+        self.traces: dict[int, tuple[int, int]] = {}  # weight index -> (nu, a_{nu+1})
+        self._prev = None  # (step record, the estimate it acted on)
+
+    def _values(self):
+        """V(nu, a) = Q(the estimate of s_{nu+1} now, a), memoised for one step."""
+        memo = {}
+
+        def value(nu: int, a: int) -> float:
+            if (nu, a) not in memo:
+                nxt = nu + 1
+                s = self.known[nxt] if nxt < len(self.known) else self.rolled[nxt]
+                memo[nu, a] = self.q(s, a)
+            return memo[nu, a]
+
+        return value
+
+    def _learn(self, rec, s_t, a_next) -> None:
+        t, a, r = rec
+        mu, value, dq = self.mu, self._values(), {}
+        idx = [int(i) for i in self.coder.active(s_t, a)]
+        for i in idx:  # a revisit truncates the previous visit's backup (eq. 6.3)
+            if i in self.traces:
+                nu, an = self.traces.pop(i)
+                dq[i] = dq.get(i, 0.0) + mu ** (t - nu) * value(nu, an)
+        q_sa = self.q(s_t, a)
+        for i in idx:
+            dq[i] = dq.get(i, 0.0) + r - q_sa
+        for i, (nu, an) in self.traces.items():
+            dq[i] = dq.get(i, 0.0) + (1.0 - mu) * mu ** (t - nu) * value(nu, an)
+        if a_next is None:  # the end: every trace closes on the true states; s_{t+1} terminal
+            for i, (nu, an) in self.traces.items():
+                dq[i] += mu ** (t - nu + 1) * value(nu, an)
+            self.traces = {}
+        else:
+            v_now = value(t, a_next)
+            for i in idx:
+                dq[i] += (1.0 - mu) * v_now
+                self.traces[i] = (t, a_next)
+            for i in [i for i, (nu, _) in self.traces.items() if mu ** (t + 1 - nu) < self.tol]:
+                nu, an = self.traces.pop(i)
+                dq[i] = dq.get(i, 0.0) + mu ** (t + 1 - nu) * value(nu, an)
+        for i, v in dq.items():
+            self.w[i] += self.alpha * v
+
+    def _cut(self) -> None:
+        """An episode cut short: every trace closes on the latest estimates (the last step's
+        reward is not known yet: it is not learned from)."""
+        value, t = self._values(), self.t
+        for i, (nu, an) in self.traces.items():
+            self.w[i] += self.alpha * self.mu ** (t - nu) * value(nu, an)
+        self._clear()
+
+    def _step(self, rec) -> None:
+        """Step t's record (t, a_t, r_t, r filled in later): step t - 1 is learned from."""
+        if self._prev is not None:
+            self._learn(self._prev[0], self._prev[1], rec[1])
+        self._prev = (rec, self.current_estimate())
+
+    def _end(self) -> None:
+        if self._prev is not None:
+            self._learn(self._prev[0], self._prev[1], None)
+        self._clear()
+
+
 def run_episode(agent, delay: int, rng: np.random.Generator, max_steps: int = 5000) -> int:
     """One episode of Delayed Mountain Car; its number of steps (``max_steps`` if cut)."""
     delay = check_delay(delay)
