@@ -93,10 +93,10 @@ CURVE_PROBLEMS = {"confounded": {"epsilon": 0.1, "alpha_tau": 2000.0},
 DMC_METHODS = ("sarsa0", "sarsa09", "mbs", "mu05", "mu09")
 # As the thesis ran it (section 6.4): a 10 x 10 grid, 10 runs x 200 episodes, and Algorithm 4 as
 # written beside ours (decision 70).
-# Its delays are ours (the text does not give them), four of them: an episode on the coarse grid is
-# 3-10 times as long as on our tiles, and these runs cost 2-4 CPU-hours.
+# Its delays are ours (the text does not give them), four of them, and its methods the thesis'
+# (ours, mu05 and mu09, run on our tiles): an episode on the coarse grid is several times as long.
 DMC_THESIS = {"tilings": 1, "tiles": 10, "seeds": 10, "episodes": 200, "delays": [0, 4, 10, 20],
-              "methods": DMC_METHODS + ("alg4_05", "alg4_09")}  # fmt: skip
+              "methods": ("sarsa0", "sarsa09", "mbs", "alg4_05", "alg4_09")}  # fmt: skip
 SETTINGS = {
     "full": {"curve_seeds": {"confounded": 10, "random_amdp": 5},
              "curve_steps": {"confounded": 20000, "random_amdp": 40000},
@@ -496,7 +496,7 @@ def plot(out, plt):
                             (ax[1, 3], "delayed_mountain_car_thesis", "10 x 10 grid (thesis)")):
         d = out.get(name)
         if d:
-            for m in [m for m in DMC_THESIS["methods"] if m in d]:
+            for m in [m for m in DMC_METHODS + DMC_THESIS["methods"][3:] if m in d]:
                 a_.plot(d["delays"], d[m], marker="o", label=m)
             a_.set(title=f"Delayed Mountain Car, {title}", xlabel="delay (steps)",
                    ylabel="steps per episode")  # fmt: skip
@@ -586,7 +586,7 @@ def report(out: dict) -> None:
             d = out[name]
             print(f"{name}: {d['tilings']} x {d['tiles']} x {d['tiles']} tiles, {d['seeds']} "
                   f"runs x {d['episodes']} episodes" if "tilings" in d else name)  # fmt: skip
-            for m in [m for m in DMC_THESIS["methods"] if m in d]:
+            for m in [m for m in DMC_METHODS + DMC_THESIS["methods"][3:] if m in d]:
                 print(f"DMC {m:>8}: " + " ".join(f"{x:7.1f}" for x in d[m]))
             print("  target met: " + ", ".join(f"{m} {v['met']}" for m, v in d["target"].items()))
     if "delivery" in out:
