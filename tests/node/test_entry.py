@@ -75,3 +75,32 @@ def test_a_teardown_that_hangs_ends_the_process_with_its_status(tmp_path):
     assert out.returncode == 0, out.stderr[-2000:]
     assert "teardown took over 5 s" in out.stderr
     assert time.monotonic() - t0 < 60  # not the hour the shutdown would have taken
+
+
+def test_a_teardown_that_hangs_holding_the_gil_still_ends_the_process(tmp_path):
+    """A hang that never lets go of the GIL starves the Python timer; faulthandler's C watchdog
+    ends the process (status 1) with every thread's traceback, before run.sh's 10 s."""
+    script = tmp_path / "hang_gil.py"
+    script.write_text(
+        "import os, signal, sys, threading\n"
+        "import rclpy\n"
+        "from rclpy.node import Node\n"
+        "from errand_ros import runtime\n"
+        "def hold(*a, **k):\n"
+        "    sys.setswitchinterval(1e6)  # no other Python thread runs again\n"
+        "    while True:\n"
+        "        pass\n"
+        "rclpy.try_shutdown = hold\n"
+        "def made():\n"
+        "    n = Node('hang_gil_probe')\n"
+        "    threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGTERM)).start()\n"
+        "    return n\n"
+        "raise SystemExit(runtime.spin_node(made))\n"
+    )
+    t0 = time.monotonic()
+    out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                         timeout=120)  # fmt: skip
+    assert out.returncode == 1, out.stderr[-2000:]
+    assert "Timeout (0:00:07)!" in out.stderr and "in hold" in out.stderr, out.stderr[-2000:]
+    assert "teardown took over" not in out.stderr
+    assert time.monotonic() - t0 < 60

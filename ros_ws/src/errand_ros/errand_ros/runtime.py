@@ -105,6 +105,7 @@ def _bound_teardown(code: int) -> None:
     flushed, learned weights saved in ``destroy_node``); what hung is after it (twice in 30
     graph stops under load, measured: the node had logged its published counts, its last line,
     and had not exited 10 s later, when run.sh killed it)."""
+    import faulthandler
     import threading
 
     def give_up():
@@ -115,6 +116,10 @@ def _bound_teardown(code: int) -> None:
     t = threading.Timer(TEARDOWN_S, give_up)
     t.daemon = True
     t.start()
+    # A hang inside a call that holds the GIL starves that timer (seen: an observation node that
+    # logged its counts and was killed by run.sh 10 s later): faulthandler's watchdog is a C
+    # thread; it prints where every thread is, and ends the process with status 1.
+    faulthandler.dump_traceback_later(TEARDOWN_S + 2.0, exit=True)
 
 
 def spin_node(node_factory, args=None) -> int:
