@@ -165,15 +165,16 @@ def spin_node(node_factory, args=None) -> int:
         if node is not None:
             if getattr(node, "health", None) is not None and rclpy.ok():
                 node.health.stop()  # a last report: stopped cleanly (peers forget the node)
-            if node.__dict__.get("_counted"):
-                if rclpy.ok() and not flush_published(node):
-                    node.get_logger().warn("some messages were not acknowledged before exit")
+            counted = node.__dict__.get("_counted")
+            if counted and rclpy.ok() and not flush_published(node):
+                node.get_logger().warn("some messages were not acknowledged before exit")
+            own = type(node).destroy_node is not Node.destroy_node
+            if not own:  # nothing of the node's own left: the rest is logging and DDS's teardown
+                _bound_teardown(code)  # (a hang after the published counts, seen once: bounded)
+            if counted:
                 log_published(node)
             if executor is not None:
                 executor.remove_node(node)
-            own = type(node).destroy_node is not Node.destroy_node
-            if not own:  # nothing of the node's own left: the teardown is DDS's alone
-                _bound_teardown(code)
             node.destroy_node()  # a node's own last work first: a bag closed, weights saved
             if own:
                 _bound_teardown(code)
