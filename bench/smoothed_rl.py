@@ -108,7 +108,8 @@ SETTINGS = {
               "curve_steps": {"confounded": 3000, "random_amdp": 3000},
               "every": 500, "table_seeds": 2, "train_episodes": 100, "test_episodes": 30,
               "table_thetas": [0.8, 0.7], "amdps": 10, "dmc_delays": [0, 4], "dmc_seeds": 2,
-              "dmc_episodes": 15, "delivery_episodes": 4, "delivery_eval_every": 2,
+              "dmc_episodes": 15, "dmc_thesis": {"seeds": 2, "episodes": 15},
+              "delivery_episodes": 4, "delivery_eval_every": 2,
               "delivery_eval_seeds": 1, "delivery_seeds": [0]},
 }  # fmt: skip
 
@@ -354,12 +355,11 @@ def theorem(cfg: dict) -> dict:
 
 def dmc(cfg: dict, rows_path: Path, workers, thesis: bool = False) -> dict:
     """Fig. 6.7: ours (8 tilings of 8 x 8, ``dmc_seeds`` x ``dmc_episodes``, DMC_METHODS) or,
-    ``thesis``, as section 6.4 ran it (DMC_THESIS; the quick run fewer seeds and episodes)."""
+    ``thesis``, as section 6.4 ran it (DMC_THESIS; the quick settings' ``dmc_thesis`` cut it)."""
     spec = {"tilings": 8, "tiles": 8, "seeds": cfg["dmc_seeds"], "episodes": cfg["dmc_episodes"],
             "methods": DMC_METHODS}  # fmt: skip
     if thesis:
-        spec = {**DMC_THESIS, **({"seeds": cfg["dmc_seeds"], "episodes": cfg["dmc_episodes"]}
-                                 if cfg["dmc_seeds"] < DMC_THESIS["seeds"] else {})}  # fmt: skip
+        spec = {**DMC_THESIS, **cfg.get("dmc_thesis", {})}
     methods, prefix = spec["methods"], ("dmc_thesis" if thesis else "dmc")
     delays = [d for d in cfg["dmc_delays"] if d in spec.get("delays", cfg["dmc_delays"])]
     jobs = []
