@@ -11,6 +11,11 @@ of the greedy policy, under the original reward, from state 0, as a fraction of 
 value, after each budget of steps. Same learner seeds for the three arms. Target: (b) ahead of (a)
 at every budget.
 
+**fig43_thesis** (Fig. 4.3 as section 4.3 ran it): the same on the 9-state gridworld of Fig. 4.2
+(3 x 3, the reward 1 in the corner opposite the start), over 100 random transition models (the
+intended move with probability U[0.5, 1], the rest Dirichlet-shared; ours, the text gives no
+more), budgets up to 12 000 steps.
+
 **fig46** (Fig. 4.6): the Banana and Flashlight games (``errand.rewards.games``). BRS with the
 knowledge prior (getGoalFeatures over ``config/knowledge/conceptnet_small.yaml``, kappa 2, alpha
 20, the grid -1, -0.75, ..., 1, 12000 steps x 2 chains), and, beside it, with the Ising prior.
@@ -29,7 +34,7 @@ episodes on 12 fixed scenarios (``--eval-seeds 4``). Measured: the episodes each
 episodes with shaping, and a final policy no worse. Each run checkpoints (``runs/brs-delivery-*``)
 and resumes.
 
-    python bench/brs.py [--quick] [--parts fig43,fig46,delivery] [--out FILE]
+    python bench/brs.py [--quick] [--parts fig43,fig43_thesis,fig46,delivery] [--out FILE]
 
 A full run writes bench/results/brs.json and .png; one with ``--parts`` updates those parts there
 and keeps the others (that is how the full figures are assembled). A ``--quick`` run writes
@@ -61,16 +66,49 @@ LEARNERS = {
 }
 
 
-def fig43_model(seed: int, quick: bool) -> dict:
+#: Fig. 4.3 as the thesis ran it (section 4.3): the 9-state gridworld of Fig. 4.2, over 100
+#: randomly generated transition models, learning steps up to 12 000.
+THESIS_BUDGETS = (500, 1000, 2000, 4000, 8000, 12000)
+
+
+def random_gridworld(rng: np.random.Generator, rows: int = 3, cols: int = 3, gamma: float = 0.9):
+    """The 3 x 3 gridworld (errand.mdp.gridworld) with a random transition model: each (state,
+    action) makes the intended move with probability p ~ U[0.5, 1] and each other move with a
+    share of 1 - p drawn from Dirichlet(1, 1, 1) (a move off the grid stays put). Ours: the text
+    says "randomly generated transition models" and no more."""
+    from errand.mdp import MDP, MOVES, gridworld
+
+    base = gridworld(rows, cols, gamma)
+    S, P = rows * cols, np.zeros((4, rows * cols, rows * cols))
+    moves = list(MOVES.values())
+    for s in range(S):
+        r, c = divmod(s, cols)
+        for a in range(4):
+            p = rng.uniform(0.5, 1.0)
+            rest = rng.dirichlet(np.ones(3)) * (1.0 - p)
+            probs = np.insert(rest, a, p)
+            for b, (dr, dc) in enumerate(moves):
+                rr, cc = r + dr, c + dc
+                t = rr * cols + cc if 0 <= rr < rows and 0 <= cc < cols else s
+                P[a, s, t] += probs[b]
+    return MDP(base.states, base.actions, P, gamma, lattice=(rows, cols))
+
+
+def fig43_model(seed: int, quick: bool, thesis: bool = False) -> dict:
     from errand.rewards.birl import RewardGrid
     from errand.rewards.brs import brs, q_learning
     from errand.rewards.baselines import potential_shaping
     from errand.mdp import policy_evaluation, random_mdp, value_iteration
 
     rng = np.random.default_rng([seed, 43])
-    mdp = random_mdp(25, 4, rng, gamma=0.9)
-    R = np.zeros(25)
-    R[int(rng.integers(1, 25))] = 1.0
+    if thesis:  # the goal in the corner opposite the start
+        mdp = random_gridworld(rng)
+        R = np.zeros(9)
+        R[8] = 1.0
+    else:
+        mdp = random_mdp(25, 4, rng, gamma=0.9)
+        R = np.zeros(25)
+        R[int(rng.integers(1, 25))] = 1.0
     V, _ = value_iteration(mdp, R)
     steps = 800 if quick else 3000
     sh = brs(mdp, R, grid=RewardGrid(-1.0, 1.0, 0.25), alpha=FIG43_ALPHA, steps=steps, chains=2,
@@ -78,7 +116,7 @@ def fig43_model(seed: int, quick: bool) -> dict:
     _, pi_sh = value_iteration(mdp, sh.reward)
     arms = {"original": R, "brs": sh.reward,
             "potential": R[:, None] + potential_shaping(mdp, sh.reward)}  # fmt: skip
-    budgets = BUDGETS[:3] if quick else BUDGETS
+    budgets = (THESIS_BUDGETS if thesis else BUDGETS)[: 3 if quick else None]
     out = {}
     for learner, kw in LEARNERS.items():
         for name, reward in arms.items():
@@ -203,17 +241,22 @@ def _fig43_job(job) -> dict:
     return fig43_model(*job)
 
 
+def _fig43_thesis_job(job) -> dict:
+    return fig43_model(*job, thesis=True)
+
+
 def _fig46_job(job) -> dict:
     return fig46_game(*job)
 
 
-def fig43(quick: bool, fan) -> dict:
+def fig43(quick: bool, fan, thesis: bool = False) -> dict:
     """fig43_model on every model (fanned out: each model's draws are its own seed's),
-    summarised per learner, arm and budget."""
+    summarised per learner, arm and budget; ``thesis``: on the 9-state gridworld."""
     n = 4 if quick else 100
-    rows = fan.map(_fig43_job, [(s, quick) for s in range(n)])
-    budgets = list(BUDGETS[: len(rows[0]["zero/original"])])
-    res = {"models": n, "budgets": budgets}
+    rows = fan.map(_fig43_thesis_job if thesis else _fig43_job, [(s, quick) for s in range(n)])
+    budgets = list((THESIS_BUDGETS if thesis else BUDGETS)[: len(rows[0]["zero/original"])])
+    res = {"models": n, "budgets": budgets,
+           "mdp": "3 x 3 gridworld, random transitions" if thesis else "25-state random MDP"}
     res["brs_optimal_fraction"] = mean_ci95([r["brs_optimal_fraction"] for r in rows])
     for lr_ in LEARNERS:
         for arm in ("original", "brs", "potential"):
@@ -228,7 +271,8 @@ def fig43(quick: bool, fan) -> dict:
 
 def main():
     ap = parser(__doc__)
-    ap.add_argument("--parts", default="fig43,fig46", help="the parts to run, comma-separated")
+    ap.add_argument("--parts", default="fig43,fig43_thesis,fig46",
+                    help="the parts to run, comma-separated")  # fmt: skip
     fanout.add_arguments(ap)  # the models and games; the delivery part's training runs take --ray
     a = ap.parse_args()
     path = results_path("brs", a.out, ["quick"] if a.quick else [])
@@ -239,6 +283,7 @@ def main():
     with fanout.from_args(a) as fan:
         run_parts(out, a.parts, {
             "fig43": lambda: {"fig43": fig43(a.quick, fan)},
+            "fig43_thesis": lambda: {"fig43_thesis": fig43(a.quick, fan, thesis=True)},
             "fig46": lambda: {"fig46": dict(zip(games, fan.map(_fig46_job,
                                                              [(g, a.quick) for g in games])))},
             "delivery": lambda: {"delivery": delivery(a.quick, a.ray)},
@@ -247,21 +292,23 @@ def main():
 
 def plot(out, plt):
     fig, axes = plt.subplots(1, 4, figsize=(17, 3.8))
-    if "fig43" in out:
-        r = out["fig43"]
+    for part, marker in (("fig43", "o"), ("fig43_thesis", "^")):
+        if part not in out:
+            continue
+        r = out[part]
         for learner, ls in (("zero", "--"), ("optimistic", "-")):
             for arm, c in (("original", "C7"), ("brs", "C0"), ("potential", "C2")):
                 x = r.get(f"{learner}/{arm}")
                 if x is None:
                     continue
                 m = [v["mean"] for v in x]
-                axes[0].plot(r["budgets"], m, ls, marker="o", ms=3, color=c,
-                             label=f"{arm} (Q0 {learner})")  # fmt: skip
+                axes[0].plot(r["budgets"], m, ls, marker=marker, ms=3, color=c,
+                             label=f"{arm} (Q0 {learner}{', 3x3' if marker == '^' else ''})")
                 axes[0].fill_between(r["budgets"], [v["ci95"][0] for v in x],
                                      [v["ci95"][1] for v in x], color=c, alpha=0.15)  # fmt: skip
         axes[0].set(xscale="log", xlabel="Q-learning steps", ylabel="value / optimal",
-                    title=f"Fig 4.3: {r['models']} random MDPs")  # fmt: skip
-        axes[0].legend(fontsize=6)
+                    title=f"Fig 4.3: {r['models']} random MDPs (o) / 3x3 grids (^)")  # fmt: skip
+        axes[0].legend(fontsize=5)
     if "delivery" in out:
         for key, r in out["delivery"]["runs"].items():
             ep, tot = zip(*r["curve"])
