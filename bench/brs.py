@@ -255,8 +255,11 @@ def fig43(quick: bool, fan, thesis: bool = False) -> dict:
     n = 4 if quick else 100
     rows = fan.map(_fig43_thesis_job if thesis else _fig43_job, [(s, quick) for s in range(n)])
     budgets = list((THESIS_BUDGETS if thesis else BUDGETS)[: len(rows[0]["zero/original"])])
-    res = {"models": n, "budgets": budgets,
-           "mdp": "3 x 3 gridworld, random transitions" if thesis else "25-state random MDP"}
+    res = {
+        "models": n,
+        "budgets": budgets,
+        "mdp": "3 x 3 gridworld, random transitions" if thesis else "25-state random MDP",
+    }
     res["brs_optimal_fraction"] = mean_ci95([r["brs_optimal_fraction"] for r in rows])
     for lr_ in LEARNERS:
         for arm in ("original", "brs", "potential"):
@@ -302,8 +305,15 @@ def plot(out, plt):
                 if x is None:
                     continue
                 m = [v["mean"] for v in x]
-                axes[0].plot(r["budgets"], m, ls, marker=marker, ms=3, color=c,
-                             label=f"{arm} (Q0 {learner}{', 3x3' if marker == '^' else ''})")
+                axes[0].plot(
+                    r["budgets"],
+                    m,
+                    ls,
+                    marker=marker,
+                    ms=3,
+                    color=c,
+                    label=f"{arm} (Q0 {learner}{', 3x3' if marker == '^' else ''})",
+                )
                 axes[0].fill_between(r["budgets"], [v["ci95"][0] for v in x],
                                      [v["ci95"][1] for v in x], color=c, alpha=0.15)  # fmt: skip
         axes[0].set(xscale="log", xlabel="Q-learning steps", ylabel="value / optimal",

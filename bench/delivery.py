@@ -114,8 +114,8 @@ def policy_for(arm: str, episode, rng=None):
     from errand.policy.sarsa import SarsaConfig
     from errand.policy.weights import load_weights
 
-    if arm == ORACLE:
-        return lab_episode.make_policy("oracle", episode)
+    if arm in lab_episode.ORACLES:  # the oracle, and its halves (bench/gap.py)
+        return lab_episode.make_policy(arm, episode)
     if arm in POUCT or arm.startswith("pouct@"):  # "pouct@0.1s", or "pouct@0.1s/belief"
         budget, _, rollout = arm.removeprefix("pouct@").partition("/")
         cfg = PouctConfig(planning_time_s=float(budget.removesuffix("s")),

@@ -492,8 +492,10 @@ def plot(out, plt):
         ax[1, 0].set_xticks(list(xs), [str(x) for x in THETAS])
         ax[1, 0].set(title="Theorem 5.2 on random AMDPs", xlabel="θ")
         ax[1, 0].legend()
-    for a_, name, title in ((ax[1, 1], "delayed_mountain_car", "8 tilings of 8 x 8 (ours)"),
-                            (ax[1, 3], "delayed_mountain_car_thesis", "10 x 10 grid (thesis)")):
+    for a_, name, title in (
+        (ax[1, 1], "delayed_mountain_car", "8 tilings of 8 x 8 (ours)"),
+        (ax[1, 3], "delayed_mountain_car_thesis", "10 x 10 grid (thesis)"),
+    ):
         d = out.get(name)
         if d:
             for m in [m for m in DMC_METHODS + DMC_THESIS["methods"][3:] if m in d]:

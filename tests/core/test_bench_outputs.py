@@ -68,6 +68,17 @@ def run_bench(tmp_path: Path, script: str, *args: str) -> subprocess.CompletedPr
         ("birl.py", ("--quick", "--parts", "walk"), "birl"),
         ("smoothed_rl.py", ("--quick", "--parts", "theorem"), "smoothed_rl"),
         ("scale.py", ("--quick", "--parts", "tracker,decisions", "--workers", "1"), "scale"),
+        (
+            "gap.py",
+            (
+                "--quick",
+                "--workers",
+                "1",
+                "--reuse",
+                str(BENCH / "results" / "delivery_references.checkpoint.jsonl.gz"),
+            ),
+            "gap",
+        ),
     ],
 )
 def test_a_quick_run_writes_under_runs_and_says_so(tmp_path, script, args, name):

@@ -7,7 +7,7 @@ import itertools
 import numpy as np
 import pytest
 
-from errand_lab.episode import make_episode, make_policy, run_episode
+from errand_lab.episode import ORACLES, make_episode, make_policy, run_episode
 from errand_lab.oracle import best_order
 
 
@@ -58,3 +58,35 @@ def test_the_oracle_delivers_a_scenario_and_is_not_slower_than_manual():
     d = oracle.result.decisions[0]
     assert d.chosen.type in (2, 3)  # PICK_UP or DELIVER: it never needs to look first
     assert d.scores[d.chosen_index] == max(d.scores)
+
+
+def test_the_oracles_halves_keep_the_manual_order_or_believe_the_tracker():
+    """oracle_priority serves the manual policy's task (the highest priority) where it really
+    is; belief_order orders exactly on the most likely regions (here certain and true) without
+    reading the ground truth; each delivers a scenario."""
+    from errand.policy import PolicyState, TaskView
+    from errand.policy.manual import ManualPolicy
+
+    for name in ORACLES:
+        ep = make_episode("default", seed=4, n_tasks=3)
+        assert run_episode(ep, make_policy(name, ep), rng=np.random.default_rng(4)).finished
+    ep = make_episode("default", seed=4, n_tasks=3)
+    oracle, prio, belief = (make_policy(n, ep) for n in ORACLES)
+    regions = ep.world.office.regions
+    truth = oracle._truth()
+    tasks = tuple(TaskView(i + 1, o, p, pr) for i, (o, p, pr) in enumerate(ep.tasks))
+    state = PolicyState(
+        0.0, ep.world.robot_pose()[:2], tuple(r.name for r in regions),
+        np.array([r.mean for r in regions]),
+        {e: np.eye(len(regions))[truth[e][1]] for e in truth}, (), tasks, (),
+    )  # fmt: skip
+    belief._truth = None  # it reads no ground truth
+    d = belief.decide(state)
+    assert d.chosen.region == regions[truth[d.chosen.object_id][1]].name  # the believed region
+    assert d.scores[d.chosen_index] == max(d.scores) and len(d.candidates) == len(tasks)
+    first = ManualPolicy.current_task(state)
+    chosen = prio.decide(state).chosen
+    assert (chosen.task_id, chosen.region) == (first.id, regions[truth[first.object_id][1]].name)
+    assert first.priority == max(t.priority for t in tasks)
+    with pytest.raises(ValueError, match="order='any'"):
+        type(oracle)(ep.world, order="any")

@@ -180,6 +180,12 @@ def make_episode(
     return Episode(off, scenario, world, office_geometry(off, world))
 
 
+#: The oracle (ground truth, the best order) and the two halves of its gap to manual: ground truth
+#: in the manual policy's order, and the best order on the tracker's most likely regions.
+ORACLES = {"oracle": {}, "oracle_priority": {"order": "priority"},
+           "belief_order": {"where": "belief"}}  # fmt: skip
+
+
 def make_policy(
     name: str,
     episode: Episode,
@@ -194,7 +200,8 @@ def make_policy(
 ):
     """The policy ``name`` for ``episode``: ``manual`` (thesis 7.5.2), ``sarsa`` (Smoothed Sarsa
     with ``weights``, on the episode's geometry; ``rng`` draws its exploration), ``oracle`` (the
-    ground-truth reference, :mod:`errand_lab.oracle`) or ``pouct`` (POUCT with the
+    ground-truth reference, :mod:`errand_lab.oracle`; ``oracle_priority`` and ``belief_order``
+    its two halves, ORACLES) or ``pouct`` (POUCT with the
     ``PouctConfig`` ``pouct`` on the tracker's beliefs; ``rng`` draws its particles, or with
     ``seed`` each decision's own generator, as policy_node's POUCT does)."""
     if name == "manual":
@@ -203,10 +210,10 @@ def make_policy(
         return SarsaPolicy(
             episode.geometry, weights, config, epsilon=epsilon, learning=learning, rng=rng
         )
-    if name == "oracle":  # the reference: it reads the episode's ground truth
+    if name in ORACLES:  # the reference (and its two halves, bench/gap.py)
         from .oracle import OraclePolicy
 
-        return OraclePolicy(episode.world)
+        return OraclePolicy(episode.world, **ORACLES[name])
     if name == "pouct":  # the planner on the tracker's beliefs
         from errand.episode import office_models
         from errand.policy.pouct import PouctConfig, PouctPolicy
@@ -214,7 +221,8 @@ def make_policy(
         _, priors, _ = office_models(episode.world.office)
         people = {p.id: p for p, e in zip(priors, episode.world.office.entities) if e.kind == 1}
         return PouctPolicy(episode.geometry, people, pouct or PouctConfig(), rng=rng, seed=seed)
-    raise ValueError(f"unknown policy {name!r} (known: manual, sarsa, oracle, pouct)")
+    known = ", ".join(("manual", "sarsa", *ORACLES, "pouct"))
+    raise ValueError(f"unknown policy {name!r} (known: {known})")
 
 
 def scenario_with_seed(scenario: Scenario | str | Path, seed: int) -> Scenario:

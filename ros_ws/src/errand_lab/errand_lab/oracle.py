@@ -15,6 +15,12 @@ speed) and h the manipulation time. The candidates are the same actions the othe
 choose from (PICK_UP or DELIVER of a task at the region its entity really is in); each scores
 minus the route time it starts.
 
+Two variants split its gap to the manual policy in two (``bench/gap.py``): ``order="priority"``
+knows where everything is but serves the tasks in the manual policy's order (what knowing the
+entities' places alone is worth), and ``where="belief"`` orders exactly but believes the tracker
+(each entity in its most likely region: certainty-equivalent planning, what exact ordering is
+worth on the beliefs a policy has). ``where="belief"`` reads no ground truth.
+
 It is a reference, not a strict bound: people keep moving while the robot drives (the route is
 planned from where they are now and replanned at every decision), a planner cost is not a drive
 time (turns, looks and the approach are not in it), and the robot still finds the entity with its
@@ -27,6 +33,7 @@ import numpy as np
 
 from errand.policy import Action, Policy, PolicyState
 from errand.policy.core import TaskView, serve
+from errand.policy.manual import ManualPolicy
 
 
 def best_order(first_leg: np.ndarray, legs: np.ndarray) -> tuple[np.ndarray, list[int]]:
@@ -65,19 +72,36 @@ def best_order(first_leg: np.ndarray, legs: np.ndarray) -> tuple[np.ndarray, lis
 
 
 class OraclePolicy(Policy):
-    """Ground truth and exact search over task orders (see the module docstring)."""
+    """Ground truth and exact search over task orders (see the module docstring); ``order``
+    "best" or "priority" (the manual policy's), ``where`` "truth" or "belief"."""
 
     name = "oracle"
 
-    def __init__(self, world):
-        self.world = world
+    def __init__(self, world, order: str = "best", where: str = "truth"):
+        if order not in ("best", "priority"):
+            raise ValueError(f"order={order!r}: expected best or priority")
+        if where not in ("truth", "belief"):
+            raise ValueError(f"where={where!r}: expected truth or belief")
+        self.world, self.order, self.where = world, order, where
         cfg = world.config
         self.speed, self.handle_s = cfg.max_speed_mps, cfg.manipulation_time_s
         self._index = world.office.region_index
         self._last: dict[int, float] = {}
 
-    # ---------------------------------------------------------------- ground truth
-    def _where(self) -> dict[str, tuple[np.ndarray, int]]:
+    # ---------------------------------------------------------------- where things are
+    def _where(self, state: PolicyState) -> dict[str, tuple[np.ndarray, int]]:
+        return self._truth() if self.where == "truth" else self._believed(state)
+
+    def _believed(self, state: PolicyState) -> dict[str, tuple[np.ndarray, int]]:
+        """Each entity at the mean of its most likely region (the world's region index)."""
+        out = {}
+        for eid, p in state.beliefs.items():
+            r = int(np.argmax(p))
+            out[eid] = (np.asarray(state.region_means[r], dtype=float),
+                        self._index[state.region_names[r]])  # fmt: skip
+        return out
+
+    def _truth(self) -> dict[str, tuple[np.ndarray, int]]:
         """Each entity's position and the region it is in or, walking, walks to."""
         ents, out = self.world.entities, {}
         for i, p in enumerate(ents.people):
@@ -99,12 +123,16 @@ class OraclePolicy(Policy):
 
     # ---------------------------------------------------------------- the policy
     def candidates(self, state: PolicyState) -> list[Action]:
-        where = self._where()
+        where = self._where(state)
         held = [t for t in state.tasks if t.object_id in state.held]
         servable = held or [t for t in state.tasks if not t.picked_up]
-        names = state.region_names
-        self._last = self._route_times(state, servable, where)
-        return [serve(t, names[where[self._needed(t, state)][1]], t.object_id in state.held)
+        if self.order == "priority":  # the manual policy's task (held first, else priority)
+            servable = [t for t in [ManualPolicy.current_task(state)] if t is not None]
+            self._last = {t.id: 0.0 for t in servable}
+        else:
+            self._last = self._route_times(state, servable, where)
+        names = self.world.office.regions
+        return [serve(t, names[where[self._needed(t, state)][1]].name, t.object_id in state.held)
                 for t in servable]  # fmt: skip
 
     def scores(self, state: PolicyState, candidates: list[Action]) -> np.ndarray:

@@ -277,7 +277,6 @@ class SarsaLambda:
         pass
 
 
-
 class TracesQ:
     """Algorithm 4 as section 6.3 writes it: mu-smoothed Q-learning with replacing variability
     traces, one per (state, action) (decision 70; :class:`SmoothedQ` with ``smoothing="mu"`` is
@@ -384,6 +383,7 @@ class TracesQ:
             for (s, a), (nu, an) in self.traces.items():
                 self.Q[s, a] += self._alpha() * g * self.mu ** (t - nu) * self._value(Q, nu, an)
         self.traces = {}
+
 
 def run_continuing(pomdp: POMDP, agent, n_steps: int, rng: np.random.Generator,
                    every: int = 100, q_star: np.ndarray | None = None) -> dict:  # fmt: skip

@@ -285,7 +285,6 @@ class MuSmoothedSarsa(_Tracked):
         self.schedule = MuSmoothing(self.learner, mu, tol=tol, max_lag=50)
 
 
-
 class _Schedule:
     """The schedule interface (``step``, ``end``, ``clear``) of an agent that is its own."""
 
