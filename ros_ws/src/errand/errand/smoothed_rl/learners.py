@@ -111,6 +111,15 @@ class ObservationTracker:
         return np.outer(self.smoothed(j - 1), self.smoothed(j))
 
 
+def epsilon_greedy(q: np.ndarray, rng: np.random.Generator, epsilon: float, explore: bool) -> int:
+    """A random action with probability ``epsilon`` (when ``explore``), else the best of ``q``,
+    ties broken at random."""
+    if explore and rng.uniform() < epsilon:
+        return int(rng.integers(len(q)))
+    best = np.flatnonzero(q >= q.max() - 1e-12)
+    return int(best[0] if len(best) == 1 else rng.choice(best))
+
+
 @dataclass
 class _Rec:
     j: int  # step index
@@ -191,11 +200,7 @@ class SmoothedQ:
         return self.Q[mls(b)] if self.config.state_mode == "most_likely" else b @ self.Q
 
     def _act(self, b: np.ndarray) -> int:
-        if self.learning and self.rng.uniform() < self.config.epsilon:
-            return int(self.rng.integers(self.pomdp.n_actions))
-        q = self.q_values(b)
-        best = np.flatnonzero(q >= q.max() - 1e-12)
-        return int(best[0] if len(best) == 1 else self.rng.choice(best))
+        return epsilon_greedy(self.q_values(b), self.rng, self.config.epsilon, self.learning)
 
     def begin(self, o0: int) -> int:
         b = self.tracker.reset(o0)
@@ -327,11 +332,7 @@ class TracesQ:
         return self.Q[mls(b)]
 
     def _act(self, b: np.ndarray) -> int:
-        if self.learning and self.rng.uniform() < self.epsilon:
-            return int(self.rng.integers(self.pomdp.n_actions))
-        q = self.q_values(b)
-        best = np.flatnonzero(q >= q.max() - 1e-12)
-        return int(best[0] if len(best) == 1 else self.rng.choice(best))
+        return epsilon_greedy(self.q_values(b), self.rng, self.epsilon, self.learning)
 
     def begin(self, o0: int) -> int:
         b = self.tracker.reset(o0)
