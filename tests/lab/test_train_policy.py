@@ -53,6 +53,24 @@ def test_a_tiny_training_run_writes_weights_a_curve_and_resumes_to_the_same_resu
     assert bad.returncode == 2 and "run without --resume" in bad.stderr
 
 
+@pytest.mark.timeout(900)
+def test_a_wall_budget_stops_training_before_a_round_it_cannot_afford(tmp_path):
+    """--minutes: a budget (here 0.6 s) the start's two evaluations already spend stops the run
+    before its first round; the weights evaluated so far are written, and the file says so."""
+    out = train(tmp_path, "short", "--episodes", "40", "--minutes", "0.01")
+    assert "stopping at episode 0 of 40" in out.stdout and "stopped early" in out.stdout
+    _, trained = load_weights(tmp_path / "short.yaml")
+    assert trained["episodes"] == 0 and trained["stopped_early"] is True
+    assert trained["budget_minutes"] == 0.01
+    curve = json.loads((tmp_path / "short" / "curve.json").read_text())
+    assert [c["episode"] for c in curve["curve"]] == [0]
+    bad = subprocess.run(
+        [str(ROOT / "errand"), "train", "policy", "--minutes", "-1"],
+        capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert bad.returncode == 2 and "--minutes=-1 must be >= 0" in bad.stderr
+
+
 def test_bad_training_settings_are_refused_with_the_reason():
     out = subprocess.run(
         [str(ROOT / "errand"), "train", "policy", "--alpha", "0"],

@@ -284,6 +284,8 @@ class Checkpoint:
     curve: list
     manual: dict | None = None
     wall_s: float = 0.0
+    #: The last run stopped before ``settings.episodes`` for its wall budget.
+    stopped_early: bool = False
 
     def save(self, path: Path) -> None:
         tmp = path.with_suffix(".tmp")
@@ -291,12 +293,30 @@ class Checkpoint:
         os.replace(tmp, path)
 
 
+@dataclass(frozen=True)
+class Budget:
+    """A wall-clock budget for a whole command: training stops before a round that would leave
+    too little time for what must follow it (the final evaluation, and ``after_episodes`` more
+    episodes: an ``--office`` report), each priced at the evaluations' measured seconds an
+    episode. ``started`` is the command's ``time.perf_counter()`` at its start."""
+
+    seconds: float
+    started: float
+    after_episodes: int = 0
+
+    def allows(self, round_s: float, eval_s_per_episode: float, eval_episodes: int) -> bool:
+        tail = eval_s_per_episode * (eval_episodes + self.after_episodes)
+        return time.perf_counter() - self.started + round_s + tail <= self.seconds
+
+
 def train(settings: TrainSettings, run_dir: Path, init_weights: np.ndarray,
-          resume: bool = False, log=print, ray: str | None = None) -> Checkpoint:  # fmt: skip
+          resume: bool = False, log=print, ray: str | None = None,
+          budget: Budget | None = None) -> Checkpoint:  # fmt: skip
     """Train from ``init_weights`` (or the run directory's checkpoint, ``resume``) until
-    ``settings.episodes``; returns the final state. ``ValueError`` when the checkpoint was
-    written with other settings. ``ray`` (None: local processes) is :class:`FanOut`'s: the
-    same settings train the same weights on either."""
+    ``settings.episodes`` (or, with a ``budget``, until a round more would overrun it: then the
+    state ends with an evaluation and ``stopped_early``); returns the final state.
+    ``ValueError`` when the checkpoint was written with other settings. ``ray`` (None: local
+    processes) is :class:`FanOut`'s: the same settings train the same weights on either."""
     from tqdm import tqdm
 
     run_dir.mkdir(parents=True, exist_ok=True)
@@ -309,22 +329,51 @@ def train(settings: TrainSettings, run_dir: Path, init_weights: np.ndarray,
             raise ValueError(f"{path} was written with {state.settings}; run without --resume "
                              "to start over")  # fmt: skip
         log(f"resuming {path} at episode {state.episode}")
+        state.stopped_early = False
     else:
         state = Checkpoint(settings.resumable(), 0, list(map(float, init_weights)), [])
     specs = evaluation_specs(settings.eval_seeds, evaluation_offices(settings.offices))
     t_start = time.perf_counter() - state.wall_s
     if state.manual is not None and state.curve and state.episode >= settings.episodes:
         return state  # a finished run, resumed: nothing to run
+    eval_s: list[float] = []  # wall seconds an evaluation episode, as measured
+    round_s: list[float] = []
+
+    def evaluated(weights) -> dict:
+        t0 = time.perf_counter()
+        out = evaluate(fan, settings, weights, specs)
+        eval_s.append((time.perf_counter() - t0) / len(specs))
+        return out
+
     with FanOut(settings.workers, ray=ray) as fan:
         if state.manual is None:
-            state.manual = evaluate(fan, settings, None, specs)
+            state.manual = evaluated(None)
         if not state.curve:
             state.curve.append({"episode": 0, "wall_s": 0.0, "weights": list(state.weights),
-                                **evaluate(fan, settings, state.weights, specs)})  # fmt: skip
+                                **evaluated(state.weights)})  # fmt: skip
         bar = tqdm(total=settings.episodes, initial=state.episode, unit="ep", dynamic_ncols=True,
                    disable=None)  # fmt: skip
         recent: list[float] = []
+
+        def evaluate_now() -> None:
+            state.curve.append({"episode": state.episode, "wall_s": time.perf_counter() - t_start,
+                                "weights": list(state.weights),
+                                **evaluated(state.weights)})  # fmt: skip
+            c = state.curve[-1]
+            log(f"evaluation at {c['episode']}: {c['mean_total_s']:.1f} s mean total "
+                f"(manual {state.manual['mean_total_s']:.1f} s), "
+                f"{c['unfinished']} unfinished")  # fmt: skip
+
         while state.episode < settings.episodes:
+            if budget is not None and not budget.allows(
+                np.mean(round_s[-5:]) if round_s else 0.0,
+                np.mean(eval_s) if eval_s else 0.0, len(specs)
+            ):  # fmt: skip
+                state.stopped_early = True
+                log(f"stopping at episode {state.episode} of {settings.episodes}: another round "
+                    f"would overrun the {budget.seconds / 60:g}-minute budget")  # fmt: skip
+                break
+            t_round = time.perf_counter()
             # One round: every worker learns from the same weights; their mean goes on.
             e0 = state.episode
             n = min(settings.workers, settings.episodes - e0)
@@ -334,6 +383,7 @@ def train(settings: TrainSettings, run_dir: Path, init_weights: np.ndarray,
                 for i in range(n)
             ]  # fmt: skip
             rows = fan.map(run_job, jobs)
+            round_s.append(time.perf_counter() - t_round)
             state.weights = np.mean([r["weights"] for r in rows], axis=0).tolist()
             state.episode = e0 + n
             recent = (recent + [r["total_s"] for r in rows])[-50:]
@@ -348,15 +398,11 @@ def train(settings: TrainSettings, run_dir: Path, init_weights: np.ndarray,
             # Evaluate the greedy policy every eval_every episodes, and at the end.
             every = settings.eval_every
             if state.episode // every > e0 // every or state.episode == settings.episodes:
-                state.curve.append(
-                    {"episode": state.episode, "wall_s": time.perf_counter() - t_start,
-                     "weights": list(state.weights),
-                     **evaluate(fan, settings, state.weights, specs)}
-                )  # fmt: skip
-                c = state.curve[-1]
-                log(f"evaluation at {c['episode']}: {c['mean_total_s']:.1f} s mean total "
-                    f"(manual {state.manual['mean_total_s']:.1f} s), "
-                    f"{c['unfinished']} unfinished")  # fmt: skip
+                evaluate_now()
+            state.wall_s = time.perf_counter() - t_start
+            state.save(path)
+        if state.stopped_early and state.curve[-1]["episode"] != state.episode:
+            evaluate_now()  # the weights it stopped with, evaluated like the rest
             state.wall_s = time.perf_counter() - t_start
             state.save(path)
         bar.close()
@@ -398,6 +444,8 @@ def write_curve(run_dir: Path, state: Checkpoint) -> None:
 #: ``--office FILE``: the settings that differ, unless given (a run that fits in 15 minutes on
 #: two cores for an office the size of the shipped ones; docs/policy.md, "Your own office").
 OFFICE_PRESET = {"episodes": 400, "eval_every": 100, "epsilon_episodes": 300, "keep": "best"}
+#: ``--office``'s wall budget, minutes (training, its evaluations and the report together).
+OFFICE_MINUTES = 15.0
 #: What an ``--office`` run starts from, and is reported against.
 SHIPPED_WEIGHTS = ROOT / "config" / "policy" / "learned.yaml"
 
@@ -479,6 +527,10 @@ def add_parser(train_sub, formatter) -> None:
                         "--init), in about 15 minutes on two cores, and report the result "
                         "against the manual policy and the shipped weights on its held-back "
                         "scenarios; the weights go to config/policy/STEM.yaml")  # fmt: skip
+    p.add_argument("--minutes", type=float, default=None,
+                   help="wall budget of the whole command: training stops before a round that "
+                        "would leave too little time for the final evaluation (and the --office "
+                        "report); 0 = none (default: 15 with --office, else none)")  # fmt: skip
     p.add_argument("--held-back", type=int, default=10,
                    help="--office: held-back scenarios per size (n = 2, 4, 6)")  # fmt: skip
     p.add_argument("--name", help="the weights' name: config/policy/NAME.yaml (default: learned; "
@@ -515,6 +567,7 @@ def cmd_train_policy(a) -> int:
     from errand.policy.weights import WeightsError, load_weights, save_weights
     from errand.mdp import MDPError
 
+    started = time.perf_counter()
     try:
         given = {f.name: getattr(a, f.name) for f in fields(TrainSettings)}
         defaults = TrainSettings.__dataclass_fields__
@@ -540,7 +593,12 @@ def cmd_train_policy(a) -> int:
         if office and not a.name and name == Path(SHIPPED_WEIGHTS).stem:
             name += "_office"  # never over the shipped weights
         run_dir = Path(a.run_dir or ROOT / "runs" / f"train-{name}")
-        state = train(settings, run_dir, init, a.resume, ray=a.ray)
+        minutes = a.minutes if a.minutes is not None else (OFFICE_MINUTES if office else 0.0)
+        if minutes < 0:
+            raise ValueError(f"--minutes={minutes:g} must be >= 0 (0: no budget)")
+        after = 3 * a.held_back * len(EVAL_SIZES) if office else 0  # the report's episodes
+        budget = Budget(60.0 * minutes, started, after) if minutes else None
+        state = train(settings, run_dir, init, a.resume, ray=a.ray, budget=budget)
     except (ValueError, WeightsError, FanOutError) as exc:
         print(f"errand train policy: {exc}", file=sys.stderr)
         return 2
@@ -549,6 +607,7 @@ def cmd_train_policy(a) -> int:
     trained = {
         "episodes": state.episode,
         "wall_s": round(state.wall_s, 1),
+        **({"budget_minutes": minutes, "stopped_early": state.stopped_early} if budget else {}),
         "final_eval_total_s": state.curve[-1]["mean_total_s"],
         "manual_eval_total_s": state.manual["mean_total_s"],
         "keep": settings.keep,
@@ -576,7 +635,8 @@ def cmd_train_policy(a) -> int:
     which = (
         f"the evaluation at episode {kept['episode']}" if settings.keep == "best" else "the end"
     )
-    print(f"wrote {out} ({state.episode} episodes, {state.wall_s:.0f} s; the weights of "
+    early = f", stopped early for the {minutes:g}-minute budget" if state.stopped_early else ""
+    print(f"wrote {out} ({state.episode} episodes{early}, {state.wall_s:.0f} s; the weights of "
           f"{which}); evaluation: {final:.1f} s mean total completion time, manual "
           f"{manual:.1f} s")  # fmt: skip
     print(f"learning curve: {run_dir / 'curve.json'} and curve.png")
@@ -585,4 +645,5 @@ def cmd_train_policy(a) -> int:
         print(f"report: {run_dir / 'report.json'}")
     how = f" --office {office}" if office else ""
     print(f"use it: ./run.sh --policy sarsa --weights {out}{how}")
+    print(f"took {(time.perf_counter() - started) / 60:.1f} minutes")
     return 0
