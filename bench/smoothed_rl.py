@@ -33,12 +33,21 @@ V^pi, against (1 - theta) R_max / (1 - gamma - gamma theta + gamma^2 theta).
 seeds (``METHOD_last20``: over the last 20 episodes, the learned policy rather than learning).
 Target: mu-smoothed Sarsa ahead of Sarsa(0) and Sarsa(0.9) at every delay, within 10 % of MBS.
 
+**dmc_thesis**: the same as section 6.4 ran it (DMC_THESIS): one 10 x 10 tiling, 10 runs x 200
+episodes, Sarsa(0), Sarsa(0.9), MBS and Algorithm 4 as written (``alg4_05``, ``alg4_09``:
+``TracesSarsa``), delays 0, 4, 10, 20.
+
+**dmc_lambda**: on our tiles and settings, mu-smoothing with an eligibility trace (lambda 0.9) for
+the first backups (``mu05_lam``, ``mu09_lam``), and with the corrections at 0.3 of their step
+(``mu09_lam_c03``), beside Sarsa(0), Sarsa(0.9), MBS and mu-smoothing without (DMC_LAMBDA).
+
 **delivery**: ``./errand train policy`` with ``--smoothing k --k 2`` and ``--smoothing mu --mu
 0.9``, same seeds and budget (200 episodes, sizes 1-6, the default office, one core each,
 evaluation every 40 episodes on 12 fixed scenarios, n = 2, 4, 6): the training curves and the
 final evaluation's completion time per n, paired by scenario.
 
-    python bench/smoothed_rl.py [--quick] [--parts curves,tables,theorem,dmc,delivery] [--out F]
+    python bench/smoothed_rl.py [--quick] [--parts curves,tables,theorem,dmc,dmc_thesis,dmc_lambda,
+        delivery] [--out F]
 
 A full run writes bench/results/smoothed_rl.json and .png; one with ``--parts`` updates those
 parts there and keeps the others (that is how the full figures are assembled). A ``--quick`` run
@@ -95,6 +104,11 @@ DMC_METHODS = ("sarsa0", "sarsa09", "mbs", "mu05", "mu09")
 # written beside ours (decision 70).
 # Its delays are ours (the text does not give them), four of them, and its methods the thesis'
 # (ours, mu05 and mu09, run on our tiles): an episode on the coarse grid is several times as long.
+ALL_DMC = ("sarsa0", "sarsa09", "mbs", "mu05", "mu09", "alg4_05", "alg4_09", "mu05_lam",
+           "mu09_lam", "mu09_lam_c03")  # fmt: skip
+# Eligibility traces with variability traces (issue 21), on our tiles, beside Sarsa(0.9) and ours.
+DMC_LAMBDA = {"methods": ("sarsa0", "sarsa09", "mbs", "mu05", "mu09", "mu05_lam", "mu09_lam",
+                          "mu09_lam_c03")}  # fmt: skip
 DMC_THESIS = {"tilings": 1, "tiles": 10, "seeds": 10, "episodes": 200, "delays": [0, 4, 10, 20],
               "methods": ("sarsa0", "sarsa09", "mbs", "alg4_05", "alg4_09")}  # fmt: skip
 SETTINGS = {
@@ -193,6 +207,13 @@ def job_dmc(p: dict) -> dict:
         "mu09": lambda: MuSmoothedSarsa(d, 0.9, arng, coder=c),
         "alg4_05": lambda: TracesSarsa(d, 0.5, arng, coder=c),
         "alg4_09": lambda: TracesSarsa(d, 0.9, arng, coder=c),
+        # mu-smoothing with an eligibility trace (lambda 0.9) for the first backups, and the
+        # corrections at 0.3 of their step (issue 21's long delays)
+        "mu05_lam": lambda: MuSmoothedSarsa(d, 0.5, arng, coder=c, lam=0.9),
+        "mu09_lam": lambda: MuSmoothedSarsa(d, 0.9, arng, coder=c, lam=0.9),
+        "mu09_lam_c03": lambda: MuSmoothedSarsa(
+            d, 0.9, arng, coder=c, lam=0.9, correction_step=0.3
+        ),  # fmt: skip
     }[m]()
     steps = [run_episode(agent, d, rng) for _ in range(p["episodes"])]
     return {"steps": steps, "mean_steps": float(np.mean(steps))}
@@ -353,13 +374,15 @@ def theorem(cfg: dict) -> dict:
     return out
 
 
-def dmc(cfg: dict, rows_path: Path, workers, thesis: bool = False) -> dict:
+def dmc(cfg: dict, rows_path: Path, workers, thesis: bool = False, lam: bool = False) -> dict:
     """Fig. 6.7: ours (8 tilings of 8 x 8, ``dmc_seeds`` x ``dmc_episodes``, DMC_METHODS) or,
     ``thesis``, as section 6.4 ran it (DMC_THESIS; the quick settings' ``dmc_thesis`` cut it)."""
     spec = {"tilings": 8, "tiles": 8, "seeds": cfg["dmc_seeds"], "episodes": cfg["dmc_episodes"],
             "methods": DMC_METHODS}  # fmt: skip
     if thesis:
         spec = {**DMC_THESIS, **cfg.get("dmc_thesis", {})}
+    elif lam:
+        spec = {**spec, **DMC_LAMBDA}
     methods, prefix = spec["methods"], ("dmc_thesis" if thesis else "dmc")
     delays = [d for d in cfg["dmc_delays"] if d in spec.get("delays", cfg["dmc_delays"])]
     jobs = []
@@ -495,16 +518,18 @@ def plot(out, plt):
     for a_, name, title in (
         (ax[1, 1], "delayed_mountain_car", "8 tilings of 8 x 8 (ours)"),
         (ax[1, 3], "delayed_mountain_car_thesis", "10 x 10 grid (thesis)"),
+        (ax[0, 3], "delayed_mountain_car_lambda", "with eligibility traces"),
     ):
         d = out.get(name)
         if d:
-            for m in [m for m in DMC_METHODS + DMC_THESIS["methods"][3:] if m in d]:
+            for m in [m for m in ALL_DMC if m in d]:
                 a_.plot(d["delays"], d[m], marker="o", label=m)
             a_.set(title=f"Delayed Mountain Car, {title}", xlabel="delay (steps)",
                    ylabel="steps per episode")  # fmt: skip
             a_.set_yscale("log")
             a_.legend(fontsize=8)
-    ax[0, 3].axis("off")
+        else:
+            a_.axis("off")
     v = out.get("delivery")
     if v:
         for name, r in v["runs"].items():
@@ -530,7 +555,7 @@ def tables_part(cfg: dict, rows_path: Path, workers) -> dict:
 
 def main():
     ap = parser(__doc__)
-    ap.add_argument("--parts", default="curves,tables,theorem,dmc,dmc_thesis,delivery",
+    ap.add_argument("--parts", default="curves,tables,theorem,dmc,dmc_thesis,dmc_lambda,delivery",
                     help="the parts to run, comma-separated")  # fmt: skip
     fanout.add_arguments(ap)
     a = ap.parse_args()
@@ -556,6 +581,7 @@ def main():
         "theorem": lambda: {"theorem_5_2": theorem(cfg)},
         "dmc": lambda: {"delayed_mountain_car": dmc(cfg, rows_path, a)},
         "dmc_thesis": lambda: {"delayed_mountain_car_thesis": dmc(cfg, rows_path, a, True)},
+        "dmc_lambda": lambda: {"delayed_mountain_car_lambda": dmc(cfg, rows_path, a, lam=True)},
         "delivery": lambda: {"delivery": delivery(cfg, a.quick, a.ray)},
     }, path, plot)  # fmt: skip
     print(f"done in {time.perf_counter() - t0:.0f} s")
@@ -583,12 +609,16 @@ def report(out: dict) -> None:
             v = th[k]
             print(f"theorem 5.2 θ {k}: bound {v['bound']:.3f}, max gap {v['max_gap']:.3f}, "
                   f"holds {v['holds']}")  # fmt: skip
-    for name in ("delayed_mountain_car", "delayed_mountain_car_thesis"):
+    for name in (
+        "delayed_mountain_car",
+        "delayed_mountain_car_thesis",
+        "delayed_mountain_car_lambda",
+    ):
         if name in out:
             d = out[name]
             print(f"{name}: {d['tilings']} x {d['tiles']} x {d['tiles']} tiles, {d['seeds']} "
                   f"runs x {d['episodes']} episodes" if "tilings" in d else name)  # fmt: skip
-            for m in [m for m in DMC_METHODS + DMC_THESIS["methods"][3:] if m in d]:
+            for m in [m for m in ALL_DMC if m in d]:
                 print(f"DMC {m:>8}: " + " ".join(f"{x:7.1f}" for x in d[m]))
             print("  target met: " + ", ".join(f"{m} {v['met']}" for m, v in d["target"].items()))
     if "delivery" in out:

@@ -292,6 +292,26 @@ def test_algorithm_4_on_mountain_car_with_mu_0_is_sarsa_0_on_the_estimates():
         TracesSarsa(2, 1.0, np.random.default_rng(0))
 
 
+def test_mu_smoothing_with_an_eligibility_trace_is_sarsa_lambda_without_delay():
+    """The first backups along a replacing eligibility trace: with no delay (no corrections)
+    Sarsa(0.9) step for step; with a delay, and with smaller corrections, learners of their own."""
+    steps = {}
+    for name, make in {
+        "sarsa09": lambda d, r: DelayedSarsa(0.9, r),
+        "mu_lam": lambda d, r: MuSmoothedSarsa(d, 0.9, r, lam=0.9),
+        "mu": lambda d, r: MuSmoothedSarsa(d, 0.9, r),
+        "mu_lam_c": lambda d, r: MuSmoothedSarsa(d, 0.9, r, lam=0.9, correction_step=0.3),
+    }.items():
+        for d in (0, 3):
+            rng = np.random.default_rng(7)
+            agent = make(d, np.random.default_rng(8))
+            steps[name, d] = [mc_episode(agent, d, rng, max_steps=3000) for _ in range(3)]
+    assert steps["mu_lam", 0] == steps["sarsa09", 0] == steps["mu_lam_c", 0]
+    assert steps["mu_lam", 3] != steps["mu", 3] and steps["mu_lam_c", 3] != steps["mu_lam", 3]
+    with pytest.raises(ProblemError, match="correction_step=0 is out of range"):
+        MuSmoothedSarsa(2, 0.9, np.random.default_rng(0), correction_step=0)
+
+
 def test_the_schedules_make_every_backup_once_on_the_final_estimates():
     """KSmoothing and MuSmoothing on a hand-made sequence of estimates (the increment is the sum
     of the two states' estimates; the terminal one, its state's alone)."""

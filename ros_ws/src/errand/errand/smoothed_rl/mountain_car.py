@@ -20,7 +20,9 @@ Q(s, a) = w . phi(s, a), phi: 8 tilings of 8 x 8 tiles over (x, v), offset asymm
 - :class:`MuSmoothedSarsa` ``mu``: the same tracker (the learned model's estimate) and acting as
   MBS; learns by mu-smoothing (:class:`errand.policy.smoothing.MuSmoothing`): each transition
   backed up at once on the model's estimates of its states, and corrected by its variability
-  trace as they change, exact once the states are observed (lag k on).
+  trace as they change, exact once the states are observed (lag k on); optionally with an
+  eligibility trace for the first backups (``lam``) and a smaller step for the corrections;
+- :class:`TracesSarsa` ``mu``: Algorithm 4 as the thesis writes it, on the same tracker.
 """
 
 from __future__ import annotations
@@ -135,15 +137,16 @@ class DelayedSarsa(_Linear):
 
 
 class _Scaled:
-    """A sparse increment (indices, value) times a weight, for the schedules."""
+    """A sparse increment (indices, value) times a weight, for the schedules; ``s`` the state
+    estimate it backs up (for an eligibility trace)."""
 
-    __slots__ = ("idx", "v")
+    __slots__ = ("idx", "v", "s")
 
-    def __init__(self, idx, v):
-        self.idx, self.v = idx, v
+    def __init__(self, idx, v, s=None):
+        self.idx, self.v, self.s = idx, v, s
 
     def __mul__(self, c):
-        return _Scaled(self.idx, self.v * c)
+        return _Scaled(self.idx, self.v * c, self.s)
 
     __rmul__ = __mul__
 
@@ -231,7 +234,7 @@ class _Tracked(_Linear):
         a, r = step.data[1], step.data[2]
         target = r + (self.q(s_next, nxt.data[1]) if nxt is not None else 0.0)
         delta = target - self.q(s, a)
-        return _Scaled(self.coder.active(s, a), self.alpha * delta), delta
+        return _Scaled(self.coder.active(s, a), self.alpha * delta, s), delta
 
     def _apply(self, dw) -> None:
         _apply_sparse(self.w, dw)
@@ -277,12 +280,40 @@ class MBS(_Tracked):
 
 class MuSmoothedSarsa(_Tracked):
     """Acts as MBS does; backs up each transition at once on the model's estimates and corrects
-    the backup, by its variability trace, as the estimates change (mu-smoothing)."""
+    the backup, by its variability trace, as the estimates change (mu-smoothing).
+
+    ``lam`` > 0 adds an eligibility trace (replacing, over the estimates' tile codes, as
+    :class:`DelayedSarsa`'s): each transition's first backup goes along it, Sarsa(lambda) on the
+    estimates, while the corrections stay on the transition's own weights; ``correction_step``
+    scales the corrections (1: as made). With no delay and ``lam`` it is Sarsa(lambda)."""
 
     def __init__(self, delay: int, mu: float, rng, coder=None, alpha: float = 0.3,
-                 epsilon: float = 0.0, tol: float = 0.05):  # fmt: skip
+                 epsilon: float = 0.0, tol: float = 0.05, lam: float = 0.0,
+                 correction_step: float = 1.0):  # fmt: skip
         super().__init__(delay, rng, coder, alpha, epsilon)
+        self.lam = check_probability("lambda", lam)
+        if not 0.0 < correction_step <= 1.0:
+            raise ProblemError(f"correction_step={correction_step} is out of range (0, 1]")
+        self.correction_step = correction_step
+        self.e = np.zeros(self.coder.size) if self.lam else None
         self.schedule = MuSmoothing(self.learner, mu, tol=tol, max_lag=50)
+
+    def begin(self, obs) -> int:
+        if self.e is not None:
+            self.e[:] = 0.0
+        return super().begin(obs)
+
+    def _apply(self, dw) -> None:
+        if isinstance(dw, _Pair):  # a correction (the new backup less the old)
+            _apply_sparse(self.w, dw * self.correction_step if self.correction_step < 1 else dw)
+        elif self.e is None:
+            _apply_sparse(self.w, dw)
+        else:  # a first backup, along the eligibility trace
+            for b in range(N_ACTIONS):
+                self.e[self.coder.active(dw.s, b)] = 0.0
+            self.e[dw.idx] = 1.0
+            self.w += dw.v * self.e
+            self.e *= self.lam
 
 
 class _Schedule:
