@@ -303,10 +303,14 @@ class Budget:
     seconds: float
     started: float
     after_episodes: int = 0
+    #: Kept back for what the estimate does not see (the report's worker start, its episodes
+    #: being longer than the evaluation's): a 15-minute run with none took 15.1 minutes.
+    margin: float = 0.05
 
     def allows(self, round_s: float, eval_s_per_episode: float, eval_episodes: int) -> bool:
         tail = eval_s_per_episode * (eval_episodes + self.after_episodes)
-        return time.perf_counter() - self.started + round_s + tail <= self.seconds
+        spent = time.perf_counter() - self.started
+        return spent + round_s + tail <= (1.0 - self.margin) * self.seconds
 
 
 def train(settings: TrainSettings, run_dir: Path, init_weights: np.ndarray,
@@ -567,7 +571,10 @@ def cmd_train_policy(a) -> int:
     from errand.policy.weights import WeightsError, load_weights, save_weights
     from errand.mdp import MDPError
 
-    started = time.perf_counter()
+    import psutil
+
+    # the budget counts from the process's start (the imports before this are the user's wait too)
+    started = time.perf_counter() - max(0.0, time.time() - psutil.Process().create_time())
     try:
         given = {f.name: getattr(a, f.name) for f in fields(TrainSettings)}
         defaults = TrainSettings.__dataclass_fields__
