@@ -20,6 +20,11 @@ from office_sim.config import SimConfig
 from office_sim.sensors import depth_config, laser_config
 
 
+#: The longest the sim waits for the graph before it starts anyway (a node that never comes up
+#: is one run.sh reports; on a loaded 2-core machine five nodes take several seconds to start).
+WAIT_S = 60.0
+
+
 class SimNode(Node):
     """The office simulator (office_sim) on the graph; it publishes /clock and owns sim time.
 
@@ -93,11 +98,11 @@ class SimNode(Node):
             if waited:
                 self.get_logger().info(f"{', '.join(waited)}: starting sim time")
             return True
-        if time.monotonic() - self._wait_since > 30.0:
+        if time.monotonic() - self._wait_since > WAIT_S:
             missing = sorted(self._await_msgs) + [f"a publisher on {t}" for t in no_pub]
             self.get_logger().warn(
-                f"waited 30 s for the graph ({', '.join(missing) or 'subscribers'} missing); "
-                "starting anyway"
+                f"waited {WAIT_S:g} s for the graph "
+                f"({', '.join(missing) or 'subscribers'} missing); starting anyway"
             )
             return True
         return False

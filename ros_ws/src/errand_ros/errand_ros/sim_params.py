@@ -57,20 +57,20 @@ PARAMS = [
     Param(
         "wait_for_subscribers",
         0,
-        "before stepping, wait (at most 30 wall s) until every sensor "
+        "before stepping, wait (at most 60 wall s) until every sensor "
         "topic has this many subscribers (a recorder: 1)",
         (0, 100),
     ),
     Param(
         "wait_for_topics",
         [""],
-        "before stepping, wait (at most 30 wall s) for a latched message on each of these topics "
+        "before stepping, wait (at most 60 wall s) for a latched message on each of these topics "
         "(a recorder's /recorder/ready; /tasks: the task queue has the office and its tasks)",
     ),
     Param(
         "wait_for_publishers",
         [""],
-        "before stepping, wait (at most 30 wall s) until each of these topics has a publisher "
+        "before stepping, wait (at most 60 wall s) until each of these topics has a publisher "
         "(/robot/command: a policy is up; /beliefs: the tracker; /observations: the observation "
         "node)",
     ),
