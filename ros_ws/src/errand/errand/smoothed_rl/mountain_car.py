@@ -222,13 +222,16 @@ class _Tracked(_Linear):
             s = self.predict(s, self.actions[i - 1])
             self.rolled[i] = s
 
+    def state_estimate(self, i: int):
+        """Step i's state: observed, or the model's roll-out to it."""
+        return self.known[i] if i < len(self.known) else self.rolled[i]
+
     def current_estimate(self):
-        return self.known[self.t] if self.t < len(self.known) else self.rolled[self.t]
+        return self.state_estimate(self.t)
 
     # -- the schedule's callables
     def _estimate(self, step: Step, lag: int):
-        i = step.data[0]
-        return self.known[i] if i < len(self.known) else self.rolled[i]
+        return self.state_estimate(step.data[0])
 
     def _increment(self, step: Step, s, nxt: Step | None, s_next):
         a, r = step.data[1], step.data[2]
@@ -353,9 +356,7 @@ class TracesSarsa(_Tracked):
 
         def value(nu: int, a: int) -> float:
             if (nu, a) not in memo:
-                nxt = nu + 1
-                s = self.known[nxt] if nxt < len(self.known) else self.rolled[nxt]
-                memo[nu, a] = self.q(s, a)
+                memo[nu, a] = self.q(self.state_estimate(nu + 1), a)
             return memo[nu, a]
 
         return value
