@@ -315,6 +315,14 @@ player:
     # The live tracker's input: play nothing before it has subscribed.
     wait_for_topics: ["/observations"]
 YAML
+if [[ -n "$RECORD" ]]; then
+  # Every producer holds its first message on a recorded topic until the recorder has it matched.
+  cat >> "$RUN_DIR/overrides.yaml" <<YAML
+/**:
+  ros__parameters:
+    await_subscriber: "recorder"
+YAML
+fi
 cat >> "$RUN_DIR/overrides.yaml" <<YAML
 rerun:
   ros__parameters:

@@ -2,6 +2,7 @@
 
 import subprocess
 import sys
+import threading
 import time
 
 import rclpy
@@ -23,6 +24,51 @@ def test_loss_counter_counts_gaps_within_a_stream_and_new_streams_start_clean():
     c.shared("/c")
     assert c.received("/c", 7) == 0
     assert c.lost() == {"/a": 6, "/b": 0, "/c": None}
+    c.received("/d", 3)  # two sent before the recorder listened
+    assert c.before_first() == {"/a": 4, "/d": 2}
+
+
+def test_a_recorded_topics_first_message_waits_for_the_recorders_subscription(
+    harness, context, monkeypatch
+):
+    from errand_interfaces.msg import EntityObservations, TaskQueue
+
+    producer = harness.add(
+        rclpy.create_node(
+            "observation",
+            context=context,
+            parameter_overrides=[Parameter("await_subscriber", value="recorder")],
+        )
+    )
+    pub = graph.publisher(producer, "/observations")
+    tasks = graph.publisher(producer, "/tasks")
+    tasks.publish(TaskQueue())  # latched: a late reader gets it, nothing to wait for
+    sent = threading.Thread(target=pub.publish, args=(EntityObservations(),), daemon=True)
+    sent.start()
+    sent.join(timeout=0.5)
+    assert sent.is_alive()  # no recorder yet: the first message is held
+    got = []
+    rec = harness.add(rclpy.create_node("recorder", context=context))
+    graph.subscribe(rec, "/observations", got.append)
+    assert harness.spin_until(lambda: got, timeout_s=20.0)
+    sent.join(timeout=10.0)
+    assert not sent.is_alive() and pub.count == 1
+    pub.publish(EntityObservations())  # later messages go at once
+    assert harness.spin_until(lambda: len(got) == 2, timeout_s=20.0)
+    # Without a recorder, the wait is bounded: the message goes, with a warning.
+    monkeypatch.setattr(graph, "AWAIT_S", 0.2)
+    beliefs = graph.publisher(producer, "/beliefs")
+    beliefs.publish(graph.TOPICS["/beliefs"].msg_class())
+    assert beliefs.count == 1
+
+
+def test_without_await_subscriber_nothing_is_held(harness, context):
+    from errand_interfaces.msg import EntityObservations
+
+    producer = harness.add(rclpy.create_node("observation", context=context))
+    pub = graph.publisher(producer, "/observations")
+    pub.publish(EntityObservations())  # returns at once: no subscriber at all
+    assert pub.count == 1
 
 
 def test_messages_a_lagging_recorder_drops_are_counted_and_reported(harness, context, tmp_path):

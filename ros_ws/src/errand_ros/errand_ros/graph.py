@@ -18,13 +18,18 @@ the bag's log times (``ros2 bag play --clock``), decision 55.
 from __future__ import annotations
 
 import importlib
+import time
 from dataclasses import dataclass
 
 import rclpy.qos as qos
 import yaml
 
 from errand.bags import qos_yaml
+from errand_ros.params import Param, declare
 from errand_ros.runtime import CountingPublisher, counted
+
+#: Wall seconds a recorded topic's first message waits at most for the recorder (``publisher``).
+AWAIT_S = 5.0
 
 
 def latched(depth: int = 1) -> qos.QoSProfile:
@@ -121,10 +126,52 @@ def message_class(type_name: str):
     return getattr(importlib.import_module(f"{pkg}.msg"), name)
 
 
+#: A node's parameter (declared by :func:`publisher`); run.sh names the recorder when it records.
+AWAIT_SUBSCRIBER = Param(
+    "await_subscriber",
+    "",
+    "a node whose subscription each recorded, non-latched topic waits for (at most "
+    f"{AWAIT_S:g} wall s) before its first message: run.sh names the recorder when it records",
+)
+
+
 def publisher(node, name: str) -> CountingPublisher:
-    """A counting publisher of graph topic ``name`` with the table's type and QoS."""
+    """A counting publisher of graph topic ``name`` with the table's type and QoS.
+
+    With the node's ``await_subscriber`` set, a recorded topic's first message waits until that
+    node's subscription, and every other the graph lists, is matched: the recorder declares
+    itself ready once it has matched each producer, but DDS discovery is two-sided, and a writer
+    that has not yet matched the recorder's reader sends its first message past it (seen once
+    in a loaded CI run: 599 of 600 /observations recorded). Latched topics need no wait (a late
+    reader gets their history)."""
     t = TOPICS[name]
-    return counted(node, t.msg_class, name, t.qos)
+    if not node.has_parameter(AWAIT_SUBSCRIBER.name):
+        declare(node, [AWAIT_SUBSCRIBER])
+    who = node.get_parameter(AWAIT_SUBSCRIBER.name).value
+    if not who or t.latched or name not in RECORDED:
+        return counted(node, t.msg_class, name, t.qos)
+    pub = [None]
+    hold = lambda: _until_matched(node, pub[0], name, who)  # noqa: E731
+    pub[0] = counted(node, t.msg_class, name, t.qos, before_first=hold)
+    return pub[0]
+
+
+def _until_matched(node, pub, topic: str, who: str) -> None:
+    """Wait until ``who`` subscribes to ``topic`` and ``pub`` has matched every subscription the
+    graph lists (graph queries only: nothing needs to spin meanwhile), ``AWAIT_S`` at most."""
+    start, limit_s = time.monotonic(), AWAIT_S
+    while True:
+        subs = node.get_subscriptions_info_by_topic(topic)
+        matched = pub.get_subscription_count()
+        if any(s.node_name == who for s in subs) and matched >= len(subs):
+            return
+        if time.monotonic() - start > limit_s:
+            node.get_logger().warn(
+                f"{topic}: the first message goes out before {who}'s subscription is matched "
+                f"({matched} of {len(subs)} subscriptions matched after {limit_s:g} s)"
+            )
+            return
+        time.sleep(0.005)
 
 
 def subscribe(node, name: str, callback, depth: int | None = None, raw: bool = False):

@@ -159,6 +159,9 @@ class RecorderNode(Node):
         path = self.writer.close(lost)
         counts = {t: n for t, n in self.received.items() if n}
         self.get_logger().info(f"bag {path} closed: {sum(counts.values())} messages {counts}")
+        early = self.loss.before_first()
+        if early:
+            self.get_logger().info(f"sent before the recorder was matched: {early}")
         missing = {t: n for t, n in lost.items() if n}
         if missing:
             self.get_logger().warn(f"messages lost before reaching the recorder: {missing}")

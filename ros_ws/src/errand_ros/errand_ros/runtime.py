@@ -22,11 +22,15 @@ class CountingPublisher:
     """A publisher that counts what it sent (nodes log the counts when they stop, so a recording
     can be checked against them)."""
 
-    def __init__(self, publisher):
+    def __init__(self, publisher, before_first=None):
         self.publisher = publisher
         self.count = 0
+        self._before_first = before_first  # called once, just before the first message goes
 
     def publish(self, msg):
+        if self._before_first is not None:
+            hold, self._before_first = self._before_first, None
+            hold()
         self.publisher.publish(msg)
         self.count += 1
 
@@ -34,8 +38,8 @@ class CountingPublisher:
         return getattr(self.publisher, name)
 
 
-def counted(node, msg_type, topic, qos_profile) -> CountingPublisher:
-    pub = CountingPublisher(node.create_publisher(msg_type, topic, qos_profile))
+def counted(node, msg_type, topic, qos_profile, before_first=None) -> CountingPublisher:
+    pub = CountingPublisher(node.create_publisher(msg_type, topic, qos_profile), before_first)
     node.__dict__.setdefault("_counted", {})[topic] = pub
     return pub
 

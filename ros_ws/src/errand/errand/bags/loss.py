@@ -19,6 +19,7 @@ class LossCounter:
         self._last: dict[str, int] = {}
         self._lost: dict[str, int] = {}
         self._shared: set[str] = set()
+        self._first: dict[str, int] = {}
 
     def received(self, topic: str, seq: int | None) -> int:
         """Note a message of ``topic`` with publication sequence number ``seq`` (None when the
@@ -28,6 +29,7 @@ class LossCounter:
             return 0
         last = self._last.get(topic)
         self._last[topic] = seq
+        self._first.setdefault(topic, seq)
         if last is None or seq <= last:
             return 0
         gap = seq - last - 1
@@ -41,3 +43,9 @@ class LossCounter:
     def lost(self) -> dict[str, int | None]:
         """{topic: messages lost, or None where unknown} for every topic seen."""
         return {t: (None if t in self._shared else n) for t, n in self._lost.items()}
+
+    def before_first(self) -> dict[str, int]:
+        """{topic: messages its (first) publisher had sent before the first one received}, where
+        any: what the recorder was not yet matched for (a latched topic's history makes up for
+        them)."""
+        return {t: n - 1 for t, n in self._first.items() if n > 1 and t not in self._shared}
