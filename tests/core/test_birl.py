@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from errand.rewards.birl import (
+    PolicyInverse,
     RewardGrid,
     Sampler,
     exact_posterior,
@@ -97,14 +98,37 @@ def test_bad_sampler_settings_are_refused():
         RewardGrid(-1.0, 1.0, 3.0)
 
 
-def test_policywalk_and_gridwalk_walk_the_same_chain_from_the_same_seed():
+def test_a_policys_inverse_from_low_rank_updates_is_the_inverse():
+    rng = np.random.default_rng(5)
+    N = 60
+    mdp = random_mdp(N, 4, rng, gamma=0.9)
+    pi = rng.integers(4, size=N)
+    inv = PolicyInverse.of(mdp, pi)
+    woodbury = 0
+    for step in range(150):  # past REFRESH updates in a row
+        k = int(rng.integers(1, 12))  # over N / 8 states: inverted anew
+        pi = pi.copy()
+        pi[rng.choice(N, size=k, replace=False)] = rng.integers(4, size=k)
+        nxt = inv.for_policy(pi)
+        woodbury += nxt.updates == inv.updates + 1
+        inv = nxt
+        P_pi = mdp.P[pi, np.arange(N), :]
+        np.testing.assert_allclose(inv.inv @ (np.eye(N) - 0.9 * P_pi), np.eye(N), atol=1e-9)
+        R = rng.uniform(-1, 1, size=N)
+        np.testing.assert_allclose(inv.inv @ R, policy_evaluation(mdp, R, pi), atol=1e-9)
+    assert woodbury > 50 and inv.for_policy(pi) is inv
+
+
+@pytest.mark.parametrize("n_states", [15, 64])
+def test_policywalk_and_gridwalk_walk_the_same_chain_from_the_same_seed(n_states):
     """Both compute the proposal's exact Q* (PolicyWalk's Q^pi is Q* while pi stays optimal), so
-    the same random draws make the same moves; PolicyWalk only solves less."""
+    the same random draws make the same moves; PolicyWalk only solves less (at 64 states, through
+    low-rank updates of its policy's inverse)."""
     rng = np.random.default_rng(7)
-    mdp = random_mdp(15, 3, rng, gamma=0.9)
+    mdp = random_mdp(n_states, 3, rng, gamma=0.9)
     grid = RewardGrid(-1.0, 1.0, 0.1)
-    _, pi = value_iteration(mdp, rng.choice(grid.values, size=15))
-    demos = np.array([(s, pi[s]) for s in range(15)])
+    _, pi = value_iteration(mdp, rng.choice(grid.values, size=n_states))
+    demos = np.array([(s, pi[s]) for s in range(n_states)])
     chains = {}
     for kind in ("policywalk", "gridwalk"):
         ch = Sampler(mdp, demos, grid, make_prior("uniform", grid), 5.0, kind,

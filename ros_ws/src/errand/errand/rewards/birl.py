@@ -20,9 +20,10 @@ h from feature relevance, :mod:`errand.rewards.knowledge`: log p = kappa sum_s h
 coupling if given).
 
 **GridWalk** solves the MDP for every proposal. **PolicyWalk** keeps the current optimal policy
-pi: for a proposal R' it evaluates Q^pi(R') by one linear solve and re-solves (policy iteration,
-warm-started from pi) only when pi is no longer optimal under R'. ``Sampler.solves`` counts the
-solves (policy iterations) each made.
+pi: for a proposal R' it evaluates Q^pi(R') from (I - gamma P_pi)^-1 (a product) and re-solves
+(policy iteration, warm-started from pi) only when pi is no longer optimal under R', each further
+policy's inverse a low-rank (Woodbury) update of the last (:class:`PolicyInverse`).
+``Sampler.solves`` counts the solves (policy iterations) each made.
 """
 
 from __future__ import annotations
@@ -31,7 +32,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..mdp import MDP, policy_evaluation, policy_iteration, q_from_v
+from ..mdp import MDP, policy_iteration, q_from_v
 
 PRIORS = ("uniform", "gaussian", "laplace", "beta", "ising", "knowledge")
 SAMPLERS = ("policywalk", "gridwalk")
@@ -130,17 +131,63 @@ def optimal_q(mdp: MDP, R: np.ndarray, pi0=None):
     return q_from_v(mdp, R, V), pi
 
 
-def _improve_from(mdp: MDP, R: np.ndarray, pi: np.ndarray, Q: np.ndarray):
-    """(Q*, pi*) by policy iteration from ``pi`` whose Q^pi is ``Q`` (its first evaluation done):
-    :func:`errand.mdp.policy_iteration`'s improvement rule (only where better by > 1e-12), one
-    linear solve per further policy."""
-    S = np.arange(mdp.n_states)
+@dataclass
+class PolicyInverse:
+    """(I - gamma P_pi)^-1 of a policy pi, so that V^pi = inv @ R for a state reward R.
+
+    :meth:`for_policy` gives another policy's from this one by the Woodbury identity when they
+    differ in k states (rows D of P_pi): with W = -gamma (P_new - P_old)[D] (k x N),
+
+        inv_new = inv - inv[:, D] (I_k + W inv[:, D])^-1 W inv,
+
+    O(k N^2) against the O(N^3) of inverting anew: a PolicyWalk step that flips a few states'
+    best actions costs a few products, not a solve. It inverts anew when k > N / 8, and after
+    ``REFRESH`` updates in a row (round-off grows with each)."""
+
+    mdp: MDP
+    pi: np.ndarray
+    inv: np.ndarray
+    updates: int = 0
+    REFRESH = 64
+
+    @classmethod
+    def of(cls, mdp: MDP, pi: np.ndarray) -> "PolicyInverse":
+        S = mdp.n_states
+        P_pi = mdp.P[pi, np.arange(S), :]
+        return cls(mdp, np.array(pi), np.linalg.inv(np.eye(S) - mdp.gamma * P_pi))
+
+    def for_policy(self, pi: np.ndarray) -> "PolicyInverse":
+        D = np.flatnonzero(pi != self.pi)
+        if len(D) == 0:
+            return self
+        S = self.mdp.n_states
+        if len(D) > S // 8 or self.updates >= self.REFRESH:
+            return PolicyInverse.of(self.mdp, pi)
+        P = self.mdp.P
+        W = -self.mdp.gamma * (P[pi[D], D, :] - P[self.pi[D], D, :])  # (k, N)
+        WM = W @ self.inv
+        core = np.eye(len(D)) + WM[:, D]
+        inv = self.inv - self.inv[:, D] @ np.linalg.solve(core, WM)
+        return PolicyInverse(self.mdp, np.array(pi), inv, self.updates + 1)
+
+    def q(self, R: np.ndarray) -> np.ndarray:
+        """Q^pi of the state reward R."""
+        return q_from_v(self.mdp, R, self.inv @ R)
+
+
+def _improve_from(inv: PolicyInverse, R: np.ndarray, Q: np.ndarray):
+    """(Q*, pi*, its PolicyInverse) by policy iteration from ``inv.pi``, whose Q^pi is ``Q``:
+    :func:`errand.mdp.policy_iteration`'s improvement rule (only where better by > 1e-12), each
+    further policy evaluated through ``inv``'s updates."""
+    S = np.arange(inv.mdp.n_states)
+    pi = inv.pi
     for _ in range(1000):
         better = Q.max(axis=1) > Q[S, pi] + 1e-12
         if not better.any():
-            return Q, pi
+            return Q, pi, inv
         pi = np.where(better, Q.argmax(axis=1), pi)
-        Q = q_from_v(mdp, R, policy_evaluation(mdp, R, pi))
+        inv = inv.for_policy(pi)
+        Q = inv.q(R)
     raise RuntimeError("policy iteration did not converge in 1000 iterations")
 
 
@@ -169,20 +216,9 @@ class Sampler:
         self.idx = self.rng.integers(len(vals), size=self.mdp.n_states)
         self.R = vals[self.idx]
         self.Q, self.pi = optimal_q(self.mdp, self.R)
-        self._eval_key, self._eval_inv = None, None  # (I - gamma P_pi)^-1 of the policy keyed
+        self._inv = None  # PolicyWalk: the current policy's PolicyInverse
         self.solves = 1
         self.logp = self._logp(self.R, self.Q)
-
-    def _evaluator(self, pi: np.ndarray) -> np.ndarray:
-        """(I - gamma P_pi)^-1 for the chain's current policy (V^pi = it @ R for a state reward),
-        made again only when the policy changes."""
-        key = pi.tobytes()
-        if self._eval_key != key:
-            S = self.mdp.n_states
-            P_pi = self.mdp.P[pi, np.arange(S), :]
-            self._eval_inv = np.linalg.inv(np.eye(S) - self.mdp.gamma * P_pi)
-            self._eval_key = key
-        return self._eval_inv
 
     def _logp(self, R, Q) -> float:
         return log_likelihood(Q, self.demos, self.alpha) + self.log_prior(R)
@@ -202,17 +238,22 @@ class Sampler:
             Q, pi = optimal_q(self.mdp, R)
             self.solves += 1
         else:
-            # V^pi of the proposal from pi's cached (I - gamma P_pi)^-1: a product, no solve
-            Q = q_from_v(self.mdp, R, self._evaluator(self.pi) @ R)
+            # V^pi of the proposal from pi's (I - gamma P_pi)^-1: a product, no solve
+            if self._inv is None:
+                self._inv = PolicyInverse.of(self.mdp, self.pi)
+            inv = self._inv
+            Q = inv.q(R)
             S = np.arange(self.mdp.n_states)
             if np.any(Q.max(axis=1) > Q[S, self.pi] + 1e-12):  # pi no longer optimal
-                Q, pi = _improve_from(self.mdp, R, self.pi, Q)
+                Q, pi, inv = _improve_from(inv, R, Q)
                 self.solves += 1
             else:
                 pi = self.pi
         logp = self._logp(R, Q)
         if np.log(self.rng.uniform()) < logp - self.logp:
             self.idx, self.R, self.Q, self.pi, self.logp = idx, R, Q, pi, logp
+            if self.kind != "gridwalk":
+                self._inv = inv
             self.accepted += 1
         return self.R
 
