@@ -160,6 +160,36 @@ def test_features_of_a_pick_up_read_the_belief_the_map_and_the_task():
     assert h["p_entity"] == 0.5 and h["fail_cost"] == pytest.approx(0.5 * 1.1)
 
 
+def test_route_regret_is_what_serving_the_task_first_adds_to_the_best_belief_route():
+    """Robot in a (1 m from its mean, 6.5 m from b's); mug in b and pen in a, both for ann in b.
+    Pen first: 1 + 5.5 (pen to ann) + 0 (mug is where ann is) = 6.5 m; mug first: 6.5 + 0 +
+    5.5 (back to a) + 5.5 = 17.5 m: mug's regret 11 m, 1.1 units."""
+    from errand.policy import DELIVER, MOVE_TO, PICK_UP, TaskView
+    from errand.policy.features import FEATURES, features
+
+    geo = toy_geometry()
+    tasks = (TaskView(1, "mug", "ann", 5.0), TaskView(2, "pen", "ann", 2.0))
+    beliefs = {"mug": np.array([0.1, 0.9]), "pen": np.array([0.8, 0.2]),
+               "ann": np.array([0.3, 0.7])}  # fmt: skip
+    s = PolicyState(0.0, np.array([1.0, 2.0]), ("a", "b"), geo.means, beliefs, (), tasks)
+
+    def f(state, action):
+        return dict(zip(FEATURES, features(state, action, geo)))
+
+    mug = f(s, Action(PICK_UP, "b", "mug", task_id=1))
+    assert mug["route_regret"] == pytest.approx(1.1) and mug["route_first"] == 0.0
+    move = f(s, Action(MOVE_TO, "a", task_id=1))  # the task's regret, wherever the move goes
+    assert move["route_regret"] == pytest.approx(1.1)
+    pen = f(s, Action(PICK_UP, "a", "pen", task_id=2))
+    assert pen["route_regret"] == 0.0 and pen["route_first"] == 1.0
+    # Holding an object, or with one task, there is no order to choose: both 0.
+    held = PolicyState(0.0, s.robot_xy, s.region_names, s.region_means, beliefs, ("mug",), tasks)
+    h = f(held, Action(DELIVER, "b", "mug", "ann", task_id=1))
+    assert h["route_regret"] == 0.0 and h["route_first"] == 0.0
+    one = PolicyState(0.0, s.robot_xy, s.region_names, s.region_means, beliefs, (), tasks[:1])
+    assert f(one, Action(PICK_UP, "b", "mug", task_id=1))["route_first"] == 0.0
+
+
 def test_the_stamps_needed_are_the_ones_the_next_decision_asks_for():
     """policy_node fetches these stamps' smoothed beliefs from the tracker before deciding."""
     learner = SmoothedSarsa(featurize, np.zeros(2), SarsaConfig(k=2, state_mode="belief"))

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from errand_lab.episode import ORACLES, make_episode, make_policy, run_episode
-from errand_lab.oracle import best_order
+from errand.policy.routes import best_order
 
 
 def brute_force(first, legs):
@@ -20,7 +20,7 @@ def brute_force(first, legs):
     return best
 
 
-@pytest.mark.parametrize("n", [1, 2, 3, 4, 5])
+@pytest.mark.parametrize("n", [1, 2, 3, 4, 5, 7])
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_the_search_matches_brute_force_over_all_orders(n, seed):
     rng = np.random.default_rng([n, seed])

@@ -5,7 +5,7 @@ is or, while walking, which region they walk to — and chooses by exact search 
 the remaining tasks: the one whose route is shortest. The robot carries ``carry_capacity`` = 1
 object (the default office's robot), so a route serves the tasks one after the other: the held
 task's delivery first, then for each task in the order its pick-up and its delivery. Dynamic
-programming over subsets gives the exact best order in O(2^n n^2):
+programming over subsets gives the exact best order in O(2^n n^2) (``errand.policy.routes``):
 
     F[S][j] = min over k in S of  c(q_j, p_k) + c(p_k, q_k) + 2 h + F[S - {k}][k],   F[{}][j] = 0
 
@@ -34,41 +34,7 @@ import numpy as np
 from errand.policy import Action, Policy, PolicyState
 from errand.policy.core import TaskView, serve
 from errand.policy.manual import ManualPolicy
-
-
-def best_order(first_leg: np.ndarray, legs: np.ndarray) -> tuple[np.ndarray, list[int]]:
-    """Exact search over the orders of n tasks.
-
-    Parameters
-    ----------
-    first_leg : (n,) time to serve task k first from where the robot is.
-    legs : (n, n) time to serve task k right after task j (``legs[j, k]``, from j's person).
-
-    Returns
-    -------
-    (n,) the shortest total time of a route that serves task k first, and the best order.
-    """
-    n = len(first_leg)
-    full = (1 << n) - 1
-    F = np.full((1 << n, n), np.inf)  # F[S, j]: serve every task of S, starting after task j
-    F[0, :] = 0.0
-    choice = np.zeros((1 << n, n), dtype=int)
-    for mask in range(1, 1 << n):
-        members = [k for k in range(n) if mask >> k & 1]
-        for j in range(n):
-            if mask >> j & 1:
-                continue
-            costs = [legs[j, k] + F[mask & ~(1 << k), k] for k in members]
-            best = int(np.argmin(costs))
-            F[mask, j], choice[mask, j] = costs[best], members[best]
-    total = np.array([first_leg[k] + F[full & ~(1 << k), k] for k in range(n)])
-    order = [int(np.argmin(total))]
-    mask = full & ~(1 << order[0])
-    while mask:
-        k = int(choice[mask, order[-1]])
-        order.append(k)
-        mask &= ~(1 << k)
-    return total, order
+from errand.policy.routes import best_order
 
 
 class OraclePolicy(Policy):

@@ -47,6 +47,9 @@ FEATURES = (
     "pair_distance",
     "fail_cost",
     "info_route",
+    # what exact ordering on the beliefs says of the action's task (docs/policy.md)
+    "route_regret",
+    "route_first",
 )
 #: The features of the weights shipped before issue 19; a weights file may name a subset of
 #: FEATURES (those it leaves out weigh 0, so such a file decides as it did).
@@ -175,6 +178,7 @@ class StateContext:
 
     dist: np.ndarray  # (R,)
     info_t: np.ndarray  # (R,)
+    regret: dict  # task id -> route_regret (tasks not in it: 0)
 
 
 def state_context(state: PolicyState, geo: OfficeGeometry) -> StateContext:
@@ -182,7 +186,33 @@ def state_context(state: PolicyState, geo: OfficeGeometry) -> StateContext:
     needs = [needed_entity(t, state.held) for t in state.tasks]
     seen = [np.asarray(state.beliefs[e], dtype=float) for e in needs if e in state.beliefs]
     info = (geo.visibility @ np.array(seen).T).mean(axis=1) if seen else np.zeros(len(geo.names))
-    return StateContext(dist, info)
+    return StateContext(dist, info, route_regrets(state, geo, dist))
+
+
+def route_regrets(state: PolicyState, geo: OfficeGeometry, dist: np.ndarray) -> dict:
+    """Task id -> how much longer (units of DIST_UNIT_M, at most 10) the shortest route that
+    serves that task first is than the shortest route, with every entity in its most likely
+    region: path distances over the region graph, one object carried at a time
+    (:func:`errand.policy.routes.best_order`), for the tasks not yet picked up. Empty while the
+    robot holds an object (its task is the only one it can serve) or with under two tasks; a task
+    whose object or person has no belief is left out of the route."""
+    from .routes import best_order
+
+    if state.held:
+        return {}
+    tasks = [t for t in state.tasks if not t.picked_up
+             and t.object_id in state.beliefs and t.person_id in state.beliefs]  # fmt: skip
+    if len(tasks) < 2:
+        return {}
+    big = 1e4  # m: an unreachable leg
+    path = np.where(np.isfinite(geo.path), geo.path, big)
+    d = np.where(np.isfinite(dist), dist, big)
+    p = np.array([int(np.argmax(state.beliefs[t.object_id])) for t in tasks])
+    q = np.array([int(np.argmax(state.beliefs[t.person_id])) for t in tasks])
+    carry = path[p, q]
+    total, _ = best_order(d[p] + carry, path[q][:, p] + carry[None, :])
+    regret = np.minimum((total - total.min()) / DIST_UNIT_M, 10.0)
+    return {t.id: float(r) for t, r in zip(tasks, regret)}
 
 
 def features(state: PolicyState, action: Action, geo: OfficeGeometry,
@@ -239,5 +269,7 @@ def features(state: PolicyState, action: Action, geo: OfficeGeometry,
             pair,
             fail,
             route,
+            ctx.regret.get(action.task_id, 0.0),
+            float(action.task_id in ctx.regret and ctx.regret[action.task_id] < 1e-9),
         ]
     )
