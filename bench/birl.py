@@ -20,6 +20,12 @@ Seeds: 5 per N, but one at N = 1000 (a step there costs a 1000 x 1000 solve, 0.1
 the JSON's ``cut``). The rows run on ``--workers`` processes (or Ray, ``--ray``), each on its
 own seed's draws: the same rows on any number of workers.
 
+**mixing: is fig25's BIRL mixing?** fig25's rows (the same MDPs, rewards, experts and LP IRL) at
+N = 30, 100 (both experts) and 300 (the 3-step expert), with four chains from random starts, at
+fig25's chain length and at about 200 N steps (12 000, 20 000, 16 000): the Gelman-Rubin R-hat of
+every state's reward (< 1.1: mixed), and the pooled mean's reward and policy loss beside LP IRL's,
+paired by seed (5, 3 and 2 seeds). Rows checkpointed in ``birl.mixing_rows.jsonl``.
+
 **fig27: posterior samples and means against the true distribution** (Fig. 2.7 / 2.8): a 4 x 4
 gridworld (slip 0.2, gamma 0.9) with rewards in {0, 1}, a true reward with 1 in two states, the
 optimal action demonstrated in every state; the exact posterior by enumerating all 2^16 reward
@@ -34,7 +40,7 @@ policy along 10 trajectories of 15 steps from random states; BIRL with the Ising
 and Gaussian (sigma 1) priors, same chains and seeds (2 chains x 30000 steps, alpha 5; 5 reward
 draws): reward loss as above, and centred (both rewards less their mean).
 
-    python bench/birl.py [--quick] [--parts walk,fig25,fig27,fig29] [--workers W] [--ray]
+    python bench/birl.py [--quick] [--parts walk,fig25,mixing,fig27,fig29] [--workers W] [--ray]
         [--out FILE]
 
 A full run writes bench/results/birl.json and .png; one with ``--parts`` updates those parts there
@@ -223,6 +229,92 @@ def fig25(quick: bool, rows_path: Path, fan) -> dict:
     return out
 
 
+#: mixing: (N, seeds, experts, (short, long) chain lengths); 4 chains each. The short lengths
+#: are fig25's; the long ones ~200 N steps a chain (16000 at N = 300: the time there).
+MIXING = (
+    (30, 5, ("k_step", "q_learning"), (2000, 12000)),
+    (100, 3, ("k_step", "q_learning"), (2000, 20000)),
+    (300, 2, ("k_step",), (6000, 16000)),
+)
+MIXING_QUICK = ((10, 2, ("k_step",), (300, 1200)),)
+CHAINS = 4
+
+
+def mixing_row(N: int, seed: int, expert: str, steps: int) -> dict:
+    """fig25's row (the same MDP, reward, expert and LP IRL) with CHAINS chains: the
+    Gelman-Rubin R-hat of every state's reward, and the losses of each chain's mean and of the
+    pooled mean."""
+    from errand.rewards.baselines import lp_irl
+    from errand.rewards.birl import RewardGrid, sample_posterior
+    from errand.mdp import random_mdp
+
+    rng = np.random.default_rng([seed, N, 25])
+    mdp = random_mdp(N, 4, rng, gamma=0.9)
+    grid = RewardGrid(*GRID25)
+    R = rng.choice(grid.values, size=N)
+    pi = q_expert(mdp, R, rng) if expert == "q_learning" else k_step_expert(mdp, R)
+    demos = np.array([(s, pi[s]) for s in range(N)])
+    t0 = time.perf_counter()
+    post = sample_posterior(mdp, demos, grid, "uniform", "policywalk", ALPHA25, steps, CHAINS,
+                            steps // 4, max(1, steps // 2000), seed)  # fmt: skip
+    wall = time.perf_counter() - t0
+    rh = post.r_hat()
+    return {"N": N, "seed": seed, "expert": expert, "steps": steps, "chains": CHAINS,
+            "r_hat_median": float(np.median(rh)), "r_hat_max": float(rh.max()),
+            "r_hat_below_1_1": float(np.mean(rh < 1.1)),
+            "birl": losses(mdp, R, post.mean),
+            "chain_policy_loss": [losses(mdp, R, c.mean(axis=0))["policy_loss"]
+                                  for c in post.samples],
+            "lp": losses(mdp, R, lp_irl(mdp, demos, r_max=1.0)),
+            "acceptance_rate": post.acceptance_rate, "solves": post.solves,
+            "wall_s": wall}  # fmt: skip
+
+
+def _mixing_job(key) -> dict:
+    return mixing_row(*key)
+
+
+def mixing(quick: bool, rows_path: Path, fan) -> dict:
+    """Is fig25's BIRL mixing? The same rows at fig25's chain length and at ~200 N steps, four
+    chains from random starts: R-hat per state (< 1.1: mixed), the pooled mean's losses beside
+    LP IRL's, paired by seed."""
+    plan = [(N, seed, expert, steps)
+            for N, seeds, experts, lengths in (MIXING_QUICK if quick else MIXING)
+            for seed in range(seeds) for expert in experts for steps in lengths]  # fmt: skip
+    done = {}
+    if rows_path.exists() and not quick:
+        for line in rows_path.read_text().splitlines():
+            r = json.loads(line)
+            done[(r["N"], r["seed"], r["expert"], r["steps"])] = r
+    todo = [key for key in plan if key not in done]
+    for r in fan.as_done(_mixing_job, todo):
+        key = (r["N"], r["seed"], r["expert"], r["steps"])
+        done[key] = r
+        if not quick:
+            with rows_path.open("a") as f:
+                f.write(json.dumps(r) + "\n")
+        print(f"mixing N {key[0]} seed {key[1]} {key[2]} {key[3]} steps: R-hat median "
+              f"{r['r_hat_median']:.2f} ({100 * r['r_hat_below_1_1']:.0f} % of states < 1.1); "
+              f"policy loss BIRL {r['birl']['policy_loss']:.3f} LP {r['lp']['policy_loss']:.3f} "
+              f"({r['wall_s']:.0f} s)", flush=True)  # fmt: skip
+    rows = [done[key] for key in plan]
+    summary = {}
+    for N, seeds, experts, lengths in MIXING_QUICK if quick else MIXING:
+        for expert in experts:
+            for steps in lengths:
+                sel = [r for r in rows if (r["N"], r["expert"], r["steps"]) == (N, expert, steps)]
+                summary[f"{expert}/{N}/{steps}"] = {
+                    "seeds": len(sel),
+                    "r_hat_median": mean_ci95([r["r_hat_median"] for r in sel]),
+                    "r_hat_below_1_1": mean_ci95([r["r_hat_below_1_1"] for r in sel]),
+                    **{f"{m}_{loss}": mean_ci95([r[m][loss] for r in sel])
+                       for m in ("birl", "lp") for loss in ("reward_loss", "policy_loss")},
+                    "birl_minus_lp_policy_loss": mean_ci95(
+                        [r["birl"]["policy_loss"] - r["lp"]["policy_loss"] for r in sel]),
+                }  # fmt: skip
+    return {"rows": rows, "summary": summary, "chains": CHAINS, "alpha": ALPHA25}
+
+
 def fig27(quick: bool) -> dict:
     from errand.rewards.birl import RewardGrid, sample_posterior
     from errand.mdp import gridworld, value_iteration
@@ -331,7 +423,7 @@ def fig29(quick: bool) -> dict:
 
 def main():
     ap = parser(__doc__)
-    ap.add_argument("--parts", default="walk,fig25,fig27,fig29",
+    ap.add_argument("--parts", default="walk,fig25,mixing,fig27,fig29",
                     help="the parts to run, comma-separated")  # fmt: skip
     fanout.add_arguments(ap)  # fig25's rows
     a = ap.parse_args()
@@ -348,17 +440,19 @@ def main():
         "fig25": "BIRL lower reward and policy loss than LP IRL at every N",
     }
     rows = path.with_name(path.stem + ".fig25_rows.jsonl")
+    mixing_rows = path.with_name(path.stem + ".mixing_rows.jsonl")
     with fan:
         run_parts(out, a.parts, {
             "walk": lambda: {"walk": walk(a.quick)},
             "fig25": lambda: {"fig25": fig25(a.quick, rows, fan)},
+            "mixing": lambda: {"mixing": mixing(a.quick, mixing_rows, fan)},
             "fig27": lambda: {"fig27": fig27(a.quick)},
             "fig29": lambda: {"fig29": fig29(a.quick)},
         }, path, plot)  # fmt: skip
 
 
 def plot(out, plt):
-    fig, axes = plt.subplots(2, 3, figsize=(13, 7))
+    fig, axes = plt.subplots(2, 4, figsize=(17, 7))
     ax = axes.ravel()
     if "walk" in out:
         p = out["walk"]
@@ -395,6 +489,24 @@ def plot(out, plt):
         ax[5].set_xticks(np.arange(len(games)) + 0.25, games)
         ax[5].set(title="Fig 2.9: reward loss by prior")
         ax[5].legend(fontsize=7)
+    if "mixing" in out:
+        summ = out["mixing"]["summary"]
+        for expert, marker in (("k_step", "o"), ("q_learning", "s")):
+            keys = [k.split("/") for k in summ if k.startswith(expert + "/")]
+            Ns = sorted({int(k[1]) for k in keys})
+            for which, ls in ((0, "--"), (1, "-")):  # fig25's chain length, the long one
+                lengths = {n: sorted(int(k[2]) for k in keys if int(k[1]) == n) for n in Ns}
+                rows = [summ[f"{expert}/{n}/{lengths[n][which]}"] for n in Ns]
+                label = f"{expert}, {'fig25 chains' if which == 0 else '~200 N steps'}"
+                ax[6].plot(Ns, [r["birl_minus_lp_policy_loss"]["mean"] for r in rows], ls,
+                           marker=marker, label=label)  # fmt: skip
+                ax[7].plot(Ns, [r["r_hat_median"]["mean"] for r in rows], ls, marker=marker,
+                           label=label)  # fmt: skip
+        ax[6].axhline(0, color="k", lw=0.5)
+        ax[6].set(xscale="log", xlabel="states N", title="BIRL − LP policy loss (< 0: BIRL ahead)")
+        ax[7].axhline(1.1, color="k", lw=0.5)
+        ax[7].set(xscale="log", xlabel="states N", title=f"median R-hat, {CHAINS} chains")
+        ax[6].legend(fontsize=7)
     return fig
 
 
