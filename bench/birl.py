@@ -12,19 +12,21 @@ fewer solves and 5x less time.
 ..., 1 (the prior BIRL is given). Two experts demonstrate one action in every state: a
 near-converged Q-learner (Boltzmann, random starts, 200 N A steps) and a k-step greedy expert
 (greedy on 3 steps of value iteration). BIRL (PolicyWalk, uniform prior, alpha 20 -- picked from
-5, 20, 50 on seed 0 at N = 30 and 100 --, one chain of 2000 steps up to N = 100, 6000 at 300,
-10000 at 1000, the first quarter dropped) against Ng & Russell's LP IRL on the same
+5, 20, 50 on seed 0 at N = 30 and 100 --, one chain of about 200 N steps, FIG25_STEPS: 2000 at
+N = 10, 20 000 at 100, 60 000 at 300, 50 000 at 1000, the first quarter dropped; the mixing part
+below chose the length) against Ng & Russell's LP IRL on the same
 demonstrations. Reward loss: ||R_hat - R||_2 / sqrt(N); policy loss: ||V* - V^pi_hat||_1 / N
 (pi_hat optimal for R_hat, both values under the true R). Target: BIRL lower on both, at every N.
-Seeds: 5 per N, but one at N = 1000 (a step there costs a 1000 x 1000 solve, 0.13 s on one core;
-the JSON's ``cut``). The rows run on ``--workers`` processes (or Ray, ``--ray``), each on its
-own seed's draws: the same rows on any number of workers.
+Seeds: 5 per N, but one at N = 1000 (a step there costs 8 ms on one core; the JSON's ``cut``).
+The rows run on ``--workers`` processes (or Ray, ``--ray``), each on its own seed's draws: the
+same rows on any number of workers.
 
 **mixing: is fig25's BIRL mixing?** fig25's rows (the same MDPs, rewards, experts and LP IRL) at
-N = 30, 100 (both experts) and 300 (the 3-step expert), with four chains from random starts, at
-fig25's chain length and at about 200 N steps (12 000, 20 000, 16 000): the Gelman-Rubin R-hat of
-every state's reward (< 1.1: mixed), and the pooled mean's reward and policy loss beside LP IRL's,
-paired by seed (5, 3 and 2 seeds). Rows checkpointed in ``birl.mixing_rows.jsonl``.
+N = 30, 100 (both experts), 300 and 1000 (the 3-step expert), with four chains from random starts,
+at fig25's first chain lengths (2000 to N = 100, 6000 at 300, 10 000 at 1000) and at about 200 N
+steps (12 000, 20 000, 60 000, 50 000): the Gelman-Rubin R-hat of every state's reward (< 1.1:
+mixed), and the pooled mean's reward and policy loss beside LP IRL's, paired by seed (5, 3, 2 and
+1 seeds). Rows checkpointed in ``birl.mixing_rows.jsonl``.
 
 **fig27: posterior samples and means against the true distribution** (Fig. 2.7 / 2.8): a 4 x 4
 gridworld (slip 0.2, gamma 0.9) with rewards in {0, 1}, a true reward with 1 in two states, the
@@ -196,7 +198,7 @@ def fig25(quick: bool, rows_path: Path, fan) -> dict:
     plan = []
     for N in (10, 30) if quick else (10, 30, 100, 300, 1000):
         seeds = 1 if (quick or N == 1000) else 5
-        steps = 300 if quick else {300: 6000, 1000: 10000}.get(N, 2000)
+        steps = 300 if quick else FIG25_STEPS[N]
         for seed in range(seeds):
             for expert in ("q_learning", "k_step"):
                 plan.append((N, seed, expert, steps))
@@ -230,12 +232,18 @@ def fig25(quick: bool, rows_path: Path, fan) -> dict:
 
 
 #: mixing: (N, seeds, experts, (short, long) chain lengths); 4 chains each. The short lengths
-#: are fig25's; the long ones ~200 N steps a chain (16000 at N = 300: the time there).
+#: are fig25's before it took FIG25_STEPS; the long ones ~200 N steps a chain (50 000 at
+#: N = 1000: 26 min a row on one core).
 MIXING = (
     (30, 5, ("k_step", "q_learning"), (2000, 12000)),
     (100, 3, ("k_step", "q_learning"), (2000, 20000)),
-    (300, 2, ("k_step",), (6000, 16000)),
+    (300, 2, ("k_step",), (6000, 60000)),
+    (1000, 1, ("k_step",), (10000, 50000)),
 )
+#: fig25's chain per N: about 200 N steps, the length at which the mixing part's four chains
+#: agree (median R-hat 1.04-1.07); 50 000 at N = 1000 (the time). It was 2000 to N = 100, 6000
+#: at 300 and 10 000 at 1000.
+FIG25_STEPS = {10: 2000, 30: 6000, 100: 20000, 300: 60000, 1000: 50000}
 MIXING_QUICK = ((10, 2, ("k_step",), (300, 1200)),)
 CHAINS = 4
 
