@@ -167,9 +167,9 @@ def losses(mdp, R, R_hat) -> dict:
             "policy_loss": float(np.abs(V - Vh).sum() / N)}  # fmt: skip
 
 
-def fig25_row(N: int, seed: int, expert: str, steps: int) -> dict:
-    from errand.rewards.baselines import lp_irl
-    from errand.rewards.birl import RewardGrid, sample_posterior
+def fig25_problem(N: int, seed: int, expert: str):
+    """A row's random MDP, grid, true reward and demonstrations (one action in every state)."""
+    from errand.rewards.birl import RewardGrid
     from errand.mdp import random_mdp
 
     rng = np.random.default_rng([seed, N, 25])
@@ -177,10 +177,17 @@ def fig25_row(N: int, seed: int, expert: str, steps: int) -> dict:
     grid = RewardGrid(*GRID25)
     R = rng.choice(grid.values, size=N)
     pi = q_expert(mdp, R, rng) if expert == "q_learning" else k_step_expert(mdp, R)
-    demos = np.array([(s, pi[s]) for s in range(N)])
+    return mdp, grid, R, np.array([(s, pi[s]) for s in range(N)])
+
+
+def fig25_row(N: int, seed: int, expert: str, steps: int) -> dict:
+    from errand.rewards.baselines import lp_irl
+    from errand.rewards.birl import sample_posterior
+
+    mdp, grid, R, demos = fig25_problem(N, seed, expert)
     t0 = time.perf_counter()
     post = sample_posterior(mdp, demos, grid, "uniform", "policywalk", ALPHA25, steps, 1,
-                            steps // 4, 1, seed)  # fmt: skip
+                            steps // 4, max(1, steps // 2000), seed)  # fmt: skip
     t1 = time.perf_counter()
     R_lp = lp_irl(mdp, demos, r_max=1.0)
     t2 = time.perf_counter()
@@ -188,6 +195,25 @@ def fig25_row(N: int, seed: int, expert: str, steps: int) -> dict:
             "birl": losses(mdp, R, post.mean), "lp": losses(mdp, R, R_lp),
             "birl_s": t1 - t0, "lp_s": t2 - t1, "solves": post.solves,
             "acceptance_rate": post.acceptance_rate}  # fmt: skip
+
+
+def checkpointed(plan: list, rows_path: Path, quick: bool, fan, job, say) -> list[dict]:
+    """The rows of ``plan`` ((N, seed, expert, steps) keys): those in ``rows_path`` taken from
+    there, the rest run by ``job`` on ``fan`` and appended to it as each finishes (a quick run
+    neither reads nor writes it); ``say(row)`` prints each new row."""
+    done = {}
+    if rows_path.exists() and not quick:
+        for line in rows_path.read_text().splitlines():
+            r = json.loads(line)
+            done[(r["N"], r["seed"], r["expert"], r["steps"])] = r
+    todo = [key for key in plan if key not in done]
+    for r in fan.as_done(job, todo):  # each row's draws are its own seed's
+        done[(r["N"], r["seed"], r["expert"], r["steps"])] = r
+        if not quick:
+            with rows_path.open("a") as f:
+                f.write(json.dumps(r) + "\n")
+        say(r)
+    return [done[key] for key in plan]
 
 
 def _fig25_job(key) -> dict:
@@ -202,23 +228,11 @@ def fig25(quick: bool, rows_path: Path, fan) -> dict:
         for seed in range(seeds):
             for expert in ("q_learning", "k_step"):
                 plan.append((N, seed, expert, steps))
-    done = {}
-    if rows_path.exists() and not quick:
-        for line in rows_path.read_text().splitlines():
-            r = json.loads(line)
-            done[(r["N"], r["seed"], r["expert"], r["steps"])] = r
-    todo = [key for key in plan if key not in done]
-    for r in fan.as_done(_fig25_job, todo):  # each row's draws are its own seed's
-        key = (r["N"], r["seed"], r["expert"], r["steps"])
-        done[key] = r
-        if not quick:
-            with rows_path.open("a") as f:
-                f.write(json.dumps(r) + "\n")
-        print(f"fig25 N {key[0]} seed {key[1]} {key[2]}: reward loss BIRL "
-              f"{r['birl']['reward_loss']:.3f} LP {r['lp']['reward_loss']:.3f}; policy loss "
-              f"BIRL {r['birl']['policy_loss']:.3f} LP {r['lp']['policy_loss']:.3f} "
-              f"({r['birl_s']:.0f} s)", flush=True)  # fmt: skip
-    rows = [done[key] for key in plan]
+    rows = checkpointed(plan, rows_path, quick, fan, _fig25_job, lambda r: print(
+        f"fig25 N {r['N']} seed {r['seed']} {r['expert']}: reward loss BIRL "
+        f"{r['birl']['reward_loss']:.3f} LP {r['lp']['reward_loss']:.3f}; policy loss "
+        f"BIRL {r['birl']['policy_loss']:.3f} LP {r['lp']['policy_loss']:.3f} "
+        f"({r['birl_s']:.0f} s)", flush=True))  # fmt: skip
     out = {"rows": rows, "summary": {}}
     for expert in ("q_learning", "k_step"):
         for N in sorted({r["N"] for r in rows}):
@@ -253,15 +267,9 @@ def mixing_row(N: int, seed: int, expert: str, steps: int) -> dict:
     Gelman-Rubin R-hat of every state's reward, and the losses of each chain's mean and of the
     pooled mean."""
     from errand.rewards.baselines import lp_irl
-    from errand.rewards.birl import RewardGrid, sample_posterior
-    from errand.mdp import random_mdp
+    from errand.rewards.birl import sample_posterior
 
-    rng = np.random.default_rng([seed, N, 25])
-    mdp = random_mdp(N, 4, rng, gamma=0.9)
-    grid = RewardGrid(*GRID25)
-    R = rng.choice(grid.values, size=N)
-    pi = q_expert(mdp, R, rng) if expert == "q_learning" else k_step_expert(mdp, R)
-    demos = np.array([(s, pi[s]) for s in range(N)])
+    mdp, grid, R, demos = fig25_problem(N, seed, expert)
     t0 = time.perf_counter()
     post = sample_posterior(mdp, demos, grid, "uniform", "policywalk", ALPHA25, steps, CHAINS,
                             steps // 4, max(1, steps // 2000), seed)  # fmt: skip
@@ -289,23 +297,11 @@ def mixing(quick: bool, rows_path: Path, fan) -> dict:
     plan = [(N, seed, expert, steps)
             for N, seeds, experts, lengths in (MIXING_QUICK if quick else MIXING)
             for seed in range(seeds) for expert in experts for steps in lengths]  # fmt: skip
-    done = {}
-    if rows_path.exists() and not quick:
-        for line in rows_path.read_text().splitlines():
-            r = json.loads(line)
-            done[(r["N"], r["seed"], r["expert"], r["steps"])] = r
-    todo = [key for key in plan if key not in done]
-    for r in fan.as_done(_mixing_job, todo):
-        key = (r["N"], r["seed"], r["expert"], r["steps"])
-        done[key] = r
-        if not quick:
-            with rows_path.open("a") as f:
-                f.write(json.dumps(r) + "\n")
-        print(f"mixing N {key[0]} seed {key[1]} {key[2]} {key[3]} steps: R-hat median "
-              f"{r['r_hat_median']:.2f} ({100 * r['r_hat_below_1_1']:.0f} % of states < 1.1); "
-              f"policy loss BIRL {r['birl']['policy_loss']:.3f} LP {r['lp']['policy_loss']:.3f} "
-              f"({r['wall_s']:.0f} s)", flush=True)  # fmt: skip
-    rows = [done[key] for key in plan]
+    rows = checkpointed(plan, rows_path, quick, fan, _mixing_job, lambda r: print(
+        f"mixing N {r['N']} seed {r['seed']} {r['expert']} {r['steps']} steps: R-hat median "
+        f"{r['r_hat_median']:.2f} ({100 * r['r_hat_below_1_1']:.0f} % of states < 1.1); "
+        f"policy loss BIRL {r['birl']['policy_loss']:.3f} LP {r['lp']['policy_loss']:.3f} "
+        f"({r['wall_s']:.0f} s)", flush=True))  # fmt: skip
     summary = {}
     for N, seeds, experts, lengths in MIXING_QUICK if quick else MIXING:
         for expert in experts:
