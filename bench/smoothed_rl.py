@@ -115,13 +115,15 @@ SETTINGS = {
     "full": {"curve_seeds": {"confounded": 10, "random_amdp": 5},
              "curve_steps": {"confounded": 20000, "random_amdp": 40000},
              "every": 500, "table_seeds": 10, "train_episodes": 500, "test_episodes": 200,
-             "table_thetas": [0.8, 0.7], "amdps": 100, "dmc_delays": [0, 2, 4, 6, 8, 10, 15, 20],
+             "table_thetas": [0.8, 0.7], "table_reaches": [1, 2], "amdps": 100,
+             "dmc_delays": [0, 2, 4, 6, 8, 10, 15, 20],
              "dmc_seeds": 8, "dmc_episodes": 100, "delivery_episodes": 200,
              "delivery_eval_every": 40, "delivery_eval_seeds": 4, "delivery_seeds": [0, 1]},
     "quick": {"curve_seeds": {"confounded": 2, "random_amdp": 1},
               "curve_steps": {"confounded": 3000, "random_amdp": 3000},
               "every": 500, "table_seeds": 2, "train_episodes": 100, "test_episodes": 30,
-              "table_thetas": [0.8, 0.7], "amdps": 10, "dmc_delays": [0, 4], "dmc_seeds": 2,
+              "table_thetas": [0.8, 0.7], "table_reaches": [1, 2], "amdps": 10,
+              "dmc_delays": [0, 4], "dmc_seeds": 2,
               "dmc_episodes": 15, "dmc_thesis": {"seeds": 2, "episodes": 15},
               "delivery_episodes": 4, "delivery_eval_every": 2,
               "delivery_eval_seeds": 1, "delivery_seeds": [0]},
@@ -162,8 +164,8 @@ def job_table(p: dict) -> dict:
     from errand.smoothed_rl.pomdp import BeliefTracker
     from errand.smoothed_rl.problems import BIASES, biased_gridworld, gridworld_goal
 
-    theta = p["theta"]
-    train = biased_gridworld(theta, p["train"])
+    theta, reach = p["theta"], p.get("reach", 1)
+    train = biased_gridworld(theta, p["train"], reach=reach)
     goal = gridworld_goal(train)
     rng = np.random.default_rng([p["seed"], BIASES.index(p["train"])])
     if p["learner"] == "belief":
@@ -178,7 +180,7 @@ def job_table(p: dict) -> dict:
     agent.learning = False
     values = {}
     for test in BIASES:  # the world's sensor changes; the agent's filter keeps its model
-        env = biased_gridworld(theta, test)
+        env = biased_gridworld(theta, test, reach=reach)
         trng = np.random.default_rng([p["seed"], 99, BIASES.index(test)])
         values[test] = float(np.mean([run_episode(env, agent, trng, goal, max_steps=100)
                                       for _ in range(p["test_episodes"])]))  # fmt: skip
@@ -311,25 +313,30 @@ def curves(cfg: dict, rows_path: Path, workers) -> dict:
 def tables(cfg: dict, rows_path: Path, workers) -> dict:
     """Tables 6.1 and 6.2 at each of ``table_thetas``: the first is the thesis' (0.8, section
     6.4), whose tables are the result; the others are ours (0.7, the sensor of our first runs),
-    kept as a harder case, their spreads under ``by_theta``."""
+    kept as a harder case, their spreads under ``by_theta``. At the thesis' theta, also with the
+    sensor erring further (``table_reaches`` beyond 1: that many cells towards the bias), under
+    ``by_reach``."""
     from errand.smoothed_rl.problems import BIASES
 
+    cases = [(theta, 1) for theta in cfg["table_thetas"]]
+    cases += [(cfg["table_thetas"][0], r) for r in cfg.get("table_reaches", [1]) if r != 1]
     jobs = []
-    for theta in cfg["table_thetas"]:
+    for theta, reach in cases:
         for learner in ("belief", "amdp"):
             for train in BIASES:
                 for seed in range(cfg["table_seeds"]):
                     p = {"learner": learner, "train": train, "seed": seed, "theta": theta,
-                         "train_episodes": cfg["train_episodes"],
+                         "reach": reach, "train_episodes": cfg["train_episodes"],
                          "test_episodes": cfg["test_episodes"]}  # fmt: skip
                     key = "/".join(map(str, ("table", learner, train, seed, cfg["train_episodes"],
                                              cfg["test_episodes"], theta)))  # fmt: skip
-                    jobs.append((key, "table", p))
+                    jobs.append((key + (f"/reach{reach}" if reach != 1 else ""), "table", p))
     rows = run_jobs(jobs, rows_path, workers)
-    out = {"by_theta": {}}
-    for theta in cfg["table_thetas"]:
-        mine = {k: r for k, r in rows.items() if r["theta"] == theta}
-        t = {"theta": theta, "models": list(BIASES), "runs": len(mine),
+    out = {"by_theta": {}, "by_reach": {}}
+    for theta, reach in cases:
+        mine = {k: r for k, r in rows.items()
+                if r["theta"] == theta and r.get("reach", 1) == reach}  # fmt: skip
+        t = {"theta": theta, "reach": reach, "models": list(BIASES), "runs": len(mine),
              "compute_s": sum(r["wall_s"] for r in mine.values())}  # fmt: skip
         for learner, name in (("belief", "table_6_1_belief_space"), ("amdp", "table_6_2_amdp")):
             table, spreads = {}, []
@@ -346,15 +353,22 @@ def tables(cfg: dict, rows_path: Path, workers) -> dict:
         t["target_met"] = (
             t["table_6_2_amdp"]["spread"]["mean"] < t["table_6_1_belief_space"]["spread"]["mean"]
         )
-        if theta == cfg["table_thetas"][0]:
+        if (theta, reach) == cases[0]:
             out.update(t)
-        else:
-            out["by_theta"][str(theta)] = {
-                "belief_spread": t["table_6_1_belief_space"]["spread"],
-                "amdp_spread": t["table_6_2_amdp"]["spread"],
-                "amdp_minus_belief_spread": t["amdp_minus_belief_spread"],
-                "target_met": t["target_met"],
-            }
+            continue
+        brief = {
+            "belief_spread": t["table_6_1_belief_space"]["spread"],
+            "amdp_spread": t["table_6_2_amdp"]["spread"],
+            "amdp_minus_belief_spread": t["amdp_minus_belief_spread"],
+            "target_met": t["target_met"],
+        }
+        if reach == 1:
+            out["by_theta"][str(theta)] = brief
+        else:  # the tables too: whether a diagonal stands out
+            out["by_reach"][str(reach)] = brief | {
+                name: {train: {test: v["mean"] for test, v in row.items()}
+                       for train, row in t[name]["values"].items()}
+                for name in ("table_6_1_belief_space", "table_6_2_amdp")}  # fmt: skip
     return out
 
 

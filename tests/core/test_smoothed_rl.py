@@ -232,6 +232,14 @@ def test_the_problems_models():
         goal = gridworld_goal(g)
         assert goal == 4 and np.all(g.mdp.P[:, goal, goal] == 1) and np.all(g.R[goal] == 0)
         assert g.R[9, 0] == pytest.approx(0.9)  # north from below the goal
+        # two cells towards the bias, stopped at the edge: from the centre two away; from the
+        # cell next to the edge, the edge; on the edge, itself
+        g2 = biased_gridworld(0.7, bias, reach=2)
+        np.testing.assert_allclose(g2.Z.sum(axis=1), 1.0)
+        assert g2.Z[s, (2 + 2 * dr) * 5 + 2 + 2 * dc] == pytest.approx(0.3)
+        near = (2 + dr) * 5 + 2 + dc
+        edge = (2 + 2 * dr) * 5 + 2 + 2 * dc
+        assert g2.Z[near, edge] == pytest.approx(0.3) and g2.Z[edge, edge] == pytest.approx(1.0)
     # Mountain car: one step from rest at the bottom, pushing right.
     (x, v), done = mc_step((-0.5, 0.0), 2)
     assert v == pytest.approx(0.001 - 0.0025 * np.cos(-1.5)) and x == pytest.approx(-0.5 + v)

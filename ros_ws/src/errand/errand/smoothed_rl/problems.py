@@ -63,31 +63,35 @@ def random_amdp(
     return POMDP(mdp, R, Z, b0, f"random_amdp({n_states}, θ={theta})")
 
 
-def biased_observation(rows: int, cols: int, theta: float, bias: str) -> np.ndarray:
-    """The true cell with probability theta, else the cell one step towards ``bias`` (N, E, W,
-    S; the true cell where that is off the grid)."""
+def biased_observation(
+    rows: int, cols: int, theta: float, bias: str, reach: int = 1
+) -> np.ndarray:
+    """The true cell with probability theta, else the cell ``reach`` steps towards ``bias`` (N,
+    E, W, S), stopped at the grid's edge (the true cell on the edge itself)."""
     theta = check_probability("theta", theta)
     if bias not in _OFFSETS:
         raise ProblemError(f"bias={bias!r}: expected one of {', '.join(BIASES)}")
+    if not (isinstance(reach, int) and reach >= 1):
+        raise ProblemError(f"reach={reach} must be an integer >= 1")
     S = rows * cols
     Z = np.zeros((S, S))
     dr, dc = _OFFSETS[bias]
     for s in range(S):
         r, c = divmod(s, cols)
-        rr, cc = r + dr, c + dc
-        o = rr * cols + cc if 0 <= rr < rows and 0 <= cc < cols else s
+        rr, cc = min(max(r + reach * dr, 0), rows - 1), min(max(c + reach * dc, 0), cols - 1)
+        o = rr * cols + cc
         Z[s, s] += theta
         Z[s, o] += 1.0 - theta
     return Z
 
 
 def biased_gridworld(
-    theta: float, bias: str, size: int = 5, slip: float = 0.1, gamma: float = 0.95
+    theta: float, bias: str, size: int = 5, slip: float = 0.1, gamma: float = 0.95, reach: int = 1
 ) -> POMDP:
     """A size x size grid (``errand.mdp.gridworld``: north, south, west, east, the
     intended move with probability 1 - slip), the goal in the north-east corner: moving into it
     earns 1 and ends the episode (the goal is absorbing, with reward 0). Starts anywhere but the
-    goal. The sensor is biased towards ``bias`` (:func:`biased_observation`)."""
+    goal. The sensor is biased ``reach`` cells towards ``bias`` (:func:`biased_observation`)."""
     if not (isinstance(size, int) and size >= 2):
         raise ProblemError(f"size={size} must be an integer >= 2")
     base = gridworld(size, size, gamma=_gamma(gamma), slip=check_probability("slip", slip))
@@ -100,8 +104,9 @@ def biased_gridworld(
     mdp = MDP(base.states, base.actions, P, base.gamma, lattice=(size, size))
     b0 = np.full(size * size, 1.0 / (size * size - 1))
     b0[goal] = 0.0
-    Z = biased_observation(size, size, theta, bias)
-    return POMDP(mdp, R, Z, b0, f"gridworld({bias}, θ={theta})")
+    Z = biased_observation(size, size, theta, bias, reach)
+    name = f"gridworld({bias}, θ={theta}" + (f", reach {reach})" if reach != 1 else ")")
+    return POMDP(mdp, R, Z, b0, name)
 
 
 def gridworld_goal(pomdp: POMDP) -> int:
