@@ -1,0 +1,87 @@
+features:
+- bias
+- move
+- pick_up
+- deliver
+- p_entity
+- p_entity_act
+- distance
+- p_over_distance
+- priority
+- priority_p_over_distance
+- holding
+- info_entity
+- info_tasks
+- others_waiting
+- expected_distance
+- entropy
+- pair_distance
+- fail_cost
+- info_route
+- route_regret
+- route_first
+weights:
+- -59.45201656211535
+- -21.448650847519048
+- -25.071722078023463
+- -12.931643636572757
+- -3.4279833356440905
+- 4.5937285718139105
+- -0.8855281051857815
+- 2.275750957261252
+- -1.1809774311605599
+- 10.06152186510636
+- -3.1631190596621233
+- 1.042475806762404
+- 38.98715038521556
+- -73.94631627694332
+- -2.5615010517505814
+- 0.0
+- -5.369505364658117
+- 1.380516869591002
+- 0.5613845997581184
+- 1.1216580061466126
+- 1.742988344356243
+trained:
+  episodes: 600
+  wall_s: 1535.2
+  final_eval_total_s: 170.62333333333333
+  manual_eval_total_s: 163.31833333333336
+  keep: best
+  kept_episode: 400
+  kept_eval_total_s: 162.39666666666665
+  workers: 2
+  seed: 0
+  smoothing: k
+  k: 2
+  mu: 0.9
+  alpha: 0.05
+  gamma: 0.995
+  state_mode: most_likely
+  epsilon: 0.1
+  epsilon_min: 0.02
+  epsilon_episodes: 400
+  particles: 300
+  lag_s: 120.0
+  time_limit_s: 1800.0
+  eval_every: 100
+  eval_seeds: 10
+  shaped_reward: ''
+  shaped_scale: 10.0
+  offices:
+  - default
+  - twin_corridor
+  - generated
+  - generated_two_sided
+  sizes:
+  - 1
+  - 2
+  - 3
+  - 4
+  - 5
+  - 6
+  - 7
+  - 8
+  - 9
+  - 10
+  init: config/policy/learned.yaml
