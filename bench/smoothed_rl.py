@@ -491,7 +491,9 @@ def plot(out, plt):
     c = out.get("curves")
     if c:
         steps = c["steps"]["confounded"]
-        for m in CURVE_METHODS:
+        # a method added since the curves were run (Algorithm 4's) is not in them yet
+        ran = [m for m in CURVE_METHODS if m in out[fig_of(m)]["confounded"]["0.9"]]
+        for m in ran:
             ax[0, 0].plot(steps, out[fig_of(m)]
                           ["confounded"]["0.9"][m]["mean"], label=m)  # fmt: skip
         ax[0, 0].set(title="confounded, θ = 0.9: max|Q - Q*|", xlabel="steps")
@@ -499,7 +501,7 @@ def plot(out, plt):
         for problem, ls in (("confounded", "-"), ("random_amdp", "--")):
             if problem not in out["fig_6_3"]:
                 continue
-            for m in CURVE_METHODS:
+            for m in ran:
                 fig_ = fig_of(m)
                 key = "final" if problem == "confounded" else "final_mean_abs"
                 ys = [out[fig_][problem][str(t)][m][key]["mean"] for t in THETAS]
@@ -609,8 +611,8 @@ def report(out: dict) -> None:
             for key in ("final", "final_mean_abs"):
                 print(f"{key} {'max' if key == 'final' else 'mean'}|Q - Q*|, {problem}:")
                 for th in map(str, THETAS):
-                    row = {m: c[fig_of(m)][problem][th][m]
-                           [key]["mean"] for m in CURVE_METHODS}  # fmt: skip
+                    row = {m: c[fig_of(m)][problem][th][m][key]["mean"]
+                           for m in CURVE_METHODS if m in c[fig_of(m)][problem][th]}  # fmt: skip
                     print(f"  θ {th:>5}: " + "  ".join(f"{m} {v:.3f}" for m, v in row.items()))
     if "tables" in out:
         t = out["tables"]
