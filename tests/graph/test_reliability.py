@@ -183,8 +183,10 @@ def test_a_queue_killed_at_any_moment_of_a_delivery_loses_no_outcome(
         tasks = g.all_delivered()
         if moment == "delivered_while_down":
             finished = float(tasks[held][1].split()[6])  # the list's "finished" column
+            # The column shows 0.1 s: at most half of that off, and a stamp of 26.75 s shows as
+            # 26.8, 0.05 off plus the float's last bit (seen in CI).
             assert finished == pytest.approx(handed.stamp.sec + handed.stamp.nanosec * 1e-9,
-                                             abs=0.05)  # fmt: skip
+                                             abs=0.05 + 1e-9)  # fmt: skip
     finally:
         if probe is not None:
             probe.close()
