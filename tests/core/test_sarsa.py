@@ -7,14 +7,15 @@ import numpy as np
 import pytest
 
 from errand.policy import MOVE_TO, Action, PolicyState
-from errand.policy.sarsa import SarsaConfig, SmoothedSarsa
+from errand.policy.features import FEATURES
+from errand.policy.sarsa import SarsaConfig, SarsaPolicy, SmoothedSarsa
 
 
 def state(t, p0):
     return PolicyState(t, np.zeros(2), ("a", "b"), np.zeros((2, 2)), {"x": [p0, 1 - p0]}, (), ())
 
 
-def featurize(s, a):
+def featurize(s, a, candidates=()):
     return np.array([1.0, s.beliefs["x"][0]])
 
 
@@ -76,7 +77,7 @@ def test_k_0_is_plain_sarsa_on_the_filtered_beliefs():
 def test_the_discount_is_gamma_to_the_elapsed_sim_seconds():
     cfg = SarsaConfig(k=0, alpha=1.0, gamma=0.9, state_mode="belief")
     for dt in (1.0, 7.5, 30.0):
-        learner = SmoothedSarsa(lambda s, a: np.array([1.0]), np.array([2.0]), cfg)
+        learner = SmoothedSarsa(lambda s, a, c: np.array([1.0]), np.array([2.0]), cfg)
         learner.decided(state(0.0, 0.5), ACT, 0.0, 0.0, None)
         (delta,) = learner.decided(state(dt, 0.5), ACT, 1.0, dt, None)
         assert delta == pytest.approx(1.0 + 0.9**dt * 2.0 - 2.0)
@@ -86,7 +87,7 @@ def test_the_most_likely_state_mode_backs_up_on_certainty():
     cfg = SarsaConfig(k=0, alpha=1.0, gamma=1.0)  # most_likely, the thesis' choice
     seen = []
     learner = SmoothedSarsa(
-        lambda s, a: seen.append(s.beliefs["x"]) or np.zeros(2), np.zeros(2), cfg
+        lambda s, a, c: seen.append(s.beliefs["x"]) or np.zeros(2), np.zeros(2), cfg
     )
     learner.decided(state(0.0, 0.3), ACT, 0.0, 0.0, None)
     np.testing.assert_array_equal(seen[-1], [0.0, 1.0])
@@ -254,3 +255,72 @@ def test_mu_smoothing_without_smoothed_beliefs_is_plain_sarsa():
         SarsaConfig(smoothing="nu")
     with pytest.raises(ValueError, match=r"mu=1.0 is out of range \[0, 1\)"):
         SarsaConfig(smoothing="mu", mu=1.0)
+
+
+def two_task_state():
+    from errand.policy import TaskView
+
+    geo = toy_geometry()
+    tasks = (TaskView(1, "mug", "ann", 5.0), TaskView(2, "pen", "ann", 2.0))
+    beliefs = {"mug": np.array([0.1, 0.9]), "pen": np.array([0.8, 0.2]),
+               "ann": np.array([0.3, 0.7])}  # fmt: skip
+    return geo, PolicyState(0.0, np.array([1.0, 2.0]), ("a", "b"), geo.means, beliefs, (), tasks)
+
+
+def test_the_centred_form_splits_phi_into_its_candidates_mean_and_a_part_that_sums_to_zero():
+    from errand.policy.features import ADV_FEATURES, MEAN_FEATURES, RAW_FEATURES
+    from errand.policy.features import candidate_features
+
+    geo, s = two_task_state()
+    pol = SarsaPolicy(geo)
+    cands = pol.candidates(s)
+    raw = candidate_features(s, cands, geo, "raw")
+    cen = candidate_features(s, cands, geo, "centred")
+    n = len(RAW_FEATURES)
+    assert len(cands) >= 3 and not raw[:, n:].any() and not cen[:, :n].any()
+    mean = cen[:, [FEATURES.index(f) for f in MEAN_FEATURES]]
+    adv = cen[:, [FEATURES.index(f) for f in ADV_FEATURES]]
+    np.testing.assert_allclose(mean, np.broadcast_to(raw[:, :n].mean(axis=0), mean.shape))
+    np.testing.assert_allclose(adv.sum(axis=0), 0.0, atol=1e-12)
+    np.testing.assert_allclose(adv + mean[:, 1:], raw[:, 1:n], atol=1e-12)  # bias aside
+    with pytest.raises(ValueError, match="q_form='flat'"):
+        candidate_features(s, cands, geo, "flat")
+
+
+def test_raw_weights_converted_to_the_centred_form_score_every_candidate_the_same():
+    from errand.policy.features import RAW_FEATURES, to_centred
+
+    geo, s = two_task_state()
+    w = np.zeros(len(FEATURES))
+    w[: len(RAW_FEATURES)] = np.random.default_rng(4).normal(size=len(RAW_FEATURES))
+    raw = SarsaPolicy(geo, w)
+    cen = SarsaPolicy(geo, to_centred(w), SarsaConfig(q_form="centred"))
+    cands = raw.candidates(s)
+    np.testing.assert_allclose(cen.scores(s, cands), raw.scores(s, cands), rtol=1e-9)
+    assert cen.decide(s).chosen_index == raw.decide(s).chosen_index
+    names = cen.decide(s).contributions["names"]
+    assert names[0] == "mean_bias" and not any(n in RAW_FEATURES for n in names)
+    # a form's weights are refused in the other form, naming the way across
+    with pytest.raises(ValueError, match="to_centred"):
+        SarsaPolicy(geo, w, SarsaConfig(q_form="centred"))
+    with pytest.raises(ValueError, match="raw Q form"):
+        SarsaPolicy(geo, to_centred(w))
+    with pytest.raises(ValueError, match="q_form='x'"):
+        SarsaConfig(q_form="x")
+
+
+def test_centred_learning_moves_only_the_centred_forms_weights_and_the_mean_part_alone_by_value():
+    """One backup with k = 0: the step is alpha * delta * phi / (1 + |phi|^2) on the centred
+    phi, so the raw weights stay 0, and the advantage step is the chosen candidate's part."""
+    from errand.policy.features import RAW_FEATURES, candidate_features
+
+    geo, s = two_task_state()
+    cfg = SarsaConfig(k=0, alpha=0.5, q_form="centred", state_mode="belief")
+    pol = SarsaPolicy(geo, None, cfg, learning=True)
+    d0 = pol.decide(s)
+    d1 = pol.decide(replace(s, t=10.0), reward=-10.0, elapsed_s=10.0)
+    phi = candidate_features(s, d0.candidates, geo, "centred")[d0.chosen_index]
+    delta = -10.0  # zero weights: Q = 0 now and next
+    np.testing.assert_allclose(pol.weights, 0.5 * delta * phi / (1.0 + phi @ phi))
+    assert not pol.weights[: len(RAW_FEATURES)].any()
+    assert d1 is not None

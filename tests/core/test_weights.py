@@ -8,12 +8,31 @@ from errand.policy.features import FEATURES
 from errand.policy.weights import WeightsError, load_weights, save_weights
 
 
-def test_weights_round_trip_exactly(tmp_path):
+@pytest.mark.parametrize("form", ["raw", "centred"])
+def test_weights_round_trip_exactly_in_either_q_form(tmp_path, form):
+    from errand.policy.features import RAW_FEATURES
+
     w = np.random.default_rng(1).normal(size=len(FEATURES))
+    n = len(RAW_FEATURES)
+    w[n:] = 0.0 if form == "raw" else w[n:]
+    w[:n] = w[:n] if form == "raw" else 0.0
     path = save_weights(tmp_path / "w.yaml", w, {"episodes": 12, "seed": 3})
     back, trained = load_weights(path)
     np.testing.assert_array_equal(back, w)
-    assert trained == {"episodes": 12, "seed": 3}
+    assert trained == {"episodes": 12, "seed": 3, "q_form": form}
+    names = yaml.safe_load(path.read_text())["features"]
+    assert (names == list(RAW_FEATURES)) == (form == "raw")  # only the form's features written
+
+
+def test_a_file_of_raw_and_centred_features_is_refused(tmp_path):
+    p = tmp_path / "both.yaml"
+    p.write_text(yaml.safe_dump({"features": ["bias", "adv_distance"], "weights": [1.0, 2.0]}))
+    with pytest.raises(WeightsError, match="one Q form or the other"):
+        load_weights(p)
+    p.write_text(yaml.safe_dump({"features": ["adv_distance"], "weights": [1.0],
+                                 "trained": {"q_form": "raw"}}))  # fmt: skip
+    with pytest.raises(WeightsError, match="trained.q_form is 'raw'"):
+        load_weights(p)
 
 
 def test_a_file_of_fewer_features_loads_by_name_and_the_rest_weigh_nothing(tmp_path):

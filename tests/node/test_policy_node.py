@@ -157,19 +157,25 @@ def test_the_shaped_reward_file_is_loaded_or_refused_at_start(context, tmp_path)
         assert "parameter 'shaped_reward.file'" in str(err.value) and reason in str(err.value)
 
 
-def test_the_sarsa_policy_decides_with_every_candidates_feature_terms(harness, tmp_path):
+@pytest.mark.parametrize("form", ["raw", "centred"])
+def test_the_sarsa_policy_decides_with_every_candidates_feature_terms(harness, tmp_path, form):
+    """The same weights in either Q form (decision 75) choose the same; each names its own
+    features' terms."""
+    from errand.policy.features import ADV_FEATURES, MEAN_FEATURES, RAW_FEATURES, to_centred
+
     weights = np.zeros(len(FEATURES))
     weights[FEATURES.index("p_entity_act")] = 5.0  # act where the entity is believed
     weights[FEATURES.index("distance")] = -1.0
-    path = save_weights(tmp_path / "w.yaml", weights)
+    names = RAW_FEATURES if form == "raw" else MEAN_FEATURES + ADV_FEATURES
+    path = save_weights(tmp_path / "w.yaml", weights if form == "raw" else to_centred(weights))
     node = harness.add(PolicyNode(context=harness.context, parameter_overrides=sarsa_params(path)))
     _, decisions = serve_one_task(harness, node)
     assert harness.spin_until(lambda: decisions)
     d = decisions[0]
-    assert list(d.feature_names) == list(FEATURES)
+    assert list(d.feature_names) == list(names)
     assert (d.chosen.type, d.chosen.region) == (RobotCommand.PICK_UP, "kitchen_counter")
     for c in d.candidates:
-        assert len(c.contributions) == len(FEATURES)
+        assert len(c.contributions) == len(names)
         assert sum(c.contributions) == pytest.approx(c.q)
     assert max(c.q for c in d.candidates) == d.candidates[d.chosen_index].q
 

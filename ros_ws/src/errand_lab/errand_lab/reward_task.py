@@ -37,8 +37,9 @@ class Recording:
 
 
 def episode_pairs(office_name: str, policy_name: str, episodes: int, seed: int, weights=None,
-                  sizes=(2, 3, 4)) -> list[tuple[str, str]]:  # fmt: skip
-    """The (state, action) pairs of ``episodes`` headless episodes of the named policy."""
+                  sizes=(2, 3, 4), config=None) -> list[tuple[str, str]]:  # fmt: skip
+    """The (state, action) pairs of ``episodes`` headless episodes of the named policy
+    (``weights`` and the SarsaConfig ``config``: the learned one's)."""
     pairs = []
     for i in range(episodes):
         rng = np.random.default_rng([seed, i, 10])
@@ -49,6 +50,7 @@ def episode_pairs(office_name: str, policy_name: str, episodes: int, seed: int, 
                 policy_name,
                 episode,
                 weights=weights,
+                **({"config": config} if config is not None else {}),
                 rng=None if policy_name == "manual" else rng.spawn(1)[0],
             )
         )
@@ -153,12 +155,16 @@ class DeliveryTask:
         else:
             if a.episodes < 1:
                 raise MDPError(f"--episodes {a.episodes}: must be >= 1")
-            weights = None
+            weights = config = None
             if a.from_policy == "sarsa":
+                from errand.policy.sarsa import SarsaConfig
                 from errand.policy.weights import load_weights
 
-                weights, _ = load_weights(a.weights)
-            pairs = episode_pairs(a.office, a.from_policy, a.episodes, a.demo_seed, weights)
+                weights, trained = load_weights(a.weights)
+                config = SarsaConfig(state_mode=trained.get("state_mode") or "most_likely",
+                                     q_form=trained["q_form"])  # fmt: skip
+            pairs = episode_pairs(a.office, a.from_policy, a.episodes, a.demo_seed, weights,
+                                  config=config)  # fmt: skip
             source = f"{a.episodes} episodes of the {a.from_policy} policy"
         si = {s: i for i, s in enumerate(mdp.states)}
         ai = {x: i for i, x in enumerate(mdp.actions)}

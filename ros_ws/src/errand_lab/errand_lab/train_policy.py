@@ -80,6 +80,13 @@ class TrainSettings:
     state_mode: str = _opt(
         "most_likely", "the smoothed state backed up on", choices=("most_likely", "belief")
     )
+    q_form: str = _opt(
+        "raw",
+        "how Q reads the features: raw (w . phi) or centred (a state-value part over the mean "
+        "of the decision's candidates plus a part centred over them, which alone ranks; "
+        "raw --init weights are converted, deciding as they did)",
+        choices=("raw", "centred"),
+    )
     epsilon: float = _opt(0.3, "exploration probability at the start")
     epsilon_min: float = _opt(0.02, "exploration probability after the decay")
     epsilon_episodes: int = _opt(2000, "episodes over which epsilon decays linearly")
@@ -121,7 +128,7 @@ class TrainSettings:
     def sarsa_config(self) -> SarsaConfig:
         return SarsaConfig(k=self.k, alpha=self.alpha, gamma=self.gamma,
                            state_mode=self.state_mode, smoothing=self.smoothing,
-                           mu=self.mu)  # fmt: skip
+                           mu=self.mu, q_form=self.q_form)  # fmt: skip
 
     @property
     def lag_updates(self) -> int:
@@ -468,14 +475,16 @@ def _t_interval(values) -> dict:
 def held_back_report(
     settings: TrainSettings, office: str, arms: dict, n_seeds: int, ray: str | None = None
 ) -> dict:
-    """Each arm (name -> (weights or None for the manual policy, its state_mode)) on the held-back
+    """Each arm (name -> (weights or None for the manual policy, its state_mode, its q_form;
+    None: the settings')) on the held-back
     scenarios of ``office`` (:func:`held_back_specs`): mean total completion time [95 %] and each
     learned arm's paired difference from manual (manual - arm: > 0 is faster than manual)."""
     specs = held_back_specs(office, n_seeds)
     totals = {}
     with FanOut(settings.workers, ray=ray) as fan:
-        for name, (weights, mode) in arms.items():
+        for name, (weights, mode, form) in arms.items():
             s = settings if mode is None else replace(settings, state_mode=mode)
+            s = s if form is None else replace(s, q_form=form)
             totals[name] = evaluate(fan, s, weights, specs)["totals_s"]
     man = np.array(totals["manual"])
     out = {"office": office, "scenarios": len(specs), "sizes": list(EVAL_SIZES), "arms": {}}
@@ -567,8 +576,9 @@ def _office_file(path: str) -> str:
 
 
 def cmd_train_policy(a) -> int:
+    from errand.policy.features import to_centred
     from errand.policy.sarsa import zero_weights
-    from errand.policy.weights import WeightsError, load_weights, save_weights
+    from errand.policy.weights import WeightsError, load_weights, q_form_of, save_weights
     from errand.mdp import MDPError
 
     import psutil
@@ -596,6 +606,11 @@ def cmd_train_policy(a) -> int:
                 raise ValueError(f"--shaped-reward: {exc}") from None
         init_file = a.init or (str(SHIPPED_WEIGHTS) if office else None)
         init = load_weights(init_file)[0] if init_file else zero_weights()
+        if q_form_of(init) != settings.q_form:
+            if settings.q_form == "raw":
+                raise ValueError(f"--init {init_file} is centred-form weights: train it with "
+                                 "--q-form centred")  # fmt: skip
+            init = to_centred(init)  # the same Q, so the same decisions, to start from
         name = a.name or (Path(office).stem if office else "learned")
         if office and not a.name and name == Path(SHIPPED_WEIGHTS).stem:
             name += "_office"  # never over the shipped weights
@@ -630,8 +645,9 @@ def cmd_train_policy(a) -> int:
     if office:
         shipped_w, shipped_t = load_weights(SHIPPED_WEIGHTS)
         shipped_mode = shipped_t.get("state_mode") or "most_likely"
-        arms = {"manual": (None, None), "shipped": (shipped_w, shipped_mode),
-                "trained": (kept["weights"], None)}  # fmt: skip
+        arms = {"manual": (None, None, None),
+                "shipped": (shipped_w, shipped_mode, shipped_t["q_form"]),
+                "trained": (kept["weights"], None, None)}  # fmt: skip
         report = held_back_report(settings, office, arms, a.held_back, ray=a.ray)
         (run_dir / "report.json").write_text(json.dumps(report, indent=1))
         trained["held_back"] = {k: round(v["total_s"]["mean"], 1)

@@ -3,7 +3,7 @@ define."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -120,7 +120,9 @@ def setup_from(p: dict) -> PolicySetup:
                 raise ValueError("parameter 'weights' is empty: policy sarsa needs a file")
             out.weights, out.trained = load_weights(p["weights"])
             mode = p["state_mode"] or out.trained.get("state_mode") or "most_likely"
-            out.sarsa = build(SarsaConfig, {**p, "state_mode": mode})
+            out.sarsa = replace(
+                build(SarsaConfig, {**p, "state_mode": mode}), q_form=out.trained["q_form"]
+            )  # the file's form
         elif p["policy"] == "pouct":
             fields = {**POUCT_PARAMS, "cost_per_s": "cost_per_s", "rollout": "pouct.rollout"}
             out.pouct = build(PouctConfig, p, fields)
@@ -158,6 +160,7 @@ def policy_for_office(setup: PolicySetup, p: dict, office, smoothed):
     )  # fmt: skip
     how = f"k {p['k']}" if p["smoothing"] == "k" else f"mu {p['mu']}"
     return policy, (f"sarsa: weights {p['weights']}, state {setup.sarsa.state_mode}, "
+                    f"Q {setup.sarsa.q_form}, "
                     f"learning {p['learning']}, smoothing {how}")  # fmt: skip
 
 

@@ -25,8 +25,8 @@ import numpy as np
 
 from .core import DELIVER, MOVE_TO, PICK_UP, Action, PolicyState, needed_entity
 
-#: The features, in order (docs/policy.md explains each).
-FEATURES = (
+#: The raw features phi(s, a), in order (docs/policy.md explains each).
+RAW_FEATURES = (
     "bias",
     "move",
     "pick_up",
@@ -51,9 +51,19 @@ FEATURES = (
     "route_regret",
     "route_first",
 )
+#: The ``centred`` Q form (decision 75): Q(s, a) = v . mean_C phi(s, .) + u . (phi(s, a) -
+#: mean_C phi(s, .)) over the decision's candidates C. The mean part is the same for every
+#: candidate (it can only predict the state's value); the centred part sums to zero over C (it
+#: can only rank). ``adv_bias`` would always be 0 and is left out.
+MEAN_FEATURES = tuple(f"mean_{f}" for f in RAW_FEATURES)
+ADV_FEATURES = tuple(f"adv_{f}" for f in RAW_FEATURES if f != "bias")
+FEATURES = RAW_FEATURES + MEAN_FEATURES + ADV_FEATURES
+#: How Q reads the features: ``raw``, w . phi (every weights file before decision 75), or
+#: ``centred`` (the mean and centred parts; the raw slots are 0).
+Q_FORMS = ("raw", "centred")
 #: The features of the weights shipped before issue 19; a weights file may name a subset of
 #: FEATURES (those it leaves out weigh 0, so such a file decides as it did).
-BASIC_FEATURES = FEATURES[:14]
+BASIC_FEATURES = RAW_FEATURES[:14]
 DIST_UNIT_M = 10.0
 PRIORITY_UNIT = 10.0
 
@@ -217,8 +227,8 @@ def route_regrets(state: PolicyState, geo: OfficeGeometry, dist: np.ndarray) -> 
 
 def features(state: PolicyState, action: Action, geo: OfficeGeometry,
              ctx: StateContext | None = None) -> np.ndarray:  # fmt: skip
-    """phi(s, a), ordered as FEATURES. ``ctx`` (:func:`state_context`) is computed if not
-    given: pass it when scoring many actions of one state."""
+    """The raw phi(s, a), ordered as RAW_FEATURES. ``ctx`` (:func:`state_context`) is computed
+    if not given: pass it when scoring many actions of one state."""
     if ctx is None:
         ctx = state_context(state, geo)
     dist = ctx.dist
@@ -273,3 +283,39 @@ def features(state: PolicyState, action: Action, geo: OfficeGeometry,
             float(action.task_id in ctx.regret and ctx.regret[action.task_id] < 1e-9),
         ]
     )
+
+
+def candidate_features(
+    state: PolicyState, actions, geo: OfficeGeometry, q_form: str = "raw"
+) -> np.ndarray:
+    """(len(actions), len(FEATURES)): phi of every candidate of one decision, in ``q_form``:
+    ``raw``, the raw features (the other slots 0); ``centred``, their mean over ``actions`` and
+    each candidate's difference from it (the raw slots 0)."""
+    if q_form not in Q_FORMS:
+        raise ValueError(f"q_form={q_form!r}: expected one of {Q_FORMS}")
+    ctx = state_context(state, geo)
+    raw = np.array([features(state, a, geo, ctx=ctx) for a in actions], dtype=float)
+    raw = raw.reshape(len(actions), len(RAW_FEATURES))
+    out = np.zeros((len(actions), len(FEATURES)))
+    n = len(RAW_FEATURES)
+    if q_form == "raw":
+        out[:, :n] = raw
+        return out
+    mean = raw.mean(axis=0) if len(actions) else np.zeros(n)
+    out[:, n : 2 * n] = mean
+    out[:, 2 * n :] = (raw - mean)[:, 1:]  # bias is always 1: its centred part is 0
+    return out
+
+
+def to_centred(weights) -> np.ndarray:
+    """Raw-form weights (a vector over FEATURES whose mean and centred slots are 0) as
+    centred-form weights with the same Q for every candidate: w . phi = w . mean + w . (phi -
+    mean), so both parts take w."""
+    w = np.asarray(weights, dtype=float)
+    n = len(RAW_FEATURES)
+    if w.shape != (len(FEATURES),) or np.any(w[n:]):
+        raise ValueError("to_centred takes raw-form weights (mean_* and adv_* all 0)")
+    out = np.zeros(len(FEATURES))
+    out[n : 2 * n] = w[:n]
+    out[2 * n :] = w[1:n]
+    return out

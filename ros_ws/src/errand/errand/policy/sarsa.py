@@ -31,7 +31,7 @@ from typing import Callable
 import numpy as np
 
 from .core import MOVE_TO, Action, Decision, Policy, PolicyState, candidate_regions, serve
-from .features import FEATURES, OfficeGeometry, features, state_context
+from .features import FEATURES, Q_FORMS, RAW_FEATURES, OfficeGeometry, candidate_features
 from .smoothing import KSmoothing, Learner, MuSmoothing, Step
 
 
@@ -43,6 +43,8 @@ class SarsaConfig:
     state_mode: str = "most_likely"
     smoothing: str = "k"  # "k": Algorithm 3, delay k; "mu": Algorithm 4, mu-smoothing
     mu: float = 0.9
+    #: How Q reads the features (errand.policy.features.Q_FORMS; decision 75).
+    q_form: str = "raw"
 
     def __post_init__(self):
         if not (isinstance(self.k, int) and 0 <= self.k <= 50):
@@ -57,6 +59,8 @@ class SarsaConfig:
             raise ValueError(f"smoothing={self.smoothing!r}: expected k or mu")
         if not 0.0 <= self.mu < 1.0:
             raise ValueError(f"mu={self.mu} is out of range [0, 1)")
+        if self.q_form not in Q_FORMS:
+            raise ValueError(f"q_form={self.q_form!r}: expected raw or centred")
 
 
 def most_likely(beliefs: dict) -> dict:
@@ -76,6 +80,7 @@ class _Step:
     state: PolicyState
     action: Action
     phi: np.ndarray | None = None  # on the latest smoothed state estimated
+    candidates: tuple = ()  # the decision's candidates (the centred Q form's mean is over them)
     reward: float | None = None  # r_d, known at decision d + 1
     elapsed_s: float | None = None
 
@@ -83,12 +88,13 @@ class _Step:
 class SmoothedSarsa:
     """The learner: weights, and the schedule of its delayed backups
     (:mod:`errand.policy.smoothing`: ``config.smoothing`` "k", Algorithm 3 with delay ``k``, or
-    "mu", Algorithm 4). ``featurize(state, action)`` is phi
-    (:func:`errand.policy.features.features` with the office's geometry)."""
+    "mu", Algorithm 4). ``featurize(state, action, candidates)`` is phi of ``action`` among the
+    decision's ``candidates`` (:func:`errand.policy.features.candidate_features` with the
+    office's geometry)."""
 
     def __init__(
         self,
-        featurize: Callable[[PolicyState, Action], np.ndarray],
+        featurize: Callable[[PolicyState, Action, tuple], np.ndarray],
         weights: np.ndarray,
         config: SarsaConfig = SarsaConfig(),
     ):
@@ -120,7 +126,7 @@ class SmoothedSarsa:
             state = replace(state, beliefs={**state.beliefs, **b})
         elif self.config.state_mode == "most_likely":
             state = replace(state, beliefs=most_likely(state.beliefs))
-        return np.asarray(self.featurize(state, step.action), dtype=float)
+        return np.asarray(self.featurize(state, step.action, step.candidates), dtype=float)
 
     def _estimate(self, step: Step, lag: int):
         """phi on the smoothed belief at the decision's stamp (lag >= 1), or on the filtered one
@@ -144,17 +150,19 @@ class SmoothedSarsa:
         self.weights = self.weights + dw
 
     def decided(
-        self, state: PolicyState, action: Action, reward: float, elapsed_s: float, smoothed
-    ):
+        self, state: PolicyState, action: Action, reward: float, elapsed_s: float, smoothed,
+        candidates: tuple = (),
+    ):  # fmt: skip
         """Decision j made: ``reward`` and ``elapsed_s`` are r_{j-1} and dt_{j-1} (ignored for
-        the first). ``smoothed(t)`` gives the smoothed beliefs at a past decision's stamp.
+        the first). ``smoothed(t)`` gives the smoothed beliefs at a past decision's stamp;
+        ``candidates``, what the decision chose ``action`` from.
         Returns the TD errors of the backups made (k: that of decision j - 1 - k; mu: the
         one-step backup of decision j - 1)."""
         if self.schedule.steps:
             last = self.schedule.steps[-1].data
             last.reward, last.elapsed_s = float(reward), float(elapsed_s)
         self._smoothed = smoothed
-        return self.schedule.step(_Step(state.t, state, action))
+        return self.schedule.step(_Step(state.t, state, action, candidates=tuple(candidates)))
 
     def end(self, reward: float, elapsed_s: float, smoothed) -> list:
         """The episode ended ``elapsed_s`` after the last decision, with ``reward`` since it:
@@ -171,9 +179,9 @@ class SmoothedSarsa:
         decision k back from it; mu: every decision in the window)."""
         return self.schedule.stamps_needed(lambda d: d.t)
 
-    def phi_now(self, state: PolicyState, action: Action) -> np.ndarray:
+    def phi_now(self, state: PolicyState, action: Action, candidates: tuple = ()) -> np.ndarray:
         """phi on the belief a decision is made on (the filtered one, in the state mode)."""
-        return self._phi(_Step(state.t, state, action), None)
+        return self._phi(_Step(state.t, state, action, candidates=tuple(candidates)), None)
 
 
 def zero_weights() -> np.ndarray:
@@ -211,6 +219,13 @@ class SarsaPolicy(Policy):
         w = zero_weights() if weights is None else np.asarray(weights, dtype=float)
         if w.shape != (len(FEATURES),) or not np.all(np.isfinite(w)):
             raise ValueError(f"weights must be {len(FEATURES)} finite numbers, got {w.tolist()}")
+        n = len(RAW_FEATURES)
+        outside = w[n:] if config.q_form == "raw" else w[:n]
+        if np.any(outside):
+            raise ValueError(
+                f"weights outside the {config.q_form} Q form's features are not 0 "
+                "(errand.policy.features.to_centred converts raw weights)"
+            )
         if not 0.0 <= epsilon <= 1.0:
             raise ValueError(f"epsilon={epsilon} is out of range [0, 1]")
         if epsilon > 0 and rng is None:
@@ -219,7 +234,8 @@ class SarsaPolicy(Policy):
         self.epsilon, self.learning, self.rng = epsilon, learning, rng
         self.move_s, self.p_min, self.here_m = move_s, p_min, here_m
         self.smoothed = smoothed
-        self.learner = SmoothedSarsa(lambda s, a: features(s, a, geometry), w, config)
+        self.learner = SmoothedSarsa(self._featurize, w, config)
+        self._form_idx = np.arange(n) if config.q_form == "raw" else np.arange(n, len(FEATURES))
 
     @property
     def weights(self) -> np.ndarray:
@@ -235,14 +251,21 @@ class SarsaPolicy(Policy):
             out.append(serve(task, name, task.object_id in state.held))
         return out
 
+    def _featurize(self, state: PolicyState, action: Action, candidates: tuple) -> np.ndarray:
+        """The learner's phi of ``action`` among ``candidates`` (itself alone if none given)."""
+        cands = list(candidates) if self.config.q_form == "centred" else []
+        cands = cands or [action]
+        i = next((j for j, c in enumerate(cands) if c == action), None)
+        if i is None:
+            cands, i = cands + [action], len(cands)
+        return candidate_features(state, cands, self.geometry, self.config.q_form)[i]
+
     def _phis(self, state: PolicyState, candidates: list[Action]) -> np.ndarray:
         """phi of every candidate on the state in the learner's mode (its ``phi_now``), the
         state's own part computed once."""
         if self.learner.config.state_mode == "most_likely":
             state = replace(state, beliefs=most_likely(state.beliefs))
-        ctx = state_context(state, self.geometry)
-        return np.array([features(state, a, self.geometry, ctx=ctx) for a in candidates],
-                        dtype=float).reshape(len(candidates), -1)  # fmt: skip
+        return candidate_features(state, candidates, self.geometry, self.config.q_form)
 
     def scores(self, state: PolicyState, candidates: list[Action]) -> np.ndarray:
         return self._phis(state, candidates) @ self.weights
@@ -255,11 +278,14 @@ class SarsaPolicy(Policy):
         q = phis @ self.weights
         explore = self.epsilon > 0 and self.rng.uniform() < self.epsilon
         i = int(self.rng.integers(len(cands))) if explore else int(np.argmax(q))
-        # Every candidate's terms w_i * phi_i (they sum to its Q), for /policy/decision.
-        contrib = {"names": list(FEATURES), "values": (self.weights * phis).tolist()}
+        # Every candidate's terms w_i * phi_i over its Q form's features (they sum to its Q),
+        # for /policy/decision.
+        idx = self._form_idx
+        contrib = {"names": [FEATURES[j] for j in idx],
+                   "values": (self.weights[idx] * phis[:, idx]).tolist()}  # fmt: skip
         td = []
         if self.learning:
-            td = self.learner.decided(state, cands[i], reward, elapsed_s, self.smoothed)
+            td = self.learner.decided(state, cands[i], reward, elapsed_s, self.smoothed, cands)
         return Decision(
             state.t, cands, q, i, explore, reward, elapsed_s, td[-1] if td else 0.0, contrib
         )
