@@ -1,0 +1,127 @@
+features:
+- mean_bias
+- mean_move
+- mean_pick_up
+- mean_deliver
+- mean_p_entity
+- mean_p_entity_act
+- mean_distance
+- mean_p_over_distance
+- mean_priority
+- mean_priority_p_over_distance
+- mean_holding
+- mean_info_entity
+- mean_info_tasks
+- mean_others_waiting
+- mean_expected_distance
+- mean_entropy
+- mean_pair_distance
+- mean_fail_cost
+- mean_info_route
+- mean_route_regret
+- mean_route_first
+- adv_move
+- adv_pick_up
+- adv_deliver
+- adv_p_entity
+- adv_p_entity_act
+- adv_distance
+- adv_p_over_distance
+- adv_priority
+- adv_priority_p_over_distance
+- adv_holding
+- adv_info_entity
+- adv_info_tasks
+- adv_others_waiting
+- adv_expected_distance
+- adv_entropy
+- adv_pair_distance
+- adv_fail_cost
+- adv_info_route
+- adv_route_regret
+- adv_route_first
+weights:
+- -59.798117109605215
+- -22.900931299054186
+- -26.901115173584916
+- -9.996070636966136
+- -3.597661870021306
+- 4.3837473559890086
+- -1.6080682543270188
+- 0.9951920818837674
+- 1.0858803737340728
+- 10.218499729713667
+- -2.754451795720766
+- 0.4800221050471376
+- 39.44958072410323
+- -75.3593964076384
+- -0.5848746457582666
+- 0.0
+- -3.7635520929658695
+- 1.6340258242663368
+- -0.3412924609642515
+- 2.625327996311838
+- 1.346187398949481
+- -22.04971178525433
+- -26.572597627166115
+- -11.686109350214455
+- -3.907446198477259
+- 4.162993971324426
+- -2.035822886110555
+- 1.94143462458806
+- -3.0735115666957515
+- 9.876257264102646
+- -3.341272926249645
+- 0.39978473427171035
+- 36.74060979469401
+- -69.18242261062099
+- -4.45244525167756
+- 0.0
+- -4.4883816313428975
+- 0.6430838007981808
+- 0.5950547735702689
+- -0.129421728315758
+- -0.009496276639882756
+trained:
+  episodes: 600
+  wall_s: 1528.1
+  final_eval_total_s: 181.93499999999997
+  manual_eval_total_s: 163.31833333333336
+  keep: best
+  kept_episode: 500
+  kept_eval_total_s: 163.5883333333333
+  workers: 2
+  seed: 0
+  smoothing: k
+  k: 2
+  mu: 0.9
+  alpha: 0.05
+  gamma: 0.995
+  state_mode: most_likely
+  q_form: centred
+  epsilon: 0.1
+  epsilon_min: 0.02
+  epsilon_episodes: 400
+  particles: 300
+  lag_s: 120.0
+  time_limit_s: 1800.0
+  eval_every: 100
+  eval_seeds: 10
+  shaped_reward: ''
+  shaped_scale: 10.0
+  offices:
+  - default
+  - twin_corridor
+  - generated
+  sizes:
+  - 1
+  - 2
+  - 3
+  - 4
+  - 5
+  - 6
+  - 7
+  - 8
+  - 9
+  - 10
+  init: config/policy/learned.yaml
