@@ -233,15 +233,21 @@ def _run(item):
 
 
 def run_jobs(jobs: list, rows_path: Path, workers) -> dict:
-    """{key: row} for every (key, kind, params) job, those in ``rows_path`` read back, the rest
-    run (``workers``: the parsed command line's --workers and --ray) and appended as they
+    """{key: row} for every (key, kind, params) job, those in ``rows_path`` (and in its packed
+    copy ``rows_path``.gz, committed so that a long part resumes on a fresh clone) read back, the
+    rest run (``workers``: the parsed command line's --workers and --ray) and appended as they
     finish."""
+    import gzip
+
     done = {}
-    if rows_path.exists():
-        for line in rows_path.read_text().splitlines():
-            if line.strip():
-                r = json.loads(line)
-                done[r["key"]] = r
+    packed = rows_path.with_name(rows_path.name + ".gz")
+    for src in (packed, rows_path):
+        if src.exists():
+            text = gzip.decompress(src.read_bytes()).decode() if src == packed else src.read_text()
+            for line in text.splitlines():
+                if line.strip():
+                    r = json.loads(line)
+                    done[r["key"]] = r
     todo = [j for j in jobs if j[0] not in done]
     if todo:
         print(f"{len(todo)} runs to go ({len(jobs) - len(todo)} checkpointed)", flush=True)

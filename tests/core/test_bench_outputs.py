@@ -216,3 +216,34 @@ def test_the_learned_policy_bench_refuses_a_bad_arm_naming_it():
         out = subprocess.run([sys.executable, str(BENCH / "learned_policy.py"), "--arm", arm],
                              capture_output=True, text=True, cwd=ROOT, timeout=300)  # fmt: skip
         assert out.returncode == 2 and reason in out.stderr, out.stderr
+
+
+def test_smoothed_rl_reads_its_packed_rows_and_runs_only_what_neither_holds(tmp_path, monkeypatch):
+    """A long part (dmc_thesis) resumes on a fresh clone from the committed rows.jsonl.gz."""
+    import gzip
+
+    import smoothed_rl
+
+    rows = tmp_path / "smoothed_rl.rows.jsonl"
+    packed = tmp_path / "smoothed_rl.rows.jsonl.gz"
+    packed.write_bytes(gzip.compress(b'{"key": "a", "v": 1}\n'))
+    rows.write_text('{"key": "b", "v": 2}\n')
+    ran = []
+
+    class Fan:
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc):
+            return False
+
+        def as_done(self, fn, todo):
+            for key, _kind, params in todo:
+                ran.append(key)
+                yield key, {"v": params["v"]}
+
+    monkeypatch.setattr(smoothed_rl.fanout, "from_args", lambda workers: Fan())
+    jobs = [("a", "x", {"v": 0}), ("b", "x", {"v": 0}), ("c", "x", {"v": 3})]
+    out = smoothed_rl.run_jobs(jobs, rows, None)
+    assert ran == ["c"] and [out[k]["v"] for k in "abc"] == [1, 2, 3]
+    assert '"key": "c"' in rows.read_text()  # appended to the live file, never to the packed one
