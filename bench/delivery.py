@@ -125,8 +125,7 @@ def policy_for(arm: str, episode, rng=None):
         return lab_episode.make_policy("manual", episode)
     if "w" not in _WEIGHTS:  # the state mode it was trained in (the thesis' most_likely if none)
         _WEIGHTS["w"], trained = load_weights(_WEIGHTS["path"])
-        _WEIGHTS["config"] = SarsaConfig(state_mode=trained.get("state_mode") or "most_likely",
-                                         q_form=trained["q_form"])  # fmt: skip
+        _WEIGHTS["config"] = SarsaConfig.of_weights(trained)
     return lab_episode.make_policy("sarsa", episode, weights=_WEIGHTS["w"],
                                    config=_WEIGHTS["config"])  # fmt: skip
 

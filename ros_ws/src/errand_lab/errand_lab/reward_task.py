@@ -161,8 +161,7 @@ class DeliveryTask:
                 from errand.policy.weights import load_weights
 
                 weights, trained = load_weights(a.weights)
-                config = SarsaConfig(state_mode=trained.get("state_mode") or "most_likely",
-                                     q_form=trained["q_form"])  # fmt: skip
+                config = SarsaConfig.of_weights(trained)
             pairs = episode_pairs(a.office, a.from_policy, a.episodes, a.demo_seed, weights,
                                   config=config)  # fmt: skip
             source = f"{a.episodes} episodes of the {a.from_policy} policy"

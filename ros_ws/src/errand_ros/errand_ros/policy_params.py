@@ -3,7 +3,7 @@ define."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -120,9 +120,7 @@ def setup_from(p: dict) -> PolicySetup:
                 raise ValueError("parameter 'weights' is empty: policy sarsa needs a file")
             out.weights, out.trained = load_weights(p["weights"])
             mode = p["state_mode"] or out.trained.get("state_mode") or "most_likely"
-            out.sarsa = replace(
-                build(SarsaConfig, {**p, "state_mode": mode}), q_form=out.trained["q_form"]
-            )  # the file's form
+            out.sarsa = build(SarsaConfig, {**p, "state_mode": mode}, q_form=out.trained["q_form"])
         elif p["policy"] == "pouct":
             fields = {**POUCT_PARAMS, "cost_per_s": "cost_per_s", "rollout": "pouct.rollout"}
             out.pouct = build(PouctConfig, p, fields)

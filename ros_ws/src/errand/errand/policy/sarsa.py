@@ -62,6 +62,13 @@ class SarsaConfig:
         if self.q_form not in Q_FORMS:
             raise ValueError(f"q_form={self.q_form!r}: expected raw or centred")
 
+    @classmethod
+    def of_weights(cls, trained: dict) -> "SarsaConfig":
+        """The state mode and Q form a weights file's ``trained`` says it was trained in (the
+        thesis' most_likely if none; load_weights sets q_form), the rest the defaults."""
+        return cls(state_mode=trained.get("state_mode") or "most_likely",
+                   q_form=trained.get("q_form", "raw"))  # fmt: skip
+
 
 def most_likely(beliefs: dict) -> dict:
     """Every entity certain of its most likely region."""
@@ -255,9 +262,7 @@ class SarsaPolicy(Policy):
         """The learner's phi of ``action`` among ``candidates`` (itself alone if none given)."""
         cands = list(candidates) if self.config.q_form == "centred" else []
         cands = cands or [action]
-        i = next((j for j, c in enumerate(cands) if c == action), None)
-        if i is None:
-            cands, i = cands + [action], len(cands)
+        i = cands.index(action)
         return candidate_features(state, cands, self.geometry, self.config.q_form)[i]
 
     def _phis(self, state: PolicyState, candidates: list[Action]) -> np.ndarray:
