@@ -53,18 +53,20 @@ def test_bad_parameters_are_refused_at_start(context, name, value, reason):
     assert reason in str(err.value)
 
 
-def serve_one_task(harness, node, robot=None):
+def serve_one_task(harness, node, robot=None, hear=True):
     """Publish to ``node`` the default office, beliefs certain of the mug in kitchen_counter and
     everyone else in lab_desk, an odometry, the robot's state (``robot``, default: idle, empty
     hands), then a queue of one task (mug -> alice); return the /robot/command and
-    /policy/decision lists that fill as it decides."""
+    /policy/decision lists that fill as it decides. The publishing node, "world", is the robot:
+    it subscribes to /robot/command (with ``hear`` false, not yet)."""
     w = make_world("default", seed=0)
     office = office_msg(w, to_time(0.0))
     src = harness.add(rclpy.create_node("world", context=harness.context))
     pubs = {t: src.create_publisher(graph.TOPICS[t].msg_class, t, graph.TOPICS[t].qos)
             for t in ("/office", "/beliefs", "/tasks", "/odom", "/robot/state")}  # fmt: skip
     commands, decisions = [], []
-    src.create_subscription(RobotCommand, "/robot/command", commands.append, 10)
+    if hear:
+        src.create_subscription(RobotCommand, "/robot/command", commands.append, 10)
     src.create_subscription(PolicyDecision, "/policy/decision", decisions.append, 10)
     names = [r.name for r in office.regions]
     beliefs = BeliefArray()
@@ -250,6 +252,21 @@ def test_mu_smoothing_asks_the_tracker_for_every_decision_in_the_window(harness,
     assert first.t == pytest.approx(stamps[0])
     assert first.phi[FEATURES.index("p_entity")] == 0.0  # re-estimated on the answer
     assert len(node.agent.policy.learner.td_errors) == 2  # two one-step backups so far
+
+
+def test_a_policy_decides_only_once_the_robot_hears_its_commands(harness):
+    """DDS discovery is two-sided: a node that has just come up may hear the robot's latched
+    state before the robot's reader has matched its writer, and a command sent then would be
+    lost, its agent waiting on it for ever. The node neither decides nor sends until the robot
+    (the node that publishes /robot/state) subscribes to /robot/command; then command 1 comes."""
+    node = harness.add(PolicyNode(context=harness.context))
+    commands, decisions = serve_one_task(harness, node, hear=False)
+    assert not harness.spin_until(lambda: decisions, timeout_s=2.0)
+    world = next(n for n in harness.nodes if n.get_name() == "world")
+    world.create_subscription(RobotCommand, "/robot/command", commands.append, 10)
+    assert harness.spin_until(lambda: commands and decisions)
+    assert (commands[0].command_id, commands[0].type) == (1, RobotCommand.PICK_UP)
+    assert len(decisions) == 1
 
 
 def test_a_restarted_policy_takes_over_the_running_command_and_what_the_robot_holds(harness):

@@ -160,18 +160,24 @@ def _until_matched(node, pub, topic: str, who: str) -> None:
     """Wait until ``who`` subscribes to ``topic`` and ``pub`` has matched every subscription the
     graph lists (graph queries only: nothing needs to spin meanwhile), ``AWAIT_S`` at most."""
     start, limit_s = time.monotonic(), AWAIT_S
-    while True:
-        subs = node.get_subscriptions_info_by_topic(topic)
-        matched = pub.get_subscription_count()
-        if any(s.node_name == who for s in subs) and matched >= len(subs):
-            return
+    while not heard_by(node, pub, topic, {who}):
         if time.monotonic() - start > limit_s:
+            matched = pub.get_subscription_count()
+            subs = node.get_subscriptions_info_by_topic(topic)
             node.get_logger().warn(
                 f"{topic}: the first message goes out before {who}'s subscription is matched "
                 f"({matched} of {len(subs)} subscriptions matched after {limit_s:g} s)"
             )
             return
         time.sleep(0.005)
+
+
+def heard_by(node, pub, topic: str, who) -> bool:
+    """Whether a message ``pub`` sends now on ``topic`` reaches a node named in ``who``: one of
+    them subscribes, and ``pub`` has matched every subscription the graph lists (a graph query;
+    DDS sends a volatile message to matched readers only)."""
+    subs = node.get_subscriptions_info_by_topic(topic)
+    return any(s.node_name in who for s in subs) and pub.get_subscription_count() >= len(subs)
 
 
 def subscribe(node, name: str, callback, depth: int | None = None, raw: bool = False):

@@ -30,7 +30,8 @@ class PolicyNode(Node):
     Subscribers: /office (regions), /beliefs, /tasks, /odom, /robot/events, /robot/state (what
     the robot holds and runs: a restarted node takes over from it).
     Publishers: /robot/command, /policy/decision (candidates with their scores, the choice, the
-    reward since the previous decision). Idles while the queue has no open task.
+    reward since the previous decision). Idles while the queue has no open task, and decides
+    only once the robot (the node that publishes /robot/state) hears /robot/command.
     Service client (sarsa, learning, smoothing k > 0 or mu): /tracker/smoothed_at, the smoothed
     beliefs at the stamps the next backup needs (k: the decision k back; mu: every decision in
     the traces' window), asked for before each decision.
@@ -47,6 +48,7 @@ class PolicyNode(Node):
         self._smoothed = SmoothedBeliefsClient(self, self._maybe_decide)
         self._odom_stamp = self._tasks_stamp = None
         self._ended_wall = None
+        self._unheard_since = None  # wall time a decision first waited on the robot's hearing
         self.latency_ms: list[float] = []
         self.regions = None
         self.beliefs = None
@@ -158,12 +160,34 @@ class PolicyNode(Node):
         state = self.state(beliefs_msg, np.array([pos.x, pos.y]), tasks, t)
         return self.agent.policy.decide(replace(state, held=tuple(held)))
 
+    def _robot_hears(self) -> bool:
+        """Whether a command sent now reaches the robot: the command publisher has matched the
+        /robot/command subscription of the node that publishes /robot/state, and every other
+        the graph lists. DDS discovery is two-sided: a node that has just come up may hear the
+        robot's latched state before the robot's reader has matched its writer, and a command
+        sent then is lost, its agent waiting on it for ever (a respawned policy in a loaded CI
+        run). Warns once when that lasts over ``graph.AWAIT_S`` wall s."""
+        robots = {p.node_name for p in self.get_publishers_info_by_topic("/robot/state")}
+        if graph.heard_by(self, self._pub_cmd, "/robot/command", robots):
+            self._unheard_since = None
+            return True
+        now = time.monotonic()
+        if self._unheard_since is None:
+            self._unheard_since = now
+        elif now - self._unheard_since > graph.AWAIT_S:
+            self._unheard_since = float("inf")  # warned; waits on without warning again
+            self.get_logger().warning(
+                f"the robot ({', '.join(sorted(robots)) or 'no /robot/state publisher'}) does "
+                f"not hear /robot/command after {graph.AWAIT_S:g} s; the decision waits for it"
+            )
+        return False
+
     def _maybe_decide(self):
         if self.agent is None or not self.agent.idle or self.regions is None:
             return
         if self.beliefs is None or self.robot_xy is None or not self.tasks:
             return
-        if not self.robot.ready or self._smoothed_due():
+        if not self.robot.ready or self._smoothed_due() or not self._robot_hears():
             return
         t = self.get_clock().now().nanoseconds * 1e-9
         handed = set(self.robot.handed_over)
