@@ -16,8 +16,8 @@ same seeds.
 in the north-east corner) whose sensor is right with probability theta = 0.8 (the thesis', section
 6.4; and 0.7, ours, under ``by_theta``) and otherwise reads the cell one step N, E, W or S. A
 learner trained under each model (``train_episodes`` episodes, epsilon 0.2) is tested greedily
-under each of the four (``test_episodes`` episodes from random starts, at most 100 steps): mean
-discounted return. Belief-space Q-learning (Q linear in the Bayes filter's belief, the filter on
+under each of the four (``test_episodes`` episodes from random starts, at most 100 steps, the
+same draws under each: common random numbers): mean discounted return. Belief-space Q-learning (Q linear in the Bayes filter's belief, the filter on
 the training model; Table 6.1) and AMDP Q-learning (Q-learning on the observation taken for the
 state, no model; Table 6.2). Spread: per training model, the largest minus the smallest value over
 the test models, averaged over training models. Target: the AMDP table's spread smaller than the
@@ -114,7 +114,7 @@ DMC_THESIS = {"tilings": 1, "tiles": 10, "seeds": 10, "episodes": 200, "delays":
 SETTINGS = {
     "full": {"curve_seeds": {"confounded": 10, "random_amdp": 5},
              "curve_steps": {"confounded": 20000, "random_amdp": 40000},
-             "every": 500, "table_seeds": 10, "train_episodes": 500, "test_episodes": 200,
+             "every": 500, "table_seeds": 40, "train_episodes": 500, "test_episodes": 200,
              "table_thetas": [0.8, 0.7], "table_reaches": [1, 2], "amdps": 100,
              "dmc_delays": [0, 2, 4, 6, 8, 10, 15, 20],
              "dmc_seeds": 8, "dmc_episodes": 100, "delivery_episodes": 200,
@@ -181,7 +181,14 @@ def job_table(p: dict) -> dict:
     values = {}
     for test in BIASES:  # the world's sensor changes; the agent's filter keeps its model
         env = biased_gridworld(theta, test, reach=reach)
-        trng = np.random.default_rng([p["seed"], 99, BIASES.index(test)])
+        # common random numbers: every test model's episodes from the same draws (starts, slips,
+        # the sensor's right-or-wrong), so that a spread over test models is the models' and
+        # less the evaluation's noise
+        # (and the agent's ties broken by the same draws)
+        crn = [p["seed"], 99] if p.get("crn") else [p["seed"], 99, BIASES.index(test)]
+        trng = np.random.default_rng(crn)
+        if p.get("crn"):
+            agent.rng = np.random.default_rng([*crn, 1])
         values[test] = float(np.mean([run_episode(env, agent, trng, goal, max_steps=100)
                                       for _ in range(p["test_episodes"])]))  # fmt: skip
     return {"values": values}
@@ -333,10 +340,11 @@ def tables(cfg: dict, rows_path: Path, workers) -> dict:
                 for seed in range(cfg["table_seeds"]):
                     p = {"learner": learner, "train": train, "seed": seed, "theta": theta,
                          "reach": reach, "train_episodes": cfg["train_episodes"],
-                         "test_episodes": cfg["test_episodes"]}  # fmt: skip
+                         "test_episodes": cfg["test_episodes"], "crn": True}  # fmt: skip
                     key = "/".join(map(str, ("table", learner, train, seed, cfg["train_episodes"],
                                              cfg["test_episodes"], theta)))  # fmt: skip
-                    jobs.append((key + (f"/reach{reach}" if reach != 1 else ""), "table", p))
+                    key += (f"/reach{reach}" if reach != 1 else "") + "/crn"
+                    jobs.append((key, "table", p))
     rows = run_jobs(jobs, rows_path, workers)
     out = {"by_theta": {}, "by_reach": {}}
     for theta, reach in cases:

@@ -247,3 +247,18 @@ def test_smoothed_rl_reads_its_packed_rows_and_runs_only_what_neither_holds(tmp_
     out = smoothed_rl.run_jobs(jobs, rows, None)
     assert ran == ["c"] and [out[k]["v"] for k in "abc"] == [1, 2, 3]
     assert '"key": "c"' in rows.read_text()  # appended to the live file, never to the packed one
+
+
+@pytest.mark.parametrize("learner", ["amdp", "belief"])
+def test_the_observation_model_tables_test_every_model_on_the_same_draws(learner):
+    """Tables 6.1/6.2's test episodes use common random numbers: with a sensor that is always
+    right (theta 1) the four test models are one model, and every value is the same; drawn
+    apart (the old evaluation) they differ by the evaluation's noise alone."""
+    import smoothed_rl
+
+    p = {"learner": learner, "train": "N", "seed": 3, "theta": 1.0, "reach": 1,
+         "train_episodes": 20, "test_episodes": 10}  # fmt: skip
+    same = smoothed_rl.job_table({**p, "crn": True})["values"]
+    apart = smoothed_rl.job_table(p)["values"]
+    assert len(set(same.values())) == 1, same
+    assert len(set(apart.values())) > 1, apart
