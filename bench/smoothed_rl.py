@@ -17,11 +17,11 @@ in the north-east corner) whose sensor is right with probability theta = 0.8 (th
 6.4; and 0.7, ours, under ``by_theta``) and otherwise reads the cell one step N, E, W or S. A
 learner trained under each model (``train_episodes`` episodes, epsilon 0.2) is tested greedily
 under each of the four (``test_episodes`` episodes from random starts, at most 100 steps, the
-same draws under each: common random numbers): mean discounted return. Belief-space Q-learning (Q linear in the Bayes filter's belief, the filter on
-the training model; Table 6.1) and AMDP Q-learning (Q-learning on the observation taken for the
-state, no model; Table 6.2). Spread: per training model, the largest minus the smallest value over
-the test models, averaged over training models. Target: the AMDP table's spread smaller than the
-belief-space one's.
+same draws under each: common random numbers): mean discounted return. Belief-space
+Q-learning (Q linear in the Bayes filter's belief, the filter on the training model; Table 6.1)
+and AMDP Q-learning (Q-learning on the observation taken for the state, no model; Table 6.2).
+Spread: per training model, the largest minus the smallest value over the test models, averaged
+over training models. Target: the AMDP table's spread smaller than the belief-space one's.
 
 **theorem_5_2: the AMDP value bound**: 100 random 25-state AMDPs per theta (rewards uniform in
 [0, 1], gamma 0.9): the exact loss of the MDP's optimal policy run on observations, max_s V* -
