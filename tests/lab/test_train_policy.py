@@ -79,6 +79,18 @@ def test_bad_training_settings_are_refused_with_the_reason():
     assert out.returncode == 2 and "alpha=0.0 is out of range" in out.stderr
 
 
+def test_a_fail_cost_charges_the_learner_for_each_failed_or_timed_out_act():
+    from errand_lab.train_policy import TrainSettings, task_reward
+
+    reward = task_reward(TrainSettings(fail_cost=30.0))
+    events = ["failed", "timed_out", "picked_up", "delivered"]
+    assert reward(2.0, (5.0,), events) == pytest.approx(5.0 - 2.0 - 60.0)
+    assert task_reward(TrainSettings())(2.0, (5.0,), events) == pytest.approx(3.0)
+    for bad in (-1.0, float("nan")):
+        with pytest.raises(ValueError, match="--fail-cost"):
+            TrainSettings(fail_cost=bad)
+
+
 @pytest.mark.timeout(900)
 def test_training_for_your_own_office_file_reports_it_against_manual_and_the_shipped_weights(
     tmp_path,

@@ -112,12 +112,19 @@ class TrainSettings:
     )
     shaped_reward: str = _opt("", "a trained reward file (config/rewards/*.yaml) to add")
     shaped_scale: float = _opt(10.0, "the shaped reward times this")
+    fail_cost: float = _opt(
+        0.0,
+        "each failed or timed-out pick-up or delivery costs the learner this much more (sim s, "
+        "the reward's unit; training only: the weights decide as they would); 0 = none",
+    )
 
     def __post_init__(self):
         self.sarsa_config()  # the learner's own checks (k, mu, alpha, gamma, state_mode)
         for name in ("episodes", "workers", "eval_every", "eval_seeds", "particles"):
             if getattr(self, name) < 1:
                 raise ValueError(f"--{name.replace('_', '-')} must be >= 1")
+        if not (np.isfinite(self.fail_cost) and self.fail_cost >= 0.0):
+            raise ValueError(f"--fail-cost {self.fail_cost}: must be finite and >= 0")
         if self.keep not in ("last", "best"):
             raise ValueError(f"--keep {self.keep!r}: expected last or best")
         unknown = [o for o in self.offices if not office_exists(o)]
@@ -228,17 +235,21 @@ _REWARDS: dict = {}
 
 
 def task_reward(settings: TrainSettings):
-    """The learner's reward: the task's (priorities, time), plus the shaped reward of
-    ``settings.shaped_reward`` over the abstract states, loaded once per process."""
+    """The learner's reward: the task's (priorities, time), less ``settings.fail_cost`` for each
+    failed or timed-out act, plus the shaped reward of ``settings.shaped_reward`` over the
+    abstract states, loaded once per process."""
     from errand.policy import Reward
+    from errand.policy.core import ShapedReward
     from errand.rewards.delivery import StateReward
 
+    c = settings.fail_cost
+    shaped = ShapedReward(failed=-c, timed_out=-c) if c else ShapedReward()
     if not settings.shaped_reward:
-        return Reward()
-    key = (settings.shaped_reward, settings.shaped_scale)
+        return Reward(shaped=shaped)
+    key = (settings.shaped_reward, settings.shaped_scale, c)
     if key not in _REWARDS:
         state_reward = StateReward.load(settings.shaped_reward, settings.shaped_scale)
-        _REWARDS[key] = Reward(state_reward=state_reward)
+        _REWARDS[key] = Reward(shaped=shaped, state_reward=state_reward)
     return _REWARDS[key]
 
 
