@@ -20,8 +20,10 @@ more), budgets up to 12 000 steps.
 knowledge prior (getGoalFeatures over ``config/knowledge/conceptnet_small.yaml``, kappa 2, alpha
 20, the grid -1, -0.75, ..., 1, 12000 steps x 2 chains), and, beside it, with the Ising prior.
 Q-learning (optimistic start, rate 0.5, temperature 0.2, episodes of 100 steps) on each reward, 8
-learner seeds; the steps to converge are the steps taken when the greedy policy's value from the
-start first reaches 95 % of the optimal at three checks in a row (a check every 10 episodes).
+learner seeds, and under ``zero_start`` the same with Q starting at 0 (the text names only
+"Q-learning with a Boltzmann exploration strategy"); the steps to converge are the steps
+taken when the greedy policy's value from the start first reaches 95 % of the optimal at three
+checks in a row (a check every 10 episodes).
 Target: at least 50 % fewer steps with the knowledge prior than unshaped.
 
 **delivery**: the robot's task. Smoothed Sarsa (``./errand train policy``: k 2, the default
@@ -166,23 +168,32 @@ def fig46_game(name: str, quick: bool) -> dict:
     out = {"states": mdp.n_states, "actions": mdp.n_actions,
            "relevant_features": kp["relevant"], "brs_knowledge_s": t1 - t0,
            "optimal_value": float(V[0])}  # fmt: skip
-    for arm, reward in arms.items():
-        _, pi = value_iteration(mdp, reward)
-        keeps = bool(np.isclose(policy_evaluation(mdp, mdp.reward, pi)[0], V[0], atol=1e-6))
-        conv = []
-        for seed in range(seeds):
-            _, pols, taken = q_learning(mdp, reward, episodes, np.random.default_rng(seed),
-                                        horizon=100, temperature=0.2, lr=0.5, terminal=term,
-                                        optimistic=True)  # fmt: skip
-            vals = [policy_evaluation(mdp, mdp.reward, p)[0] for p in pols[::10]]
-            conv.append(converged_steps(vals, taken, 0.95 * V[0]))
-        out[arm] = {"steps_to_converge": conv, "summary": mean_ci95(conv),
-                    "unconverged": sum(c is None for c in conv),
-                    "optimal_from_start": keeps}  # fmt: skip
-    un = [c for c in out["unshaped"]["steps_to_converge"]]
-    kn = [c for c in out["knowledge"]["steps_to_converge"]]
-    pairs = [(u, k) for u, k in zip(un, kn) if u is not None and k is not None]
-    out["knowledge_reduction"] = mean_ci95([1 - k / u for u, k in pairs]) if pairs else None
+
+    def learn(optimistic: bool) -> dict:
+        res = {}
+        for arm, reward in arms.items():
+            _, pi = value_iteration(mdp, reward)
+            keeps = bool(np.isclose(policy_evaluation(mdp, mdp.reward, pi)[0], V[0], atol=1e-6))
+            conv = []
+            for seed in range(seeds):
+                _, pols, taken = q_learning(mdp, reward, episodes, np.random.default_rng(seed),
+                                            horizon=100, temperature=0.2, lr=0.5, terminal=term,
+                                            optimistic=optimistic)  # fmt: skip
+                vals = [policy_evaluation(mdp, mdp.reward, p)[0] for p in pols[::10]]
+                conv.append(converged_steps(vals, taken, 0.95 * V[0]))
+            res[arm] = {"steps_to_converge": conv, "summary": mean_ci95(conv),
+                        "unconverged": sum(c is None for c in conv),
+                        "optimal_from_start": keeps}  # fmt: skip
+        un = res["unshaped"]["steps_to_converge"]
+        kn = res["knowledge"]["steps_to_converge"]
+        pairs = [(u, k) for u, k in zip(un, kn) if u is not None and k is not None]
+        res["knowledge_reduction"] = mean_ci95([1 - k / u for u, k in pairs]) if pairs else None
+        return res
+
+    out.update(learn(optimistic=True))  # ours: every untried action looks worth trying
+    # The text's learner as it names it, "Q-learning with a Boltzmann exploration strategy":
+    # Q starting at 0, the same rate and temperature.
+    out["zero_start"] = learn(optimistic=False)
     return out
 
 
@@ -331,14 +342,21 @@ def plot(out, plt):
             break
         r = out["fig46"][game]
         arms = ("unshaped", "knowledge", "ising")
-        m = [r[a]["summary"]["mean"] or 0 for a in arms]
-        ax.bar(arms, m, color=["C7", "C0", "C1"])
-        for i, a in enumerate(arms):
-            vals = [v for v in r[a]["steps_to_converge"] if v is not None]
-            ax.plot([i] * len(vals), vals, "k.", ms=4)
-            ax.text(i, 0, f"{r[a]['unconverged']} unconv.", ha="center", va="bottom", fontsize=7)
-        ax.set(title=f"Fig 4.6: {game} game ({r['states']} states)",
-               ylabel="steps to converge")  # fmt: skip
+        # Q starting optimistic (solid), and at 0 (hatched, when the run has it)
+        for shift, learner, hatch in ((-0.2, r, None), (0.2, r.get("zero_start"), "//")):
+            if learner is None:
+                continue
+            x = np.arange(len(arms)) + shift
+            m = [learner[a]["summary"]["mean"] or 0 for a in arms]
+            ax.bar(x, m, width=0.4, color=["C7", "C0", "C1"], hatch=hatch)
+            for i, a in enumerate(arms):
+                vals = [v for v in learner[a]["steps_to_converge"] if v is not None]
+                ax.plot([x[i]] * len(vals), vals, "k.", ms=3)
+                ax.text(x[i], 0, f"{learner[a]['unconverged']}", ha="center", va="bottom",
+                        fontsize=6)  # fmt: skip
+        ax.set_xticks(range(len(arms)), arms)
+        ax.set(title=f"Fig 4.6: {game} ({r['states']} states); hatched: Q0 = 0",
+               ylabel="steps to converge (n: unconverged)")  # fmt: skip
     return fig
 
 
