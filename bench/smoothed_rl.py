@@ -35,7 +35,8 @@ Target: mu-smoothed Sarsa ahead of Sarsa(0) and Sarsa(0.9) at every delay, withi
 
 **dmc_thesis**: the same as section 6.4 ran it (DMC_THESIS): one 10 x 10 tiling, 10 runs x 200
 episodes, Sarsa(0), Sarsa(0.9), MBS and Algorithm 4 as written (``alg4_05``, ``alg4_09``:
-``TracesSarsa``), delays 0, 4, 10, 20.
+``TracesSarsa``, greedy like the others; ``alg4_05_eps``, ``alg4_09_eps``: epsilon-greedy 0.05,
+the text's "e.g. epsilon-greedy"), delays 0, 4, 10, 20.
 
 **dmc_lambda**: on our tiles and settings, mu-smoothing with an eligibility trace (lambda 0.9) for
 the first backups (``mu05_lam``, ``mu09_lam``), and with the corrections at 0.3 of their step
@@ -104,13 +105,14 @@ DMC_METHODS = ("sarsa0", "sarsa09", "mbs", "mu05", "mu09")
 # written beside ours (decision 70).
 # Its delays are ours (the text does not give them), four of them, and its methods the thesis'
 # (ours, mu05 and mu09, run on our tiles): an episode on the coarse grid is several times as long.
-ALL_DMC = ("sarsa0", "sarsa09", "mbs", "mu05", "mu09", "alg4_05", "alg4_09", "mu05_lam",
-           "mu09_lam", "mu09_lam_c03")  # fmt: skip
+ALL_DMC = ("sarsa0", "sarsa09", "mbs", "mu05", "mu09", "alg4_05", "alg4_09", "alg4_05_eps",
+           "alg4_09_eps", "mu05_lam", "mu09_lam", "mu09_lam_c03")  # fmt: skip
 # Eligibility traces with variability traces (issue 21), on our tiles, beside Sarsa(0.9) and ours.
 DMC_LAMBDA = {"methods": ("sarsa0", "sarsa09", "mbs", "mu05", "mu09", "mu05_lam", "mu09_lam",
                           "mu09_lam_c03")}  # fmt: skip
 DMC_THESIS = {"tilings": 1, "tiles": 10, "seeds": 10, "episodes": 200, "delays": [0, 4, 10, 20],
-              "methods": ("sarsa0", "sarsa09", "mbs", "alg4_05", "alg4_09")}  # fmt: skip
+              "methods": ("sarsa0", "sarsa09", "mbs", "alg4_05", "alg4_09", "alg4_05_eps",
+                          "alg4_09_eps")}  # fmt: skip
 SETTINGS = {
     "full": {"curve_seeds": {"confounded": 10, "random_amdp": 5},
              "curve_steps": {"confounded": 20000, "random_amdp": 40000},
@@ -216,6 +218,10 @@ def job_dmc(p: dict) -> dict:
         "mu09": lambda: MuSmoothedSarsa(d, 0.9, arng, coder=c),
         "alg4_05": lambda: TracesSarsa(d, 0.5, arng, coder=c),
         "alg4_09": lambda: TracesSarsa(d, 0.9, arng, coder=c),
+        # with the "e.g. epsilon-greedy" of Algorithm 4's text: greedy, it can settle in a
+        # fixed point of its pending backups (docs/smoothed_rl.md)
+        "alg4_05_eps": lambda: TracesSarsa(d, 0.5, arng, coder=c, epsilon=0.05),
+        "alg4_09_eps": lambda: TracesSarsa(d, 0.9, arng, coder=c, epsilon=0.05),
         # mu-smoothing with an eligibility trace (lambda 0.9) for the first backups, and the
         # corrections at 0.3 of their step (issue 21's long delays)
         "mu05_lam": lambda: MuSmoothedSarsa(d, 0.5, arng, coder=c, lam=0.9),
