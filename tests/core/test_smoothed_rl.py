@@ -300,6 +300,27 @@ def test_algorithm_4_on_mountain_car_with_mu_0_is_sarsa_0_on_the_estimates():
         TracesSarsa(2, 1.0, np.random.default_rng(0))
 
 
+def test_algorithm_4_has_a_fixed_point_where_two_alternating_actions_cancel_the_cost():
+    """Hand-worked, Algorithm 4's update with one cell and two actions taken in turn (reward -1,
+    no delay): a weight gets r - Q at its own visit at once and its (1 - mu) share of the next
+    value, then a (1 - mu) mu share at the other action's step, so its changes between visits
+    cancel the cost at L = r / ((1 - mu + mu^2) alpha mu (1 - mu)), H = L (1 - alpha mu (1 - mu)):
+    for alpha 0.3, mu 0.5, -17.78 and -16.44. A greedy learner stuck at the valley's bottom of
+    Delayed Mountain Car sits there (docs/smoothed_rl.md); Sarsa(0)'s would keep falling."""
+    agent = TracesSarsa(0, 0.5, np.random.default_rng(0), coder=TileCoder(1, 10))
+    s = (-0.52, 0.0)
+    agent.state_estimate = lambda i: s  # the one cell, whatever the step
+    left, right = (int(agent.coder.active(s, a)[0]) for a in (0, 2))
+    for t in range(1, 3001):
+        a = 0 if t % 2 else 2
+        agent._learn((t, a, -1.0), s, 2 if a == 0 else 0)
+    m = 0.5 * 0.5
+    low = -1.0 / ((1 - 0.5 + 0.25) * 0.3 * m)
+    assert low == pytest.approx(-17.778, abs=1e-3)
+    w = sorted((agent.w[left], agent.w[right]))
+    assert w == pytest.approx([low, low * (1 - 0.3 * m)], abs=1e-5)
+
+
 def test_mu_smoothing_with_an_eligibility_trace_is_sarsa_lambda_without_delay():
     """The first backups along a replacing eligibility trace: with no delay (no corrections)
     Sarsa(0.9) step for step; with a delay, and with smaller corrections, learners of their own."""
