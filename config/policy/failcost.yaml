@@ -1,0 +1,88 @@
+features:
+- bias
+- move
+- pick_up
+- deliver
+- p_entity
+- p_entity_act
+- distance
+- p_over_distance
+- priority
+- priority_p_over_distance
+- holding
+- info_entity
+- info_tasks
+- others_waiting
+- expected_distance
+- entropy
+- pair_distance
+- fail_cost
+- info_route
+- route_regret
+- route_first
+weights:
+- -71.52834310570674
+- -26.192026971056958
+- -28.97849892517954
+- -16.35781720947012
+- -4.4549254635866085
+- 4.1663887234202175
+- 2.0247422182645116
+- -0.5890019387070551
+- -4.95504387011489
+- 9.435975966421283
+- -8.012703615073306
+- 1.3728863329026018
+- 42.64300924492919
+- -82.60412611892423
+- -6.2493317052111985
+- 0.0
+- -7.8030562699522275
+- -4.575784989680421
+- 0.4832837618574348
+- -1.5360458171062574
+- -0.5451365623601689
+trained:
+  episodes: 600
+  wall_s: 2355.4
+  final_eval_total_s: 161.42499999999998
+  manual_eval_total_s: 163.31833333333336
+  keep: best
+  kept_episode: 400
+  kept_eval_total_s: 155.27166666666665
+  workers: 2
+  seed: 0
+  smoothing: k
+  k: 2
+  mu: 0.9
+  alpha: 0.05
+  gamma: 0.995
+  state_mode: most_likely
+  q_form: raw
+  epsilon: 0.1
+  epsilon_min: 0.02
+  epsilon_episodes: 400
+  particles: 300
+  lag_s: 120.0
+  time_limit_s: 1800.0
+  eval_every: 100
+  eval_seeds: 10
+  shaped_reward: ''
+  shaped_scale: 10.0
+  fail_cost: 30.0
+  offices:
+  - default
+  - twin_corridor
+  - generated
+  sizes:
+  - 1
+  - 2
+  - 3
+  - 4
+  - 5
+  - 6
+  - 7
+  - 8
+  - 9
+  - 10
+  init: config/policy/learned.yaml
