@@ -184,13 +184,13 @@ def job_table(p: dict) -> dict:
     for test in BIASES:  # the world's sensor changes; the agent's filter keeps its model
         env = biased_gridworld(theta, test, reach=reach)
         # common random numbers: every test model's episodes from the same draws (starts, slips,
-        # the sensor's right-or-wrong), so that a spread over test models is the models' and
-        # less the evaluation's noise
-        # (and the agent's ties broken by the same draws)
-        crn = [p["seed"], 99] if p.get("crn") else [p["seed"], 99, BIASES.index(test)]
-        trng = np.random.default_rng(crn)
+        # the sensor's right-or-wrong, the agent's ties), so that a spread over test models is
+        # the models' and less the evaluation's noise
         if p.get("crn"):
-            agent.rng = np.random.default_rng([*crn, 1])
+            trng = np.random.default_rng([p["seed"], 99])
+            agent.rng = np.random.default_rng([p["seed"], 99, 1])
+        else:
+            trng = np.random.default_rng([p["seed"], 99, BIASES.index(test)])
         values[test] = float(np.mean([run_episode(env, agent, trng, goal, max_steps=100)
                                       for _ in range(p["test_episodes"])]))  # fmt: skip
     return {"values": values}

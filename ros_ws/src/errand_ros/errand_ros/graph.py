@@ -180,6 +180,34 @@ def heard_by(node, pub, topic: str, who) -> bool:
     return any(s.node_name in who for s in subs) and pub.get_subscription_count() >= len(subs)
 
 
+class RobotHears:
+    """``RobotHears(node, pub)()``: whether a command ``pub`` sends now reaches the robot, i.e.
+    ``heard_by`` the node that publishes /robot/state. DDS discovery is two-sided: a node that has
+    just come up may hear the robot's latched state before the robot's reader has matched its
+    writer, and a command sent then is lost, its sender waiting on it for ever (a respawned
+    policy in a loaded CI run). Warns once when that lasts over ``AWAIT_S`` wall s."""
+
+    def __init__(self, node, pub):
+        self.node, self.pub = node, pub
+        self._since = None  # wall time a command first waited on the robot's hearing
+
+    def __call__(self) -> bool:
+        robots = {p.node_name for p in self.node.get_publishers_info_by_topic("/robot/state")}
+        if heard_by(self.node, self.pub, "/robot/command", robots):
+            self._since = None
+            return True
+        now = time.monotonic()
+        if self._since is None:
+            self._since = now
+        elif now - self._since > AWAIT_S:
+            self._since = float("inf")  # warned; waits on without warning again
+            self.node.get_logger().warning(
+                f"the robot ({', '.join(sorted(robots)) or 'no /robot/state publisher'}) does "
+                f"not hear /robot/command after {AWAIT_S:g} s; the decision waits for it"
+            )
+        return False
+
+
 def subscribe(node, name: str, callback, depth: int | None = None, raw: bool = False):
     """A subscription to graph topic ``name`` that matches its publisher (``subscription_qos``)."""
     t = TOPICS[name]

@@ -48,13 +48,13 @@ class PolicyNode(Node):
         self._smoothed = SmoothedBeliefsClient(self, self._maybe_decide)
         self._odom_stamp = self._tasks_stamp = None
         self._ended_wall = None
-        self._unheard_since = None  # wall time a decision first waited on the robot's hearing
         self.latency_ms: list[float] = []
         self.regions = None
         self.beliefs = None
         self.tasks = ()
         self.robot_xy = None
         self._pub_cmd = graph.publisher(self, "/robot/command")
+        self._robot_hears = graph.RobotHears(self, self._pub_cmd)
         self._pub_decision = graph.publisher(self, "/policy/decision")
         graph.subscribe(self, "/office", self._on_office)
         graph.subscribe(self, "/beliefs", lambda m: setattr(self, "beliefs", m))
@@ -159,28 +159,6 @@ class PolicyNode(Node):
         tasks = [v for v in task_views(tasks_msg) if v.id in set(task_ids)]
         state = self.state(beliefs_msg, np.array([pos.x, pos.y]), tasks, t)
         return self.agent.policy.decide(replace(state, held=tuple(held)))
-
-    def _robot_hears(self) -> bool:
-        """Whether a command sent now reaches the robot: the command publisher has matched the
-        /robot/command subscription of the node that publishes /robot/state, and every other
-        the graph lists. DDS discovery is two-sided: a node that has just come up may hear the
-        robot's latched state before the robot's reader has matched its writer, and a command
-        sent then is lost, its agent waiting on it for ever (a respawned policy in a loaded CI
-        run). Warns once when that lasts over ``graph.AWAIT_S`` wall s."""
-        robots = {p.node_name for p in self.get_publishers_info_by_topic("/robot/state")}
-        if graph.heard_by(self, self._pub_cmd, "/robot/command", robots):
-            self._unheard_since = None
-            return True
-        now = time.monotonic()
-        if self._unheard_since is None:
-            self._unheard_since = now
-        elif now - self._unheard_since > graph.AWAIT_S:
-            self._unheard_since = float("inf")  # warned; waits on without warning again
-            self.get_logger().warning(
-                f"the robot ({', '.join(sorted(robots)) or 'no /robot/state publisher'}) does "
-                f"not hear /robot/command after {graph.AWAIT_S:g} s; the decision waits for it"
-            )
-        return False
 
     def _maybe_decide(self):
         if self.agent is None or not self.agent.idle or self.regions is None:
