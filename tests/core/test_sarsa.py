@@ -100,6 +100,7 @@ def test_the_most_likely_state_mode_backs_up_on_certainty():
         (dict(alpha=0.0), "alpha=0.0"),
         (dict(gamma=1.5), "gamma=1.5"),
         (dict(state_mode="mean"), "state_mode='mean'"),
+        (dict(act_min=1.5), "act_min=1.5"),
     ],
 )
 def test_bad_configuration_is_refused_with_the_reason(bad, match):
@@ -159,6 +160,27 @@ def test_features_of_a_pick_up_read_the_belief_the_map_and_the_task():
     h = dict(zip(FEATURES, features(held, Action(DELIVER, "a", "mug", "ann", task_id=1), geo)))
     assert h["pair_distance"] == 0.0 and h["entropy"] == pytest.approx(1.0)
     assert h["p_entity"] == 0.5 and h["fail_cost"] == pytest.approx(0.5 * 1.1)
+
+
+def test_act_min_offers_an_act_only_on_a_firm_belief_or_where_the_robot_stands():
+    from errand.policy import PICK_UP, TaskView
+
+    geo = toy_geometry()
+    tasks = (TaskView(1, "mug", "ann", 5.0),)
+    # The robot in a (1 m from its mean); mug at 0.4 in a, 0.6 in b.
+    beliefs = {"mug": np.array([0.4, 0.6]), "ann": np.array([0.5, 0.5])}
+    s = PolicyState(0.0, np.array([1.0, 2.0]), ("a", "b"), geo.means, beliefs, (), tasks)
+
+    def keys(cfg):
+        return {(a.type, a.region) for a in SarsaPolicy(geo, None, cfg).candidates(s)}
+
+    every = {(PICK_UP, "a"), (MOVE_TO, "b"), (PICK_UP, "b")}  # no move to where it stands
+    assert keys(SarsaConfig()) == every
+    assert keys(SarsaConfig(act_min=0.5)) == every  # a: it stands there; b: 0.6 >= 0.5
+    assert keys(SarsaConfig(act_min=0.7)) == {(PICK_UP, "a"), (MOVE_TO, "b")}  # b: look first
+    # A weights file's trained.act_min is the policy's; none is 0.
+    assert SarsaConfig.of_weights({"act_min": 0.7}).act_min == 0.7
+    assert SarsaConfig.of_weights({}).act_min == 0.0
 
 
 def test_route_regret_is_what_serving_the_task_first_adds_to_the_best_belief_route():

@@ -120,7 +120,8 @@ def setup_from(p: dict) -> PolicySetup:
                 raise ValueError("parameter 'weights' is empty: policy sarsa needs a file")
             out.weights, out.trained = load_weights(p["weights"])
             mode = p["state_mode"] or out.trained.get("state_mode") or "most_likely"
-            out.sarsa = build(SarsaConfig, {**p, "state_mode": mode}, q_form=out.trained["q_form"])
+            out.sarsa = build(SarsaConfig, {**p, "state_mode": mode}, q_form=out.trained["q_form"],
+                              act_min=float(out.trained.get("act_min", 0.0)))  # fmt: skip
         elif p["policy"] == "pouct":
             fields = {**POUCT_PARAMS, "cost_per_s": "cost_per_s", "rollout": "pouct.rollout"}
             out.pouct = build(PouctConfig, p, fields)

@@ -30,7 +30,16 @@ from typing import Callable
 
 import numpy as np
 
-from .core import MOVE_TO, Action, Decision, Policy, PolicyState, candidate_regions, serve
+from .core import (
+    MOVE_TO,
+    Action,
+    Decision,
+    Policy,
+    PolicyState,
+    candidate_regions,
+    needed_entity,
+    serve,
+)
 from .features import FEATURES, Q_FORMS, RAW_FEATURES, OfficeGeometry, candidate_features
 from .smoothing import KSmoothing, Learner, MuSmoothing, Step
 
@@ -45,6 +54,9 @@ class SarsaConfig:
     mu: float = 0.9
     #: How Q reads the features (errand.policy.features.Q_FORMS; decision 75).
     q_form: str = "raw"
+    #: A pick-up or delivery at r is a candidate only where the filtered P(entity in r) is at
+    #: least this, or where the robot already stands (its MOVE_TO is left out); 0: everywhere.
+    act_min: float = 0.0
 
     def __post_init__(self):
         if not (isinstance(self.k, int) and 0 <= self.k <= 50):
@@ -61,13 +73,17 @@ class SarsaConfig:
             raise ValueError(f"mu={self.mu} is out of range [0, 1)")
         if self.q_form not in Q_FORMS:
             raise ValueError(f"q_form={self.q_form!r}: expected raw or centred")
+        if not 0.0 <= self.act_min <= 1.0:
+            raise ValueError(f"act_min={self.act_min} is out of range [0, 1]")
 
     @classmethod
     def of_weights(cls, trained: dict) -> "SarsaConfig":
-        """The state mode and Q form a weights file's ``trained`` says it was trained in (the
-        thesis' most_likely if none; load_weights sets q_form), the rest the defaults."""
+        """The state mode, Q form and act_min a weights file's ``trained`` says it was trained in
+        (the thesis' most_likely if none; load_weights sets q_form; act_min 0), the rest the
+        defaults."""
         return cls(state_mode=trained.get("state_mode") or "most_likely",
-                   q_form=trained.get("q_form", "raw"))  # fmt: skip
+                   q_form=trained.get("q_form", "raw"),
+                   act_min=float(trained.get("act_min", 0.0)))  # fmt: skip
 
 
 def most_likely(beliefs: dict) -> dict:
@@ -203,6 +219,8 @@ class SarsaPolicy(Policy):
     region its person may be in (P > ``p_min``, and always the most likely one); with free hands,
     PICK_UP and MOVE_TO for every task not picked up, over the regions its object may be in. A
     MOVE_TO to where the robot already is (within ``here_m``) is left out: it would end at once.
+    With ``config.act_min`` > 0 a pick-up or delivery at r is offered only where the filtered
+    P(entity in r) >= act_min or the robot stands at r (look first, act on a firm belief).
     ``smoothed(t)`` gives the smoothed beliefs at a past decision's stamp (see the module
     docstring); None learns on the filtered beliefs.
     """
@@ -251,11 +269,18 @@ class SarsaPolicy(Policy):
     def candidates(self, state: PolicyState) -> list[Action]:
         dist = self.geometry.distance_from(state.robot_xy)
         out = []
+        act_min = self.config.act_min
         for task, r in candidate_regions(state, self.p_min):
             name = state.region_names[r]
-            if dist[r] > self.here_m:
+            holding = task.object_id in state.held
+            far = dist[r] > self.here_m
+            if far:
                 out.append(Action(MOVE_TO, name, task_id=task.id, duration_s=self.move_s))
-            out.append(serve(task, name, task.object_id in state.held))
+            if act_min > 0 and far:
+                p = state.beliefs[needed_entity(task, state.held)]
+                if p[r] < act_min:  # look first: only the move is offered
+                    continue
+            out.append(serve(task, name, holding))
         return out
 
     def _featurize(self, state: PolicyState, action: Action, candidates: tuple) -> np.ndarray:
