@@ -6,7 +6,9 @@ episodes of 50 steps from state 0; Q starting at 0 with rate 0.2, and fig46's, Q
 optimistic with rate 0.5) learn with (a) the original reward, (b) the BRS shaped
 reward (the posterior mean given the original optimal policy on every state, anti-ferromagnetic
 Ising prior J = -0.5, H = 0.2, alpha 50, 3000 steps x 2 chains) and (c) potential-based shaping
-with the BRS mean as its potential (the same information used the other way). Measured: the value
+with the BRS mean as its potential (the same information used the other way), and (d) BRS with
+the field's sign as section 4.3 writes it (``brs_thesis_sign``: H = -0.2 here, a bias against
+reward; decision 80). Measured: the value
 of the greedy policy, under the original reward, from state 0, as a fraction of the optimal
 value, after each budget of steps. Same learner seeds for the three arms. Target: (b) ahead of (a)
 at every budget.
@@ -18,7 +20,9 @@ more), budgets up to 12 000 steps.
 
 **fig46** (Fig. 4.6): the Banana and Flashlight games (``errand.rewards.games``). BRS with the
 knowledge prior (getGoalFeatures over ``config/knowledge/conceptnet_small.yaml``, kappa 2, alpha
-20, the grid -1, -0.75, ..., 1, 12000 steps x 2 chains), and, beside it, with the Ising prior.
+20, the grid -1, -0.75, ..., 1, 12000 steps x 2 chains), and, beside it, with the Ising prior and
+with the knowledge prior as Fig. 4.5 writes it (``knowledge_text``: goal features from the
+rewarded transitions, relevance threshold 0.01; ours walks from a named goal concept, 0.1).
 Q-learning (optimistic start, rate 0.5, temperature 0.2, episodes of 100 steps) on each reward, 8
 learner seeds, and under ``zero_start`` the same with Q starting at 0 (the text names only
 "Q-learning with a Boltzmann exploration strategy"); the steps to converge are the steps
@@ -68,6 +72,11 @@ LEARNERS = {
 }
 
 
+#: The Ising prior of section 4.3 with the thesis' signs: its exp(-J sum RR - H sum R) with J, H >
+#: 0 is J < 0 and H < 0 in errand.rewards.birl.make_prior's exp(J sum RR + H sum R). Our BRS
+#: default (J = -0.5, H = +0.2) has the field's sign the other way (decision 80).
+THESIS_SIGN = {"J": -0.5, "H": -0.2}
+
 #: Fig. 4.3 as the thesis ran it (section 4.3): the 9-state gridworld of Fig. 4.2, over 100
 #: randomly generated transition models, learning steps up to 12 000.
 THESIS_BUDGETS = (500, 1000, 2000, 4000, 8000, 12000)
@@ -116,8 +125,13 @@ def fig43_model(seed: int, quick: bool, thesis: bool = False) -> dict:
     sh = brs(mdp, R, grid=RewardGrid(-1.0, 1.0, 0.25), alpha=FIG43_ALPHA, steps=steps, chains=2,
              burn_in=steps // 3, seed=seed)  # fmt: skip
     _, pi_sh = value_iteration(mdp, sh.reward)
+    # The thesis' sign of the field (section 4.3: exp(-J sum RR - H sum R) with J, H > 0, i.e.
+    # H < 0 in make_prior's convention, a bias against reward); the same draws otherwise.
+    neg = brs(mdp, R, grid=RewardGrid(-1.0, 1.0, 0.25), alpha=FIG43_ALPHA, steps=steps, chains=2,
+              burn_in=steps // 3, seed=seed, prior_args=THESIS_SIGN)  # fmt: skip
     arms = {"original": R, "brs": sh.reward,
-            "potential": R[:, None] + potential_shaping(mdp, sh.reward)}  # fmt: skip
+            "potential": R[:, None] + potential_shaping(mdp, sh.reward),
+            "brs_thesis_sign": neg.reward}  # fmt: skip
     budgets = (THESIS_BUDGETS if thesis else BUDGETS)[: 3 if quick else None]
     out = {}
     for learner, kw in LEARNERS.items():
@@ -132,6 +146,8 @@ def fig43_model(seed: int, quick: bool, thesis: bool = False) -> dict:
                 fr.append(float(policy_evaluation(mdp, R, pi)[0] / V[0]) if V[0] > 0 else 1.0)
             out[f"{learner}/{name}"] = fr
     out["brs_optimal_fraction"] = float(policy_evaluation(mdp, R, pi_sh)[0] / V[0])
+    _, pi_neg = value_iteration(mdp, neg.reward)
+    out["brs_thesis_sign_optimal_fraction"] = float(policy_evaluation(mdp, R, pi_neg)[0] / V[0])
     return out
 
 
@@ -152,6 +168,8 @@ def fig46_game(name: str, quick: bool) -> dict:
     mdp = game_mdp(g)
     concepts = {f: c for f, (_, c) in g.features.items()}
     kp = knowledge_prior_args(mdp, g.goal_concept, concepts, kappa=2.0)
+    # Fig. 4.5 as the text writes it: goal features from the rewarded transitions, threshold 0.01
+    kp_text = knowledge_prior_args(mdp, None, concepts, threshold=0.01, kappa=2.0)
     steps = 1500 if quick else 12000
     grid = RewardGrid(-1.0, 1.0, 0.25)
     t0 = time.perf_counter()
@@ -160,18 +178,23 @@ def fig46_game(name: str, quick: bool) -> dict:
     t1 = time.perf_counter()
     ising = brs(mdp, mdp.reward, "ising", grid=grid, alpha=20.0, steps=steps, chains=2,
                 burn_in=steps // 3, seed=0)  # fmt: skip
+    know_text = brs(mdp, mdp.reward, "knowledge", grid=grid, alpha=20.0, steps=steps, chains=2,
+                    burn_in=steps // 3, seed=0, prior_args=kp_text)  # fmt: skip
     V, _ = value_iteration(mdp, mdp.reward)
-    arms = {"unshaped": mdp.reward, "knowledge": know.reward, "ising": ising.reward}
+    arms = {"unshaped": mdp.reward, "knowledge": know.reward, "ising": ising.reward,
+            "knowledge_text": know_text.reward}  # fmt: skip
     seeds = 2 if quick else 8
     episodes = 300 if quick else 2000
     term = goal_states(mdp)
     out = {"states": mdp.n_states, "actions": mdp.n_actions,
            "relevant_features": kp["relevant"], "brs_knowledge_s": t1 - t0,
+           "relevant_features_text": kp_text["relevant"],
            "optimal_value": float(V[0])}  # fmt: skip
 
-    def learn(optimistic: bool) -> dict:
+    def learn(optimistic: bool, names=tuple(arms)) -> dict:
         res = {}
-        for arm, reward in arms.items():
+        for arm in names:
+            reward = arms[arm]
             _, pi = value_iteration(mdp, reward)
             keeps = bool(np.isclose(policy_evaluation(mdp, mdp.reward, pi)[0], V[0], atol=1e-6))
             conv = []
@@ -188,12 +211,18 @@ def fig46_game(name: str, quick: bool) -> dict:
         kn = res["knowledge"]["steps_to_converge"]
         pairs = [(u, k) for u, k in zip(un, kn) if u is not None and k is not None]
         res["knowledge_reduction"] = mean_ci95([1 - k / u for u, k in pairs]) if pairs else None
+        if "knowledge_text" in res:
+            kt = res["knowledge_text"]["steps_to_converge"]
+            pairs = [(u, k) for u, k in zip(un, kt) if u is not None and k is not None]
+            res["knowledge_text_reduction"] = (
+                mean_ci95([1 - k / u for u, k in pairs]) if pairs else None
+            )
         return res
 
     out.update(learn(optimistic=True))  # ours: every untried action looks worth trying
     # The text's learner as it names it, "Q-learning with a Boltzmann exploration strategy":
     # Q starting at 0, the same rate and temperature.
-    out["zero_start"] = learn(optimistic=False)
+    out["zero_start"] = learn(optimistic=False, names=("unshaped", "knowledge", "ising"))
     return out
 
 
@@ -271,15 +300,17 @@ def fig43(quick: bool, fan, thesis: bool = False) -> dict:
         "budgets": budgets,
         "mdp": "3 x 3 gridworld, random transitions" if thesis else "25-state random MDP",
     }
-    res["brs_optimal_fraction"] = mean_ci95([r["brs_optimal_fraction"] for r in rows])
+    for k in ("brs_optimal_fraction", "brs_thesis_sign_optimal_fraction"):
+        res[k] = mean_ci95([r[k] for r in rows])
     for lr_ in LEARNERS:
-        for arm in ("original", "brs", "potential"):
+        for arm in ("original", "brs", "potential", "brs_thesis_sign"):
             k = f"{lr_}/{arm}"
             res[k] = [mean_ci95([r[k][i] for r in rows]) for i in range(len(budgets))]
-        res[f"{lr_}/brs_minus_original"] = [
-            mean_ci95([r[f"{lr_}/brs"][i] - r[f"{lr_}/original"][i] for r in rows])
-            for i in range(len(budgets))
-        ]
+        for arm in ("brs", "brs_thesis_sign"):
+            res[f"{lr_}/{arm}_minus_original"] = [
+                mean_ci95([r[f"{lr_}/{arm}"][i] - r[f"{lr_}/original"][i] for r in rows])
+                for i in range(len(budgets))
+            ]
     return res
 
 
@@ -311,7 +342,12 @@ def plot(out, plt):
             continue
         r = out[part]
         for learner, ls in (("zero", "--"), ("optimistic", "-")):
-            for arm, c in (("original", "C7"), ("brs", "C0"), ("potential", "C2")):
+            for arm, c in (
+                ("original", "C7"),
+                ("brs", "C0"),
+                ("potential", "C2"),
+                ("brs_thesis_sign", "C3"),
+            ):
                 x = r.get(f"{learner}/{arm}")
                 if x is None:
                     continue
@@ -341,15 +377,17 @@ def plot(out, plt):
         if "fig46" not in out:
             break
         r = out["fig46"][game]
-        arms = ("unshaped", "knowledge", "ising")
+        arms = ("unshaped", "knowledge", "ising", "knowledge_text")
+        colours = dict(zip(arms, ("C7", "C0", "C1", "C3")))
         # Q starting optimistic (solid), and at 0 (hatched, when the run has it)
         for shift, learner, hatch in ((-0.2, r, None), (0.2, r.get("zero_start"), "//")):
             if learner is None:
                 continue
-            x = np.arange(len(arms)) + shift
-            m = [learner[a]["summary"]["mean"] or 0 for a in arms]
-            ax.bar(x, m, width=0.4, color=["C7", "C0", "C1"], hatch=hatch)
-            for i, a in enumerate(arms):
+            idx = [i for i, a in enumerate(arms) if a in learner]
+            x = np.array(idx, dtype=float) + shift
+            m = [learner[arms[i]]["summary"]["mean"] or 0 for i in idx]
+            ax.bar(x, m, width=0.4, color=[colours[arms[i]] for i in idx], hatch=hatch)
+            for i, a in zip(range(len(x)), (arms[j] for j in idx)):
                 vals = [v for v in learner[a]["steps_to_converge"] if v is not None]
                 ax.plot([x[i]] * len(vals), vals, "k.", ms=3)
                 ax.text(x[i], 0, f"{learner[a]['unconverged']}", ha="center", va="bottom",

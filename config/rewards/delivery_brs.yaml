@@ -29,6 +29,34 @@ reward:
     - meeting_whiteboard/carry
     - done
     reward_mean:
+    - 0.0
+    - -0.5
+    - 0.0
+    - 0.0
+    - 0.0
+    - -0.5
+    - -1.0
+    - 0.0
+    - 0.0
+    - 0.0
+    - -0.5
+    - 0.0
+    - -0.5
+    - -1.0
+    - -1.0
+    - 0.5
+    - 0.0
+    - 0.5
+    - 0.5
+    - 0.5
+    - 0.5
+    - 0.0
+    - 0.5
+    - -0.5
+    - 0.5
+    - -1.0
+    - 1.0
+    posterior_mean:
     - -0.2577
     - -0.48065
     - 0.06255
@@ -87,9 +115,9 @@ reward:
     policy:
     - go_office_a_shelf
     - go_office_a_shelf
-    - go_office_a_shelf
-    - go_office_a_shelf
-    - go_office_a_shelf
+    - pick_up
+    - pick_up
+    - pick_up
     - go_office_a_shelf
     - go_office_a_shelf
     - go_office_a_shelf
@@ -148,4 +176,16 @@ reward:
     chains: 2
     seed: 0
     demonstrations: 27
+    keeps_optimal_policy: true
+    reward_point: nearest_keeping_draw
+    tries:
+    - alpha: 5.0
+      steps: 20000
+      mean_changes:
+      - corridor_east/seek
+      - lab_bench/seek
+      - lab_desk/seek
+      draws_keeping_it:
+      - 1
+      - 10876
     task: delivery

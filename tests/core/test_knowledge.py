@@ -12,8 +12,10 @@ from errand.rewards.knowledge import (
     knowledge_field,
     knowledge_prior_args,
     load_kb,
+    mdp_goal_features,
+    thesis_relevant_features,
 )
-from errand.mdp import MDPError, value_iteration
+from errand.mdp import MDP, MDPError, value_iteration
 
 KB = [("goal", "HasPrerequisite", "a", 4.0), ("a", "UsedFor", "b", 2.0),
       ("goal", "RelatedTo", "b", 1.0), ("b", "AtLocation", "c", 4.0),
@@ -34,6 +36,27 @@ def test_goal_features_are_those_at_least_threshold_relevant():
     feats = {"has_a": "a", "at_c": "c", "has_y": "y"}
     assert goal_features(feats, rel, 0.6) == {"has_a": 1.0}
     assert goal_features(feats, rel, 0.1) == {"has_a": 1.0, "at_c": 0.5}
+
+
+def test_fig_4_5_as_written_finds_goal_features_from_rewarded_transitions_then_relates_the_rest():
+    # s0 -> s1 (the goal, reward 1) with p 0.8 turns `done` on; `near` is on in both states, so
+    # it is not flipped. R(s0, go) = E[R(s')] = 0.8 > 0.5: getGoalFeatures gives done 0.8.
+    P = np.zeros((2, 2, 2))
+    P[0] = [[0.2, 0.8], [0.0, 1.0]]  # go
+    P[1] = np.eye(2)  # wait
+    feats = {"s0": {"done": 0, "near": 1, "tool": 0, "junk": 0},
+             "s1": {"done": 1, "near": 1, "tool": 0, "junk": 0}}  # fmt: skip
+    mdp = MDP(("s0", "s1"), ("go", "wait"), P, 0.9, feats, np.array([0.0, 1.0]))
+    assert mdp_goal_features(mdp) == pytest.approx({"done": 0.8})
+    # FindRelevantConcept: t t' with t' = 0.8 and the walk from done's concept (KB above: a 1.0,
+    # b 0.5, c 0.5; y unreachable); kept above the text's 0.01, and above 0.45 only a.
+    concepts = {"done": "goal", "near": "a", "tool": "c", "junk": "y"}
+    assert thesis_relevant_features(mdp, concepts, KB) == pytest.approx(
+        {"done": 0.8, "near": 0.8, "tool": 0.4}
+    )
+    assert thesis_relevant_features(mdp, concepts, KB, threshold=0.45) == pytest.approx(
+        {"done": 0.8, "near": 0.8}
+    )
 
 
 def test_the_shipped_knowledge_base_finds_the_games_sub_goals_not_their_distractors():

@@ -86,6 +86,42 @@ def goal_features(features: dict, relevance: dict, threshold: float = 0.1) -> di
     return out
 
 
+def mdp_goal_features(mdp: MDP, reward_min: float = 0.5, on_min: float = 0.5) -> dict[str, float]:
+    """getGoalFeatures as Fig. 4.5 writes it: for every (s, a) with R(s, a) > ``reward_min``, each
+    feature f with s.f = 0 and E_{s' ~ T(s, a)}[s'.f] > ``on_min``, scored by that expectation (the
+    largest over such (s, a)). A reward of states (S,) is read as R(s, a) = E[R(s')], the reward of
+    where a leads (ours: the games pay in the goal state, which is absorbing)."""
+    R = np.asarray(mdp.reward, dtype=float)
+    feats = sorted({f for fs in mdp.features.values() for f in fs})
+    F = np.array([[float(mdp.features.get(s, {}).get(f, 0)) for f in feats] for s in mdp.states])
+    Rsa = R if R.ndim == 2 else np.einsum("ast,t->sa", mdp.P, R)
+    out: dict[str, float] = {}
+    for s, a in zip(*np.nonzero(Rsa > reward_min)):
+        on = mdp.P[a, s] @ F  # E[s'.f] for every feature
+        for j in np.flatnonzero((F[s] == 0) & (on > on_min)):
+            out[feats[j]] = max(out.get(feats[j], 0.0), float(on[j]))
+    return out
+
+
+def thesis_relevant_features(mdp: MDP, concepts: dict, kb, threshold: float = 0.01,
+                             depth: int = 6) -> dict[str, float]:  # fmt: skip
+    """FindRelevantConcept as Fig. 4.5 writes it: the goal features of :func:`mdp_goal_features`
+    (score t'), and every other feature f whose concept is related to a goal feature's concept
+    with relevance t such that t t' > ``threshold`` (0.01 in the text), scored by the largest
+    t t'. The text's recursion (a feature found joins the goal features with its score) is the
+    best path's product that :func:`find_relevant_concepts` computes."""
+    goal = mdp_goal_features(mdp)
+    out = dict(goal)
+    walks = {g: find_relevant_concepts(concepts[g], kb, depth) for g in goal}
+    for f, c in concepts.items():
+        if f in goal:
+            continue
+        best = max((t * walks[g].get(c, 0.0) for g, t in goal.items()), default=0.0)
+        if best > threshold:
+            out[f] = best
+    return out
+
+
 def knowledge_field(mdp: MDP, relevant: dict) -> np.ndarray:
     """h_s: the summed relevance of the ``relevant`` features true in each state, centred."""
     h = np.array(
@@ -101,8 +137,13 @@ def knowledge_prior_args(mdp: MDP, goal: str, concepts: dict, kb_path=DEFAULT_KB
                          threshold: float = 0.1, kappa: float = 2.0, J: float = 0.0,
                          depth: int = 6) -> dict:  # fmt: skip
     """The arguments of ``make_prior("knowledge", ...)`` for ``mdp``: ``concepts`` names each
-    feature's concept. Also returns, under ``relevant``, what getGoalFeatures found."""
+    feature's concept. Also returns, under ``relevant``, what getGoalFeatures found. ``goal``
+    None: Fig. 4.5 as the text writes it (:func:`thesis_relevant_features`; give it the text's
+    threshold, 0.01); else ours, the walk from the goal's concept."""
     kb = load_kb(kb_path)
-    relevant = goal_features(concepts, find_relevant_concepts(goal, kb, depth), threshold)
+    if goal is None:  # the text's: goal features from the MDP's rewarded transitions
+        relevant = thesis_relevant_features(mdp, concepts, kb, threshold, depth)
+    else:
+        relevant = goal_features(concepts, find_relevant_concepts(goal, kb, depth), threshold)
     return {"field": knowledge_field(mdp, relevant), "kappa": kappa, "J": J,
             "relevant": relevant}  # fmt: skip
