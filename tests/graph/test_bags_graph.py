@@ -32,7 +32,9 @@ def published_counts(log_dir):
 def test_a_five_minute_recording_at_rtf_10_holds_every_message_sent(run_sh, tmp_path):
     bag, logs = tmp_path / "rec", tmp_path / "logs"
     run = run_sh("--rtf", "10", "--duration", "300", "--record", str(bag), "--run-dir", str(logs))
-    assert run.proc.wait(timeout=240) == 0, run.output()
+    # A hang guard, not a speed check: on two cores beside two busy loops the 300 sim-s run
+    # takes about 140 s of wall time (the sim cannot hold rtf 10 there), more on a slower CI.
+    assert run.proc.wait(timeout=600) == 0, run.output()
     info = bag_info(bag)
     assert info.ok, info.problems
     sent = published_counts(logs)
