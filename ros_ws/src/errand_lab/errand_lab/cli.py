@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import argparse
 
-from . import reward_task, train_policy, train_rewards
+from . import episode_cli, reward_task, train_policy, train_rewards
 
 
 class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
@@ -21,16 +21,18 @@ class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
 
 
 def add_parsers(sub, decode=None) -> None:
-    """``train policy|birl|brs`` under the ``errand`` parser's subcommands ``sub``."""
+    """``train policy|birl|brs`` and ``episode`` under the ``errand`` parser's subcommands
+    ``sub``."""
     train = sub.add_parser(
         "train", help="learn a policy or a reward headless", formatter_class=HelpFormatter
     ).add_subparsers(dest="what", required=True)
     train_policy.add_parser(train, HelpFormatter)
     train_rewards.add_parsers(train, reward_task.tasks(decode), HelpFormatter)
+    episode_cli.add_parser(sub, HelpFormatter)
 
 
 def main(argv=None) -> int:
-    """``python -m errand_lab.cli train ...``: the trainers without the ROS layer."""
+    """``python -m errand_lab.cli train|episode ...``: the headless verbs without the ROS layer."""
     ap = argparse.ArgumentParser(prog="errand", formatter_class=HelpFormatter)
     add_parsers(ap.add_subparsers(dest="cmd", required=True))
     a = ap.parse_args(argv)

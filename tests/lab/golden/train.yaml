@@ -1,0 +1,77 @@
+features:
+- bias
+- move
+- pick_up
+- deliver
+- p_entity
+- p_entity_act
+- distance
+- p_over_distance
+- priority
+- priority_p_over_distance
+- holding
+- info_entity
+- info_tasks
+- others_waiting
+- expected_distance
+- entropy
+- pair_distance
+- fail_cost
+- info_route
+- route_regret
+- route_first
+weights:
+- -0.8271962567619342
+- -0.3741642802650911
+- -0.19340623804956192
+- -0.2596257384472813
+- -0.2797360177092749
+- -0.17304885245298013
+- -0.9740128910347872
+- -0.139708435779175
+- -0.4589138259506467
+- -0.07478149596544875
+- -0.4688246310338301
+- -0.3119652593646669
+- -0.2293823429968964
+- -0.0567986166081085
+- -1.0075367968767646
+- 0.0
+- -0.3320525408897571
+- -0.46433553013794254
+- -0.36673863923436856
+- -0.2509467399115146
+- -0.07796752480318568
+trained:
+  episodes: 4
+  final_eval_total_s: 388.8
+  manual_eval_total_s: 191.3166666666667
+  keep: last
+  kept_episode: 4
+  kept_eval_total_s: 388.8
+  workers: 2
+  seed: 5
+  smoothing: k
+  k: 2
+  mu: 0.9
+  alpha: 0.05
+  gamma: 0.995
+  state_mode: most_likely
+  q_form: raw
+  epsilon: 0.3
+  epsilon_min: 0.02
+  epsilon_episodes: 2000
+  particles: 300
+  lag_s: 120.0
+  time_limit_s: 1800.0
+  eval_every: 2
+  eval_seeds: 1
+  shaped_reward: ''
+  shaped_scale: 10.0
+  fail_cost: 0.0
+  offices:
+  - default
+  - generated
+  sizes:
+  - 1
+  - 2
