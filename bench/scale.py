@@ -105,7 +105,7 @@ def fit_line(x, y) -> dict:
 def tracker_update_ms(regions: int, entities: int, particles: int, updates: int) -> dict:
     from office_sim import make_world
 
-    from errand.episode import office_models, run_tracking
+    from errand.headless import office_models, run_tracking
     from errand.observation import ObservationModel
     from errand.tracking import FilterConfig, Tracker
 

@@ -25,7 +25,7 @@ PARTICLES = (300, 1000)
 
 
 def measure(updates: int) -> dict:
-    from errand.episode import office_models, run_tracking
+    from errand.headless import office_models, run_tracking
     from errand.observation import ObservationModel
     from errand.tracking import FilterConfig, Tracker
     from office_sim import make_world

@@ -65,7 +65,7 @@ def patrol_driver(rng, names):
 # ---------------------------------------------------------------- speed
 def speed(updates: int) -> dict:
     """Both filters fed the same observations by the headless runner; its per-update timing."""
-    from errand.episode import office_models, run_tracking
+    from errand.headless import office_models, run_tracking
     from errand.observation import ObservationModel
     from errand.tracking import EntityPrior, FilterConfig, Tracker
 
@@ -146,8 +146,8 @@ def latency(sim_s: float, domain: int) -> dict:
 # ---------------------------------------------------------------- accuracy
 def accuracy_run(args) -> dict:
     seed, duration = args
-    from errand.episode import office_models, run_tracking
-    from errand.episode.tracking import log_loss
+    from errand.headless import office_models, run_tracking
+    from errand.headless.tracking_run import log_loss
     from errand.observation import ObservationModel
     from errand.tracking import FilterConfig, Tracker
 
@@ -186,8 +186,8 @@ def accuracy_run(args) -> dict:
 def smoothing_run(args) -> dict:
     """Filtered against fixed-lag smoothed log loss, per tracker kind, for one seed."""
     seed, lively, duration = args
-    from errand.episode import office_models, run_tracking
-    from errand.episode.tracking import log_loss
+    from errand.headless import office_models, run_tracking
+    from errand.headless.tracking_run import log_loss
     from errand.observation import ObservationModel
     from errand.tracking import FilterConfig, Tracker
 

@@ -33,24 +33,26 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from errand_spec.codes import (
+    COMMAND_NAMES,
+    DELIVER,
+    DELIVERED,
+    DONE,
+    FAILED,
+    MOVE_TO,
+    PICK_UP,
+    PICKED_UP,
+    STARTED,
+    STOP,
+    TIMED_OUT,
+)
+
 from .config import SimConfig
 from .entities import Entities
 from .grid import WavefrontPlanner
 from .office import Office
 from .approach import LOOK_PERIOD_S, SECOND_LOOK_M, Approach, sighting
 from .robot import PathFollower, Robot
-
-STOP, MOVE_TO, PICK_UP, DELIVER = 0, 1, 2, 3
-DONE, FAILED, TIMED_OUT, PICKED_UP, DELIVERED, STARTED = 0, 1, 2, 3, 4, 5
-COMMAND_NAMES = {STOP: "STOP", MOVE_TO: "MOVE_TO", PICK_UP: "PICK_UP", DELIVER: "DELIVER"}
-EVENT_NAMES = {
-    DONE: "DONE",
-    FAILED: "FAILED",
-    TIMED_OUT: "TIMED_OUT",
-    PICKED_UP: "PICKED_UP",
-    DELIVERED: "DELIVERED",
-    STARTED: "STARTED",
-}
 
 
 @dataclass(frozen=True)

@@ -1,4 +1,4 @@
-"""The delivery task's abstract MDP (errand.rewards.delivery) and the shaped reward the policy
+"""The delivery task's abstract MDP (errand.rewards.task_mdp) and the shaped reward the policy
 earns from it."""
 
 from types import SimpleNamespace
@@ -9,7 +9,7 @@ import yaml
 
 from errand.policy import Reward
 from errand.policy.core import DELIVER, MOVE_TO, PICK_UP, Action, TaskView
-from errand.rewards.delivery import (
+from errand.rewards.task_mdp import (
     DONE,
     StateReward,
     abstract_action,

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from simworld import make_box_world
 
-from errand.episode.tracking import observe
+from errand.headless.tracking_run import observe
 from errand.observation import (
     EntityInfo,
     FieldOfView,
@@ -37,7 +37,7 @@ def entities(w):
 
 def run_detector(w, model, n, rng):
     """The detections of ``n`` depth scans (the camera does not move and has no noise), as the
-    headless runner makes them (errand.episode.tracking.observe)."""
+    headless runner makes them (errand.headless.tracking_run.observe)."""
     infos = entities(w)
     return [observe(w, infos, model, rng)[0] for _ in range(n)]
 

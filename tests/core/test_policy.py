@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from simworld import CONFIG
 
-from errand.episode import run_delivery
+from errand.headless import run_delivery
 from errand.policy import (
     DELIVER,
     MOVE_TO,

@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 from simworld import CONFIG
 
-from errand.episode import office_models, run_tracking
-from errand.episode.tracking import log_loss
+from errand.headless import office_models, run_tracking
+from errand.headless.tracking_run import log_loss
 from errand.observation import Detection, FieldOfView, ObservationModel
 from errand.tracking import (
     BootstrapFilter,

@@ -30,7 +30,8 @@ POLICIES = {
 CASES = [(p, o, n, s) for p in POLICIES for o in ("default", "twin_corridor")
          for n in (2, 5) for s in (0, 1)]  # fmt: skip
 TRAIN = ["train", "policy", "--episodes", "4", "--workers", "2", "--eval-every", "2",
-         "--eval-seeds", "1", "--sizes", "1,2", "--offices", "default,generated", "--seed", "5"]  # fmt: skip
+         "--eval-seeds", "1", "--sizes", "1,2", "--offices", "default,generated",
+         "--seed", "5"]  # fmt: skip
 
 
 def key(case) -> str:

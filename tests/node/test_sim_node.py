@@ -173,12 +173,12 @@ def test_malformed_office_is_refused_at_start(context, tmp_path):
         SimNode(context=context, parameter_overrides=[Parameter("office", value=str(bad))])
 
 
-def test_the_simulators_command_and_event_codes_are_the_message_constants():
+def test_the_shared_command_and_event_codes_are_the_message_constants():
     from errand_ros.msg_common import constant_names
-    from office_sim import commands
+    from errand_spec import codes
 
-    assert constant_names(RobotCommand) == commands.COMMAND_NAMES
-    assert constant_names(RobotEvent) == commands.EVENT_NAMES
+    assert constant_names(RobotCommand) == codes.COMMAND_NAMES
+    assert constant_names(RobotEvent) == codes.EVENT_NAMES
 
 
 def test_sim_time_waits_for_the_graph_it_is_told_to_wait_for(harness):

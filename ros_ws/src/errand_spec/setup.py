@@ -14,6 +14,6 @@ setup(
     zip_safe=True,
     maintainer="errand developers",
     maintainer_email="errand@example.com",
-    description="Dataclass fields that carry their range and description (office_sim, errand).",
+    description="What office_sim and errand share: ranged fields, command and event codes.",
     license="Apache-2.0",
 )

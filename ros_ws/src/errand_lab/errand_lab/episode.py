@@ -4,7 +4,7 @@
 generated office ``generated-SEED``, a YAML file, or an ``Office``) and a scenario (a
 ``Scenario``, a scenario file, or a seed from which ``n_tasks`` tasks are generated): the
 simulator's ``World`` at the headless physics step, the policy's ``OfficeGeometry`` and the
-scenario's tasks. ``run_episode`` runs a policy on it (``errand.episode.run_delivery``: the same
+scenario's tasks. ``run_episode`` runs a policy on it (``errand.headless.run_delivery``: the same
 core objects as the node graph) and returns an :class:`Outcome` whose completion times are capped
 at the time limit, so an unfinished task counts as the limit.
 
@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from errand.episode import EpisodeResult, run_delivery
+from errand.headless import EpisodeResult, run_delivery
 from errand.policy import ManualPolicy, Reward
 from errand.policy.sarsa import SarsaConfig, SarsaPolicy
 from errand.policy.features import OfficeGeometry
@@ -215,7 +215,7 @@ def make_policy(
 
         return OraclePolicy(episode.world, **ORACLES[name])
     if name == "pouct":  # the planner on the tracker's beliefs
-        from errand.episode import office_models
+        from errand.headless import office_models
         from errand.policy.pouct import PouctConfig, PouctPolicy
 
         _, priors, _ = office_models(episode.world.office)

@@ -25,8 +25,10 @@ POLICY_CHOICES = ("manual", "sarsa", "pouct", "oracle", "oracle_priority", "beli
 
 
 def add_parser(sub, formatter) -> None:
-    p = sub.add_parser("episode", help="run one headless delivery episode and print its record",
-                       description=__doc__.split("\n\n")[0], formatter_class=formatter)  # fmt: skip
+    p = sub.add_parser(
+        "episode", help="one headless delivery episode and its record",
+        description=__doc__.split("\n\n")[0], formatter_class=formatter,
+    )  # fmt: skip
     p.add_argument("--policy", default="manual", choices=POLICY_CHOICES, help="who decides")
     p.add_argument("--weights", help="sarsa: the weights file (config/policy/*.yaml)")
     p.add_argument("--office", default="default", help="an office name, generated-SEED or file")
@@ -55,12 +57,18 @@ def record(outcome) -> dict:
         "duration_s": float(r.duration_s),
         "path_m": float(r.path_m),
         "decisions": [
-            [float(d.t), d.chosen.label(), len(d.candidates), bool(d.explore)]
-            for d in r.decisions
+            [float(d.t), d.chosen.label(), len(d.candidates), bool(d.explore)] for d in r.decisions
         ],
         "attempts": [
-            [ACTION_NAMES[a.type], a.entity, a.region, a.true_region, a.in_transit, a.outcome,
-             a.reason]
+            [
+                ACTION_NAMES[a.type],
+                a.entity,
+                a.region,
+                a.true_region,
+                a.in_transit,
+                a.outcome,
+                a.reason,
+            ]
             for a in r.attempts
         ],  # fmt: skip
     }

@@ -1,6 +1,6 @@
 """``./errand train birl|brs --task delivery``: the robot's delivery task for the reward trainers.
 
-The abstract MDP (``errand.rewards.delivery``) is built from ``--office``. BIRL's demonstrations
+The abstract MDP (``errand.rewards.task_mdp``) is built from ``--office``. BIRL's demonstrations
 are, in this order of preference: ``--demos FILE`` (the MDP file format's demonstrations, in the
 abstract states' names), ``--bag BAG`` (each ``/policy/decision`` of a recorded run, with the
 robot's ``/odom`` at the decision's odom stamp and the bag's ``/office``), or ``--episodes N``
@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from errand.mdp import MDPError, load_demos
-from errand.rewards.delivery import DONE, abstract_action, abstract_state, delivery_mdp
+from errand.rewards.task_mdp import DONE, abstract_action, abstract_state, delivery_mdp
 
 from .episode import load_office_named, make_episode, make_policy, run_episode
 

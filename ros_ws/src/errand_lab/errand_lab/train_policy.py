@@ -240,7 +240,7 @@ def task_reward(settings: TrainSettings):
     abstract states, loaded once per process."""
     from errand.policy import Reward
     from errand.policy.core import ShapedReward
-    from errand.rewards.delivery import StateReward
+    from errand.rewards.task_mdp import StateReward
 
     c = settings.fail_cost
     shaped = ShapedReward(failed=-c, timed_out=-c) if c else ShapedReward()

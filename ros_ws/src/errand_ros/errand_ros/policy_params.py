@@ -78,7 +78,7 @@ def reward_from(p: dict):
     event terms (``shaped_reward.<event>``) and the trained reward of ``shaped_reward.file``. A
     bad file raises ValueError naming the parameter."""
     from errand.policy import Reward, ShapedReward
-    from errand.rewards.delivery import StateReward
+    from errand.rewards.task_mdp import StateReward
     from errand.mdp import MDPError
 
     shaped = ShapedReward(

@@ -1,4 +1,5 @@
-"""Dataclass fields that carry their range and description.
+"""The conventions office_sim and errand share: dataclass fields that carry their range and
+description (this module), and the robot's command and event codes (:mod:`errand_spec.codes`).
 
 A field made with :func:`spec` carries ``metadata`` {"range": (lo, hi), "open": (lo_open, hi_open),
 "description": ...}; :func:`check_fields` validates an instance against it. The ROS layer declares

@@ -7,9 +7,9 @@ the :class:`Decision` record carries the candidates, their scores, the choice, t
 previous decision and the sim time elapsed.
 
 Actions (thesis 7.5): *move towards region r for t s* (MOVE_TO), *pick up object x in r* (PICK_UP),
-*deliver the held object to person y in r* (DELIVER). Their codes equal errand_interfaces'
-RobotCommand constants (a node test checks it), so an :class:`Action` is a command the simulator
-(or the sim node, through the message) executes as it is.
+*deliver the held object to person y in r* (DELIVER). Their codes are errand_spec.codes', equal
+to errand_interfaces' RobotCommand constants (a node test checks it), so an :class:`Action` is a
+command the simulator (or the sim node, through the message) executes as it is.
 
 Reward: each task's priority when it is delivered, minus ``cost_per_s`` per second, plus an
 optional shaped reward (:class:`ShapedReward`, read from parameters: the reward trainers of a later
@@ -23,11 +23,18 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-# Command and event codes, equal to errand_interfaces/RobotCommand and RobotEvent.
-MOVE_TO, PICK_UP, DELIVER = 1, 2, 3
-EVENT_DONE, EVENT_FAILED, EVENT_TIMED_OUT = 0, 1, 2
-EVENT_PICKED_UP, EVENT_DELIVERED, EVENT_STARTED = 3, 4, 5
-ACTION_NAMES = {MOVE_TO: "MOVE_TO", PICK_UP: "PICK_UP", DELIVER: "DELIVER"}
+# The codes are errand_spec's; errand.policy hands them on.
+from errand_spec.codes import COMMAND_NAMES, DELIVER, PICK_UP, STOP
+from errand_spec.codes import MOVE_TO as MOVE_TO
+from errand_spec.codes import DELIVERED as EVENT_DELIVERED  # noqa: F401
+from errand_spec.codes import DONE as EVENT_DONE  # noqa: F401
+from errand_spec.codes import FAILED as EVENT_FAILED  # noqa: F401
+from errand_spec.codes import PICKED_UP as EVENT_PICKED_UP  # noqa: F401
+from errand_spec.codes import STARTED as EVENT_STARTED  # noqa: F401
+from errand_spec.codes import TIMED_OUT as EVENT_TIMED_OUT  # noqa: F401
+
+#: The task-level actions' names (a policy never sends STOP).
+ACTION_NAMES = {k: v for k, v in COMMAND_NAMES.items() if k != STOP}
 
 
 @dataclass(frozen=True)
@@ -159,7 +166,7 @@ class ShapedReward:
 class Reward:
     """r = sum of delivered tasks' priorities - cost_per_s * elapsed + shaped terms: the events'
     (:class:`ShapedReward`) and, when ``state_reward`` is set (a trained reward over the task's
-    abstract states, :class:`errand.rewards.delivery.StateReward`), that of the state reached."""
+    abstract states, :class:`errand.rewards.task_mdp.StateReward`), that of the state reached."""
 
     cost_per_s: float = 1.0
     shaped: ShapedReward = ShapedReward()

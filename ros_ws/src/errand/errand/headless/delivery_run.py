@@ -32,7 +32,7 @@ from ..policy import (
 )
 from ..tasks import TaskQueue, failed_command
 from ..tracking import FilterConfig, Tracker, TrackerObservation
-from .tracking import observe, office_models
+from .tracking_run import observe, office_models
 
 #: Events that end a pick-up or a delivery (the action outcomes of a result).
 OUTCOMES = (EVENT_PICKED_UP, EVENT_DELIVERED, EVENT_FAILED, EVENT_TIMED_OUT)
