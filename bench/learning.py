@@ -68,8 +68,9 @@ def eval_job(job) -> float:
     spec, weights, settings, policy = job
     from errand_lab.train_policy import EpisodeJob, EpisodeSpec, run_job, settings_from
 
-    w = tuple(weights) if policy == "sarsa" else None
-    return run_job(EpisodeJob(EpisodeSpec(**spec), settings_from(settings), w))["total_s"]
+    settings = settings_from(settings)
+    arm = settings.policy_spec(weights if policy == "sarsa" else None)
+    return run_job(EpisodeJob(EpisodeSpec(**spec), settings, arm))["total_s"]
 
 
 def main():

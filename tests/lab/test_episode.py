@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from errand.policy import ManualPolicy
-from errand_lab.episode import load_office_named, make_episode, make_policy, run_episode
+from errand.policy.spec import PolicySpec, make_policy
+from errand_lab.episode import load_office_named, make_episode, run_episode
 from errand_lab.train_policy import TrainSettings, settings_from
 
 DATA = Path(__file__).resolve().parents[1] / "graph" / "data"
@@ -50,7 +51,7 @@ def test_an_unfinished_task_counts_as_the_time_limit():
 
 def test_an_unknown_policy_is_refused_by_name():
     with pytest.raises(ValueError, match="unknown policy 'psychic'"):
-        make_policy("psychic", make_episode("default", seed=0, n_tasks=1))
+        make_policy(PolicySpec("psychic"), make_episode("default", seed=0, n_tasks=1).context)
 
 
 def test_settings_written_before_lag_s_and_mu_read_back():

@@ -7,7 +7,9 @@ import itertools
 import numpy as np
 import pytest
 
-from errand_lab.episode import ORACLES, make_episode, make_policy, run_episode
+from errand.policy.spec import PolicySpec, make_policy
+from errand_lab.episode import make_episode, run_episode
+from errand_lab.oracle import ORACLES
 from errand.policy.routes import best_order
 
 
@@ -50,9 +52,11 @@ def test_two_tasks_on_a_line_are_served_near_first():
 
 def test_the_oracle_delivers_a_scenario_and_is_not_slower_than_manual():
     ep = make_episode("default", seed=4, n_tasks=3)
-    oracle = run_episode(ep, make_policy("oracle", ep), rng=np.random.default_rng(4))
+    oracle = run_episode(ep, make_policy(PolicySpec("oracle"), ep.context),
+                         rng=np.random.default_rng(4))  # fmt: skip
     ep2 = make_episode("default", seed=4, n_tasks=3)
-    manual = run_episode(ep2, make_policy("manual", ep2), rng=np.random.default_rng(4))
+    manual = run_episode(ep2, make_policy(PolicySpec("manual"), ep2.context),
+                         rng=np.random.default_rng(4))  # fmt: skip
     assert oracle.finished and manual.finished
     assert oracle.total_s <= manual.total_s
     d = oracle.result.decisions[0]
@@ -69,9 +73,10 @@ def test_the_oracles_halves_keep_the_manual_order_or_believe_the_tracker():
 
     for name in ORACLES:
         ep = make_episode("default", seed=4, n_tasks=3)
-        assert run_episode(ep, make_policy(name, ep), rng=np.random.default_rng(4)).finished
+        policy = make_policy(PolicySpec(name), ep.context)
+        assert run_episode(ep, policy, rng=np.random.default_rng(4)).finished
     ep = make_episode("default", seed=4, n_tasks=3)
-    oracle, prio, belief = (make_policy(n, ep) for n in ORACLES)
+    oracle, prio, belief = (make_policy(PolicySpec(n), ep.context) for n in ORACLES)
     regions = ep.world.office.regions
     truth = oracle._truth()
     tasks = tuple(TaskView(i + 1, o, p, pr) for i, (o, p, pr) in enumerate(ep.tasks))

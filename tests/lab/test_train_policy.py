@@ -80,12 +80,12 @@ def test_bad_training_settings_are_refused_with_the_reason():
 
 
 def test_a_fail_cost_charges_the_learner_for_each_failed_or_timed_out_act():
-    from errand_lab.train_policy import TrainSettings, task_reward
+    from errand_lab.train_policy import TrainSettings
 
-    reward = task_reward(TrainSettings(fail_cost=30.0))
+    reward = TrainSettings(fail_cost=30.0).reward_spec().build()
     events = ["failed", "timed_out", "picked_up", "delivered"]
     assert reward(2.0, (5.0,), events) == pytest.approx(5.0 - 2.0 - 60.0)
-    assert task_reward(TrainSettings())(2.0, (5.0,), events) == pytest.approx(3.0)
+    assert TrainSettings().reward_spec().build()(2.0, (5.0,), events) == pytest.approx(3.0)
     for bad in (-1.0, float("nan")):
         with pytest.raises(ValueError, match="--fail-cost"):
             TrainSettings(fail_cost=bad)

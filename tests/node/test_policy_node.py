@@ -358,10 +358,10 @@ def test_the_state_mode_is_the_weights_files_unless_the_parameter_names_one(
     path = save_weights(tmp_path / "w.yaml", np.zeros(len(FEATURES)), trained)
     params = sarsa_params(path) + ([Parameter("state_mode", value=param)] if param else [])
     node = harness.add(PolicyNode(context=harness.context, parameter_overrides=params))
-    assert node.setup.sarsa.state_mode == expected
+    assert node.config.spec.sarsa.state_mode == expected
 
 
 def test_the_weights_files_act_min_gates_the_graphs_policy_as_it_does_headless(harness, tmp_path):
     path = save_weights(tmp_path / "w.yaml", np.zeros(len(FEATURES)), {"act_min": 0.5})
     node = harness.add(PolicyNode(context=harness.context, parameter_overrides=sarsa_params(path)))
-    assert node.setup.sarsa.act_min == 0.5
+    assert node.config.spec.sarsa.act_min == 0.5

@@ -9,7 +9,8 @@ core objects as the node graph) and returns an :class:`Outcome` whose completion
 at the time limit, so an unfinished task counts as the limit.
 
     ep = make_episode("default", seed=3, n_tasks=4)
-    out = run_episode(ep, ManualPolicy(), rng=np.random.default_rng(3))
+    policy = make_policy(PolicySpec("manual"), ep.context)   # errand.policy.spec
+    out = run_episode(ep, policy, rng=np.random.default_rng(3))
     out.total_s, out.finished
 """
 
@@ -21,10 +22,10 @@ from pathlib import Path
 
 import numpy as np
 
-from errand.headless import EpisodeResult, run_delivery
-from errand.policy import ManualPolicy, Reward
-from errand.policy.sarsa import SarsaConfig, SarsaPolicy
+from errand.headless import EpisodeResult, office_models, run_delivery
+from errand.policy import Reward
 from errand.policy.features import OfficeGeometry
+from errand.policy.spec import PolicyContext
 from errand.tracking import FilterConfig
 from office_sim import (
     CONFIG_DIR,
@@ -39,6 +40,8 @@ from office_sim import (
     office_path,
 )
 from office_sim.generate import load_generated
+
+from . import oracle  # noqa: F401 (registers the oracle kinds)
 
 #: The headless physics step. The graph's simulator steps at 0.01 s; 0.05 s gave the same
 #: completion times within 1.5 s on four seeds of default_three_tasks and is 1.8x faster
@@ -81,6 +84,16 @@ class Episode:
     def tasks(self) -> list[tuple[str, str, float]]:
         """The scenario's tasks as (object, person, priority)."""
         return [(t.object_id, t.person_id, t.priority) for t in self.scenario.tasks]
+
+    @property
+    def context(self) -> PolicyContext:
+        """What ``errand.policy.spec.make_policy`` builds a policy of this episode on: the
+        geometry, the people's motion models (as /office gives them to policy_node) and the
+        world (the oracles' ground truth)."""
+        _, priors, _ = office_models(self.world.office)
+        kinds = {e.id: e.kind for e in self.world.office.entities}
+        people = {p.id: p for p in priors if kinds[p.id] == 1}
+        return PolicyContext(self.geometry, people, self.world)
 
 
 @dataclass(frozen=True)
@@ -178,51 +191,6 @@ def make_episode(
         scenario = load_scenario(scenario)
     world = World(apply_scenario(off, scenario), scenario, SimConfig(physics_dt=physics_dt))
     return Episode(off, scenario, world, office_geometry(off, world))
-
-
-#: The oracle (ground truth, the best order) and the two halves of its gap to manual: ground truth
-#: in the manual policy's order, and the best order on the tracker's most likely regions.
-ORACLES = {"oracle": {}, "oracle_priority": {"order": "priority"},
-           "belief_order": {"where": "belief"}}  # fmt: skip
-
-
-def make_policy(
-    name: str,
-    episode: Episode,
-    *,
-    weights=None,
-    config: SarsaConfig = SarsaConfig(),
-    epsilon: float = 0.0,
-    learning: bool = False,
-    rng: np.random.Generator | None = None,
-    pouct=None,
-    seed: int | None = None,
-):
-    """The policy ``name`` for ``episode``: ``manual`` (thesis 7.5.2), ``sarsa`` (Smoothed Sarsa
-    with ``weights``, on the episode's geometry; ``rng`` draws its exploration), ``oracle`` (the
-    ground-truth reference, :mod:`errand_lab.oracle`; ``oracle_priority`` and ``belief_order``
-    its two halves, ORACLES) or ``pouct`` (POUCT with the
-    ``PouctConfig`` ``pouct`` on the tracker's beliefs; ``rng`` draws its particles, or with
-    ``seed`` each decision's own generator, as policy_node's POUCT does)."""
-    if name == "manual":
-        return ManualPolicy()
-    if name == "sarsa":
-        return SarsaPolicy(
-            episode.geometry, weights, config, epsilon=epsilon, learning=learning, rng=rng
-        )
-    if name in ORACLES:  # the reference (and its two halves, bench/gap.py)
-        from .oracle import OraclePolicy
-
-        return OraclePolicy(episode.world, **ORACLES[name])
-    if name == "pouct":  # the planner on the tracker's beliefs
-        from errand.headless import office_models
-        from errand.policy.pouct import PouctConfig, PouctPolicy
-
-        _, priors, _ = office_models(episode.world.office)
-        people = {p.id: p for p, e in zip(priors, episode.world.office.entities) if e.kind == 1}
-        return PouctPolicy(episode.geometry, people, pouct or PouctConfig(), rng=rng, seed=seed)
-    known = ", ".join(("manual", "sarsa", *ORACLES, "pouct"))
-    raise ValueError(f"unknown policy {name!r} (known: {known})")
 
 
 def scenario_with_seed(scenario: Scenario | str | Path, seed: int) -> Scenario:

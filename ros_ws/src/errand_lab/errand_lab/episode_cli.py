@@ -76,6 +76,7 @@ def record(outcome) -> dict:
 
 def cmd_episode(a) -> int:
     from errand.policy.pouct import PouctConfig
+    from errand.policy.spec import PolicySpec, make_policy
 
     from . import episode as lab
 
@@ -84,19 +85,11 @@ def cmd_episode(a) -> int:
         n = len(ep.tasks)
         pouct = PouctConfig(planning_time_s=a.pouct_time_s if a.pouct_sims < 1 else 0.0,
                             num_sims=a.pouct_sims, rollout=a.pouct_rollout)  # fmt: skip
-        kw = {}
-        if a.policy == "sarsa":
-            from errand.policy.sarsa import SarsaConfig
-            from errand.policy.weights import load_weights
-
-            if not a.weights:
-                raise ValueError("--policy sarsa needs --weights FILE")
-            weights, trained = load_weights(a.weights)
-            kw = {"weights": weights, "config": SarsaConfig.of_weights(trained)}
-        policy = lab.make_policy(a.policy, ep, rng=np.random.default_rng([a.seed, n, 5]),
-                                 pouct=pouct, **kw)  # fmt: skip
+        spec = PolicySpec(a.policy, weights=a.weights or "", pouct=pouct)
+        policy = make_policy(spec, ep.context, rng=np.random.default_rng([a.seed, n, 5]))
         out = lab.run_episode(ep, policy, rng=np.random.default_rng([a.seed, n]),
                               particles=a.particles, time_limit_s=a.time_limit_s,
+                              reward=spec.reward.build(),
                               charge_thinking=a.think == "charged")  # fmt: skip
     except (ValueError, OSError) as exc:
         print(f"errand episode: {exc}", file=sys.stderr)

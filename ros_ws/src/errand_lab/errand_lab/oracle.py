@@ -35,6 +35,7 @@ from errand.policy import Action, Policy, PolicyState
 from errand.policy.core import TaskView, serve
 from errand.policy.manual import ManualPolicy
 from errand.policy.routes import best_order
+from errand.policy.spec import register
 
 
 class OraclePolicy(Policy):
@@ -137,3 +138,23 @@ class OraclePolicy(Policy):
         legs = np.array([[self._cost(q[j][0], p[k][1]) for k in range(len(tasks))]
                          for j in range(len(tasks))]) + carry[None, :]  # fmt: skip
         return first, legs
+
+
+#: The oracle and the two halves of its gap to manual, as policy kinds (``PolicySpec(kind)``):
+#: ground truth and the best order; ground truth in the manual policy's order; the best order on
+#: the tracker's most likely regions.
+ORACLES = {"oracle": {}, "oracle_priority": {"order": "priority"},
+           "belief_order": {"where": "belief"}}  # fmt: skip
+
+
+def _builder(kind: str):
+    def build(spec, context, rng, smoothed) -> OraclePolicy:
+        if context.world is None:
+            raise ValueError(f"policy {kind!r} reads the simulator's ground truth: headless only")
+        return OraclePolicy(context.world, **ORACLES[kind])
+
+    return build
+
+
+for _kind in ORACLES:
+    register(_kind, _builder(_kind))

@@ -16,7 +16,9 @@ import numpy as np
 from errand.mdp import MDPError, load_demos
 from errand.rewards.task_mdp import DONE, abstract_action, abstract_state, delivery_mdp
 
-from .episode import load_office_named, make_episode, make_policy, run_episode
+from errand.policy.spec import PolicySpec, make_policy
+
+from .episode import load_office_named, make_episode, run_episode
 
 
 class Recording:
@@ -36,25 +38,18 @@ class Recording:
         return d
 
 
-def episode_pairs(office_name: str, policy_name: str, episodes: int, seed: int, weights=None,
-                  sizes=(2, 3, 4), config=None) -> list[tuple[str, str]]:  # fmt: skip
-    """The (state, action) pairs of ``episodes`` headless episodes of the named policy
-    (``weights`` and the SarsaConfig ``config``: the learned one's)."""
+def episode_pairs(office_name: str, spec: PolicySpec, episodes: int, seed: int,
+                  sizes=(2, 3, 4)) -> list[tuple[str, str]]:  # fmt: skip
+    """The (state, action) pairs of ``episodes`` headless episodes of the policy ``spec``."""
     pairs = []
     for i in range(episodes):
         rng = np.random.default_rng([seed, i, 10])
         n = int(sizes[int(rng.integers(len(sizes)))])
         episode = make_episode(office_name, seed=int(rng.integers(1_000_000)), n_tasks=n)
-        policy = Recording(
-            make_policy(
-                policy_name,
-                episode,
-                weights=weights,
-                **({"config": config} if config is not None else {}),
-                rng=None if policy_name == "manual" else rng.spawn(1)[0],
-            )
-        )
-        run_episode(episode, policy, rng=rng, particles=300, time_limit_s=1800.0)
+        draws = None if spec.kind == "manual" else rng.spawn(1)[0]
+        policy = Recording(make_policy(spec, episode.context, rng=draws))
+        run_episode(episode, policy, rng=rng, particles=300, time_limit_s=1800.0,
+                    reward=spec.reward.build())  # fmt: skip
         pairs += policy.pairs
     return pairs
 
@@ -155,15 +150,12 @@ class DeliveryTask:
         else:
             if a.episodes < 1:
                 raise MDPError(f"--episodes {a.episodes}: must be >= 1")
-            weights = config = None
-            if a.from_policy == "sarsa":
-                from errand.policy.sarsa import SarsaConfig
+            spec = PolicySpec(a.from_policy, weights=a.weights if a.from_policy == "sarsa" else "")
+            if spec.kind == "sarsa":
                 from errand.policy.weights import load_weights
 
-                weights, trained = load_weights(a.weights)
-                config = SarsaConfig.of_weights(trained)
-            pairs = episode_pairs(a.office, a.from_policy, a.episodes, a.demo_seed, weights,
-                                  config=config)  # fmt: skip
+                load_weights(spec.weights)  # a bad file is refused before any episode
+            pairs = episode_pairs(a.office, spec, a.episodes, a.demo_seed)
             source = f"{a.episodes} episodes of the {a.from_policy} policy"
         si = {s: i for i, s in enumerate(mdp.states)}
         ai = {x: i for i, x in enumerate(mdp.actions)}

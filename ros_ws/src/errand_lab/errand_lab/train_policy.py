@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from errand.policy.sarsa import SarsaConfig
+from errand.policy.spec import PolicySpec, RewardSpec, make_policy
 from errand.policy.weights import full_weights
 
 from .episode import (
@@ -33,7 +34,6 @@ from .episode import (
     ROOT,
     SHIPPED_OFFICES,
     make_episode,
-    make_policy,
     office_exists,
     run_episode,
 )
@@ -137,6 +137,22 @@ class TrainSettings:
                            state_mode=self.state_mode, smoothing=self.smoothing,
                            mu=self.mu, q_form=self.q_form)  # fmt: skip
 
+    def reward_spec(self) -> RewardSpec:
+        """The learner's reward: the task's (priorities, time), less ``fail_cost`` for each
+        failed or timed-out act, plus the shaped reward of ``shaped_reward`` (times
+        ``shaped_scale``) over the abstract states."""
+        return RewardSpec(file=self.shaped_reward, scale=self.shaped_scale,
+                          fail_cost=self.fail_cost)  # fmt: skip
+
+    def policy_spec(self, weights=None, epsilon: float = 0.0, learning: bool = False):
+        """The learned policy of ``weights`` in these settings (None: the manual policy), with
+        the learner's reward."""
+        if weights is None:
+            return PolicySpec("manual", reward=self.reward_spec())
+        return PolicySpec("sarsa", weights=tuple(weights), sarsa=self.sarsa_config(),
+                          epsilon=epsilon, learning=learning,
+                          reward=self.reward_spec())  # fmt: skip
+
     @property
     def lag_updates(self) -> int:
         return int(np.ceil(self.lag_s / UPDATE_PERIOD_S))
@@ -222,67 +238,38 @@ def held_back_specs(office: str, n_seeds: int) -> list[EpisodeSpec]:
 
 @dataclass(frozen=True)
 class EpisodeJob:
-    """One episode for a worker: what it runs, from which weights, and how."""
+    """One episode for a worker: what it runs (``episode``), with which policy, and how."""
 
-    spec: EpisodeSpec
+    episode: EpisodeSpec
     settings: TrainSettings
-    weights: tuple[float, ...] | None  # None: the manual policy
-    epsilon: float = 0.0
-    learning: bool = False
-
-
-_REWARDS: dict = {}
-
-
-def task_reward(settings: TrainSettings):
-    """The learner's reward: the task's (priorities, time), less ``settings.fail_cost`` for each
-    failed or timed-out act, plus the shaped reward of ``settings.shaped_reward`` over the
-    abstract states, loaded once per process."""
-    from errand.policy import Reward
-    from errand.policy.core import ShapedReward
-    from errand.rewards.task_mdp import StateReward
-
-    c = settings.fail_cost
-    shaped = ShapedReward(failed=-c, timed_out=-c) if c else ShapedReward()
-    if not settings.shaped_reward:
-        return Reward(shaped=shaped)
-    key = (settings.shaped_reward, settings.shaped_scale, c)
-    if key not in _REWARDS:
-        state_reward = StateReward.load(settings.shaped_reward, settings.shaped_scale)
-        _REWARDS[key] = Reward(shaped=shaped, state_reward=state_reward)
-    return _REWARDS[key]
+    policy: PolicySpec
 
 
 def run_job(job: EpisodeJob) -> dict:
     """One episode of ``job``: its figures, and the weights it ends with when it learned."""
-    s, spec = job.settings, job.spec
+    s, spec = job.settings, job.episode
     episode = make_episode(spec.office, seed=spec.scenario_seed, n_tasks=spec.n,
                            gen_seed=spec.gen_seed)  # fmt: skip
     rng = np.random.default_rng(spec.episode_seed)
-    if job.weights is None:
-        policy = make_policy("manual", episode)
-    else:
-        policy = make_policy("sarsa", episode, weights=np.array(job.weights),
-                             config=s.sarsa_config(), epsilon=job.epsilon,
-                             learning=job.learning, rng=rng.spawn(1)[0])  # fmt: skip
+    learned = job.policy.kind != "manual"
+    policy = make_policy(job.policy, episode.context, rng=rng.spawn(1)[0] if learned else None)
     out = run_episode(episode, policy, rng=rng, particles=s.particles,
                       lag_updates=s.lag_updates, time_limit_s=s.time_limit_s,
-                      reward=task_reward(s))  # fmt: skip
+                      reward=job.policy.reward.build())  # fmt: skip
     return {
-        "weights": policy.weights.tolist() if job.weights is not None else None,
+        "weights": policy.weights.tolist() if learned else None,
         "total_s": out.total_s,
         "finished": out.finished,
         "return": out.result.total_reward,
         "decisions": len(out.result.decisions),
         "wall_s": out.wall_s,
-        "td": float(np.mean(np.abs(policy.learner.td_errors))) if job.learning else None,
+        "td": float(np.mean(np.abs(policy.learner.td_errors))) if job.policy.learning else None,
     }
 
 
-def evaluate(fan: FanOut, settings: TrainSettings, weights, specs) -> dict:
-    """The greedy policy of ``weights`` (None: the manual policy) on ``specs``."""
-    w = None if weights is None else tuple(weights)
-    rows = fan.map(run_job, [EpisodeJob(s, settings, w) for s in specs])
+def evaluate(fan: FanOut, policy: PolicySpec, settings: TrainSettings, specs) -> dict:
+    """The greedy ``policy`` on ``specs``."""
+    rows = fan.map(run_job, [EpisodeJob(s, settings, policy) for s in specs])
     return {
         "mean_total_s": float(np.mean([r["total_s"] for r in rows])),
         "unfinished": int(sum(not r["finished"] for r in rows)),
@@ -363,7 +350,7 @@ def train(settings: TrainSettings, run_dir: Path, init_weights: np.ndarray,
 
     def evaluated(weights) -> dict:
         t0 = time.perf_counter()
-        out = evaluate(fan, settings, weights, specs)
+        out = evaluate(fan, settings.policy_spec(weights), settings, specs)
         eval_s.append((time.perf_counter() - t0) / len(specs))
         return out
 
@@ -401,7 +388,8 @@ def train(settings: TrainSettings, run_dir: Path, init_weights: np.ndarray,
             n = min(settings.workers, settings.episodes - e0)
             jobs = [
                 EpisodeJob(training_spec(settings.seed, e0 + i, settings.offices, settings.sizes),
-                           settings, tuple(state.weights), settings.epsilon_at(e0 + i), True)
+                           settings, settings.policy_spec(state.weights,
+                                                          settings.epsilon_at(e0 + i), True))
                 for i in range(n)
             ]  # fmt: skip
             rows = fan.map(run_job, jobs)
@@ -486,17 +474,13 @@ def _t_interval(values) -> dict:
 def held_back_report(
     settings: TrainSettings, office: str, arms: dict, n_seeds: int, ray: str | None = None
 ) -> dict:
-    """Each arm (name -> (weights or None for the manual policy, its state_mode, its q_form;
-    None: the settings')) on the held-back
-    scenarios of ``office`` (:func:`held_back_specs`): mean total completion time [95 %] and each
-    learned arm's paired difference from manual (manual - arm: > 0 is faster than manual)."""
+    """Each arm (name -> its PolicySpec; "manual" among them) on the held-back scenarios of
+    ``office`` (:func:`held_back_specs`): mean total completion time [95 %] and each learned
+    arm's paired difference from manual (manual - arm: > 0 is faster than manual)."""
     specs = held_back_specs(office, n_seeds)
-    totals = {}
     with FanOut(settings.workers, ray=ray) as fan:
-        for name, (weights, mode, form) in arms.items():
-            s = settings if mode is None else replace(settings, state_mode=mode)
-            s = s if form is None else replace(s, q_form=form)
-            totals[name] = evaluate(fan, s, weights, specs)["totals_s"]
+        totals = {name: evaluate(fan, arm, settings, specs)["totals_s"]
+                  for name, arm in arms.items()}  # fmt: skip
     man = np.array(totals["manual"])
     out = {"office": office, "scenarios": len(specs), "sizes": list(EVAL_SIZES), "arms": {}}
     for name, t in totals.items():
@@ -612,7 +596,7 @@ def cmd_train_policy(a) -> int:
         settings = TrainSettings(**given)
         if settings.shaped_reward:
             try:
-                task_reward(settings)
+                settings.reward_spec().build()
             except (MDPError, OSError) as exc:
                 raise ValueError(f"--shaped-reward: {exc}") from None
         init_file = a.init or (str(SHIPPED_WEIGHTS) if office else None)
@@ -655,10 +639,10 @@ def cmd_train_policy(a) -> int:
     report = None
     if office:
         shipped_w, shipped_t = load_weights(SHIPPED_WEIGHTS)
-        shipped_mode = shipped_t.get("state_mode") or "most_likely"
-        arms = {"manual": (None, None, None),
-                "shipped": (shipped_w, shipped_mode, shipped_t["q_form"]),
-                "trained": (kept["weights"], None, None)}  # fmt: skip
+        shipped = replace(settings, state_mode=shipped_t.get("state_mode") or "most_likely",
+                          q_form=shipped_t["q_form"])  # fmt: skip
+        arms = {"manual": settings.policy_spec(None), "shipped": shipped.policy_spec(shipped_w),
+                "trained": settings.policy_spec(kept["weights"])}  # fmt: skip
         report = held_back_report(settings, office, arms, a.held_back, ray=a.ray)
         (run_dir / "report.json").write_text(json.dumps(report, indent=1))
         trained["held_back"] = {k: round(v["total_s"]["mean"], 1)

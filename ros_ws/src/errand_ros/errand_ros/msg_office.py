@@ -109,6 +109,16 @@ def tracking_models_from_msg(office: OfficeMap):
     )
 
 
+def policy_context(msg):
+    """An OfficeMap as errand.policy.spec's PolicyContext: the geometry, and each person's
+    region transition model (POUCT's)."""
+    from errand.policy.spec import PolicyContext
+
+    _, priors = tracking_models_from_msg(msg)
+    kinds = {e.id: e.kind for e in msg.entities}
+    return PolicyContext(office_geometry(msg), {e.id: e for e in priors if kinds[e.id] == 1})
+
+
 def office_geometry(msg):
     """An OfficeMap's regions, walls, region graph and camera range as errand.policy's
     OfficeGeometry (the headless runs build the same from the World:

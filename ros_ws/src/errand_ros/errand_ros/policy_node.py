@@ -10,6 +10,7 @@ import numpy as np
 from rclpy.node import Node
 
 from errand.policy import Agent, PolicyState
+from errand.policy.spec import make_policy
 from errand.policy.weights import save_weights
 from errand_ros import graph, health_reports
 from errand_ros.msg_beliefs import beliefs_dict
@@ -17,7 +18,8 @@ from errand_ros.msg_common import to_time
 from errand_ros.msg_robot import command_msg, decision_msg
 from errand_ros.msg_tasks import task_views
 from errand_ros.params import declare
-from errand_ros.policy_params import PARAMS, policy_for_office, setup_from, shaped_reward_warning
+from errand_ros.msg_office import policy_context
+from errand_ros.policy_params import PARAMS, config_from, shaped_reward_warning
 from errand_ros.robot_view import RobotView
 from errand_ros.runtime import log_stats_ms, spin_node
 from errand_ros.smoothed_client import SmoothedBeliefsClient
@@ -39,11 +41,9 @@ class PolicyNode(Node):
 
     def __init__(self, **kwargs):
         super().__init__("policy", **kwargs)
-        p = declare(self, PARAMS)
-        self.setup = setup_from(p)
-        self.reward = self.setup.reward
-        self._p = p
-        self.agent = Agent(self.setup.policy, self.reward) if self.setup.policy else None
+        self.config = config_from(declare(self, PARAMS))
+        self.reward = self.config.spec.reward.build()
+        self.agent = None  # the policy is built on /office's geometry
         self.robot = RobotView()
         self._smoothed = SmoothedBeliefsClient(self, self._maybe_decide)
         self._odom_stamp = self._tasks_stamp = None
@@ -62,14 +62,15 @@ class PolicyNode(Node):
         graph.subscribe(self, "/odom", self._on_odom)
         graph.subscribe(self, "/robot/events", self._on_event)
         graph.subscribe(self, "/robot/state", self._on_robot_state)
-        self.create_timer(p["decide_period_s"], self._maybe_decide)
+        self.create_timer(self.config.decide_period_s, self._maybe_decide)
         self.health = health_reports.policy(self)
         if self.reward.state_reward is not None:
             sr = self.reward.state_reward
             self.get_logger().info(
                 f"shaped reward: {sr.source} x {sr.scale} over {len(sr.values)} abstract states"
             )
-        self.get_logger().info(f"policy '{p['policy']}'; waiting for /office and /beliefs")
+        self.get_logger().info(f"policy '{self.config.spec.kind}'; waiting for /office and "
+                               "/beliefs")  # fmt: skip
 
     def _on_office(self, msg):
         self.regions = (
@@ -78,11 +79,12 @@ class PolicyNode(Node):
         )
         if warning := shaped_reward_warning(self.reward, self.regions[0]):
             self.get_logger().warning(warning)
-        if self.agent is None:  # sarsa, pouct: the office's geometry, once
-            policy, what = policy_for_office(self.setup, self._p, msg, self._smoothed.pop)
+        if self.agent is None:  # the office's geometry, once
+            spec = self.config.spec
+            policy = make_policy(spec, policy_context(msg), smoothed=self._smoothed.pop)
             self.agent = Agent(policy, self.reward)
             self._resume()
-            self.get_logger().info(what)
+            self.get_logger().info(spec.describe())
 
     def _smoothed_due(self) -> bool:
         """Learning: ask the tracker for the smoothed beliefs the next backup needs; True while
@@ -96,13 +98,13 @@ class PolicyNode(Node):
     def destroy_node(self):
         if self.latency_ms:
             log_stats_ms(self, "decision latency", self.latency_ms)
-        policy = getattr(self.agent, "policy", None)
-        if self._p["policy"] == "sarsa" and self._p["learning"] and policy is not None:
-            out = self._p["weights_out"] or Path(self._p["weights"]).with_suffix(".online.yaml")
+        policy, c = getattr(self.agent, "policy", None), self.config
+        if c.spec.kind == "sarsa" and c.spec.learning and policy is not None:
+            out = c.weights_out or Path(c.spec.weights).with_suffix(".online.yaml")
             done = {"online_backups": len(policy.learner.td_errors),
                     "online_smoothed_answers": self._smoothed.found,
-                    "state_mode": self.setup.sarsa.state_mode}  # fmt: skip
-            save_weights(out, policy.weights, {**self.setup.trained, **done})
+                    "state_mode": c.spec.sarsa.state_mode}  # fmt: skip
+            save_weights(out, policy.weights, {**c.trained, **done})
             self.get_logger().info(f"saved the weights learned online to {out}")
         return super().destroy_node()
 

@@ -1,13 +1,15 @@
-"""The parameters of policy_node (each with its range; read-only), and the reward and policy they
-define."""
+"""The parameters of policy_node (each with its range; read-only) and the config they are read
+into once: a PolicySpec (errand.policy.spec) and the node's own settings."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import numpy as np
-
+from errand.policy.core import ShapedReward
+from errand.policy.manual import ManualConfig
 from errand.policy.pouct import ROLLOUTS, PouctConfig
+from errand.policy.sarsa import SarsaConfig
+from errand.policy.spec import PolicySpec, RewardSpec
 from errand_ros.params import Param, ParameterError, build
 
 #: PouctConfig field -> parameter (its own cost_per_s is the reward's).
@@ -57,7 +59,7 @@ PARAMS = [
         "manual: MOVE_TO duration when the entity is not believed there, s",
         (1.0, 3600.0),
     ),  # fmt: skip
-    Param("cost_per_s", 1.0, "reward: cost per sim second", (0.0, 1e6)),
+    Param.from_field(RewardSpec, "cost_per_s"),
     *(
         Param(f"shaped_reward.{e}", 0.0, f"shaped reward on each '{e}' event", (-1e6, 1e6))
         for e in ("picked_up", "delivered", "failed", "timed_out")
@@ -68,99 +70,63 @@ PARAMS = [
         "a trained reward over the task's abstract states (config/rewards/*.yaml), earned at each "
         "decision ('' = none)",
     ),  # fmt: skip
-    Param("shaped_reward.scale", 1.0, "shaped_reward.file's reward times this", (-1e6, 1e6)),
+    Param.from_field(RewardSpec, "scale", "shaped_reward.scale"),
     Param("decide_period_s", 0.5, "while idle, look for work this often, sim s", (0.05, 60.0)),
 ]
 
 
-def reward_from(p: dict):
-    """The policy's :class:`errand.policy.Reward` from the parameters: the cost per second, the
-    event terms (``shaped_reward.<event>``) and the trained reward of ``shaped_reward.file``. A
-    bad file raises ValueError naming the parameter."""
-    from errand.policy import Reward, ShapedReward
-    from errand.rewards.task_mdp import StateReward
-    from errand.mdp import MDPError
+@dataclass(frozen=True)
+class PolicyNodeConfig:
+    """policy_node's parameters, read once: the policy (a PolicySpec), where online-learned
+    weights go, how often an idle node looks for work, and the weights file's own record
+    (``trained``: saved again with the weights learned online)."""
 
-    shaped = ShapedReward(
-        **{e: p[f"shaped_reward.{e}"] for e in ShapedReward.__dataclass_fields__}
-    )
-    state_reward = None
-    if p["shaped_reward.file"]:
-        try:
-            state_reward = StateReward.load(p["shaped_reward.file"], p["shaped_reward.scale"])
-        except (MDPError, OSError) as exc:
-            raise ValueError(f"parameter 'shaped_reward.file': {exc}") from None
-    return Reward(p["cost_per_s"], shaped, state_reward)
-
-
-@dataclass
-class PolicySetup:
-    """What policy_node decides with: the reward, and the policy (None for sarsa until /office
-    gives the geometry: :func:`sarsa_for`), its weights and learner settings."""
-
-    reward: object
-    policy: object = None
-    weights: object = None
+    spec: PolicySpec
+    weights_out: str = ""
+    decide_period_s: float = 0.5
     trained: dict = field(default_factory=dict)
-    sarsa: object = None
-    pouct: object = None
+
+    def __post_init__(self):
+        if not self.decide_period_s > 0:
+            raise ValueError(f"decide_period_s={self.decide_period_s} must be > 0")
 
 
-def setup_from(p: dict) -> PolicySetup:
-    """The reward and policy of the parameters ``p``; a bad value raises ParameterError naming
-    the parameter."""
-    from errand.policy import POLICIES
-    from errand.policy.sarsa import SarsaConfig
+def config_from(p: dict) -> PolicyNodeConfig:
+    """The node's config of the declared parameters ``p``, validated by the core's own checks
+    (PolicySpec, RewardSpec, SarsaConfig, PouctConfig, ManualConfig); a bad value raises
+    ParameterError naming the parameter. The weights file's state mode, Q form and act_min
+    complete the learner's settings (``state_mode`` '' takes the file's)."""
+    from errand.mdp import MDPError
     from errand.policy.weights import WeightsError, load_weights
 
     try:
-        out = PolicySetup(reward_from(p))
+        shaped = ShapedReward(**{e: p[f"shaped_reward.{e}"]
+                                 for e in ShapedReward.__dataclass_fields__})  # fmt: skip
+        reward = build(RewardSpec, p, {"cost_per_s": "cost_per_s", "scale": "shaped_reward.scale",
+                                       "file": "shaped_reward.file"}, shaped=shaped)  # fmt: skip
+        try:
+            reward.build()
+        except (MDPError, OSError) as exc:
+            raise ValueError(f"parameter 'shaped_reward.file': {exc}") from None
+        sarsa, trained = None, {}
         if p["policy"] == "sarsa":
             if not p["weights"]:
                 raise ValueError("parameter 'weights' is empty: policy sarsa needs a file")
-            out.weights, out.trained = load_weights(p["weights"])
-            mode = p["state_mode"] or out.trained.get("state_mode") or "most_likely"
-            out.sarsa = build(SarsaConfig, {**p, "state_mode": mode}, q_form=out.trained["q_form"],
-                              act_min=float(out.trained.get("act_min", 0.0)))  # fmt: skip
-        elif p["policy"] == "pouct":
-            fields = {**POUCT_PARAMS, "cost_per_s": "cost_per_s", "rollout": "pouct.rollout"}
-            out.pouct = build(PouctConfig, p, fields)
-        else:
-            out.policy = POLICIES[p["policy"]](believe=p["believe"], move_s=p["move_s"])
+            _, trained = load_weights(p["weights"])
+            mode = p["state_mode"] or trained.get("state_mode") or "most_likely"
+            sarsa = build(SarsaConfig, {**p, "state_mode": mode}, q_form=trained["q_form"],
+                          act_min=float(trained.get("act_min", 0.0)))  # fmt: skip
+        fields = {**POUCT_PARAMS, "rollout": "pouct.rollout"}
+        spec = PolicySpec(
+            p["policy"], weights=p["weights"], sarsa=sarsa, epsilon=p["epsilon"],
+            learning=p["learning"], pouct=build(PouctConfig, p, fields),
+            manual=build(ManualConfig, p), reward=reward, seed=p["seed"],
+        )  # fmt: skip
+        return PolicyNodeConfig(spec, p["weights_out"], p["decide_period_s"], trained)
     except WeightsError as exc:
         raise ParameterError(f"parameter 'weights': {exc}") from None
     except ValueError as exc:
         raise ParameterError(str(exc)) from None
-    return out
-
-
-def policy_for_office(setup: PolicySetup, p: dict, office, smoothed):
-    """The policy that waited for /office (``office``, an OfficeMap): the learned one on the
-    office's geometry (``smoothed`` gives it smoothed beliefs), or POUCT on the geometry and the
-    people's region transition models; and a line that says which."""
-    from errand.policy.pouct import PouctPolicy
-    from errand.policy.sarsa import SarsaPolicy
-    from errand_ros.msg_office import office_geometry, tracking_models_from_msg
-
-    rng = np.random.default_rng(p["seed"])
-    if setup.pouct is not None:
-        _, priors = tracking_models_from_msg(office)
-        kinds = {e.id: e.kind for e in office.entities}
-        people = {e.id: e for e in priors if kinds[e.id] == 1}
-        c = setup.pouct
-        budget = f"{c.num_sims} simulations" if c.num_sims > 0 else f"{c.planning_time_s} s"
-        # each decision's draws from (seed, its index): a restart or a headless run alike
-        return PouctPolicy(office_geometry(office), people, c, rng=rng, seed=p["seed"]), (
-            f"pouct: {budget} a decision, depth {c.max_depth}, {c.rollout} rollouts"
-        )
-    policy = SarsaPolicy(
-        office_geometry(office), setup.weights, setup.sarsa, epsilon=p["epsilon"],
-        learning=p["learning"], rng=rng, smoothed=smoothed,
-    )  # fmt: skip
-    how = f"k {p['k']}" if p["smoothing"] == "k" else f"mu {p['mu']}"
-    return policy, (f"sarsa: weights {p['weights']}, state {setup.sarsa.state_mode}, "
-                    f"Q {setup.sarsa.q_form}, "
-                    f"learning {p['learning']}, smoothing {how}")  # fmt: skip
 
 
 def shaped_reward_warning(reward, region_names) -> str:

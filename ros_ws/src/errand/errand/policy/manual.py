@@ -14,19 +14,33 @@ choice is the most likely region, and its action the one the rule above gives.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .core import MOVE_TO, Action, Policy, PolicyState, TaskView, needed_entity, serve
+
+
+@dataclass(frozen=True)
+class ManualConfig:
+    """``believe``: pick up or deliver in a region where P(entity there) >= this; ``move_s``:
+    else a MOVE_TO there of this many seconds."""
+
+    believe: float = 0.5
+    move_s: float = 60.0
+
+    def __post_init__(self):
+        if not 0.0 < self.believe <= 1.0:
+            raise ValueError(f"believe={self.believe} is out of range (0, 1]")
+        if not self.move_s > 0:
+            raise ValueError(f"move_s={self.move_s} must be > 0")
 
 
 class ManualPolicy(Policy):
     name = "manual"
 
     def __init__(self, believe: float = 0.5, move_s: float = 60.0):
-        if not 0.0 < believe <= 1.0:
-            raise ValueError(f"believe={believe} is out of range (0, 1]")
-        if not move_s > 0:
-            raise ValueError(f"move_s={move_s} must be > 0")
+        ManualConfig(believe, move_s)  # its checks
         self.believe, self.move_s = believe, move_s
 
     @staticmethod
@@ -59,3 +73,8 @@ class ManualPolicy(Policy):
         p = np.asarray(state.beliefs[needed_entity(task, state.held)], dtype=float)
         index = {n: i for i, n in enumerate(state.region_names)}
         return np.array([p[index[a.region]] for a in candidates])
+
+
+def build(spec, context, rng, smoothed) -> ManualPolicy:
+    """The manual policy of a ``PolicySpec`` (errand.policy.spec); it reads only the beliefs."""
+    return ManualPolicy(spec.manual.believe, spec.manual.move_s)

@@ -49,7 +49,7 @@ from __future__ import annotations
 import math
 import random
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pomdp_py
@@ -455,3 +455,10 @@ class PouctPolicy(Policy):
 
     def scores(self, state, candidates):  # the search scores them: see decide
         raise NotImplementedError("PouctPolicy scores its candidates by search (decide)")
+
+
+def build(spec, context, rng, smoothed) -> PouctPolicy:
+    """POUCT of a ``PolicySpec`` (errand.policy.spec): its planner settings with the reward's
+    cost per second, on the context's geometry and people."""
+    config = replace(spec.pouct, cost_per_s=spec.reward.cost_per_s)
+    return PouctPolicy(context.geometry, context.people, config, rng=rng, seed=spec.seed)

@@ -325,3 +325,18 @@ class SarsaPolicy(Policy):
         if not self.learning:
             return []
         return self.learner.end(reward, elapsed_s, self.smoothed)
+
+
+def build(spec, context, rng, smoothed) -> SarsaPolicy:
+    """The learned policy of a ``PolicySpec`` (errand.policy.spec): the weights of its file (in
+    the settings the file says it was trained in, unless ``spec.sarsa`` gives them) or its
+    vector, on the context's geometry; ``WeightsError`` for a file that does not load."""
+    from .weights import load_weights
+
+    if isinstance(spec.weights, str):
+        w, trained = load_weights(spec.weights)
+        config = spec.sarsa or SarsaConfig.of_weights(trained)
+    else:
+        w, config = np.array(spec.weights), spec.sarsa or SarsaConfig()
+    return SarsaPolicy(context.geometry, w, config, epsilon=spec.epsilon, learning=spec.learning,
+                       rng=rng, smoothed=smoothed)  # fmt: skip
