@@ -8,7 +8,7 @@
   time (scaled by the rate).
 
     python bench/bags.py [--quick]      (writes bench/results/bags.json and .png; --quick:
-                                         runs/bench/bags-quick.json, bench/common.py's rule)
+                                         runs/bench/bags-quick.json)
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from common import ROOT, arguments, header, ros_env, start_graph, write
+from errand_lab.bench.results import ROOT, arguments, header, ros_env, start_graph, write
 
 PUBLISHER = r"""
 import sys, time

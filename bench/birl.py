@@ -48,30 +48,29 @@ draws): reward loss as above, and centred (both rewards less their mean).
 A full run writes bench/results/birl.json and .png; one with ``--parts`` updates those parts there
 and keeps the others (that is how the full figures are assembled; fig25's rows are checkpointed
 in ``birl.fig25_rows.jsonl`` beside it). A ``--quick`` run writes runs/bench/birl-quick.json
-(bench/common.py's rule).
+(errand_lab.bench.results' rule).
 """
 
 from __future__ import annotations
 
-import os
+import json
+import time
+from pathlib import Path
 
-os.environ.setdefault("OMP_NUM_THREADS", "1")
-
-import json  # noqa: E402
-import time  # noqa: E402
-from pathlib import Path  # noqa: E402
-
-import numpy as np  # noqa: E402
-from errand_lab import fanout  # noqa: E402
-from common import (  # noqa: E402
+import numpy as np
+from errand_lab import fanout
+from errand_lab.bench.results import (
     header,
-    mean_ci95,
+    one_thread,
     parser,
     pin_to_one_core,
     previous,
     results_path,
+    rows_path,
     run_parts,
+    stored_rows,
 )
+from errand_lab.bench.stats import mean_ci95
 
 N_STATES = 100
 STEPS = 1000
@@ -79,8 +78,8 @@ STEP = 0.05  # the reward grid's delta: -1, -0.95, ..., 1 (41 values per state)
 
 
 def sampler_run(seed: int, kind: str, steps: int) -> dict:
-    from errand.rewards.birl import RewardGrid, Sampler, make_prior
     from errand.mdp import random_mdp, value_iteration
+    from errand.rewards.birl import RewardGrid, Sampler, make_prior
 
     rng = np.random.default_rng(seed)
     mdp = random_mdp(N_STATES, 4, rng, gamma=0.9)
@@ -169,8 +168,8 @@ def losses(mdp, R, R_hat) -> dict:
 
 def fig25_problem(N: int, seed: int, expert: str):
     """A row's random MDP, grid, true reward and demonstrations (one action in every state)."""
-    from errand.rewards.birl import RewardGrid
     from errand.mdp import random_mdp
+    from errand.rewards.birl import RewardGrid
 
     rng = np.random.default_rng([seed, N, 25])
     mdp = random_mdp(N, 4, rng, gamma=0.9)
@@ -202,9 +201,8 @@ def checkpointed(plan: list, rows_path: Path, quick: bool, fan, job, say) -> lis
     there, the rest run by ``job`` on ``fan`` and appended to it as each finishes (a quick run
     neither reads nor writes it); ``say(row)`` prints each new row."""
     done = {}
-    if rows_path.exists() and not quick:
-        for line in rows_path.read_text().splitlines():
-            r = json.loads(line)
+    if not quick:
+        for r in stored_rows(rows_path):
             done[(r["N"], r["seed"], r["expert"], r["steps"])] = r
     todo = [key for key in plan if key not in done]
     for r in fan.as_done(job, todo):  # each row's draws are its own seed's
@@ -320,8 +318,8 @@ def mixing(quick: bool, rows_path: Path, fan) -> dict:
 
 
 def fig27(quick: bool) -> dict:
-    from errand.rewards.birl import RewardGrid, sample_posterior
     from errand.mdp import gridworld, value_iteration
+    from errand.rewards.birl import RewardGrid, sample_posterior
 
     g = gridworld(4, 4, gamma=0.9, slip=0.2)
     R = np.zeros(16)
@@ -378,9 +376,9 @@ def ising_draw(mdp, values, J, rng, sweeps=200) -> np.ndarray:
 
 
 def fig29(quick: bool) -> dict:
+    from errand.mdp import MDP, value_iteration
     from errand.rewards.birl import RewardGrid, sample_posterior
     from errand.rewards.games import GAMES, game_mdp
-    from errand.mdp import MDP, value_iteration
 
     grid = RewardGrid(-1.0, 1.0, 1.0)
     out = {}
@@ -426,12 +424,15 @@ def fig29(quick: bool) -> dict:
 
 
 def main():
+    one_thread()  # one BLAS thread here and in the workers forked from here
     ap = parser(__doc__)
     ap.add_argument("--parts", default="walk,fig25,mixing,fig27,fig29",
                     help="the parts to run, comma-separated")  # fmt: skip
     fanout.add_arguments(ap)  # fig25's rows
     a = ap.parse_args()
-    fan = fanout.from_args(a)  # its processes before the pin below: one core each, not one
+    fan = fanout.from_args(
+        a, one_thread
+    )  # its processes before the pin below: one core each, not one
     pin_to_one_core()  # the walk's timings
     path = results_path("birl", a.out, ["quick"] if a.quick else [])
     out = previous(path, fresh=a.quick)
@@ -443,8 +444,8 @@ def main():
         "walk": {"solves_ratio": 10.0, "time_ratio": 5.0},
         "fig25": "BIRL lower reward and policy loss than LP IRL at every N",
     }
-    rows = path.with_name(path.stem + ".fig25_rows.jsonl")
-    mixing_rows = path.with_name(path.stem + ".mixing_rows.jsonl")
+    rows = rows_path(path, "fig25_rows")
+    mixing_rows = rows_path(path, "mixing_rows")
     with fan:
         run_parts(out, a.parts, {
             "walk": lambda: {"walk": walk(a.quick)},

@@ -44,21 +44,18 @@ and resumes.
 
 A full run writes bench/results/brs.json and .png; one with ``--parts`` updates those parts there
 and keeps the others (that is how the full figures are assembled). A ``--quick`` run writes
-runs/bench/brs-quick.json (bench/common.py's rule; its delivery runs are
+runs/bench/brs-quick.json (errand_lab.bench.results' rule; its delivery runs are
 ``runs/brs-delivery-quick-*``).
 """
 
 from __future__ import annotations
 
-import os
+import time
 
-os.environ.setdefault("OMP_NUM_THREADS", "1")
-
-import time  # noqa: E402
-
-import numpy as np  # noqa: E402
-from errand_lab import fanout  # noqa: E402
-from common import header, mean_ci95, parser, previous, results_path, run_parts  # noqa: E402
+import numpy as np
+from errand_lab import fanout
+from errand_lab.bench.results import header, one_thread, parser, previous, results_path, run_parts
+from errand_lab.bench.stats import mean_ci95
 
 BUDGETS = (500, 1000, 2000, 4000, 8000, 16000)
 #: BRS's confidence on the random MDPs: 5 in the first run kept the original optimal policy (value
@@ -106,10 +103,10 @@ def random_gridworld(rng: np.random.Generator, rows: int = 3, cols: int = 3, gam
 
 
 def fig43_model(seed: int, quick: bool, thesis: bool = False) -> dict:
+    from errand.mdp import policy_evaluation, random_mdp, value_iteration
+    from errand.rewards.baselines import potential_shaping
     from errand.rewards.birl import RewardGrid
     from errand.rewards.brs import brs, q_learning
-    from errand.rewards.baselines import potential_shaping
-    from errand.mdp import policy_evaluation, random_mdp, value_iteration
 
     rng = np.random.default_rng([seed, 43])
     if thesis:  # the goal in the corner opposite the start
@@ -158,11 +155,11 @@ def converged_steps(values, steps, target, every=10, run=3):
 
 
 def fig46_game(name: str, quick: bool) -> dict:
+    from errand.mdp import policy_evaluation, value_iteration
     from errand.rewards.birl import RewardGrid
     from errand.rewards.brs import brs, q_learning
     from errand.rewards.games import GAMES, game_mdp, goal_states
     from errand.rewards.knowledge import knowledge_prior_args
-    from errand.mdp import policy_evaluation, value_iteration
 
     g = GAMES[name]
     mdp = game_mdp(g)
@@ -230,7 +227,7 @@ DELIVERY = {"episodes": 200, "eval_every": 40, "eval_seeds": 4, "seeds": (0, 1),
 
 
 def delivery_run(arm: str, seed: int, quick: bool, ray=None) -> dict:
-    from common import ROOT, train_delivery_policy
+    from errand_lab.bench.results import ROOT, train_delivery_policy
 
     cfg = DELIVERY
     run_dir = ROOT / "runs" / f"brs-delivery{'-quick' if quick else ''}-{arm}-{seed}"
@@ -315,6 +312,7 @@ def fig43(quick: bool, fan, thesis: bool = False) -> dict:
 
 
 def main():
+    one_thread()  # one BLAS thread here and in the workers forked from here
     ap = parser(__doc__)
     ap.add_argument("--parts", default="fig43,fig43_thesis,fig46",
                     help="the parts to run, comma-separated")  # fmt: skip
@@ -325,7 +323,7 @@ def main():
     out.update(header("brs"))
     out["command"] = "python bench/brs.py" + (" --quick" if a.quick else "")
     games = ("banana", "flashlight")
-    with fanout.from_args(a) as fan:
+    with fanout.from_args(a, one_thread) as fan:
         run_parts(out, a.parts, {
             "fig43": lambda: {"fig43": fig43(a.quick, fan)},
             "fig43_thesis": lambda: {"fig43_thesis": fig43(a.quick, fan, thesis=True)},

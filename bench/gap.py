@@ -15,8 +15,8 @@ total completion time [95 %] and its share of the oracle's gap, (manual - arm) /
 with a bootstrap interval over the seeds, failed pick-ups and deliveries per episode; beside them
 the learned policy's share (the shipped weights' rows). The manual, oracle and learned rows are
 taken from the references checkpoint (``--reuse``, bench/delivery.py's packed
-``delivery_references.checkpoint.jsonl.gz``), the two new arms run here (checkpointed in
-``gap.checkpoint.jsonl`` beside the output, ``--resume``), on two processes.
+``bench/rows/delivery_references.checkpoint.jsonl.gz``), the two new arms run here (checkpointed
+in ``gap.checkpoint.jsonl``, ``--resume``), on two processes.
 
     python bench/gap.py [--seeds 30] [--quick] [--resume] [--workers W]
 
@@ -25,59 +25,49 @@ Only the full settings (FULL) write bench/results/gap.json and .png.
 
 from __future__ import annotations
 
-import os
+import json
+import sys
+import time
+from pathlib import Path
 
-os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core per worker: no BLAS threads
-
-import gzip  # noqa: E402
-import json  # noqa: E402
-import sys  # noqa: E402
-import time  # noqa: E402
-from pathlib import Path  # noqa: E402
-
-import numpy as np  # noqa: E402
-from errand_lab import fanout  # noqa: E402
-from common import RESULTS, header, mean_ci95, parser, results_path, write  # noqa: E402
-
-import delivery  # noqa: E402
+import numpy as np
+from errand_lab import fanout
+from errand_lab.bench import sweep
+from errand_lab.bench.results import (
+    ROOT,
+    ROWS,
+    header,
+    one_thread,
+    parser,
+    results_path,
+    rows_path,
+    write,
+)
+from errand_lab.bench.stats import bootstrap_share, mean_ci95
+from errand_lab.bench.tables import failed_acts
 
 ARMS = ("oracle_priority", "belief_order")
-MANUAL, ORACLE, SARSA = "region", delivery.ORACLE, delivery.SARSA
+MANUAL, ORACLE, SARSA = sweep.MANUAL.name, "oracle", "sarsa"
 FULL = {"seeds": 30}
-REUSE = RESULTS / "delivery_references.checkpoint.jsonl.gz"
-SHIPPED_WEIGHTS = Path(__file__).resolve().parents[1] / "config" / "policy" / "learned.yaml"
-
-
-def config() -> dict:
-    """What every episode depends on (the references checkpoint's episodes are the same)."""
-    return {"particles_per_entity": delivery.PARTICLES, "physics_dt_s": delivery.PHYSICS_DT,
-            "time_limit_s": delivery.TIME_LIMIT_S}  # fmt: skip
+REUSE = ROWS / "delivery_references.checkpoint.jsonl.gz"
+SHIPPED_WEIGHTS = ROOT / "config" / "policy" / "learned.yaml"
 
 
 def read(path: Path, want: set, sha: str) -> dict:
     """Rows of a checkpoint (plain or .gz) by (office, n, seed, arm) for the arms in ``want``
     (the learned arm's only if run with the weights of SHA-256 ``sha``); a file of other
     episode settings is refused."""
-    opener = gzip.open if path.suffix == ".gz" else open
-    out = {}
-    with opener(path, "rt") as f:
-        first = json.loads(f.readline() or "{}").get("config", {})
-        if {k: first.get(k) for k in config()} != config():
-            sys.exit(f"{path}: its episodes were run with other settings, not {config()}")
-        for r in delivery.checkpoint_rows(f, path):
-            if r["filter"] in want and (r["filter"] != SARSA or r.get("weights_sha256") == sha):
-                out[r["office"], r["n"], r["seed"], r["filter"]] = r
-    return out
-
-
-def failed_acts(row) -> int:
-    return sum(1 for a in row["attempts"] if not a[3])
+    return {
+        sweep.key(r): r
+        for r in sweep.read_rows(path, sweep.settings())
+        if r["filter"] in want and (r["filter"] != SARSA or r.get("weights_sha256") == sha)
+    }
 
 
 def summarise(by: dict, seeds: int, sizes) -> dict:
     rng = np.random.default_rng(0)
     out = {}
-    for office in delivery.OFFICES:
+    for office in sweep.OFFICES:
         out[office] = {}
         for n in sizes:
             arms = (MANUAL, ORACLE, SARSA, *ARMS)
@@ -98,7 +88,7 @@ def summarise(by: dict, seeds: int, sizes) -> dict:
                     "total_s": mean_ci95(t[a]),
                     "manual_minus_s": mean_ci95(man - t[a]),
                     "share": float((man.mean() - t[a].mean()) / gap) if gap else None,
-                    "share_ci95": delivery.bootstrap_share(man, t[a], ora, rng),
+                    "share_ci95": bootstrap_share(man, t[a], ora, rng),
                     "failed_acts": float(np.mean([failed_acts(by[office, n, s, a]) for s in ss])),
                 }
             cell["manual_failed_acts"] = float(
@@ -115,7 +105,7 @@ def plot(out, plt):
         "belief_order": "best order on the beliefs",
         SARSA: "Smoothed Sarsa (shipped)",
     }
-    for ax, office in zip(axes, delivery.OFFICES):
+    for ax, office in zip(axes, sweep.OFFICES):
         cells = out["cells"].get(office, {})
         ns = sorted(cells, key=int)
         for i, a in enumerate(names):
@@ -135,66 +125,49 @@ def plot(out, plt):
     return fig
 
 
-def markdown(out: dict) -> str:
-    lines = [
-        "| office | n | oracle's gap | knowing where (manual's order) | best order on the "
-        "beliefs | Smoothed Sarsa |",
-        "|---|---|---|---|---|---|",
-    ]
-    for office, cells in out["cells"].items():
-        for n, c in cells.items():
-            row = [office, n, f"{100 * c['oracle_gap']:.0f} %"]
-            for a in (*ARMS, SARSA):
-                lo, hi = c[a]["share_ci95"]
-                row.append(f"{100 * c[a]['share']:.0f} % [{100 * lo:.0f}, {100 * hi:.0f}]")
-            lines.append("| " + " | ".join(row) + " |")
-    return "\n".join(lines)
-
-
 def main() -> None:
+    one_thread()  # one BLAS thread here and in the workers forked from here
     ap = parser(__doc__)
     ap.add_argument("--seeds", type=int, default=FULL["seeds"], help="seeds per size")
     ap.add_argument("--reuse", default=str(REUSE), help="the references checkpoint")
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
-    ap.add_argument("--markdown", action="store_true", help="print the README table of --out")
+    ap.add_argument("--markdown", action="store_true", help="print the results table of --out")
     fanout.add_arguments(ap)
     a = ap.parse_args()
     seeds = 2 if a.quick else a.seeds
-    sizes = (2, 4) if a.quick else delivery.SIZES
+    sizes = (2, 4) if a.quick else sweep.SIZES
     short = ["quick"] if a.quick else ([f"seeds{seeds}"] if seeds < FULL["seeds"] else [])
     path = results_path("gap", a.out, short)
     if a.markdown:
-        print(markdown(json.loads(path.read_text())))
+        from errand_lab.report import render_section
+
+        print(render_section(path.stem, json.loads(path.read_text())))
         return
-    ckpt = path.with_name(path.stem + ".checkpoint.jsonl")
-    sha = delivery.file_sha256(str(SHIPPED_WEIGHTS))
+    ckpt = rows_path(path, "checkpoint")
+    sha = sweep.file_sha256(SHIPPED_WEIGHTS)
     by = read(Path(a.reuse), {MANUAL, ORACLE, SARSA}, sha)
-    if a.resume and ckpt.exists():
-        by.update(read(ckpt, set(ARMS), sha))
-    else:
-        ckpt.write_text(json.dumps({"config": config()}) + "\n")
-    todo = [(o, n, s, arm) for o in delivery.OFFICES for n in sizes for s in range(seeds)
-            for arm in ARMS if (o, n, s, arm) not in by]  # fmt: skip
-    missing = [(o, n, s) for o in delivery.OFFICES for n in sizes for s in range(seeds)
+    by.update({sweep.key(r): r for r in sweep.start(ckpt, sweep.settings(), a.resume)
+               if r["filter"] in ARMS})  # fmt: skip
+    todo = [(o, n, s, sweep.oracle(arm)) for o in sweep.OFFICES for n in sizes
+            for s in range(seeds) for arm in ARMS if (o, n, s, arm) not in by]  # fmt: skip
+    missing = [(o, n, s) for o in sweep.OFFICES for n in sizes for s in range(seeds)
                if not all((o, n, s, x) in by for x in (MANUAL, ORACLE, SARSA))]  # fmt: skip
     if missing:
         sys.exit(f"{a.reuse}: no manual / oracle / learned rows for {len(missing)} episodes "
                  f"(e.g. {missing[0]}): run bench/delivery.py's references first")  # fmt: skip
     t0 = time.perf_counter()
     print(f"{len(todo)} episodes to run", flush=True)
-    with fanout.from_args(a) as fan, ckpt.open("a") as f:
-        for i, row in enumerate(fan.as_done(delivery.run_episode, todo), 1):
-            f.write(json.dumps(row) + "\n")
-            f.flush()
-            by[row["office"], row["n"], row["seed"], row["filter"]] = row
+    with fanout.from_args(a, sweep.quiet_worker) as fan, ckpt.open("a") as f:
+        for i, row in enumerate(fan.as_done(sweep.episode_row, todo), 1):
+            sweep.append(f, row)
+            by[sweep.key(row)] = row
             if i % 50 == 0 or i == len(todo):
                 print(f"  {i}/{len(todo)}", flush=True)
     out = {**header("gap"), "command": "python bench/gap.py " + " ".join(sys.argv[1:]),
-           "config": {**config(), "seeds": seeds, "sizes": list(sizes)},
+           "config": {**sweep.settings(), "seeds": seeds, "sizes": list(sizes)},
            "wall_s_this_run": time.perf_counter() - t0,
            "cells": summarise(by, seeds, sizes)}  # fmt: skip
     write(out, path, plot)
-    print(markdown(out))
 
 
 if __name__ == "__main__":

@@ -13,52 +13,55 @@ of scenarios:
   have seeds below 10^6; these are generated-2000000, generated_two_sided-2000001,
   generated-2000002, ..., the two layouts in turn), n = 4 and 8, ``--unseen-seeds`` per size.
 
-Episodes are ``bench/delivery.py``'s own (``delivery.run_episode``: the same scenario, seeds,
-particles, physics step and time limit), so its manual and oracle rows are these: ``--reuse
-CHECKPOINT`` (a ``delivery.py`` checkpoint, or its packed ``.gz``) takes them from there instead
-of running them again, and its learned arm's episodes too for the arm of the same weights file.
-Every episode this bench runs goes to its checkpoint (``learned_policy.checkpoint.jsonl`` beside
-the output), an arm's rows tagged with its weights file's SHA-256 (a changed file's rows are run
-again); ``--resume`` goes on from it.
+Episodes are the delivery sweep's (errand_lab.bench.sweep: the same scenario, seeds, particles,
+physics step and time limit as bench/delivery.py), so its manual and oracle rows are these:
+``--reuse CHECKPOINT`` (a ``delivery.py`` checkpoint, or its packed ``.gz``) takes them from there
+instead of running them again, and its learned arm's episodes too for the arm of the same weights
+file. Every episode this bench runs goes to its checkpoint (``learned_policy.checkpoint.jsonl``),
+an arm's rows tagged with its weights file's SHA-256 (a changed file's rows are run again);
+``--resume`` goes on from it.
 
 The targets are the issue's: in both shipped offices at every n, a share >= 60 % with the
 interval of manual - arm above zero, and failed acts no more than manual's; in every unseen
 office and size faster than manual on average, and a share >= 40 % averaged over them; decision
 p95 < 20 ms. Only a run of the full settings (FULL) writes bench/results/learned_policy.json and
-.png; any other writes under runs/bench/ (bench/common.py's rule).
+.png; any other writes under runs/bench/ (errand_lab.bench.results' rule).
 
     python bench/learned_policy.py --arm shipped=config/policy/learned.yaml \\
         --arm v2=config/policy/candidate.yaml [--seeds N] [--unseen-offices K] \\
-        [--unseen-seeds M] [--reuse bench/results/delivery_references.checkpoint.jsonl] \\
+        [--unseen-seeds M] [--reuse bench/rows/delivery_references.checkpoint.jsonl.gz] \\
         [--workers W] [--resume] [--quick] [--markdown]
 """
 
 from __future__ import annotations
 
-import os
+import json
+import sys
+import time
+from pathlib import Path
 
-os.environ.setdefault("OMP_NUM_THREADS", "1")  # one core per worker: no BLAS threads
+import numpy as np
+from errand_lab import fanout
+from errand_lab.bench import sweep
+from errand_lab.bench.results import (
+    RESULTS,
+    header,
+    one_thread,
+    parser,
+    results_path,
+    rows_path,
+    write,
+)
+from errand_lab.bench.stats import yerr
+from errand_lab.bench.tables import against_references
 
-import gzip  # noqa: E402
-import json  # noqa: E402
-import sys  # noqa: E402
-import time  # noqa: E402
-from pathlib import Path  # noqa: E402
-
-import numpy as np  # noqa: E402
-from errand_lab import fanout  # noqa: E402
-from common import header, mean_ci95, parser, results_path, write, yerr  # noqa: E402
-
-import delivery  # noqa: E402
-
-SHIPPED = delivery.OFFICES
-SIZES = delivery.SIZES
+SHIPPED = sweep.OFFICES
+SIZES = sweep.SIZES
 UNSEEN_SIZES = (4, 8)
 #: The first unseen generated office: training draws generated offices' seeds below 10^6, and
 #: bench/delivery.py's own unseen office is generated-1000003.
 UNSEEN_BASE = 2_000_000
-MANUAL, ORACLE = "region", delivery.ORACLE  # the row names delivery.py gives them
-RESERVED = {"manual", "region", "bootstrap", "oracle", "sarsa", *delivery.POUCT}
+MANUAL, ORACLE = sweep.MANUAL.name, "oracle"  # the row names the sweep gives them
 FULL = {"seeds": 100, "unseen_offices": 5, "unseen_seeds": 30}
 TARGETS = {"share_shipped_min": 0.60, "share_unseen_mean_min": 0.40, "decide_ms_p95_max": 20.0}
 
@@ -70,88 +73,28 @@ def unseen_offices(k: int) -> list[str]:
     return [f"{kinds[i % 2]}-{UNSEEN_BASE + i}" for i in range(k)]
 
 
-def config(a) -> dict:
-    """What every episode of a run depends on (a checkpoint serves any run of the same)."""
-    return {"particles_per_entity": delivery.PARTICLES, "physics_dt_s": delivery.PHYSICS_DT,
-            "time_limit_s": delivery.TIME_LIMIT_S}  # fmt: skip
-
-
-# ---------------------------------------------------------------- one episode (a worker)
-def run(job) -> dict:
-    """(office, n, seed, arm, weights file or None, its SHA-256) -> delivery.py's row, named by
-    the arm (manual: "region", as delivery.py names it)."""
-    office, n, seed, arm, path, sha = job
-    if arm in (MANUAL, ORACLE):
-        return delivery.run_episode((office, n, seed, arm))
-    if delivery._WEIGHTS.get("path") != path:  # another arm's weights: load these
-        delivery._WEIGHTS.clear()
-        delivery.use_weights(path, sha)
-    row = delivery.run_episode((office, n, seed, delivery.SARSA))
-    return {**row, "filter": arm}
-
-
-def key(office, n, seed, arm) -> tuple:
-    return (office, int(n), int(seed), arm)
-
-
 # ---------------------------------------------------------------- rows
-def read_rows(path: Path, cfg: dict, shas: dict, what: str) -> dict:
-    """The rows of a checkpoint (plain or ``.gz``) by key: manual and oracle rows, and each arm's
-    rows run with its current weights (``shas``: arm -> SHA-256; a ``delivery.py`` checkpoint's
-    learned-arm rows count as the arm whose file they were run with). A file written with other
-    episode settings is refused."""
-    opener = gzip.open if path.suffix == ".gz" else open
+def arm_rows(rows, shas: dict) -> dict:
+    """Checkpoint rows by key: manual and oracle rows, and each arm's rows run with its current
+    weights (``shas``: arm -> SHA-256; a ``delivery.py`` checkpoint's learned-arm rows count as
+    the arm whose file they were run with)."""
     by_sha = {sha: arm for arm, sha in shas.items()}
     out = {}
-    with opener(path, "rt") as f:
-        first = json.loads(f.readline() or "{}").get("config", {})
-        mine = {k: first.get(k) for k in cfg}
-        if mine != cfg:
-            sys.exit(f"{path}: its episodes were run with {mine}, not {cfg} ({what})")
-        for r in delivery.checkpoint_rows(f, path):
-            arm = r["filter"]
-            if arm == delivery.SARSA:  # delivery.py's learned arm: an arm's, if the same file
-                arm = by_sha.get(r.get("weights_sha256"), "")
-                r = {**r, "filter": arm}
-            if arm in (MANUAL, ORACLE) or (arm in shas and r.get("weights_sha256") == shas[arm]):
-                out[key(r["office"], r["n"], r["seed"], arm)] = r
+    for r in rows:
+        arm = r["filter"]
+        if arm == "sarsa":  # delivery.py's learned arm: an arm's, if the same file
+            arm = by_sha.get(r.get("weights_sha256"), "")
+            r = {**r, "filter": arm}
+        if arm in (MANUAL, ORACLE) or (arm in shas and r.get("weights_sha256") == shas[arm]):
+            out[sweep.key(r)] = r
     return out
 
 
 # ---------------------------------------------------------------- summary
 def cell(by: dict, office: str, n: int, seeds: int, arms: list[str], rng) -> dict:
     """Each arm against manual and the oracle on the seeds all three ran."""
-    out = {}
-    for arm in arms:
-        ss = [s for s in range(seeds) if all(key(office, n, s, a) in by
-                                             for a in (MANUAL, ORACLE, arm))]  # fmt: skip
-        if not ss:
-            continue
-        get = {a: np.array([by[key(office, n, s, a)]["total_s"] for s in ss])
-               for a in (MANUAL, ORACLE, arm)}  # fmt: skip
-
-        def failed(a):
-            return float(np.mean([sum(1 for x in by[key(office, n, s, a)]["attempts"] if not x[3])
-                                  for s in ss]))  # fmt: skip
-
-        ms = [x for s in ss for x in by[key(office, n, s, arm)].get("decide_ms", [])]
-        man, ora, pol = get[MANUAL].mean(), get[ORACLE].mean(), get[arm].mean()
-        out[arm] = {
-            "pairs": len(ss),
-            "total_s": mean_ci95(get[arm]),
-            "manual_total_s": mean_ci95(get[MANUAL]),
-            "oracle_total_s": mean_ci95(get[ORACLE]),
-            "manual_minus_s": mean_ci95(get[MANUAL] - get[arm]),
-            "oracle_gap": float((man - ora) / man) if man else None,
-            "share_captured": float((man - pol) / (man - ora)) if man != ora else None,
-            "share_ci95": delivery.bootstrap_share(get[MANUAL], get[arm], get[ORACLE], rng),
-            "failed_acts": failed(arm),
-            "manual_failed_acts": failed(MANUAL),
-            "decide_ms_median": float(np.median(ms)) if ms else None,
-            "decide_ms_p95": float(np.percentile(ms, 95)) if ms else None,
-            "unfinished": int(sum(not by[key(office, n, s, arm)]["finished"] for s in ss)),
-        }
-    return out
+    cells = {arm: against_references(by, office, n, seeds, arm, rng) for arm in arms}
+    return {arm: c for arm, c in cells.items() if c is not None}
 
 
 def summarise(by: dict, arms: list[str], a) -> dict:
@@ -187,33 +130,6 @@ def summarise(by: dict, arms: list[str], a) -> dict:
             "decide_ms_p95_max": max(p95) if p95 else None,
         }
     return {"shipped_offices": shipped, "unseen_offices": unseen, "verdict": verdict}
-
-
-def ci(st, digits=0) -> str:
-    lo, hi = st["ci95"]
-    m = f"{st['mean']:.{digits}f}"
-    return m if lo is None else f"{m} [{lo:.{digits}f}, {hi:.{digits}f}]"
-
-
-def markdown(out: dict) -> str:
-    lines = ["| office | n | arm | seeds | manual, s | arm, s | manual − arm, s | share of the "
-             "oracle's gap | failed acts (arm / manual) | decision p95, ms |",
-             "|---|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
-    for part in ("shipped_offices", "unseen_offices"):
-        for office, per in out[part].items():
-            for n, c in per.items():
-                for arm, e in c.items():
-                    lo, hi = e["share_ci95"]
-                    share = (f"**{100 * e['share_captured']:.0f} %**" + (
-                        f" [{100 * lo:.0f}, {100 * hi:.0f}]" if lo is not None else "")
-                        if e["share_captured"] is not None else "-")  # fmt: skip
-                    lines.append(
-                        f"| {office} | {n} | {arm} | {e['pairs']} | {ci(e['manual_total_s'])} | "
-                        f"{ci(e['total_s'])} | {ci(e['manual_minus_s'], 1)} | {share} | "
-                        f"{e['failed_acts']:.2f} / {e['manual_failed_acts']:.2f} | "
-                        f"{e['decide_ms_p95'] or 0:.1f} |"
-                    )
-    return "\n".join(lines)
 
 
 def plot(out, plt):
@@ -271,6 +187,7 @@ def short_of_full(a) -> list[str]:
 
 
 def main() -> None:
+    one_thread()  # one BLAS thread here and in the workers forked from here
     ap = parser(__doc__)
     ap.add_argument("--arm", action="append", default=[], metavar="NAME=WEIGHTS",
                     help="a learned arm: its name and weights file (repeatable)")  # fmt: skip
@@ -289,11 +206,13 @@ def main() -> None:
     )
     fanout.add_arguments(ap)
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
-    ap.add_argument("--markdown", action="store_true", help="print the README table of --out")
+    ap.add_argument("--markdown", action="store_true", help="print the results table of --out")
     a = ap.parse_args()
     if a.markdown:
-        print(markdown(json.loads(Path(a.out or delivery.RESULTS / "learned_policy.json")
-                                  .read_text())))  # fmt: skip
+        from errand_lab.report import render_section
+
+        path = Path(a.out or RESULTS / "learned_policy.json")
+        print(render_section(path.stem, json.loads(path.read_text())))
         return
     if a.quick:
         a.seeds, a.sizes, a.unseen_offices, a.unseen_seeds = 2, "2,4", 1, 2
@@ -303,30 +222,28 @@ def main() -> None:
         name, sep, path = spec.partition("=")
         if not sep or not name or not path:
             ap.error(f"--arm {spec!r}: expected NAME=WEIGHTS")
-        if name in RESERVED or name in arms:
+        if name in sweep.RESERVED or name in arms:
             ap.error(f"--arm {spec!r}: the name {name!r} is taken (reserved: "
-                     f"{', '.join(sorted(RESERVED))})")  # fmt: skip
+                     f"{', '.join(sorted(sweep.RESERVED))})")  # fmt: skip
         if not Path(path).is_file():
             ap.error(f"--arm {spec!r}: no such weights file")
-        arms[name] = str(Path(path).resolve())
+        arms[name] = sweep.sarsa(Path(path).resolve(), name)
     if not arms:
         ap.error("give at least one --arm NAME=WEIGHTS")
     if min(a.seeds, a.workers) < 1 or a.unseen_offices < 0 or a.unseen_seeds < 0:
         ap.error("--seeds and --workers must be >= 1, the unseen counts >= 0")
     from errand.policy.weights import WeightsError, load_weights
 
-    for name, path in arms.items():
+    for name, arm in arms.items():
         try:
-            load_weights(path)
+            load_weights(arm.policy.weights)
         except WeightsError as exc:
             ap.error(f"--arm {name}: {exc}")
-    shas = {name: delivery.file_sha256(path) for name, path in arms.items()}
-    cfg = config(a)
+    shas = {name: arm.weights_sha256 for name, arm in arms.items()}
+    cfg = sweep.settings()
     out = results_path("learned_policy", a.out, short_of_full(a))
-    ckpt = out.with_name(out.stem + ".checkpoint.jsonl")
-    done = read_rows(ckpt, cfg, shas, "--resume") if a.resume and ckpt.exists() else {}
-    if not a.resume or not ckpt.exists():
-        ckpt.write_text(json.dumps({"config": cfg}) + "\n")
+    ckpt = rows_path(out, "checkpoint")
+    done = arm_rows(sweep.start(ckpt, cfg, a.resume), shas)
     reused = {}
     for path in a.reuse:
         p = Path(path)
@@ -334,25 +251,25 @@ def main() -> None:
             p = Path(path + ".gz")
         if not p.exists():
             ap.error(f"--reuse {path}: no such checkpoint")
-        got = read_rows(p, cfg, shas, f"--reuse {path}")
+        got = arm_rows(sweep.read_rows(p, cfg, f"--reuse {path}"), shas)
         reused.update({k: r for k, r in got.items() if k not in done})
     cells = [(o, n, a.seeds) for n in sorted(a.sizes, reverse=True) for o in SHIPPED]
     cells += [(o, n, a.unseen_seeds) for n in UNSEEN_SIZES
               for o in unseen_offices(a.unseen_offices)]  # fmt: skip
-    names = [MANUAL, ORACLE, *arms]
-    jobs = [(o, n, s, arm, arms.get(arm), shas.get(arm))
+    compared = [sweep.MANUAL, sweep.oracle(), *arms.values()]
+    jobs = [(o, n, s, arm)
             for s in range(max(a.seeds, a.unseen_seeds)) for o, n, k in cells if s < k
-            for arm in names]  # fmt: skip
+            for arm in compared]  # fmt: skip
     have = {**reused, **done}
-    todo = [j for j in jobs if key(*j[:4]) not in have]
+    todo = [j for j in jobs if sweep.key(j) not in have]
     print(f"{len(jobs)} episodes: {len(done)} from the checkpoint, {len(reused)} reused, "
           f"{len(todo)} to run on {a.workers} workers; checkpoint {ckpt}")  # fmt: skip
     t0 = time.perf_counter()
     try:
-        with ckpt.open("a") as f, fanout.from_args(a, delivery.quiet_worker) as fan:
-            for i, row in enumerate(fan.as_done(run, todo), 1):
-                delivery.append(f, row)
-                have[key(row["office"], row["n"], row["seed"], row["filter"])] = row
+        with ckpt.open("a") as f, fanout.from_args(a, sweep.quiet_worker) as fan:
+            for i, row in enumerate(fan.as_done(sweep.episode_row, todo), 1):
+                sweep.append(f, row)
+                have[sweep.key(row)] = row
                 if i % 50 == 0 or i == len(todo):
                     el = time.perf_counter() - t0
                     print(f"  {i}/{len(todo)} episodes in {el:.0f} s ({i / el:.2f}/s)", flush=True)
@@ -371,7 +288,8 @@ def main() -> None:
             "unseen_seeds": a.unseen_seeds,
         },  # fmt: skip
         "arms": {
-            name: {"weights": path, "weights_sha256": shas[name]} for name, path in arms.items()
+            name: {"weights": arm.policy.weights, "weights_sha256": arm.weights_sha256}
+            for name, arm in arms.items()
         },  # fmt: skip
         "short_of_full": short_of_full(a),
         "episodes_reused": len(reused),

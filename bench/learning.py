@@ -18,7 +18,7 @@ the trainer's fixed evaluation scenarios, its weights, the wall time so far) and
         --run belief=runs/train-belief [--main runs/train-learned] [--seeds 10] [--out FILE]
 
 With 10 seeds or more it writes bench/results/learning.json and .png; with fewer,
-runs/bench/learning-seedsN.json (bench/common.py's rule).
+runs/bench/learning-seedsN.json (errand_lab.bench.results' rule).
 """
 
 from __future__ import annotations
@@ -30,12 +30,13 @@ from pathlib import Path
 
 import numpy as np
 from errand_lab import fanout
-from common import header, mean_ci95, parser, results_path, write, yerr
+from errand_lab.bench.results import header, parser, results_path, write
+from errand_lab.bench.stats import mean_ci95, yerr
 
 SIZES = (2, 4, 6)
 WITHIN = 0.02
 #: Fresh scenario seeds per size of the committed figures; a run with fewer writes under
-#: runs/bench/ (bench/common.py's rule).
+#: runs/bench/ (errand_lab.bench.results' rule).
 SEEDS = 10
 
 

@@ -3,7 +3,7 @@
 ``rollout: manual`` serves each task where its entity is in the simulated state: every rollout
 knows where everything is. ``rollout: belief`` serves it where the history last saw the entity,
 else at the likeliest region by the decision's belief not yet looked in (decision 62). Both arms
-run bench/delivery.py's episodes (``delivery.run_episode``: the same generated scenarios, world
+run the delivery sweep's episodes (errand_lab.bench.sweep: the same generated scenarios, world
 and noise seeds, 300 particles, 0.05 s physics, each decision's wall time charged to the sim
 clock) at ``--budget`` wall seconds a decision, with the manual policy and the oracle beside
 them for the share of the oracle's gap each captures. Paired by seed: the mean difference
@@ -12,31 +12,34 @@ them for the share of the oracle's gap each captures. Paired by seed: the mean d
     python bench/pouct_rollouts.py [--seeds 8] [--sizes 4 8] [--budget 0.1] [--workers 2]
 
 With the committed settings (8 seeds, n = 4 and 8, 0.1 s) it writes
-bench/results/pouct_rollouts.json and .png; with others, under runs/bench/ (bench/common.py's
+bench/results/pouct_rollouts.json and .png (its episodes packed in
+bench/rows/pouct_rollouts.rows.jsonl.gz); with others, under runs/bench/ (bench/common.py's
 rule).
 """
 
 from __future__ import annotations
 
+import gzip
+import json
 import sys
 import time
 
 import numpy as np
 from errand_lab import fanout
-from common import header, mean_ci95, parser, results_path, write
-
-import delivery
+from errand_lab.bench import sweep
+from errand_lab.bench.results import header, packed, parser, results_path, rows_path, write
+from errand_lab.bench.stats import mean_ci95
 
 FULL = {"seeds": 8, "sizes": [4, 8], "budget": 0.1}
 
 
 def arms(budget: float) -> dict:
     return {
-        "manual": "region",
-        "oracle": delivery.ORACLE,
-        "pouct/manual": f"pouct@{budget:g}s/manual",
-        "pouct/belief": f"pouct@{budget:g}s/belief",
-    }
+        "manual": sweep.MANUAL,
+        "oracle": sweep.oracle(),
+        **{f"pouct/{r}": sweep.pouct(budget, r, f"pouct@{budget:g}s/{r}")
+           for r in ("manual", "belief")},
+    }  # fmt: skip
 
 
 def main():
@@ -55,25 +58,26 @@ def main():
         (office, n, s, arm)
         for s in range(a.seeds)
         for n in sorted(a.sizes, reverse=True)
-        for office in delivery.OFFICES
+        for office in sweep.OFFICES
         for arm in named.values()
     ]
     t0 = time.perf_counter()
-    with fanout.from_args(a, delivery.quiet_worker) as fan:
-        rows = list(fan.as_done(delivery.run_episode, jobs))
-    by = {(r["office"], r["n"], r["seed"], r["filter"]): r for r in rows}
+    with fanout.from_args(a, sweep.quiet_worker) as fan:
+        rows = list(fan.as_done(sweep.episode_row, jobs))
+    by = {sweep.key(r): r for r in rows}
+    names = {k: arm.name for k, arm in named.items()}
     cells = {}
-    for office in delivery.OFFICES:
+    for office in sweep.OFFICES:
         for n in a.sizes:
             tot = {k: np.array([by[(office, n, s, v)]["total_s"] for s in range(a.seeds)])
-                   for k, v in named.items()}  # fmt: skip
+                   for k, v in names.items()}  # fmt: skip
             man, ora = tot["manual"].mean(), tot["oracle"].mean()
             cell = {k: {"total_s": mean_ci95(v),
                         "share_captured": float((man - v.mean()) / (man - ora)) if man != ora
                         else None,
-                        "decisions": float(np.mean([by[(office, n, s, named[k])]["decisions"]
+                        "decisions": float(np.mean([by[(office, n, s, names[k])]["decisions"]
                                                     for s in range(a.seeds)])),
-                        "unfinished": int(sum(not by[(office, n, s, named[k])]["finished"]
+                        "unfinished": int(sum(not by[(office, n, s, names[k])]["finished"]
                                               for s in range(a.seeds)))}
                     for k, v in tot.items()}  # fmt: skip
             cell["belief_minus_manual_rollout_s"] = mean_ci95(
@@ -93,14 +97,17 @@ def main():
             "seeds": a.seeds,
             "sizes": a.sizes,
             "budget_s": a.budget,
-            "arms": named,
-            "offices": list(delivery.OFFICES),
+            "arms": names,
+            "offices": list(sweep.OFFICES),
         },  # fmt: skip
         "wall_s_this_run": time.perf_counter() - t0,
         "cells": cells,
-        "rows": rows,
     }
     write(result, out, plot)
+    rows_file = rows_path(out, "rows")
+    packed(rows_file).write_bytes(gzip.compress("".join(json.dumps(r) + "\n" for r in rows)
+                                                .encode(), mtime=0))  # fmt: skip
+    print(f"its episodes: {packed(rows_file)}")
 
 
 def plot(out, plt):

@@ -29,20 +29,18 @@ runs/bench/scale-quick.json.
 from __future__ import annotations
 
 import os
+import re
+import subprocess
+import sys
+import time
+from pathlib import Path
 
-os.environ.setdefault("OMP_NUM_THREADS", "1")
-
-import re  # noqa: E402
-import subprocess  # noqa: E402
-import sys  # noqa: E402
-import time  # noqa: E402
-from pathlib import Path  # noqa: E402
-
-import numpy as np  # noqa: E402
-from common import (  # noqa: E402
+import numpy as np
+from errand_lab.bench.results import (
     ROOT,
     RUNS,
     header,
+    one_thread,
     parser,
     pin_to_one_core,
     previous,
@@ -103,14 +101,11 @@ def fit_line(x, y) -> dict:
 
 # ---------------------------------------------------------------- tracker
 def tracker_update_ms(regions: int, entities: int, particles: int, updates: int) -> dict:
-    from office_sim import make_world
-
     from errand.headless import office_models, run_tracking
     from errand.observation import ObservationModel
     from errand.tracking import FilterConfig, Tracker
-
-    sys.path.insert(0, str(ROOT / "bench"))
-    from tracker import patrol_driver
+    from errand_lab.bench.sweep import patrol_driver
+    from office_sim import make_world
 
     w = make_world(str(sized_office(regions, *split(entities))), seed=1, objects="all")
     reg, priors, infos = office_models(w.office)
@@ -170,18 +165,20 @@ def decide_ms(job) -> dict:
     """(policy, regions, tasks, seed, time_limit_s, budget_s) -> an episode's decision times."""
     policy, regions, tasks, seed, limit, budget = job
     import errand_lab.episode as lab
-    from errand.policy.weights import load_weights
+    from errand.policy.pouct import PouctConfig
+    from errand.policy.sarsa import SarsaConfig
+    from errand.policy.spec import PolicySpec, make_policy
 
     office = lab.load_office_named(str(sized_office(regions, 10, max(60, tasks + 10))))
     ep = lab.make_episode(office, seed=seed, n_tasks=tasks)
-    kw = {}
-    if policy == "sarsa":
-        kw["weights"] = load_weights(ROOT / "config" / "policy" / "learned.yaml")[0]
-    if policy == "pouct":
-        from errand.policy.pouct import PouctConfig
-
-        kw["pouct"] = PouctConfig(planning_time_s=budget)
-    pol = lab.make_policy(policy, ep, rng=np.random.default_rng(seed), **kw)
+    if policy == "sarsa":  # the shipped weights in the default settings (most_likely, raw)
+        spec = PolicySpec(policy, weights=str(ROOT / "config" / "policy" / "learned.yaml"),
+                          sarsa=SarsaConfig())  # fmt: skip
+    elif policy == "pouct":
+        spec = PolicySpec(policy, pouct=PouctConfig(planning_time_s=budget))
+    else:
+        spec = PolicySpec(policy)
+    pol = make_policy(spec, ep.context, rng=np.random.default_rng(seed))
     out = lab.run_episode(ep, pol, rng=np.random.default_rng([seed, 1]), particles=100,
                           time_limit_s=limit)  # fmt: skip
     return {"policy": policy, "regions": regions, "tasks": tasks, "seed": seed,
@@ -222,10 +219,8 @@ def decisions_part(cfg: dict, fan) -> dict:
 
 # ---------------------------------------------------------------- sim
 def sim_speed(regions: int, entities: int, sim_s: float) -> dict:
+    from errand_lab.bench.sweep import patrol_driver
     from office_sim import make_world
-
-    sys.path.insert(0, str(ROOT / "bench"))
-    from tracker import patrol_driver
 
     w = make_world(str(sized_office(regions, *split(entities))), seed=1, objects="all")
     drive = patrol_driver(np.random.default_rng(0), w.region_names)
@@ -297,12 +292,10 @@ def memory_part(cfg: dict) -> dict:
 
 # ---------------------------------------------------------------- fan-out
 def fanout_part(cfg: dict) -> dict:
+    from errand_lab.bench import sweep as delivery
     from errand_lab.fanout import FanOut, LocalCluster
 
-    sys.path.insert(0, str(ROOT / "bench"))
-    import delivery
-
-    jobs = [("default", 2, s, "region") for s in range(cfg["episodes"])]
+    jobs = [("default", 2, s, delivery.MANUAL) for s in range(cfg["episodes"])]
 
     def sweep(workers, ray=None) -> dict:
         t0 = time.perf_counter()
@@ -311,7 +304,7 @@ def fanout_part(cfg: dict) -> dict:
             walls = []
             for _ in range(cfg["repeats"]):
                 t1 = time.perf_counter()
-                rows = fan.map(delivery.run_episode, jobs)
+                rows = fan.map(delivery.episode_row, jobs)
                 walls.append(time.perf_counter() - t1)
         wall = float(np.median(walls))
         return {"workers": workers, "start_s": start, "sweep_s": wall,
@@ -391,6 +384,7 @@ def plot(out, plt):
 
 
 def main():
+    one_thread()  # one BLAS thread here and in the workers forked from here
     from errand_lab import fanout
 
     ap = parser(__doc__)

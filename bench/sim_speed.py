@@ -14,14 +14,21 @@
 from __future__ import annotations
 
 import json
+import multiprocessing
 import os
-import subprocess
-import sys
 import time
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
-from common import ROOT, arguments, header, pin_to_one_core, ros_env, start_graph, write
+from errand_lab.bench.results import (
+    arguments,
+    header,
+    pin_to_one_core,
+    ros_env,
+    start_graph,
+    write,
+)
 
 #: The default office's first five objects (the figures before it grew to ten for
 #: bench/delivery.py were measured with these).
@@ -164,12 +171,8 @@ def main():
 
     # (a) in a child process pinned to one core, so the DDS runs below keep both cores.
     sim_s = 60.0 if a.quick else 600.0
-    code = (
-        f"import json, sys; sys.path[:0] = {[str(ROOT / 'bench')]!r}; import sim_speed; "
-        f"print(json.dumps([sim_speed.headless({sim_s}, s) for s in (0, 1, 2)]))"
-    )
-    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    runs = json.loads(res.stdout.strip().splitlines()[-1])
+    with ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("spawn")) as child:
+        runs = list(child.map(headless, [sim_s] * 3, (0, 1, 2)))
     head = {
         "runs": runs,
         "sim_s_per_wall_s": float(np.median([r["sim_s_per_wall_s"] for r in runs])),

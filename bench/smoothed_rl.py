@@ -52,7 +52,7 @@ final evaluation's completion time per n, paired by scenario.
 
 A full run writes bench/results/smoothed_rl.json and .png; one with ``--parts`` updates those
 parts there and keeps the others (that is how the full figures are assembled). A ``--quick`` run
-writes runs/bench/smoothed_rl-quick.json, its rows beside it (bench/common.py's rule).
+writes runs/bench/smoothed_rl-quick.json, its rows beside it (errand_lab.bench.results' rule).
 """
 
 from __future__ import annotations
@@ -65,16 +65,19 @@ from pathlib import Path
 
 import numpy as np
 from errand_lab import fanout
-from common import (
+from errand_lab.bench import results
+from errand_lab.bench.results import (
     ROOT,
     header,
-    mean_ci95,
+    one_thread,
     parser,
     previous,
     results_path,
     run_parts,
+    stored_rows,
     train_delivery_policy,
 )
+from errand_lab.bench.stats import mean_ci95
 
 THETAS = (1.0, 0.99, 0.95, 0.9, 0.8, 0.0)
 CURVE_METHODS = {
@@ -250,21 +253,11 @@ def run_jobs(jobs: list, rows_path: Path, workers) -> dict:
     copy ``rows_path``.gz, committed so that a long part resumes on a fresh clone) read back, the
     rest run (``workers``: the parsed command line's --workers and --ray) and appended as they
     finish."""
-    import gzip
-
-    done = {}
-    packed = rows_path.with_name(rows_path.name + ".gz")
-    for src in (packed, rows_path):
-        if src.exists():
-            text = gzip.decompress(src.read_bytes()).decode() if src == packed else src.read_text()
-            for line in text.splitlines():
-                if line.strip():
-                    r = json.loads(line)
-                    done[r["key"]] = r
+    done = {r["key"]: r for r in stored_rows(rows_path)}
     todo = [j for j in jobs if j[0] not in done]
     if todo:
         print(f"{len(todo)} runs to go ({len(jobs) - len(todo)} checkpointed)", flush=True)
-        with fanout.from_args(workers) as fan, rows_path.open("a") as f:
+        with fanout.from_args(workers, one_thread) as fan, rows_path.open("a") as f:
             for i, (key, row) in enumerate(fan.as_done(_run, todo), 1):
                 row["key"] = key
                 f.write(json.dumps(row) + "\n")
@@ -590,6 +583,7 @@ def tables_part(cfg: dict, rows_path: Path, workers) -> dict:
 
 
 def main():
+    one_thread()  # one BLAS thread here and in the workers forked from here
     ap = parser(__doc__)
     ap.add_argument("--parts", default="curves,tables,theorem,dmc,dmc_thesis,dmc_lambda,delivery",
                     help="the parts to run, comma-separated")  # fmt: skip
@@ -600,7 +594,7 @@ def main():
     # a quick run's rows are its own (and dropped when it starts), even with --out naming the
     # full run's file
     stem = path.stem.removesuffix("-quick") + ("-quick" if a.quick else "")
-    rows_path = path.with_name(stem + ".rows.jsonl")
+    rows_path = results.rows_path(path.with_name(stem + ".json"), "rows")
     if a.quick and rows_path.exists():
         rows_path.unlink()
     out = previous(path, fresh=a.quick)

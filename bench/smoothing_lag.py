@@ -17,8 +17,8 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from common import arguments, header, pin_to_one_core, write
-from tracker import patrol_driver
+from errand_lab.bench.results import arguments, header, pin_to_one_core, write
+from errand_lab.bench.sweep import patrol_driver
 
 LAGS = (5, 60, 240)
 PARTICLES = (300, 1000)

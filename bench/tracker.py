@@ -14,7 +14,7 @@
   entity and for people alone (the entities that walk between regions).
 
     python bench/tracker.py [--quick]     (writes bench/results/tracker.json and .png; --quick:
-                                          runs/bench/tracker-quick.json, bench/common.py's rule)
+                                          runs/bench/tracker-quick.json)
 """
 
 from __future__ import annotations
@@ -24,7 +24,16 @@ import time
 
 import numpy as np
 from errand_lab import fanout
-from common import arguments, header, mean_se, pin_to_one_core, ros_env, start_graph, write
+from errand_lab.bench.results import (
+    arguments,
+    header,
+    pin_to_one_core,
+    ros_env,
+    start_graph,
+    write,
+)
+from errand_lab.bench.stats import mean_se
+from errand_lab.bench.sweep import patrol_driver
 
 COUNTS = (100, 300, 1000)
 KINDS = ("region", "bootstrap")
@@ -46,20 +55,6 @@ def lively_world(seed: int, lively: int = LIVELY):
     from office_sim import make_world
 
     return make_world("default", seed=seed, liveliness=lively, objects=OBJECTS)
-
-
-def patrol_driver(rng, names):
-    from office_sim.commands import MOVE_TO, Command
-
-    state = {"i": 0}
-
-    def drive(world):
-        state["i"] += 1
-        world.command(
-            Command(MOVE_TO, state["i"], region=names[rng.integers(len(names))], duration_s=40.0)
-        )
-
-    return drive
 
 
 # ---------------------------------------------------------------- speed

@@ -8,7 +8,7 @@ node graph (its simulator at the graph's 0.01 s physics step, its tracker at
 config/params/tracker.yaml's particles) until the task queue logs every task delivered, or
 ``--limit-s`` sim seconds, then stops it with SIGINT. The total completion time is the sim time of
 the last delivery (the task queue's log line). The same scenarios and seeds run headless with
-bench/delivery.py's settings (``run_episode``: 300 particles, 0.05 s physics).
+the delivery sweep's settings (errand_lab.bench.sweep: 300 particles, 0.05 s physics).
 
 Decision latency: policy_node logs, for each decision after the first, the wall time from the
 robot event that ended the previous command to the new command; the median and p95 over every
@@ -16,7 +16,8 @@ decision of every run are reported. Targets: the graph's mean within 10 % of hea
 20 ms.
 
 Graph runs go one at a time (each is seven processes); each finished run is appended to
-``transfer.checkpoint.jsonl`` beside the output, and ``--resume`` goes on from it.
+``transfer.checkpoint.jsonl`` (errand_lab.bench.results.rows_path), and ``--resume`` goes on from
+it.
 
     python bench/transfer.py --weights config/policy/learned.yaml [--scenarios 20] [--resume]
     python bench/transfer.py --policy pouct        # 10 scenarios at rtf 1, 0.5 s a decision
@@ -37,8 +38,8 @@ more scenarios in the same time. Its committed figures are bench/results/transfe
 (30 scenarios, rtf 5, 500 simulations). With the
 committed settings (sarsa: 20 scenarios at rtf 10; pouct: 10 at rtf 1, 0.5 s) it writes
 bench/results/transfer.json (transfer_pouct.json) and .png; with fewer,
-runs/bench/transfer-scenariosN.json, its checkpoint beside it (bench/common.py's rule); ``--out``
-chooses another file.
+runs/bench/transfer-scenariosN.json, its checkpoint beside it (errand_lab.bench.results' rule);
+``--out`` chooses another file.
 """
 
 from __future__ import annotations
@@ -54,13 +55,25 @@ import time
 from pathlib import Path
 
 import numpy as np
-from common import ROOT, header, mean_ci95, parser, results_path, ros_env, start_graph, write
-
-import delivery
+from errand.policy.pouct import PouctConfig
+from errand.policy.spec import PolicySpec, make_policy
+from errand_lab import episode as lab
+from errand_lab.bench import sweep
+from errand_lab.bench.results import (
+    ROOT,
+    header,
+    parser,
+    results_path,
+    ros_env,
+    rows_path,
+    start_graph,
+    write,
+)
+from errand_lab.bench.stats import mean_ci95
 
 TARGETS = {"graph_within_pct_of_headless": 10.0, "latency_p95_ms": 20.0}
 #: The committed figures' settings per policy; any other run writes under runs/bench/
-#: (bench/common.py's rule).
+#: (errand_lab.bench.results' rule).
 FULL = {
     "sarsa": {"scenarios": 20, "rtf": 10.0},
     "pouct": {"scenarios": 10, "rtf": 1.0},
@@ -74,7 +87,6 @@ LATENCY = re.compile(r"decision at [0-9.]+ s \(([0-9.]+) ms after the event\)")
 
 def write_scenario(path: Path, seed: int, n: int) -> None:
     import yaml
-
     from office_sim import CONFIG_DIR, generate_scenario, load_office, office_path
     from office_sim.scenario import scenario_to_dict
 
@@ -129,26 +141,21 @@ def graph_run(seed: int, n: int, policy: list, rtf: float, limit_s: float, work:
     }
 
 
-def headless_run(
-    seed: int, n: int, pouct_s: float | None = None, sims: int | None = None, rtf: float = 1.0
-) -> dict:
-    """bench/delivery.py's episode of the learned policy (its weights set in ``main``), or of
-    POUCT with ``pouct_s`` a decision (its thinking charged to the sim clock), or with ``sims``
-    simulations a decision, each decision seeded as policy_node seeds it (``seed``, its index),
-    its thinking charged ``rtf`` sim seconds a wall second (the graph's robot at that factor)."""
+def headless_run(seed: int, n: int, arm: sweep.Arm | None = None, sims: int | None = None,
+                 rtf: float = 1.0) -> dict:  # fmt: skip
+    """The delivery sweep's episode of ``arm`` (the learned policy, or POUCT with a wall budget
+    a decision, its thinking charged to the sim clock), or of POUCT with ``sims`` simulations a
+    decision, each decision seeded as policy_node seeds it (``seed``, its index), its thinking
+    charged ``rtf`` sim seconds a wall second (the graph's robot at that factor)."""
     if sims is not None:
-        import errand_lab.episode as lab
-        from errand.policy.pouct import PouctConfig
-
-        ep = lab.make_episode("default", seed=seed, n_tasks=n, physics_dt=delivery.PHYSICS_DT)
-        pol = lab.make_policy("pouct", ep, pouct=PouctConfig(num_sims=sims), seed=seed)
-        rng = np.random.default_rng([seed, n])
-        out = lab.run_episode(ep, pol, rng=rng, particles=delivery.PARTICLES,
-                              time_limit_s=delivery.TIME_LIMIT_S, charge_thinking=rtf)  # fmt: skip
+        ep = lab.make_episode("default", seed=seed, n_tasks=n, physics_dt=sweep.PHYSICS_DT)
+        spec = PolicySpec("pouct", pouct=PouctConfig(num_sims=sims), seed=seed)
+        out = lab.run_episode(ep, make_policy(spec, ep.context),
+                              rng=np.random.default_rng([seed, n]), particles=sweep.PARTICLES,
+                              time_limit_s=sweep.TIME_LIMIT_S, charge_thinking=rtf)  # fmt: skip
         return {"total_s": out.total_s, "finished": out.finished,
                 "decisions": len(out.result.decisions)}  # fmt: skip
-    arm = delivery.SARSA if pouct_s is None else f"pouct@{pouct_s:g}s"
-    r = delivery.run_episode(("default", n, seed, arm))
+    r = sweep.episode_row(("default", n, seed, arm))
     return {"total_s": r["total_s"], "finished": r["finished"]}
 
 
@@ -214,13 +221,13 @@ def main() -> None:
     repeats = a.headless_repeats or (2 if sims else 1)
     name = {"sarsa": "transfer", "pouct": "transfer_pouct"}[a.policy] + ("_sims" if sims else "")
     out = results_path(name, a.out, short)
-    ckpt = out.with_name(out.stem + ".checkpoint.jsonl")
+    ckpt = rows_path(out, "checkpoint")
     if a.policy == "sarsa":
-        sha = delivery.file_sha256(a.weights)
-        delivery.use_weights(a.weights, sha)
+        arm = sweep.sarsa(a.weights)
         policy = ["--policy", "sarsa", "--weights", a.weights]
-        cfg = {"weights_sha256": sha}
+        cfg = {"weights_sha256": arm.weights_sha256}
     else:
+        arm = sweep.pouct(a.pouct_time)
         policy = ["--policy", "pouct", "--pouct-time", str(a.pouct_time)]
         cfg = {"policy": "pouct", "pouct_time_s": a.pouct_time}
         if sims:
@@ -245,8 +252,7 @@ def main() -> None:
                 continue
             seeded = ["--seed", str(seed)] if sims else []  # the scenario's seed, every node's
             row = graph_run(seed, a.tasks, policy + seeded, a.rtf, a.limit_s, work)
-            heads = [headless_run(seed, a.tasks, a.pouct_time if a.policy == "pouct" else None,
-                                  sims, a.rtf) for _ in range(repeats)]  # fmt: skip
+            heads = [headless_run(seed, a.tasks, arm, sims, a.rtf) for _ in range(repeats)]
             row["headless"] = heads[0]
             if repeats > 1:
                 row["headless_repeats_total_s"] = [h["total_s"] for h in heads]

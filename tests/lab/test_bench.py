@@ -1,20 +1,31 @@
-"""bench/common.py's rule of where a benchmark run writes (only a run with the full settings
-writes the committed bench/results/), the parts loop the benchmarks share, and bench/delivery.py's
-summary, plot and tables on a single seed (no 95 % interval)."""
+"""The benchmarks' library (errand_lab.bench) and the bench scripts over it: the rule of where a
+run writes (only a run with the full settings writes the committed bench/results/), the parts
+loop, the JSON a reader opens, checkpoints and packed rows, and the scripts' own summaries on one
+seed (no 95 % interval). A script's functions are read with ``runpy.run_path``: the scripts
+import nothing but the library."""
 
 import json
+import runpy
 import subprocess
 import sys
 from pathlib import Path
+from types import SimpleNamespace
 
 import pytest
 
+from errand_lab.bench import results as common
+from errand_lab.bench import sweep
+
 ROOT = Path(__file__).resolve().parents[2]
 BENCH = ROOT / "bench"
-sys.path.insert(0, str(BENCH))
 
-import common  # noqa: E402
-import delivery  # noqa: E402
+
+def script(name: str) -> SimpleNamespace:
+    """bench/NAME.py's functions and constants (its main not run)."""
+    return SimpleNamespace(**runpy.run_path(str(BENCH / f"{name}.py")))
+
+
+delivery = script("delivery")
 
 
 @pytest.mark.parametrize(
@@ -51,7 +62,7 @@ def run_bench(tmp_path: Path, script: str, *args: str) -> subprocess.CompletedPr
     tmp_path (module attributes set before the script's main runs)."""
     code = (
         "import sys, runpy; from pathlib import Path\n"
-        f"sys.path.insert(0, {str(BENCH)!r}); import common\n"
+        "from errand_lab.bench import results as common\n"
         f"common.RESULTS = Path({str(tmp_path / 'results')!r})\n"
         f"common.RUNS = Path({str(tmp_path / 'runs')!r})\n"
         f"sys.argv = [{script!r}, *{list(args)!r}]\n"
@@ -75,7 +86,7 @@ def run_bench(tmp_path: Path, script: str, *args: str) -> subprocess.CompletedPr
                 "--workers",
                 "1",
                 "--reuse",
-                str(BENCH / "results" / "delivery_references.checkpoint.jsonl.gz"),
+                str(BENCH / "rows" / "delivery_references.checkpoint.jsonl.gz"),
             ),
             "gap",
         ),
@@ -125,19 +136,22 @@ def episode(office, n, seed, filt, total):
 
 
 def test_delivery_summary_plot_and_tables_take_one_seed(tmp_path):
-    cfg = delivery.config(1, (2, 4), delivery.OFFICES)
+    from errand_lab.report import render_section
+
+    cfg = delivery.config(1, (2, 4), sweep.OFFICES)
     rows = [episode(o, n, 0, f, 100.0 + 10 * n + (5 if f == "bootstrap" else 0))
-            for o in delivery.OFFICES for n in (2, 4) for f in delivery.FILTERS]  # fmt: skip
+            for o in sweep.OFFICES for n in (2, 4) for f in sweep.FILTERS]  # fmt: skip
     summary = delivery.summarise(rows, cfg)
     assert summary["fig_7_5"]["default"]["2"]["region"]["total_s"]["ci95"] == [None, None]
     summary["speed_one_core"] = {
-        o: {str(n): {f: {"episodes": 1, "episodes_per_s": 2.0} for f in delivery.FILTERS}
-            for n in (2, 4)} for o in delivery.OFFICES
+        o: {str(n): {f: {"episodes": 1, "episodes_per_s": 2.0} for f in sweep.FILTERS}
+            for n in (2, 4)} for o in sweep.OFFICES
     }  # fmt: skip
     common.write(summary, tmp_path / "delivery.json", delivery.plot)
     assert (tmp_path / "delivery.png").is_file()
-    table = delivery.markdown(summary)
-    assert "| default | 2 | 120 | 125 | **5.0** |" in table
+    assert json.loads((tmp_path / "delivery.json").read_text()) == json.loads(json.dumps(summary))
+    table = render_section("delivery", summary, None)
+    assert "| default | 2 | 1 | 120 | 125 | **5.0** |" in table  # one pair
 
 
 def test_a_delivery_checkpoint_serves_a_run_of_more_or_fewer_seeds_but_no_other_settings(tmp_path):
@@ -145,27 +159,67 @@ def test_a_delivery_checkpoint_serves_a_run_of_more_or_fewer_seeds_but_no_other_
     rows = [{"office": "default", "n": 2, "seed": s, "filter": "region"} for s in range(3)]
     header = {"config": delivery.config(3, (2,), ["default"])}
     ckpt.write_text("\n".join(json.dumps(x) for x in [header, *rows]) + "\n")
+
+    def same(seeds, sizes):  # what delivery.py asks of a checkpoint: all but the seed count
+        return {
+            k: v for k, v in delivery.config(seeds, sizes, ["default"]).items() if k != "seeds"
+        }
+
     for seeds in (1, 3, 30):  # the same episodes, whichever run they were part of
-        done = delivery.read_checkpoint(ckpt, delivery.config(seeds, (2,), ["default"]))
-        assert sorted(done) == [f"default/2/{s}/region" for s in range(3)]
+        done = sweep.read_rows(ckpt, same(seeds, (2,)))
+        assert sorted(sweep.key(r) for r in done) == [
+            ("default", 2, s, "region") for s in range(3)
+        ]
     with pytest.raises(SystemExit, match="written with"):  # other sizes: other episodes
-        delivery.read_checkpoint(ckpt, delivery.config(3, (2, 4), ["default"]))
+        sweep.read_rows(ckpt, same(3, (2, 4)))
 
 
-def test_a_packed_delivery_checkpoint_is_unpacked_once_and_never_over_a_live_one(tmp_path):
+def test_a_packed_checkpoint_is_unpacked_once_and_never_over_a_live_one(tmp_path):
     import gzip
 
     ckpt = tmp_path / "delivery_references.checkpoint.jsonl"
-    rows = [{"config": delivery.config(3, (2,), ["default"])},
-            {"office": "default", "n": 2, "seed": 0, "filter": "region"}]  # fmt: skip
-    packed = ckpt.with_name(ckpt.name + ".gz")
-    packed.write_bytes(gzip.compress(("\n".join(map(json.dumps, rows)) + "\n").encode()))
-    assert delivery.unpack_checkpoint(ckpt)
-    done = delivery.read_checkpoint(ckpt, delivery.config(3, (2,), ["default"]))
-    assert sorted(done) == ["default/2/0/region"]
+    cfg = sweep.settings()
+    rows = [{"config": cfg}, {"office": "default", "n": 2, "seed": 0, "filter": "region"}]
+    common.packed(ckpt).write_bytes(
+        gzip.compress(("\n".join(map(json.dumps, rows)) + "\n").encode())
+    )
+    assert [sweep.key(r) for r in sweep.start(ckpt, cfg, resume=True)] == [
+        ("default", 2, 0, "region")
+    ]
     ckpt.write_text(ckpt.read_text() + json.dumps({**rows[1], "seed": 1}) + "\n")
-    assert not delivery.unpack_checkpoint(ckpt)  # the live one, with its new row, stays
-    assert len(delivery.read_checkpoint(ckpt, delivery.config(3, (2,), ["default"]))) == 2
+    assert len(sweep.start(ckpt, cfg, resume=True)) == 2  # the live one, with its new row, stays
+    assert sweep.start(ckpt, cfg, resume=False) == [] and len(ckpt.read_text().splitlines()) == 1
+
+
+def test_row_files_of_the_committed_figures_live_under_bench_rows(tmp_path):
+    assert common.rows_path(common.RESULTS / "gap.json", "checkpoint") == (
+        common.ROWS / "gap.checkpoint.jsonl"
+    )
+    assert (
+        common.rows_path(tmp_path / "gap-quick.json", "rows") == tmp_path / "gap-quick.rows.jsonl"
+    )
+    assert not common.ROWS.is_relative_to(common.RESULTS)
+
+
+def test_the_json_a_reader_opens_is_the_same_json(tmp_path):
+    data = {
+        "a": [1, 2.5, None, "x"],
+        "b": {"c": [[1, 2], [3]], "d": {}},
+        "e": [],
+        "f": float("nan"),
+    }
+    text = common.dumps(data)
+    back = json.loads(text)
+    assert back["a"] == data["a"] and back["b"] == data["b"] and back["e"] == []
+    assert '"a": [1, 2.5, null, "x"]' in text  # a list of scalars on one line
+
+
+def test_every_committed_summary_is_small_and_every_row_file_packed():
+    results = sorted(p for p in common.RESULTS.iterdir() if p.is_file())
+    assert {p.suffix for p in results} <= {".json", ".png"}, results
+    assert sum(p.stat().st_size for p in results) < 1.6e6
+    for p in common.RESULTS.glob("*.json"):
+        assert common.dumps(json.loads(p.read_text())) == p.read_text(), p
 
 
 def _row(office, n, seed, arm, total, failed=0, sha=None):
@@ -180,7 +234,7 @@ def test_the_learned_policy_bench_scores_each_arm_against_manual_and_the_oracle(
     the gap; rows of another weights file, or of another episode setting, are not read."""
     import argparse
 
-    import learned_policy as lp
+    lp = script("learned_policy")
 
     rows = []
     for s, (m, o, x) in enumerate([(100, 60, 80), (110, 70, 90)]):
@@ -192,11 +246,11 @@ def test_the_learned_policy_bench_scores_each_arm_against_manual_and_the_oracle(
     ckpt = tmp_path / "c.jsonl"
     cfg = {"particles_per_entity": 300, "physics_dt_s": 0.05, "time_limit_s": 3600.0}
     ckpt.write_text("\n".join(json.dumps(r) for r in [{"config": cfg}, *rows]) + "\n")
-    by = lp.read_rows(ckpt, cfg, {"v2": "abc"}, "test")
+    by = lp.arm_rows(sweep.read_rows(ckpt, cfg, "test"), {"v2": "abc"})
     assert by[("default", 2, 0, "v2")]["total_s"] == 80
     assert by[("default", 4, 0, "v2")]["total_s"] == 50 and ("default", 4, 1, "v2") not in by
-    with pytest.raises(SystemExit, match="its episodes were run with"):
-        lp.read_rows(ckpt, {**cfg, "particles_per_entity": 1000}, {"v2": "abc"}, "test")
+    with pytest.raises(SystemExit, match="written with"):
+        sweep.read_rows(ckpt, {**cfg, "particles_per_entity": 1000}, "test")
     a = argparse.Namespace(seeds=2, sizes=(2,), unseen_offices=0, unseen_seeds=0)
     out = lp.summarise(by, ["v2"], a)
     e = out["shipped_offices"]["default"]["2"]["v2"]
@@ -207,7 +261,10 @@ def test_the_learned_policy_bench_scores_each_arm_against_manual_and_the_oracle(
     v = out["verdict"]["v2"]
     assert v["share_min_shipped"] == pytest.approx(0.5) and not v["share_shipped_met"]
     assert v["failed_acts_met"] and v["decide_ms_p95_max"] == pytest.approx(3.0)
-    assert "| default | 2 | v2 | 2 |" in lp.markdown(out) and "**50 %**" in lp.markdown(out)
+    from errand_lab.report import render_section
+
+    table = render_section("learned_policy", {**out, "benchmark": "learned_policy"}, None)
+    assert "| default | 2 | v2 | 2 |" in table and "**50 %**" in table
 
 
 def test_the_learned_policy_bench_refuses_a_bad_arm_naming_it():
@@ -222,8 +279,7 @@ def test_smoothed_rl_reads_its_packed_rows_and_runs_only_what_neither_holds(tmp_
     """A long part (dmc_thesis) resumes on a fresh clone from the committed rows.jsonl.gz."""
     import gzip
 
-    import smoothed_rl
-
+    smoothed_rl = script("smoothed_rl")
     rows = tmp_path / "smoothed_rl.rows.jsonl"
     packed = tmp_path / "smoothed_rl.rows.jsonl.gz"
     packed.write_bytes(gzip.compress(b'{"key": "a", "v": 1}\n'))
@@ -242,7 +298,7 @@ def test_smoothed_rl_reads_its_packed_rows_and_runs_only_what_neither_holds(tmp_
                 ran.append(key)
                 yield key, {"v": params["v"]}
 
-    monkeypatch.setattr(smoothed_rl.fanout, "from_args", lambda workers: Fan())
+    monkeypatch.setattr(smoothed_rl.fanout, "from_args", lambda workers, init=None: Fan())
     jobs = [("a", "x", {"v": 0}), ("b", "x", {"v": 0}), ("c", "x", {"v": 3})]
     out = smoothed_rl.run_jobs(jobs, rows, None)
     assert ran == ["c"] and [out[k]["v"] for k in "abc"] == [1, 2, 3]
@@ -254,8 +310,7 @@ def test_the_observation_model_tables_test_every_model_on_the_same_draws(learner
     """Tables 6.1/6.2's test episodes use common random numbers: with a sensor that is always
     right (theta 1) the four test models are one model, and every value is the same; drawn
     apart (the old evaluation) they differ by the evaluation's noise alone."""
-    import smoothed_rl
-
+    smoothed_rl = script("smoothed_rl")
     p = {"learner": learner, "train": "N", "seed": 3, "theta": 1.0, "reach": 1,
          "train_episodes": 20, "test_episodes": 10}  # fmt: skip
     same = smoothed_rl.job_table({**p, "crn": True})["values"]

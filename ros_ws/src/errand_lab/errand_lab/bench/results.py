@@ -1,18 +1,23 @@
-"""What every benchmark shares: where a run writes, the command line, the JSON header (which
-benchmark, when, on what machine), writing JSON and its plot, running a benchmark's parts in
-turn, starting the node graph (./run.sh), pinning to one core, and summary statistics over seeds.
-Each benchmark script imports this module from its own folder.
+"""Where a benchmark run writes, its command line, the JSON header, writing its JSON and plot,
+running its parts in turn, starting the node graph (./run.sh) and the process settings of a
+timing run (one core, one BLAS thread).
 
 Where a run writes (:func:`results_path`, the one rule): the committed figures,
 ``bench/results/NAME.json`` and its ``.png``, are written only by a run with the benchmark's full
 settings. A ``--quick`` run, or one with fewer seeds, scenarios or episodes than the full
-settings, writes ``runs/bench/NAME-HOW.json`` instead (``runs/`` is git-ignored; HOW says how
-the run fell short, e.g. ``quick`` or ``seeds5``) and says so; its checkpoint and rows files go
-beside that output. An explicit ``--out`` is always respected."""
+settings, writes ``runs/bench/NAME-HOW.json`` instead (``runs/`` is git-ignored; HOW says how the
+run fell short, e.g. ``quick`` or ``seeds5``) and says so. An explicit ``--out`` is respected.
+
+Row data (every episode or run a summary is made of: checkpoints, rows) is not a summary: a full
+run keeps it in ``bench/rows/`` (:func:`rows_path`), any other run beside its output; the packed
+copy ``ROWS.jsonl.gz`` beside the live file is what is committed, so that a run resumes on a fresh
+clone.
+"""
 
 from __future__ import annotations
 
 import argparse
+import io
 import json
 import os
 import platform
@@ -20,21 +25,23 @@ import subprocess
 import time
 from pathlib import Path
 
-import numpy as np
+from office_sim import CONFIG_DIR
 
-ROOT = Path(__file__).resolve().parents[1]
+#: The repository (config/ beside bench/).
+ROOT = CONFIG_DIR.parent
 #: The committed figures: written only by runs with a benchmark's full settings.
 RESULTS = ROOT / "bench" / "results"
+#: The committed runs' row data (packed), and their live checkpoints (git-ignored).
+ROWS = ROOT / "bench" / "rows"
 #: Every other run's output (git-ignored).
 RUNS = ROOT / "runs" / "bench"
 
 
 def results_path(name: str, out: str | None, short_of_full=()) -> Path:
-    """The JSON file a run of benchmark ``name`` writes (its plot, checkpoint and rows files go
-    beside it), its folder made: ``out`` if given; else ``RESULTS/NAME.json`` for a run with the
-    full settings (``short_of_full`` empty); else ``RUNS/NAME-HOW.json``, HOW the words of
-    ``short_of_full`` (how this run falls short of the full settings: ``"quick"``,
-    ``"seeds5"``, ...) joined by ``-``."""
+    """The JSON file a run of benchmark ``name`` writes (its plot beside it), its folder made:
+    ``out`` if given; else ``RESULTS/NAME.json`` for a run with the full settings
+    (``short_of_full`` empty); else ``RUNS/NAME-HOW.json``, HOW the words of ``short_of_full``
+    (``"quick"``, ``"seeds5"``, ...) joined by ``-``."""
     short_of_full = list(short_of_full)
     if out is not None:
         path = Path(out)
@@ -46,6 +53,38 @@ def results_path(name: str, out: str | None, short_of_full=()) -> Path:
               f"{path}; only a full run writes {RESULTS / name}.json")  # fmt: skip
     path.parent.mkdir(parents=True, exist_ok=True)
     return path
+
+
+def rows_path(out: Path, kind: str) -> Path:
+    """The row file ``kind`` (``checkpoint``, ``rows``, ...) of a run writing ``out``:
+    ``ROWS/STEM.KIND.jsonl`` for the committed figures, else beside ``out``."""
+    out = Path(out)
+    folder = ROWS if out.parent.resolve() == RESULTS.resolve() else out.parent
+    folder.mkdir(parents=True, exist_ok=True)
+    return folder / f"{out.stem}.{kind}.jsonl"
+
+
+def packed(rows: Path) -> Path:
+    """The committed, gzip-packed copy of a row file (``ROWS.jsonl.gz`` beside it)."""
+    return rows.with_name(rows.name + ".gz")
+
+
+def stored_rows(rows: Path) -> list[dict]:
+    """Every row of a row file: its packed copy's (committed), then the live file's (this
+    machine's); a line an interrupted write left unreadable is skipped."""
+    import gzip
+
+    out = []
+    for src, read in ((packed(rows), lambda p: gzip.decompress(p.read_bytes()).decode()),
+                      (rows, lambda p: p.read_text())):  # fmt: skip
+        if src.exists():
+            for line in read(src).splitlines():
+                try:
+                    out.append(json.loads(line))
+                except json.JSONDecodeError:
+                    if line.strip():
+                        print(f"{src}: unreadable line skipped (an interrupted write)")
+    return out
 
 
 def parser(doc: str, quick: bool = True) -> argparse.ArgumentParser:
@@ -100,6 +139,73 @@ def run_parts(out: dict, parts: str, runners: dict, path: Path, plot) -> None:
         print(f"{part}: done in {time.perf_counter() - t0:.0f} s", flush=True)
 
 
+def header(name: str) -> dict:
+    """The first keys of every result file."""
+    return {
+        "benchmark": name,
+        "date": time.strftime("%Y-%m-%d"),
+        "machine": {
+            "cpus": os.cpu_count(),
+            "python": platform.python_version(),
+            "platform": platform.platform(),
+        },
+    }
+
+
+def dumps(obj, indent: int = 1) -> str:
+    """JSON as a reader opens it: one key a line, a list of numbers or strings on one line."""
+
+    def enc(o, level: int) -> str:
+        pad, end = " " * (indent * (level + 1)), " " * (indent * level)
+        if isinstance(o, dict) and o:
+            items = [f"{pad}{json.dumps(str(k))}: {enc(v, level + 1)}" for k, v in o.items()]
+            return "{\n" + ",\n".join(items) + "\n" + end + "}"
+        if isinstance(o, (list, tuple)) and any(isinstance(x, (dict, list, tuple)) for x in o):
+            return "[\n" + ",\n".join(pad + enc(x, level + 1) for x in o) + "\n" + end + "]"
+        return json.dumps(o)
+
+    return enc(obj, 0) + "\n"
+
+
+def save_png(fig, path: Path, dpi: int = 80) -> None:
+    """A figure as a PNG of at most 256 colours (a plot needs no more; a third of the bytes)."""
+    from PIL import Image
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi)
+    buf.seek(0)
+    with Image.open(buf) as im:
+        im.convert("RGB").quantize(256).save(path, "PNG", optimize=True)
+
+
+def write(out: dict, path: str | Path, plot) -> None:
+    """``out`` as JSON at ``path`` and ``plot(out, figure)`` as the PNG beside it."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    path = Path(path)
+    path.write_text(dumps(out))
+    fig = plot(out, plt)
+    fig.tight_layout()
+    save_png(fig, path.with_suffix(".png"))
+    plt.close(fig)
+    print(f"wrote {path} and {path.with_suffix('.png').name}")
+
+
+def pin_to_one_core() -> None:
+    """Run this process on the first core it may use (single-core speed figures)."""
+    os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
+
+
+def one_thread() -> None:
+    """One BLAS thread in this process (each benchmark worker is one core's work)."""
+    from threadpoolctl import threadpool_limits
+
+    threadpool_limits(1)
+
+
 def ros_env(domain: int) -> dict:
     """This process's environment with ROS_DOMAIN_ID ``domain`` and discovery on this host
     only. On Linux only ids 0-101 and 215-232 keep clear of the ephemeral ports."""
@@ -120,72 +226,6 @@ def start_graph(*args, env: dict, **popen) -> subprocess.Popen:
              "preexec_fn": lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
              **popen}  # fmt: skip
     return subprocess.Popen([str(ROOT / "run.sh"), *map(str, args)], cwd=ROOT, env=env, **popen)
-
-
-def header(name: str) -> dict:
-    """The first keys of every result file."""
-    return {
-        "benchmark": name,
-        "date": time.strftime("%Y-%m-%d"),
-        "machine": {
-            "cpus": os.cpu_count(),
-            "python": platform.python_version(),
-            "platform": platform.platform(),
-        },
-    }
-
-
-def write(out: dict, path: str | Path, plot) -> None:
-    """``out`` as JSON at ``path`` and ``plot(out, figure)`` as the PNG beside it."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    path = Path(path)
-    path.write_text(json.dumps(out, indent=1))
-    fig = plot(out, plt)
-    fig.tight_layout()
-    fig.savefig(path.with_suffix(".png"), dpi=80)
-    plt.close(fig)
-    print(f"wrote {path} and {path.with_suffix('.png').name}")
-
-
-def pin_to_one_core() -> None:
-    """Run this process on the first core it may use (single-core speed figures)."""
-    os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
-
-
-def mean_se(values) -> dict:
-    """Mean, standard error and count over seeds (None entries skipped)."""
-    v = np.array([x for x in values if x is not None], dtype=float)
-    if v.size == 0:
-        return {"mean": None, "se": None, "n": 0}
-    se = float(v.std(ddof=1) / np.sqrt(v.size)) if v.size > 1 else None
-    return {"mean": float(v.mean()), "se": se, "n": int(v.size)}
-
-
-def mean_ci95(values) -> dict:
-    """Mean, standard error, count and the 95 % Student-t interval of the mean (None entries
-    skipped)."""
-    from scipy import stats
-
-    st = mean_se(values)
-    if st["se"] is None:
-        return {**st, "ci95": [None, None]}
-    h = float(stats.t.ppf(0.975, st["n"] - 1)) * st["se"]
-    return {**st, "ci95": [st["mean"] - h, st["mean"] + h]}
-
-
-def yerr(stats) -> list:
-    """Matplotlib's error bars (below, above) of each mean of ``stats`` (dicts of
-    :func:`mean_ci95`): to its 95 % interval, none where the interval is missing (one seed)."""
-    below, above = [], []
-    for st in stats:
-        lo, hi = st["ci95"]
-        below.append(st["mean"] - lo if lo is not None else 0.0)
-        above.append(hi - st["mean"] if hi is not None else 0.0)
-    return [below, above]
 
 
 def train_delivery_policy(run_dir: Path, episodes: int, seed: int, eval_every: int,
