@@ -419,18 +419,10 @@ def main():
     print(f"{len(jobs)} episodes, {len(done)} from the checkpoint, {len(todo)} to run on "
           f"{a.workers} workers; checkpoint {ckpt}")  # fmt: skip
     t0 = time.perf_counter()
-    try:
-        with ckpt.open("a") as f, fanout.from_args(a, sweep.quiet_worker) as fan:
-            for i, row in enumerate(fan.as_done(sweep.episode_row, todo), 1):
-                sweep.append(f, row)
-                done[sweep.key(row)] = row
-                if i % 50 == 0 or i == len(todo):
-                    el = time.perf_counter() - t0
-                    print(f"  {i}/{len(todo)} episodes in {el:.0f} s ({i / el:.2f}/s)", flush=True)
-            if learned:
-                example = thesis_example(fan, THESIS_SEEDS, learned)
-    except KeyboardInterrupt:
-        sys.exit(f"interrupted: {len(done)} episodes in {ckpt}; go on with --resume")
+    with fanout.from_args(a, sweep.quiet_worker) as fan:
+        sweep.run(fan, todo, ckpt, done)
+        if learned:
+            example = thesis_example(fan, THESIS_SEEDS, learned)
     wanted = {sweep.key(j) for j in jobs}
     rows = [r for k, r in done.items() if k in wanted]  # a checkpoint may hold more seeds
     shipped = [r for r in rows if r["office"] in OFFICES]

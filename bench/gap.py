@@ -1,5 +1,6 @@
-"""The oracle's gap in two halves (issue 19's "what stands in the way"): how much of manual -
-oracle comes from knowing where the entities are, how much from the order the tasks are served in.
+"""The oracle's gap in two halves (what stands in a belief-based policy's way): how much of
+manual - oracle comes from knowing where the entities are, how much from the order the tasks are
+served in.
 
 Two references between manual and the oracle (``errand_lab.oracle``), on ``bench/delivery.py``'s
 own episodes (the same scenarios, seeds, particles, physics step, time limit):
@@ -157,12 +158,8 @@ def main() -> None:
                  f"(e.g. {missing[0]}): run bench/delivery.py's references first")  # fmt: skip
     t0 = time.perf_counter()
     print(f"{len(todo)} episodes to run", flush=True)
-    with fanout.from_args(a, sweep.quiet_worker) as fan, ckpt.open("a") as f:
-        for i, row in enumerate(fan.as_done(sweep.episode_row, todo), 1):
-            sweep.append(f, row)
-            by[sweep.key(row)] = row
-            if i % 50 == 0 or i == len(todo):
-                print(f"  {i}/{len(todo)}", flush=True)
+    with fanout.from_args(a, sweep.quiet_worker) as fan:
+        sweep.run(fan, todo, ckpt, by)
     out = {**header("gap"), "command": "python bench/gap.py " + " ".join(sys.argv[1:]),
            "config": {**sweep.settings(), "seeds": seeds, "sizes": list(sizes)},
            "wall_s_this_run": time.perf_counter() - t0,

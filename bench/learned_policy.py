@@ -1,4 +1,4 @@
-"""The learned policy against its references (issue 19): weights files side by side, on the same
+"""The learned policy against its references: weights files side by side, on the same
 seeded scenarios as ``bench/delivery.py``'s, with the manual policy and the ground-truth oracle.
 
 Each ``--arm NAME=WEIGHTS`` is Smoothed Sarsa, greedy, with those weights (in the state mode the
@@ -21,7 +21,7 @@ file. Every episode this bench runs goes to its checkpoint (``learned_policy.che
 an arm's rows tagged with its weights file's SHA-256 (a changed file's rows are run again);
 ``--resume`` goes on from it.
 
-The targets are the issue's: in both shipped offices at every n, a share >= 60 % with the
+The targets: in both shipped offices at every n, a share >= 60 % with the
 interval of manual - arm above zero, and failed acts no more than manual's; in every unseen
 office and size faster than manual on average, and a share >= 40 % averaged over them; decision
 p95 < 20 ms. Only a run of the full settings (FULL) writes bench/results/learned_policy.json and
@@ -265,16 +265,8 @@ def main() -> None:
     print(f"{len(jobs)} episodes: {len(done)} from the checkpoint, {len(reused)} reused, "
           f"{len(todo)} to run on {a.workers} workers; checkpoint {ckpt}")  # fmt: skip
     t0 = time.perf_counter()
-    try:
-        with ckpt.open("a") as f, fanout.from_args(a, sweep.quiet_worker) as fan:
-            for i, row in enumerate(fan.as_done(sweep.episode_row, todo), 1):
-                sweep.append(f, row)
-                have[sweep.key(row)] = row
-                if i % 50 == 0 or i == len(todo):
-                    el = time.perf_counter() - t0
-                    print(f"  {i}/{len(todo)} episodes in {el:.0f} s ({i / el:.2f}/s)", flush=True)
-    except KeyboardInterrupt:
-        sys.exit(f"interrupted: the episodes so far are in {ckpt}; go on with --resume")
+    with fanout.from_args(a, sweep.quiet_worker) as fan:
+        sweep.run(fan, todo, ckpt, have)
     summary = summarise(have, list(arms), a)
     result = {
         **header("learned_policy"),

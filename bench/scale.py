@@ -1,4 +1,4 @@
-"""How the cost grows (issue 20): as offices, entities, queues, particles and workers grow.
+"""How the cost grows: as offices, entities, queues, particles and workers grow.
 
 Parts (``--parts``, comma-separated; each writes its keys as it ends):
 

@@ -110,7 +110,7 @@ DMC_METHODS = ("sarsa0", "sarsa09", "mbs", "mu05", "mu09")
 # (ours, mu05 and mu09, run on our tiles): an episode on the coarse grid is several times as long.
 ALL_DMC = ("sarsa0", "sarsa09", "mbs", "mu05", "mu09", "alg4_05", "alg4_09", "alg4_05_eps",
            "alg4_09_eps", "mu05_lam", "mu09_lam", "mu09_lam_c03")  # fmt: skip
-# Eligibility traces with variability traces (issue 21), on our tiles, beside Sarsa(0.9) and ours.
+# Eligibility traces with variability traces, on our tiles, beside Sarsa(0.9) and ours.
 DMC_LAMBDA = {"methods": ("sarsa0", "sarsa09", "mbs", "mu05", "mu09", "mu05_lam", "mu09_lam",
                           "mu09_lam_c03")}  # fmt: skip
 DMC_THESIS = {"tilings": 1, "tiles": 10, "seeds": 10, "episodes": 200, "delays": [0, 4, 10, 20],
@@ -226,7 +226,7 @@ def job_dmc(p: dict) -> dict:
         "alg4_05_eps": lambda: TracesSarsa(d, 0.5, arng, coder=c, epsilon=0.05),
         "alg4_09_eps": lambda: TracesSarsa(d, 0.9, arng, coder=c, epsilon=0.05),
         # mu-smoothing with an eligibility trace (lambda 0.9) for the first backups, and the
-        # corrections at 0.3 of their step (issue 21's long delays)
+        # corrections at 0.3 of their step (for the long delays)
         "mu05_lam": lambda: MuSmoothedSarsa(d, 0.5, arng, coder=c, lam=0.9),
         "mu09_lam": lambda: MuSmoothedSarsa(d, 0.9, arng, coder=c, lam=0.9),
         "mu09_lam_c03": lambda: MuSmoothedSarsa(

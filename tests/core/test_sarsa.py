@@ -144,9 +144,10 @@ def test_features_of_a_pick_up_read_the_belief_the_map_and_the_task():
     assert f["info_entity"] == pytest.approx(0.75)  # b sees all of b, none of a
     assert f["info_tasks"] == pytest.approx((0.75 + 0.0) / 2)
     assert f["others_waiting"] == pytest.approx(0.1)
-    # issue 19's: the belief-weighted travel (1 m to a, 6.5 m to b), the spread of mug's belief,
-    # the expected distance from b to ann (5.5 m to a, 0 to b), what a failed pick-up costs, and
-    # what is seen on the way a -> b (a's view of a, b's of b: all of mug's mass)
+    # the search features: the belief-weighted travel (1 m to a, 6.5 m to b), the spread of
+    # mug's belief, the expected distance from b to ann (5.5 m to a, 0 to b), what a failed
+    # pick-up costs, and what is seen on the way a -> b (a's view of a, b's of b: all of mug's
+    # mass)
     assert f["expected_distance"] == pytest.approx(0.25 * 0.1 + 0.75 * 0.65)
     assert f["entropy"] == pytest.approx(-(0.25 * np.log(0.25) + 0.75 * np.log(0.75)) / np.log(2))
     assert f["pair_distance"] == pytest.approx(0.5 * 0.55)

@@ -36,7 +36,7 @@ def test_a_file_of_raw_and_centred_features_is_refused(tmp_path):
 
 
 def test_a_file_of_fewer_features_loads_by_name_and_the_rest_weigh_nothing(tmp_path):
-    """The weights shipped before issue 19 name 14 features: they decide as they did."""
+    """A weights file of the 14 basic features decides as it did (the rest weigh 0)."""
     from errand.policy.features import BASIC_FEATURES
 
     p = tmp_path / "old.yaml"

@@ -309,7 +309,7 @@ def test_smoothed_rl_reads_its_packed_rows_and_runs_only_what_neither_holds(tmp_
 def test_the_observation_model_tables_test_every_model_on_the_same_draws(learner):
     """Tables 6.1/6.2's test episodes use common random numbers: with a sensor that is always
     right (theta 1) the four test models are one model, and every value is the same; drawn
-    apart (the old evaluation) they differ by the evaluation's noise alone."""
+    apart (no common draws) they differ by the evaluation's noise alone."""
     smoothed_rl = script("smoothed_rl")
     p = {"learner": learner, "train": "N", "seed": 3, "theta": 1.0, "reach": 1,
          "train_episodes": 20, "test_episodes": 10}  # fmt: skip

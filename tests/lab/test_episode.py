@@ -81,7 +81,7 @@ def test_a_checkpoint_written_before_lag_s_mu_and_the_new_features_resumes(tmp_p
     done = {"mean_total_s": 1.0, "unfinished": 0, "episodes": 3, "totals_s": [1.0] * 3}
     from errand.policy.features import BASIC_FEATURES, FEATURES
 
-    w14 = [0.5] * len(BASIC_FEATURES)  # written before issue 19's features
+    w14 = [0.5] * len(BASIC_FEATURES)  # a file of the 14 basic features
     Checkpoint(old, 2, w14, [{"episode": 2, **done}], done).save(tmp_path / "checkpoint.json")
     state = train(settings, tmp_path, zero_weights(), resume=True, log=lambda *_: None)
     assert state.episode == 2 and state.settings == old  # resumed, nothing run again

@@ -37,6 +37,7 @@ from .episode import (
     office_exists,
     run_episode,
 )
+from .bench.stats import mean_ci95
 from .fanout import FanOut, FanOutError, add_ray_argument
 
 #: The offices training draws from; ``generated`` is a new generated office per episode.
@@ -460,17 +461,6 @@ OFFICE_MINUTES = 15.0
 SHIPPED_WEIGHTS = ROOT / "config" / "policy" / "learned.yaml"
 
 
-def _t_interval(values) -> dict:
-    from scipy import stats
-
-    v = np.asarray(values, dtype=float)
-    mean = float(v.mean())
-    if len(v) < 2:
-        return {"mean": mean, "n": len(v), "ci95": [None, None]}
-    h = float(stats.t.ppf(0.975, len(v) - 1) * v.std(ddof=1) / np.sqrt(len(v)))
-    return {"mean": mean, "n": len(v), "ci95": [mean - h, mean + h]}
-
-
 def held_back_report(
     settings: TrainSettings, office: str, arms: dict, n_seeds: int, ray: str | None = None
 ) -> dict:
@@ -484,9 +474,9 @@ def held_back_report(
     man = np.array(totals["manual"])
     out = {"office": office, "scenarios": len(specs), "sizes": list(EVAL_SIZES), "arms": {}}
     for name, t in totals.items():
-        row = {"total_s": _t_interval(t)}
+        row = {"total_s": mean_ci95(t)}
         if name != "manual":
-            row["manual_minus_s"] = _t_interval(man - np.array(t))
+            row["manual_minus_s"] = mean_ci95(man - np.array(t))
             row["faster_than_manual_pct"] = 100.0 * row["manual_minus_s"]["mean"] / man.mean()
         out["arms"][name] = row
     return out

@@ -41,7 +41,7 @@ RAW_FEATURES = (
     "info_entity",
     "info_tasks",
     "others_waiting",
-    # issue 19: what lets a linear Q tell a good search from a bad one (docs/policy.md)
+    # what lets a linear Q tell a good search from a bad one (docs/policy.md)
     "expected_distance",
     "entropy",
     "pair_distance",
@@ -58,11 +58,11 @@ RAW_FEATURES = (
 MEAN_FEATURES = tuple(f"mean_{f}" for f in RAW_FEATURES)
 ADV_FEATURES = tuple(f"adv_{f}" for f in RAW_FEATURES if f != "bias")
 FEATURES = RAW_FEATURES + MEAN_FEATURES + ADV_FEATURES
-#: How Q reads the features: ``raw``, w . phi (every weights file before decision 75), or
+#: How Q reads the features: ``raw``, w . phi, or
 #: ``centred`` (the mean and centred parts; the raw slots are 0).
 Q_FORMS = ("raw", "centred")
-#: The features of the weights shipped before issue 19; a weights file may name a subset of
-#: FEATURES (those it leaves out weigh 0, so such a file decides as it did).
+#: The first 14 features, those of the thesis' Q (7.5) and the shipped weights; a weights file
+#: may name a subset of FEATURES (those it leaves out weigh 0, so such a file decides as it did).
 BASIC_FEATURES = RAW_FEATURES[:14]
 DIST_UNIT_M = 10.0
 PRIORITY_UNIT = 10.0
@@ -243,7 +243,7 @@ def features(state: PolicyState, action: Action, geo: OfficeGeometry,
     info_e = float(geo.visibility[ri] @ p_e)
     info_t = float(ctx.info_t[ri])
     pod = p / (1.0 + d)
-    # issue 19's features
+    # the search features: expected distance, entropy, pairs, failure cost, information
     dist_u = _capped(np.asarray(dist, dtype=float))
     mass = p_e.sum()
     exp_d = float(p_e @ dist_u / mass) if mass > 0 else 10.0

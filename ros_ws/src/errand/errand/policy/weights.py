@@ -7,11 +7,11 @@ weights, and what trained them.
 
 Loading checks everything and says what is wrong: a missing file, a feature this build does not
 compute (or one named twice), a weight count that does not match the names, a weight that is not a
-finite number. A file may name a subset of this build's features, in any order (the weights
-shipped before issue 19 name its first 14): each weight goes to its feature by name, and the
-features the file leaves out weigh 0, so such a file decides as it did.
+finite number. A file may name a subset of this build's features, in any order (a file of the
+14 BASIC_FEATURES, say): each weight goes to its feature by name, and the features the file
+leaves out weigh 0, so such a file decides as it did.
 
-A file names raw features (the ``raw`` Q form, every file before decision 75) or ``mean_*`` and
+A file names raw features (the ``raw`` Q form) or ``mean_*`` and
 ``adv_*`` ones (the ``centred`` form), never both; loading puts the form in ``trained["q_form"]``.
 Saving writes the features of the weights' form.
 """
@@ -32,8 +32,8 @@ class WeightsError(ValueError):
 
 def full_weights(w) -> np.ndarray:
     """A weight vector of this build's FEATURES from one of FEATURES, of the 14 BASIC_FEATURES
-    or of the RAW_FEATURES (a checkpoint or curve written before issue 19 or before decision 75:
-    the features it lacks weigh 0)."""
+    or of the RAW_FEATURES (a checkpoint or curve of fewer features: those it lacks weigh
+    0)."""
     w = np.asarray(w, dtype=float)
     if w.shape in ((len(BASIC_FEATURES),), (len(RAW_FEATURES),)):
         w = np.concatenate([w, np.zeros(len(FEATURES) - len(w))])

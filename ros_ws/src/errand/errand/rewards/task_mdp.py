@@ -1,5 +1,5 @@
-"""The robot's delivery task as an abstract MDP, for the reward trainers (issue 10's robot part),
-and the shaped reward the policy earns from it.
+"""The robot's delivery task as an abstract MDP, for the reward trainers (BIRL and BRS on the
+robot), and the shaped reward the policy earns from it.
 
 **States** (built from an office file): the robot's region and the task's stage -- ``REGION/seek``
 (the task's object not yet held), ``REGION/carry`` (held) -- and ``done`` (delivered; absorbing).

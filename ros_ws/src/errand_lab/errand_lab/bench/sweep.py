@@ -21,6 +21,7 @@ import hashlib
 import json
 import os
 import sys
+import time
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -202,6 +203,23 @@ def append(f, row: dict) -> None:
     f.write(json.dumps(row) + "\n")
     f.flush()
     os.fsync(f.fileno())
+
+
+def run(fan, todo: list, path: Path, done: dict) -> None:
+    """The episodes ``todo`` on ``fan``, each row appended to the checkpoint at ``path`` and
+    put in ``done`` (by key) as it finishes, with a progress line every 50; Ctrl-C ends the
+    command saying where the episodes so far are and how to go on."""
+    t0 = time.perf_counter()
+    try:
+        with Path(path).open("a") as f:
+            for i, row in enumerate(fan.as_done(episode_row, todo), 1):
+                append(f, row)
+                done[key(row)] = row
+                if i % 50 == 0 or i == len(todo):
+                    el = time.perf_counter() - t0
+                    print(f"  {i}/{len(todo)} episodes in {el:.0f} s ({i / el:.2f}/s)", flush=True)
+    except KeyboardInterrupt:
+        sys.exit(f"interrupted: {len(done)} episodes in {path}; go on with --resume")
 
 
 # ---------------------------------------------------------------- the tracking benches' robot
