@@ -317,3 +317,19 @@ def test_the_observation_model_tables_test_every_model_on_the_same_draws(learner
     apart = smoothed_rl.job_table(p)["values"]
     assert len(set(same.values())) == 1, same
     assert len(set(apart.values())) > 1, apart
+
+
+@pytest.mark.parametrize("office,n,seed", [("default", 2, 0), ("twin_corridor", 4, 1)])
+def test_the_sweep_reproduces_the_committed_references_rows(office, n, seed):
+    """The committed checkpoint's rows are what the sweep computes today (so a run resumes from
+    them): manual on both filters, the oracle and the shipped weights, episode by episode."""
+    rows = sweep.read_rows(common.ROWS / "delivery_references.checkpoint.jsonl.gz",
+                           sweep.settings())  # fmt: skip
+    by = {sweep.key(r): r for r in rows}
+    arms = [sweep.MANUAL, sweep.BOOTSTRAP, sweep.oracle(),
+            sweep.sarsa(ROOT / "config" / "policy" / "learned.yaml")]  # fmt: skip
+    for arm in arms:
+        old, new = by[office, n, seed, arm.name], sweep.episode_row((office, n, seed, arm))
+        for field in ("total_s", "decisions", "attempts", "path_m", "finished"):
+            assert new[field] == old[field], (arm.name, field)
+        assert new.get("weights_sha256") == old.get("weights_sha256")
