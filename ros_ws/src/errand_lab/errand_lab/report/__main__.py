@@ -1,0 +1,5 @@
+"""``python -m errand_lab.report``."""
+
+from . import main
+
+raise SystemExit(main())

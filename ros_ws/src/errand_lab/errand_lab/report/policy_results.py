@@ -1,0 +1,481 @@
+"""The tables of the delivery benchmarks: Fig. 7.5 and Table 7.2, the references and the
+oracle's gap, the learned policy's arms, learning curves, POUCT's rollouts, the graph against
+headless."""
+
+from __future__ import annotations
+
+from .text import by_number, ci, met, num, para, pct, repo_path, table, yes
+
+
+# ---------------------------------------------------------------- delivery (Fig. 7.5, Table 7.2)
+def delivery(out: dict) -> str:
+    """bench/delivery.py's result: Fig. 7.5, action outcomes, Table 7.2, the thesis' example,
+    the references, episodes per second on one core."""
+    parts = []
+    cfg = out.get("config", {})
+    if cfg:
+        parts.append(
+            "Settings: offices "
+            + ", ".join(cfg.get("offices", []))
+            + f"; sizes n = {', '.join(str(n) for n in cfg.get('sizes', []))}; "
+            f"{cfg.get('seeds')} seeded scenarios per size; filters "
+            + ", ".join(cfg.get("filters", []))
+            + f"; {cfg.get('particles_per_entity')} particles per entity; physics step "
+            f"{cfg.get('physics_dt_s')} s; an episode stops at {num(cfg.get('time_limit_s'), 0)} "
+            f"sim s (an unfinished one counts at the limit); policy {cfg.get('policy')}."
+        )
+    if "fig_7_5" in out:
+        rows = []
+        for office, per in out["fig_7_5"].items():
+            for n in by_number(per):
+                e = per[n]
+                rows.append([
+                    office, n, e["pairs"], ci(e["region"]["total_s"]),
+                    ci(e["bootstrap"]["total_s"]), f"**{ci(e['bootstrap_minus_region_s'], 1)}**",
+                    ci(e["bootstrap_minus_region_s_both_finished"], 1),
+                    num(e["median_bootstrap_minus_region_s"]),
+                    f"{e['region_faster_in']} / {e['bootstrap_faster_in']}",
+                    f"{e['region']['unfinished_episodes']} / "
+                    f"{e['bootstrap']['unfinished_episodes']}",
+                ])  # fmt: skip
+        parts.append(
+            "**Fig. 7.5**: total completion time (sim s until every task is delivered), "
+            "mean [95 % interval], the manual policy over each filter on the same world and "
+            "noise seeds:\n\n"
+            + table(
+                "office | n | pairs | region, s | bootstrap, s | bootstrap − region, paired, s | "
+                "the same, pairs both finished, s | median paired difference, s | region / "
+                "bootstrap faster in | unfinished (region / bootstrap)",
+                rows,
+            )  # fmt: skip
+        )
+    if "action_outcomes" in out:
+        target = out.get("targets", {}).get("success_rate_entity_there")
+        rows, rates = [], []
+        for office, per in out["action_outcomes"].items():
+            for kind, o in per.items():
+                rate = o["success_rate_when_there"]
+                rates.append(rate)
+                lo, hi = o["ci95"]
+                rows.append([
+                    office, kind, f"{o['succeeded_when_there']} / {o['entity_there']}",
+                    f"**{pct(rate, d=1)}**",
+                    "-" if lo is None else f"{100 * lo:.1f}–{100 * hi:.1f} %", o["attempts"],
+                    f"{o['walking_out_of_it']} ({o['succeeded_when_walking_out']})",
+                ])  # fmt: skip
+        ok = None if target is None else all(r is not None and r >= target for r in rates)
+        parts.append(
+            "**Action outcomes**: pick-ups and deliveries attempted when the entity really was "
+            "in the named region (ground truth at the command; a person already walking out of "
+            "it is counted apart), both filters' episodes"
+            + (f"; target at least {pct(target)} in every row: **{met(ok)}**" if target else "")
+            + ":\n\n"
+            + table(
+                "office | action | succeeded when the entity was there | rate | 95 % interval | "
+                "attempts in all | on a person walking out of the region (succeeded)",
+                rows,
+            )  # fmt: skip
+        )
+    tables_7_2 = {
+        "table_7_2": "**Table 7.2**",
+        "table_7_2_unseen_office": "**Table 7.2, an office no training drew**",
+    }
+    for key, title in tables_7_2.items():
+        t = out.get(key)
+        if not t:
+            continue
+        rows = []
+        for office, per in t.items():
+            if not isinstance(per, dict):
+                continue
+            for n in by_number(per):
+                e = per[n]
+                if not e["pairs"]:
+                    continue
+                lo, hi = e.get("sarsa_faster_pct_ci95", [None, None])
+                faster = f"**{num(e['sarsa_faster_pct'])} %**" + (
+                    f" [{lo:.1f}, {hi:.1f}]" if lo is not None else ""
+                )
+                rows.append([
+                    office, n, e["pairs"], ci(e["manual_total_s"]), ci(e["sarsa_total_s"]),
+                    ci(e["manual_minus_sarsa_s"], 1), faster, e["sarsa_unfinished"],
+                ])  # fmt: skip
+        parts.append(
+            f"{title}: the learned policy (`{t.get('weights')}`) greedy on the same seeded "
+            "scenarios as the manual policy, region filter; total completion time, mean [95 % "
+            "interval], and how much faster it is, paired:\n\n"
+            + table(
+                "office | n | pairs | manual, s | Smoothed Sarsa, s | manual − Smoothed Sarsa, "
+                "paired, s | Smoothed Sarsa faster by | Smoothed Sarsa unfinished",
+                rows,
+            )  # fmt: skip
+        )
+    ex = out.get("thesis_example")
+    if ex:
+        rows = []
+        for arm in ("manual", "sarsa"):
+            first = ", ".join(
+                f"task {k} in {v} / {ex['seeds']}" for k, v in ex[arm]["first_delivered"].items()
+            )
+            rows.append([arm, ci(ex[arm]["total_s"], 1), ex[arm]["unfinished"], first,
+                         num(ex["thesis_s"][arm], 0)])  # fmt: skip
+        parts.append(
+            f"**The thesis' example** (7.5.2, `{ex['scenario']}`, {ex['seeds']} seeds; "
+            f"manual − Smoothed Sarsa, paired: {ci(ex['manual_minus_sarsa_s'], 1)} s):\n\n"
+            + table(
+                ["policy", "total completion, s", "unfinished", "delivered first", "thesis, s"],
+                rows,
+            )  # fmt: skip
+        )
+    refs = out.get("references")
+    if refs:
+        rows = []
+        for office, per in refs.items():
+            for n in by_number(per):
+                cell = per[n]
+                gap = cell.get("oracle", {}).get("oracle_gap")
+                for name, e in cell.items():
+                    if name in ("manual", "oracle") or e["share_captured"] is None:
+                        share = "-"
+                    else:
+                        share = f"**{pct(e['share_captured'])}**"
+                        lo, hi = e["share_ci95"]
+                        if lo is not None:
+                            share += f" [{100 * lo:.0f}, {100 * hi:.0f}]"
+                    if name == "oracle" and gap is not None:
+                        share = f"(gap {pct(gap)} of manual)"
+                    rows.append([
+                        office, n, name, e["pairs"], ci(e["total_s"]), share,
+                        num(e["failed_acts"], 2), num(e["path_m"], 0),
+                        f"{num(e['decide_ms_median'])} / {num(e['decide_ms_p95'])}",
+                        e.get("unfinished", "-"),
+                    ])  # fmt: skip
+        parts.append(
+            "**References**: total completion time, mean [95 % interval]; the share of the "
+            "oracle's gap a policy captures, (manual − policy) / (manual − oracle), with a "
+            "bootstrap interval over its pairs:\n\n"
+            + table(
+                "office | n | policy | seeds | total completion, s | share of the oracle's gap "
+                "captured | failed acts / episode | path, m | decision, ms (median / p95) | "
+                "unfinished",
+                rows,
+            )  # fmt: skip
+        )
+    speed = out.get("speed_one_core")
+    if speed:
+        target = out.get("targets", {}).get("episodes_per_s_per_core_n2")
+        first = next(iter(speed.values()))
+        sizes = by_number(first)
+        filters = list(first[sizes[0]])
+        rows = []
+        for office, per in speed.items():
+            for f in filters:
+                rows.append([office, f] + [num(per[n][f]["episodes_per_s"], 2) for n in sizes])
+        line = "**Episodes per wall second, one core** (one process pinned to one core)"
+        if target is not None and filters:
+            smallest = sizes[0]
+            vals = [per[smallest][filters[0]]["episodes_per_s"] for per in speed.values()]
+            line += (
+                f"; target at least {num(target)} at n = {smallest} with the {filters[0]} "
+                f"filter in every office: **{met(all(v >= target for v in vals))}**"
+            )
+        parts.append(
+            line + ":\n\n" + table(["office", "filter"] + [f"n = {n}" for n in sizes], rows)
+        )
+    if "wall_s_this_run" in out:
+        parts.append(f"This run's wall time: {num(out['wall_s_this_run'], 0)} s.")
+    return "\n\n".join(parts)
+
+
+# ---------------------------------------------------------------- learned_policy
+def learned_policy(out: dict) -> str:
+    """bench/learned_policy.py's result: each arm against manual and the oracle, per office and
+    size, and the verdict against the targets."""
+    parts = []
+    cfg = out.get("config", {})
+    arms = out.get("arms", {})
+    parts.append(
+        para(
+            "Arms: "
+            + "; ".join(f"{a} `{repo_path(v.get('weights'))}`" for a, v in arms.items())
+            + ".",
+            f"{cfg.get('seeds')} seeds per size (n = "
+            f"{', '.join(str(n) for n in cfg.get('sizes', []))}) in the shipped offices;",
+            f"{len(cfg.get('unseen_offices', []))} generated offices no training drew, "
+            f"{cfg.get('unseen_seeds')} seeds per size (n = "
+            f"{', '.join(str(n) for n in cfg.get('unseen_sizes', []))});",
+            f"{cfg.get('particles_per_entity')} particles per entity, physics step "
+            f"{cfg.get('physics_dt_s')} s.",
+            f"Episodes reused from earlier runs: {out.get('episodes_reused', 0)}; this run's wall "
+            f"time {num(out.get('wall_s_this_run'), 0)} s.",
+        )
+    )
+    rows = []
+    for part in ("shipped_offices", "unseen_offices"):
+        for office, per in out.get(part, {}).items():
+            for n in by_number(per):
+                for arm, e in per[n].items():
+                    share = "-"
+                    if e["share_captured"] is not None:
+                        share = f"**{pct(e['share_captured'])}**"
+                        lo, hi = e["share_ci95"]
+                        if lo is not None:
+                            share += f" [{100 * lo:.0f}, {100 * hi:.0f}]"
+                    rows.append([
+                        office, n, arm, e["pairs"], ci(e["manual_total_s"]), ci(e["total_s"]),
+                        ci(e["manual_minus_s"], 1), share,
+                        f"{num(e['failed_acts'], 2)} / {num(e['manual_failed_acts'], 2)}",
+                        num(e["decide_ms_p95"]), e.get("unfinished", "-"),
+                    ])  # fmt: skip
+    parts.append(
+        "Total completion time, mean [95 % interval]; the share of the oracle's gap, (manual − "
+        "arm) / (manual − oracle), with a bootstrap interval over the pairs:\n\n"
+        + table(
+            "office | n | arm | seeds | manual, s | arm, s | manual − arm, s | share of the "
+            "oracle's gap | failed acts (arm / manual) | decision p95, ms | unfinished",
+            rows,
+        )  # fmt: skip
+    )
+    t = out.get("targets", {})
+    verdict = out.get("verdict", {})
+    if verdict:
+        rows = []
+        for arm, v in verdict.items():
+            unseen = (
+                f"{v['unseen_faster_in']} / {v['unseen_cells']}; "
+                f"{pct(v['unseen_share_mean'])}: {met(v['unseen_met'])}"
+                if v.get("unseen_cells")
+                else "-"
+            )
+            p95 = v.get("decide_ms_p95_max")
+            p95_ok = (
+                None
+                if p95 is None or "decide_ms_p95_max" not in t
+                else (p95 < t["decide_ms_p95_max"])
+            )
+            rows.append([
+                arm, f"{pct(v['share_min_shipped'])}: {met(v['share_shipped_met'])}", unseen,
+                met(v["failed_acts_met"]),
+                "-" if p95 is None else f"{num(p95)}: {met(p95_ok)}",
+            ])  # fmt: skip
+        parts.append(
+            "**Targets**: a share of the oracle's gap of at least "
+            f"{pct(t.get('share_shipped_min'))} in every shipped-office cell; in the unseen "
+            "offices faster than manual in every cell and a mean share of at least "
+            f"{pct(t.get('share_unseen_mean_min'))}; failed acts no more than manual's in every "
+            f"shipped cell; decision p95 under {num(t.get('decide_ms_p95_max'), 0)} ms:\n\n"
+            + table(
+                "arm | smallest shipped-office share | unseen: faster in; mean share | failed "
+                "acts ≤ manual | largest decision p95, ms",
+                rows,
+            )  # fmt: skip
+        )
+    return "\n\n".join(parts)
+
+
+# ---------------------------------------------------------------- gap
+GAP_ARMS = {
+    "oracle_priority": "knowing where (manual's order)",
+    "belief_order": "best order on the beliefs",
+    "sarsa": "Smoothed Sarsa",
+}
+
+
+def gap(out: dict) -> str:
+    """bench/gap.py's result: the oracle's gap split into knowing where and ordering."""
+    cfg = out.get("config", {})
+    rows = []
+    for office, cells in out["cells"].items():
+        for n in by_number(cells):
+            c = cells[n]
+            row = [office, n, c["seeds"], ci(c["manual_total_s"]), ci(c["oracle_total_s"]),
+                   pct(c["oracle_gap"])]  # fmt: skip
+            for a in GAP_ARMS:
+                e = c.get(a)
+                row.append("-" if e is None else pct(e["share"], e["share_ci95"]))
+            row.append(
+                " / ".join(num(c[a]["failed_acts"], 2) for a in GAP_ARMS if a in c)
+                + f" / {num(c['manual_failed_acts'], 2)}"
+            )
+            rows.append(row)
+    return "\n\n".join([
+        f"Settings: {cfg.get('seeds')} seeds per cell, {cfg.get('particles_per_entity')} "
+        f"particles per entity, physics step {cfg.get('physics_dt_s')} s; this run's wall time "
+        f"{num(out.get('wall_s_this_run'), 0)} s.",
+        "Share of the oracle's gap, (manual − arm) / (manual − oracle) [95 % interval]; the "
+        "oracle's gap as a share of manual's time:\n\n"
+        + table(
+            ["office", "n", "seeds", "manual, s", "oracle, s", "oracle's gap"]
+            + list(GAP_ARMS.values())
+            + ["failed acts / episode (" + " / ".join(GAP_ARMS.values()) + " / manual)"],
+            rows,
+        ),
+    ])  # fmt: skip
+
+
+# ---------------------------------------------------------------- learning
+def learning(out: dict) -> str:
+    """bench/learning.py's result: training curves and final weights of the Sarsa variants."""
+    ev = out.get("evaluation", {})
+    arms = out.get("arms", {})
+    fp = out.get("final_paired", {})
+    episodes = sorted({p["episode"] for a in arms.values() for p in a["curve"]})
+    rows = []
+    for name, a in arms.items():
+        curve = {p["episode"]: p["mean_total_s"] for p in a["curve"]}
+        tc = a.get("training_cost", {})
+        f = fp.get(name, {})
+        rows.append(
+            [name, a.get("k"), a.get("state_mode")]
+            + [num(curve.get(e)) for e in episodes]
+            + [num(tc.get("wall_s"), 0), ci(f.get("total_s"), 1),
+               ci(f.get("minus_smoothed_s"), 1) if "minus_smoothed_s" in f else "-"]
+        )  # fmt: skip
+    if "manual" in fp:
+        manual_train = next(iter(arms.values()), {}).get("manual_on_training_eval_s")
+        rows.append(
+            ["manual", "-", "-"]
+            + [num(manual_train)] * len(episodes)
+            + ["-", ci(fp["manual"]["total_s"], 1), ci(fp["manual"].get("minus_smoothed_s"), 1)]
+        )
+    parts = [
+        f"Final weights evaluated on {ev.get('scenarios')} fresh scenarios (n = "
+        f"{', '.join(str(n) for n in ev.get('sizes', []))}; offices "
+        f"{', '.join(ev.get('offices', []))}), paired with the `smoothed` arm. The curve is the "
+        "greedy policy's mean total completion time on the trainer's evaluation scenarios after "
+        "so many episodes (manual: its time on those scenarios).",
+        table(
+            ["arm", "k", "state"] + [f"{e} episodes, s" for e in episodes]
+            + ["training wall time, s", "final weights on fresh scenarios, s",
+               "− smoothed, paired, s"],
+            rows,
+        ),
+    ]  # fmt: skip
+    rows = []
+    for name, a in list(arms.items()) + [("main run", out.get("main_run", {}))]:
+        tc = a.get("training_cost")
+        if not tc:
+            continue
+        rows.append([
+            name, tc.get("episodes"), num(tc.get("final_mean_total_s")),
+            tc.get("episodes_to_within_2pct"), num(tc.get("wall_s_to_within_2pct"), 0),
+            yes(tc.get("stays_within_2pct_after")),
+        ])  # fmt: skip
+    parts.append(
+        "**Training cost**: the first evaluation within 2 % of the run's final value, and "
+        "whether the curve stays there:\n\n"
+        + table(
+            "run | episodes | final evaluation, s | episodes to within 2 % | wall time to within "
+            "2 %, s | stays within 2 %",
+            rows,
+        )  # fmt: skip
+    )
+    main = out.get("main_run")
+    if main and main.get("curve"):
+        parts.append(
+            f"**Main run** (`{main.get('run_dir')}`), its curve against manual's "
+            f"{num(main.get('manual_on_training_eval_s'))} s:\n\n"
+            + table(
+                ["episodes"] + [str(p["episode"]) for p in main["curve"]],
+                [["mean total completion, s"] + [num(p["mean_total_s"]) for p in main["curve"]]],
+            )
+        )
+    return "\n\n".join(parts)
+
+
+def train_learned_curve(out: dict) -> str:
+    """The trainer's curve.json of the shipped weights."""
+    s = out.get("settings", {})
+    settings = ", ".join(
+        f"{k} {', '.join(map(str, v)) if isinstance(v, list) else v}" for k, v in s.items()
+    )
+    curve = out.get("curve", [])
+    man = out.get("manual", {})
+    return "\n\n".join([
+        f"Settings: {settings}. Wall time {num(out.get('wall_s'), 0)} s.",
+        f"Greedy evaluations on the trainer's {curve[0]['episodes'] if curve else '-'} "
+        f"scenarios against the manual policy's {num(man.get('mean_total_s'))} s "
+        f"({man.get('unfinished')} unfinished):\n\n"
+        + table(
+            ["episodes"] + [str(p["episode"]) for p in curve],
+            [["mean total completion, s"] + [num(p["mean_total_s"]) for p in curve],
+             ["unfinished"] + [str(p["unfinished"]) for p in curve]],
+        ),
+    ])  # fmt: skip
+
+
+# ---------------------------------------------------------------- pouct_rollouts
+def pouct_rollouts(out: dict) -> str:
+    """bench/pouct_rollouts.py's result: POUCT's rollouts on the state or on the belief. The
+    row data (``rows``) is not read."""
+    cfg = out.get("config", {})
+    arms = cfg.get("arms", {})
+    rows = []
+    for cell, c in out["cells"].items():
+        office, _, n = cell.partition("/")
+        row = [office, n]
+        for a in arms:
+            e = c.get(a, {})
+            row.append(f"{ci(e.get('total_s'))} ({pct(e.get('share_captured'))})" if e else "-")
+        row.append(ci(c.get("belief_minus_manual_rollout_s"), 1))
+        rows.append(row)
+    return "\n\n".join([
+        f"Settings: {cfg.get('seeds')} paired seeds per cell, POUCT at "
+        f"{cfg.get('budget_s')} s a decision; arms "
+        + "; ".join(f"{k} (`{v}`)" for k, v in arms.items())
+        + f". This run's wall time {num(out.get('wall_s_this_run'), 0)} s.",
+        "Total completion time, mean [95 % interval] (share of the oracle's gap), and the "
+        "rollouts on the belief against the rollouts on the state, paired:\n\n"
+        + table(
+            ["office", "n"] + [f"{a}, s" for a in arms] + ["belief − state rollouts, s"], rows
+        ),
+    ])  # fmt: skip
+
+
+# ---------------------------------------------------------------- transfer
+def transfer(out: dict) -> str:
+    """bench/transfer.py's result: the node graph against headless, and decision latency."""
+    cfg = out.get("config", {})
+    t = out.get("targets", {})
+    pct_diff = out.get("graph_vs_headless_pct")
+    within = t.get("graph_within_pct_of_headless")
+    lat = out.get("latency_ms", {})
+    p95 = lat.get("p95")
+    settings = ", ".join(
+        f"{k} {repo_path(v) if k == 'weights' else v}"
+        for k, v in cfg.items()
+        if k != "weights_sha256"
+    )
+    rows = [
+        ["graph", ci(out["graph_total_s"], 1), out.get("graph_unfinished"),
+         out.get("graph_unclean_exits")],
+        ["headless", ci(out["headless_total_s"], 1), out.get("headless_unfinished"), "-"],
+    ]  # fmt: skip
+    parts = [
+        f"Settings: {settings}. This run's wall time {num(out.get('wall_s_this_run'), 0)} s.",
+        "Total completion time, mean [95 % interval]:\n\n"
+        + table(["run", "total completion, s", "unfinished", "unclean exits"], rows),
+        f"Graph − headless, paired: {ci(out['graph_minus_headless_s'], 1)} s, "
+        f"**{num(pct_diff)} %** of headless (target within {num(within, 0)} %: "
+        f"**{met(None if pct_diff is None or within is None else abs(pct_diff) <= within)}**).",
+    ]  # fmt: skip
+    if "headless_repeat_minus_first_s" in out:
+        parts.append(
+            "Headless against itself (each scenario run "
+            f"{cfg.get('headless_repeats', '-')} times): repeat − first "
+            f"{ci(out['headless_repeat_minus_first_s'], 1)} s "
+            f"({num(out.get('headless_repeat_vs_first_pct'))} %); mean absolute difference "
+            f"per scenario {num(out.get('headless_repeat_abs_diff_s'))} s headless against "
+            f"itself, {num(out.get('graph_abs_diff_s'))} s graph against headless; repeats "
+            f"identical: {yes(out.get('headless_repeats_identical'))}."
+        )
+    if lat:
+        target = t.get("latency_p95_ms")
+        parts.append(
+            f"**Decision latency** in the policy node over {lat.get('decisions')} decisions, "
+            "from the robot event that ends a command to the next command: median "
+            f"{num(lat.get('median'), 2)} ms, p95 **{num(p95, 2)} ms**, max "
+            f"{num(lat.get('max'), 2)} ms (target p95 under {num(target, 0)} ms: "
+            f"**{met(None if p95 is None or target is None else p95 < target)}**)."
+        )
+    return "\n\n".join(parts)
