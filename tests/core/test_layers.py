@@ -17,7 +17,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 SRC = ROOT / "ros_ws" / "src"
-NODES = SRC / "errand_ros" / "errand_ros"
+ROS_LAYER = SRC / "errand_ros" / "errand_ros"
+NODES = ROS_LAYER / "nodes"
 ROS = {"rclpy", "errand_interfaces", "rosgraph_msgs", "std_msgs", "sensor_msgs", "nav_msgs",
        "geometry_msgs", "diagnostic_msgs", "builtin_interfaces", "tf2_msgs"}  # fmt: skip
 #: Package directory -> its import root.
@@ -26,7 +27,7 @@ PACKAGES = {
     ROOT / "sim" / "office_sim": "office_sim",
     SRC / "errand" / "errand": "errand",
     SRC / "errand_lab" / "errand_lab": "errand_lab",
-    NODES: "errand_ros",
+    ROS_LAYER: "errand_ros",
 }
 PACKAGES_BY_ROOT = {root: path for path, root in PACKAGES.items()}
 LAYERS = {
@@ -67,12 +68,12 @@ def test_sources_do_not_import_forbidden_modules(package, forbidden):
 def test_no_node_imports_another_node():
     nodes = sorted(NODES.glob("*_node.py"))
     assert len(nodes) >= 6
-    node_modules = {f"errand_ros.{n.stem}" for n in nodes}
+    node_modules = {f"errand_ros.nodes.{n.stem}" for n in nodes}
     bad = {}
     for n in nodes:
         tree = ast.parse(n.read_text(), str(n))
         relative = any(isinstance(x, ast.ImportFrom) and x.level > 0 for x in ast.walk(tree))
-        others = imported_modules(n) & (node_modules - {f"errand_ros.{n.stem}"})
+        others = imported_modules(n) & (node_modules - {f"errand_ros.nodes.{n.stem}"})
         if others or relative:
             bad[n.name] = sorted(others) + (["a relative import"] if relative else [])
     assert not bad

@@ -77,7 +77,7 @@ def test_a_five_minute_recording_at_rtf_10_holds_every_message_sent(run_sh, tmp_
 def replay_tracker_and_compare(bag):
     from errand_interfaces.msg import BeliefArray, EntityObservations, OfficeMap
 
-    from errand_ros.tracker_node import TrackerNode
+    from errand_ros.nodes.tracker_node import TrackerNode
 
     params = yaml.safe_load((ROOT / "config" / "params" / "tracker.yaml").read_text())
     overrides = [Parameter(k, value=v) for k, v in params["tracker"]["ros__parameters"].items()]
@@ -320,9 +320,9 @@ def test_a_fresh_policy_node_on_a_bags_recorded_inputs_reproduces_every_choice(r
     from errand_interfaces.msg import BeliefArray, OfficeMap, PolicyDecision, TaskQueue
     from nav_msgs.msg import Odometry
 
-    from errand_ros.msg_common import to_sec
-    from errand_ros.msg_robot import command_msg
-    from errand_ros.policy_node import PolicyNode
+    from errand_ros.convert.robot_msgs import command_msg
+    from errand_ros.convert.stamps_frames import to_sec
+    from errand_ros.nodes.policy_node import PolicyNode
 
     weights = ROOT / "config" / "policy" / "learned.yaml"
     bag = tmp_path / "rec"

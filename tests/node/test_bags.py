@@ -114,7 +114,7 @@ def test_bags_open_with_rosbags_and_decode_with_rclpy(tmp_path):
 
 def errand_cli(*args):
     return subprocess.run(
-        [sys.executable, "-m", "errand_ros.cli", *map(str, args)],
+        [sys.executable, "-m", "errand_ros.command_line.errand_command", *map(str, args)],
         capture_output=True,
         text=True,
         timeout=120,

@@ -4,7 +4,7 @@ import argparse
 
 import pytest
 
-from errand_ros.cli import parser
+from errand_ros.command_line.errand_command import parser
 
 
 def verbs(ap, path=()):

@@ -1,5 +1,5 @@
-"""Health on /diagnostics (errand_ros.health, health_reports) and ``errand doctor``'s judgement
-of what it heard (errand_ros.doctor), without processes."""
+"""Health on /diagnostics (errand_ros.health: diagnostics, node_reports) and ``errand doctor``'s
+judgement of what it heard (errand_ros.health.doctor), without processes."""
 
 import pytest
 from builtin_interfaces.msg import Time
@@ -9,11 +9,21 @@ from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
 
 from errand_ros import graph
-from errand_ros.doctor import Heard, Row, hear, judge, table
-from errand_ros.health import ERROR, OK, WARN, Health, Rate, Recent, Report, lag_s, text
-from errand_ros.health_reports import LAG_WARN_S, lagging
-from errand_ros.sim_node import SimNode
-from errand_ros.tracker_node import TrackerNode
+from errand_ros.health.doctor import Heard, Row, hear, judge, table
+from errand_ros.health.diagnostics import (
+    ERROR,
+    OK,
+    WARN,
+    Health,
+    Rate,
+    Recent,
+    Report,
+    lag_s,
+    text,
+)
+from errand_ros.health.node_reports import LAG_WARN_S, lagging
+from errand_ros.nodes.sim_node import SimNode
+from errand_ros.nodes.tracker_node import TrackerNode
 
 
 def listen(harness):

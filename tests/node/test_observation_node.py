@@ -7,9 +7,9 @@ from errand_interfaces.msg import EntityObservations
 from nav_msgs.msg import Odometry
 from rclpy.parameter import Parameter
 
-from errand_ros.observation_node import ObservationNode
-from errand_ros.params import ParameterError
-from errand_ros.sim_node import SimNode
+from errand_ros.nodes.observation_node import ObservationNode
+from errand_ros.nodes.sim_node import SimNode
+from errand_ros.params.descriptors import ParameterError
 from nodeutil import Recorder
 
 

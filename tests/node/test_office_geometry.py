@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 
 from errand_lab.episode import make_episode, office_geometry
-from errand_ros.msg_common import to_time
-from errand_ros.msg_office import office_geometry as geometry_from_msg
-from errand_ros.msg_office import office_msg
+from errand_ros.convert.office_msgs import office_geometry as geometry_from_msg
+from errand_ros.convert.office_msgs import office_msg
+from errand_ros.convert.stamps_frames import to_time
 from office_sim import CONFIG_DIR, SimConfig, World, apply_scenario, generate_scenario, load_office
 from office_sim.sensors import depth_config
 

@@ -22,10 +22,10 @@ from errand import policy
 from errand.policy.features import FEATURES
 from errand.policy.weights import save_weights
 from errand_ros import graph
-from errand_ros.msg_common import constant_names, to_sec, to_time
-from errand_ros.msg_office import office_msg
-from errand_ros.params import ParameterError
-from errand_ros.policy_node import PolicyNode
+from errand_ros.convert.office_msgs import office_msg
+from errand_ros.convert.stamps_frames import constant_names, to_sec, to_time
+from errand_ros.nodes.policy_node import PolicyNode
+from errand_ros.params.descriptors import ParameterError
 from office_sim import make_world
 
 

@@ -11,7 +11,7 @@ from rosgraph_msgs.msg import Clock
 
 from errand.bags import LossCounter, bag_info
 from errand_ros import graph
-from errand_ros.recorder_node import RecorderNode
+from errand_ros.nodes.recorder_node import RecorderNode
 
 
 def test_loss_counter_counts_gaps_within_a_stream_and_new_streams_start_clean():
@@ -112,7 +112,7 @@ def test_messages_a_lagging_recorder_drops_are_counted_and_reported(harness, con
     assert info.topics["/clock"].lost == 95
     assert any("/clock: 95 messages lost" in p for p in info.problems), info.problems
     out = subprocess.run(
-        [sys.executable, "-m", "errand_ros.cli", "bag", "info", str(bag)],
+        [sys.executable, "-m", "errand_ros.command_line.errand_command", "bag", "info", str(bag)],
         capture_output=True,
         text=True,
     )

@@ -17,12 +17,12 @@ from errand_interfaces.msg import (
     TaskQueue,
 )
 
+from errand_ros.convert.office_msgs import occupancy_grid_msg, office_msg
+from errand_ros.convert.sim_stream_msgs import entity_states_msg, laser_scan_msg, odometry_msg
+from errand_ros.convert.stamps_frames import to_time
 from errand_ros.graph import TOPICS
-from errand_ros.msg_common import to_time
-from errand_ros.msg_office import occupancy_grid_msg, office_msg
-from errand_ros.msg_sensors import entity_states_msg, laser_scan_msg, odometry_msg
-from errand_ros.rerun_blueprint import blueprint, room_label_anchor
-from errand_ros.rerun_log import LOGGED, RerunLogger
+from errand_ros.rerun_bridge.blueprint import blueprint, room_label_anchor
+from errand_ros.rerun_bridge.topic_logger import LOGGED, RerunLogger
 from office_sim import make_world
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -10,10 +10,10 @@ from nav_msgs.msg import Odometry
 from rclpy.serialization import serialize_message
 
 from errand.bags import BagWriter, qos_yaml
-from errand_ros.msg_common import to_time
-from errand_ros.msg_office import office_msg
 from errand_lab.reward_task import bag_pairs
-from errand_ros.bag_cli import decode
+from errand_ros.command_line.bag_cli import decode
+from errand_ros.convert.office_msgs import office_msg
+from errand_ros.convert.stamps_frames import to_time
 from office_sim import make_world
 
 ROOT = Path(__file__).resolve().parents[2]

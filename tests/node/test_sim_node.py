@@ -12,8 +12,8 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
 
-from errand_ros.params import ParameterError
-from errand_ros.sim_node import SimNode
+from errand_ros.nodes.sim_node import SimNode
+from errand_ros.params.descriptors import ParameterError
 from nodeutil import Recorder
 
 LATCHED = qos.QoSProfile(
@@ -174,7 +174,7 @@ def test_malformed_office_is_refused_at_start(context, tmp_path):
 
 
 def test_the_shared_command_and_event_codes_are_the_message_constants():
-    from errand_ros.msg_common import constant_names
+    from errand_ros.convert.stamps_frames import constant_names
     from errand_spec import codes
 
     assert constant_names(RobotCommand) == codes.COMMAND_NAMES

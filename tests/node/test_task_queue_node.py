@@ -8,9 +8,10 @@ from rclpy.parameter import Parameter
 from task_requests import BAD_REQUESTS
 
 from errand import tasks
-from errand_ros import graph, msg_office
-from errand_ros.msg_common import constant_names, to_time
-from errand_ros.task_queue_node import TaskQueueNode
+from errand_ros import graph
+from errand_ros.convert import office_msgs
+from errand_ros.convert.stamps_frames import constant_names, to_time
+from errand_ros.nodes.task_queue_node import TaskQueueNode
 from office_sim import make_world
 
 
@@ -69,7 +70,7 @@ def start(harness, journal):
 @pytest.fixture
 def office_msg():
     w = make_world("default", seed=0)
-    return msg_office.office_msg(w, to_time(0.0))
+    return office_msgs.office_msg(w, to_time(0.0))
 
 
 def test_tasks_are_added_followed_through_events_and_cancelled(harness, tmp_path, office_msg):

@@ -8,9 +8,10 @@ from rclpy.parameter import Parameter
 from test_task_queue_node import Client
 
 from errand import tasks
-from errand_ros import graph, msg_office
-from errand_ros.msg_common import to_time
-from errand_ros.task_queue_node import TaskQueueNode
+from errand_ros import graph
+from errand_ros.convert import office_msgs
+from errand_ros.convert.stamps_frames import to_time
+from errand_ros.nodes.task_queue_node import TaskQueueNode
 from office_sim import make_world
 
 
@@ -29,7 +30,7 @@ def robot_state(held=(), handed=(), t=10.0):
 def test_a_queue_restarted_after_a_delivery_it_missed_catches_up_from_the_robot(harness, tmp_path):
     journal = tmp_path / "tasks.jsonl"
     client = Client(harness)
-    client.office.publish(msg_office.office_msg(make_world("default", seed=0), to_time(0.0)))
+    client.office.publish(office_msgs.office_msg(make_world("default", seed=0), to_time(0.0)))
     robot = client.node.create_publisher(
         RobotState, "/robot/state", graph.TOPICS["/robot/state"].qos
     )
@@ -56,7 +57,7 @@ def test_a_queue_restarted_after_a_delivery_it_missed_catches_up_from_the_robot(
 
 def test_failed_commands_count_against_the_budget_and_end_the_task(harness, tmp_path):
     client = Client(harness)
-    client.office.publish(msg_office.office_msg(make_world("default", seed=0), to_time(0.0)))
+    client.office.publish(office_msgs.office_msg(make_world("default", seed=0), to_time(0.0)))
     node = start(harness, tmp_path / "tasks.jsonl", budget=2)
     assert harness.spin_until(lambda: node.queue is not None)
     assert client.add("mug", "alice").accepted

@@ -9,12 +9,12 @@ from errand_interfaces.srv import SmoothedBeliefs
 from nodeutil import Recorder
 from rclpy.parameter import Parameter
 
-from errand_ros.msg_common import to_sec, to_time
-from errand_ros.msg_office import office_msg
-from errand_ros.observation_node import ObservationNode
-from errand_ros.params import ParameterError
-from errand_ros.sim_node import SimNode
-from errand_ros.tracker_node import TrackerNode
+from errand_ros.convert.office_msgs import office_msg
+from errand_ros.convert.stamps_frames import to_sec, to_time
+from errand_ros.nodes.observation_node import ObservationNode
+from errand_ros.nodes.sim_node import SimNode
+from errand_ros.nodes.tracker_node import TrackerNode
+from errand_ros.params.descriptors import ParameterError
 
 
 @pytest.mark.parametrize("kind", ["region", "bootstrap"])

@@ -1,11 +1,11 @@
-from setuptools import setup
+from setuptools import find_packages, setup
 
 package_name = "errand_ros"
 
 setup(
     name=package_name,
     version="0.1.0",
-    packages=[package_name],
+    packages=find_packages(include=[package_name, package_name + ".*"]),
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
@@ -26,7 +26,7 @@ setup(
             "rerun_node = errand_ros.entry:rerun_node",
             "task_queue_node = errand_ros.entry:task_queue_node",
             "policy_node = errand_ros.entry:policy_node",
-            "errand = errand_ros.cli:main",
+            "errand = errand_ros.command_line.errand_command:main",
         ],
     },
 )

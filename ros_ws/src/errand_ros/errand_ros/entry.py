@@ -22,7 +22,7 @@ def _entry(module: str):
     def main(args=None):
         for s in (signal.SIGINT, signal.SIGTERM):
             signal.signal(s, stop_before_start)
-        return importlib.import_module(f"errand_ros.{module}").main(args)
+        return importlib.import_module(f"errand_ros.nodes.{module}").main(args)
 
     main.__name__ = module
     return main

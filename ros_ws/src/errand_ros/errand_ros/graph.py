@@ -4,7 +4,7 @@ and how the Rerun bridge logs it.
 Every node creates its publishers and subscriptions from here (``publisher``, ``subscribe``); the
 recorder subscribes to the table and writes each topic's offered QoS into the bag; the player
 re-creates a recorded topic's QoS from the bag; the Rerun bridge and ``errand rerun`` log the
-topics whose ``rerun`` names a :class:`~errand_ros.rerun_log.RerunLogger` method.
+topics whose ``rerun`` names a :class:`~errand_ros.rerun_bridge.topic_logger.RerunLogger` method.
 
 QoS (REP-2003): the sensor streams are best effort (``qos_profile_sensor_data``), maps and the
 office description latched (reliable, transient local, depth 1: ``LATCHED``, defined here only,
@@ -25,7 +25,7 @@ import rclpy.qos as qos
 import yaml
 
 from errand.bags import qos_yaml
-from errand_ros.params import Param, declare
+from errand_ros.params.descriptors import Param, declare
 from errand_ros.runtime import CountingPublisher, counted
 
 #: Wall seconds a recorded topic's first message waits at most for the recorder (``publisher``).
@@ -105,8 +105,8 @@ TOPICS: dict[str, Topic] = {
         Topic(
             "/policy/decision", "errand_interfaces/msg/PolicyDecision", reliable(10), "decision"
         ),
-        # Every node's health (health.py), once per wall second; latched, so that a late reader
-        # gets each node's last report at once.
+        # Every node's health (health/diagnostics.py), once per wall second; latched, so that a
+        # late reader gets each node's last report at once.
         Topic("/diagnostics", "diagnostic_msgs/msg/DiagnosticArray", LATCHED),
     )
 }
@@ -178,34 +178,6 @@ def heard_by(node, pub, topic: str, who) -> bool:
     DDS sends a volatile message to matched readers only)."""
     subs = node.get_subscriptions_info_by_topic(topic)
     return any(s.node_name in who for s in subs) and pub.get_subscription_count() >= len(subs)
-
-
-class RobotHears:
-    """``RobotHears(node, pub)()``: whether a command ``pub`` sends now reaches the robot, i.e.
-    ``heard_by`` the node that publishes /robot/state. DDS discovery is two-sided: a node that has
-    just come up may hear the robot's latched state before the robot's reader has matched its
-    writer, and a command sent then is lost, its sender waiting on it for ever (a respawned
-    policy in a loaded CI run). Warns once when that lasts over ``AWAIT_S`` wall s."""
-
-    def __init__(self, node, pub):
-        self.node, self.pub = node, pub
-        self._since = None  # wall time a command first waited on the robot's hearing
-
-    def __call__(self) -> bool:
-        robots = {p.node_name for p in self.node.get_publishers_info_by_topic("/robot/state")}
-        if heard_by(self.node, self.pub, "/robot/command", robots):
-            self._since = None
-            return True
-        now = time.monotonic()
-        if self._since is None:
-            self._since = now
-        elif now - self._since > AWAIT_S:
-            self._since = float("inf")  # warned; waits on without warning again
-            self.node.get_logger().warning(
-                f"the robot ({', '.join(sorted(robots)) or 'no /robot/state publisher'}) does "
-                f"not hear /robot/command after {AWAIT_S:g} s; the decision waits for it"
-            )
-        return False
 
 
 def subscribe(node, name: str, callback, depth: int | None = None, raw: bool = False):

@@ -15,7 +15,7 @@ from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
 from errand_ros.entry import stop_before_start
-from errand_ros.params import ParameterError
+from errand_ros.params.descriptors import ParameterError
 
 
 class CountingPublisher:
@@ -61,6 +61,11 @@ def flush_published(node, budget_s: float = 3.0) -> bool:
             return False
         ok &= bool(pub.publisher.wait_for_all_acked(Duration(nanoseconds=int(left * 1e9))))
     return ok
+
+
+def now_s(node) -> float:
+    """The node's clock now, seconds (sim time under use_sim_time)."""
+    return node.get_clock().now().nanoseconds * 1e-9
 
 
 def log_stats_ms(node, what: str, values_ms) -> None:
@@ -134,7 +139,8 @@ def spin_node(node_factory, args=None) -> int:
     wrong moment of an executor iteration could leave the process waiting forever.) The node is
     destroyed while the context is still valid, so its last log lines reach /rosout. A node with a
     ``drain(executor)`` method gets to spin once more after the signal, to take what is queued;
-    one with a ``health`` (``errand_ros.health.Health``) sends its last report, "stopped".
+    one with a ``health`` (``errand_ros.health.diagnostics.Health``) sends its last report,
+    "stopped".
 
     A signal before this is called (the node still importing) ends the process at once, status 0
     (:mod:`errand_ros.entry`). Returns the process exit code: 0 on a clean stop, 2 when the node

@@ -1,0 +1,198 @@
+"""policy_node: task-level decisions (thesis 7.5) from the beliefs, the task queue, the robot."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+from rclpy.node import Node
+
+from errand.policy import Agent, PolicyState
+from errand.policy.spec import make_policy
+from errand.policy.weights import save_weights
+from errand_ros import graph
+from errand_ros.convert.belief_msgs import beliefs_dict
+from errand_ros.convert.office_msgs import policy_context
+from errand_ros.convert.robot_msgs import command_msg, decision_msg
+from errand_ros.convert.stamps_frames import to_time
+from errand_ros.convert.task_msgs import task_views
+from errand_ros.health import node_reports
+from errand_ros.nodes.robot_view import RobotHears, RobotView
+from errand_ros.nodes.smoothed_client import SmoothedBeliefsClient
+from errand_ros.params.descriptors import declare
+from errand_ros.params.policy_params import PARAMS, config_from, shaped_reward_warning
+from errand_ros.runtime import log_stats_ms, now_s, spin_node
+
+
+class PolicyNode(Node):
+    """Decides the robot's next command whenever its previous one ends.
+
+    ROS Parameters: see ``PARAMS`` (read-only), read once into ``config`` (PolicyNodeConfig).
+    Subscribers: /office (regions), /beliefs, /tasks, /odom, /robot/events, /robot/state (what
+    the robot holds and runs: a restarted node takes over from it).
+    Publishers: /robot/command, /policy/decision (candidates with their scores, the choice, the
+    reward since the previous decision). Idles while the queue has no open task, and decides
+    only once the robot (the node that publishes /robot/state) hears /robot/command.
+    Service client (sarsa, learning, smoothing k > 0 or mu): /tracker/smoothed_at, the smoothed
+    beliefs at the stamps the next backup needs (k: the decision k back; mu: every decision in
+    the traces' window), asked for before each decision.
+    """
+
+    def __init__(self, **kwargs):
+        super().__init__("policy", **kwargs)
+        self.config = config_from(declare(self, PARAMS))
+        self.reward = self.config.spec.reward.build()
+        self.agent = None  # the policy is built on /office's geometry
+        self.robot = RobotView()
+        self._smoothed = SmoothedBeliefsClient(self, self._maybe_decide)
+        self._odom_stamp = self._tasks_stamp = None
+        self._ended_wall = None
+        self.latency_ms: list[float] = []
+        self.regions = self.beliefs = self.robot_xy = None  # from /office, /beliefs, /odom
+        self.tasks = ()
+        self._pub_cmd = graph.publisher(self, "/robot/command")
+        self._robot_hears = RobotHears(self, self._pub_cmd)
+        self._pub_decision = graph.publisher(self, "/policy/decision")
+        graph.subscribe(self, "/office", self._on_office)
+        graph.subscribe(self, "/beliefs", lambda m: setattr(self, "beliefs", m))
+        graph.subscribe(self, "/tasks", self._on_tasks)
+        graph.subscribe(self, "/odom", self._on_odom)
+        graph.subscribe(self, "/robot/events", self._on_event)
+        graph.subscribe(self, "/robot/state", self._on_robot_state)
+        self.create_timer(self.config.decide_period_s, self._maybe_decide)
+        self.health = node_reports.policy(self)
+        if (sr := self.reward.state_reward) is not None:
+            self.get_logger().info(
+                f"shaped reward: {sr.source} x {sr.scale} over {len(sr.values)} abstract states"
+            )
+        self.get_logger().info(f"policy '{self.config.spec.kind}'; waiting for /office and "
+                               "/beliefs")  # fmt: skip
+
+    def _on_office(self, msg):
+        self.regions = (
+            tuple(r.name for r in msg.regions),
+            np.array([[r.mean_x, r.mean_y] for r in msg.regions]).reshape(-1, 2),
+        )
+        if warning := shaped_reward_warning(self.reward, self.regions[0]):
+            self.get_logger().warning(warning)
+        if self.agent is None:  # the office's geometry, once
+            spec = self.config.spec
+            policy = make_policy(spec, policy_context(msg), smoothed=self._smoothed.pop)
+            self.agent = Agent(policy, self.reward)
+            self._resume()
+            self.get_logger().info(spec.describe())
+
+    def _smoothed_due(self) -> bool:
+        """Learning: ask the tracker for the smoothed beliefs the next backup needs; True while
+        an answer is awaited (then the filtered belief is used, or with mu the latest estimate
+        stands)."""
+        policy = self.agent.policy
+        if not getattr(policy, "learning", 0):
+            return False
+        return self._smoothed.due(policy.learner.smoothed_stamps_needed())
+
+    def destroy_node(self):
+        if self.latency_ms:
+            log_stats_ms(self, "decision latency", self.latency_ms)
+        policy, c = getattr(self.agent, "policy", None), self.config
+        if c.spec.kind == "sarsa" and c.spec.learning and policy is not None:
+            out = c.weights_out or Path(c.spec.weights).with_suffix(".online.yaml")
+            done = {"online_backups": len(policy.learner.td_errors),
+                    "online_smoothed_answers": self._smoothed.found,
+                    "state_mode": c.spec.sarsa.state_mode}  # fmt: skip
+            save_weights(out, policy.weights, {**c.trained, **done})
+            self.get_logger().info(f"saved the weights learned online to {out}")
+        return super().destroy_node()
+
+    def _on_tasks(self, msg):
+        self.tasks = task_views(msg)
+        self._tasks_stamp = msg.header.stamp
+        self._maybe_decide()
+
+    def _on_odom(self, msg):
+        self.robot_xy = np.array([msg.pose.pose.position.x, msg.pose.pose.position.y])
+        self._odom_stamp = msg.header.stamp
+
+    def _on_event(self, msg):
+        if self.agent is not None and self.agent.on_event(
+            msg.type, msg.command_id, msg.object_id, msg.person_id, self.tasks,
+            refused=msg.refused,
+        ):  # fmt: skip
+            self._ended_wall = time.perf_counter()
+            self.robot.wait_for(msg)
+            self._maybe_decide()
+
+    def _on_robot_state(self, msg):
+        self.robot.update(msg)
+        if self.agent is not None and self.agent.last_t is None:  # no decision of its own yet
+            self._resume()
+        self._maybe_decide()
+
+    def _resume(self):
+        """A (re)started node takes over the robot as it is now (/robot/state): it waits for the
+        command running (sent by the node it replaces) and numbers its commands after the
+        robot's last one."""
+        s = self.robot.state
+        if self.agent is None or s is None:
+            return
+        self.agent.resume(s.running_id, s.last_command_id)
+        took = (s.running_id, tuple(s.held))
+        if any(took) and took != getattr(self, "_took", None):
+            self._took = took
+            self.get_logger().info(
+                f"taking over: command {s.running_id or '-'} running, holding "
+                f"{', '.join(s.held) or 'nothing'}"
+            )
+
+    def state(self, beliefs_msg, robot_xy, tasks, t: float) -> PolicyState:
+        """A decision's state; what the robot holds and has handed over is the robot's report."""
+        return PolicyState(t, robot_xy, *self.regions, beliefs_dict(beliefs_msg), self.robot.held,
+                           tuple(tasks), self.robot.handed_over)  # fmt: skip
+
+    def replay(self, beliefs_msg, odom_msg, tasks_msg, task_ids, held, t: float):
+        """The decision this node's policy makes on recorded inputs (the messages a recorded
+        /policy/decision names, its task ids and held objects), with no learning and no command
+        sent: for checking that recorded choices are reproduced."""
+        pos = odom_msg.pose.pose.position
+        tasks = [v for v in task_views(tasks_msg) if v.id in set(task_ids)]
+        state = self.state(beliefs_msg, np.array([pos.x, pos.y]), tasks, t)
+        return self.agent.policy.decide(replace(state, held=tuple(held)))
+
+    def _maybe_decide(self):
+        if self.agent is None or not self.agent.idle or self.regions is None:
+            return
+        if self.beliefs is None or self.robot_xy is None or not self.tasks:
+            return
+        if not self.robot.ready or self._smoothed_due() or not self._robot_hears():
+            return
+        t = now_s(self)
+        handed = set(self.robot.handed_over)
+        task_ids = [t_.id for t_ in self.tasks if t_.object_id not in handed]
+        held = list(self.robot.held)
+        decision = self.agent.decide(self.state(self.beliefs, self.robot_xy, self.tasks, t))
+        if decision is None:
+            return
+        stamp = to_time(t)
+        command = command_msg(decision.chosen, stamp)
+        msg = decision_msg(decision, stamp)
+        msg.beliefs_stamp, msg.odom_stamp = self.beliefs.header.stamp, self._odom_stamp
+        msg.tasks_stamp, msg.task_ids, msg.held = self._tasks_stamp, task_ids, held
+        self._pub_decision.publish(msg)
+        latency = ""
+        if self._ended_wall is not None:  # from the event that ended the command to this one
+            self.latency_ms.append(1000.0 * (time.perf_counter() - self._ended_wall))
+            self._ended_wall = None
+            latency = f" ({self.latency_ms[-1]:.2f} ms after the event)"
+        self._pub_cmd.publish(command)
+        c = decision.chosen
+        self.get_logger().info(f"decision at {t:.1f} s{latency}: #{c.command_id} {c.label()}")
+
+
+def main(args=None):
+    raise SystemExit(spin_node(PolicyNode, args))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,137 @@
+"""tracker_node: where every person and object probably is (thesis 7.4)."""
+
+from __future__ import annotations
+
+import numpy as np
+from errand_interfaces.msg import EntityObservations, OfficeMap, RobotEvent
+from errand_interfaces.srv import SmoothedBeliefs
+from rclpy.node import Node
+
+from errand.tracking import Tracker
+from errand_ros import graph
+from errand_ros.convert.belief_msgs import belief_array_msg
+from errand_ros.convert.observation_msgs import tracker_observation
+from errand_ros.convert.office_msgs import tracking_models_from_msg
+from errand_ros.convert.stamps_frames import to_sec, to_time
+from errand_ros.health import node_reports
+from errand_ros.health.diagnostics import Stopwatch
+from errand_ros.params.descriptors import declare
+from errand_ros.params.tracker_params import PARAMS, config_from
+from errand_ros.runtime import drain_until_quiet, spin_node
+
+
+class TrackerNode(Node):
+    """One filter over every entity of /office, updated by each /observations message.
+
+    ROS Parameters: see ``PARAMS`` (read-only), read once into ``config`` (TrackerNodeConfig).
+    Subscribers: /office (transient local), /observations, /robot/events (held and delivered
+    objects).
+    Publishers: /beliefs (filtered, at the observation's stamp), /beliefs/smoothed (fixed-lag
+    smoothed, stamped with the time ``lag`` updates back), /diagnostics (node_reports).
+    Services: /tracker/smoothed_at (errand_interfaces/SmoothedBeliefs): the smoothed belief at a
+    past stamp given everything observed so far, within ``max(lag, lag_s / update_period_s)``
+    updates (the policy's delayed backups).
+    """
+
+    def __init__(self, **kwargs):
+        super().__init__("tracker", **kwargs)
+        self.config = c = config_from(declare(self, PARAMS))
+        self.tracker: Tracker | None = None
+        self.waiting_for_office = 0
+        self.observations_taken = 0  # every /observations message the callback got
+        self.update_time = Stopwatch()  # wall time of the filter's updates
+        self._pub = graph.publisher(self, "/beliefs")
+        self._pub_smoothed = graph.publisher(self, "/beliefs/smoothed")
+        graph.subscribe(self, "/office", self._on_office)
+        graph.subscribe(self, "/observations", self._on_observations, depth=50)
+        graph.subscribe(self, "/robot/events", self._on_event)
+        self.create_service(SmoothedBeliefs, "/tracker/smoothed_at", self._on_smoothed_at)
+        self.health = node_reports.tracker(self)
+        self.get_logger().info(
+            f"{c.filter_type} filter, {c.filter.particles_per_entity} particles per "
+            f"entity, lag {c.filter.lag} ({c.kept_filter.lag} updates kept); waiting for /office"
+        )
+
+    def _on_office(self, msg: OfficeMap):
+        regions, priors = tracking_models_from_msg(msg)
+        c = self.config
+        self.tracker = Tracker(
+            regions, priors, c.filter_type, c.kept_filter, rng=np.random.default_rng(c.seed)
+        )
+        self.get_logger().info(
+            f"tracking {len(priors)} entities over {regions.size} regions of "
+            f"'{msg.name}' ({self.tracker.filter.num_particles} particles each)"
+        )
+
+    def _on_event(self, msg):
+        """PICKED_UP: the object is with the robot; DELIVERED: with its person (thesis 7.5)."""
+        if self.tracker is None:
+            return
+        t = to_sec(msg.header.stamp)
+        if msg.type == RobotEvent.PICKED_UP and self.tracker.picked_up(msg.object_id, t):
+            self.get_logger().info(f"'{msg.object_id}' is with the robot")
+        elif msg.type == RobotEvent.DELIVERED and self.tracker.delivered_to(msg.object_id, t):
+            self.get_logger().info(f"'{msg.object_id}' is with '{msg.person_id}'")
+
+    def drain(self, executor) -> None:
+        """After the stop signal: process the observations still queued (a replay that ended
+        just before the stop must not lose its last ones)."""
+        drain_until_quiet(executor, lambda: self.observations_taken, quiet_s=0.3, limit_s=3.0)
+
+    def _on_observations(self, msg: EntityObservations):
+        self.observations_taken += 1
+        if self.tracker is None:
+            self.waiting_for_office += 1
+            return
+        try:
+            with self.update_time:
+                res = self.tracker.process(tracker_observation(msg))
+        except ValueError as exc:
+            self.get_logger().warn(str(exc))
+            return
+        if res is None:
+            self.get_logger().warn(
+                f"dropped an observation older than the last one "
+                f"({self.tracker.stale_dropped} so far)"
+            )
+            return
+        for w in res.warnings:
+            self.get_logger().warn(w)
+        tr, n = self.tracker, self.config.particle_subsample
+        sub = tr.filter.subsample(n) if n > 0 else None
+        self._pub.publish(
+            self._beliefs(msg.header.stamp, msg.header.stamp, 0, res.probabilities,
+                          subsample=sub, last_seen=tr.last_seen)
+        )  # fmt: skip
+        lag = self.config.filter.lag  # /beliefs/smoothed's; the history kept may be longer
+        sm = tr.smoothed(lag)
+        if sm is not None:
+            self._pub_smoothed.publish(self._beliefs(to_time(sm[0]), msg.header.stamp, lag, sm[1]))
+
+    def _on_smoothed_at(self, request, response):
+        tr, t = self.tracker, to_sec(request.stamp)
+        at = tr.smoothed_at(t) if tr is not None else None
+        response.found = at is not None
+        if at is not None:  # stamped with the update in force at t, k updates back
+            stamp, k = tr.update_in_force(t)
+            response.beliefs = self._beliefs(
+                to_time(stamp), to_time(tr.update_times[-1]), k, [at[e] for e in tr.ids]
+            )
+        return response
+
+    def _beliefs(self, stamp, newest, lag: int, probabilities, **more):
+        """The tracker's beliefs at ``stamp`` (``lag`` updates before ``newest``) as a
+        BeliefArray, with what each entity is known to be with (held, delivered)."""
+        tr = self.tracker
+        return belief_array_msg(
+            stamp=stamp, newest=newest, lag=lag, ids=tr.ids, names=tr.regions.names,
+            probabilities=probabilities, held=tr.held, delivered=tr.delivered, **more,
+        )  # fmt: skip
+
+
+def main(args=None):
+    raise SystemExit(spin_node(TrackerNode, args))
+
+
+if __name__ == "__main__":
+    main()
