@@ -1,4 +1,4 @@
-# Parameters of observation_node (errand_ros/observation_node.py lists each with its range).
+# Parameters of observation_node (errand_ros/params/observation_params.py lists each with its range).
 observation:
   ros__parameters:
     use_sim_time: true

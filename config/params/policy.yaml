@@ -1,4 +1,4 @@
-# Parameters of policy_node (errand_ros/policy_node.py lists each with its range).
+# Parameters of policy_node (errand_ros/params/policy_params.py lists each with its range).
 policy:
   ros__parameters:
     use_sim_time: true

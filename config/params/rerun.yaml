@@ -1,4 +1,4 @@
-# Parameters of rerun_node (errand_ros/rerun_node.py lists each with its range).
+# Parameters of rerun_node (errand_ros/params/rerun_params.py lists each with its range).
 rerun:
   ros__parameters:
     use_sim_time: true

@@ -1,4 +1,4 @@
-# Parameters of sim_node (errand_ros/sim_node.py lists each with its range).
+# Parameters of sim_node (errand_ros/params/sim_params.py lists each with its range).
 sim:
   ros__parameters:
     use_sim_time: true

@@ -1,4 +1,4 @@
-# Parameters of task_queue_node (errand_ros/task_queue_node.py lists each with its range).
+# Parameters of task_queue_node (errand_ros/params/task_queue_params.py lists each with its range).
 # run.sh sets journal (the run directory's tasks.jsonl) and scenario (the run's scenario).
 task_queue:
   ros__parameters:

@@ -1,4 +1,4 @@
-# Parameters of tracker_node (errand_ros/tracker_node.py lists each with its range).
+# Parameters of tracker_node (errand_ros/params/tracker_params.py lists each with its range).
 tracker:
   ros__parameters:
     use_sim_time: true

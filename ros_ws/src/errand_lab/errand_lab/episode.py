@@ -155,8 +155,9 @@ _GEOMETRY: dict = {}
 
 def office_geometry(office: Office, world: World) -> OfficeGeometry:
     """The policy's geometry of ``office``: its regions, walls, the world's region graph and the
-    depth camera's range (what the graph's policy builds from /office, errand_ros.msg_office).
-    Built once per office in a process (it raycasts the regions' visibility)."""
+    depth camera's range (what the graph's policy builds from /office:
+    errand_ros.convert.office_msgs). Built once per office in a process (it raycasts the regions'
+    visibility)."""
     key = (office.source, office.name, world.config.depth.range_max_m)
     geo = _GEOMETRY.get(key)
     if geo is None:

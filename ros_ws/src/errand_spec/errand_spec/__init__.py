@@ -2,9 +2,10 @@
 description (this module), and the robot's command and event codes (:mod:`errand_spec.codes`).
 
 A field made with :func:`spec` carries ``metadata`` {"range": (lo, hi), "open": (lo_open, hi_open),
-"description": ...}; :func:`check_fields` validates an instance against it. The ROS layer declares
-its parameters from the same metadata (``errand_ros.params.Param.from_field``), so each range is
-written once, beside the field.
+"description": ...}; :func:`check_fields` validates an instance against it. The ROS layer
+declares its parameters from the same metadata
+(``errand_ros.params.descriptors.Param.from_field``), so each range is written once, beside the
+field.
 
 This package serves office_sim and errand (``from errand_spec import spec, check_fields``): the
 two may not import each other, and the convention must be the same in both. It imports nothing
