@@ -26,7 +26,8 @@ N = 30, 100 (both experts), 300 and 1000 (the 3-step expert), with four chains f
 at fig25's first chain lengths (2000 to N = 100, 6000 at 300, 10 000 at 1000) and at about 200 N
 steps (12 000, 20 000, 60 000, 50 000): the Gelman-Rubin R-hat of every state's reward (< 1.1:
 mixed), and the pooled mean's reward and policy loss beside LP IRL's, paired by seed (5, 3, 2 and
-1 seeds). Rows checkpointed in ``birl.mixing_rows.jsonl``.
+1 seeds). Rows checkpointed in ``bench/rows/birl.mixing_rows.jsonl`` (errand_lab.bench.results'
+``rows_path``; its packed copy is committed).
 
 **fig27: posterior samples and means against the true distribution** (Fig. 2.7 / 2.8): a 4 x 4
 gridworld (slip 0.2, gamma 0.9) with rewards in {0, 1}, a true reward with 1 in two states, the
@@ -47,7 +48,7 @@ draws): reward loss as above, and centred (both rewards less their mean).
 
 A full run writes bench/results/birl.json and .png; one with ``--parts`` updates those parts there
 and keeps the others (that is how the full figures are assembled; fig25's rows are checkpointed
-in ``birl.fig25_rows.jsonl`` beside it). A ``--quick`` run writes runs/bench/birl-quick.json
+in ``bench/rows/birl.fig25_rows.jsonl``). A ``--quick`` run writes runs/bench/birl-quick.json
 (errand_lab.bench.results' rule).
 """
 
@@ -70,7 +71,7 @@ from errand_lab.bench.results import (
     run_parts,
     stored_rows,
 )
-from errand_lab.bench.stats import mean_ci95
+from errand_lab.stats import mean_ci95
 
 N_STATES = 100
 STEPS = 1000
@@ -430,14 +431,11 @@ def main():
                     help="the parts to run, comma-separated")  # fmt: skip
     fanout.add_arguments(ap)  # fig25's rows
     a = ap.parse_args()
-    fan = fanout.from_args(
-        a, one_thread
-    )  # its processes before the pin below: one core each, not one
+    # its processes start before the pin below: one core each, not one for all
+    fan = fanout.from_args(a, one_thread)
     pin_to_one_core()  # the walk's timings
     path = results_path("birl", a.out, ["quick"] if a.quick else [])
     out = previous(path, fresh=a.quick)
-    if "policywalk_vs_gridwalk" in out:  # the first version's key
-        out["walk"] = out.pop("policywalk_vs_gridwalk")
     out.update(header("birl"))
     out["command"] = "python bench/birl.py" + (" --quick" if a.quick else "")
     out["targets"] = {

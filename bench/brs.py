@@ -55,11 +55,11 @@ import time
 import numpy as np
 from errand_lab import fanout
 from errand_lab.bench.results import header, one_thread, parser, previous, results_path, run_parts
-from errand_lab.bench.stats import mean_ci95
+from errand_lab.stats import mean_ci95
 
 BUDGETS = (500, 1000, 2000, 4000, 8000, 16000)
-#: BRS's confidence on the random MDPs: 5 in the first run kept the original optimal policy (value
-#: from state 0 within 1 %) in 4 of 6 models checked, 50 in 6 of 6 (docs/rewards.md).
+#: BRS's confidence on the random MDPs: 5 keeps the original optimal policy (value from state 0
+#: within 1 %) in 4 of 6 models checked, 50 in 6 of 6 (docs/rewards.md).
 FIG43_ALPHA = 50.0
 #: The two Q-learners of fig43: Q starting at 0 (temperature 0.2, rate 0.2), and fig46's learner
 #: (Q starting optimistic, temperature 0.2, rate 0.5).

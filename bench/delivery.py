@@ -60,9 +60,10 @@ from errand_lab.bench.results import (
     rows_path,
     write,
 )
-from errand_lab.bench.stats import mean_ci95, wilson95, yerr
 from errand_lab.bench.sweep import FILTERS, OFFICES, PARTICLES, PHYSICS_DT, SIZES, TIME_LIMIT_S
 from errand_lab.bench.tables import against_references
+from errand_lab.stats import mean_ci95, wilson95, yerr
+from errand_spec.codes import DELIVER, PICK_UP
 
 SPEED_SEEDS = 10
 THESIS_SEEDS = 10
@@ -140,7 +141,7 @@ def summarise(rows: list[dict], cfg: dict) -> dict:
     outcomes = {}
     for office in cfg["offices"]:
         outcomes[office] = {}
-        for kind, code in (("pick_up", 2), ("deliver", 3)):
+        for kind, code in (("pick_up", PICK_UP), ("deliver", DELIVER)):
             att = [a for r in rows if r["office"] == office for a in r["attempts"] if a[0] == code]
             # [type, label is the named region, walking out of it, succeeded, reason]
             there = [a for a in att if a[1] and not a[2]]
@@ -225,9 +226,8 @@ def thesis_example_episode(job) -> dict:
     arm, seed = job
     scenario = lab_episode.scenario_with_seed(THESIS_EXAMPLE, seed)
     ep = lab_episode.make_episode(scenario.office, scenario, physics_dt=PHYSICS_DT)
-    policy = sweep.make_policy(arm.policy, ep.context)
-    out = lab_episode.run_episode(ep, policy, rng=np.random.default_rng([seed, 7]),
-                                  particles=PARTICLES, time_limit_s=TIME_LIMIT_S)  # fmt: skip
+    out = lab_episode.run_spec(ep, arm.policy, rng=np.random.default_rng([seed, 7]),
+                               particles=PARTICLES, time_limit_s=TIME_LIMIT_S)  # fmt: skip
     times = dict(out.result.completion_s)
     order = sorted(times, key=lambda k: times[k])
     return {

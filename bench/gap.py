@@ -44,8 +44,8 @@ from errand_lab.bench.results import (
     rows_path,
     write,
 )
-from errand_lab.bench.stats import bootstrap_share, mean_ci95
 from errand_lab.bench.tables import failed_acts
+from errand_lab.stats import bootstrap_share, mean_ci95
 
 ARMS = ("oracle_priority", "belief_order")
 MANUAL, ORACLE, SARSA = sweep.MANUAL.name, "oracle", "sarsa"
@@ -165,6 +165,9 @@ def main() -> None:
            "wall_s_this_run": time.perf_counter() - t0,
            "cells": summarise(by, seeds, sizes)}  # fmt: skip
     write(out, path, plot)
+    from errand_lab.report import render_section
+
+    print(render_section(path.stem, out, None))
 
 
 if __name__ == "__main__":

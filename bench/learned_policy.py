@@ -52,8 +52,8 @@ from errand_lab.bench.results import (
     rows_path,
     write,
 )
-from errand_lab.bench.stats import yerr
 from errand_lab.bench.tables import against_references
+from errand_lab.stats import yerr
 
 SHIPPED = sweep.OFFICES
 SIZES = sweep.SIZES

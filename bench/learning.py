@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 from errand_lab import fanout
 from errand_lab.bench.results import header, parser, results_path, write
-from errand_lab.bench.stats import mean_ci95, yerr
+from errand_lab.stats import mean_ci95, yerr
 
 SIZES = (2, 4, 6)
 WITHIN = 0.02

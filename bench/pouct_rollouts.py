@@ -13,8 +13,8 @@ them for the share of the oracle's gap each captures. Paired by seed: the mean d
 
 With the committed settings (8 seeds, n = 4 and 8, 0.1 s) it writes
 bench/results/pouct_rollouts.json and .png (its episodes packed in
-bench/rows/pouct_rollouts.rows.jsonl.gz); with others, under runs/bench/ (bench/common.py's
-rule).
+bench/rows/pouct_rollouts.rows.jsonl.gz); with others, under runs/bench/
+(errand_lab.bench.results' rule).
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ import numpy as np
 from errand_lab import fanout
 from errand_lab.bench import sweep
 from errand_lab.bench.results import header, packed, parser, results_path, rows_path, write
-from errand_lab.bench.stats import mean_ci95
+from errand_lab.stats import mean_ci95
 
 FULL = {"seeds": 8, "sizes": [4, 8], "budget": 0.1}
 

@@ -167,7 +167,7 @@ def decide_ms(job) -> dict:
     import errand_lab.episode as lab
     from errand.policy.pouct import PouctConfig
     from errand.policy.sarsa import SarsaConfig
-    from errand.policy.spec import PolicySpec, make_policy
+    from errand.policy.spec import PolicySpec
 
     office = lab.load_office_named(str(sized_office(regions, 10, max(60, tasks + 10))))
     ep = lab.make_episode(office, seed=seed, n_tasks=tasks)
@@ -178,9 +178,9 @@ def decide_ms(job) -> dict:
         spec = PolicySpec(policy, pouct=PouctConfig(planning_time_s=budget))
     else:
         spec = PolicySpec(policy)
-    pol = make_policy(spec, ep.context, rng=np.random.default_rng(seed))
-    out = lab.run_episode(ep, pol, rng=np.random.default_rng([seed, 1]), particles=100,
-                          time_limit_s=limit)  # fmt: skip
+    out = lab.run_spec(ep, spec, rng=np.random.default_rng([seed, 1]),
+                       policy_rng=np.random.default_rng(seed), particles=100,
+                       time_limit_s=limit)  # fmt: skip
     return {"policy": policy, "regions": regions, "tasks": tasks, "seed": seed,
             "decide_ms": [1e3 * x for x in out.result.decide_s]}  # fmt: skip
 
@@ -292,19 +292,19 @@ def memory_part(cfg: dict) -> dict:
 
 # ---------------------------------------------------------------- fan-out
 def fanout_part(cfg: dict) -> dict:
-    from errand_lab.bench import sweep as delivery
+    from errand_lab.bench import sweep
     from errand_lab.fanout import FanOut, LocalCluster
 
-    jobs = [("default", 2, s, delivery.MANUAL) for s in range(cfg["episodes"])]
+    jobs = [("default", 2, s, sweep.MANUAL) for s in range(cfg["episodes"])]
 
-    def sweep(workers, ray=None) -> dict:
+    def run(workers, ray=None) -> dict:
         t0 = time.perf_counter()
-        with FanOut(workers, delivery.quiet_worker, ray=ray) as fan:
+        with FanOut(workers, sweep.quiet_worker, ray=ray) as fan:
             start = time.perf_counter() - t0
             walls = []
             for _ in range(cfg["repeats"]):
                 t1 = time.perf_counter()
-                rows = fan.map(delivery.episode_row, jobs)
+                rows = fan.map(sweep.episode_row, jobs)
                 walls.append(time.perf_counter() - t1)
         wall = float(np.median(walls))
         return {"workers": workers, "start_s": start, "sweep_s": wall,
@@ -314,11 +314,11 @@ def fanout_part(cfg: dict) -> dict:
 
     arms = {}
     for w in (1, 2):
-        arms[f"local-{w}"] = sweep(w)
+        arms[f"local-{w}"] = run(w)
     for w in (1, 2):
-        arms[f"ray-{w}"] = sweep(w, ray="")
+        arms[f"ray-{w}"] = run(w, ray="")
     with LocalCluster(nodes=2, cpus=1) as cluster:
-        arms["ray-cluster-2"] = sweep(2, ray=cluster.address)
+        arms["ray-cluster-2"] = run(2, ray=cluster.address)
     for k, v in arms.items():
         print(f"  {k:14s} {v['episodes_per_s']:.2f} episodes/s (start {v['start_s']:.1f} s)",
               flush=True)  # fmt: skip

@@ -30,8 +30,7 @@ from errand_lab.bench.results import (
     write,
 )
 
-#: The default office's first five objects (the figures before it grew to ten for
-#: bench/delivery.py were measured with these).
+#: The default office's first five objects (with its people, the benchmark's load).
 OBJECTS = ("mug", "stapler", "book", "laptop", "parcel")
 
 

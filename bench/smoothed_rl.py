@@ -58,7 +58,6 @@ writes runs/bench/smoothed_rl-quick.json, its rows beside it (errand_lab.bench.r
 from __future__ import annotations
 
 import json
-import os
 import sys
 import time
 from pathlib import Path
@@ -77,7 +76,7 @@ from errand_lab.bench.results import (
     stored_rows,
     train_delivery_policy,
 )
-from errand_lab.bench.stats import mean_ci95
+from errand_lab.stats import mean_ci95
 
 THETAS = (1.0, 0.99, 0.95, 0.9, 0.8, 0.0)
 CURVE_METHODS = {
@@ -243,7 +242,6 @@ JOBS = {"curve": job_curve, "table": job_table, "dmc": job_dmc}
 def _run(item):
     key, kind, p = item
     t0 = time.perf_counter()
-    os.environ.setdefault("OMP_NUM_THREADS", "1")
     row = JOBS[kind](p)
     return key, {**p, "kind": kind, **row, "wall_s": time.perf_counter() - t0}
 

@@ -32,8 +32,9 @@ from errand_lab.bench.results import (
     start_graph,
     write,
 )
-from errand_lab.bench.stats import mean_se
 from errand_lab.bench.sweep import patrol_driver
+from errand_lab.stats import mean_se
+from errand_spec.codes import PERSON
 
 COUNTS = (100, 300, 1000)
 KINDS = ("region", "bootstrap")
@@ -41,8 +42,7 @@ BINS = [0.0, 5.0, 30.0, 60.0, 120.0, 300.0, np.inf]
 LIVELY = 2  # scenario liveliness: people's P^2, region changes every one to three minutes
 
 
-#: The default office's first five objects: the benchmark's 9 entities, as before the office grew
-#: to ten objects for bench/delivery.py.
+#: The default office's first five objects: the benchmark's 9 entities.
 OBJECTS = ("mug", "stapler", "book", "laptop", "parcel")
 SMOOTH_LIVELY = (2, 4)
 SMOOTH_LAG = 5  # tracker_node's default lag, in updates
@@ -188,7 +188,7 @@ def smoothing_run(args) -> dict:
 
     w = lively_world(seed, lively)
     regions, priors, infos = office_models(w.office)
-    people = np.array([e.kind == 1 for e in w.office.entities])
+    people = np.array([e.kind == PERSON for e in w.office.entities])
     trackers = {
         k: Tracker(
             regions, priors, k, FilterConfig(SMOOTH_PARTICLES, lag=SMOOTH_LAG),

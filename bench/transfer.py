@@ -56,7 +56,7 @@ from pathlib import Path
 
 import numpy as np
 from errand.policy.pouct import PouctConfig
-from errand.policy.spec import PolicySpec, make_policy
+from errand.policy.spec import PolicySpec
 from errand_lab import episode as lab
 from errand_lab.bench import sweep
 from errand_lab.bench.results import (
@@ -69,7 +69,7 @@ from errand_lab.bench.results import (
     start_graph,
     write,
 )
-from errand_lab.bench.stats import mean_ci95
+from errand_lab.stats import mean_ci95
 
 TARGETS = {"graph_within_pct_of_headless": 10.0, "latency_p95_ms": 20.0}
 #: The committed figures' settings per policy; any other run writes under runs/bench/
@@ -150,9 +150,9 @@ def headless_run(seed: int, n: int, arm: sweep.Arm | None = None, sims: int | No
     if sims is not None:
         ep = lab.make_episode("default", seed=seed, n_tasks=n, physics_dt=sweep.PHYSICS_DT)
         spec = PolicySpec("pouct", pouct=PouctConfig(num_sims=sims), seed=seed)
-        out = lab.run_episode(ep, make_policy(spec, ep.context),
-                              rng=np.random.default_rng([seed, n]), particles=sweep.PARTICLES,
-                              time_limit_s=sweep.TIME_LIMIT_S, charge_thinking=rtf)  # fmt: skip
+        out = lab.run_spec(ep, spec, rng=np.random.default_rng([seed, n]),
+                           particles=sweep.PARTICLES, time_limit_s=sweep.TIME_LIMIT_S,
+                           charge_thinking=rtf)  # fmt: skip
         return {"total_s": out.total_s, "finished": out.finished,
                 "decisions": len(out.result.decisions)}  # fmt: skip
     r = sweep.episode_row(("default", n, seed, arm))

@@ -31,9 +31,7 @@ from pathlib import Path
 
 import numpy as np
 import yaml
-
-PERSON = 1
-OBJECT = 2
+from errand_spec.codes import OBJECT, PERSON
 
 #: Distance within which a door endpoint counts as touching a wall, metres.
 DOOR_TOLERANCE_M = 0.02

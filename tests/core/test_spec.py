@@ -1,16 +1,23 @@
 """The one way a policy is built: a PolicySpec of each kind gives its policy, the registry names
-the kinds it knows, and the reward a spec names is the reward its users got before."""
+the kinds it knows, and the reward a spec names charges what its fields say."""
 
 from dataclasses import replace
 
 import numpy as np
 import pytest
-
 from errand.policy import ManualPolicy, Reward, ShapedReward
 from errand.policy.features import FEATURES, OfficeGeometry
 from errand.policy.pouct import PouctConfig, PouctPolicy
 from errand.policy.sarsa import SarsaConfig, SarsaPolicy
-from errand.policy.spec import KINDS, PolicyContext, PolicySpec, RewardSpec, make_policy, register
+from errand.policy.spec import (
+    KINDS,
+    Kind,
+    PolicyContext,
+    PolicySpec,
+    RewardSpec,
+    make_policy,
+    register,
+)
 from errand.policy.weights import WeightsError, save_weights
 from errand.tracking.models import EntityPrior
 
@@ -52,7 +59,8 @@ def test_a_spec_is_frozen_and_hashable_with_its_weights_as_a_vector():
     "make,match",
     [
         (lambda: make_policy(PolicySpec("psychic"), CONTEXT), r"unknown policy 'psychic'"),
-        (lambda: PolicySpec("sarsa"), "policy sarsa needs weights"),
+        (lambda: make_policy(PolicySpec("sarsa"), CONTEXT), "policy sarsa needs weights"),
+        (lambda: make_policy(PolicySpec("pouct")), "needs the office's geometry"),
         (lambda: PolicySpec(epsilon=2.0), r"epsilon=2.0 is out of range \[0, 1\]"),
         (lambda: RewardSpec(cost_per_s=-1.0), r"cost_per_s=-1.0 is out of range"),
         (lambda: make_policy(PolicySpec("sarsa", weights="/nowhere.yaml"), CONTEXT),
@@ -65,10 +73,11 @@ def test_a_bad_spec_is_refused_with_the_reason(make, match):
 
 
 def test_a_kind_registered_outside_the_core_is_built_like_the_rest():
-    register("always_manual", lambda spec, context, rng, smoothed: ManualPolicy(believe=0.9))
+    build = lambda spec, context, rng, smoothed: ManualPolicy(believe=0.9)  # noqa: E731
+    register("always_manual", Kind(build, lambda spec: "always manual", needs_office=False))
     try:
-        assert make_policy(PolicySpec("always_manual"), CONTEXT).believe == 0.9
-        assert "always_manual" in KINDS
+        assert make_policy(PolicySpec("always_manual")).believe == 0.9  # no office needed
+        assert PolicySpec("always_manual").describe() == "always manual"
     finally:
         KINDS.pop("always_manual")
 

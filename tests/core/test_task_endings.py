@@ -4,7 +4,6 @@ agent never repeats a command the robot refused in the same state."""
 
 import numpy as np
 import pytest
-
 from errand.policy import Agent, ManualPolicy, PolicyState, TaskView
 from errand.policy.core import PICK_UP
 from errand.tasks import DELIVERED, FAILED, PENDING, PICKED_UP, TaskError, TaskQueue
@@ -59,9 +58,10 @@ def test_the_failure_budget_fails_a_task_with_the_last_reason_and_survives_a_res
 
 def test_what_counts_against_the_budget():
     from errand.tasks import failed_command
+    from errand_spec.codes import DELIVER, DONE, MOVE_TO, TIMED_OUT
+    from errand_spec.codes import FAILED as FAILED_
+    from errand_spec.codes import PICK_UP as PICK_UP_
 
-    FAILED_, TIMED_OUT, DONE = 1, 2, 0
-    MOVE_TO, PICK_UP_, DELIVER = 1, 2, 3
     assert all(failed_command(FAILED_, c) for c in (MOVE_TO, PICK_UP_, DELIVER))
     assert failed_command(TIMED_OUT, PICK_UP_) and failed_command(TIMED_OUT, DELIVER)
     assert not failed_command(TIMED_OUT, MOVE_TO)  # "move towards r for t s": its normal end

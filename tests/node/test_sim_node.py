@@ -6,15 +6,14 @@ import numpy as np
 import pytest
 import rclpy.qos as qos
 from errand_interfaces.msg import EntityStates, OfficeMap, RobotCommand, RobotEvent
+from errand_ros.nodes.sim_node import SimNode
+from errand_ros.params.descriptors import ParameterError
 from nav_msgs.msg import OccupancyGrid, Odometry
+from nodeutil import Recorder
 from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
-
-from errand_ros.nodes.sim_node import SimNode
-from errand_ros.params.descriptors import ParameterError
-from nodeutil import Recorder
 
 LATCHED = qos.QoSProfile(
     depth=1,
@@ -174,18 +173,19 @@ def test_malformed_office_is_refused_at_start(context, tmp_path):
 
 
 def test_the_shared_command_and_event_codes_are_the_message_constants():
+    from errand_interfaces.msg import EntityModel
     from errand_ros.convert.stamps_frames import constant_names
     from errand_spec import codes
 
     assert constant_names(RobotCommand) == codes.COMMAND_NAMES
     assert constant_names(RobotEvent) == codes.EVENT_NAMES
+    assert (EntityModel.KIND_PERSON, EntityModel.KIND_OBJECT) == (codes.PERSON, codes.OBJECT)
 
 
 def test_sim_time_waits_for_the_graph_it_is_told_to_wait_for(harness):
     """wait_for_topics / wait_for_publishers: no step before a /tasks message and a publisher
     on /robot/command (run.sh's whole graph), then sim time runs."""
     from errand_interfaces.msg import TaskQueue
-
     from errand_ros import graph
 
     sim = harness.add(

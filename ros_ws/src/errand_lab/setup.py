@@ -10,10 +10,10 @@ setup(
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
     ],
-    install_requires=["numpy", "PyYAML", "tqdm", "matplotlib"],
+    install_requires=["numpy", "PyYAML", "tqdm", "matplotlib", "threadpoolctl"],
     zip_safe=True,
     maintainer="errand developers",
     maintainer_email="errand@example.com",
-    description="errand's headless experiments (no rclpy): episodes, trainers, fan-out.",
+    description="errand's headless experiments (no rclpy): episodes, trainers, fan-out, benches.",
     license="Apache-2.0",
 )

@@ -4,29 +4,30 @@
 generated office ``generated-SEED``, a YAML file, or an ``Office``) and a scenario (a
 ``Scenario``, a scenario file, or a seed from which ``n_tasks`` tasks are generated): the
 simulator's ``World`` at the headless physics step, the policy's ``OfficeGeometry`` and the
-scenario's tasks. ``run_episode`` runs a policy on it (``errand.headless.run_delivery``: the same
-core objects as the node graph) and returns an :class:`Outcome` whose completion times are capped
-at the time limit, so an unfinished task counts as the limit.
+scenario's tasks. ``run_spec`` runs a PolicySpec's policy on it with the reward the spec names,
+``run_episode`` any policy (``errand.headless.run_delivery``: the same core objects as the node
+graph); both return an :class:`Outcome` whose completion times are capped at the time limit, so an
+unfinished task counts as the limit.
 
     ep = make_episode("default", seed=3, n_tasks=4)
-    policy = make_policy(PolicySpec("manual"), ep.context)   # errand.policy.spec
-    out = run_episode(ep, policy, rng=np.random.default_rng(3))
-    out.total_s, out.finished
+    out = run_spec(ep, PolicySpec("manual"), rng=np.random.default_rng(3))
+    out.total_s, out.finished      # or run_episode(ep, policy, ...) for a policy of your own
 """
 
 from __future__ import annotations
 
 import time
 from dataclasses import dataclass, replace
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
-
 from errand.headless import EpisodeResult, office_models, run_delivery
 from errand.policy import Reward
 from errand.policy.features import OfficeGeometry
-from errand.policy.spec import PolicyContext
+from errand.policy.spec import PolicyContext, PolicySpec, make_policy
 from errand.tracking import FilterConfig
+from errand_spec.codes import PERSON
 from office_sim import (
     CONFIG_DIR,
     Office,
@@ -85,14 +86,14 @@ class Episode:
         """The scenario's tasks as (object, person, priority)."""
         return [(t.object_id, t.person_id, t.priority) for t in self.scenario.tasks]
 
-    @property
+    @cached_property
     def context(self) -> PolicyContext:
         """What ``errand.policy.spec.make_policy`` builds a policy of this episode on: the
         geometry, the people's motion models (as /office gives them to policy_node) and the
         world (the oracles' ground truth)."""
         _, priors, _ = office_models(self.world.office)
         kinds = {e.id: e.kind for e in self.world.office.entities}
-        people = {p.id: p for p in priors if kinds[p.id] == 1}
+        people = {p.id: p for p in priors if kinds[p.id] == PERSON}
         return PolicyContext(self.geometry, people, self.world)
 
 
@@ -104,6 +105,8 @@ class Outcome:
     result: EpisodeResult
     time_limit_s: float
     wall_s: float
+    #: The policy that ran (a learner's weights are its own after the episode).
+    policy: object = None
 
     @property
     def completion_s(self) -> np.ndarray:
@@ -232,4 +235,13 @@ def run_episode(
         reward=reward,
         charge_thinking=charge_thinking,
     )
-    return Outcome(result, time_limit_s, time.perf_counter() - t0)
+    return Outcome(result, time_limit_s, time.perf_counter() - t0, policy)
+
+
+def run_spec(episode: Episode, spec: PolicySpec, *, rng: np.random.Generator,
+             policy_rng: np.random.Generator | None = None, **kw) -> Outcome:  # fmt: skip
+    """The policy of ``spec`` (``make_policy`` on the episode's context; its draws from
+    ``policy_rng``) run on ``episode`` with the reward the spec names; ``kw`` are
+    :func:`run_episode`'s."""
+    policy = make_policy(spec, episode.context, rng=policy_rng)
+    return run_episode(episode, policy, rng=rng, reward=spec.reward.build(), **kw)

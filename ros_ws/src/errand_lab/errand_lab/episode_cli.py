@@ -17,11 +17,10 @@ import sys
 from pathlib import Path
 
 import numpy as np
-
 from errand.policy import ACTION_NAMES
+from errand.policy.spec import KINDS
 
-#: The policies an episode can run (errand_lab.episode.make_policy's names).
-POLICY_CHOICES = ("manual", "sarsa", "pouct", "oracle", "oracle_priority", "belief_order")
+from . import oracle  # noqa: F401 (registers the oracle kinds)
 
 
 def add_parser(sub, formatter) -> None:
@@ -29,7 +28,7 @@ def add_parser(sub, formatter) -> None:
         "episode", help="one headless delivery episode and its record",
         description=__doc__.split("\n\n")[0], formatter_class=formatter,
     )  # fmt: skip
-    p.add_argument("--policy", default="manual", choices=POLICY_CHOICES, help="who decides")
+    p.add_argument("--policy", default="manual", choices=sorted(KINDS), help="who decides")
     p.add_argument("--weights", help="sarsa: the weights file (config/policy/*.yaml)")
     p.add_argument("--office", default="default", help="an office name, generated-SEED or file")
     p.add_argument("--scenario", help="a scenario file (default: one generated from --seed)")
@@ -76,7 +75,7 @@ def record(outcome) -> dict:
 
 def cmd_episode(a) -> int:
     from errand.policy.pouct import PouctConfig
-    from errand.policy.spec import PolicySpec, make_policy
+    from errand.policy.spec import PolicySpec
 
     from . import episode as lab
 
@@ -85,12 +84,13 @@ def cmd_episode(a) -> int:
         n = len(ep.tasks)
         pouct = PouctConfig(planning_time_s=a.pouct_time_s if a.pouct_sims < 1 else 0.0,
                             num_sims=a.pouct_sims, rollout=a.pouct_rollout)  # fmt: skip
+        if a.policy == "sarsa" and not a.weights:
+            raise ValueError("--policy sarsa needs --weights FILE")
         spec = PolicySpec(a.policy, weights=a.weights or "", pouct=pouct)
-        policy = make_policy(spec, ep.context, rng=np.random.default_rng([a.seed, n, 5]))
-        out = lab.run_episode(ep, policy, rng=np.random.default_rng([a.seed, n]),
-                              particles=a.particles, time_limit_s=a.time_limit_s,
-                              reward=spec.reward.build(),
-                              charge_thinking=a.think == "charged")  # fmt: skip
+        out = lab.run_spec(ep, spec, rng=np.random.default_rng([a.seed, n]),
+                           policy_rng=np.random.default_rng([a.seed, n, 5]),
+                           particles=a.particles, time_limit_s=a.time_limit_s,
+                           charge_thinking=a.think == "charged")  # fmt: skip
     except (ValueError, OSError) as exc:
         print(f"errand episode: {exc}", file=sys.stderr)
         return 2

@@ -30,12 +30,11 @@ own camera. It takes the ``World`` explicitly: the ground truth is never reachab
 from __future__ import annotations
 
 import numpy as np
-
 from errand.policy import Action, Policy, PolicyState
 from errand.policy.core import TaskView, serve
 from errand.policy.manual import ManualPolicy
 from errand.policy.routes import best_order
-from errand.policy.spec import register
+from errand.policy.spec import Kind, register
 
 
 class OraclePolicy(Policy):
@@ -147,14 +146,14 @@ ORACLES = {"oracle": {}, "oracle_priority": {"order": "priority"},
            "belief_order": {"where": "belief"}}  # fmt: skip
 
 
-def _builder(kind: str):
+def _kind(name: str) -> Kind:
     def build(spec, context, rng, smoothed) -> OraclePolicy:
         if context.world is None:
-            raise ValueError(f"policy {kind!r} reads the simulator's ground truth: headless only")
-        return OraclePolicy(context.world, **ORACLES[kind])
+            raise ValueError(f"policy {name!r} reads the simulator's ground truth: headless only")
+        return OraclePolicy(context.world, **ORACLES[name])
 
-    return build
+    return Kind(build, lambda spec: f"{name}: the simulator's ground truth, {ORACLES[name]}")
 
 
-for _kind in ORACLES:
-    register(_kind, _builder(_kind))
+for _name in ORACLES:
+    register(_name, _kind(_name))

@@ -12,11 +12,9 @@ scenarios of the office (``--demo-seed``). The trained reward goes to
 from __future__ import annotations
 
 import numpy as np
-
 from errand.mdp import MDPError, load_demos
-from errand.rewards.task_mdp import DONE, abstract_action, abstract_state, delivery_mdp
-
 from errand.policy.spec import PolicySpec, make_policy
+from errand.rewards.task_mdp import DONE, abstract_action, abstract_state, delivery_mdp
 
 from .episode import load_office_named, make_episode, run_episode
 

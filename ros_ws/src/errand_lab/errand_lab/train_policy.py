@@ -23,9 +23,8 @@ from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 
 import numpy as np
-
 from errand.policy.sarsa import SarsaConfig
-from errand.policy.spec import PolicySpec, RewardSpec, make_policy
+from errand.policy.spec import PolicySpec, RewardSpec
 from errand.policy.weights import full_weights
 
 from .episode import (
@@ -35,10 +34,10 @@ from .episode import (
     SHIPPED_OFFICES,
     make_episode,
     office_exists,
-    run_episode,
+    run_spec,
 )
-from .bench.stats import mean_ci95
 from .fanout import FanOut, FanOutError, add_ray_argument
+from .stats import mean_ci95
 
 #: The offices training draws from; ``generated`` is a new generated office per episode.
 OFFICES = (*SHIPPED_OFFICES, GENERATED)
@@ -253,10 +252,10 @@ def run_job(job: EpisodeJob) -> dict:
                            gen_seed=spec.gen_seed)  # fmt: skip
     rng = np.random.default_rng(spec.episode_seed)
     learned = job.policy.kind != "manual"
-    policy = make_policy(job.policy, episode.context, rng=rng.spawn(1)[0] if learned else None)
-    out = run_episode(episode, policy, rng=rng, particles=s.particles,
-                      lag_updates=s.lag_updates, time_limit_s=s.time_limit_s,
-                      reward=job.policy.reward.build())  # fmt: skip
+    out = run_spec(episode, job.policy, rng=rng, policy_rng=rng.spawn(1)[0] if learned else None,
+                   particles=s.particles, lag_updates=s.lag_updates,
+                   time_limit_s=s.time_limit_s)  # fmt: skip
+    policy = out.policy
     return {
         "weights": policy.weights.tolist() if learned else None,
         "total_s": out.total_s,
@@ -561,12 +560,11 @@ def _office_file(path: str) -> str:
 
 
 def cmd_train_policy(a) -> int:
+    import psutil
+    from errand.mdp import MDPError
     from errand.policy.features import to_centred
     from errand.policy.sarsa import zero_weights
     from errand.policy.weights import WeightsError, load_weights, q_form_of, save_weights
-    from errand.mdp import MDPError
-
-    import psutil
 
     # the budget counts from the process's start (the imports before this are the user's wait too)
     started = time.perf_counter() - max(0.0, time.time() - psutil.Process().create_time())

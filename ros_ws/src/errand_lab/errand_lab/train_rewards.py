@@ -26,7 +26,6 @@ import sys
 from pathlib import Path
 
 import numpy as np
-
 from errand.mdp import MDP, MDPError, load_demos, load_mdp, policy_iteration, value_iteration
 from errand.rewards.birl import PRIORS, SAMPLERS, RewardGrid, sample_posterior
 

@@ -1,7 +1,9 @@
-"""The robot's command and event codes, the one definition office_sim and errand import.
+"""The robot's command and event codes and the entities' kinds, the one definition office_sim
+and errand import.
 
-They equal the constants of ``errand_interfaces/msg/RobotCommand`` and ``RobotEvent`` (a node
-test holds them equal), so a core action or event is its message's value as it is.
+They equal the constants of ``errand_interfaces/msg/RobotCommand``, ``RobotEvent`` and
+``EntityModel`` (a node test holds them equal), so a core action, event or entity is its
+message's value as it is.
 """
 
 #: RobotCommand.type
@@ -18,3 +20,6 @@ EVENT_NAMES = {
     DELIVERED: "DELIVERED",
     STARTED: "STARTED",
 }
+
+#: EntityModel.kind
+PERSON, OBJECT = 1, 2

@@ -14,10 +14,10 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
+from errand_spec.codes import OBJECT, PERSON
 
-from ..observation import ObservationModel
 from .. import tasks as task_status
-from ..policy.agent import Agent
+from ..observation import ObservationModel
 from ..policy import (
     DELIVER,
     EVENT_DELIVERED,
@@ -30,6 +30,7 @@ from ..policy import (
     Reward,
     TaskView,
 )
+from ..policy.agent import Agent
 from ..tasks import TaskQueue, failed_command
 from ..tracking import FilterConfig, Tracker, TrackerObservation
 from .tracking_run import observe, office_models
@@ -124,8 +125,8 @@ def run_delivery(
     regions, priors, infos = office_models(world.office)
     seeds = rng.spawn(2)
     tracker = Tracker(regions, priors, filter_type, config, rng=seeds[0])
-    objects = [e.id for e in world.office.entities if e.kind == 2]
-    people = [e.id for e in world.office.entities if e.kind == 1]
+    objects = [e.id for e in world.office.entities if e.kind == OBJECT]
+    people = [e.id for e in world.office.entities if e.kind == PERSON]
     queue = TaskQueue(objects, people)
     added, refused = queue.load(tasks, world.t)
     if refused:

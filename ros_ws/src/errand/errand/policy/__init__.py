@@ -1,5 +1,5 @@
 """errand.policy: the interface of task-level policies (thesis 7.5), rewards, and the manual
-baseline of thesis 7.5.2. Pure numpy; no rclpy."""
+baseline of thesis 7.5.2; a policy of any kind is built by :mod:`errand.policy.spec`. No rclpy."""
 
 from .core import (
     ACTION_NAMES,
@@ -23,8 +23,6 @@ from .core import (
 from .agent import Agent
 from .manual import ManualPolicy
 
-POLICIES = {"manual": ManualPolicy}
-
 __all__ = [
     "ACTION_NAMES",
     "DELIVER",
@@ -36,7 +34,6 @@ __all__ = [
     "EVENT_TIMED_OUT",
     "MOVE_TO",
     "PICK_UP",
-    "POLICIES",
     "Action",
     "Agent",
     "Decision",

@@ -12,8 +12,8 @@ to errand_interfaces' RobotCommand constants (a node test checks it), so an :cla
 command the simulator (or the sim node, through the message) executes as it is.
 
 Reward: each task's priority when it is delivered, minus ``cost_per_s`` per second, plus an
-optional shaped reward (:class:`ShapedReward`, read from parameters: the reward trainers of a later
-issue produce it).
+optional shaped reward (:class:`ShapedReward` on events; a trained reward over the task's abstract
+states, which the reward trainers write).
 """
 
 from __future__ import annotations
@@ -25,10 +25,10 @@ import numpy as np
 
 # The codes are errand_spec's; errand.policy hands them on.
 from errand_spec.codes import COMMAND_NAMES, DELIVER, PICK_UP, STOP
-from errand_spec.codes import MOVE_TO as MOVE_TO
 from errand_spec.codes import DELIVERED as EVENT_DELIVERED  # noqa: F401
 from errand_spec.codes import DONE as EVENT_DONE  # noqa: F401
 from errand_spec.codes import FAILED as EVENT_FAILED  # noqa: F401
+from errand_spec.codes import MOVE_TO as MOVE_TO
 from errand_spec.codes import PICKED_UP as EVENT_PICKED_UP  # noqa: F401
 from errand_spec.codes import STARTED as EVENT_STARTED  # noqa: F401
 from errand_spec.codes import TIMED_OUT as EVENT_TIMED_OUT  # noqa: F401

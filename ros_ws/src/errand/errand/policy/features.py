@@ -62,7 +62,7 @@ FEATURES = RAW_FEATURES + MEAN_FEATURES + ADV_FEATURES
 #: ``centred`` (the mean and centred parts; the raw slots are 0).
 Q_FORMS = ("raw", "centred")
 #: The first 14 features, those of the thesis' Q (7.5) and the shipped weights; a weights file
-#: may name a subset of FEATURES (those it leaves out weigh 0, so such a file decides as it did).
+#: may name a subset of FEATURES (those it leaves out weigh 0).
 BASIC_FEATURES = RAW_FEATURES[:14]
 DIST_UNIT_M = 10.0
 PRIORITY_UNIT = 10.0

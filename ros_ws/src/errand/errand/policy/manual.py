@@ -40,7 +40,7 @@ class ManualPolicy(Policy):
     name = "manual"
 
     def __init__(self, believe: float = 0.5, move_s: float = 60.0):
-        ManualConfig(believe, move_s)  # its checks
+        self.config = ManualConfig(believe, move_s)
         self.believe, self.move_s = believe, move_s
 
     @staticmethod
@@ -78,3 +78,8 @@ class ManualPolicy(Policy):
 def build(spec, context, rng, smoothed) -> ManualPolicy:
     """The manual policy of a ``PolicySpec`` (errand.policy.spec); it reads only the beliefs."""
     return ManualPolicy(spec.manual.believe, spec.manual.move_s)
+
+
+def describe(spec) -> str:
+    m = spec.manual
+    return f"manual: act where P >= {m.believe}, else look {m.move_s} s"

@@ -55,8 +55,17 @@ import numpy as np
 import pomdp_py
 from errand_spec import check_fields, spec
 
-from .core import DELIVER, MOVE_TO, PICK_UP, Action, Decision, Policy, PolicyState, serve
-from .core import candidate_regions
+from .core import (
+    DELIVER,
+    MOVE_TO,
+    PICK_UP,
+    Action,
+    Decision,
+    Policy,
+    PolicyState,
+    candidate_regions,
+    serve,
+)
 from .features import OfficeGeometry
 
 ROLLOUTS = ("manual", "belief", "random")
@@ -462,3 +471,9 @@ def build(spec, context, rng, smoothed) -> PouctPolicy:
     cost per second, on the context's geometry and people."""
     config = replace(spec.pouct, cost_per_s=spec.reward.cost_per_s)
     return PouctPolicy(context.geometry, context.people, config, rng=rng, seed=spec.seed)
+
+
+def describe(spec) -> str:
+    c = spec.pouct
+    budget = f"{c.num_sims} simulations" if c.num_sims > 0 else f"{c.planning_time_s} s"
+    return f"pouct: {budget} a decision, depth {c.max_depth}, {c.rollout} rollouts"

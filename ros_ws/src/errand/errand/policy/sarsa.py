@@ -333,6 +333,8 @@ def build(spec, context, rng, smoothed) -> SarsaPolicy:
     vector, on the context's geometry; ``WeightsError`` for a file that does not load."""
     from .weights import load_weights
 
+    if not len(spec.weights):
+        raise ValueError("policy sarsa needs weights (a weights file)")
     if isinstance(spec.weights, str):
         w, trained = load_weights(spec.weights)
         config = spec.sarsa or SarsaConfig.of_weights(trained)
@@ -340,3 +342,13 @@ def build(spec, context, rng, smoothed) -> SarsaPolicy:
         w, config = np.array(spec.weights), spec.sarsa or SarsaConfig()
     return SarsaPolicy(context.geometry, w, config, epsilon=spec.epsilon, learning=spec.learning,
                        rng=rng, smoothed=smoothed)  # fmt: skip
+
+
+def describe(spec) -> str:
+    src = spec.weights if isinstance(spec.weights, str) else "given weights"
+    learning = f"learning {spec.learning}"
+    c = spec.sarsa
+    if c is None:
+        return f"sarsa: weights {src}, as trained (the file's state mode and Q form), {learning}"
+    how = f"k {c.k}" if c.smoothing == "k" else f"mu {c.mu}"
+    return f"sarsa: weights {src}, state {c.state_mode}, Q {c.q_form}, {learning}, smoothing {how}"

@@ -8,13 +8,14 @@ call ``make_policy(spec, context)``. The context is what the office gives a poli
 (:class:`PolicyContext`: its geometry, the people's motion models and, headless only, the
 simulator whose ground truth the oracles read).
 
-Adding a kind: a ``build(spec, context, rng, smoothed)`` in the kind's own module and one line in
-:data:`KINDS` (a kind that lives outside the core, such as errand_lab's oracles, calls
-:func:`register`).
+Adding a kind: a ``build(spec, context, rng, smoothed)`` (and a ``describe(spec)``) in the kind's
+own module and one line in :data:`KINDS` (a kind that lives outside the core, such as errand_lab's
+oracles, calls :func:`register`). A kind with settings of its own adds their field here.
 """
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -66,11 +67,12 @@ class PolicySpec:
     sarsa : sarsa: the learner's settings; None: as the weights file says it was trained
         (:meth:`SarsaConfig.of_weights`; the defaults for a vector).
     epsilon, learning : sarsa: exploration probability; keep learning (Smoothed Sarsa backups).
-    pouct : pouct: the planner's settings (its ``cost_per_s`` is the reward's).
+    pouct : pouct: the planner's settings (its ``cost_per_s`` is replaced by the reward's).
     manual : manual: thesis 7.5.2's thresholds.
     reward : the reward.
-    seed : the draws' seed: sarsa explores from ``default_rng(seed)`` and POUCT's k-th decision
-        draws from ``default_rng([seed, k])``; None: from the generator ``make_policy`` is given.
+    seed : the draws' seed. ``make_policy`` given no generator draws from
+        ``default_rng(seed)``; POUCT's k-th decision draws from ``default_rng([seed, k])``
+        whatever generator it was given. None: POUCT draws from its generator in turn.
     """
 
     kind: str = "manual"
@@ -86,39 +88,27 @@ class PolicySpec:
     def __post_init__(self):
         if not isinstance(self.kind, str) or not self.kind:
             raise ValueError(f"kind={self.kind!r}: expected a policy kind's name")
-        if not isinstance(self.weights, str):  # a vector, kept hashable
+        if isinstance(self.weights, os.PathLike):
+            object.__setattr__(self, "weights", os.fspath(self.weights))
+        elif not isinstance(self.weights, str):  # a vector, kept hashable
             object.__setattr__(self, "weights", tuple(float(x) for x in self.weights))
         if not 0.0 <= self.epsilon <= 1.0:
             raise ValueError(f"epsilon={self.epsilon} is out of range [0, 1]")
-        if self.kind == "sarsa" and not len(self.weights):
-            raise ValueError("policy sarsa needs weights (a weights file)")
 
     def describe(self) -> str:
-        """One line: the kind and what it decides with."""
-        if self.kind == "sarsa":
-            src = self.weights if isinstance(self.weights, str) else "given weights"
-            c = self.sarsa or SarsaConfig()
-            how = f"k {c.k}" if c.smoothing == "k" else f"mu {c.mu}"
-            mode = c.state_mode if self.sarsa else "as trained"
-            return (f"sarsa: weights {src}, state {mode}, Q {c.q_form}, learning "
-                    f"{self.learning}, smoothing {how}")  # fmt: skip
-        if self.kind == "pouct":
-            c = self.pouct
-            budget = f"{c.num_sims} simulations" if c.num_sims > 0 else f"{c.planning_time_s} s"
-            return f"pouct: {budget} a decision, depth {c.max_depth}, {c.rollout} rollouts"
-        if self.kind == "manual":
-            m = self.manual
-            return f"manual: act where P >= {m.believe}, else look {m.move_s} s"
-        return self.kind
+        """One line: the kind and what it decides with (its kind's ``describe``)."""
+        kind = KINDS.get(self.kind)
+        return kind.describe(self) if kind is not None and kind.describe else self.kind
 
 
 @dataclass(frozen=True)
 class PolicyContext:
     """What the office gives a policy: its geometry, each person's ``EntityPrior`` (the region
     transition model POUCT plans with) and, headless only, the simulator's ``World`` (the
-    oracles' ground truth; never reachable from a node)."""
+    oracles' ground truth; never reachable from a node). A kind that reads only the beliefs
+    (``Kind.needs_office`` False) is built on ``PolicyContext()``."""
 
-    geometry: OfficeGeometry
+    geometry: OfficeGeometry | None = None
     people: dict = field(default_factory=dict)
     world: object = None
 
@@ -127,22 +117,47 @@ class PolicyContext:
 #: smoothed beliefs at a past decision's stamp (a learning sarsa's backups), or None.
 Builder = Callable[[PolicySpec, PolicyContext, np.random.Generator, object], Policy]
 
+
+@dataclass(frozen=True)
+class Kind:
+    """A kind of policy: how it is built from a spec, the line that says what a spec of it
+    decides with, and whether it needs the office (its geometry: a node builds it once /office
+    arrives) or reads the beliefs alone."""
+
+    build: Builder
+    describe: Callable[[PolicySpec], str] | None = None
+    needs_office: bool = True
+
+
 #: The registry of policy kinds.
-KINDS: dict[str, Builder] = {"manual": manual.build, "sarsa": sarsa.build, "pouct": pouct.build}
+KINDS: dict[str, Kind] = {
+    "manual": Kind(manual.build, manual.describe, needs_office=False),
+    "sarsa": Kind(sarsa.build, sarsa.describe),
+    "pouct": Kind(pouct.build, pouct.describe),
+}
 
 
-def register(kind: str, builder: Builder) -> None:
-    """Add a kind (or replace its builder: registering is idempotent)."""
-    KINDS[kind] = builder
+def register(name: str, kind: Kind) -> None:
+    """Add a kind (or replace it: registering is idempotent)."""
+    KINDS[name] = kind
 
 
-def make_policy(spec: PolicySpec, context: PolicyContext, *,
-                rng: np.random.Generator | None = None, smoothed=None) -> Policy:  # fmt: skip
-    """The policy of ``spec`` in ``context``; its draws from ``rng`` (default:
-    ``default_rng(spec.seed or 0)``). ValueError for an unknown kind or a spec the kind's
-    builder refuses (a weights file that does not load: ``WeightsError``)."""
+def kind_of(spec: PolicySpec) -> Kind:
+    """The registry's entry for ``spec.kind``; ValueError naming the known kinds."""
     if spec.kind not in KINDS:
         raise ValueError(f"unknown policy {spec.kind!r} (known: {', '.join(KINDS)})")
+    return KINDS[spec.kind]
+
+
+def make_policy(spec: PolicySpec, context: PolicyContext = PolicyContext(), *,
+                rng: np.random.Generator | None = None, smoothed=None) -> Policy:  # fmt: skip
+    """The policy of ``spec`` in ``context``; its draws from ``rng`` (default:
+    ``default_rng(spec.seed or 0)``). ValueError for an unknown kind, a kind that needs the
+    office given none, or a spec the kind's builder refuses (a weights file that does not load:
+    ``WeightsError``)."""
+    kind = kind_of(spec)
+    if kind.needs_office and context.geometry is None:
+        raise ValueError(f"policy {spec.kind!r} needs the office's geometry (a PolicyContext)")
     if rng is None:
         rng = np.random.default_rng(spec.seed if spec.seed is not None else 0)
-    return KINDS[spec.kind](spec, context, rng, smoothed)
+    return kind.build(spec, context, rng, smoothed)

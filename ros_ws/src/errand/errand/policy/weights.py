@@ -9,7 +9,7 @@ Loading checks everything and says what is wrong: a missing file, a feature this
 compute (or one named twice), a weight count that does not match the names, a weight that is not a
 finite number. A file may name a subset of this build's features, in any order (a file of the
 14 BASIC_FEATURES, say): each weight goes to its feature by name, and the features the file
-leaves out weigh 0, so such a file decides as it did.
+leaves out weigh 0.
 
 A file names raw features (the ``raw`` Q form) or ``mean_*`` and
 ``adv_*`` ones (the ``centred`` form), never both; loading puts the form in ``trained["q_form"]``.

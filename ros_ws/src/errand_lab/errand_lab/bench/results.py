@@ -200,9 +200,12 @@ def pin_to_one_core() -> None:
 
 
 def one_thread() -> None:
-    """One BLAS thread in this process (each benchmark worker is one core's work)."""
+    """One BLAS thread in this process, the workers it forks and the commands it starts (each
+    benchmark worker is one core's work)."""
     from threadpoolctl import threadpool_limits
 
+    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(var, "1")
     threadpool_limits(1)
 
 

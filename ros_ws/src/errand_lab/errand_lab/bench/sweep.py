@@ -6,8 +6,8 @@ objects="tasks")`` at the headless physics step, the tracker with PARTICLES per 
 arm's filter, the world's and the observations' draws from ``default_rng([seed, n])``, the
 policy's from ``default_rng([seed, n, 5])`` (``./errand episode`` runs the same), each task's
 completion time capped at TIME_LIMIT_S. An :class:`Arm` is a name (a checkpoint row's
-``filter``: ``region`` and ``bootstrap`` are the manual policy on either filter, as the first
-benchmark named them) and a PolicySpec.
+``filter``: ``region`` and ``bootstrap`` are the manual policy on either filter, the keys of every
+committed checkpoint) and a PolicySpec.
 
 A checkpoint is a JSON-lines file: a header ``{"config": ...}`` (what its episodes depend on;
 a run goes on only from one that agrees), then one row per finished episode, appended, flushed
@@ -23,13 +23,11 @@ import os
 import sys
 import time
 from dataclasses import dataclass
-from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
-
 from errand.policy.pouct import PouctConfig
-from errand.policy.spec import PolicySpec, make_policy
+from errand.policy.spec import PolicySpec
 
 from .. import episode as lab
 from .results import one_thread, packed
@@ -98,21 +96,16 @@ RESERVED = {"manual", "region", "bootstrap", "oracle", "sarsa", *(a.name for a i
 
 
 # ---------------------------------------------------------------- one episode
-@lru_cache(maxsize=16)
-def _office(name: str):
-    return lab.load_office_named(name)
-
-
 def episode_row(job) -> dict:
     """One episode of the sweep, ``(office, n, seed, arm)``, as a checkpoint row: its figures,
     its decision times and every pick-up or delivery attempt ([type, the entity was in the named
     region, walking out of it, succeeded, reason])."""
     office, n, seed, arm = job
-    ep = lab.make_episode(_office(office), seed=seed, n_tasks=n, physics_dt=PHYSICS_DT)
-    policy = make_policy(arm.policy, ep.context, rng=np.random.default_rng([seed, n, 5]))
-    out = lab.run_episode(
-        ep, policy, rng=np.random.default_rng([seed, n]), filter_type=arm.filter,
-        particles=PARTICLES, time_limit_s=TIME_LIMIT_S, reward=arm.policy.reward.build(),
+    ep = lab.make_episode(office, seed=seed, n_tasks=n, physics_dt=PHYSICS_DT)
+    out = lab.run_spec(
+        ep, arm.policy, rng=np.random.default_rng([seed, n]),
+        policy_rng=np.random.default_rng([seed, n, 5]), filter_type=arm.filter,
+        particles=PARTICLES, time_limit_s=TIME_LIMIT_S,
     )  # fmt: skip
     r = out.result
     return {

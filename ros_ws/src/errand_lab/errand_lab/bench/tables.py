@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .stats import bootstrap_share, mean_ci95
+from ..stats import bootstrap_share, mean_ci95
 
 
 def failed_acts(row: dict) -> int:

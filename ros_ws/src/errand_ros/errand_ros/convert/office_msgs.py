@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 from builtin_interfaces.msg import Time
+from errand.observation import EntityInfo
 from errand_interfaces.msg import (
     Door,
     EntityModel,
@@ -13,10 +14,10 @@ from errand_interfaces.msg import (
     Room,
     WallSegment,
 )
+from errand_spec.codes import PERSON
 from geometry_msgs.msg import Point
 from nav_msgs.msg import OccupancyGrid
 
-from errand.observation import EntityInfo
 from errand_ros.convert.stamps_frames import MAP_FRAME
 
 
@@ -116,7 +117,7 @@ def policy_context(msg):
 
     _, priors = tracking_models_from_msg(msg)
     kinds = {e.id: e.kind for e in msg.entities}
-    return PolicyContext(office_geometry(msg), {e.id: e for e in priors if kinds[e.id] == 1})
+    return PolicyContext(office_geometry(msg), {e.id: e for e in priors if kinds[e.id] == PERSON})
 
 
 def office_geometry(msg):

@@ -7,11 +7,11 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+from errand.policy import Agent, PolicyState
+from errand.policy.spec import PolicyContext, kind_of, make_policy
+from errand.policy.weights import save_weights
 from rclpy.node import Node
 
-from errand.policy import Agent, PolicyState
-from errand.policy.spec import make_policy
-from errand.policy.weights import save_weights
 from errand_ros import graph
 from errand_ros.convert.belief_msgs import beliefs_dict
 from errand_ros.convert.office_msgs import policy_context
@@ -43,8 +43,8 @@ class PolicyNode(Node):
     def __init__(self, **kwargs):
         super().__init__("policy", **kwargs)
         self.config = config_from(declare(self, PARAMS))
-        self.reward = self.config.spec.reward.build()
-        self.agent = None  # the policy is built on /office's geometry
+        self.reward = self.config.reward
+        self.agent = None  # built at once, or on /office's geometry for a kind that needs it
         self.robot = RobotView()
         self._smoothed = SmoothedBeliefsClient(self, self._maybe_decide)
         self._odom_stamp = self._tasks_stamp = None
@@ -64,11 +64,12 @@ class PolicyNode(Node):
         self.create_timer(self.config.decide_period_s, self._maybe_decide)
         self.health = node_reports.policy(self)
         if (sr := self.reward.state_reward) is not None:
-            self.get_logger().info(
-                f"shaped reward: {sr.source} x {sr.scale} over {len(sr.values)} abstract states"
-            )
-        self.get_logger().info(f"policy '{self.config.spec.kind}'; waiting for /office and "
-                               "/beliefs")  # fmt: skip
+            self.get_logger().info(f"shaped reward: {sr.source} x {sr.scale} over "
+                                   f"{len(sr.values)} abstract states")  # fmt: skip
+        kind = self.config.spec.kind
+        self.get_logger().info(f"policy '{kind}'; waiting for /office and /beliefs")
+        if not kind_of(self.config.spec).needs_office:
+            self._start(PolicyContext())
 
     def _on_office(self, msg):
         self.regions = (
@@ -78,11 +79,13 @@ class PolicyNode(Node):
         if warning := shaped_reward_warning(self.reward, self.regions[0]):
             self.get_logger().warning(warning)
         if self.agent is None:  # the office's geometry, once
-            spec = self.config.spec
-            policy = make_policy(spec, policy_context(msg), smoothed=self._smoothed.pop)
-            self.agent = Agent(policy, self.reward)
-            self._resume()
-            self.get_logger().info(spec.describe())
+            self._start(policy_context(msg))
+
+    def _start(self, context):
+        spec = self.config.spec
+        self.agent = Agent(make_policy(spec, context, smoothed=self._smoothed.pop), self.reward)
+        self._resume()
+        self.get_logger().info(spec.describe())
 
     def _smoothed_due(self) -> bool:
         """Learning: ask the tracker for the smoothed beliefs the next backup needs; True while
@@ -117,8 +120,7 @@ class PolicyNode(Node):
 
     def _on_event(self, msg):
         if self.agent is not None and self.agent.on_event(
-            msg.type, msg.command_id, msg.object_id, msg.person_id, self.tasks,
-            refused=msg.refused,
+            msg.type, msg.command_id, msg.object_id, msg.person_id, self.tasks, refused=msg.refused
         ):  # fmt: skip
             self._ended_wall = time.perf_counter()
             self.robot.wait_for(msg)
@@ -141,10 +143,8 @@ class PolicyNode(Node):
         took = (s.running_id, tuple(s.held))
         if any(took) and took != getattr(self, "_took", None):
             self._took = took
-            self.get_logger().info(
-                f"taking over: command {s.running_id or '-'} running, holding "
-                f"{', '.join(s.held) or 'nothing'}"
-            )
+            self.get_logger().info(f"taking over: command {s.running_id or '-'} running, holding "
+                                   f"{', '.join(s.held) or 'nothing'}")  # fmt: skip
 
     def state(self, beliefs_msg, robot_xy, tasks, t: float) -> PolicyState:
         """A decision's state; what the robot holds and has handed over is the robot's report."""

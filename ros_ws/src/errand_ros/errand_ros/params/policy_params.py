@@ -5,11 +5,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from errand.policy.core import ShapedReward
+from errand.policy.core import Reward, ShapedReward
 from errand.policy.manual import ManualConfig
 from errand.policy.pouct import ROLLOUTS, PouctConfig
 from errand.policy.sarsa import SarsaConfig
 from errand.policy.spec import PolicySpec, RewardSpec
+
 from errand_ros.params.descriptors import Param, ParameterError, build, check_fields
 
 #: PouctConfig field -> parameter (its own cost_per_s is the reward's).
@@ -78,13 +79,15 @@ PARAMS = [
 @dataclass(frozen=True)
 class PolicyNodeConfig:
     """policy_node's parameters (``PARAMS``), read once: the policy (a PolicySpec), where
-    online-learned weights go, how often an idle node looks for work, and the weights file's own
-    record (``trained``: saved again with the weights learned online)."""
+    online-learned weights go, how often an idle node looks for work, the weights file's own
+    record (``trained``: saved again with the weights learned online) and the reward the spec
+    names, built (its shaped-reward file read once)."""
 
     spec: PolicySpec
     weights_out: str
     decide_period_s: float
     trained: dict
+    reward: Reward
 
     def __post_init__(self):
         check_fields(self, PARAMS)
@@ -104,7 +107,7 @@ def config_from(p: dict) -> PolicyNodeConfig:
         reward = build(RewardSpec, p, {"cost_per_s": "cost_per_s", "scale": "shaped_reward.scale",
                                        "file": "shaped_reward.file"}, shaped=shaped)  # fmt: skip
         try:
-            reward.build()
+            built = reward.build()
         except (MDPError, OSError) as exc:
             raise ValueError(f"parameter 'shaped_reward.file': {exc}") from None
         sarsa, trained = None, {}
@@ -115,13 +118,17 @@ def config_from(p: dict) -> PolicyNodeConfig:
             mode = p["state_mode"] or trained.get("state_mode") or "most_likely"
             sarsa = build(SarsaConfig, {**p, "state_mode": mode}, q_form=trained["q_form"],
                           act_min=float(trained.get("act_min", 0.0)))  # fmt: skip
-        fields = {**POUCT_PARAMS, "rollout": "pouct.rollout"}
+        # the chosen kind's settings (another kind's parameters are not read)
+        pouct, manual = PouctConfig(), ManualConfig()
+        if p["policy"] == "pouct":
+            pouct = build(PouctConfig, p, {**POUCT_PARAMS, "rollout": "pouct.rollout"})
+        elif p["policy"] == "manual":
+            manual = build(ManualConfig, p)
         spec = PolicySpec(
             p["policy"], weights=p["weights"], sarsa=sarsa, epsilon=p["epsilon"],
-            learning=p["learning"], pouct=build(PouctConfig, p, fields),
-            manual=build(ManualConfig, p), reward=reward, seed=p["seed"],
+            learning=p["learning"], pouct=pouct, manual=manual, reward=reward, seed=p["seed"],
         )  # fmt: skip
-        return PolicyNodeConfig(spec, p["weights_out"], p["decide_period_s"], trained)
+        return PolicyNodeConfig(spec, p["weights_out"], p["decide_period_s"], trained, built)
     except WeightsError as exc:
         raise ParameterError(f"parameter 'weights': {exc}") from None
     except ValueError as exc:
