@@ -197,19 +197,19 @@ def fig25_row(N: int, seed: int, expert: str, steps: int) -> dict:
             "acceptance_rate": post.acceptance_rate}  # fmt: skip
 
 
-def checkpointed(plan: list, rows_path: Path, quick: bool, fan, job, say) -> list[dict]:
-    """The rows of ``plan`` ((N, seed, expert, steps) keys): those in ``rows_path`` taken from
+def checkpointed(plan: list, rows_file: Path, quick: bool, fan, job, say) -> list[dict]:
+    """The rows of ``plan`` ((N, seed, expert, steps) keys): those in ``rows_file`` taken from
     there, the rest run by ``job`` on ``fan`` and appended to it as each finishes (a quick run
     neither reads nor writes it); ``say(row)`` prints each new row."""
     done = {}
     if not quick:
-        for r in stored_rows(rows_path):
+        for r in stored_rows(rows_file):
             done[(r["N"], r["seed"], r["expert"], r["steps"])] = r
     todo = [key for key in plan if key not in done]
     for r in fan.as_done(job, todo):  # each row's draws are its own seed's
         done[(r["N"], r["seed"], r["expert"], r["steps"])] = r
         if not quick:
-            with rows_path.open("a") as f:
+            with rows_file.open("a") as f:
                 f.write(json.dumps(r) + "\n")
         say(r)
     return [done[key] for key in plan]
@@ -219,7 +219,7 @@ def _fig25_job(key) -> dict:
     return fig25_row(*key)
 
 
-def fig25(quick: bool, rows_path: Path, fan) -> dict:
+def fig25(quick: bool, rows_file: Path, fan) -> dict:
     plan = []
     for N in (10, 30) if quick else (10, 30, 100, 300, 1000):
         seeds = 1 if (quick or N == 1000) else 5
@@ -227,7 +227,7 @@ def fig25(quick: bool, rows_path: Path, fan) -> dict:
         for seed in range(seeds):
             for expert in ("q_learning", "k_step"):
                 plan.append((N, seed, expert, steps))
-    rows = checkpointed(plan, rows_path, quick, fan, _fig25_job, lambda r: print(
+    rows = checkpointed(plan, rows_file, quick, fan, _fig25_job, lambda r: print(
         f"fig25 N {r['N']} seed {r['seed']} {r['expert']}: reward loss BIRL "
         f"{r['birl']['reward_loss']:.3f} LP {r['lp']['reward_loss']:.3f}; policy loss "
         f"BIRL {r['birl']['policy_loss']:.3f} LP {r['lp']['policy_loss']:.3f} "
@@ -289,14 +289,14 @@ def _mixing_job(key) -> dict:
     return mixing_row(*key)
 
 
-def mixing(quick: bool, rows_path: Path, fan) -> dict:
+def mixing(quick: bool, rows_file: Path, fan) -> dict:
     """Is fig25's BIRL mixing? The same rows at fig25's chain length and at ~200 N steps, four
     chains from random starts: R-hat per state (< 1.1: mixed), the pooled mean's losses beside
     LP IRL's, paired by seed."""
     plan = [(N, seed, expert, steps)
             for N, seeds, experts, lengths in (MIXING_QUICK if quick else MIXING)
             for seed in range(seeds) for expert in experts for steps in lengths]  # fmt: skip
-    rows = checkpointed(plan, rows_path, quick, fan, _mixing_job, lambda r: print(
+    rows = checkpointed(plan, rows_file, quick, fan, _mixing_job, lambda r: print(
         f"mixing N {r['N']} seed {r['seed']} {r['expert']} {r['steps']} steps: R-hat median "
         f"{r['r_hat_median']:.2f} ({100 * r['r_hat_below_1_1']:.0f} % of states < 1.1); "
         f"policy loss BIRL {r['birl']['policy_loss']:.3f} LP {r['lp']['policy_loss']:.3f} "

@@ -246,16 +246,16 @@ def _run(item):
     return key, {**p, "kind": kind, **row, "wall_s": time.perf_counter() - t0}
 
 
-def run_jobs(jobs: list, rows_path: Path, workers) -> dict:
-    """{key: row} for every (key, kind, params) job, those in ``rows_path`` (and in its packed
-    copy ``rows_path``.gz, committed so that a long part resumes on a fresh clone) read back, the
+def run_jobs(jobs: list, rows_file: Path, workers) -> dict:
+    """{key: row} for every (key, kind, params) job, those in ``rows_file`` (and in its packed
+    copy ``rows_file``.gz, committed so that a long part resumes on a fresh clone) read back, the
     rest run (``workers``: the parsed command line's --workers and --ray) and appended as they
     finish."""
-    done = {r["key"]: r for r in stored_rows(rows_path)}
+    done = {r["key"]: r for r in stored_rows(rows_file)}
     todo = [j for j in jobs if j[0] not in done]
     if todo:
         print(f"{len(todo)} runs to go ({len(jobs) - len(todo)} checkpointed)", flush=True)
-        with fanout.from_args(workers, one_thread) as fan, rows_path.open("a") as f:
+        with fanout.from_args(workers, one_thread) as fan, rows_file.open("a") as f:
             for i, (key, row) in enumerate(fan.as_done(_run, todo), 1):
                 row["key"] = key
                 f.write(json.dumps(row) + "\n")
@@ -267,7 +267,7 @@ def run_jobs(jobs: list, rows_path: Path, workers) -> dict:
 
 
 # -- the parts
-def curves(cfg: dict, rows_path: Path, workers) -> dict:
+def curves(cfg: dict, rows_file: Path, workers) -> dict:
     jobs = []
     for problem, n_seeds in cfg["curve_seeds"].items():
         for theta in THETAS:
@@ -277,7 +277,7 @@ def curves(cfg: dict, rows_path: Path, workers) -> dict:
                     p = {"problem": problem, "theta": theta, "method": method, "seed": seed,
                          "steps": n, "every": cfg["every"]}  # fmt: skip
                     jobs.append((f"curve/{problem}/{theta}/{method}/{seed}/{n}", "curve", p))
-    rows = run_jobs(jobs, rows_path, workers)
+    rows = run_jobs(jobs, rows_file, workers)
     steps = {pr: list(range(cfg["every"], n + 1, cfg["every"]))
              for pr, n in cfg["curve_steps"].items()}  # fmt: skip
     summary: dict = {}
@@ -320,7 +320,7 @@ def curves(cfg: dict, rows_path: Path, workers) -> dict:
     return out
 
 
-def tables(cfg: dict, rows_path: Path, workers) -> dict:
+def tables(cfg: dict, rows_file: Path, workers) -> dict:
     """Tables 6.1 and 6.2 at each of ``table_thetas``: the first is the thesis' (0.8, section
     6.4), whose tables are the result; the others are ours (0.7, the sensor of our first runs),
     kept as a harder case, their spreads under ``by_theta``. At the thesis' theta, also with the
@@ -342,7 +342,7 @@ def tables(cfg: dict, rows_path: Path, workers) -> dict:
                                              cfg["test_episodes"], theta)))  # fmt: skip
                     key += (f"/reach{reach}" if reach != 1 else "") + "/crn"
                     jobs.append((key, "table", p))
-    rows = run_jobs(jobs, rows_path, workers)
+    rows = run_jobs(jobs, rows_file, workers)
     out = {"by_theta": {}, "by_reach": {}}
     for theta, reach in cases:
         mine = {k: r for k, r in rows.items()
@@ -399,7 +399,7 @@ def theorem(cfg: dict) -> dict:
     return out
 
 
-def dmc(cfg: dict, rows_path: Path, workers, thesis: bool = False, lam: bool = False) -> dict:
+def dmc(cfg: dict, rows_file: Path, workers, thesis: bool = False, lam: bool = False) -> dict:
     """Fig. 6.7: ours (8 tilings of 8 x 8, ``dmc_seeds`` x ``dmc_episodes``, DMC_METHODS) or,
     ``thesis``, as section 6.4 ran it (DMC_THESIS; the quick settings' ``dmc_thesis`` cut it)."""
     spec = {"tilings": 8, "tiles": 8, "seeds": cfg["dmc_seeds"], "episodes": cfg["dmc_episodes"],
@@ -419,7 +419,7 @@ def dmc(cfg: dict, rows_path: Path, workers, thesis: bool = False, lam: bool = F
                 if thesis:
                     p.update(tilings=spec["tilings"], tiles=spec["tiles"])
                 jobs.append((f"{prefix}/{delay}/{method}/{seed}/{spec['episodes']}", "dmc", p))
-    rows = run_jobs(jobs, rows_path, workers)
+    rows = run_jobs(jobs, rows_file, workers)
     out = {"delays": delays, "episodes": spec["episodes"], "seeds": spec["seeds"],
            "tilings": spec["tilings"], "tiles": spec["tiles"], "runs": len(rows),
            "compute_s": sum(r["wall_s"] for r in rows.values())}  # fmt: skip
@@ -568,14 +568,14 @@ def plot(out, plt):
     return fig
 
 
-def curves_part(cfg: dict, rows_path: Path, workers) -> dict:
+def curves_part(cfg: dict, rows_file: Path, workers) -> dict:
     """The figures at the top; "curves" keeps what they share."""
-    c = curves(cfg, rows_path, workers)
+    c = curves(cfg, rows_file, workers)
     return {"curves": c, **{fig: c.pop(fig) for fig in FIGS}}
 
 
-def tables_part(cfg: dict, rows_path: Path, workers) -> dict:
-    t = tables(cfg, rows_path, workers)
+def tables_part(cfg: dict, rows_file: Path, workers) -> dict:
+    t = tables(cfg, rows_file, workers)
     return {"tables": t, "table_6_1": t.pop("table_6_1_belief_space"),
             "table_6_2": t.pop("table_6_2_amdp")}  # fmt: skip
 
@@ -592,9 +592,9 @@ def main():
     # a quick run's rows are its own (and dropped when it starts), even with --out naming the
     # full run's file
     stem = path.stem.removesuffix("-quick") + ("-quick" if a.quick else "")
-    rows_path = results.rows_path(path.with_name(stem + ".json"), "rows")
-    if a.quick and rows_path.exists():
-        rows_path.unlink()
+    rows_file = results.rows_path(path.with_name(stem + ".json"), "rows")
+    if a.quick and rows_file.exists():
+        rows_file.unlink()
     out = previous(path, fresh=a.quick)
     out.update(header("smoothed_rl"))
     out["command"] = " ".join(["python", "bench/smoothed_rl.py", *sys.argv[1:]])
@@ -604,12 +604,12 @@ def main():
     # a part's wall_s is this call's (rows read back from the checkpoint cost nothing: each
     # part's compute_s sums its runs)
     run_parts(out, a.parts, {
-        "curves": lambda: curves_part(cfg, rows_path, a),
-        "tables": lambda: tables_part(cfg, rows_path, a),
+        "curves": lambda: curves_part(cfg, rows_file, a),
+        "tables": lambda: tables_part(cfg, rows_file, a),
         "theorem": lambda: {"theorem_5_2": theorem(cfg)},
-        "dmc": lambda: {"delayed_mountain_car": dmc(cfg, rows_path, a)},
-        "dmc_thesis": lambda: {"delayed_mountain_car_thesis": dmc(cfg, rows_path, a, True)},
-        "dmc_lambda": lambda: {"delayed_mountain_car_lambda": dmc(cfg, rows_path, a, lam=True)},
+        "dmc": lambda: {"delayed_mountain_car": dmc(cfg, rows_file, a)},
+        "dmc_thesis": lambda: {"delayed_mountain_car_thesis": dmc(cfg, rows_file, a, True)},
+        "dmc_lambda": lambda: {"delayed_mountain_car_lambda": dmc(cfg, rows_file, a, lam=True)},
         "delivery": lambda: {"delivery": delivery(cfg, a.quick, a.ray)},
     }, path, plot)  # fmt: skip
     print(f"done in {time.perf_counter() - t0:.0f} s")

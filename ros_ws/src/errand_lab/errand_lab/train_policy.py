@@ -247,10 +247,10 @@ class EpisodeJob:
 
 def run_job(job: EpisodeJob) -> dict:
     """One episode of ``job``: its figures, and the weights it ends with when it learned."""
-    s, spec = job.settings, job.episode
-    episode = make_episode(spec.office, seed=spec.scenario_seed, n_tasks=spec.n,
-                           gen_seed=spec.gen_seed)  # fmt: skip
-    rng = np.random.default_rng(spec.episode_seed)
+    s, where = job.settings, job.episode
+    episode = make_episode(where.office, seed=where.scenario_seed, n_tasks=where.n,
+                           gen_seed=where.gen_seed)  # fmt: skip
+    rng = np.random.default_rng(where.episode_seed)
     learned = job.policy.kind != "manual"
     out = run_spec(episode, job.policy, rng=rng, policy_rng=rng.spawn(1)[0] if learned else None,
                    particles=s.particles, lag_updates=s.lag_updates,
