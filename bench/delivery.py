@@ -44,7 +44,6 @@ from __future__ import annotations
 import json
 import sys
 import time
-from pathlib import Path
 
 import errand_lab.episode as lab_episode
 import numpy as np
@@ -56,6 +55,7 @@ from errand_lab.bench.results import (
     header,
     one_thread,
     parser,
+    print_section,
     results_path,
     rows_path,
     write,
@@ -373,11 +373,7 @@ def main():
     ap.add_argument("--markdown", action="store_true", help="print the results tables of --out")
     a = ap.parse_args()
     if a.markdown:
-        from errand_lab.report import render_section
-
-        path = Path(a.out or RESULTS / "delivery.json")
-        print(render_section(path.stem, json.loads(path.read_text())))
-        return
+        return print_section(a.out or RESULTS / "delivery.json")
     learned = sweep.sarsa(a.sarsa) if a.sarsa else None
     arms = [sweep.MANUAL, sweep.BOOTSTRAP, *([learned] if learned else []),
             *([sweep.oracle()] if a.oracle else []),

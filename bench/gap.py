@@ -26,7 +26,6 @@ Only the full settings (FULL) write bench/results/gap.json and .png.
 
 from __future__ import annotations
 
-import json
 import sys
 import time
 from pathlib import Path
@@ -40,6 +39,7 @@ from errand_lab.bench.results import (
     header,
     one_thread,
     parser,
+    print_section,
     results_path,
     rows_path,
     write,
@@ -140,10 +140,7 @@ def main() -> None:
     short = ["quick"] if a.quick else ([f"seeds{seeds}"] if seeds < FULL["seeds"] else [])
     path = results_path("gap", a.out, short)
     if a.markdown:
-        from errand_lab.report import render_section
-
-        print(render_section(path.stem, json.loads(path.read_text())))
-        return
+        return print_section(path)
     ckpt = rows_path(path, "checkpoint")
     sha = sweep.file_sha256(SHIPPED_WEIGHTS)
     by = read(Path(a.reuse), {MANUAL, ORACLE, SARSA}, sha)

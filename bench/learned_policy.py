@@ -35,7 +35,6 @@ p95 < 20 ms. Only a run of the full settings (FULL) writes bench/results/learned
 
 from __future__ import annotations
 
-import json
 import sys
 import time
 from pathlib import Path
@@ -48,6 +47,7 @@ from errand_lab.bench.results import (
     header,
     one_thread,
     parser,
+    print_section,
     results_path,
     rows_path,
     write,
@@ -209,11 +209,7 @@ def main() -> None:
     ap.add_argument("--markdown", action="store_true", help="print the results table of --out")
     a = ap.parse_args()
     if a.markdown:
-        from errand_lab.report import render_section
-
-        path = Path(a.out or RESULTS / "learned_policy.json")
-        print(render_section(path.stem, json.loads(path.read_text())))
-        return
+        return print_section(a.out or RESULTS / "learned_policy.json")
     if a.quick:
         a.seeds, a.sizes, a.unseen_offices, a.unseen_seeds = 2, "2,4", 1, 2
     a.sizes = tuple(int(x) for x in str(a.sizes).split(","))

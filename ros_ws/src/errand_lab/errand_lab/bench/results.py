@@ -139,6 +139,14 @@ def run_parts(out: dict, parts: str, runners: dict, path: Path, plot) -> None:
         print(f"{part}: done in {time.perf_counter() - t0:.0f} s", flush=True)
 
 
+def print_section(path: str | Path) -> None:
+    """A result file's section of docs/results.md, printed (a bench's ``--markdown``)."""
+    from errand_lab.report import render_section
+
+    path = Path(path)
+    print(render_section(path.stem, json.loads(path.read_text())))
+
+
 def header(name: str) -> dict:
     """The first keys of every result file."""
     return {
