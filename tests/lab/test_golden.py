@@ -11,6 +11,7 @@ change it rewrites them with ``python tests/lab/test_golden.py --write`` and say
 from __future__ import annotations
 
 import json
+import subprocess
 import sys
 from pathlib import Path
 
@@ -48,8 +49,13 @@ def episode_record(case, tmp: Path) -> dict:
 
 
 def trained_weights(tmp: Path) -> dict:
+    """The short training's weights file, in a process of its own (its worker processes are
+    forked from a process with no other threads)."""
     out = tmp / "train.yaml"
-    assert main([*TRAIN, "--out", str(out), "--run-dir", str(tmp / "run")]) == 0
+    argv = [*TRAIN, "--out", str(out), "--run-dir", str(tmp / "run")]
+    run = subprocess.run([sys.executable, "-m", "errand_lab.cli", *argv], capture_output=True,
+                         text=True, timeout=800)  # fmt: skip
+    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
     data = yaml.safe_load(out.read_text())
     data["trained"].pop("wall_s")  # the one wall-clock figure
     return data
