@@ -85,6 +85,8 @@ class EpisodeResult:
     finished: bool = False
     #: The reward after the last decision, to the end (its decisions carry the rest).
     final_reward: float = 0.0
+    #: (t, entity ids) of every observation that detected something: what the robot saw, when.
+    sightings: list = field(default_factory=list)
 
     @property
     def total_reward(self) -> float:
@@ -163,6 +165,8 @@ def run_delivery(
         if world.step_count % steps == 0:
             dets, fov = observe(world, infos, model, seeds[1])
             tracker.process(TrackerObservation(world.t, fov, model, tuple(dets)))
+            if dets:
+                result.sightings.append((world.t, tuple(d.entity_id for d in dets)))
     result.duration_s = world.t
     result.path_m = float(getattr(world, "trajectory_length_m", 0.0))
     result.final_reward = agent.finish(world.t)

@@ -28,6 +28,7 @@ from pathlib import Path
 from office_sim import CONFIG_DIR
 
 from .policy_results import (
+    calibration,
     delivery,
     gap,
     learned_policy,
@@ -67,6 +68,7 @@ def load(results_dir: Path) -> dict[str, dict]:
 #: The tables of each kind of result: the JSON's "benchmark" key, or the file's stem.
 RENDERERS = {
     "bags": bags,
+    "calibration": calibration,
     "birl": birl,
     "brs": brs,
     "delivery": delivery,
@@ -85,6 +87,11 @@ RENDERERS = {
 
 #: What each result measures and against what (static; no figures).
 DESCRIPTIONS = {
+    "calibration": "POUCT's model of the task (errand.policy.pouct) against the simulator: for "
+    "every decision of the manual policy and of POUCT, what the model predicts of the chosen "
+    "action (its duration, the chance a pick-up or delivery succeeds, the chance a move shows a "
+    "needed entity) beside what the simulator then did. `calibration_before` is the model before "
+    "its terms were fitted, on the same seeds; the terms were fitted on seeds 100-109.",
     "bags": "The bag recorder (`./errand bag record`) against a publisher on the same machine, "
     "with small (laser-scan sized) and large messages over reliable QoS, and the player's "
     "timing against the recorded log times. The reference is the offered load: every message "
@@ -177,6 +184,7 @@ GENERIC = "A result file with no renderer of its own: its figures are in the JSO
 
 #: The table of contents' line of each result (static).
 TITLES = {
+    "calibration": "the planner's model against the simulator (calibration)",
     "bags": "the bag recorder's throughput and the player's timing",
     "birl": "Bayesian IRL: PolicyWalk's cost, BIRL against LP IRL, priors, mixing (ch. 2)",
     "brs": "Bayesian Reward Shaping: random MDPs, the knowledge prior, the delivery task (ch. 4)",

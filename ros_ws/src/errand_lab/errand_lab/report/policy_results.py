@@ -432,6 +432,52 @@ def pouct_rollouts(out: dict) -> str:
     ])  # fmt: skip
 
 
+# ---------------------------------------------------------------- calibration
+def calibration(out: dict) -> str:
+    """bench/calibration.py's result: POUCT's model against the simulator, per office, policy
+    and action type, with the calibration curves of its probabilities."""
+    cfg = out.get("config", {})
+    model = cfg.get("model", {})
+    terms = ", ".join(f"{k} {model[k]}" for k in ("speed_mps", "step_s", "turn_s", "handle_s",
+                                                 "move_sees") if k in model)  # fmt: skip
+    rows, bins = [], []
+    for cell, c in out["cells"].items():
+        office, _, which = cell.partition("/")
+        for kind in ("move", "pick_up", "deliver"):
+            e = c.get(kind, {})
+            if not e.get("decisions"):
+                continue
+            key = "sight" if kind == "move" else "success"
+            pr, ob = e[key]["predicted"], e[key]["observed"]
+            ratio = e.get("observed_over_predicted")
+            pred_s, obs_s = e["predicted_s"].get("mean"), e["observed_s"].get("mean")
+            within = abs(pred_s - obs_s) / obs_s <= 0.1 if pred_s and obs_s else None
+            close = abs(pr["mean"] - ob["mean"]) <= 0.05 if pr.get("mean") is not None else None
+            rows.append([office, which, kind, f"{e['decisions']} ({e['timed_out']} / "
+                         f"{e['refused']})", ci(e["predicted_s"], 1), ci(e["observed_s"], 1),
+                         num(ratio, 2), met(within), key, num(pr.get("mean"), 2),
+                         ci(ob, 2), met(close)])  # fmt: skip
+            for b in e[key]["bins"]:
+                bins.append([office, which, kind, f"[{b['lo']:.1f}, {b['hi']:.1f})",
+                             num(b["predicted"], 2), ci(b["observed"], 2),
+                             b["observed"]["n"]])  # fmt: skip
+    return "\n\n".join([
+        f"Settings: {cfg.get('seeds')} seeds from {cfg.get('seed_base', 0)} per office and "
+        f"size (n = {', '.join(map(str, cfg.get('sizes', [])))}), POUCT at "
+        f"{cfg.get('pouct_sims')} simulations a decision (thinking not charged); the model's "
+        f"terms: {terms}; {out.get('decisions')} decisions. Targets: mean duration within 10 % "
+        "of the simulator's, success within 0.05 of the observed rate.",
+        "Per action type (decisions: in all, timed-out moves / refused, both left out of the "
+        "durations), predicted and observed, mean [95 % interval]:\n\n"
+        + table("office | policy | action | decisions | predicted, s | observed, s | observed / "
+                "predicted | within 10 % | probability | predicted | observed | within 0.05",
+                rows),
+        "Calibration curves: decisions binned by the predicted probability, the observed rate "
+        "[95 % Wilson interval] in each bin:\n\n"
+        + table("office | policy | action | bin | predicted | observed | decisions", bins),
+    ])  # fmt: skip
+
+
 # ---------------------------------------------------------------- transfer
 def transfer(out: dict) -> str:
     """bench/transfer.py's result: the node graph against headless, and decision latency."""
