@@ -13,8 +13,9 @@ of ``--set FIELD=VALUE``) predicts:
   weighted by the predicted success; observed: the sim seconds to the command's ending event
   (moves that timed out, and refused commands, are counted apart: they measure the manual
   policy's move length and the robot's refusal, not the model);
-- **success** of a pick-up (the belief's P(object in r)) or a delivery (P(person in r) and still
-  there after the action's duration by the transition model); observed: PICKED_UP / DELIVERED;
+- **success** of a pick-up or a delivery: the chance the act finds its entity, sum over regions q
+  of the belief's P(entity in q) times the model's ``p_find`` (1 for q = r, else what the robot
+  sees of q from r or on its way there); observed: PICKED_UP / DELIVERED;
 - **sight** of a move: the chance that the arrival shows a needed entity in the region reached,
   1 - prod over needed entities (1 - ``move_sees`` P(e in r)); observed: one was detected during
   the command and really was in r when it ended.
@@ -135,17 +136,10 @@ def predict(planner: PouctPolicy, state, action) -> dict:
         miss = np.prod([1.0 - c.move_sees * p for p in ps])
         return {"duration_s": d_ok, "sight": float(1.0 - miss), "p_needed": ps, **drive}
     who = action.object_id if action.type == PICK_UP else action.person_id
-    there = float(np.asarray(state.beliefs[who])[r]) if who in state.beliefs else 0.0
-    stay = 1.0
-    if action.type == DELIVER and who in planner.people:
-        prior = planner.people[who]
-        steps = max(0, int(round(d_ok / prior.period_s)))
-        stay = float(np.linalg.matrix_power(prior.transition, steps)[r, r])
-    p = there * stay
-    belief = [float(x) for x in state.beliefs[who]] if who in state.beliefs else []
-    return {"duration_s": p * d_ok + (1.0 - p) * d_fail, "success": p, "p_there": there,
-            "stay": stay, "region": r, "from_region": int(np.argmin(problem.drive0)),
-            "belief": belief, **drive}  # fmt: skip
+    belief = np.asarray(state.beliefs[who], dtype=float) if who in state.beliefs else np.zeros(1)
+    p = float(sum(b * problem.p_find(-1, r, q) for q, b in enumerate(belief)))
+    return {"duration_s": p * d_ok + (1.0 - p) * d_fail, "success": p,
+            "p_there": float(belief[r]) if belief.size > r else 0.0, **drive}  # fmt: skip
 
 
 def episode_records(job) -> list[dict]:

@@ -39,21 +39,30 @@ def action(problem, kind, region):
     return next(a for a in problem.actions if a.kind == kind and a.region == region)
 
 
-def test_a_pick_up_where_the_object_is_takes_its_drive_a_look_and_the_hand():
+def test_a_pick_up_where_the_object_is_takes_its_drive_and_the_hand():
     _, problem, model = model_of()
     s = State(-1, -1, (1, 2), frozenset({0}))  # the cup in b, ann in c, the robot at a
     s2, o, r, n = model.sample(s, action(problem, PICK_UP, 1))
-    # 2 (step) + 8 m at 1 m/s + 4 (one look) + 1 (hand) = 15 s
-    assert (s2.held, s2.at, o.ok, r, n) == (0, 1, True, -15.0, 1)
+    # 2 (step) + 8 m at 1 m/s + 1 (hand) = 11 s: the approach sees the cup as it drives, no look
+    assert (s2.held, s2.at, o.ok, r, n) == (0, 1, True, -11.0, 1)
     assert o.seen == (True, False)  # the look shows the cup in b, not ann
 
 
 def test_a_pick_up_where_the_object_is_not_looks_twice_and_fails():
     _, problem, model = model_of({"cup": np.array([0.5, 0.0, 0.5]), **{"ann": CERTAIN["ann"]}})
-    s = State(-1, -1, (0, 2), frozenset({0}))  # the cup is in a, the robot tries c
+    s = State(-1, -1, (2, 2), frozenset({0}))  # the cup is in c, the robot tries a, where it is
+    s2, o, r, _ = model.sample(s, action(problem, PICK_UP, 0))  # c is 16 m off: never seen
+    assert (s2.held, s2.at, o.ok) == (-1, 0, False)
+    assert r == -(2 + 0 + 2 * 4 + 1)
+
+
+def test_an_act_finds_its_entity_where_it_sees_it_on_the_way_and_ends_there():
+    _, problem, model = model_of({"cup": np.array([0.5, 0.0, 0.5]), **{"ann": CERTAIN["ann"]}})
+    assert problem.p_find(-1, 2, 1) == 1.0 and problem.p_find(-1, 0, 2) == 0.0
+    s = State(-1, -1, (1, 2), frozenset({0}))  # the cup is in b, on the way from a to c
     s2, o, r, _ = model.sample(s, action(problem, PICK_UP, 2))
-    assert (s2.held, s2.at, o.ok) == (-1, 2, False)
-    assert r == -(2 + 16 + 2 * 4 + 1)
+    assert (s2.held, s2.at, o.ok) == (0, 1, True)
+    assert r == -(2 + 16 + 1)  # the drive to c is what the model charges
 
 
 def test_a_delivery_to_the_person_where_she_is_earns_the_priority_and_ends_the_task():
@@ -61,7 +70,7 @@ def test_a_delivery_to_the_person_where_she_is_earns_the_priority_and_ends_the_t
     s = State(1, 0, (2,), frozenset({0}))  # holding the cup at b; ann in c
     s2, o, r, _ = model.sample(s, action(problem, DELIVER, 2))
     assert (s2.held, s2.open, o.ok) == (-1, frozenset(), True)
-    assert r == pytest.approx(5.0 - (2 + 8 + 4 + 1))
+    assert r == pytest.approx(5.0 - (2 + 8 + 1))
     s3, _, r3, n3 = model.sample(s2, action(problem, DELIVER, 2))  # nothing left to do
     assert (s3, r3, n3) == (s2, 0.0, 1)
 

@@ -15,18 +15,22 @@ Actions
     ``SarsaPolicy.candidates``. A PICK_UP needs free hands; a DELIVER the task's object in hand.
 Transition
     An action lasts its drive (the office's path distances over ``speed_mps``) and, for a pick-up
-    or a delivery, a look (one turn, ``turn_s``), the approach and the hand (``handle_s``); a
-    failed one looks twice; every command costs ``step_s`` more (it stops, a decision is made, it
-    starts again), so that a move right before an act in the same region is not free. Over that
-    time every person moves by their region transition matrix (the tracker's, from /office),
-    raised to the action's duration; objects stay unless held. A pick-up succeeds when the object
-    is in the region named, a delivery when the person is (at the end of the approach).
+    or a delivery, the approach's end and the hand (``handle_s``); a failed one also looks twice
+    (``turn_s`` each: a full turn, then a second viewpoint); every command costs ``step_s`` more
+    (it stops, a decision is made, it starts again). A found entity needs no look: the approach
+    watches with the camera as it drives and goes to the entity where it sees it. Over that time
+    every person moves by their region transition matrix (the tracker's, from /office), raised to
+    the action's duration; objects stay unless held. A pick-up or delivery at r finds its entity
+    in region q with the chance the robot sees q from r or on its way there (``find``: 1 for
+    q = r, else the larger of the office geometry's visibility and route visibility), and ends
+    where it found it. These terms are the simulator's, measured (bench/calibration.py,
+    docs/policy.md).
 Reward
     Smoothed Sarsa's: the task's priority on delivery, minus ``cost_per_s`` per second.
 Observation
     Whether the action succeeded, and which needed entities were seen in the region reached: all
     of those there after a pick-up's or a delivery's look (a full turn), each with probability
-    ``move_sees`` after a move (the camera's 60 degrees on arrival).
+    ``move_sees`` after a move (the camera on the way in and on arrival).
 
 Rollouts follow the manual policy's rule on the simulated state (``rollout: manual``: serve the
 highest priority task where its entity is in that state, so a rollout's return is what finishing
@@ -84,11 +88,14 @@ class PouctConfig:
                            lo_open=True)  # fmt: skip
     p_min: float = spec(0.02, 0.0, 1.0, "a region is a candidate where P(entity) > this")
     here_m: float = spec(1.0, 0.0, 100.0, "no move to a region whose mean is this near, m")
-    speed_mps: float = spec(0.8, 0.0, 5.0, "the robot's drive speed, m/s", lo_open=True)
-    turn_s: float = spec(4.2, 0.0, 60.0, "one look: a full turn on the spot, s")
-    handle_s: float = spec(1.0, 0.0, 60.0, "the approach's last metre and the grasp, s")
-    move_sees: float = spec(0.3, 0.0, 1.0, "chance a move's arrival view shows an entity there")
-    step_s: float = spec(2.0, 0.0, 60.0, "each command's own cost: stop, decide, start again, s")
+    speed_mps: float = spec(0.95, 0.0, 5.0, "the robot's speed over the office's path "
+                            "distances, m/s", lo_open=True)  # fmt: skip
+    turn_s: float = spec(4.6, 0.0, 60.0, "one look of a failed act (a failed act looks twice), s")
+    handle_s: float = spec(
+        0.4, 0.0, 60.0, "a found act's approach end and grasp beyond the drive, s"
+    )
+    move_sees: float = spec(0.9, 0.0, 1.0, "chance a move shows an entity in the region reached")
+    step_s: float = spec(1.6, 0.0, 60.0, "each command's own cost: stop, decide, start again, s")
     cost_per_s: float = spec(1.0, 0.0, 1e6, "reward: cost per sim second")
     rollout: str = "manual"
 
@@ -165,6 +172,16 @@ class Problem:
     drive: np.ndarray  # (R, R) s between regions
     actions: list[MacroAction]
     here: frozenset  # regions whose mean is where the robot stands (a move there ends at once)
+    #: (R + 1, R, R): an act at r from region s (the last row: from where the robot stands) finds
+    #: an entity that is in q with this chance
+    find: np.ndarray | None = None
+
+    def p_find(self, at: int, region: int, where: int) -> float:
+        """The chance an act at ``region`` from ``at`` (-1: the start) finds an entity in
+        ``where`` (1 where they are the same region; 0 without a find table)."""
+        if where == region:
+            return 1.0
+        return 0.0 if self.find is None else float(self.find[at, region, where])
 
 
 class Model(pomdp_py.BlackboxModel):
@@ -182,7 +199,7 @@ class Model(pomdp_py.BlackboxModel):
             drive = 600.0  # unreachable by the office's graph: a long way round
         if action.kind == MOVE_TO:
             return float(c.step_s + drive)
-        looks = 1 if ok else 2
+        looks = 0 if ok else 2
         return float(c.step_s + drive + looks * c.turn_s + c.handle_s)
 
     def sample(self, state: State, action: MacroAction):
@@ -191,22 +208,21 @@ class Model(pomdp_py.BlackboxModel):
             return state, Seen(True, ()), 0.0, 1
         locs = list(state.locs)
         t = action.task
-        ok = True
-        if action.kind == PICK_UP:
-            ok = state.held < 0 and t in state.open and locs[p.obj_slot[t]] == action.region
-        elif action.kind == DELIVER:
-            ok = state.held == t and locs[p.person_slot[t]] == action.region
+        ok, end = True, action.region
+        if action.kind in (PICK_UP, DELIVER):
+            can = (state.held < 0 and t in state.open) if action.kind == PICK_UP else (
+                state.held == t)  # fmt: skip
+            where = locs[p.obj_slot[t] if action.kind == PICK_UP else p.person_slot[t]]
+            ok = can and self.rng.uniform() < p.p_find(state.at, action.region, where)
+            end = where if ok else action.region
         dt = self.duration(state, action, ok)
         for slot, move in enumerate(p.moves):  # people walk while the robot acts
             if move is not None:
                 locs[slot] = move(locs[slot], dt, self.rng)
         held, open_, reward = state.held, state.open, -c.cost_per_s * dt
         if action.kind == DELIVER and ok:
-            # the person may walk off during the approach: judged where they are at the end
-            ok = locs[p.person_slot[t]] == action.region
-            if ok:
-                held, open_ = -1, state.open - {t}
-                reward += p.tasks[t].priority
+            held, open_ = -1, state.open - {t}
+            reward += p.tasks[t].priority
         elif action.kind == PICK_UP and ok:
             held = t
         if action.kind == MOVE_TO:  # the camera's view on arrival: part of the region
@@ -214,7 +230,7 @@ class Model(pomdp_py.BlackboxModel):
             seen = tuple(r == action.region and self.rng.uniform() < see for r in locs)
         else:  # a pick-up's or a delivery's look turns a full circle: the whole region
             seen = tuple(r == action.region for r in locs)
-        return State(action.region, held, tuple(locs), open_), Seen(ok, seen), reward, 1
+        return State(end, held, tuple(locs), open_), Seen(ok, seen), reward, 1
 
 
 class ActionSet(pomdp_py.RolloutPolicy):
@@ -336,6 +352,7 @@ class PouctPolicy(Policy):
         self.rng = rng if rng is not None else np.random.default_rng(0)
         self.seed, self.decisions = seed, 0
         self._powers: dict = {}
+        self._find: np.ndarray | None = None
         self.last: dict = {}
 
     # a person's region after ``dt`` seconds: the transition matrix to the power dt / period
@@ -397,7 +414,17 @@ class PouctPolicy(Policy):
         dist0 = self.geometry.distance_from(state.robot_xy)
         here = frozenset(np.flatnonzero(dist0 <= self.config.here_m).tolist())
         return Problem(tasks, entities, obj_slot, person_slot, moves, dist0 / speed,
-                       self.geometry.path / speed, actions, here)  # fmt: skip
+                       self.geometry.path / speed, actions, here,
+                       self._find_table(int(np.argmin(dist0))))  # fmt: skip
+
+    def _find_table(self, start: int) -> np.ndarray:
+        """Problem.find: from each region, and (last row) from the start's nearest region."""
+        if self._find is None:
+            g = self.geometry
+            vis = np.broadcast_to(g.visibility, (len(g.names),) * 3)
+            route = g.route_visibility if g.route_visibility is not None else vis
+            self._find = np.clip(np.maximum(vis, route), 0.0, 1.0)
+        return np.concatenate([self._find, self._find[start : start + 1]])
 
     def particles(self, state: PolicyState, problem: Problem) -> list[State]:
         """``num_particles`` states drawn from the tracker's (independent) beliefs."""
