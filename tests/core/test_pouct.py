@@ -45,7 +45,7 @@ def test_a_pick_up_where_the_object_is_takes_its_drive_and_the_hand():
     s2, o, r, n = model.sample(s, action(problem, PICK_UP, 1))
     # 2 (step) + 8 m at 1 m/s + 1 (hand) = 11 s: the approach sees the cup as it drives, no look
     assert (s2.held, s2.at, o.ok, r, n) == (0, 1, True, -11.0, 1)
-    assert o.seen == (True, False)  # the look shows the cup in b, not ann
+    assert o.seen == (-1, -1)  # the cup is in hand; ann in c, 8 m beyond the camera's range
 
 
 def test_a_pick_up_where_the_object_is_not_looks_twice_and_fails():
@@ -81,7 +81,7 @@ def test_people_move_by_their_matrix_over_the_actions_duration():
     _, problem, model = model_of(people={"ann": walks}, config=config)
     s = State(-1, -1, (1, 2), frozenset({0}))
     s2, o, _, _ = model.sample(s, action(problem, MOVE_TO, 1))  # P^n: ann is in b after any n
-    assert s2.locs == (1, 1) and o.seen == (True, True)  # a move that sees all (move_sees = 1)
+    assert s2.locs == (1, 1) and o.seen == (1, 1)  # a move that sees all there (move_sees = 1)
 
 
 def test_with_a_certain_belief_and_a_large_budget_it_takes_the_oracles_action():
@@ -155,9 +155,9 @@ def test_the_belief_rollout_serves_by_the_belief_not_by_the_state_it_is_given():
     s = State(-1, -1, (2, 2), frozenset({0}))  # the cup is really in c
     b, c = action(problem, PICK_UP, 1), action(problem, PICK_UP, 2)
     assert roll.rollout(s, ()) == b  # the manual rule on the state would go to c at once
-    looked_in_b = ((b, Seen(False, (False, False))),)
+    looked_in_b = ((b, Seen(False, (-1, -1))),)
     assert roll.rollout(s, looked_in_b) == c  # looked in b and did not see it: the next likeliest
-    seen_in_c = ((action(problem, MOVE_TO, 2), Seen(True, (True, False))),)
+    seen_in_c = ((action(problem, MOVE_TO, 2), Seen(True, (2, -1))),)
     assert roll.rollout(State(2, -1, (2, 2), frozenset({0})), seen_in_c) == c
-    seen_in_a = ((action(problem, MOVE_TO, 0), Seen(True, (True, False))),)  # a sighting wins
+    seen_in_a = ((action(problem, MOVE_TO, 0), Seen(True, (0, -1))),)  # a sighting wins
     assert roll.rollout(s, seen_in_a) == action(problem, PICK_UP, 0)

@@ -28,9 +28,10 @@ Transition
 Reward
     Smoothed Sarsa's: the task's priority on delivery, minus ``cost_per_s`` per second.
 Observation
-    Whether the action succeeded, and which needed entities were seen in the region reached: all
-    of those there after a pick-up's or a delivery's look (a full turn), each with probability
-    ``move_sees`` after a move (the camera on the way in and on arrival).
+    Whether the action succeeded, and where each needed entity was seen, if it was: the robot's
+    camera sees an entity in a region q it sees on its way or at its goal (``find``) with
+    probability ``move_sees`` times that, and an act's own region wholly (the approach looks
+    there). The robot sees all the way, not only on arrival, as the tracker does.
 
 Rollouts follow the manual policy's rule on the simulated state (``rollout: manual``: serve the
 highest priority task where its entity is in that state, so a rollout's return is what finishing
@@ -145,7 +146,8 @@ class MacroAction(pomdp_py.Action):
 
 
 class Seen(pomdp_py.Observation):
-    """The action succeeded (``ok``), and which needed entities were in the region reached."""
+    """The action succeeded (``ok``), and where each needed entity was seen (``seen[slot]``: its
+    region, -1 where it was not seen)."""
 
     def __init__(self, ok: bool, seen: tuple):
         self.ok, self.seen = ok, seen
@@ -225,12 +227,20 @@ class Model(pomdp_py.BlackboxModel):
             reward += p.tasks[t].priority
         elif action.kind == PICK_UP and ok:
             held = t
-        if action.kind == MOVE_TO:  # the camera's view on arrival: part of the region
-            see = c.move_sees
-            seen = tuple(r == action.region and self.rng.uniform() < see for r in locs)
-        else:  # a pick-up's or a delivery's look turns a full circle: the whole region
-            seen = tuple(r == action.region for r in locs)
+        carried = p.obj_slot[held] if held >= 0 else -1
+        seen = tuple(
+            -1 if slot == carried or self.rng.uniform() >= self.p_see(state.at, action, q)
+            else q for slot, q in enumerate(locs)
+        )  # fmt: skip
         return State(end, held, tuple(locs), open_), Seen(ok, seen), reward, 1
+
+    def p_see(self, at: int, action: MacroAction, where: int) -> float:
+        """The chance the robot sees an entity in ``where`` during ``action`` from ``at``: an
+        act's own region wholly; else what it sees on its way and at its goal, times
+        ``move_sees``."""
+        if action.kind != MOVE_TO and where == action.region:
+            return 1.0
+        return self.c.move_sees * self.p.p_find(at, action.region, where)
 
 
 class ActionSet(pomdp_py.RolloutPolicy):
@@ -302,8 +312,8 @@ class BeliefRollout(ManualRollout):
         for a, o in history or ():
             if not isinstance(o, Seen) or not o.seen:
                 continue
-            if o.seen[slot]:
-                seen_at = a.region
+            if o.seen[slot] >= 0:
+                seen_at = o.seen[slot]
             elif a.kind != MOVE_TO:  # a full look there, without it
                 looked.add(a.region)
                 seen_at = None if seen_at == a.region else seen_at
@@ -383,16 +393,20 @@ class PouctPolicy(Policy):
         names = list(state.region_names)
         tasks = list(state.tasks)
         entities, obj_slot, person_slot, moves = [], [], [], []
+        slot_of: dict[str, int] = {}  # one slot an entity: a person of two tasks is one person
+
+        def slot(entity: str, move) -> int:
+            if entity not in slot_of:
+                slot_of[entity] = len(entities)
+                entities.append(entity)
+                moves.append(move)
+            return slot_of[entity]
+
         for task in tasks:
-            if task.object_id in state.held:
-                obj_slot.append(-1)
-            else:
-                obj_slot.append(len(entities))
-                entities.append(task.object_id)
-                moves.append(None)
-            person_slot.append(len(entities))
-            entities.append(task.person_id)
-            moves.append(self._move(task.person_id) if task.person_id in self.people else None)
+            held = task.object_id in state.held
+            obj_slot.append(-1 if held else slot(task.object_id, None))
+            who = task.person_id
+            person_slot.append(slot(who, self._move(who) if who in self.people else None))
         actions, seen = [], set()
         for i, task in enumerate(tasks):
             for who, kind in ((task.object_id, PICK_UP), (task.person_id, DELIVER)):

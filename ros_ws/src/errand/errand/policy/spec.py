@@ -22,11 +22,12 @@ from typing import Callable
 import numpy as np
 from errand_spec import check_fields, spec
 
-from . import manual, pouct, sarsa
+from . import manual, pouct, rollout, sarsa
 from .core import Policy, Reward, ShapedReward
 from .features import OfficeGeometry
 from .manual import ManualConfig
 from .pouct import PouctConfig
+from .rollout import RolloutConfig
 from .sarsa import SarsaConfig
 
 
@@ -61,13 +62,15 @@ class PolicySpec:
 
     Attributes
     ----------
-    kind : a key of :data:`KINDS` (manual, sarsa, pouct; oracle, oracle_priority and
+    kind : a key of :data:`KINDS` (manual, sarsa, pouct, rollout; oracle, oracle_priority and
         belief_order once errand_lab is imported).
     weights : sarsa: a weights file (config/policy/*.yaml), or the weight vector itself.
     sarsa : sarsa: the learner's settings; None: as the weights file says it was trained
         (:meth:`SarsaConfig.of_weights`; the defaults for a vector).
     epsilon, learning : sarsa: exploration probability; keep learning (Smoothed Sarsa backups).
-    pouct : pouct: the planner's settings (its ``cost_per_s`` is replaced by the reward's).
+    pouct : pouct: the planner's settings (its ``cost_per_s`` is replaced by the reward's);
+        rollout: the model's terms.
+    rollout : rollout: the rollout planner's budget and base policy.
     manual : manual: thesis 7.5.2's thresholds.
     reward : the reward.
     seed : the draws' seed. ``make_policy`` given no generator draws from
@@ -81,6 +84,7 @@ class PolicySpec:
     epsilon: float = 0.0
     learning: bool = False
     pouct: PouctConfig = PouctConfig()
+    rollout: RolloutConfig = RolloutConfig()
     manual: ManualConfig = ManualConfig()
     reward: RewardSpec = RewardSpec()
     seed: int | None = None
@@ -134,6 +138,7 @@ KINDS: dict[str, Kind] = {
     "manual": Kind(manual.build, manual.describe, needs_office=False),
     "sarsa": Kind(sarsa.build, sarsa.describe),
     "pouct": Kind(pouct.build, pouct.describe),
+    "rollout": Kind(rollout.build, rollout.describe),
 }
 
 
