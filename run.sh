@@ -12,9 +12,12 @@
 #   --filter TYPE     tracker filter: region (default) or bootstrap
 #   --policy NAME     who decides: sarsa (Smoothed Sarsa with the weights of --weights, default),
 #                     manual (the thesis' manual policy), pouct (POUCT planning on the tracker's
-#                     beliefs) or none (you publish /robot/command)
+#                     beliefs), rollout (the rollout planner over the manual policy) or none (you
+#                     publish /robot/command)
 #   --pouct-time S    pouct: wall seconds of search a decision (default 0.5)
 #   --pouct-sims N    pouct: N simulations a decision instead (reproducible; --pouct-time unused)
+#   --rollout-time S  rollout: wall seconds of simulation a decision (default 0.5; 0: samples only)
+#   --rollout-samples N  rollout: draws from the belief per candidate, at most (default 32)
 #   --weights FILE    the sarsa policy's weights (default config/policy/learned.yaml, shipped)
 #   --learn           sarsa: keep learning online (Smoothed Sarsa backups); the weights are saved
 #                     to RUN_DIR/weights.online.yaml when the run stops
@@ -44,7 +47,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$ROOT"
 
 WEIGHTS="$ROOT/config/policy/learned.yaml"
-POUCT_TIME=0.5 POUCT_SIMS=-1
+POUCT_TIME=0.5 POUCT_SIMS=-1 ROLLOUT_TIME=0.5 ROLLOUT_SAMPLES=32
 OFFICE=default SCENARIO="" POLICY=sarsa SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY="" RERUN=""
 NODES="" ALL_NODES="sim observation tracker task_queue policy"
 RERUN_FILE="" WEB_PORT=9090 GRPC_PORT=9876 LEARN=false SMOOTHING=k SHAPED="" SHAPED_SCALE=10.0
@@ -62,6 +65,8 @@ while [[ $# -gt 0 ]]; do
     --weights) WEIGHTS="$(realpath -m "$2")"; shift 2 ;;
     --pouct-time) POUCT_TIME="$2"; shift 2 ;;
     --pouct-sims) POUCT_SIMS="$2"; shift 2 ;;
+    --rollout-time) ROLLOUT_TIME="$2"; shift 2 ;;
+    --rollout-samples) ROLLOUT_SAMPLES="$2"; shift 2 ;;
     --record) RECORD="$2"; shift 2 ;;
     --replay) REPLAY="$(realpath "$2")"; shift 2 ;;
     --rerun) RERUN=viewer; shift ;;
@@ -80,15 +85,17 @@ while [[ $# -gt 0 ]]; do
 done
 num() { [[ "$2" =~ ^-?[0-9]+([.][0-9]+)?$ ]] || { echo "run.sh: $1 must be a number, got '$2'" >&2; exit 2; }; }
 num --seed "$SEED"; num --rtf "$RTF"; num --duration "$DURATION"; num --shaped-scale "$SHAPED_SCALE"
-num --pouct-time "$POUCT_TIME"
+num --pouct-time "$POUCT_TIME"; num --rollout-time "$ROLLOUT_TIME"
+[[ "$ROLLOUT_SAMPLES" =~ ^[1-9][0-9]*$ ]] || {
+  echo "run.sh: --rollout-samples must be a positive integer, got '$ROLLOUT_SAMPLES'" >&2; exit 2; }
 [[ "$POUCT_SIMS" =~ ^(-1|[1-9][0-9]*)$ ]] || {
   echo "run.sh: --pouct-sims must be a positive integer, got '$POUCT_SIMS'" >&2; exit 2; }
 [[ -z "$SHAPED" || -f "$SHAPED" ]] || {
   echo "run.sh: --shaped-reward $SHAPED: no such file (train one: ./errand train brs --task delivery)" >&2; exit 2; }
 [[ "$SMOOTHING" == k || "$SMOOTHING" == mu ]] || {
   echo "run.sh: --smoothing must be k or mu, got '$SMOOTHING'" >&2; exit 2; }
-[[ "$POLICY" == manual || "$POLICY" == sarsa || "$POLICY" == pouct || "$POLICY" == none ]] || {
-  echo "run.sh: --policy must be manual, sarsa, pouct or none, got '$POLICY'" >&2; exit 2; }
+[[ "$POLICY" =~ ^(manual|sarsa|pouct|rollout|none)$ ]] || {
+  echo "run.sh: --policy must be manual, sarsa, pouct, rollout or none, got '$POLICY'" >&2; exit 2; }
 [[ "$POLICY" != sarsa || -f "$WEIGHTS" ]] || {
   echo "run.sh: --weights $WEIGHTS: no such file (train one: ./errand train policy)" >&2; exit 2; }
 [[ "$SEED" =~ ^-?[0-9]+$ ]] || { echo "run.sh: --seed must be an integer, got '$SEED'" >&2; exit 2; }
@@ -301,6 +308,9 @@ policy:
     pouct:
       planning_time_s: $(float "$POUCT_TIME")
       num_sims: $POUCT_SIMS
+    rollout:
+      planning_time_s: $(float "$ROLLOUT_TIME")
+      num_samples: $ROLLOUT_SAMPLES
 recorder:
   ros__parameters:
     use_sim_time: true

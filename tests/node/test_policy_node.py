@@ -41,7 +41,7 @@ def test_the_policys_action_and_event_codes_are_the_message_constants():
     "name,value,reason",
     [
         ("believe", 0.0, "'believe' = 0.0 is out of range [0.01, 1.0]"),
-        ("policy", "oracle", "'policy' = 'oracle' is not one of {manual, sarsa, pouct}"),
+        ("policy", "oracle", "'policy' = 'oracle' is not one of {manual, sarsa, pouct, rollout}"),
         ("shaped_reward.failed", float("nan"), "shaped_reward.failed"),
         ("smoothing", "nu", "'smoothing' = 'nu' is not one of {k, mu}"),
         ("mu", 1.0, "'mu' = 1.0"),
@@ -332,6 +332,29 @@ def test_the_pouct_policy_plans_on_the_beliefs_and_shows_every_candidates_value_
         "mug",
         "kitchen_counter",
     )
+
+
+def test_the_rollout_policy_simulates_every_candidate_and_shows_its_value(harness):
+    params = [Parameter("policy", value="rollout"), Parameter("rollout.num_samples", value=8),
+              Parameter("rollout.planning_time_s", value=0.0)]  # fmt: skip
+    node = harness.add(PolicyNode(context=harness.context, parameter_overrides=params))
+    commands, decisions = serve_one_task(harness, node)
+    assert harness.spin_until(lambda: commands and decisions)
+    d = decisions[0]
+    assert list(d.feature_names) == ["value", "samples"]
+    assert all(int(c.contributions[1]) == 8 for c in d.candidates)
+    assert (commands[0].type, commands[0].object_id, commands[0].region) == (
+        RobotCommand.PICK_UP,
+        "mug",
+        "kitchen_counter",
+    )
+
+
+def test_bad_rollout_parameters_are_refused_at_start(context):
+    params = [Parameter("policy", value="rollout"), Parameter("rollout.num_samples", value=0)]
+    with pytest.raises(ParameterError) as err:
+        PolicyNode(context=context, parameter_overrides=params)
+    assert "'rollout.num_samples' = 0 is out of range [1, 100000]" in str(err.value)
 
 
 @pytest.mark.parametrize("name,value,reason", [

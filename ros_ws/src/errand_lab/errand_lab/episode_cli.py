@@ -38,6 +38,14 @@ def add_parser(sub, formatter) -> None:
                    help="pouct: simulations a decision (-1: --pouct-time-s)")  # fmt: skip
     p.add_argument("--pouct-time-s", type=float, default=0.5, help="pouct: wall s a decision")
     p.add_argument("--pouct-rollout", default="manual", help="pouct: the rollouts' policy")
+    p.add_argument(
+        "--rollout-samples",
+        type=int,
+        default=32,
+        help="rollout: draws from the belief per candidate (at most, with a time)",
+    )
+    p.add_argument("--rollout-time-s", type=float, default=0.0,
+                   help="rollout: wall s a decision (0: --rollout-samples alone)")  # fmt: skip
     p.add_argument("--think", choices=("charged", "free"), default="charged",
                    help="a planner's wall time is charged to the sim clock, or not")  # fmt: skip
     p.add_argument("--particles", type=int, default=300, help="tracker particles per entity")
@@ -86,7 +94,10 @@ def cmd_episode(a) -> int:
                             num_sims=a.pouct_sims, rollout=a.pouct_rollout)  # fmt: skip
         if a.policy == "sarsa" and not a.weights:
             raise ValueError("--policy sarsa needs --weights FILE")
-        spec = PolicySpec(a.policy, weights=a.weights or "", pouct=pouct)
+        from errand.policy.rollout import RolloutConfig
+
+        rollout = RolloutConfig(num_samples=a.rollout_samples, planning_time_s=a.rollout_time_s)
+        spec = PolicySpec(a.policy, weights=a.weights or "", pouct=pouct, rollout=rollout)
         out = lab.run_spec(ep, spec, rng=np.random.default_rng([a.seed, n]),
                            policy_rng=np.random.default_rng([a.seed, n, 5]),
                            particles=a.particles, time_limit_s=a.time_limit_s,

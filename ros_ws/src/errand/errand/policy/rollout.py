@@ -20,9 +20,11 @@ priority, acts where the entity is believed (P >= ``believe``) and otherwise mov
 likely region. Since it is one of the candidates' continuations, the planner's choice is no worse
 than the manual policy's own in the model's expectation.
 
-The budget is ``num_samples`` draws (reproducible for a seed), or at most that many within
-``planning_time_s`` of wall time (every candidate gets each draw in turn until the time is
-spent); the thinking's wall time is the decision's ``think_s``, as POUCT's.
+Each decision's ``contributions["base"]`` is the index of the base policy's own choice among its
+candidates (the manual policy's, on the decision's belief), so a run counts how often the planner
+departs from it. The budget is ``num_samples`` draws (reproducible for a seed), or at most that
+many within ``planning_time_s`` of wall time (every candidate gets each draw in turn until the
+time is spent); the thinking's wall time is the decision's ``think_s``, as POUCT's.
 """
 
 from __future__ import annotations
@@ -212,11 +214,10 @@ class RolloutPolicy(Policy):
                 i = j
         think = time.perf_counter() - t0
         self.last = {"samples": k, "think_s": think}
-        return Decision(
-            state.t, [a.action for a in cands], values, i, False, reward, elapsed_s, 0.0,
-            {"names": ["value", "samples"], "values": [[float(v), float(k)] for v in values]},
-            think,
-        )  # fmt: skip
+        why = {"names": ["value", "samples"], "values": [[float(v), float(k)] for v in values],
+               "base": -1 if j is None else j}  # fmt: skip
+        return Decision(state.t, [a.action for a in cands], values, i, False, reward, elapsed_s,
+                        0.0, why, think)  # fmt: skip
 
 
 def build(spec, context, rng, smoothed) -> RolloutPolicy:

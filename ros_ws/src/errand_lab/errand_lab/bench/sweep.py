@@ -81,6 +81,15 @@ def sarsa(weights: str | Path, name: str = "sarsa") -> Arm:
                weights_sha256=file_sha256(weights))  # fmt: skip
 
 
+def rollout(budget_s: float, name: str | None = None) -> Arm:
+    """The rollout planner with ``budget_s`` wall seconds a decision (charged to the sim clock;
+    at most 4096 draws a candidate, so that the time binds)."""
+    from errand.policy.rollout import RolloutConfig
+
+    cfg = RolloutConfig(planning_time_s=budget_s, num_samples=4096)
+    return Arm(name or f"rollout@{budget_s:g}s", PolicySpec("rollout", rollout=cfg))
+
+
 def pouct(budget_s: float, rollout: str = "manual", name: str | None = None) -> Arm:
     """POUCT with ``budget_s`` wall seconds a decision (charged to the sim clock)."""
     return Arm(
@@ -125,6 +134,12 @@ def episode_row(job) -> dict:
         "path_m": round(r.path_m, 2),
         "decide_ms": [round(1000 * x, 2) for x in r.decide_s],
         "think_s": round(sum(d.think_s for d in r.decisions), 3),
+        # decisions where a planner over a base policy took another action than the base's
+        "departed": sum(
+            1
+            for d in r.decisions
+            if d.contributions.get("base", d.chosen_index) not in (-1, d.chosen_index)
+        ),
         "attempts": [
             [
                 a.type,

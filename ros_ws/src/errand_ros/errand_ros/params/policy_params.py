@@ -8,22 +8,27 @@ from dataclasses import dataclass
 from errand.policy.core import Reward, ShapedReward
 from errand.policy.manual import ManualConfig
 from errand.policy.pouct import ROLLOUTS, PouctConfig
+from errand.policy.rollout import RolloutConfig
 from errand.policy.sarsa import SarsaConfig
 from errand.policy.spec import PolicySpec, RewardSpec
 
 from errand_ros.params.descriptors import Param, ParameterError, build, check_fields
 
-#: PouctConfig field -> parameter (its own cost_per_s is the reward's).
+#: PouctConfig field -> parameter (its own cost_per_s is the reward's); the rollout planner's
+#: model is POUCT's, so these set its terms too.
 POUCT_PARAMS = {f: f"pouct.{f}" for f in PouctConfig.__dataclass_fields__
                 if f not in ("cost_per_s", "rollout")}  # fmt: skip
+#: RolloutConfig field -> parameter.
+ROLLOUT_PARAMS = {f: f"rollout.{f}" for f in RolloutConfig.__dataclass_fields__}
 
 PARAMS = [
     Param(
         "policy",
         "manual",
         "the policy that decides (manual: thesis 7.5.2; sarsa: Smoothed Sarsa, learned weights; "
-        "pouct: POUCT planning on the tracker's beliefs)",
-        choices=("manual", "sarsa", "pouct"),
+        "pouct: POUCT planning on the tracker's beliefs; rollout: the rollout planner over the "
+        "manual policy, in POUCT's model)",
+        choices=("manual", "sarsa", "pouct", "rollout"),
     ),
     Param("weights", "", "sarsa: the weights file (config/policy/*.yaml)"),
     Param("weights_out", "", "sarsa, learning: saved here on shutdown ('' = WEIGHTS.online.yaml)"),
@@ -49,10 +54,14 @@ PARAMS = [
         choices=("", "most_likely", "belief"),
     ),  # fmt: skip
     Param(
-        "seed", 0, "sarsa: seed of the exploration draws; pouct: of its particles", (0, 2**31 - 1)
-    ),
+        "seed",
+        0,
+        "sarsa: seed of the exploration draws; pouct, rollout: of their particles",
+        (0, 2**31 - 1),
+    ),  # fmt: skip
     *(Param.from_field(PouctConfig, f, n) for f, n in POUCT_PARAMS.items()),
     Param("pouct.rollout", "manual", "pouct: the rollouts' policy", choices=ROLLOUTS),
+    *(Param.from_field(RolloutConfig, f, n) for f, n in ROLLOUT_PARAMS.items()),
     Param("believe", 0.5, "manual: pick up / deliver where P(entity in r) >= this", (0.01, 1.0)),
     Param(
         "move_s",
@@ -119,14 +128,17 @@ def config_from(p: dict) -> PolicyNodeConfig:
             sarsa = build(SarsaConfig, {**p, "state_mode": mode}, q_form=trained["q_form"],
                           act_min=float(trained.get("act_min", 0.0)))  # fmt: skip
         # the chosen kind's settings (another kind's parameters are not read)
-        pouct, manual = PouctConfig(), ManualConfig()
-        if p["policy"] == "pouct":
+        pouct, rollout, manual = PouctConfig(), RolloutConfig(), ManualConfig()
+        if p["policy"] in ("pouct", "rollout"):
             pouct = build(PouctConfig, p, {**POUCT_PARAMS, "rollout": "pouct.rollout"})
+        if p["policy"] == "rollout":
+            rollout = build(RolloutConfig, p, ROLLOUT_PARAMS)
         elif p["policy"] == "manual":
             manual = build(ManualConfig, p)
         spec = PolicySpec(
             p["policy"], weights=p["weights"], sarsa=sarsa, epsilon=p["epsilon"],
-            learning=p["learning"], pouct=pouct, manual=manual, reward=reward, seed=p["seed"],
+            learning=p["learning"], pouct=pouct, rollout=rollout, manual=manual, reward=reward,
+            seed=p["seed"],
         )  # fmt: skip
         return PolicyNodeConfig(spec, p["weights_out"], p["decide_period_s"], trained, built)
     except WeightsError as exc:

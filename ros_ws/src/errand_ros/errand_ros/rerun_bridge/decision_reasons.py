@@ -24,8 +24,8 @@ def reasons(msg) -> str | None:
     names = list(msg.feature_names)
     if not msg.candidates:
         return None
-    if names == ["value", "visits"]:  # a search: every candidate, the chosen one in bold
-        rows = ["| candidate | value | visits |", "|---|---|---|"]
+    if names in (["value", "visits"], ["value", "samples"]):  # a search, or the rollouts
+        rows = [f"| candidate | value | {names[1]} |", "|---|---|---|"]
         for i, c in enumerate(msg.candidates):
             value, visits = c.contributions[0], int(c.contributions[1])
             cell = "-" if math.isnan(value) else f"{value:+.1f}"

@@ -1,0 +1,194 @@
+"""The belief-space planners against the manual policy, thinking charged: the rollout planner
+(errand.policy.rollout) at ``--rollout-s`` wall seconds a decision and POUCT (in the calibrated
+model) at ``--pouct-s``, on the delivery sweep's scenarios (errand_lab.bench.sweep: both offices,
+n = 2, 4, 6, 8, 10, ``--seeds`` seeds from 0), each decision's wall time charged to the sim clock
+as a robot would pay it.
+
+The manual policy's, the oracle's and the shipped weights' episodes are the references
+checkpoint's (``--reuse``, bench/rows/delivery_references.checkpoint.jsonl.gz: the same
+scenarios, seeds and settings); the planners' run here, checkpointed in
+``planners.checkpoint.jsonl`` (``--resume``). Per office and size, each arm against manual and
+the oracle (errand_lab.bench.tables.against_references: total completion time, manual - arm
+paired, the share of the oracle's gap, failed acts, decision times), its decisions per task
+beside manual's, and for the rollout planner the share of its decisions that depart from the
+manual policy's own choice. Targets: the rollout planner departs in >= 20 % of its decisions, no
+cell has manual - rollout wholly below zero, and its interval is above zero in at least half the
+cells from n = 4; POUCT faster than manual in every cell from n = 4, with no more decisions per
+task than manual's + 50 %. The planners' settings were chosen on seeds 100-211, none of these.
+
+    python bench/planners.py [--seeds 30] [--rollout-s 0.5] [--pouct-s 1.0] [--resume]
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from errand_lab import fanout
+from errand_lab.bench import sweep
+from errand_lab.bench.results import (
+    ROOT,
+    ROWS,
+    header,
+    one_thread,
+    parser,
+    print_section,
+    results_path,
+    rows_path,
+    write,
+)
+from errand_lab.bench.tables import against_references
+
+FULL = {"seeds": 30, "rollout_s": 0.5, "pouct_s": 1.0}
+REUSE = ROWS / "delivery_references.checkpoint.jsonl.gz"
+SHIPPED_WEIGHTS = ROOT / "config" / "policy" / "learned.yaml"
+TARGETS = {"rollout_departs_min": 0.20, "rollout_faster_cells_from_n4_min": 0.5,
+           "pouct_decisions_per_task_over_manual_max": 1.5}  # fmt: skip
+
+
+def summarise(by: dict, arms: list[str], seeds: int, sizes) -> dict:
+    rng = np.random.default_rng(0)
+    cells = {}
+    for office in sweep.OFFICES:
+        for n in sizes:
+            cell = {}
+            for arm in ["sarsa", *arms]:
+                e = against_references(by, office, n, seeds, arm, rng)
+                if e is None:
+                    continue
+                rows = [by[office, n, s, arm] for s in range(seeds) if (office, n, s, arm) in by]
+                man = [by[office, n, s, "region"] for s in range(seeds)
+                       if (office, n, s, "region") in by]  # fmt: skip
+                e["decisions_per_task"] = float(np.mean([r["decisions"] for r in rows]) / n)
+                e["manual_decisions_per_task"] = float(np.mean([r["decisions"] for r in man]) / n)
+                made = sum(r["decisions"] for r in rows)
+                e["departed"] = (float(sum(r.get("departed", 0) for r in rows) / made)
+                                 if made else None)  # fmt: skip
+                cell[arm] = e
+            cells[f"{office}/{n}"] = cell
+    return cells
+
+
+def verdict(cells: dict, rollout: str, pouct: str) -> dict:
+    from4 = [c for k, c in cells.items() if int(k.split("/")[1]) >= 4]
+    out = {}
+    r = [c[rollout] for c in cells.values() if rollout in c]
+    if r:
+        made = [c["departed"] for c in r if c["departed"] is not None]
+        lo = [c["manual_minus_s"]["ci95"][0] for c in r]
+        hi = [c["manual_minus_s"]["ci95"][1] for c in r]
+        r4 = [c[rollout] for c in from4 if rollout in c]
+        above = sum(1 for c in r4 if (c["manual_minus_s"]["ci95"][0] or 0) > 0)
+        out[rollout] = {
+            "departed_mean": float(np.mean(made)) if made else None,
+            "departs_met": bool(made) and float(np.mean(made)) >= TARGETS["rollout_departs_min"],
+            "cells_slower": sum(1 for h in hi if h is not None and h < 0),
+            "no_cell_slower_met": all(h is None or h >= 0 for h in hi),
+            "cells_faster_from_n4": above,
+            "cells_from_n4": len(r4),
+            "faster_half_met": bool(r4) and above >= TARGETS["rollout_faster_cells_from_n4_min"]
+            * len(r4),
+            "lowest_interval_end": min((x for x in lo if x is not None), default=None),
+        }  # fmt: skip
+    p = [c[pouct] for c in from4 if pouct in c]
+    if p:
+        faster = [c["manual_minus_s"]["mean"] > 0 for c in p]
+        ratio = [c["decisions_per_task"] / c["manual_decisions_per_task"] for c in p]
+        out[pouct] = {
+            "cells_faster_from_n4": int(sum(faster)),
+            "cells_from_n4": len(p),
+            "faster_every_cell_met": all(faster),
+            "decisions_over_manual_max": float(max(ratio)),
+            "decisions_met": max(ratio) <= TARGETS["pouct_decisions_per_task_over_manual_max"],
+        }
+    return out
+
+
+def plot(out, plt):
+    fig, axes = plt.subplots(1, 2, figsize=(13, 4.5), sharey=True)
+    names = list(out["config"]["arms"])
+    for ax, office in zip(axes, sweep.OFFICES):
+        ns = [k.split("/")[1] for k in out["cells"] if k.startswith(office + "/")]
+        for i, arm in enumerate(["sarsa", *names]):
+            m, lo, hi = [], [], []
+            for n in ns:
+                e = out["cells"][f"{office}/{n}"].get(arm)
+                d = e["manual_minus_s"] if e else {"mean": np.nan, "ci95": [None, None]}
+                m.append(d["mean"])
+                lo.append(d["mean"] - (d["ci95"][0] if d["ci95"][0] is not None else d["mean"]))
+                hi.append((d["ci95"][1] if d["ci95"][1] is not None else d["mean"]) - d["mean"])
+            x = np.arange(len(ns)) + (i - 1) * 0.25
+            ax.bar(x, m, 0.25, yerr=[lo, hi], capsize=2, label=arm)
+        ax.axhline(0, color="k", lw=0.8)
+        ax.set_xticks(range(len(ns)), [f"n = {n}" for n in ns])
+        ax.set(title=f"{office}: manual - arm, paired (95 % interval)", ylabel="s")
+        ax.legend(fontsize=8)
+    return fig
+
+
+def main() -> None:
+    one_thread()
+    ap = parser(__doc__, quick=False)
+    ap.add_argument("--seeds", type=int, default=FULL["seeds"], help="seeds per office and size")
+    ap.add_argument("--rollout-s", type=float, default=FULL["rollout_s"],
+                    help="the rollout planner's wall s a decision (charged)")  # fmt: skip
+    ap.add_argument("--pouct-s", type=float, default=FULL["pouct_s"],
+                    help="POUCT's wall s a decision (charged)")  # fmt: skip
+    ap.add_argument("--sizes", default="2,4,6,8,10", help="task counts")
+    ap.add_argument("--reuse", default=str(REUSE), help="manual, oracle and sarsa episodes")
+    ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
+    ap.add_argument("--markdown", action="store_true", help="print the results table of --out")
+    fanout.add_arguments(ap)
+    a = ap.parse_args()
+    sizes = tuple(int(x) for x in a.sizes.split(","))
+    short = [f"{k}{getattr(a, k):g}" for k in FULL if getattr(a, k) != FULL[k]]
+    short += [f"sizes{a.sizes.replace(',', '')}"] if sizes != sweep.SIZES else []
+    out_path = results_path("planners", a.out, short)
+    if a.markdown:
+        return print_section(out_path)
+    arms = [sweep.rollout(a.rollout_s), sweep.pouct(a.pouct_s)]
+    sha = sweep.file_sha256(SHIPPED_WEIGHTS)
+    by = {sweep.key(r): r for r in sweep.read_rows(Path(a.reuse), sweep.settings())
+          if r["filter"] in ("region", "oracle")
+          or (r["filter"] == "sarsa" and r.get("weights_sha256") == sha)}  # fmt: skip
+    ckpt = rows_path(out_path, "checkpoint")
+    names = {arm.name for arm in arms}
+    by.update({sweep.key(r): r for r in sweep.start(ckpt, sweep.settings(), a.resume)
+               if r["filter"] in names})  # fmt: skip
+    jobs = [(o, n, s, arm) for s in range(a.seeds) for n in sorted(sizes, reverse=True)
+            for o in sweep.OFFICES for arm in arms]  # fmt: skip
+    todo = [j for j in jobs if sweep.key(j) not in by]
+    missing = [(o, n, s) for o in sweep.OFFICES for n in sizes for s in range(a.seeds)
+               if not all((o, n, s, x) in by for x in ("region", "oracle"))]  # fmt: skip
+    if missing:
+        sys.exit(f"{a.reuse}: no manual / oracle rows for {len(missing)} episodes "
+                 f"(e.g. {missing[0]}): run bench/delivery.py --oracle first")  # fmt: skip
+    print(f"{len(jobs)} episodes, {len(jobs) - len(todo)} done, {len(todo)} to run; "
+          f"checkpoint {ckpt}", flush=True)  # fmt: skip
+    t0 = time.perf_counter()
+    with fanout.from_args(a, sweep.quiet_worker) as fan:
+        sweep.run(fan, todo, ckpt, by)
+    cells = summarise(by, [arm.name for arm in arms], a.seeds, sizes)
+    result = {
+        **header("planners"),
+        "command": "python bench/planners.py " + " ".join(sys.argv[1:]),
+        "config": {
+            **sweep.settings(),
+            "seeds": a.seeds,
+            "sizes": list(sizes),
+            "offices": list(sweep.OFFICES),
+            "arms": {arm.name: arm.policy.describe() for arm in arms},
+        },  # fmt: skip
+        "wall_s_this_run": time.perf_counter() - t0,
+        "cells": cells,
+        "verdict": verdict(cells, arms[0].name, arms[1].name),
+        "targets": TARGETS,
+    }
+    write(result, out_path, plot)
+
+
+if __name__ == "__main__":
+    main()
