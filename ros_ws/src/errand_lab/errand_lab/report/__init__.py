@@ -30,6 +30,7 @@ from office_sim import CONFIG_DIR
 from .policy_results import (
     calibration,
     delivery,
+    planners,
     gap,
     learned_policy,
     learning,
@@ -69,6 +70,7 @@ def load(results_dir: Path) -> dict[str, dict]:
 RENDERERS = {
     "bags": bags,
     "calibration": calibration,
+    "planners": planners,
     "birl": birl,
     "brs": brs,
     "delivery": delivery,
@@ -87,6 +89,11 @@ RENDERERS = {
 
 #: What each result measures and against what (static; no figures).
 DESCRIPTIONS = {
+    "planners": "The belief-space planners in the calibrated model against the manual policy, "
+    "thinking charged to the sim clock as a robot would pay it: the rollout planner (Bertsekas' "
+    "rollout over the manual policy) and POUCT, with the shipped Smoothed Sarsa weights beside "
+    "them, on the delivery sweep's scenarios. The reference for each is the manual policy on "
+    "the same seeds, and the oracle for the share of the gap.",
     "calibration": "POUCT's model of the task (errand.policy.pouct) against the simulator: for "
     "every decision of the manual policy and of POUCT, what the model predicts of the chosen "
     "action (its duration, the chance a pick-up or delivery succeeds, the chance a move shows a "
@@ -184,6 +191,7 @@ GENERIC = "A result file with no renderer of its own: its figures are in the JSO
 
 #: The table of contents' line of each result (static).
 TITLES = {
+    "planners": "the rollout planner and POUCT against manual, thinking charged",
     "calibration": "the planner's model against the simulator (calibration)",
     "bags": "the bag recorder's throughput and the player's timing",
     "birl": "Bayesian IRL: PolicyWalk's cost, BIRL against LP IRL, priors, mixing (ch. 2)",

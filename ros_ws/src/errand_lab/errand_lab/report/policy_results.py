@@ -478,6 +478,59 @@ def calibration(out: dict) -> str:
     ])  # fmt: skip
 
 
+# ---------------------------------------------------------------- planners
+def planners(out: dict) -> str:
+    """bench/planners.py's result: the rollout planner and POUCT against manual, thinking
+    charged, with Smoothed Sarsa beside them."""
+    cfg = out.get("config", {})
+    arms = cfg.get("arms", {})
+    rows = []
+    for cell, c in out["cells"].items():
+        office, _, n = cell.partition("/")
+        for arm, e in c.items():
+            rows.append([office, n, arm, e["pairs"], ci(e["total_s"]), ci(e["manual_minus_s"], 1),
+                         pct(e.get("share_captured"), e.get("share_ci95")),
+                         f"{num(e['decisions_per_task'], 2)} / "
+                         f"{num(e['manual_decisions_per_task'], 2)}",
+                         pct(e.get("departed")) if arm != "sarsa" else "-",
+                         f"{num(e['failed_acts'], 2)} / "
+                         f"{num(e['manual_failed_acts'], 2)}"])  # fmt: skip
+    verdicts = []
+    for arm, v in out.get("verdict", {}).items():
+        if "departs_met" in v:
+            verdicts += [
+                [arm, "departs from manual's choice in >= 20 % of decisions",
+                 pct(v["departed_mean"]), met(v["departs_met"])],
+                [arm, "no cell slower (manual − arm's interval wholly below 0)",
+                 f"{v['cells_slower']} slower", met(v["no_cell_slower_met"])],
+                [arm, "faster, interval above 0, in half the cells from n = 4",
+                 f"{v['cells_faster_from_n4']} of {v['cells_from_n4']}",
+                 met(v["faster_half_met"])],
+            ]  # fmt: skip
+        else:
+            verdicts += [
+                [arm, "faster than manual in every cell from n = 4",
+                 f"{v['cells_faster_from_n4']} of {v['cells_from_n4']}",
+                 met(v["faster_every_cell_met"])],
+                [arm, "decisions per task at most manual's + 50 %",
+                 f"{num(v['decisions_over_manual_max'], 2)} × manual's at most",
+                 met(v["decisions_met"])],
+            ]  # fmt: skip
+    return "\n\n".join([
+        f"Settings: {cfg.get('seeds')} paired seeds per cell; "
+        + "; ".join(f"`{k}`: {v}" for k, v in arms.items())
+        + "; thinking charged to the sim clock. Manual, the oracle and Smoothed Sarsa (`sarsa`, "
+        "the shipped weights) are the references checkpoint's episodes.",
+        "Per cell: total completion time [95 %], manual − arm paired [95 %], the share of the "
+        "oracle's gap [bootstrap 95 %], decisions per task (arm / manual), the share of the "
+        "decisions that depart from the manual policy's own choice, failed acts per episode "
+        "(arm / manual):\n\n"
+        + table("office | n | arm | pairs | total, s | manual − arm, s | share of the gap | "
+                "decisions / task | departs | failed acts", rows),
+        "Targets:\n\n" + table("arm | target | reached | met", verdicts),
+    ])  # fmt: skip
+
+
 # ---------------------------------------------------------------- transfer
 def transfer(out: dict) -> str:
     """bench/transfer.py's result: the node graph against headless, and decision latency."""
