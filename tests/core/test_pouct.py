@@ -1,6 +1,8 @@
 """POUCT's model against hand-worked cases, the search against the obvious answer, and its
 parameters refused with the name and the range."""
 
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 
@@ -8,7 +10,7 @@ from errand.policy import PolicyState, TaskView
 from errand.policy.core import DELIVER, MOVE_TO, PICK_UP
 from errand.policy.features import OfficeGeometry
 from errand.policy.pouct import BeliefRollout, Model, MacroAction, PouctConfig, PouctPolicy
-from errand.policy.pouct import Seen, State
+from errand.policy.pouct import Seen, State, returns_mean
 from errand.tracking.models import EntityPrior
 
 # Three regions on a line, 8 m apart, joined a - b - c; the robot stands at a.
@@ -161,3 +163,24 @@ def test_the_belief_rollout_serves_by_the_belief_not_by_the_state_it_is_given():
     assert roll.rollout(State(2, -1, (2, 2), frozenset({0})), seen_in_c) == c
     seen_in_a = ((action(problem, MOVE_TO, 0), Seen(True, (0, -1))),)  # a sighting wins
     assert roll.rollout(s, seen_in_a) == action(problem, PICK_UP, 0)
+
+
+def test_a_root_actions_value_is_the_mean_of_its_real_returns_and_its_visits_the_sims():
+    """pomdp-py starts each node at one visit of value 0; the decision reports the mean of the
+    returns alone, so no action is valued above the best route's return (the pick-up at b, then
+    the delivery at c: 2 + 8 + 1 s, then 2 + 8 + 1 s, the priority 5 earned), which a rarely
+    tried action's value, pulled towards 0, would be; and the simulations each action took,
+    which sum to the budget."""
+    policy = PouctPolicy(GEO, {"ann": STAY}, CONFIG, rng=np.random.default_rng(3))
+    d = policy.decide(state(CERTAIN))
+    values = [v for v, n in d.contributions["values"] if n > 0]
+    assert len(values) > 2 and max(values) <= 5.0 - 22.0 + 1e-3
+    # the first simulation makes the root and rolls out from it, through no action
+    assert sum(v[1] for v in d.contributions["values"]) == CONFIG.num_sims - 1
+    assert all(np.isnan(v) == (n == 0) for v, n in d.contributions["values"])
+
+
+def test_returns_mean_leaves_out_the_initial_pseudo_visit():
+    node = SimpleNamespace(num_visits=3, value=(0.0 - 30.0 - 30.0) / 3)
+    assert returns_mean(node) == pytest.approx(-30.0)
+    assert np.isnan(returns_mean(SimpleNamespace(num_visits=1, value=0.0)))

@@ -326,6 +326,21 @@ class BeliefRollout(ManualRollout):
         return self.by_key[(t, kind, left[0])]
 
 
+#: Every node of pomdp-py's tree starts as INIT_VISITS visits of return INIT_VALUE, and its
+#: value is the running mean over them and the real returns.
+INIT_VISITS, INIT_VALUE = 1, 0.0
+
+
+def returns_mean(node) -> float:
+    """The mean of the real returns through a tree node (nan: none yet). Its ``value`` counts the
+    initial pseudo-visit too: with returns negative, the value of a node of few visits would sit
+    nearer 0 than its returns, and the least tried root action would look the best."""
+    n = node.num_visits - INIT_VISITS
+    if n <= 0:
+        return math.nan
+    return (node.value * node.num_visits - INIT_VALUE * INIT_VISITS) / n
+
+
 def belief_of(state: PolicyState, entity: str) -> np.ndarray:
     """The tracker's region probabilities of ``entity`` (uniform when it has none)."""
     R = len(state.region_names)
@@ -484,14 +499,15 @@ class PouctPolicy(Policy):
             max_depth=c.max_depth, planning_time=c.planning_time_s if c.num_sims < 1 else -1.0,
             num_sims=c.num_sims, discount_factor=c.discount,
             exploration_const=c.exploration_const, rollout_policy=actions,
+            num_visits_init=INIT_VISITS, value_init=INIT_VALUE,
         )  # fmt: skip
         planner.plan(agent)
         tree = agent.tree
         at_root = [a for a in allowed if valid(a, start[0], problem.here) and tree[a] is not None]
         if not at_root:
             return None
-        visits = np.array([tree[a].num_visits for a in at_root])
-        values = np.array([tree[a].value if n else math.nan for a, n in zip(at_root, visits)])
+        visits = np.array([tree[a].num_visits - INIT_VISITS for a in at_root])
+        values = np.array([returns_mean(tree[a]) for a in at_root])
         # The best visited action (pomdp-py's argmax would take an unvisited one, valued 0,
         # over every visited one here, where returns are negative).
         i = int(np.nanargmax(values)) if np.isfinite(values).any() else 0
