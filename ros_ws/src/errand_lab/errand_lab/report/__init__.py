@@ -320,6 +320,13 @@ def _share(d, office, n, arm):
     return f"{pct(e['share_captured'], e['share_ci95'])} ({e['pairs']} pairs)"
 
 
+def _planner(d, office, n, arm):
+    e = d["cells"][f"{office}/{n}"][arm]
+    share = pct(e["share_captured"], e["share_ci95"])
+    return (f"{ci(e['manual_minus_s'], 1)} s faster than manual; {share} of the oracle's gap "
+            f"({e['pairs']} pairs)")  # fmt: skip
+
+
 def _tracker(d, particles):
     e = d["accuracy"]["region_minus_bootstrap"][particles]["log_loss"]
     return f"{pm(e)} (mean ± s.e., {e['n']} seeds)"
@@ -374,8 +381,10 @@ HEADLINES = [
     ("Share of the manual → oracle gap captured by Smoothed Sarsa (`{arm}`), {office} office, "
      "n = {n}", "delivery_references", None, _share,
      {"office": "default", "n": "10", "arm": "sarsa"}),
-    ("Share of the manual → oracle gap captured by POUCT (`{arm}`), {office} office, n = {n}",
-     "delivery_references", None, _share, {"office": "default", "n": "10", "arm": "pouct@1s"}),
+    ("The rollout planner (`{arm}`, thinking charged) against manual, {office} office, n = {n}",
+     "planners", None, _planner, {"office": "default", "n": "8", "arm": "rollout@0.5s"}),
+    ("POUCT (`{arm}`, thinking charged) against manual, {office} office, n = {n}",
+     "planners", None, _planner, {"office": "default", "n": "8", "arm": "pouct@1s"}),
     ("Tracker: region − bootstrap filter log loss of the true region, {particles} particles",
      "tracker", None, _tracker, {"particles": "100"}),
     ("BIRL against LP IRL (Fig. 2.5): reward loss, {expert} expert, N = {n}", "birl", None,
