@@ -12,13 +12,15 @@
 #   --filter TYPE     tracker filter: region (default) or bootstrap
 #   --policy NAME     who decides: sarsa (Smoothed Sarsa with the weights of --weights, default),
 #                     manual (the thesis' manual policy), pouct (POUCT planning on the tracker's
-#                     beliefs), rollout (the rollout planner over the manual policy) or none (you
+#                     beliefs), rollout (the rollout planner over the manual policy), guided
+#                     (POUCT with the learned Q of --weights as its root's prior) or none (you
 #                     publish /robot/command)
 #   --pouct-time S    pouct: wall seconds of search a decision (default 0.5)
 #   --pouct-sims N    pouct: N simulations a decision instead (reproducible; --pouct-time unused)
 #   --rollout-time S  rollout: wall seconds of simulation a decision (default 0.5; 0: samples only)
 #   --rollout-samples N  rollout: draws from the belief per candidate, at most (default 32)
-#   --weights FILE    the sarsa policy's weights (default config/policy/learned.yaml, shipped)
+#   --guided-time S   guided: wall seconds of search a decision (default 0.2)
+#   --weights FILE    the sarsa and guided policies' weights (default config/policy/learned.yaml, shipped)
 #   --learn           sarsa: keep learning online (Smoothed Sarsa backups); the weights are saved
 #                     to RUN_DIR/weights.online.yaml when the run stops
 #   --smoothing k|mu  sarsa, --learn: the delayed backup, k (Algorithm 3, k = 2) or mu
@@ -47,7 +49,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$ROOT"
 
 WEIGHTS="$ROOT/config/policy/learned.yaml"
-POUCT_TIME=0.5 POUCT_SIMS=-1 ROLLOUT_TIME=0.5 ROLLOUT_SAMPLES=32
+POUCT_TIME=0.5 POUCT_SIMS=-1 ROLLOUT_TIME=0.5 ROLLOUT_SAMPLES=32 GUIDED_TIME=0.2
 OFFICE=default SCENARIO="" POLICY=sarsa SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY="" RERUN=""
 NODES="" ALL_NODES="sim observation tracker task_queue policy"
 RERUN_FILE="" WEB_PORT=9090 GRPC_PORT=9876 LEARN=false SMOOTHING=k SHAPED="" SHAPED_SCALE=10.0
@@ -67,6 +69,7 @@ while [[ $# -gt 0 ]]; do
     --pouct-sims) POUCT_SIMS="$2"; shift 2 ;;
     --rollout-time) ROLLOUT_TIME="$2"; shift 2 ;;
     --rollout-samples) ROLLOUT_SAMPLES="$2"; shift 2 ;;
+    --guided-time) GUIDED_TIME="$2"; shift 2 ;;
     --record) RECORD="$2"; shift 2 ;;
     --replay) REPLAY="$(realpath "$2")"; shift 2 ;;
     --rerun) RERUN=viewer; shift ;;
@@ -85,7 +88,7 @@ while [[ $# -gt 0 ]]; do
 done
 num() { [[ "$2" =~ ^-?[0-9]+([.][0-9]+)?$ ]] || { echo "run.sh: $1 must be a number, got '$2'" >&2; exit 2; }; }
 num --seed "$SEED"; num --rtf "$RTF"; num --duration "$DURATION"; num --shaped-scale "$SHAPED_SCALE"
-num --pouct-time "$POUCT_TIME"; num --rollout-time "$ROLLOUT_TIME"
+num --pouct-time "$POUCT_TIME"; num --rollout-time "$ROLLOUT_TIME"; num --guided-time "$GUIDED_TIME"
 [[ "$ROLLOUT_SAMPLES" =~ ^[1-9][0-9]*$ ]] || {
   echo "run.sh: --rollout-samples must be a positive integer, got '$ROLLOUT_SAMPLES'" >&2; exit 2; }
 [[ "$POUCT_SIMS" =~ ^(-1|[1-9][0-9]*)$ ]] || {
@@ -94,9 +97,9 @@ num --pouct-time "$POUCT_TIME"; num --rollout-time "$ROLLOUT_TIME"
   echo "run.sh: --shaped-reward $SHAPED: no such file (train one: ./errand train brs --task delivery)" >&2; exit 2; }
 [[ "$SMOOTHING" == k || "$SMOOTHING" == mu ]] || {
   echo "run.sh: --smoothing must be k or mu, got '$SMOOTHING'" >&2; exit 2; }
-[[ "$POLICY" =~ ^(manual|sarsa|pouct|rollout|none)$ ]] || {
-  echo "run.sh: --policy must be manual, sarsa, pouct, rollout or none, got '$POLICY'" >&2; exit 2; }
-[[ "$POLICY" != sarsa || -f "$WEIGHTS" ]] || {
+[[ "$POLICY" =~ ^(manual|sarsa|pouct|rollout|guided|none)$ ]] || {
+  echo "run.sh: --policy must be manual, sarsa, pouct, rollout, guided or none, got '$POLICY'" >&2; exit 2; }
+[[ ( "$POLICY" != sarsa && "$POLICY" != guided ) || -f "$WEIGHTS" ]] || {
   echo "run.sh: --weights $WEIGHTS: no such file (train one: ./errand train policy)" >&2; exit 2; }
 [[ "$SEED" =~ ^-?[0-9]+$ ]] || { echo "run.sh: --seed must be an integer, got '$SEED'" >&2; exit 2; }
 for port in "--web-port $WEB_PORT" "--grpc-port $GRPC_PORT"; do
@@ -306,7 +309,7 @@ policy:
       file: "$SHAPED"
       scale: $(float "$SHAPED_SCALE")
     pouct:
-      planning_time_s: $(float "$POUCT_TIME")
+      planning_time_s: $(float "$([[ "$POLICY" == guided ]] && echo "$GUIDED_TIME" || echo "$POUCT_TIME")")
       num_sims: $POUCT_SIMS
     rollout:
       planning_time_s: $(float "$ROLLOUT_TIME")

@@ -14,6 +14,7 @@ from errand_interfaces.msg import (
     TaskQueue,
 )
 from nav_msgs.msg import Odometry
+from office_sim import CONFIG_DIR
 from rclpy.parameter import Parameter
 
 import numpy as np
@@ -28,6 +29,9 @@ from errand_ros.nodes.policy_node import PolicyNode
 from errand_ros.params.descriptors import ParameterError
 from office_sim import make_world
 
+#: The shipped weights (the guided planner's guide).
+WEIGHTS = CONFIG_DIR / "policy" / "learned.yaml"
+
 
 def test_the_policys_action_and_event_codes_are_the_message_constants():
     assert {policy.ACTION_NAMES[k]: k for k in policy.ACTION_NAMES} == {
@@ -41,7 +45,11 @@ def test_the_policys_action_and_event_codes_are_the_message_constants():
     "name,value,reason",
     [
         ("believe", 0.0, "'believe' = 0.0 is out of range [0.01, 1.0]"),
-        ("policy", "oracle", "'policy' = 'oracle' is not one of {manual, sarsa, pouct, rollout}"),
+        (
+            "policy",
+            "oracle",
+            "'policy' = 'oracle' is not one of {manual, sarsa, pouct, rollout, guided}",
+        ),
         ("shaped_reward.failed", float("nan"), "shaped_reward.failed"),
         ("smoothing", "nu", "'smoothing' = 'nu' is not one of {k, mu}"),
         ("mu", 1.0, "'mu' = 1.0"),
@@ -348,6 +356,25 @@ def test_the_rollout_policy_simulates_every_candidate_and_shows_its_value(harnes
         "mug",
         "kitchen_counter",
     )
+
+
+def test_the_guided_planner_shows_the_learned_q_beside_the_search(harness):
+    params = [Parameter("policy", value="guided"), Parameter("weights", value=str(WEIGHTS)),
+              Parameter("pouct.num_sims", value=60), Parameter("guided.top", value=2)]  # fmt: skip
+    node = harness.add(PolicyNode(context=harness.context, parameter_overrides=params))
+    commands, decisions = serve_one_task(harness, node)
+    assert harness.spin_until(lambda: commands and decisions)
+    d = decisions[0]
+    assert list(d.feature_names) == ["prior_q", "value", "visits"]
+    searched = [c for c in d.candidates if int(c.contributions[2]) > 0]
+    assert 1 <= len(searched) <= 3 and sum(int(c.contributions[2]) for c in d.candidates) == 59
+    assert d.candidates[d.chosen_index] in searched
+
+
+def test_the_guided_planner_needs_weights(context):
+    with pytest.raises(ParameterError) as err:
+        PolicyNode(context=context, parameter_overrides=[Parameter("policy", value="guided")])
+    assert "parameter 'weights' is empty: policy guided needs a file" in str(err.value)
 
 
 def test_bad_rollout_parameters_are_refused_at_start(context):

@@ -29,14 +29,15 @@ def add_parser(sub, formatter) -> None:
         description=__doc__.split("\n\n")[0], formatter_class=formatter,
     )  # fmt: skip
     p.add_argument("--policy", default="manual", choices=sorted(KINDS), help="who decides")
-    p.add_argument("--weights", help="sarsa: the weights file (config/policy/*.yaml)")
+    p.add_argument("--weights", help="sarsa, guided: the weights file (config/policy/*.yaml)")
     p.add_argument("--office", default="default", help="an office name, generated-SEED or file")
     p.add_argument("--scenario", help="a scenario file (default: one generated from --seed)")
     p.add_argument("--tasks", type=int, default=3, help="tasks of the generated scenario")
     p.add_argument("--seed", type=int, default=0, help="the scenario's and the draws' seed")
     p.add_argument("--pouct-sims", type=int, default=-1,
-                   help="pouct: simulations a decision (-1: --pouct-time-s)")  # fmt: skip
-    p.add_argument("--pouct-time-s", type=float, default=0.5, help="pouct: wall s a decision")
+                   help="pouct, guided: simulations a decision (-1: --pouct-time-s)")  # fmt: skip
+    p.add_argument("--pouct-time-s", type=float, default=0.5,
+                   help="pouct, guided: wall s a decision")  # fmt: skip
     p.add_argument("--pouct-rollout", default="manual", help="pouct: the rollouts' policy")
     p.add_argument(
         "--rollout-samples",
@@ -46,6 +47,8 @@ def add_parser(sub, formatter) -> None:
     )
     p.add_argument("--rollout-time-s", type=float, default=0.0,
                    help="rollout: wall s a decision (0: --rollout-samples alone)")  # fmt: skip
+    p.add_argument("--guided-top", type=int, default=2,
+                   help="guided: the root searches the learned Q's best this many")  # fmt: skip
     p.add_argument("--think", choices=("charged", "free"), default="charged",
                    help="a planner's wall time is charged to the sim clock, or not")  # fmt: skip
     p.add_argument("--particles", type=int, default=300, help="tracker particles per entity")
@@ -92,12 +95,14 @@ def cmd_episode(a) -> int:
         n = len(ep.tasks)
         pouct = PouctConfig(planning_time_s=a.pouct_time_s if a.pouct_sims < 1 else 0.0,
                             num_sims=a.pouct_sims, rollout=a.pouct_rollout)  # fmt: skip
-        if a.policy == "sarsa" and not a.weights:
-            raise ValueError("--policy sarsa needs --weights FILE")
+        if a.policy in ("sarsa", "guided") and not a.weights:
+            raise ValueError(f"--policy {a.policy} needs --weights FILE")
+        from errand.policy.guided import GuidedConfig
         from errand.policy.rollout import RolloutConfig
 
         rollout = RolloutConfig(num_samples=a.rollout_samples, planning_time_s=a.rollout_time_s)
-        spec = PolicySpec(a.policy, weights=a.weights or "", pouct=pouct, rollout=rollout)
+        spec = PolicySpec(a.policy, weights=a.weights or "", pouct=pouct, rollout=rollout,
+                          guided=GuidedConfig(top=a.guided_top))  # fmt: skip
         out = lab.run_spec(ep, spec, rng=np.random.default_rng([a.seed, n]),
                            policy_rng=np.random.default_rng([a.seed, n, 5]),
                            particles=a.particles, time_limit_s=a.time_limit_s,

@@ -22,9 +22,10 @@ from typing import Callable
 import numpy as np
 from errand_spec import check_fields, spec
 
-from . import manual, pouct, rollout, sarsa
+from . import guided, manual, pouct, rollout, sarsa
 from .core import Policy, Reward, ShapedReward
 from .features import OfficeGeometry
+from .guided import GuidedConfig
 from .manual import ManualConfig
 from .pouct import PouctConfig
 from .rollout import RolloutConfig
@@ -62,15 +63,17 @@ class PolicySpec:
 
     Attributes
     ----------
-    kind : a key of :data:`KINDS` (manual, sarsa, pouct, rollout; oracle, oracle_priority and
-        belief_order once errand_lab is imported).
-    weights : sarsa: a weights file (config/policy/*.yaml), or the weight vector itself.
+    kind : a key of :data:`KINDS` (manual, sarsa, pouct, rollout, guided; oracle,
+        oracle_priority and belief_order once errand_lab is imported).
+    weights : sarsa, guided: a weights file (config/policy/*.yaml), or the weight vector itself.
     sarsa : sarsa: the learner's settings; None: as the weights file says it was trained
         (:meth:`SarsaConfig.of_weights`; the defaults for a vector).
     epsilon, learning : sarsa: exploration probability; keep learning (Smoothed Sarsa backups).
-    pouct : pouct: the planner's settings (its ``cost_per_s`` is replaced by the reward's);
-        rollout: the model's terms.
+    pouct : pouct, guided: the planner's settings (its ``cost_per_s`` is replaced by the
+        reward's); rollout: the model's terms.
     rollout : rollout: the rollout planner's budget and base policy.
+    guided : guided: how many of the learned Q's best actions the root searches (its weights
+        are ``weights``, its search's settings ``pouct``).
     manual : manual: thesis 7.5.2's thresholds.
     reward : the reward.
     seed : the draws' seed. ``make_policy`` given no generator draws from
@@ -85,6 +88,7 @@ class PolicySpec:
     learning: bool = False
     pouct: PouctConfig = PouctConfig()
     rollout: RolloutConfig = RolloutConfig()
+    guided: GuidedConfig = GuidedConfig()
     manual: ManualConfig = ManualConfig()
     reward: RewardSpec = RewardSpec()
     seed: int | None = None
@@ -139,6 +143,7 @@ KINDS: dict[str, Kind] = {
     "sarsa": Kind(sarsa.build, sarsa.describe),
     "pouct": Kind(pouct.build, pouct.describe),
     "rollout": Kind(rollout.build, rollout.describe),
+    "guided": Kind(guided.build, guided.describe),
 }
 
 

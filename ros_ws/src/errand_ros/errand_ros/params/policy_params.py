@@ -6,6 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from errand.policy.core import Reward, ShapedReward
+from errand.policy.guided import GuidedConfig
 from errand.policy.manual import ManualConfig
 from errand.policy.pouct import ROLLOUTS, PouctConfig
 from errand.policy.rollout import RolloutConfig
@@ -20,6 +21,8 @@ POUCT_PARAMS = {f: f"pouct.{f}" for f in PouctConfig.__dataclass_fields__
                 if f not in ("cost_per_s", "rollout")}  # fmt: skip
 #: RolloutConfig field -> parameter.
 ROLLOUT_PARAMS = {f: f"rollout.{f}" for f in RolloutConfig.__dataclass_fields__}
+#: GuidedConfig field -> parameter (the guided planner's search is set by pouct.*).
+GUIDED_PARAMS = {f: f"guided.{f}" for f in GuidedConfig.__dataclass_fields__}
 
 PARAMS = [
     Param(
@@ -27,10 +30,11 @@ PARAMS = [
         "manual",
         "the policy that decides (manual: thesis 7.5.2; sarsa: Smoothed Sarsa, learned weights; "
         "pouct: POUCT planning on the tracker's beliefs; rollout: the rollout planner over the "
-        "manual policy, in POUCT's model)",
-        choices=("manual", "sarsa", "pouct", "rollout"),
+        "manual policy, in POUCT's model; guided: POUCT with the learned Q of weights as its "
+        "root's action prior)",
+        choices=("manual", "sarsa", "pouct", "rollout", "guided"),
     ),
-    Param("weights", "", "sarsa: the weights file (config/policy/*.yaml)"),
+    Param("weights", "", "sarsa, guided: the weights file (config/policy/*.yaml)"),
     Param("weights_out", "", "sarsa, learning: saved here on shutdown ('' = WEIGHTS.online.yaml)"),
     Param("learning", False, "sarsa: keep learning online (Smoothed Sarsa backups)"),
     Param(
@@ -56,12 +60,13 @@ PARAMS = [
     Param(
         "seed",
         0,
-        "sarsa: seed of the exploration draws; pouct, rollout: of their particles",
+        "sarsa: seed of the exploration draws; pouct, rollout, guided: of their particles",
         (0, 2**31 - 1),
     ),  # fmt: skip
     *(Param.from_field(PouctConfig, f, n) for f, n in POUCT_PARAMS.items()),
     Param("pouct.rollout", "manual", "pouct: the rollouts' policy", choices=ROLLOUTS),
     *(Param.from_field(RolloutConfig, f, n) for f, n in ROLLOUT_PARAMS.items()),
+    *(Param.from_field(GuidedConfig, f, n) for f, n in GUIDED_PARAMS.items()),
     Param("believe", 0.5, "manual: pick up / deliver where P(entity in r) >= this", (0.01, 1.0)),
     Param(
         "move_s",
@@ -120,25 +125,29 @@ def config_from(p: dict) -> PolicyNodeConfig:
         except (MDPError, OSError) as exc:
             raise ValueError(f"parameter 'shaped_reward.file': {exc}") from None
         sarsa, trained = None, {}
-        if p["policy"] == "sarsa":
+        if p["policy"] in ("sarsa", "guided"):
             if not p["weights"]:
-                raise ValueError("parameter 'weights' is empty: policy sarsa needs a file")
+                raise ValueError(f"parameter 'weights' is empty: policy {p['policy']} needs a "
+                                 "file")  # fmt: skip
             _, trained = load_weights(p["weights"])
             mode = p["state_mode"] or trained.get("state_mode") or "most_likely"
             sarsa = build(SarsaConfig, {**p, "state_mode": mode}, q_form=trained["q_form"],
                           act_min=float(trained.get("act_min", 0.0)))  # fmt: skip
         # the chosen kind's settings (another kind's parameters are not read)
         pouct, rollout, manual = PouctConfig(), RolloutConfig(), ManualConfig()
-        if p["policy"] in ("pouct", "rollout"):
+        guided = GuidedConfig()
+        if p["policy"] in ("pouct", "rollout", "guided"):
             pouct = build(PouctConfig, p, {**POUCT_PARAMS, "rollout": "pouct.rollout"})
         if p["policy"] == "rollout":
             rollout = build(RolloutConfig, p, ROLLOUT_PARAMS)
+        elif p["policy"] == "guided":
+            guided = build(GuidedConfig, p, GUIDED_PARAMS)
         elif p["policy"] == "manual":
             manual = build(ManualConfig, p)
         spec = PolicySpec(
             p["policy"], weights=p["weights"], sarsa=sarsa, epsilon=p["epsilon"],
-            learning=p["learning"], pouct=pouct, rollout=rollout, manual=manual, reward=reward,
-            seed=p["seed"],
+            learning=p["learning"], pouct=pouct, rollout=rollout, guided=guided, manual=manual,
+            reward=reward, seed=p["seed"],
         )  # fmt: skip
         return PolicyNodeConfig(spec, p["weights_out"], p["decide_period_s"], trained, built)
     except WeightsError as exc:

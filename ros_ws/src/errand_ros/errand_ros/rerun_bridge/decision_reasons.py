@@ -1,6 +1,7 @@
 """Why a policy chose what it chose, as the Rerun decision view shows it (``policy/reasons``): the
 learned policy's terms w_i phi_i of the chosen Q, or POUCT's value and visit count of every
-candidate (its ``feature_names`` are ``value, visits``)."""
+candidate (its ``feature_names`` are ``value, visits``; the guided planner's ``prior_q, value,
+visits``: the learned Q beside them)."""
 
 from __future__ import annotations
 
@@ -31,6 +32,14 @@ def reasons(msg) -> str | None:
             cell = "-" if math.isnan(value) else f"{value:+.1f}"
             what = f"**{label(c.action)}**" if i == msg.chosen_index else label(c.action)
             rows.append(f"| {what} | {cell} | {visits} |")
+        return "\n".join(rows)
+    if names == ["prior_q", "value", "visits"]:  # the guided planner: the learned Q, the search
+        rows = ["| candidate | learned Q | value | visits |", "|---|---|---|---|"]
+        for i, c in enumerate(msg.candidates):
+            q, value, visits = c.contributions[0], c.contributions[1], int(c.contributions[2])
+            cell = "-" if math.isnan(value) else f"{value:+.1f}"
+            what = f"**{label(c.action)}**" if i == msg.chosen_index else label(c.action)
+            rows.append(f"| {what} | {q:+.1f} | {cell} | {visits} |")
         return "\n".join(rows)
     chosen = msg.candidates[msg.chosen_index]
     if not names or len(chosen.contributions) != len(names):
