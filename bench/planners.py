@@ -1,6 +1,8 @@
 """The belief-space planners against the manual policy, thinking charged: the rollout planner
-(errand.policy.rollout) at ``--rollout-s`` wall seconds a decision and POUCT (in the calibrated
-model) at ``--pouct-s``, on the delivery sweep's scenarios (errand_lab.bench.sweep: both offices,
+(errand.policy.rollout) at ``--rollout-s`` wall seconds a decision, POUCT (in the calibrated
+model) at ``--pouct-s``, and the guided planner (errand.policy.guided: POUCT with the shipped
+weights' learned Q as its root's prior) and POUCT at ``--guided-s``, on the delivery sweep's
+scenarios (errand_lab.bench.sweep: both offices,
 n = 2, 4, 6, 8, 10, ``--seeds`` seeds from 0), each decision's wall time charged to the sim clock
 as a robot would pay it.
 
@@ -14,9 +16,13 @@ beside manual's, and for the rollout planner the share of its decisions that dep
 manual policy's own choice. Targets: the rollout planner departs in >= 20 % of its decisions, no
 cell has manual - rollout wholly below zero, and its interval is above zero in at least half the
 cells from n = 4; POUCT faster than manual in every cell from n = 4, with no more decisions per
-task than manual's + 50 %. The planners' settings were chosen on seeds 100-211, none of these.
+task than manual's + 50 %; the guided planner faster than both Smoothed Sarsa and POUCT at its
+budget in every cell from n = 4 (by the paired means), with no more failed acts an episode than
+manual. The planners' settings were chosen on seeds 100-211 (the guided planner's ``top`` on
+200-205), none of these.
 
-    python bench/planners.py [--seeds 30] [--rollout-s 0.5] [--pouct-s 1.0] [--resume]
+    python bench/planners.py [--seeds 30] [--rollout-s 0.5] [--pouct-s 1.0] [--guided-s 0.2]
+                             [--resume]
 """
 
 from __future__ import annotations
@@ -41,8 +47,9 @@ from errand_lab.bench.results import (
     write,
 )
 from errand_lab.bench.tables import against_references
+from errand_lab.stats import mean_ci95
 
-FULL = {"seeds": 30, "rollout_s": 0.5, "pouct_s": 1.0}
+FULL = {"seeds": 30, "rollout_s": 0.5, "pouct_s": 1.0, "guided_s": 0.2}
 REUSE = ROWS / "delivery_references.checkpoint.jsonl.gz"
 SHIPPED_WEIGHTS = ROOT / "config" / "policy" / "learned.yaml"
 TARGETS = {"rollout_departs_min": 0.20, "rollout_faster_cells_from_n4_min": 0.5,
@@ -68,11 +75,25 @@ def summarise(by: dict, arms: list[str], seeds: int, sizes) -> dict:
                 e["departed"] = (float(sum(r.get("departed", 0) for r in rows) / made)
                                  if made else None)  # fmt: skip
                 cell[arm] = e
+            for arm in arms:  # each arm against every other, paired: other - arm
+                if arm in cell:
+                    cell[arm]["minus"] = {
+                        o: paired(by, office, n, seeds, o, arm)
+                        for o in ["sarsa", *arms] if o != arm and o in cell
+                    }  # fmt: skip
             cells[f"{office}/{n}"] = cell
     return cells
 
 
-def verdict(cells: dict, rollout: str, pouct: str) -> dict:
+def paired(by: dict, office: str, n: int, seeds: int, other: str, arm: str) -> dict:
+    """other - arm, total completion time, on the seeds both ran."""
+    ss = [s for s in range(seeds) if (office, n, s, other) in by and (office, n, s, arm) in by]
+    return mean_ci95([by[office, n, s, other]["total_s"] - by[office, n, s, arm]["total_s"]
+                      for s in ss])  # fmt: skip
+
+
+def verdict(cells: dict, rollout: str, pouct: str, guided: str | None = None,
+            pouct_small: str | None = None) -> dict:  # fmt: skip
     from4 = [c for k, c in cells.items() if int(k.split("/")[1]) >= 4]
     out = {}
     r = [c[rollout] for c in cells.values() if rollout in c]
@@ -104,6 +125,19 @@ def verdict(cells: dict, rollout: str, pouct: str) -> dict:
             "decisions_over_manual_max": float(max(ratio)),
             "decisions_met": max(ratio) <= TARGETS["pouct_decisions_per_task_over_manual_max"],
         }
+    g = [c[guided] for c in from4 if guided in c]
+    if g:
+        over = {o: [c["minus"][o]["mean"] > 0 for c in g if o in c["minus"]]
+                for o in ("sarsa", pouct_small)}  # fmt: skip
+        fails = [c["failed_acts"] <= c["manual_failed_acts"] for c in g]
+        out[guided] = {
+            "cells_from_n4": len(g),
+            "cells_faster_than_sarsa": int(sum(over["sarsa"])),
+            "cells_faster_than_pouct": int(sum(over[pouct_small])),
+            "faster_than_both_met": all(over["sarsa"]) and all(over[pouct_small]),
+            "cells_failed_acts_within_manual": int(sum(fails)),
+            "failed_acts_met": all(fails),
+        }
     return out
 
 
@@ -120,8 +154,9 @@ def plot(out, plt):
                 m.append(d["mean"])
                 lo.append(d["mean"] - (d["ci95"][0] if d["ci95"][0] is not None else d["mean"]))
                 hi.append((d["ci95"][1] if d["ci95"][1] is not None else d["mean"]) - d["mean"])
-            x = np.arange(len(ns)) + (i - 1) * 0.25
-            ax.bar(x, m, 0.25, yerr=[lo, hi], capsize=2, label=arm)
+            w = 0.8 / (len(names) + 1)
+            x = np.arange(len(ns)) + (i - len(names) / 2) * w
+            ax.bar(x, m, w, yerr=[lo, hi], capsize=2, label=arm)
         ax.axhline(0, color="k", lw=0.8)
         ax.set_xticks(range(len(ns)), [f"n = {n}" for n in ns])
         ax.set(title=f"{office}: manual - arm, paired (95 % interval)", ylabel="s")
@@ -137,6 +172,12 @@ def main() -> None:
                     help="the rollout planner's wall s a decision (charged)")  # fmt: skip
     ap.add_argument("--pouct-s", type=float, default=FULL["pouct_s"],
                     help="POUCT's wall s a decision (charged)")  # fmt: skip
+    ap.add_argument(
+        "--guided-s",
+        type=float,
+        default=FULL["guided_s"],
+        help="the guided planner's and the second POUCT's wall s (charged)",
+    )
     ap.add_argument("--sizes", default="2,4,6,8,10", help="task counts")
     ap.add_argument("--reuse", default=str(REUSE), help="manual, oracle and sarsa episodes")
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
@@ -149,7 +190,12 @@ def main() -> None:
     out_path = results_path("planners", a.out, short)
     if a.markdown:
         return print_section(out_path)
-    arms = [sweep.rollout(a.rollout_s), sweep.pouct(a.pouct_s)]
+    arms = [
+        sweep.rollout(a.rollout_s),
+        sweep.pouct(a.pouct_s),
+        sweep.guided(a.guided_s, SHIPPED_WEIGHTS),
+        sweep.pouct(a.guided_s),
+    ]
     sha = sweep.file_sha256(SHIPPED_WEIGHTS)
     by = {sweep.key(r): r for r in sweep.read_rows(Path(a.reuse), sweep.settings())
           if r["filter"] in ("region", "oracle")
@@ -157,7 +203,7 @@ def main() -> None:
     ckpt = rows_path(out_path, "checkpoint")
     names = {arm.name for arm in arms}
     by.update({sweep.key(r): r for r in sweep.start(ckpt, sweep.settings(), a.resume)
-               if r["filter"] in names})  # fmt: skip
+               if r["filter"] in names and r.get("weights_sha256", sha) == sha})  # fmt: skip
     jobs = [(o, n, s, arm) for s in range(a.seeds) for n in sorted(sizes, reverse=True)
             for o in sweep.OFFICES for arm in arms]  # fmt: skip
     todo = [j for j in jobs if sweep.key(j) not in by]
@@ -184,7 +230,7 @@ def main() -> None:
         },  # fmt: skip
         "wall_s_this_run": time.perf_counter() - t0,
         "cells": cells,
-        "verdict": verdict(cells, arms[0].name, arms[1].name),
+        "verdict": verdict(cells, *(arm.name for arm in arms)),
         "targets": TARGETS,
     }
     write(result, out_path, plot)

@@ -51,13 +51,15 @@ def settings() -> dict:
 # ---------------------------------------------------------------- arms
 @dataclass(frozen=True)
 class Arm:
-    """A compared policy: its row name, its PolicySpec, the tracker's filter, and the SHA-256 of
-    its weights file (a learned arm's rows count only for the same file)."""
+    """A compared policy: its row name, its PolicySpec, the tracker's filter, the SHA-256 of
+    its weights file (a learned arm's rows count only for the same file), and whether a
+    planner's thinking is charged to the sim clock (False: the world waits while it thinks)."""
 
     name: str
     policy: PolicySpec
     filter: str = "region"
     weights_sha256: str = ""
+    charge: bool = True
 
 
 def file_sha256(path: str | Path) -> str:
@@ -98,6 +100,32 @@ def pouct(budget_s: float, rollout: str = "manual", name: str | None = None) -> 
     )
 
 
+def guided(budget_s: float, weights: str | Path, top: int = 2, name: str | None = None) -> Arm:
+    """The guided planner (POUCT, the learned Q of ``weights`` its root's prior) with
+    ``budget_s`` wall seconds a decision (charged to the sim clock)."""
+    from errand.policy.guided import GuidedConfig
+
+    spec = PolicySpec("guided", weights=str(weights), guided=GuidedConfig(top=top),
+                      pouct=PouctConfig(planning_time_s=budget_s))  # fmt: skip
+    return Arm(name or f"guided@{budget_s:g}s", spec, weights_sha256=file_sha256(weights))
+
+
+def rollout_samples(samples: int, name: str | None = None) -> Arm:
+    """The rollout planner with ``samples`` draws a candidate, its thinking not charged (the
+    world waits): a reproducible budget."""
+    from errand.policy.rollout import RolloutConfig
+
+    cfg = RolloutConfig(planning_time_s=0.0, num_samples=samples)
+    return Arm(name or f"rollout#{samples}/free", PolicySpec("rollout", rollout=cfg),
+               charge=False)  # fmt: skip
+
+
+def pouct_sims(sims: int, rollout: str = "manual", name: str | None = None) -> Arm:
+    """POUCT with ``sims`` simulations a decision, its thinking not charged (the world waits)."""
+    cfg = PouctConfig(planning_time_s=0.0, num_sims=sims, rollout=rollout)
+    return Arm(name or f"pouct#{sims}/free", PolicySpec("pouct", pouct=cfg), charge=False)
+
+
 #: The references' POUCT arms.
 POUCT_ARMS = (pouct(0.1), pouct(1.0))
 #: The manual arm and the oracle are rows of every references table; the row names reserved.
@@ -114,7 +142,7 @@ def episode_row(job) -> dict:
     out = lab.run_spec(
         ep, arm.policy, rng=np.random.default_rng([seed, n]),
         policy_rng=np.random.default_rng([seed, n, 5]), filter_type=arm.filter,
-        particles=PARTICLES, time_limit_s=TIME_LIMIT_S,
+        particles=PARTICLES, time_limit_s=TIME_LIMIT_S, charge_thinking=arm.charge,
     )  # fmt: skip
     r = out.result
     return {
