@@ -50,7 +50,7 @@ from errand_lab.stats import bootstrap_share, mean_ci95
 
 #: Budgets a decision: what 1 s and 5 s of a quiet core gave (``--measure``): the rollout
 #: planner's draws a candidate, POUCT's simulations.
-BUDGETS = {"1s": {"rollout": 96, "pouct": 5000}, "5s": {"rollout": 480, "pouct": 25000}}
+BUDGETS = {"1s": {"rollout": 184, "pouct": 4000}, "5s": {"rollout": 920, "pouct": 20000}}
 FULL = {"seeds": 20, "seeds_5s": 10, "select_seeds": 5, "tiers": "1s,5s"}
 SIZES = (2, 4, 6, 8)
 SELECT_FROM = 300

@@ -150,6 +150,13 @@ def test_out_of_range_parameter_exits_2_naming_it(domain_env):
 def test_run_sh_rejects_bad_options():
     out = subprocess.run([str(ROOT / "run.sh"), "--rtf", "fast"], capture_output=True, text=True)
     assert out.returncode == 2 and "--rtf must be a number" in out.stderr
+    for args, reason in [
+        (["--policy", "greedy"], "--policy must be manual, sarsa, pouct, rollout, guided or none"),
+        (["--policy", "guided", "--weights", "nowhere.yaml"], "nowhere.yaml: no such file"),
+        (["--policy", "guided", "--guided-time", "soon"], "--guided-time must be a number"),
+    ]:
+        out = subprocess.run([str(ROOT / "run.sh"), *args], capture_output=True, text=True)
+        assert out.returncode == 2 and reason in out.stderr, (args, out.stderr)
 
 
 def test_run_sh_says_which_rerun_port_is_busy(tmp_path):

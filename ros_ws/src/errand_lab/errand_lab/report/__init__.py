@@ -29,6 +29,7 @@ from office_sim import CONFIG_DIR
 
 from .policy_results import (
     calibration,
+    ceiling,
     delivery,
     planners,
     gap,
@@ -70,6 +71,7 @@ def load(results_dir: Path) -> dict[str, dict]:
 RENDERERS = {
     "bags": bags,
     "calibration": calibration,
+    "ceiling": ceiling,
     "planners": planners,
     "birl": birl,
     "brs": brs,
@@ -89,9 +91,14 @@ RENDERERS = {
 
 #: What each result measures and against what (static; no figures).
 DESCRIPTIONS = {
+    "ceiling": "The belief-space ceiling: the rollout planner and POUCT at large simulation "
+    "budgets, their thinking not charged (the world waits), on the delivery sweep's scenarios; "
+    "the best of them per cell, chosen on separate seeds, is the belief-space reference, "
+    "reported against manual and the oracle, and Smoothed Sarsa is measured against it.",
     "planners": "The belief-space planners in the calibrated model against the manual policy, "
     "thinking charged to the sim clock as a robot would pay it: the rollout planner (Bertsekas' "
-    "rollout over the manual policy) and POUCT, with the shipped Smoothed Sarsa weights beside "
+    "rollout over the manual policy), POUCT, and the guided planner (POUCT with the learned Q as "
+    "its root's prior) with POUCT at its budget, with the shipped Smoothed Sarsa weights beside "
     "them, on the delivery sweep's scenarios. The reference for each is the manual policy on "
     "the same seeds, and the oracle for the share of the gap.",
     "calibration": "POUCT's model of the task (errand.policy.pouct) against the simulator: for "
@@ -191,7 +198,8 @@ GENERIC = "A result file with no renderer of its own: its figures are in the JSO
 
 #: The table of contents' line of each result (static).
 TITLES = {
-    "planners": "the rollout planner and POUCT against manual, thinking charged",
+    "planners": "the rollout, POUCT and guided planners against manual, thinking charged",
+    "ceiling": "the belief-space ceiling: the planners at large budgets, thinking free",
     "calibration": "the planner's model against the simulator (calibration)",
     "bags": "the bag recorder's throughput and the player's timing",
     "birl": "Bayesian IRL: PolicyWalk's cost, BIRL against LP IRL, priors, mixing (ch. 2)",

@@ -480,8 +480,8 @@ def calibration(out: dict) -> str:
 
 # ---------------------------------------------------------------- planners
 def planners(out: dict) -> str:
-    """bench/planners.py's result: the rollout planner and POUCT against manual, thinking
-    charged, with Smoothed Sarsa beside them."""
+    """bench/planners.py's result: the rollout planner, POUCT and the guided planner against
+    manual, thinking charged, with Smoothed Sarsa beside them, and the arms against each other."""
     cfg = out.get("config", {})
     arms = cfg.get("arms", {})
     rows = []
@@ -507,6 +507,18 @@ def planners(out: dict) -> str:
                  f"{v['cells_faster_from_n4']} of {v['cells_from_n4']}",
                  met(v["faster_half_met"])],
             ]  # fmt: skip
+        elif "faster_than_both_met" in v:
+            verdicts += [
+                [arm, "faster than Smoothed Sarsa in every cell from n = 4",
+                 f"{v['cells_faster_than_sarsa']} of {v['cells_from_n4']}",
+                 met(v["cells_faster_than_sarsa"] == v["cells_from_n4"])],
+                [arm, "faster than POUCT at the same budget in every cell from n = 4",
+                 f"{v['cells_faster_than_pouct']} of {v['cells_from_n4']}",
+                 met(v["cells_faster_than_pouct"] == v["cells_from_n4"])],
+                [arm, "failed acts per episode at most manual's, every cell from n = 4",
+                 f"{v['cells_failed_acts_within_manual']} of {v['cells_from_n4']}",
+                 met(v["failed_acts_met"])],
+            ]  # fmt: skip
         else:
             verdicts += [
                 [arm, "faster than manual in every cell from n = 4",
@@ -516,7 +528,16 @@ def planners(out: dict) -> str:
                  f"{num(v['decisions_over_manual_max'], 2)} × manual's at most",
                  met(v["decisions_met"])],
             ]  # fmt: skip
-    return "\n\n".join([
+    pairs = []
+    for cell, c in out["cells"].items():
+        office, _, n = cell.partition("/")
+        for arm, e in c.items():
+            for other, d in e.get("minus", {}).items():
+                if arm.startswith("guided") or (other == "sarsa" and arm.startswith("rollout")):
+                    pairs.append([office, n, f"{other} − {arm}", d["n"], ci(d, 1)])
+    between = ("Between arms (paired, total completion time; positive: the second is faster):\n\n"
+               + table("office | n | difference | pairs | s", pairs)) if pairs else ""
+    return "\n\n".join(x for x in [
         f"Settings: {cfg.get('seeds')} paired seeds per cell; "
         + "; ".join(f"`{k}`: {v}" for k, v in arms.items())
         + "; thinking charged to the sim clock. Manual, the oracle and Smoothed Sarsa (`sarsa`, "
@@ -527,8 +548,9 @@ def planners(out: dict) -> str:
         "(arm / manual):\n\n"
         + table("office | n | arm | pairs | total, s | manual − arm, s | share of the gap | "
                 "decisions / task | departs | failed acts", rows),
+        between,
         "Targets:\n\n" + table("arm | target | reached | met", verdicts),
-    ])  # fmt: skip
+    ] if x)  # fmt: skip
 
 
 # ---------------------------------------------------------------- transfer
@@ -578,3 +600,46 @@ def transfer(out: dict) -> str:
             f"**{met(None if p95 is None or target is None else p95 < target)}**)."
         )
     return "\n\n".join(parts)
+
+
+# ---------------------------------------------------------------- the belief-space ceiling
+def ceiling(out: dict) -> str:
+    """bench/ceiling.py's result: the planners at large budgets, thinking not charged; the
+    belief-space reference per cell, its share of the oracle's gap, and Smoothed Sarsa's share
+    of the reference's gap over manual."""
+    cfg = out.get("config", {})
+    rows, refs = [], []
+    for cell, c in out["cells"].items():
+        office, _, n = cell.partition("/")
+        for arm, e in c["arms"].items():
+            rows.append([office, n, arm, e["pairs"], ci(e["total_s"]), ci(e["manual_minus_s"], 1),
+                         pct(e.get("share_captured"), e.get("share_ci95")),
+                         f"{num(e['failed_acts'], 2)} / {num(e['manual_failed_acts'], 2)}"])
+        sel = "; ".join(f"{a} {num(v['mean'], 1)}" for a, v in c.get("selection", {}).items())
+        ref = c.get("reference")
+        e = c["arms"].get(ref) if ref else None
+        s = c.get("sarsa_share_of_reference_gap") or {}
+        refs.append([office, n, ref or "-", sel,
+                     pct(e["share_captured"], e["share_ci95"]) if e else "-",
+                     ci(s["reference_gap_s"], 1) if s else "-",
+                     pct(s.get("share"), s.get("share_ci95")) if s else "-"])  # fmt: skip
+    budgets = "; ".join(f"{t}: rollout {b['rollout']} draws a candidate, POUCT {b['pouct']} "
+                        "simulations" for t, b in cfg.get("budgets", {}).items())  # fmt: skip
+    seeds = ", ".join(f"{t} tier {s} seeds" for t, s in cfg.get("seeds", {}).items())
+    return "\n\n".join([
+        f"Settings: {budgets} a decision (what 1 s and 5 s gave on a quiet core of this "
+        f"machine: `python bench/ceiling.py --measure`); {seeds} per cell; thinking not charged "
+        "(the world waits). Manual, the oracle and Smoothed Sarsa (`sarsa`, the shipped weights) "
+        "are the references checkpoint's episodes.",
+        "The belief-space reference of each cell: the arm of the 1 s tier with the lowest mean "
+        f"total on the selection seeds {cfg.get('select_seeds')} (their means, s, beside it; "
+        "`region` is manual), its share of the oracle's gap on the reported seeds [bootstrap "
+        "95 %], the reference's lead over manual, and Smoothed Sarsa's share of that lead, "
+        "(manual − sarsa) / (manual − reference) [bootstrap 95 %]:\n\n"
+        + table("office | n | reference | selection means, s | its share of the oracle's gap | "
+                "manual − reference, s | Sarsa's share of it", refs),
+        "Every arm: total completion time [95 %], manual − arm paired [95 %], the share of the "
+        "oracle's gap [bootstrap 95 %], failed acts per episode (arm / manual):\n\n"
+        + table("office | n | arm | pairs | total, s | manual − arm, s | share of the gap | "
+                "failed acts", rows),
+    ])  # fmt: skip
