@@ -535,8 +535,14 @@ def planners(out: dict) -> str:
             for other, d in e.get("minus", {}).items():
                 if arm.startswith("guided") or (other == "sarsa" and arm.startswith("rollout")):
                     pairs.append([office, n, f"{other} − {arm}", d["n"], ci(d, 1)])
-    between = ("Between arms (paired, total completion time; positive: the second is faster):\n\n"
-               + table("office | n | difference | pairs | s", pairs)) if pairs else ""
+    between = (
+        (
+            "Between arms (paired, total completion time; positive: the second is faster):\n\n"
+            + table("office | n | difference | pairs | s", pairs)
+        )
+        if pairs
+        else ""
+    )
     return "\n\n".join(x for x in [
         f"Settings: {cfg.get('seeds')} paired seeds per cell; "
         + "; ".join(f"`{k}`: {v}" for k, v in arms.items())
@@ -612,9 +618,18 @@ def ceiling(out: dict) -> str:
     for cell, c in out["cells"].items():
         office, _, n = cell.partition("/")
         for arm, e in c["arms"].items():
-            rows.append([office, n, arm, e["pairs"], ci(e["total_s"]), ci(e["manual_minus_s"], 1),
-                         pct(e.get("share_captured"), e.get("share_ci95")),
-                         f"{num(e['failed_acts'], 2)} / {num(e['manual_failed_acts'], 2)}"])
+            rows.append(
+                [
+                    office,
+                    n,
+                    arm,
+                    e["pairs"],
+                    ci(e["total_s"]),
+                    ci(e["manual_minus_s"], 1),
+                    pct(e.get("share_captured"), e.get("share_ci95")),
+                    f"{num(e['failed_acts'], 2)} / {num(e['manual_failed_acts'], 2)}",
+                ]
+            )
         sel = "; ".join(f"{a} {num(v['mean'], 1)}" for a, v in c.get("selection", {}).items())
         ref = c.get("reference")
         e = c["arms"].get(ref) if ref else None
