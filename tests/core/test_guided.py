@@ -8,7 +8,7 @@ from errand.policy import PolicyState, TaskView
 from errand.policy.core import PICK_UP
 from errand.policy.features import OfficeGeometry
 from errand.policy.guided import GuidedConfig, GuidedPolicy
-from errand.policy.pouct import PouctConfig
+from errand.policy.pouct import PouctConfig, PouctPolicy
 from errand.policy.spec import PolicyContext, PolicySpec, make_policy
 from errand.tracking.models import EntityPrior
 from office_sim import CONFIG_DIR
@@ -28,10 +28,14 @@ def state(beliefs):
 
 
 class Guide:
-    """A learned policy whose Q prefers the actions at ``region`` (index), then the others."""
+    """A learned policy whose Q prefers the actions at ``region``, then the others in order; its
+    candidates are the learned policy's (a move to a region for each task)."""
 
     def __init__(self, region: str):
         self.region = region
+
+    def allowed(self, state):
+        return PouctPolicy(GEO, {"ann": STAY}).candidates(state)
 
     def scores(self, state, candidates):
         return np.array([10.0 if a.region == self.region else -float(i)
@@ -56,7 +60,10 @@ def test_the_root_searches_the_learned_qs_best_and_the_manual_policys_choice_alo
     assert all(np.isnan(rows[i][1]) for i in range(len(rows)) if i not in searched)
     assert sum(n for _, _, n in rows) == CONFIG.num_sims - 1
     assert d.chosen_index in searched
-    assert [q for q, _, _ in rows] == list(Guide("c").scores(None, d.candidates))
+    guide = Guide("c")
+    own = guide.allowed(state(SPREAD))
+    q = dict(zip((a.key() for a in own), guide.scores(None, own)))
+    assert [q for q, _, _ in rows] == [q[a.key()] for a in d.candidates]
 
 
 def test_with_a_certain_belief_it_picks_up_where_the_cup_is_whatever_the_guide_prefers():

@@ -1,7 +1,8 @@
 """POUCT guided by what Smoothed Sarsa learned: the learned Q as the root's action prior.
 
-At each decision the learned policy (errand.policy.sarsa, its weights file unchanged) scores every
-candidate on the tracker's belief, as it would to act. POUCT (errand.policy.pouct: the same
+At each decision the learned policy (errand.policy.sarsa, its weights file unchanged) scores its
+own candidates on the tracker's belief, as it would to act (a move to a region takes the best of
+its moves there, one a task). POUCT (errand.policy.pouct: the same
 model, particles and budget) then searches with pomdp-py's ``ActionPrior`` hook: at the root only
 the learned Q's ``top`` best candidates and the manual policy's own choice are expanded (Silver
 and Veness' preferred actions: a small budget is spent on the actions worth comparing, not spread
@@ -99,7 +100,7 @@ class GuidedPolicy(PouctPolicy):
         if not cands:
             return None
         problem.actions = [a for a in problem.actions if a.action.key() not in state.excluded]
-        q = np.asarray(self.guide.scores(state, [a.action for a in cands]), dtype=float)
+        q = self.learned_q(state, cands)
         c = self.config
         beliefs = [belief_of(state, e) for e in problem.entities]
         base = ManualOnBelief(
@@ -155,6 +156,17 @@ class GuidedPolicy(PouctPolicy):
                "base": j}  # fmt: skip
         return Decision(state.t, [a.action for a in cands], values, i, False, reward, elapsed_s,
                         0.0, why, think)  # fmt: skip
+
+
+    def learned_q(self, state: PolicyState, cands: list) -> np.ndarray:
+        """Each candidate's Q as the learned policy scores its own candidates: an act's own Q, a
+        move's the best of the learned policy's moves to that region (it has one a task, and a
+        move's features read its task); nan where the learned policy has no such action."""
+        own = self.guide.allowed(state)
+        best: dict = {}
+        for a, v in zip(own, np.asarray(self.guide.scores(state, own), dtype=float)):
+            best[a.key()] = max(best.get(a.key(), -math.inf), float(v))
+        return np.array([best.get(a.action.key(), math.nan) for a in cands])
 
 
 def build(spec, context, rng, smoothed) -> GuidedPolicy:

@@ -39,7 +39,8 @@ def reasons(msg) -> str | None:
             q, value, visits = c.contributions[0], c.contributions[1], int(c.contributions[2])
             cell = "-" if math.isnan(value) else f"{value:+.1f}"
             what = f"**{label(c.action)}**" if i == msg.chosen_index else label(c.action)
-            rows.append(f"| {what} | {q:+.1f} | {cell} | {visits} |")
+            prior = "-" if math.isnan(q) else f"{q:+.1f}"
+            rows.append(f"| {what} | {prior} | {cell} | {visits} |")
         return "\n".join(rows)
     chosen = msg.candidates[msg.chosen_index]
     if not names or len(chosen.contributions) != len(names):
