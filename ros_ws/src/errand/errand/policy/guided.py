@@ -157,7 +157,6 @@ class GuidedPolicy(PouctPolicy):
         return Decision(state.t, [a.action for a in cands], values, i, False, reward, elapsed_s,
                         0.0, why, think)  # fmt: skip
 
-
     def learned_q(self, state: PolicyState, cands: list) -> np.ndarray:
         """Each candidate's Q as the learned policy scores its own candidates: an act's own Q, a
         move's the best of the learned policy's moves to that region (it has one a task, and a
