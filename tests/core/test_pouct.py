@@ -10,7 +10,7 @@ from errand.policy import PolicyState, TaskView
 from errand.policy.core import DELIVER, MOVE_TO, PICK_UP
 from errand.policy.features import OfficeGeometry
 from errand.policy.pouct import BeliefRollout, Model, MacroAction, PouctConfig, PouctPolicy
-from errand.policy.pouct import Seen, State, returns_mean
+from errand.policy.pouct import INIT_VALUE, INIT_VISITS, Seen, State, returns_mean
 from errand.tracking.models import EntityPrior
 
 # Three regions on a line, 8 m apart, joined a - b - c; the robot stands at a.
@@ -166,11 +166,10 @@ def test_the_belief_rollout_serves_by_the_belief_not_by_the_state_it_is_given():
 
 
 def test_a_root_actions_value_is_the_mean_of_its_real_returns_and_its_visits_the_sims():
-    """pomdp-py starts each node at one visit of value 0; the decision reports the mean of the
-    returns alone, so no action is valued above the best route's return (the pick-up at b, then
-    the delivery at c: 2 + 8 + 1 s, then 2 + 8 + 1 s, the priority 5 earned), which a rarely
-    tried action's value, pulled towards 0, would be; and the simulations each action took,
-    which sum to the budget."""
+    """The decision reports the mean of each root action's returns, so no action is valued above
+    the best route's return (the pick-up at b, then the delivery at c: 2 + 8 + 1 s, then
+    2 + 8 + 1 s, the priority 5 earned), as one pulled towards an initial value of 0 would be;
+    and the simulations each action took, which sum to the budget."""
     policy = PouctPolicy(GEO, {"ann": STAY}, CONFIG, rng=np.random.default_rng(3))
     d = policy.decide(state(CERTAIN))
     values = [v for v, n in d.contributions["values"] if n > 0]
@@ -180,7 +179,8 @@ def test_a_root_actions_value_is_the_mean_of_its_real_returns_and_its_visits_the
     assert all(np.isnan(v) == (n == 0) for v, n in d.contributions["values"])
 
 
-def test_returns_mean_leaves_out_the_initial_pseudo_visit():
-    node = SimpleNamespace(num_visits=3, value=(0.0 - 30.0 - 30.0) / 3)
+def test_returns_mean_leaves_out_the_nodes_initial_visits():
+    n0, v0 = INIT_VISITS, INIT_VALUE
+    node = SimpleNamespace(num_visits=n0 + 2, value=(n0 * v0 - 30.0 - 30.0) / (n0 + 2))
     assert returns_mean(node) == pytest.approx(-30.0)
-    assert np.isnan(returns_mean(SimpleNamespace(num_visits=1, value=0.0)))
+    assert np.isnan(returns_mean(SimpleNamespace(num_visits=n0, value=v0)))

@@ -12,8 +12,8 @@ the history (``rollout: belief``), for the same reason and because they must be 
 decision a rollout that featurised every step would leave a few dozen simulations.
 
 Q is a discounted return (0.995 a second) and the search's values undiscounted ones: the prior
-takes Q's order, not its values (every preferred action starts as every node does, one visit of
-value 0, which the decision's values leave out: errand.policy.pouct.returns_mean).
+takes Q's order, not its values (every preferred action starts as every node does, unvisited:
+errand.policy.pouct.INIT_VISITS).
 
 Each decision's contributions are, for every candidate, its learned Q (``prior_q``), the mean of
 its simulated returns (``value``, nan where it was not searched) and its simulations
@@ -23,6 +23,7 @@ its simulated returns (``value``, nan where it was not searched) and its simulat
 from __future__ import annotations
 
 import math
+import os
 import random
 import time
 from dataclasses import dataclass, replace
@@ -186,8 +187,9 @@ def build(spec, context, rng, smoothed) -> GuidedPolicy:
 def describe(spec) -> str:
     c = spec.pouct
     budget = f"{c.num_sims} simulations" if c.num_sims > 0 else f"{c.planning_time_s} s"
+    weights = os.path.basename(spec.weights) if isinstance(spec.weights, str) else "given weights"
     return (
         f"guided: POUCT, {budget} a decision, the root's actions the learned Q's best "
-        f"{spec.guided.top} of {spec.weights or 'no weights'} and the manual policy's, "
+        f"{spec.guided.top} of {weights or 'no weights'} and the manual policy's, "
         "belief rollouts"
     )

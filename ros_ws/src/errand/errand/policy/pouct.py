@@ -326,15 +326,16 @@ class BeliefRollout(ManualRollout):
         return self.by_key[(t, kind, left[0])]
 
 
-#: Every node of pomdp-py's tree starts as INIT_VISITS visits of return INIT_VALUE, and its
-#: value is the running mean over them and the real returns.
-INIT_VISITS, INIT_VALUE = 1, 0.0
+#: Every node of pomdp-py's tree starts as INIT_VISITS visits of return INIT_VALUE (the library's
+#: defaults, set here so that the decision can read its nodes: a node's value is the running mean
+#: over them and the real returns). A pseudo-visit of value 0 would pull the value of a rarely
+#: tried action towards 0, above its negative returns.
+INIT_VISITS, INIT_VALUE = 0, 0.0
 
 
 def returns_mean(node) -> float:
-    """The mean of the real returns through a tree node (nan: none yet). Its ``value`` counts the
-    initial pseudo-visit too: with returns negative, the value of a node of few visits would sit
-    nearer 0 than its returns, and the least tried root action would look the best."""
+    """The mean of the real returns through a tree node (nan: none yet), whatever the node's
+    initial visits and value."""
     n = node.num_visits - INIT_VISITS
     if n <= 0:
         return math.nan

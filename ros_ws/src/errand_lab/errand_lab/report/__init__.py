@@ -393,6 +393,8 @@ HEADLINES = [
      "planners", None, _planner, {"office": "default", "n": "8", "arm": "rollout@0.5s"}),
     ("POUCT (`{arm}`, thinking charged) against manual, {office} office, n = {n}",
      "planners", None, _planner, {"office": "default", "n": "8", "arm": "pouct@1s"}),
+    ("The guided planner (`{arm}`, thinking charged) against manual, {office} office, n = {n}",
+     "planners", None, _planner, {"office": "default", "n": "8", "arm": "guided@0.2s"}),
     ("Tracker: region − bootstrap filter log loss of the true region, {particles} particles",
      "tracker", None, _tracker, {"particles": "100"}),
     ("BIRL against LP IRL (Fig. 2.5): reward loss, {expert} expert, N = {n}", "birl", None,
