@@ -42,6 +42,7 @@ from errand_lab.bench.results import (
     parser,
     print_section,
     results_path,
+    rounded,
     rows_path,
     write,
 )
@@ -247,7 +248,7 @@ def main() -> None:
         "wall_s_this_run": time.perf_counter() - t0,
         "cells": summarise(by, tiers, SIZES, select),
     }
-    write(result, out_path, plot)
+    write(rounded(result), out_path, plot)
 
 
 if __name__ == "__main__":

@@ -43,6 +43,7 @@ from errand_lab.bench.results import (
     parser,
     print_section,
     results_path,
+    rounded,
     rows_path,
     write,
 )
@@ -75,11 +76,13 @@ def summarise(by: dict, arms: list[str], seeds: int, sizes) -> dict:
                 e["departed"] = (float(sum(r.get("departed", 0) for r in rows) / made)
                                  if made else None)  # fmt: skip
                 cell[arm] = e
-            for arm in arms:  # each arm against every other, paired: other - arm
+            for arm in arms:  # the planners against Smoothed Sarsa and the guided one against
+                # the others, paired: other - arm
+                others = ["sarsa", *arms] if arm.startswith("guided") else ["sarsa"]
                 if arm in cell:
                     cell[arm]["minus"] = {
                         o: paired(by, office, n, seeds, o, arm)
-                        for o in ["sarsa", *arms] if o != arm and o in cell
+                        for o in others if o != arm and o in cell
                     }  # fmt: skip
             cells[f"{office}/{n}"] = cell
     return cells
@@ -233,7 +236,7 @@ def main() -> None:
         "verdict": verdict(cells, *(arm.name for arm in arms)),
         "targets": TARGETS,
     }
-    write(result, out_path, plot)
+    write(rounded(result), out_path, plot)
 
 
 if __name__ == "__main__":

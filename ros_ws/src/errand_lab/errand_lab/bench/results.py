@@ -175,6 +175,18 @@ def dumps(obj, indent: int = 1) -> str:
     return enc(obj, 0) + "\n"
 
 
+def rounded(obj, digits: int = 6):
+    """``obj`` with every float to ``digits`` significant digits (a summary's figures need no
+    more; the row data keep theirs)."""
+    if isinstance(obj, float):
+        return float(f"{obj:.{digits}g}")
+    if isinstance(obj, dict):
+        return {k: rounded(v, digits) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [rounded(v, digits) for v in obj]
+    return obj
+
+
 def save_png(fig, path: Path, dpi: int = 80) -> None:
     """A figure as a PNG of at most 256 colours (a plot needs no more; a third of the bytes)."""
     from PIL import Image
