@@ -204,10 +204,7 @@ def main() -> None:
     seeds_of = {"1s": a.seeds, "5s": a.seeds_5s}
     tiers = {t: (arms_of(t), seeds_of[t]) for t in chosen_tiers}
     select = list(range(SELECT_FROM, SELECT_FROM + a.select_seeds))
-    sha = sweep.file_sha256(SHIPPED_WEIGHTS)
-    by = {sweep.key(r): r for r in sweep.read_rows(Path(a.reuse), sweep.settings())
-          if r["filter"] in ("region", "oracle")
-          or (r["filter"] == "sarsa" and r.get("weights_sha256") == sha)}  # fmt: skip
+    by = sweep.references(Path(a.reuse), SHIPPED_WEIGHTS, SIZES, a.seeds)
     ckpt = rows_path(out_path, "checkpoint")
     names = {arm.name for arms, _ in tiers.values() for arm in arms} | {"region"}
     by.update({sweep.key(r): r for r in sweep.start(ckpt, sweep.settings(), a.resume)
@@ -218,17 +215,8 @@ def main() -> None:
     for arms, seeds in tiers.values():
         jobs += [(o, n, s, arm) for s in range(seeds) for n in sorted(SIZES, reverse=True)
                  for o in sweep.OFFICES for arm in arms]  # fmt: skip
-    todo = [j for j in jobs if sweep.key(j) not in by]
-    missing = [(o, n, s) for o in sweep.OFFICES for n in SIZES for s in range(a.seeds)
-               if not all((o, n, s, x) in by for x in ("region", "oracle"))]  # fmt: skip
-    if missing:
-        sys.exit(f"{a.reuse}: no manual / oracle rows for {len(missing)} episodes "
-                 f"(e.g. {missing[0]}): run bench/delivery.py --oracle first")  # fmt: skip
-    print(f"{len(jobs)} episodes, {len(jobs) - len(todo)} done, {len(todo)} to run; "
-          f"checkpoint {ckpt}", flush=True)  # fmt: skip
     t0 = time.perf_counter()
-    with fanout.from_args(a, sweep.quiet_worker) as fan:
-        sweep.run(fan, todo, ckpt, by)
+    sweep.run_left(a, jobs, ckpt, by)
     result = {
         **header("ceiling"),
         "command": "python bench/ceiling.py " + " ".join(sys.argv[1:]),

@@ -200,26 +200,15 @@ def main() -> None:
         sweep.pouct(a.guided_s),
     ]
     sha = sweep.file_sha256(SHIPPED_WEIGHTS)
-    by = {sweep.key(r): r for r in sweep.read_rows(Path(a.reuse), sweep.settings())
-          if r["filter"] in ("region", "oracle")
-          or (r["filter"] == "sarsa" and r.get("weights_sha256") == sha)}  # fmt: skip
+    by = sweep.references(Path(a.reuse), SHIPPED_WEIGHTS, sizes, a.seeds)
     ckpt = rows_path(out_path, "checkpoint")
     names = {arm.name for arm in arms}
     by.update({sweep.key(r): r for r in sweep.start(ckpt, sweep.settings(), a.resume)
                if r["filter"] in names and r.get("weights_sha256", sha) == sha})  # fmt: skip
     jobs = [(o, n, s, arm) for s in range(a.seeds) for n in sorted(sizes, reverse=True)
             for o in sweep.OFFICES for arm in arms]  # fmt: skip
-    todo = [j for j in jobs if sweep.key(j) not in by]
-    missing = [(o, n, s) for o in sweep.OFFICES for n in sizes for s in range(a.seeds)
-               if not all((o, n, s, x) in by for x in ("region", "oracle"))]  # fmt: skip
-    if missing:
-        sys.exit(f"{a.reuse}: no manual / oracle rows for {len(missing)} episodes "
-                 f"(e.g. {missing[0]}): run bench/delivery.py --oracle first")  # fmt: skip
-    print(f"{len(jobs)} episodes, {len(jobs) - len(todo)} done, {len(todo)} to run; "
-          f"checkpoint {ckpt}", flush=True)  # fmt: skip
     t0 = time.perf_counter()
-    with fanout.from_args(a, sweep.quiet_worker) as fan:
-        sweep.run(fan, todo, ckpt, by)
+    sweep.run_left(a, jobs, ckpt, by)
     cells = summarise(by, [arm.name for arm in arms], a.seeds, sizes)
     result = {
         **header("planners"),

@@ -241,6 +241,34 @@ def append(f, row: dict) -> None:
     os.fsync(f.fileno())
 
 
+def references(path: Path, weights: str | Path, sizes, seeds: int) -> dict:
+    """The manual policy's, the oracle's and the Smoothed Sarsa rows of ``weights`` (its file's
+    SHA-256) in the references checkpoint at ``path``, by key; exits naming the file when a cell
+    of ``OFFICES`` x ``sizes`` x ``range(seeds)`` lacks its manual or oracle episode."""
+    sha = file_sha256(weights)
+    by = {key(r): r for r in read_rows(Path(path), settings())
+          if r["filter"] in ("region", "oracle")
+          or (r["filter"] == "sarsa" and r.get("weights_sha256") == sha)}  # fmt: skip
+    missing = [(o, n, s) for o in OFFICES for n in sizes for s in range(seeds)
+               if not all((o, n, s, x) in by for x in ("region", "oracle"))]  # fmt: skip
+    if missing:
+        sys.exit(f"{path}: no manual / oracle rows for {len(missing)} episodes "
+                 f"(e.g. {missing[0]}): run bench/delivery.py --oracle first")  # fmt: skip
+    return by
+
+
+def run_left(args, jobs: list, path: Path, done: dict) -> None:
+    """The ``jobs`` not yet ``done`` (by key), on the fan-out ``args`` asks for
+    (errand_lab.fanout), into the checkpoint at ``path``, after a line saying how many."""
+    from .. import fanout
+
+    todo = [j for j in jobs if key(j) not in done]
+    print(f"{len(jobs)} episodes, {len(jobs) - len(todo)} done, {len(todo)} to run; "
+          f"checkpoint {path}", flush=True)  # fmt: skip
+    with fanout.from_args(args, quiet_worker) as fan:
+        run(fan, todo, path, done)
+
+
 def run(fan, todo: list, path: Path, done: dict) -> None:
     """The episodes ``todo`` on ``fan``, each row appended to the checkpoint at ``path`` and
     put in ``done`` (by key) as it finishes, with a progress line every 50; Ctrl-C ends the
