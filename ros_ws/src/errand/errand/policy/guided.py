@@ -42,7 +42,6 @@ from .pouct import (
     PouctPolicy,
     belief_of,
     returns_mean,
-    valid,
 )
 from .rollout import ManualOnBelief
 
@@ -89,18 +88,11 @@ class GuidedPolicy(PouctPolicy):
 
     def decide(self, state: PolicyState, reward: float = 0.0, elapsed_s: float = 0.0):
         t0 = time.perf_counter()
-        if self.seed is not None:
-            self.rng = np.random.default_rng([self.seed, self.decisions])
-        self.decisions += 1
-        problem = self.problem(state)
-        start = self.particles(state, problem)
-        if not start or not start[0].open:
+        self.next_draws()
+        ready = self.prepared(state)
+        if ready is None or not ready[2]:
             return None
-        cands = [a for a in problem.actions if a.action.key() not in state.excluded
-                 and valid(a, start[0], problem.here)]  # fmt: skip
-        if not cands:
-            return None
-        problem.actions = [a for a in problem.actions if a.action.key() not in state.excluded]
+        problem, start, cands = ready
         q = self.learned_q(state, cands)
         c = self.config
         beliefs = [belief_of(state, e) for e in problem.entities]

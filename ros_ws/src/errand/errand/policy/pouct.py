@@ -477,17 +477,31 @@ class PouctPolicy(Policy):
             out.append([int(r) for r in np.argsort(-p, kind="stable")])
         return out
 
-    def decide(self, state: PolicyState, reward: float = 0.0, elapsed_s: float = 0.0):
-        t0 = time.perf_counter()  # all of it is thinking: the model, the particles, the search
+    def next_draws(self) -> None:
+        """The k-th decision draws from ``default_rng([seed, k])`` (with a seed; else from the
+        generator in turn)."""
         if self.seed is not None:
             self.rng = np.random.default_rng([self.seed, self.decisions])
         self.decisions += 1
+
+    def prepared(self, state: PolicyState):
+        """One decision's problem less the actions the robot refused in this state, its
+        particles and the candidates valid at the start; None when there is nothing to decide
+        (no action left, no particle, no open task)."""
         problem = self.problem(state)
-        allowed = [a for a in problem.actions if a.action.key() not in state.excluded]
+        problem.actions = [a for a in problem.actions if a.action.key() not in state.excluded]
         start = self.particles(state, problem)
-        if not allowed or not start or not start[0].open:
+        if not problem.actions or not start or not start[0].open:
             return None
-        problem.actions = allowed
+        return problem, start, [a for a in problem.actions if valid(a, start[0], problem.here)]
+
+    def decide(self, state: PolicyState, reward: float = 0.0, elapsed_s: float = 0.0):
+        t0 = time.perf_counter()  # all of it is thinking: the model, the particles, the search
+        self.next_draws()
+        ready = self.prepared(state)
+        if ready is None:
+            return None
+        problem, start, valid_now = ready
         c = self.config
         random.seed(int(self.rng.integers(2**63)))
         if c.rollout == "belief":
@@ -504,7 +518,7 @@ class PouctPolicy(Policy):
         )  # fmt: skip
         planner.plan(agent)
         tree = agent.tree
-        at_root = [a for a in allowed if valid(a, start[0], problem.here) and tree[a] is not None]
+        at_root = [a for a in valid_now if tree[a] is not None]
         if not at_root:
             return None
         visits = np.array([tree[a].num_visits - INIT_VISITS for a in at_root])

@@ -178,15 +178,11 @@ class RolloutPolicy(Policy):
         self.decisions += 1
         pomdp = self._pomdp
         pomdp.rng = self.rng
-        problem = pomdp.problem(state)
+        ready = pomdp.prepared(state)
+        if ready is None or not ready[2]:
+            return None
+        problem, starts, cands = ready
         c = self.config
-        starts = pomdp.particles(state, problem)
-        if not starts or not starts[0].open:
-            return None
-        cands = [a for a in problem.actions if a.action.key() not in state.excluded
-                 and valid(a, starts[0], problem.here)]  # fmt: skip
-        if not cands:
-            return None
         prior = [belief_of(state, e) for e in problem.entities]
         model = Model(problem, self.model_config, self.rng)
         base = ManualOnBelief(problem, prior, c.believe, model, self._transition(problem),
