@@ -4,27 +4,16 @@ policy's choice), the search values only those, on the same model as POUCT."""
 import numpy as np
 import pytest
 
-from errand.policy import PolicyState, TaskView
 from errand.policy.core import PICK_UP
-from errand.policy.features import OfficeGeometry
 from errand.policy.guided import GuidedConfig, GuidedPolicy
 from errand.policy.pouct import PouctConfig, PouctPolicy
 from errand.policy.spec import PolicyContext, PolicySpec, make_policy
-from errand.tracking.models import EntityPrior
+from line_office import GEO, STAY, state
 from office_sim import CONFIG_DIR
 
-REGIONS = [("a", (0.0, 0.0), np.eye(2) * 0.1), ("b", (8.0, 0.0), np.eye(2) * 0.1),
-           ("c", (16.0, 0.0), np.eye(2) * 0.1)]  # fmt: skip
-GEO = OfficeGeometry.build(REGIONS, [], [(0, 1, 8.0), (1, 2, 8.0)], camera_range_m=4.0)
-STAY = EntityPrior("ann", np.array([0.0, 0.0, 1.0]), np.eye(3), 1.0)
-TASK = TaskView(1, "cup", "ann", 5.0)
 CONFIG = PouctConfig(num_sims=400, planning_time_s=0.0, speed_mps=1.0, turn_s=4.0,
                      handle_s=1.0, step_s=2.0, cost_per_s=1.0)  # fmt: skip
 SPREAD = {"cup": np.array([0.3, 0.4, 0.3]), "ann": np.array([0.0, 0.0, 1.0])}
-
-
-def state(beliefs):
-    return PolicyState(0.0, np.zeros(2), ("a", "b", "c"), GEO.means, beliefs, (), (TASK,))
 
 
 class Guide:

@@ -6,28 +6,15 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from errand.policy import PolicyState, TaskView
+from errand.policy import TaskView
 from errand.policy.core import DELIVER, MOVE_TO, PICK_UP
-from errand.policy.features import OfficeGeometry
 from errand.policy.pouct import BeliefRollout, Model, MacroAction, PouctConfig, PouctPolicy
 from errand.policy.pouct import INIT_VALUE, INIT_VISITS, Seen, State, returns_mean
 from errand.tracking.models import EntityPrior
+from line_office import GEO, STAY, state
 
-# Three regions on a line, 8 m apart, joined a - b - c; the robot stands at a.
-REGIONS = [("a", (0.0, 0.0), np.eye(2) * 0.1), ("b", (8.0, 0.0), np.eye(2) * 0.1),
-           ("c", (16.0, 0.0), np.eye(2) * 0.1)]  # fmt: skip
-GEO = OfficeGeometry.build(REGIONS, [], [(0, 1, 8.0), (1, 2, 8.0)], camera_range_m=4.0)
-STAY = EntityPrior("ann", np.array([0.0, 0.0, 1.0]), np.eye(3), 1.0)
-TASK = TaskView(1, "cup", "ann", 5.0)
 CONFIG = PouctConfig(num_sims=2000, planning_time_s=0.0, speed_mps=1.0, turn_s=4.0,
                      handle_s=1.0, step_s=2.0, cost_per_s=1.0)  # fmt: skip
-
-
-def state(beliefs, held=(), tasks=(TASK,)):
-    return PolicyState(0.0, np.zeros(2), ("a", "b", "c"), GEO.means, beliefs, tuple(held),
-                       tuple(tasks))  # fmt: skip
-
-
 CERTAIN = {"cup": np.array([0.0, 1.0, 0.0]), "ann": np.array([0.0, 0.0, 1.0])}
 
 

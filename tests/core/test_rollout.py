@@ -6,25 +6,11 @@ better than the base's own."""
 import numpy as np
 import pytest
 
-from errand.policy import PolicyState, TaskView
+from errand.policy import TaskView
 from errand.policy.core import MOVE_TO, PICK_UP
-from errand.policy.features import OfficeGeometry
 from errand.policy.pouct import MacroAction, Model, PouctConfig, Seen, State
 from errand.policy.rollout import ManualOnBelief, RolloutConfig, RolloutPolicy
-from errand.tracking.models import EntityPrior
-
-# Three regions on a line, 8 m apart, joined a - b - c; the robot stands at a.
-REGIONS = [("a", (0.0, 0.0), np.eye(2) * 0.1), ("b", (8.0, 0.0), np.eye(2) * 0.1),
-           ("c", (16.0, 0.0), np.eye(2) * 0.1)]  # fmt: skip
-GEO = OfficeGeometry.build(REGIONS, [], [(0, 1, 8.0), (1, 2, 8.0)], camera_range_m=4.0)
-STAY = EntityPrior("ann", np.array([0.0, 0.0, 1.0]), np.eye(3), 1.0)
-WALKS = EntityPrior("ann", np.array([0.0, 0.0, 1.0]), np.full((3, 3), 1.0 / 3), 1.0)
-TASK = TaskView(1, "cup", "ann", 5.0)
-
-
-def state(beliefs, held=(), tasks=(TASK,)):
-    return PolicyState(0.0, np.zeros(2), ("a", "b", "c"), GEO.means, beliefs, tuple(held),
-                       tuple(tasks))  # fmt: skip
+from line_office import GEO, STAY, TASK, WALKS, state
 
 
 def base_of(beliefs, people=None, held=()):
