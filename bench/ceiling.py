@@ -7,7 +7,10 @@ budget gives on a quiet core of this machine (``--measure`` prints them; FULL ho
 measured): the rollout planner (errand.policy.rollout; draws a candidate) and POUCT in the
 calibrated model (errand.policy.pouct; simulations a decision), at the 1 s tier on ``--seeds``
 seeds of the delivery sweep's scenarios (errand_lab.bench.sweep: both offices, n = 2, 4, 6, 8)
-and at the 5 s tier on ``--seeds-5s``. The **belief-space reference** of a cell is the arm with
+at the 5 s tier on ``--seeds-5s``, and at the 20 s tier on ``--seeds-20s`` seeds of two cells
+(CELLS_20S) to see whether a larger budget still helps: the **climb**, each planner's mean at
+1, 5 and 20 s on the seeds all three ran, and the paired differences 5 s - 1 s and 20 s - 5 s
+with their intervals. The **belief-space reference** of a cell is the arm with
 the lowest mean completion time on ``--select-seeds`` separate seeds (300 on, which no reported
 figure uses), then reported on the reported seeds.
 
@@ -19,7 +22,8 @@ oracle (errand_lab.bench.tables.against_references), the reference's share of th
 with its interval, and Smoothed Sarsa's share of the reference's gap over manual
 ((manual - sarsa) / (manual - reference), paired, bootstrap interval).
 
-    python bench/ceiling.py [--seeds 20] [--seeds-5s 10] [--tiers 1s,5s] [--resume] [--workers 2]
+    python bench/ceiling.py [--seeds 20] [--seeds-5s 10] [--seeds-20s 5] [--tiers 1s,5s,20s]
+                            [--resume] [--workers 2]
     python bench/ceiling.py --measure     # the sample counts of 1 s and 5 s on this machine
 """
 
@@ -50,9 +54,17 @@ from errand_lab.bench.tables import against_references
 from errand_lab.stats import bootstrap_share, mean_ci95
 
 #: Budgets a decision: what 1 s and 5 s of a quiet core gave (``--measure``): the rollout
-#: planner's draws a candidate, POUCT's simulations.
-BUDGETS = {"1s": {"rollout": 184, "pouct": 4000}, "5s": {"rollout": 920, "pouct": 20000}}
-FULL = {"seeds": 20, "seeds_5s": 10, "select_seeds": 5, "tiers": "1s,5s"}
+#: planner's draws a candidate, POUCT's simulations; 20 s is four times 5 s (as 5 s is five
+#: times 1 s: the counts grow with the time, ``--measure``).
+BUDGETS = {
+    "1s": {"rollout": 184, "pouct": 4000},
+    "5s": {"rollout": 920, "pouct": 20000},
+    "20s": {"rollout": 3680, "pouct": 80000},
+}
+FULL = {"seeds": 20, "seeds_5s": 10, "seeds_20s": 5, "select_seeds": 5, "tiers": "1s,5s,20s"}
+#: The cells of the 20 s tier: n = 4 in both offices, where the 5 s tier's first seeds did not
+#: beat the 1 s tier's.
+CELLS_20S = (("default", 4), ("twin_corridor", 4))
 SIZES = (2, 4, 6, 8)
 SELECT_FROM = 300
 REUSE = ROWS / "delivery_references.checkpoint.jsonl.gz"
@@ -148,6 +160,29 @@ def summarise(by: dict, tiers: dict, sizes, select) -> dict:
     return cells
 
 
+def climb(by: dict, seeds: int) -> dict:
+    """Per 20 s cell and planner: the mean total at each tier on the seeds below ``seeds`` that
+    all three tiers ran, and the paired differences 5 s - 1 s and 20 s - 5 s (negative: the
+    larger budget finished sooner)."""
+    out = {}
+    for office, n in CELLS_20S:
+        for planner in ("rollout", "pouct"):
+            names = {t: f"{planner}@{t}/free" for t in BUDGETS}
+            ss = [s for s in range(seeds) if all((office, n, s, a) in by for a in names.values())]
+            if not ss:
+                continue
+            t = {k: np.array([by[office, n, s, a]["total_s"] for s in ss])
+                 for k, a in names.items()}  # fmt: skip
+            out[f"{office}/{n}/{planner}"] = {
+                "seeds": ss,
+                "total_s": {k: float(v.mean()) for k, v in t.items()},
+                "5s_minus_1s": mean_ci95(t["5s"] - t["1s"]),
+                "20s_minus_5s": mean_ci95(t["20s"] - t["5s"]),
+                "20s_minus_1s": mean_ci95(t["20s"] - t["1s"]),
+            }
+    return out
+
+
 def plot(out, plt):
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.5), sharey=True)
     for ax, office in zip(axes, sweep.OFFICES):
@@ -183,9 +218,11 @@ def main() -> None:
     ap = parser(__doc__, quick=False)
     ap.add_argument("--seeds", type=int, default=FULL["seeds"], help="seeds of the 1 s tier")
     ap.add_argument("--seeds-5s", type=int, default=FULL["seeds_5s"], help="of the 5 s tier")
+    ap.add_argument("--seeds-20s", type=int, default=FULL["seeds_20s"],
+                    help="of the 20 s tier (its two cells)")  # fmt: skip
     ap.add_argument("--select-seeds", type=int, default=FULL["select_seeds"],
                     help="seeds (from 300) the reference is chosen on")  # fmt: skip
-    ap.add_argument("--tiers", default=FULL["tiers"], help="budget tiers to run (1s,5s)")
+    ap.add_argument("--tiers", default=FULL["tiers"], help="budget tiers to run (1s,5s,20s)")
     ap.add_argument("--reuse", default=str(REUSE), help="manual, oracle and sarsa episodes")
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
     ap.add_argument("--measure", action="store_true", help="print 1 s's sample counts")
@@ -201,7 +238,7 @@ def main() -> None:
     out_path = results_path("ceiling", a.out, short)
     if a.markdown:
         return print_section(out_path)
-    seeds_of = {"1s": a.seeds, "5s": a.seeds_5s}
+    seeds_of = {"1s": a.seeds, "5s": a.seeds_5s, "20s": a.seeds_20s}
     tiers = {t: (arms_of(t), seeds_of[t]) for t in chosen_tiers}
     select = list(range(SELECT_FROM, SELECT_FROM + a.select_seeds))
     by = sweep.references(Path(a.reuse), SHIPPED_WEIGHTS, SIZES, a.seeds)
@@ -212,9 +249,10 @@ def main() -> None:
     # the selection first (it names the reference), then each tier, largest n first
     jobs = [(o, n, s, arm) for s in select for n in sorted(SIZES, reverse=True)
             for o in sweep.OFFICES for arm in [sweep.MANUAL, *tiers["1s"][0]]]  # fmt: skip
-    for arms, seeds in tiers.values():
-        jobs += [(o, n, s, arm) for s in range(seeds) for n in sorted(SIZES, reverse=True)
-                 for o in sweep.OFFICES for arm in arms]  # fmt: skip
+    for tier, (arms, seeds) in tiers.items():
+        cells = CELLS_20S if tier == "20s" else [(o, n) for n in sorted(SIZES, reverse=True)
+                                                 for o in sweep.OFFICES]  # fmt: skip
+        jobs += [(o, n, s, arm) for s in range(seeds) for o, n in cells for arm in arms]
     t0 = time.perf_counter()
     sweep.run_left(a, jobs, ckpt, by)
     result = {
@@ -224,6 +262,7 @@ def main() -> None:
             **sweep.settings(),
             "budgets": {t: BUDGETS[t] for t in tiers},
             "seeds": {t: s for t, (_, s) in tiers.items()},
+            "cells_20s": [f"{o}/{n}" for o, n in CELLS_20S],
             "select_seeds": select,
             "sizes": list(SIZES),
             "offices": list(sweep.OFFICES),
@@ -233,8 +272,12 @@ def main() -> None:
                 for arm in arms
             },
         },  # fmt: skip
+        # a run cut short of FULL and written to bench/results with --out says so here
+        "short_of_full": short,
+        "full": FULL,
         "wall_s_this_run": time.perf_counter() - t0,
         "cells": summarise(by, tiers, SIZES, select),
+        **({"climb": climb(by, a.seeds_20s)} if "20s" in tiers else {}),
     }
     write(rounded(result), out_path, plot)
 

@@ -47,8 +47,7 @@ from errand_lab.bench.results import (
     rows_path,
     write,
 )
-from errand_lab.bench.tables import against_references
-from errand_lab.stats import mean_ci95
+from errand_lab.bench.tables import against_references, manual_minus_bars, paired
 
 FULL = {"seeds": 30, "rollout_s": 0.5, "pouct_s": 1.0, "guided_s": 0.2}
 REUSE = ROWS / "delivery_references.checkpoint.jsonl.gz"
@@ -86,13 +85,6 @@ def summarise(by: dict, arms: list[str], seeds: int, sizes) -> dict:
                     }  # fmt: skip
             cells[f"{office}/{n}"] = cell
     return cells
-
-
-def paired(by: dict, office: str, n: int, seeds: int, other: str, arm: str) -> dict:
-    """other - arm, total completion time, on the seeds both ran."""
-    ss = [s for s in range(seeds) if (office, n, s, other) in by and (office, n, s, arm) in by]
-    return mean_ci95([by[office, n, s, other]["total_s"] - by[office, n, s, arm]["total_s"]
-                      for s in ss])  # fmt: skip
 
 
 def verdict(cells: dict, rollout: str, pouct: str, guided: str | None = None,
@@ -146,24 +138,8 @@ def verdict(cells: dict, rollout: str, pouct: str, guided: str | None = None,
 
 def plot(out, plt):
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.5), sharey=True)
-    names = list(out["config"]["arms"])
     for ax, office in zip(axes, sweep.OFFICES):
-        ns = [k.split("/")[1] for k in out["cells"] if k.startswith(office + "/")]
-        for i, arm in enumerate(["sarsa", *names]):
-            m, lo, hi = [], [], []
-            for n in ns:
-                e = out["cells"][f"{office}/{n}"].get(arm)
-                d = e["manual_minus_s"] if e else {"mean": np.nan, "ci95": [None, None]}
-                m.append(d["mean"])
-                lo.append(d["mean"] - (d["ci95"][0] if d["ci95"][0] is not None else d["mean"]))
-                hi.append((d["ci95"][1] if d["ci95"][1] is not None else d["mean"]) - d["mean"])
-            w = 0.8 / (len(names) + 1)
-            x = np.arange(len(ns)) + (i - len(names) / 2) * w
-            ax.bar(x, m, w, yerr=[lo, hi], capsize=2, label=arm)
-        ax.axhline(0, color="k", lw=0.8)
-        ax.set_xticks(range(len(ns)), [f"n = {n}" for n in ns])
-        ax.set(title=f"{office}: manual - arm, paired (95 % interval)", ylabel="s")
-        ax.legend(fontsize=8)
+        manual_minus_bars(ax, out["cells"], office, ["sarsa", *out["config"]["arms"]])
     return fig
 
 

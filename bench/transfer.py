@@ -40,6 +40,13 @@ committed settings (sarsa: 20 scenarios at rtf 10; pouct: 10 at rtf 1, 0.5 s) it
 bench/results/transfer.json (transfer_pouct.json) and .png; with fewer,
 runs/bench/transfer-scenariosN.json, its checkpoint beside it (errand_lab.bench.results' rule);
 ``--out`` chooses another file.
+
+``--policy rollout`` and ``--policy guided`` run the rollout planner (``--rollout-time`` wall
+seconds a decision, 0.5, at most 4096 draws a candidate) and the guided planner (``--guided-time``,
+0.2, the shipped weights' learned Q as its prior), with the settings bench/planners.py measures
+them at, through the graph at rtf 1 against headless, their thinking charged alike; 10 scenarios
+each, written to bench/results/transfer_rollout.json and transfer_guided.json. A planner's
+decision latency is its thinking, so only the sarsa run has a latency target.
 """
 
 from __future__ import annotations
@@ -78,9 +85,16 @@ FULL = {
     "sarsa": {"scenarios": 20, "rtf": 10.0},
     "pouct": {"scenarios": 10, "rtf": 1.0},
     "pouct_sims": {"scenarios": 30, "rtf": 5.0},
+    "rollout": {"scenarios": 10, "rtf": 1.0},
+    "guided": {"scenarios": 10, "rtf": 1.0},
 }
 POUCT_TIME_S = 0.5
 POUCT_SIMS = 500
+ROLLOUT_TIME_S = 0.5  # bench/planners.py's budgets
+GUIDED_TIME_S = 0.2
+ROLLOUT_SAMPLES = 4096  # sweep.rollout's cap: the time binds
+#: The committed wall seconds a decision of each planner.
+TIME_S = {"pouct": POUCT_TIME_S, "rollout": ROLLOUT_TIME_S, "guided": GUIDED_TIME_S}
 DELIVERED = re.compile(r"task (\d+): delivered at sim ([0-9.]+) s")
 LATENCY = re.compile(r"decision at [0-9.]+ s \(([0-9.]+) ms after the event\)")
 
@@ -166,11 +180,16 @@ def main() -> None:
     ap.add_argument(
         "--policy",
         default="sarsa",
-        choices=("sarsa", "pouct"),
-        help="the policy compared: sarsa (--weights) or pouct (--pouct-time)",
+        choices=("sarsa", "pouct", "rollout", "guided"),
+        help="the policy compared: sarsa (--weights), pouct (--pouct-time), rollout "
+        "(--rollout-time) or guided (--guided-time, --weights)",
     )
     ap.add_argument("--pouct-time", type=float, default=POUCT_TIME_S,
                     help="pouct: wall seconds a decision")  # fmt: skip
+    ap.add_argument("--rollout-time", type=float, default=ROLLOUT_TIME_S,
+                    help="rollout: wall seconds a decision")  # fmt: skip
+    ap.add_argument("--guided-time", type=float, default=GUIDED_TIME_S,
+                    help="guided: wall seconds a decision")  # fmt: skip
     ap.add_argument(
         "--pouct-sims",
         type=int,
@@ -198,7 +217,7 @@ def main() -> None:
     full = FULL["pouct_sims" if a.policy == "pouct" and a.pouct_sims else a.policy]
     a.scenarios = full["scenarios"] if a.scenarios is None else a.scenarios
     a.rtf = full["rtf"] if a.rtf is None else a.rtf
-    if a.policy == "sarsa" and not Path(a.weights).is_file():
+    if a.policy in ("sarsa", "guided") and not Path(a.weights).is_file():
         sys.exit(f"--weights {a.weights}: no such file")
     # Anything but the committed command's settings is a reduced run (written under runs/bench/).
     short = [f"scenarios{a.scenarios}"] if a.scenarios < full["scenarios"] else []
@@ -208,10 +227,12 @@ def main() -> None:
             ("tasks", a.tasks, 3),
             ("rtf", a.rtf, full["rtf"]),
             ("limit", a.limit_s, 1500.0),
-            ("pouct", a.pouct_time if a.policy == "pouct" else POUCT_TIME_S, POUCT_TIME_S),
         )
         if v != want
     ]
+    budget_s = getattr(a, f"{a.policy}_time", None)  # the planners' wall seconds a decision
+    if budget_s is not None and budget_s != TIME_S[a.policy]:
+        short.append(f"{a.policy}{budget_s:g}")
     sims = a.pouct_sims if a.policy == "pouct" else None
     if sims is not None:
         if sims < 1:
@@ -219,13 +240,24 @@ def main() -> None:
         short = [s for s in short if not s.startswith("pouct")]
         short += [f"sims{sims}"] if sims != POUCT_SIMS else []
     repeats = a.headless_repeats or (2 if sims else 1)
-    name = {"sarsa": "transfer", "pouct": "transfer_pouct"}[a.policy] + ("_sims" if sims else "")
+    name = ("transfer" if a.policy == "sarsa" else f"transfer_{a.policy}") + ("_sims" * bool(sims))
     out = results_path(name, a.out, short)
     ckpt = rows_path(out, "checkpoint")
     if a.policy == "sarsa":
         arm = sweep.sarsa(a.weights)
         policy = ["--policy", "sarsa", "--weights", a.weights]
         cfg = {"weights_sha256": arm.weights_sha256}
+    elif a.policy == "rollout":
+        arm = sweep.rollout(a.rollout_time)
+        policy = ["--policy", "rollout", "--rollout-time", str(a.rollout_time),
+                  "--rollout-samples", str(ROLLOUT_SAMPLES)]  # fmt: skip
+        cfg = {"policy": "rollout", "rollout_time_s": a.rollout_time}
+    elif a.policy == "guided":
+        arm = sweep.guided(a.guided_time, a.weights)
+        policy = ["--policy", "guided", "--guided-time", str(a.guided_time),
+                  "--weights", a.weights]  # fmt: skip
+        cfg = {"policy": "guided", "guided_time_s": a.guided_time,
+               "weights_sha256": arm.weights_sha256}  # fmt: skip
     else:
         arm = sweep.pouct(a.pouct_time)
         policy = ["--policy", "pouct", "--pouct-time", str(a.pouct_time)]
@@ -244,7 +276,7 @@ def main() -> None:
             done[row["seed"]] = row
     else:
         ckpt.write_text(json.dumps(cfg) + "\n")
-    work = ROOT / "runs" / ("transfer" if a.policy == "sarsa" else "transfer_pouct")
+    work = ROOT / "runs" / name
     t0 = time.perf_counter()
     with ckpt.open("a") as f:
         for seed in range(a.scenarios):
@@ -272,7 +304,7 @@ def main() -> None:
         "command": "python bench/transfer.py " + " ".join(sys.argv[1:]),
         "config": {
             **cfg,
-            **({"weights": a.weights} if a.policy == "sarsa" else {}),
+            **({"weights": a.weights} if a.policy in ("sarsa", "guided") else {}),
             "scenarios": len(rows),
             "office": "default",
         },  # fmt: skip
@@ -304,7 +336,9 @@ def main() -> None:
             }
             for r in rows
         ],  # fmt: skip
-        "targets": TARGETS,
+        "targets": TARGETS
+        if a.policy == "sarsa"
+        else {k: v for k, v in TARGETS.items() if k != "latency_p95_ms"},
     }
     print(f"graph {gm:.1f} s, headless {hm:.1f} s ({result['graph_vs_headless_pct']:+.1f} %); "
           f"decision latency median {result['latency_ms']['median']} ms, p95 "

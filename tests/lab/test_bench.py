@@ -217,7 +217,8 @@ def test_the_json_a_reader_opens_is_the_same_json(tmp_path):
 def test_every_committed_summary_is_small_and_every_row_file_packed():
     results = sorted(p for p in common.RESULTS.iterdir() if p.is_file())
     assert {p.suffix for p in results} <= {".json", ".png"}, results
-    assert sum(p.stat().st_size for p in results) < 1.6e6
+    assert sum(p.stat().st_size for p in results) < 2.0e6  # decision 91
+    assert all(p.stat().st_size < 300e3 for p in results)
     for p in common.RESULTS.glob("*.json"):
         assert common.dumps(json.loads(p.read_text())) == p.read_text(), p
 

@@ -415,3 +415,44 @@ def test_the_weights_files_act_min_gates_the_graphs_policy_as_it_does_headless(h
     path = save_weights(tmp_path / "w.yaml", np.zeros(len(FEATURES)), {"act_min": 0.5})
     node = harness.add(PolicyNode(context=harness.context, parameter_overrides=sarsa_params(path)))
     assert node.config.spec.sarsa.act_min == 0.5
+
+
+@pytest.mark.parametrize("recheck,how", [(1.0, 1), (0.0, 0)])
+def test_a_planner_thinking_ahead_plans_the_next_decision_while_the_command_runs(
+    harness, recheck, how
+):
+    """ahead.enabled: while PICK_UP mug runs the node plans for its outcomes; when it ends
+    picked up, the plan for that outcome stands (a re-check that takes any drift) or the planner
+    searches again (a re-check that takes none), and either way delivers the mug to alice."""
+    params = [Parameter("policy", value="guided"), Parameter("weights", value=str(WEIGHTS)),
+              Parameter("pouct.num_sims", value=40), Parameter("ahead.enabled", value=True),
+              Parameter("ahead.recheck_tv", value=recheck)]  # fmt: skip
+    node = harness.add(PolicyNode(context=harness.context, parameter_overrides=params))
+    commands, decisions = serve_one_task(harness, node)
+    assert harness.spin_until(lambda: commands and decisions)
+    assert commands[0].type == RobotCommand.PICK_UP
+    assert harness.spin_until(lambda: node.agent.policy.plans)  # planned for the outcomes
+    src = harness.add(rclpy.create_node("robot", context=harness.context))
+    events = src.create_publisher(RobotEvent, "/robot/events", graph.TOPICS["/robot/events"].qos)
+    state = src.create_publisher(RobotState, "/robot/state", graph.TOPICS["/robot/state"].qos)
+    assert harness.spin_until(lambda: events.get_subscription_count() >= 1)
+    ended = RobotEvent(type=RobotEvent.PICKED_UP, command_id=commands[0].command_id,
+                       command_type=RobotCommand.PICK_UP, object_id="mug",
+                       held=["mug"])  # fmt: skip
+    ended.header.stamp = to_time(12.0)
+    events.publish(ended)
+    held = RobotState(held=["mug"], carry_capacity=1, last_command_id=commands[0].command_id)
+    held.header.stamp = to_time(12.0)
+    state.publish(held)
+    assert harness.spin_until(lambda: len(commands) >= 2)
+    c = commands[1]
+    assert (c.type, c.object_id, c.person_id, c.region) == (
+        RobotCommand.DELIVER, "mug", "alice", "lab_desk"
+    )  # fmt: skip
+    assert node.agent.last_decision.contributions["ahead"] == how
+
+
+def test_thinking_ahead_is_refused_for_a_policy_that_does_not_plan(context):
+    with pytest.raises(ParameterError) as err:
+        PolicyNode(context=context, parameter_overrides=[Parameter("ahead.enabled", value=True)])
+    assert "parameter 'ahead.enabled' = true: policy manual does not plan" in str(err.value)

@@ -49,6 +49,11 @@ def add_parser(sub, formatter) -> None:
                    help="rollout: wall s a decision (0: --rollout-samples alone)")  # fmt: skip
     p.add_argument("--guided-top", type=int, default=2,
                    help="guided: the root searches the learned Q's best this many")  # fmt: skip
+    p.add_argument(
+        "--think-ahead",
+        action="store_true",
+        help="pouct, rollout, guided: plan the next decision while each command runs",
+    )
     p.add_argument("--think", choices=("charged", "free"), default="charged",
                    help="a planner's wall time is charged to the sim clock, or not")  # fmt: skip
     p.add_argument("--particles", type=int, default=300, help="tracker particles per entity")
@@ -97,12 +102,14 @@ def cmd_episode(a) -> int:
                             num_sims=a.pouct_sims, rollout=a.pouct_rollout)  # fmt: skip
         if a.policy in ("sarsa", "guided") and not a.weights:
             raise ValueError(f"--policy {a.policy} needs --weights FILE")
+        from errand.policy.ahead import AheadConfig
         from errand.policy.guided import GuidedConfig
         from errand.policy.rollout import RolloutConfig
 
         rollout = RolloutConfig(num_samples=a.rollout_samples, planning_time_s=a.rollout_time_s)
         spec = PolicySpec(a.policy, weights=a.weights or "", pouct=pouct, rollout=rollout,
-                          guided=GuidedConfig(top=a.guided_top))  # fmt: skip
+                          guided=GuidedConfig(top=a.guided_top),
+                          ahead=AheadConfig(enabled=a.think_ahead))  # fmt: skip
         out = lab.run_spec(ep, spec, rng=np.random.default_rng([a.seed, n]),
                            policy_rng=np.random.default_rng([a.seed, n, 5]),
                            particles=a.particles, time_limit_s=a.time_limit_s,
@@ -117,4 +124,14 @@ def cmd_episode(a) -> int:
     print(f"{a.policy} in {ep.office.name}, {n} tasks, seed {a.seed}: {done}/{n} delivered, "
           f"total {rec['total_s']:.2f} s, {len(rec['decisions'])} decisions, "
           f"{len(rec['attempts'])} attempts ({out.wall_s:.1f} s of wall time)")  # fmt: skip
+    if a.think_ahead:
+        how = [d.contributions.get("ahead") for d in out.result.decisions]
+        after = out.result.idle_s[1:]
+        print(
+            f"thinking ahead: {how.count(1)} of {len(how) - 1} decisions after a command "
+            f"planned ahead; the robot idle {1000 * np.percentile(after, 95):.0f} ms at the "
+            "95th percentile"
+            if after
+            else "thinking ahead: no decision after a command"
+        )
     return 0

@@ -80,6 +80,11 @@ class EpisodeResult:
     duration_s: float = 0.0
     #: Wall seconds of each decision (the policy's own time, a planner's search included).
     decide_s: list = field(default_factory=list)
+    #: Sim seconds the robot stood between each command's end (the episode's start, for the
+    #: first) and the next command: the thinking charged.
+    idle_s: list = field(default_factory=list)
+    #: Wall seconds each command's thinking ahead took (a policy that plans ahead).
+    ahead_s: list = field(default_factory=list)
     #: Metres the robot drove.
     path_m: float = 0.0
     finished: bool = False
@@ -123,7 +128,9 @@ def run_delivery(
     finished or ``time_limit_s`` sim seconds pass. A decision that took thinking
     (``Decision.think_s``, a planner's wall time) is sent that many sim seconds later, the robot
     standing still meanwhile, as it does in the graph (``charge_thinking``; a number X charges X
-    sim seconds a wall second, as the graph does at real-time factor X)."""
+    sim seconds a wall second, as the graph does at real-time factor X). A policy that plans
+    ahead (errand.policy.ahead) plans when each command goes out, and only the part of that
+    thinking that outlasts the command is charged, on top of the decision's own."""
     regions, priors, infos = office_models(world.office)
     seeds = rng.spawn(2)
     tracker = Tracker(regions, priors, filter_type, config, rng=seeds[0])
@@ -139,6 +146,7 @@ def run_delivery(
     steps = max(1, int(round(observe_period_s / world.config.physics_dt)))
     result = EpisodeResult({t.id: float("nan") for t in added})
     thinking = None  # (decision, sim time its command goes out)
+    ahead = None  # (sim s the thinking ahead takes, sim time it began)
     while world.t < time_limit_s - 1e-9:
         if agent.idle:
             if not queue.open_tasks():
@@ -151,11 +159,18 @@ def run_delivery(
                 break
             result.decisions.append(decision)
             think = decision.think_s * float(charge_thinking)
+            if ahead is not None:  # what of the thinking ahead the command did not cover
+                think += max(0.0, ahead[1] + ahead[0] - world.t)
+                ahead = None
+            result.idle_s.append(think)
             thinking = (decision, world.t + think)
         if thinking is not None and world.t >= thinking[1] - 1e-9:
             decision, thinking = thinking[0], None
             _attempt(world, decision.chosen, result)
             _route(world.command(decision.chosen), queue, tracker, agent, result)
+            if agent.plans_ahead and not agent.idle:
+                result.ahead_s.append(agent.plan_ahead())
+                ahead = (result.ahead_s[-1] * float(charge_thinking), world.t)
         # Step to the next observation instant, until the command ends (a decision is due) or
         # the thinking is over (the command is due).
         for _ in range(steps - world.step_count % steps):

@@ -45,6 +45,8 @@ class Agent:
         self._events: list[str] = []
         self._pending: tuple = ((), ())  # (action key, robot state key) of the pending command
         self.refused: dict[tuple, tuple] = {}  # action key -> the robot state it was refused in
+        self.last_state: PolicyState | None = None  # the state of the last decision, as decided
+        self.last_decision: Decision | None = None
 
     def resume(self, running_id: int, last_command_id: int) -> None:
         """Take over from an earlier agent (a restarted node): wait for the robot's running
@@ -97,7 +99,20 @@ class Agent:
         d.candidates[d.chosen_index] = replace(d.chosen, command_id=self.next_id)
         self.pending_id, self.next_id = self.next_id, self.next_id + 1
         self._pending = (d.chosen.key(), key)
+        self.last_decision, self.last_state = d, state
         return d
+
+    @property
+    def plans_ahead(self) -> bool:
+        """The policy plans its next decision while a command runs (errand.policy.ahead)."""
+        return hasattr(self.policy, "plan_ahead")
+
+    def plan_ahead(self) -> float:
+        """Plan the next decision while the last decision's command runs (a policy that plans
+        ahead; else nothing). Returns the wall seconds it took."""
+        if not self.plans_ahead or self.last_state is None or self.pending_id == 0:
+            return 0.0
+        return self.policy.plan_ahead(self.last_state, self.last_decision.chosen)
 
     def finish(self, t: float) -> float:
         """The episode ended at sim time ``t``: the reward since the last decision goes to the

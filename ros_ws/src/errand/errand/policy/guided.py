@@ -32,6 +32,7 @@ import numpy as np
 import pomdp_py
 from errand_spec import check_fields, spec
 
+from .ahead import AheadConfig
 from .core import Decision, PolicyState
 from .pouct import (
     INIT_VALUE,
@@ -169,8 +170,8 @@ def build(spec, context, rng, smoothed) -> GuidedPolicy:
 
     if not len(spec.weights):
         raise ValueError("policy guided needs weights (a weights file: its guide)")
-    guide = sarsa.build(replace(spec, kind="sarsa", epsilon=0.0, learning=False), context, rng,
-                        None)  # fmt: skip
+    guide = sarsa.build(replace(spec, kind="sarsa", epsilon=0.0, learning=False,
+                                ahead=AheadConfig()), context, rng, None)  # fmt: skip
     config = replace(spec.pouct, cost_per_s=spec.reward.cost_per_s)
     return GuidedPolicy(context.geometry, context.people, guide, config, spec.guided, rng=rng,
                         seed=spec.seed)  # fmt: skip

@@ -381,18 +381,27 @@ class PouctPolicy(Policy):
         self._find: np.ndarray | None = None
         self.last: dict = {}
 
-    # a person's region after ``dt`` seconds: the transition matrix to the power dt / period
+    def transition(self, person: str, dt: float) -> np.ndarray:
+        """A person's region transition matrix over ``dt`` seconds: their per-period matrix to
+        the power dt / period (rounded), cached."""
+        prior = self.people[person]
+        key = (person, max(0, int(round(dt / prior.period_s))))
+        P = self._powers.get(key)
+        if P is None:
+            self._powers[key] = P = np.linalg.matrix_power(prior.transition, key[1])
+        return P
+
+    # a person's region after ``dt`` seconds, drawn from ``transition``'s row
     def _move(self, person: str):
         prior = self.people[person]
+        cumulative: dict = {}
 
         def move(region: int, dt: float, rng: np.random.Generator) -> int:
             n = max(0, int(round(dt / prior.period_s)))
-            key = (person, n)
-            P = self._powers.get(key)
-            if P is None:
-                P = np.linalg.matrix_power(prior.transition, n)
-                self._powers[key] = P = np.cumsum(P, axis=1)
-            return int(np.searchsorted(P[region], rng.uniform() * P[region, -1], side="right"))
+            C = cumulative.get(n)
+            if C is None:
+                cumulative[n] = C = np.cumsum(self.transition(person, dt), axis=1)
+            return int(np.searchsorted(C[region], rng.uniform() * C[region, -1], side="right"))
 
         return move
 

@@ -131,21 +131,21 @@ class RolloutPolicy(Policy):
         self.rng = rng if rng is not None else np.random.default_rng(0)
         self.seed, self.decisions = seed, 0
         self.last: dict = {}
-        self._powers: dict = {}
+
+    @property
+    def pomdp(self) -> PouctPolicy:
+        """The POUCT policy whose pieces (problem, particles) the planner draws with."""
+        return self._pomdp
 
     def _transition(self, problem: Problem):
         """(slot, dt) -> a person's region transition matrix over dt seconds (None: an object)."""
-        people, powers = self._pomdp.people, self._powers
+        pomdp = self._pomdp
 
         def transition(slot: int, dt: float):
-            prior = people.get(problem.entities[slot])
-            if prior is None or problem.moves[slot] is None:
+            who = problem.entities[slot]
+            if who not in pomdp.people or problem.moves[slot] is None:
                 return None
-            n = max(0, int(round(dt / prior.period_s)))
-            key = (prior.id, n)
-            if key not in powers:
-                powers[key] = np.linalg.matrix_power(prior.transition, n)
-            return powers[key]
+            return pomdp.transition(who, dt)
 
         return transition
 

@@ -23,6 +23,7 @@ import numpy as np
 from errand_spec import check_fields, spec
 
 from . import guided, manual, pouct, rollout, sarsa
+from .ahead import PLANNERS, AheadConfig, ThinkAhead
 from .core import Policy, Reward, ShapedReward
 from .features import OfficeGeometry
 from .guided import GuidedConfig
@@ -75,6 +76,8 @@ class PolicySpec:
     guided : guided: how many of the learned Q's best actions the root searches (its weights
         are ``weights``, its search's settings ``pouct``).
     manual : manual: thesis 7.5.2's thresholds.
+    ahead : pouct, rollout, guided: plan the next decision while the command runs
+        (errand.policy.ahead; ``ahead.enabled``).
     reward : the reward.
     seed : the draws' seed. ``make_policy`` given no generator draws from
         ``default_rng(seed)``; POUCT's k-th decision draws from ``default_rng([seed, k])``
@@ -92,6 +95,7 @@ class PolicySpec:
     manual: ManualConfig = ManualConfig()
     reward: RewardSpec = RewardSpec()
     seed: int | None = None
+    ahead: AheadConfig = AheadConfig()
 
     def __post_init__(self):
         if not isinstance(self.kind, str) or not self.kind:
@@ -102,11 +106,17 @@ class PolicySpec:
             object.__setattr__(self, "weights", tuple(float(x) for x in self.weights))
         if not 0.0 <= self.epsilon <= 1.0:
             raise ValueError(f"epsilon={self.epsilon} is out of range [0, 1]")
+        if self.ahead.enabled and self.kind not in PLANNERS:
+            raise ValueError(f"ahead.enabled: policy {self.kind!r} does not plan (thinking ahead "
+                             f"is for {', '.join(PLANNERS)})")  # fmt: skip
 
     def describe(self) -> str:
         """One line: the kind and what it decides with (its kind's ``describe``)."""
         kind = KINDS.get(self.kind)
-        return kind.describe(self) if kind is not None and kind.describe else self.kind
+        line = kind.describe(self) if kind is not None and kind.describe else self.kind
+        if self.ahead.enabled:
+            line += f"; thinking ahead (re-check {self.ahead.recheck_tv:g})"
+        return line
 
 
 @dataclass(frozen=True)
@@ -170,4 +180,5 @@ def make_policy(spec: PolicySpec, context: PolicyContext = PolicyContext(), *,
         raise ValueError(f"policy {spec.kind!r} needs the office's geometry (a PolicyContext)")
     if rng is None:
         rng = np.random.default_rng(spec.seed if spec.seed is not None else 0)
-    return kind.build(spec, context, rng, smoothed)
+    policy = kind.build(spec, context, rng, smoothed)
+    return ThinkAhead(policy, spec.ahead) if spec.ahead.enabled else policy

@@ -126,6 +126,16 @@ def pouct_sims(sims: int, rollout: str = "manual", name: str | None = None) -> A
     return Arm(name or f"pouct#{sims}/free", PolicySpec("pouct", pouct=cfg), charge=False)
 
 
+def ahead(arm: Arm, name: str | None = None) -> Arm:
+    """``arm``'s planner thinking while the robot acts (errand.policy.ahead)."""
+    from dataclasses import replace
+
+    from errand.policy.ahead import AheadConfig
+
+    return replace(arm, name=name or f"{arm.name}+ahead",
+                   policy=replace(arm.policy, ahead=AheadConfig(enabled=True)))  # fmt: skip
+
+
 #: The references' POUCT arms.
 POUCT_ARMS = (pouct(0.1), pouct(1.0))
 #: The manual arm and the oracle are rows of every references table; the row names reserved.
@@ -168,6 +178,18 @@ def episode_row(job) -> dict:
             for d in r.decisions
             if d.contributions.get("base", d.chosen_index) not in (-1, d.chosen_index)
         ),
+        **(
+            {
+                # the robot's sim s standing from each command's end to the next command, ms
+                "idle_ms": [round(1000 * x, 1) for x in r.idle_s[1:]],
+                # decisions after a command: planned ahead and standing, searched again
+                "ahead": [
+                    sum(d.contributions.get("ahead") == k for d in r.decisions) for k in (1, 0)
+                ],
+            }
+            if arm.policy.ahead.enabled
+            else {}
+        ),  # fmt: skip
         "attempts": [
             [
                 a.type,
@@ -283,7 +305,7 @@ def run(fan, todo: list, path: Path, done: dict) -> None:
                     el = time.perf_counter() - t0
                     print(f"  {i}/{len(todo)} episodes in {el:.0f} s ({i / el:.2f}/s)", flush=True)
     except KeyboardInterrupt:
-        sys.exit(f"interrupted: {len(done)} episodes in {path}; go on with --resume")
+        sys.exit(f"interrupted: the episodes so far are in {path}; go on with --resume")
 
 
 # ---------------------------------------------------------------- the tracking benches' robot

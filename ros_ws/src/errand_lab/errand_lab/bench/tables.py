@@ -45,3 +45,31 @@ def against_references(by: dict, office: str, n: int, seeds: int, arm: str, rng,
         "decide_ms_p95": float(np.percentile(ms, 95)) if ms else None,
         "unfinished": int(sum(not r["finished"] for r in rows[arm])),
     }
+
+
+def paired(by: dict, office: str, n: int, seeds: int, other: str, arm: str) -> dict:
+    """other - arm, total completion time, on the seeds below ``seeds`` both ran."""
+    ss = [s for s in range(seeds) if (office, n, s, other) in by and (office, n, s, arm) in by]
+    return mean_ci95([by[office, n, s, other]["total_s"] - by[office, n, s, arm]["total_s"]
+                      for s in ss])  # fmt: skip
+
+
+def manual_minus_bars(ax, cells: dict, office: str, arms: list[str]) -> None:
+    """On ``ax``, per size of ``office`` (``cells``' keys ``office/n``), a bar of manual - arm
+    with its 95 % interval for each of ``arms`` (a cell without the arm: no bar)."""
+    ns = [k.split("/")[1] for k in cells if k.startswith(office + "/")]
+    for i, arm in enumerate(arms):
+        m, lo, hi = [], [], []
+        for n in ns:
+            e = cells[f"{office}/{n}"].get(arm)
+            d = e["manual_minus_s"] if e else {"mean": np.nan, "ci95": [None, None]}
+            m.append(d["mean"])
+            lo.append(d["mean"] - (d["ci95"][0] if d["ci95"][0] is not None else d["mean"]))
+            hi.append((d["ci95"][1] if d["ci95"][1] is not None else d["mean"]) - d["mean"])
+        w = 0.8 / len(arms)
+        x = np.arange(len(ns)) + (i - (len(arms) - 1) / 2) * w
+        ax.bar(x, m, w, yerr=[lo, hi], capsize=2, label=arm)
+    ax.axhline(0, color="k", lw=0.8)
+    ax.set_xticks(range(len(ns)), [f"n = {n}" for n in ns])
+    ax.set(title=f"{office}: manual - arm, paired (95 % interval)", ylabel="s")
+    ax.legend(fontsize=8)

@@ -28,13 +28,16 @@ from pathlib import Path
 from office_sim import CONFIG_DIR
 
 from .policy_results import (
+    ahead,
     calibration,
     ceiling,
     delivery,
     planners,
     gap,
+    guided_unseen,
     learned_policy,
     learning,
+    pouct_particles,
     pouct_rollouts,
     train_learned_curve,
     transfer,
@@ -69,6 +72,7 @@ def load(results_dir: Path) -> dict[str, dict]:
 # ---------------------------------------------------------------- the document
 #: The tables of each kind of result: the JSON's "benchmark" key, or the file's stem.
 RENDERERS = {
+    "ahead": ahead,
     "bags": bags,
     "calibration": calibration,
     "ceiling": ceiling,
@@ -77,8 +81,10 @@ RENDERERS = {
     "brs": brs,
     "delivery": delivery,
     "gap": gap,
+    "guided_unseen": guided_unseen,
     "learned_policy": learned_policy,
     "learning": learning,
+    "pouct_particles": pouct_particles,
     "pouct_rollouts": pouct_rollouts,
     "scale": scale,
     "sim_speed": sim_speed,
@@ -91,6 +97,14 @@ RENDERERS = {
 
 #: What each result measures and against what (static; no figures).
 DESCRIPTIONS = {
+    "ahead": "Thinking while the robot acts: the guided planner and POUCT at the same charged "
+    "budget, each with and without planning its next decision while the command runs (for the "
+    "command's likeliest outcomes, re-checked when it ends), on the delivery sweep's scenarios; "
+    "against manual, Smoothed Sarsa and each other, and the robot's standing time between "
+    "commands.",
+    "guided_unseen": "The guided planner, with and without thinking ahead, on the five "
+    "generated offices no training run drew (bench/learned_policy.py's unseen offices), against "
+    "the manual policy, Smoothed Sarsa (the shipped weights) and the oracle on the same seeds.",
     "ceiling": "The belief-space ceiling: the rollout planner and POUCT at large simulation "
     "budgets, their thinking not charged (the world waits), on the delivery sweep's scenarios; "
     "the best of them per cell, chosen on separate seeds, is the belief-space reference, "
@@ -156,6 +170,10 @@ DESCRIPTIONS = {
     "state) against plain Sarsa (no delay) and against the smoothed belief as the state: three "
     "training runs of the same seed and episodes, their curves on the trainer's evaluation "
     "scenarios, and their final weights and the manual policy on fresh scenarios, paired.",
+    "pouct_particles": "POUCT by the number of particles a decision's search starts from "
+    "(states drawn from the tracker's beliefs), at one simulation budget, its thinking not "
+    "charged, on the delivery sweep's scenarios; each count against the shipped one, paired, "
+    "beside the manual policy and the oracle.",
     "pouct_rollouts": "POUCT's rollouts by the manual rule on the belief and the history's "
     "sightings (`pouct.rollout: belief`) against the same rule on the simulated state, which "
     "knows where everything is; beside the manual policy and the oracle.",
@@ -190,6 +208,13 @@ DESCRIPTIONS = {
     "transfer_pouct": "POUCT on a wall-time budget a decision in the node graph against the "
     "same seeded scenarios headless (each decision's wall time charged to the sim clock): "
     "total completion time, paired, and decision latency.",
+    "transfer_rollout": "The rollout planner (0.5 s a decision, charged) in the node graph "
+    "(`./run.sh --policy rollout`) against the same seeded scenarios headless at rtf 1: total "
+    "completion time, paired, and the node's decision latency (its thinking).",
+    "transfer_guided": "The guided planner (0.2 s a decision, charged; the shipped weights' "
+    "learned Q as its prior) in the node graph (`./run.sh --policy guided`) against the same "
+    "seeded scenarios headless at rtf 1: total completion time, paired, and the node's decision "
+    "latency (its thinking).",
     "transfer_pouct_sims": "POUCT on a simulation budget a decision (its randomness drawn from "
     "the seed and the decision's index) in the node graph against the same scenarios headless, "
     "each headless episode run twice to measure headless against itself.",
@@ -198,6 +223,8 @@ GENERIC = "A result file with no renderer of its own: its figures are in the JSO
 
 #: The table of contents' line of each result (static).
 TITLES = {
+    "ahead": "thinking while the robot acts: the planners with and without it",
+    "guided_unseen": "the guided planner on the unseen generated offices",
     "planners": "the rollout, POUCT and guided planners against manual, thinking charged",
     "ceiling": "the belief-space ceiling: the planners at large budgets, thinking free",
     "calibration": "the planner's model against the simulator (calibration)",
@@ -215,6 +242,7 @@ TITLES = {
     "learned_policy_route": "the shipped weights retrained with the belief-route features",
     "learned_policy_v2": "the shipped weights deciding on the belief",
     "learning": "Smoothed Sarsa against plain Sarsa and the belief as the state",
+    "pouct_particles": "POUCT by particle count, thinking free",
     "pouct_rollouts": "POUCT's rollouts on the state or on the belief",
     "scale": "how the tracker, decisions, simulator, memory and fan-out grow",
     "sim_speed": "the simulator's speed, headless and over DDS",
@@ -225,6 +253,8 @@ TITLES = {
     "transfer": "the learned policy in the node graph against headless",
     "transfer_pouct": "POUCT in the node graph against headless, on wall time",
     "transfer_pouct_sims": "POUCT in the node graph against headless, on a simulation budget",
+    "transfer_rollout": "the rollout planner in the node graph against headless",
+    "transfer_guided": "the guided planner in the node graph against headless",
 }
 
 
@@ -335,6 +365,31 @@ def _planner(d, office, n, arm):
             f"({e['pairs']} pairs)")  # fmt: skip
 
 
+def _ahead(d, arm, plain):
+    cells = [c for c in d["cells"].values() if arm in c]
+    worst = max(c[arm]["idle_ms_p95"] for c in cells)
+    before = [c[plain]["decide_ms_p95"] for c in cells if plain in c]
+    stood = [c[arm]["stood"] for c in cells]
+    return (f"{num(worst, 0)} ms at p95 in the worst of {len(cells)} cells (without it: "
+            f"{num(min(before), 0)}–{num(max(before), 0)} ms); {pct(min(stood))}–"
+            f"{pct(max(stood))} of the plans made ahead stood")  # fmt: skip
+
+
+def _reference(d, office, n):
+    c = d["cells"][f"{office}/{n}"]
+    e, s = c["arms"][c["reference"]], c.get("sarsa_share_of_reference_gap") or {}
+    return (f"`{c['reference']}`: {pct(e['share_captured'], e['share_ci95'])} of the oracle's "
+            f"gap ({e['pairs']} pairs); Smoothed Sarsa {pct(s.get('share'), s.get('share_ci95'))} "
+            "of its lead over manual")  # fmt: skip
+
+
+def _unseen(d, arm):
+    v = d["verdict"][arm]
+    return (f"faster than manual in {v['cells_faster_than_manual']} of {v['cells']} office × "
+            f"size cells, than Smoothed Sarsa in {v['cells_faster_than_sarsa']} (paired means, "
+            f"{d['config']['seeds']} seeds)")  # fmt: skip
+
+
 def _tracker(d, particles):
     e = d["accuracy"]["region_minus_bootstrap"][particles]["log_loss"]
     return f"{pm(e)} (mean ± s.e., {e['n']} seeds)"
@@ -395,6 +450,12 @@ HEADLINES = [
      "planners", None, _planner, {"office": "default", "n": "8", "arm": "pouct@1s"}),
     ("The guided planner (`{arm}`, thinking charged) against manual, {office} office, n = {n}",
      "planners", None, _planner, {"office": "default", "n": "8", "arm": "guided@0.2s"}),
+    ("Thinking while the robot acts (`{arm}`): the robot standing from a command's end to the "
+     "next", "ahead", None, _ahead, {"arm": "guided@0.2s+ahead", "plain": "guided@0.2s"}),
+    ("The guided planner (`{arm}`) on five unseen generated offices, n = 4 and 8",
+     "guided_unseen", None, _unseen, {"arm": "guided@0.2s"}),
+    ("The belief-space reference (best planner at a large budget, thinking free), {office} "
+     "office, n = {n}", "ceiling", None, _reference, {"office": "default", "n": "8"}),
     ("Tracker: region − bootstrap filter log loss of the true region, {particles} particles",
      "tracker", None, _tracker, {"particles": "100"}),
     ("BIRL against LP IRL (Fig. 2.5): reward loss, {expert} expert, N = {n}", "birl", None,

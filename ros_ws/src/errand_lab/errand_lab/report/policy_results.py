@@ -432,6 +432,41 @@ def pouct_rollouts(out: dict) -> str:
     ])  # fmt: skip
 
 
+# ---------------------------------------------------------------- pouct_particles
+def pouct_particles(out: dict) -> str:
+    """bench/pouct_particles.py's result: POUCT by particle count at one simulation budget,
+    thinking not charged, against manual, the oracle and the shipped count."""
+    cfg = out.get("config", {})
+    counts = [str(p) for p in cfg.get("particles", [])]
+    shipped = str(cfg.get("shipped_particles"))
+    others = [p for p in counts if p != shipped]
+    rows = []
+    for cell, c in out["cells"].items():
+        office, _, n = cell.partition("/")
+        row = [office, n, ci((next(iter(c.values()), {}) or {}).get("manual_total_s"))]
+        for p in counts:
+            e = c.get(p)
+            row.append(f"{ci(e['total_s'])} ({pct(e['share_captured'])})" if e else "-")
+        row += [ci(c[p].get("minus_shipped_s"), 1) if p in c else "-" for p in others]
+        row += [num(c[p].get("decide_ms_median"), 0) if p in c else "-" for p in counts]
+        rows.append(row)
+    short = out.get("short_of_full")
+    return "\n\n".join([
+        f"Settings: {cfg.get('seeds')} paired seeds per cell, POUCT at {cfg.get('sims')} "
+        f"simulations a decision, thinking not charged, with {', '.join(counts)} particles "
+        f"(shipped: {shipped}). This run's wall time {num(out.get('wall_s_this_run'), 0)} s"
+        + (f"; short of the full settings: {', '.join(short)}" if short else "") + ".",
+        "Total completion time, mean [95 % interval] (share of the oracle's gap), each count "
+        "against the shipped one, paired (negative: it finished sooner), and the median wall "
+        "ms a decision took (on whatever load the run had):\n\n"
+        + table(
+            ["office", "n", "manual, s"] + [f"{p} particles, s" for p in counts]
+            + [f"{p} − {shipped}, s" for p in others] + [f"ms, {p}" for p in counts],
+            rows,
+        ),
+    ])  # fmt: skip
+
+
 # ---------------------------------------------------------------- calibration
 def calibration(out: dict) -> str:
     """bench/calibration.py's result: POUCT's model against the simulator, per office, policy
@@ -559,6 +594,94 @@ def planners(out: dict) -> str:
     ] if x)  # fmt: skip
 
 
+# ---------------------------------------------------------------- thinking ahead
+def ahead(out: dict) -> str:
+    """bench/ahead.py's result: the guided planner and POUCT with and without thinking while
+    the robot acts, and the robot's standing time from a command's end to the next command."""
+    cfg = out.get("config", {})
+    arms = cfg.get("arms", {})
+    rows, pairs = [], []
+    for cell, c in out["cells"].items():
+        office, _, n = cell.partition("/")
+        for arm, e in c.items():
+            rows.append([office, n, arm, e["pairs"], ci(e["total_s"]), ci(e["manual_minus_s"], 1),
+                         pct(e.get("share_captured"), e.get("share_ci95")),
+                         f"{num(e['failed_acts'], 2)} / {num(e['manual_failed_acts'], 2)}",
+                         f"{num(e['idle_ms_median'], 0)} / {num(e['idle_ms_p95'], 0)}"
+                         if "idle_ms_p95" in e else
+                         f"{num(e['decide_ms_median'], 0)} / {num(e['decide_ms_p95'], 0)}",
+                         pct(e.get("stood")) if "stood" in e else "-"])  # fmt: skip
+            for other, d in e.get("minus", {}).items():
+                pairs.append([office, n, f"{other} − {arm}", d["n"], ci(d, 1)])
+    verdicts = []
+    for arm, v in out.get("verdict", {}).items():
+        if "faster_than_both_met" in v:
+            verdicts += [
+                [arm, "faster than Smoothed Sarsa in every cell from n = 4",
+                 f"{v['cells_faster_than_sarsa']} of {v['cells_from_n4']}",
+                 met(v["cells_faster_than_sarsa"] == v["cells_from_n4"])],
+                [arm, "faster than POUCT thinking ahead in every cell from n = 4",
+                 f"{v['cells_faster_than_pouct_ahead']} of {v['cells_from_n4']}",
+                 met(v["cells_faster_than_pouct_ahead"] == v["cells_from_n4"])],
+                [arm, "failed acts per episode at most manual's, every cell from n = 4",
+                 f"{v['cells_failed_acts_within_manual']} of {v['cells_from_n4']}",
+                 met(v["failed_acts_met"])],
+            ]  # fmt: skip
+        verdicts.append([arm, "standing from a command's end to the next command, p95 <= 100 ms",
+                         f"{num(v['idle_p95_ms_worst_cell'], 0)} ms in the worst cell",
+                         met(v["idle_met"])])  # fmt: skip
+    return "\n\n".join([
+        f"Settings: {cfg.get('seeds')} paired seeds per cell; "
+        + "; ".join(f"`{k}`: {v}" for k, v in arms.items())
+        + "; thinking charged to the sim clock (thinking ahead: only what outlasts the command). "
+        "The arms without thinking ahead are bench/planners.py's episodes; manual, the oracle and "
+        "Smoothed Sarsa (`sarsa`) the references checkpoint's.",
+        "Per cell: total completion time [95 %], manual − arm paired [95 %], the share of the "
+        "oracle's gap [bootstrap 95 %], failed acts per episode (arm / manual), the robot's "
+        "standing time from a command's end to the next command, ms, median / p95 (without "
+        "thinking ahead: the decision's own time), and the share of the decisions after a "
+        "command whose plan made ahead stood:\n\n"
+        + table("office | n | arm | pairs | total, s | manual − arm, s | share of the gap | "
+                "failed acts | standing, ms | plans that stood", rows),
+        "Between arms (paired, total completion time; positive: the second is faster):\n\n"
+        + table("office | n | difference | pairs | s", pairs),
+        "Targets:\n\n" + table("arm | target | reached | met", verdicts),
+    ])  # fmt: skip
+
+
+def guided_unseen(out: dict) -> str:
+    """bench/guided_unseen.py's result: the guided planner on the unseen generated offices."""
+    cfg = out.get("config", {})
+    rows = []
+    for cell, c in out["cells"].items():
+        office, _, n = cell.partition("/")
+        for arm, e in c.items():
+            rows.append([office, n, "Smoothed Sarsa" if arm == "shipped" else arm, e["pairs"],
+                         ci(e["total_s"]), ci(e["manual_minus_s"], 1),
+                         pct(e.get("share_captured"), e.get("share_ci95")),
+                         ci(e["shipped_minus_s"], 1) if "shipped_minus_s" in e else "-",
+                         f"{num(e['failed_acts'], 2)} / "
+                         f"{num(e['manual_failed_acts'], 2)}"])  # fmt: skip
+    verdicts = [[arm, "faster than manual in every office x size cell",
+                 f"{v['cells_faster_than_manual']} of {v['cells']} (faster than Smoothed Sarsa "
+                 f"in {v['cells_faster_than_sarsa']})", met(v["faster_every_cell_met"])]
+                for arm, v in out.get("verdict", {}).items()]  # fmt: skip
+    return "\n\n".join([
+        f"Settings: {cfg.get('seeds')} paired seeds per cell; offices "
+        + ", ".join(cfg.get("offices", []))
+        + "; "
+        + "; ".join(f"`{k}`: {v}" for k, v in cfg.get("arms", {}).items())
+        + "; thinking charged. Manual, the oracle and Smoothed Sarsa (the shipped weights) are "
+        "bench/learned_policy.py's episodes.",
+        "Per cell: total completion time [95 %], manual − arm paired [95 %], the share of the "
+        "oracle's gap [bootstrap 95 %], Smoothed Sarsa − arm paired [95 %], failed acts per "
+        "episode (arm / manual):\n\n"
+        + table("office | n | arm | pairs | total, s | manual − arm, s | share of the gap | "
+                "Smoothed Sarsa − arm, s | failed acts", rows),
+        "Targets:\n\n" + table("arm | target | reached | met", verdicts),
+    ])  # fmt: skip
+
+
 # ---------------------------------------------------------------- transfer
 def transfer(out: dict) -> str:
     """bench/transfer.py's result: the node graph against headless, and decision latency."""
@@ -641,9 +764,40 @@ def ceiling(out: dict) -> str:
     budgets = "; ".join(f"{t}: rollout {b['rollout']} draws a candidate, POUCT {b['pouct']} "
                         "simulations" for t, b in cfg.get("budgets", {}).items())  # fmt: skip
     seeds = ", ".join(f"{t} tier {s} seeds" for t, s in cfg.get("seeds", {}).items())
-    return "\n\n".join([
-        f"Settings: {budgets} a decision (what 1 s and 5 s gave on a quiet core of this "
-        f"machine: `python bench/ceiling.py --measure`); {seeds} per cell; thinking not charged "
+    full = out.get("full", {})
+    cut = (
+        f"**Cut short** of the full run ({full.get('seeds')} seeds at 1 s, "
+        f"{full.get('seeds_5s')} at 5 s"
+        + (f", {full['seeds_20s']} at 20 s" if "seeds_20s" in full else "")
+        + f"): {', '.join(out['short_of_full'])}; the intervals are "
+        "those of the seeds reached."
+        if out.get("short_of_full")
+        else ""
+    )
+    climbs = [
+        [*k.split("/"), len(c["seeds"]), *(num(c["total_s"][t], 1) for t in ("1s", "5s", "20s")),
+         ci(c["5s_minus_1s"], 1), ci(c["20s_minus_5s"], 1), ci(c["20s_minus_1s"], 1)]
+        for k, c in out.get("climb", {}).items()
+    ]  # fmt: skip
+    climb = (
+        "**Does it still climb?** Each planner on the 20 s tier's cells "
+        f"({', '.join(cfg.get('cells_20s', []))}), on the seeds all three tiers ran: its mean "
+        "total at each budget, s, and the paired differences [95 %] (negative: the larger "
+        "budget finished sooner):\n\n"
+        + table(
+            "office | n | planner | seeds | 1 s | 5 s | 20 s | 5 s − 1 s | 20 s − 5 s | "
+            "20 s − 1 s",
+            climbs,
+        )  # fmt: skip
+        if climbs
+        else ""
+    )
+    return "\n\n".join(x for x in [cut,
+        f"Settings: {budgets} a decision (1 s and 5 s: what they gave on a quiet core of this "
+        "machine, `python bench/ceiling.py --measure`"
+        + ("; 20 s: four times 5 s's" if "20s" in cfg.get("budgets", {}) else "")
+        + "); "
+        f"{seeds} per cell; thinking not charged "
         "(the world waits). Manual, the oracle and Smoothed Sarsa (`sarsa`, the shipped weights) "
         "are the references checkpoint's episodes.",
         "The belief-space reference of each cell: the arm of the 1 s tier with the lowest mean "
@@ -657,4 +811,5 @@ def ceiling(out: dict) -> str:
         "oracle's gap [bootstrap 95 %], failed acts per episode (arm / manual):\n\n"
         + table("office | n | arm | pairs | total, s | manual − arm, s | share of the gap | "
                 "failed acts", rows),
-    ])  # fmt: skip
+        climb,
+    ] if x)  # fmt: skip

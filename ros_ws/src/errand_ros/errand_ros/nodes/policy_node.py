@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 from dataclasses import replace
 from pathlib import Path
 
@@ -14,11 +13,13 @@ from rclpy.node import Node
 
 from errand_ros import graph
 from errand_ros.convert.belief_msgs import beliefs_dict
+from errand_ros.convert.marker_msgs import decision_markers
 from errand_ros.convert.office_msgs import policy_context
 from errand_ros.convert.robot_msgs import command_msg, decision_msg
 from errand_ros.convert.stamps_frames import to_time
 from errand_ros.convert.task_msgs import task_views
 from errand_ros.health import node_reports
+from errand_ros.nodes.standing import PlanAhead, Standing, how_made
 from errand_ros.nodes.robot_view import RobotHears, RobotView
 from errand_ros.nodes.smoothed_client import SmoothedBeliefsClient
 from errand_ros.params.descriptors import declare
@@ -33,11 +34,12 @@ class PolicyNode(Node):
     Subscribers: /office (regions), /beliefs, /tasks, /odom, /robot/events, /robot/state (what
     the robot holds and runs: a restarted node takes over from it).
     Publishers: /robot/command, /policy/decision (candidates with their scores, the choice, the
-    reward since the previous decision). Idles while the queue has no open task, and decides
-    only once the robot (the node that publishes /robot/state) hears /robot/command.
+    reward since the previous decision), /policy/markers (the choice and the runner-up). Idles
+    while the queue has no open task, and decides only when the robot hears /robot/command.
     Service client (sarsa, learning, smoothing k > 0 or mu): /tracker/smoothed_at, the smoothed
     beliefs at the stamps the next backup needs (k: the decision k back; mu: every decision in
     the traces' window), asked for before each decision.
+    A planner with ``ahead.enabled`` thinks ahead while each command runs (nodes.standing).
     """
 
     def __init__(self, **kwargs):
@@ -47,14 +49,13 @@ class PolicyNode(Node):
         self.agent = None  # built at once, or on /office's geometry for a kind that needs it
         self.robot = RobotView()
         self._smoothed = SmoothedBeliefsClient(self, self._maybe_decide)
-        self._odom_stamp = self._tasks_stamp = None
-        self._ended_wall = None
-        self.latency_ms: list[float] = []
+        self._ahead, self.standing = PlanAhead(), Standing()
         self.regions = self.beliefs = self.robot_xy = None  # from /office, /beliefs, /odom
-        self.tasks = ()
+        self.tasks, self._odom_stamp, self._tasks_stamp = (), None, None
         self._pub_cmd = graph.publisher(self, "/robot/command")
         self._robot_hears = RobotHears(self, self._pub_cmd)
         self._pub_decision = graph.publisher(self, "/policy/decision")
+        self._pub_markers = graph.publisher(self, "/policy/markers")
         graph.subscribe(self, "/office", self._on_office)
         graph.subscribe(self, "/beliefs", lambda m: setattr(self, "beliefs", m))
         graph.subscribe(self, "/tasks", self._on_tasks)
@@ -66,8 +67,7 @@ class PolicyNode(Node):
         if (sr := self.reward.state_reward) is not None:
             self.get_logger().info(f"shaped reward: {sr.source} x {sr.scale} over "
                                    f"{len(sr.values)} abstract states")  # fmt: skip
-        kind = self.config.spec.kind
-        self.get_logger().info(f"policy '{kind}'; waiting for /office and /beliefs")
+        self.get_logger().info(f"policy '{self.config.spec.kind}', waiting for /office, /beliefs")
         if not kind_of(self.config.spec).needs_office:
             self._start(PolicyContext())
 
@@ -97,8 +97,9 @@ class PolicyNode(Node):
         return self._smoothed.due(policy.learner.smoothed_stamps_needed())
 
     def destroy_node(self):
-        if self.latency_ms:
-            log_stats_ms(self, "decision latency", self.latency_ms)
+        self._ahead.wait()
+        if self.standing.ms:
+            log_stats_ms(self, "decision latency", self.standing.ms)
         policy, c = getattr(self.agent, "policy", None), self.config
         if c.spec.kind == "sarsa" and c.spec.learning and policy is not None:
             out = c.weights_out or Path(c.spec.weights).with_suffix(".online.yaml")
@@ -122,7 +123,7 @@ class PolicyNode(Node):
         if self.agent is not None and self.agent.on_event(
             msg.type, msg.command_id, msg.object_id, msg.person_id, self.tasks, refused=msg.refused
         ):  # fmt: skip
-            self._ended_wall = time.perf_counter()
+            self.standing.ended()
             self.robot.wait_for(msg)
             self._maybe_decide()
 
@@ -167,6 +168,7 @@ class PolicyNode(Node):
             return
         if not self.robot.ready or self._smoothed_due() or not self._robot_hears():
             return
+        self._ahead.wait()  # the thinking ahead of the command that ended
         t = now_s(self)
         handed = set(self.robot.handed_over)
         task_ids = [t_.id for t_ in self.tasks if t_.object_id not in handed]
@@ -180,14 +182,13 @@ class PolicyNode(Node):
         msg.beliefs_stamp, msg.odom_stamp = self.beliefs.header.stamp, self._odom_stamp
         msg.tasks_stamp, msg.task_ids, msg.held = self._tasks_stamp, task_ids, held
         self._pub_decision.publish(msg)
-        latency = ""
-        if self._ended_wall is not None:  # from the event that ended the command to this one
-            self.latency_ms.append(1000.0 * (time.perf_counter() - self._ended_wall))
-            self._ended_wall = None
-            latency = f" ({self.latency_ms[-1]:.2f} ms after the event)"
+        latency = self.standing.sent()
         self._pub_cmd.publish(command)
+        self._pub_markers.publish(decision_markers(msg, *self.regions, self.robot_xy))
         c = decision.chosen
-        self.get_logger().info(f"decision at {t:.1f} s{latency}: #{c.command_id} {c.label()}")
+        self.get_logger().info(f"decision at {t:.1f} s{latency}{how_made(decision)}: "
+                               f"#{c.command_id} {c.label()}")  # fmt: skip
+        self._ahead.start(self.agent)
 
 
 def main(args=None):

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from errand.policy.ahead import PLANNERS, AheadConfig
 from errand.policy.core import Reward, ShapedReward
 from errand.policy.guided import GuidedConfig
 from errand.policy.manual import ManualConfig
@@ -23,6 +24,8 @@ POUCT_PARAMS = {f: f"pouct.{f}" for f in PouctConfig.__dataclass_fields__
 ROLLOUT_PARAMS = {f: f"rollout.{f}" for f in RolloutConfig.__dataclass_fields__}
 #: GuidedConfig field -> parameter (the guided planner's search is set by pouct.*).
 GUIDED_PARAMS = {f: f"guided.{f}" for f in GuidedConfig.__dataclass_fields__}
+#: AheadConfig field -> parameter.
+AHEAD_PARAMS = {f: f"ahead.{f}" for f in AheadConfig.__dataclass_fields__}
 
 PARAMS = [
     Param(
@@ -67,6 +70,13 @@ PARAMS = [
     Param("pouct.rollout", "manual", "pouct: the rollouts' policy", choices=ROLLOUTS),
     *(Param.from_field(RolloutConfig, f, n) for f, n in ROLLOUT_PARAMS.items()),
     *(Param.from_field(GuidedConfig, f, n) for f, n in GUIDED_PARAMS.items()),
+    Param(
+        "ahead.enabled",
+        False,
+        "pouct, rollout, guided: plan the next decision while the command runs, for its likeliest "
+        "outcomes, and re-check the plan when it ends",
+    ),  # fmt: skip
+    *(Param.from_field(AheadConfig, f, n) for f, n in AHEAD_PARAMS.items() if f != "enabled"),
     Param("believe", 0.5, "manual: pick up / deliver where P(entity in r) >= this", (0.01, 1.0)),
     Param(
         "move_s",
@@ -135,7 +145,14 @@ def config_from(p: dict) -> PolicyNodeConfig:
                           act_min=float(trained.get("act_min", 0.0)))  # fmt: skip
         # the chosen kind's settings (another kind's parameters are not read)
         pouct, rollout, manual = PouctConfig(), RolloutConfig(), ManualConfig()
-        guided = GuidedConfig()
+        guided, ahead = GuidedConfig(), AheadConfig()
+        if p["ahead.enabled"]:
+            if p["policy"] not in PLANNERS:
+                raise ValueError(
+                    f"parameter 'ahead.enabled' = true: policy {p['policy']} does not plan "
+                    f"(thinking ahead is for {', '.join(PLANNERS)})"
+                )
+            ahead = build(AheadConfig, p, AHEAD_PARAMS)
         if p["policy"] in ("pouct", "rollout", "guided"):
             pouct = build(PouctConfig, p, {**POUCT_PARAMS, "rollout": "pouct.rollout"})
         if p["policy"] == "rollout":
@@ -147,7 +164,7 @@ def config_from(p: dict) -> PolicyNodeConfig:
         spec = PolicySpec(
             p["policy"], weights=p["weights"], sarsa=sarsa, epsilon=p["epsilon"],
             learning=p["learning"], pouct=pouct, rollout=rollout, guided=guided, manual=manual,
-            reward=reward, seed=p["seed"],
+            reward=reward, seed=p["seed"], ahead=ahead,
         )  # fmt: skip
         return PolicyNodeConfig(spec, p["weights_out"], p["decide_period_s"], trained, built)
     except WeightsError as exc:
