@@ -20,6 +20,8 @@
 #   --rollout-time S  rollout: wall seconds of simulation a decision (default 0.5; 0: samples only)
 #   --rollout-samples N  rollout: draws from the belief per candidate, at most (default 32)
 #   --guided-time S   guided: wall seconds of search a decision (default 0.2)
+#   --think-ahead     pouct, rollout, guided: plan the next decision while each command runs
+#                     (policy_node parameter ahead.enabled)
 #   --weights FILE    the sarsa and guided policies' weights (default config/policy/learned.yaml, shipped)
 #   --learn           sarsa: keep learning online (Smoothed Sarsa backups); the weights are saved
 #                     to RUN_DIR/weights.online.yaml when the run stops
@@ -37,6 +39,8 @@
 #   --rerun-web       serve the Rerun web viewer on http://127.0.0.1:WEB_PORT (loopback only)
 #   --web-port N      the web viewer's port (default 9090)
 #   --grpc-port N     the port of the viewer's gRPC proxy the bridge sends to (default 9876)
+#   --foxglove [PORT] serve every graph topic live to Foxglove on ws://127.0.0.1:PORT (default
+#                     8765; loopback only); a port in use stops the run naming it
 #   --run-dir DIR     where the node logs go (default: runs/<date-time>)
 #   --nodes LIST      start only these nodes, comma-separated, of sim, observation, tracker,
 #                     task_queue, policy (default: all); the others run on other hosts of the same
@@ -51,9 +55,10 @@ cd "$ROOT"
 WEIGHTS="$ROOT/config/policy/learned.yaml"
 POUCT_TIME=0.5 POUCT_SIMS=-1 ROLLOUT_TIME=0.5 ROLLOUT_SAMPLES=32 GUIDED_TIME=0.2
 OFFICE=default SCENARIO="" POLICY=sarsa SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY="" RERUN=""
-NODES="" ALL_NODES="sim observation tracker task_queue policy"
+AHEAD=false NODES="" ALL_NODES="sim observation tracker task_queue policy"
 RERUN_FILE="" WEB_PORT=9090 GRPC_PORT=9876 LEARN=false SMOOTHING=k SHAPED="" SHAPED_SCALE=10.0
-usage() { sed -n '2,41p' "$0" | sed 's/^# \{0,1\}//'; }
+FOXGLOVE=""
+usage() { sed -n '2,/^# Exit status/p' "$0" | sed 's/^# \{0,1\}//'; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --office) OFFICE="$2"; [[ "$2" == *.yaml || "$2" == *.yml ]] && OFFICE="$(realpath -m "$2")"; shift 2 ;;
@@ -70,6 +75,7 @@ while [[ $# -gt 0 ]]; do
     --rollout-time) ROLLOUT_TIME="$2"; shift 2 ;;
     --rollout-samples) ROLLOUT_SAMPLES="$2"; shift 2 ;;
     --guided-time) GUIDED_TIME="$2"; shift 2 ;;
+    --think-ahead) AHEAD=true; shift ;;
     --record) RECORD="$2"; shift 2 ;;
     --replay) REPLAY="$(realpath "$2")"; shift 2 ;;
     --rerun) RERUN=viewer; shift ;;
@@ -81,6 +87,7 @@ while [[ $# -gt 0 ]]; do
     --rerun-web) RERUN=connect; shift ;;
     --web-port) WEB_PORT="$2"; shift 2 ;;
     --grpc-port) GRPC_PORT="$2"; shift 2 ;;
+    --foxglove) FOXGLOVE=8765; [[ "${2:-}" =~ ^[0-9]+$ ]] && { FOXGLOVE="$((10#$2))"; shift; }; shift ;;
     --nodes) NODES="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run.sh: unknown option '$1'" >&2; usage >&2; exit 2 ;;
@@ -101,6 +108,8 @@ num --pouct-time "$POUCT_TIME"; num --rollout-time "$ROLLOUT_TIME"; num --guided
   echo "run.sh: --policy must be manual, sarsa, pouct, rollout, guided or none, got '$POLICY'" >&2; exit 2; }
 [[ ( "$POLICY" != sarsa && "$POLICY" != guided ) || -f "$WEIGHTS" ]] || {
   echo "run.sh: --weights $WEIGHTS: no such file (train one: ./errand train policy)" >&2; exit 2; }
+[[ "$AHEAD" == false || "$POLICY" =~ ^(pouct|rollout|guided)$ ]] || {
+  echo "run.sh: --think-ahead is for the planners (--policy pouct, rollout or guided), not $POLICY" >&2; exit 2; }
 [[ "$SEED" =~ ^-?[0-9]+$ ]] || { echo "run.sh: --seed must be an integer, got '$SEED'" >&2; exit 2; }
 for port in "--web-port $WEB_PORT" "--grpc-port $GRPC_PORT"; do
   set -- $port
@@ -116,6 +125,14 @@ if [[ "$RERUN" == connect ]]; then
       exit 2
     fi
   done
+fi
+if [[ -n "$FOXGLOVE" ]]; then
+  (( FOXGLOVE >= 1 && FOXGLOVE <= 65535 )) || {
+    echo "run.sh: --foxglove must be a port number in [1, 65535], got '$FOXGLOVE'" >&2; exit 2; }
+  if port_busy "$FOXGLOVE"; then
+    echo "run.sh: port $FOXGLOVE on 127.0.0.1 is in use (another Foxglove server?); choose a free one with --foxglove PORT" >&2
+    exit 2
+  fi
 fi
 float() { [[ "$1" == *.* ]] && echo "$1" || echo "$1.0"; }
 if [[ -n "$NODES" ]]; then
@@ -314,6 +331,8 @@ policy:
     rollout:
       planning_time_s: $(float "$ROLLOUT_TIME")
       num_samples: $ROLLOUT_SAMPLES
+    ahead:
+      enabled: $AHEAD
 recorder:
   ros__parameters:
     use_sim_time: true
@@ -342,6 +361,9 @@ rerun:
     mode: "${RERUN:-save}"
     file: "${RERUN_FILE:-errand.rrd}"
     url: "rerun+http://127.0.0.1:$GRPC_PORT/proxy"
+foxglove:
+  ros__parameters:
+    port: ${FOXGLOVE:-8765}
 YAML
 params() { echo --params-file "config/params/$1.yaml" --params-file "$RUN_DIR/overrides.yaml"; }
 
@@ -368,6 +390,10 @@ fi
 here tracker && start tracker "$LIB/tracker_node" --ros-args $(params tracker)
 [[ -z "$REPLAY" ]] && here task_queue && start task_queue "$LIB/task_queue_node" --ros-args $(params task_queue)
 [[ -z "$REPLAY" && "$POLICY" != none ]] && here policy && start policy "$LIB/policy_node" --ros-args $(params policy)
+if [[ -n "$FOXGLOVE" ]]; then
+  start foxglove "$LIB/foxglove_node" --ros-args $(params foxglove)
+  echo "run.sh: Foxglove: open a connection to ws://127.0.0.1:$FOXGLOVE (Foxglove WebSocket)"
+fi
 if [[ -n "$RERUN" ]]; then
   start rerun "$LIB/rerun_node" --ros-args $(params rerun)
   [[ "$RERUN" == save ]] && echo "run.sh: Rerun recording: $RERUN_FILE"

@@ -10,4 +10,6 @@ tracker:
     resample_threshold: 0.5
     relaxation_s: 5.0
     particle_subsample: 100
+    markers_period_s: 1.0
     seed: 0
+    resubscribe_after_s: 3.0

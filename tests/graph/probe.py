@@ -25,6 +25,7 @@ from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
+from visualization_msgs.msg import MarkerArray
 
 LATCHED = qos.QoSProfile(
     depth=1,
@@ -48,6 +49,7 @@ TOPICS = {
     "/robot/events": (RobotEvent, RELIABLE),
     "/beliefs": (BeliefArray, RELIABLE),
     "/beliefs/smoothed": (BeliefArray, RELIABLE),
+    "/beliefs/markers": (MarkerArray, RELIABLE),
 }
 
 
@@ -56,6 +58,8 @@ def stamp_of(msg) -> float:
         st = msg.clock
     elif isinstance(msg, TFMessage):
         st = msg.transforms[0].header.stamp
+    elif isinstance(msg, MarkerArray):
+        st = msg.markers[0].header.stamp
     else:
         st = msg.header.stamp
     return st.sec + st.nanosec * 1e-9

@@ -29,6 +29,7 @@ def published_counts(log_dir):
     return counts
 
 
+@pytest.mark.timeout(900)  # the run, then every message decoded and replayed
 def test_a_five_minute_recording_at_rtf_10_holds_every_message_sent(run_sh, tmp_path):
     bag, logs = tmp_path / "rec", tmp_path / "logs"
     run = run_sh("--rtf", "10", "--duration", "300", "--record", str(bag), "--run-dir", str(logs))
@@ -53,6 +54,15 @@ def test_a_five_minute_recording_at_rtf_10_holds_every_message_sent(run_sh, tmp_
         assert {c.topic: c.msgcount for c in reader.connections if c.msgcount} == {
             t: n for t, n in sent.items() if n
         }
+        # a reader we did not write decodes every marker: its frame, namespace and id
+        conns = [c for c in reader.connections if c.topic == "/beliefs/markers"]
+        arrays = [reader.deserialize(raw, c.msgtype) for c, _, raw in reader.messages(conns)]
+    assert len(arrays) == sent["/beliefs/markers"] >= 250  # one a sim second
+    for a in arrays:
+        # every marker named, but the DELETEALL the first array begins with (action 3)
+        assert a.markers and all(m.header.frame_id == "map" and (m.ns or m.action == 3)
+                                 and m.id >= 0 for m in a.markers)  # fmt: skip
+        assert {m.ns for m in a.markers} >= {"regions", "doors", "particles", "mean", "label"}
     mcap = bag / "rec_0.mcap"
     check = subprocess.run(
         [str(ROOT / ".venv" / "bin" / "rerun"), "mcap", "check", str(mcap)],

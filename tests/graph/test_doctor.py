@@ -73,7 +73,8 @@ def test_the_doctor_finds_every_node_ok_a_stopped_tracker_an_error_and_its_recov
     assert level == "ERROR" and "stopped, hung or crashed?" in why, stopped.stdout
 
     back = doctor_until(domain_env, all_ok)
-    assert all_ok(back), back.stdout + back.stderr
+    tracker_log = (logs / "tracker.log").read_text()
+    assert all_ok(back), back.stdout + back.stderr + "\ntracker.log:\n" + tracker_log[-3000:]
     run.proc.send_signal(signal.SIGINT)
     assert run.proc.wait(timeout=30) == 0, run.output()
 

@@ -25,6 +25,7 @@ EXPECTED = {  # topic: (type, rate in sim-time Hz; None = once / on event)
     "/observations": ("errand_interfaces/msg/EntityObservations", 2.0),
     "/beliefs": ("errand_interfaces/msg/BeliefArray", 2.0),
     "/beliefs/smoothed": ("errand_interfaces/msg/BeliefArray", 2.0),
+    "/beliefs/markers": ("visualization_msgs/msg/MarkerArray", 1.0),
     "/map": ("nav_msgs/msg/OccupancyGrid", None),
     "/office": ("errand_interfaces/msg/OfficeMap", None),
     "/tf_static": ("tf2_msgs/msg/TFMessage", None),
@@ -154,6 +155,10 @@ def test_run_sh_rejects_bad_options():
         (["--policy", "greedy"], "--policy must be manual, sarsa, pouct, rollout, guided or none"),
         (["--policy", "guided", "--weights", "nowhere.yaml"], "nowhere.yaml: no such file"),
         (["--policy", "guided", "--guided-time", "soon"], "--guided-time must be a number"),
+        (
+            ["--think-ahead"],
+            "--think-ahead is for the planners (--policy pouct, rollout or guided)",
+        ),
     ]:
         out = subprocess.run([str(ROOT / "run.sh"), *args], capture_output=True, text=True)
         assert out.returncode == 2 and reason in out.stderr, (args, out.stderr)
@@ -217,6 +222,7 @@ def test_the_task_queue_survives_kill_9_with_every_accepted_task(run_sh, tmp_pat
     assert run.proc.wait(timeout=30) == 0, run.output()
 
 
+@pytest.mark.timeout(600)
 def test_the_default_run_delivers_its_tasks_and_one_added_with_the_cli(
     run_sh, tmp_path, domain_env
 ):
@@ -246,7 +252,9 @@ def test_the_default_run_delivers_its_tasks_and_one_added_with_the_cli(
         timeout=60,
     )
     assert added.returncode == 0, added.stderr
-    deadline = time.monotonic() + 150.0  # 1500 sim s
+    # a hang guard: about 250 sim s of work, which rtf 10 does in 30 s and a loaded 2-core
+    # machine in several times that
+    deadline = time.monotonic() + 450.0
     status = tasks()
     while time.monotonic() < deadline and set(status.values()) != {"delivered"}:
         time.sleep(3.0)
@@ -264,6 +272,7 @@ def test_the_default_run_delivers_its_tasks_and_one_added_with_the_cli(
     assert run.proc.wait(timeout=30) == 0, run.output()
 
 
+@pytest.mark.timeout(600)
 def test_twin_corridor_two_tasks_are_delivered_in_the_node_graph(run_sh, tmp_path):
     """The second office, through every node, the learned policy by default: both tasks
     delivered (the task queue's log)."""
@@ -271,7 +280,7 @@ def test_twin_corridor_two_tasks_are_delivered_in_the_node_graph(run_sh, tmp_pat
     run = run_sh("--scenario", str(scenario), "--rtf", "10", "--run-dir", str(tmp_path / "logs"))
     run.wait_for(r"started policy")
     log = tmp_path / "logs" / "task_queue.log"
-    deadline = time.monotonic() + 120.0  # 1200 sim s
+    deadline = time.monotonic() + 450.0  # a hang guard, not a speed check
     while time.monotonic() < deadline and log.read_text().count(": delivered") < 2:
         time.sleep(1.0)
     assert log.read_text().count(": delivered") == 2, log.read_text()
@@ -281,6 +290,30 @@ def test_twin_corridor_two_tasks_are_delivered_in_the_node_graph(run_sh, tmp_pat
     assert run.proc.wait(timeout=30) == 0, run.output()
 
 
+@pytest.mark.timeout(600)
+def test_the_guided_planner_thinking_ahead_delivers_in_the_node_graph(run_sh, tmp_path):
+    """./run.sh --policy guided --think-ahead: both tasks of the second office delivered, and
+    every decision after a command was planned while it ran (its plan stood, or the planner
+    searched again after the re-check)."""
+    scenario = ROOT / "config" / "scenarios" / "twin_corridor_two_tasks.yaml"
+    logs = tmp_path / "logs"
+    run = run_sh("--scenario", str(scenario), "--rtf", "10", "--policy", "guided",
+                 "--think-ahead", "--pouct-sims", "100", "--run-dir", str(logs))  # fmt: skip
+    run.wait_for(r"started policy")
+    log = logs / "task_queue.log"
+    deadline = time.monotonic() + 450.0  # a hang guard, not a speed check
+    while time.monotonic() < deadline and log.read_text().count(": delivered") < 2:
+        time.sleep(1.0)
+    assert log.read_text().count(": delivered") == 2, log.read_text()
+    run.proc.send_signal(signal.SIGINT)
+    assert run.proc.wait(timeout=30) == 0, run.output()
+    decisions = [line for line in (logs / "policy.log").read_text().splitlines()
+                 if "decision at" in line]  # fmt: skip
+    assert len(decisions) >= 3 and "thinking ahead" in (logs / "policy.log").read_text()
+    assert all(", planned ahead" in d or ", re-planned" in d for d in decisions[1:]), decisions
+
+
+@pytest.mark.timeout(600)
 def test_learning_online_in_the_graph_saves_weights_backed_up_on_smoothed_beliefs(
     run_sh, tmp_path
 ):
@@ -290,7 +323,7 @@ def test_learning_online_in_the_graph_saves_weights_backed_up_on_smoothed_belief
 
     logs = tmp_path / "logs"
     run = run_sh("--rtf", "10", "--duration", "200", "--learn", "--run-dir", str(logs))
-    assert run.proc.wait(timeout=180) == 0, run.output()
+    assert run.proc.wait(timeout=480) == 0, run.output()  # a hang guard: 200 sim s at rtf 10
     shipped, _ = load_weights(ROOT / "config" / "policy" / "learned.yaml")
     online, trained = load_weights(logs / "weights.online.yaml")
     assert trained["online_backups"] >= 3, trained

@@ -24,6 +24,7 @@ setup(
             "recorder_node = errand_ros.entry:recorder_node",
             "player_node = errand_ros.entry:player_node",
             "rerun_node = errand_ros.entry:rerun_node",
+            "foxglove_node = errand_ros.entry:foxglove_node",
             "task_queue_node = errand_ros.entry:task_queue_node",
             "policy_node = errand_ros.entry:policy_node",
             "errand = errand_ros.command_line.errand_command:main",

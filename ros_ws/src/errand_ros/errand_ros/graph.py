@@ -100,11 +100,15 @@ TOPICS: dict[str, Topic] = {
         ),
         Topic("/beliefs", "errand_interfaces/msg/BeliefArray", reliable(10), "beliefs"),
         Topic("/beliefs/smoothed", "errand_interfaces/msg/BeliefArray", reliable(10)),
+        # The beliefs as RViz2 and Foxglove draw them (convert/marker_msgs.py).
+        Topic("/beliefs/markers", "visualization_msgs/msg/MarkerArray", reliable(5)),
         # A state that changes: deep enough that two changes in a row both reach a recorder.
         Topic("/tasks", "errand_interfaces/msg/TaskQueue", latched(10), "tasks"),
         Topic(
             "/policy/decision", "errand_interfaces/msg/PolicyDecision", reliable(10), "decision"
         ),
+        # The decision's choice and runner-up as markers (convert/marker_msgs.py).
+        Topic("/policy/markers", "visualization_msgs/msg/MarkerArray", reliable(10)),
         # Every node's health (health/diagnostics.py), once per wall second; latched, so that a
         # late reader gets each node's last report at once.
         Topic("/diagnostics", "diagnostic_msgs/msg/DiagnosticArray", LATCHED),

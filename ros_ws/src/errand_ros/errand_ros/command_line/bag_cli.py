@@ -5,6 +5,7 @@ errand bag record BAG [--topics T ...] [--chunk-kib N]   record the graph (Ctrl-
 errand bag info BAG                                       topics, counts, duration, problems
 errand bag recover BAG [--out DIR]                        a cut-off recording -> a valid bag
 errand bag play BAG [--rate X] [--start S] [--topics T ...] [--loop]
+errand bag markers BAG [--at S] [-o FILE.png]             the bag's markers at sim s S, drawn
 errand rerun BAG [-o FILE.rrd]                            a bag -> a Rerun recording
 """
 
@@ -143,8 +144,39 @@ def cmd_rerun(a) -> int:
     return 0
 
 
+def cmd_markers(a) -> int:
+    """The markers on screen at sim second ``--at`` (default: the bag's end), over /map."""
+    from errand.bags import iter_messages
+    from errand_ros.command_line.marker_png import MARKER_TOPICS, draw
+
+    info = _with_messages("bag markers", a.bag)
+    if info is None:
+        return 1
+    out = a.output or str(info.path.parent / f"{info.path.name}-markers.png")
+    arrays, grid, t = [], None, 0.0
+    try:
+        for topic, ty, data, log_ns, _ in iter_messages(a.bag, {*MARKER_TOPICS, "/map"}):
+            if a.at is not None and log_ns * 1e-9 > a.at:
+                break
+            if topic == "/map":
+                grid = decode(ty, data)
+            else:
+                arrays.append((topic, decode(ty, data)))
+                t = log_ns * 1e-9
+    except BagError as exc:
+        print(f"errand bag markers: {exc}", file=sys.stderr)
+        return 1
+    if not arrays:
+        print(f"errand bag markers: no {' or '.join(MARKER_TOPICS)} in {a.bag}"
+              + (f" by {a.at:g} s" if a.at is not None else ""), file=sys.stderr)  # fmt: skip
+        return 1
+    n = draw(out, arrays, grid, f"{info.path.name}: markers at {t:.1f} s")
+    print(f"wrote {out}: {n} markers at {t:.1f} s (of {len(arrays)} arrays)")
+    return 0
+
+
 def add_parsers(sub, formatter) -> None:
-    """``bag record|info|recover|play`` and ``rerun`` under the ``errand`` parser."""
+    """``bag record|info|recover|play|markers`` and ``rerun`` under the ``errand`` parser."""
     bag = sub.add_parser(
         "bag", help="record, inspect, recover and play bags", formatter_class=formatter
     ).add_subparsers(dest="verb", required=True)
@@ -176,6 +208,12 @@ def add_parsers(sub, formatter) -> None:
     p.add_argument("--loop", action="store_true", help="start again at the end")
     p.add_argument("--stats", help="write playback timing statistics (JSON) here")
     p.set_defaults(fn=cmd_play)
+    p = bag.add_parser("markers", help="draw the bag's marker arrays (the map beneath) to a PNG",
+                       formatter_class=formatter)  # fmt: skip
+    p.add_argument("bag", help="the bag directory")
+    p.add_argument("--at", type=float, help="sim s: the markers on screen then (default: the end)")
+    p.add_argument("-o", "--output", help="the PNG to write (default: BAG-markers.png)")
+    p.set_defaults(fn=cmd_markers)
     p = sub.add_parser("rerun", help="convert a bag to a Rerun recording (.rrd)",
                        formatter_class=formatter)  # fmt: skip
     p.add_argument("bag", help="the bag directory")

@@ -102,6 +102,7 @@ def tracker(node) -> Health:
             "particles": tr.filter.num_particles * len(tr.ids) if tr is not None else None,
             "events_pending": tr.pending_events if tr is not None else None,
             "stale_dropped": tr.stale_dropped if tr is not None else None,
+            "resubscribed": node.observations.rebuilt,
         }
         if tr is None:
             return Report(OK, "waiting for /office", values)
@@ -118,7 +119,7 @@ def policy(node) -> Health:
         beliefs = node.beliefs
         now = lag_s(node, beliefs.header.stamp if beliefs is not None else None)
         lag.add(now)
-        recent = node.latency_ms[-5:]
+        recent = node.standing.ms[-5:]
         latency = statistics.median(recent) if recent else None
         values = {
             "decision_latency_ms": latency,
@@ -193,4 +194,10 @@ def player(node) -> Health:
 def rerun(node) -> Health:
     """rerun_node: messages logged to Rerun per second."""
     rate = Rate(lambda: sum(node.logger.counts.values()), WINDOW_S)
+    return Health(node, lambda: Report(OK, "ok", {"messages_per_s": rate.sample()}))
+
+
+def foxglove(node) -> Health:
+    """foxglove_node: messages served per second (to every connected client)."""
+    rate = Rate(lambda: sum(node.counts.values()), WINDOW_S)
     return Health(node, lambda: Report(OK, "ok", {"messages_per_s": rate.sample()}))

@@ -10,13 +10,15 @@ from rclpy.node import Node
 from errand.tracking import Tracker
 from errand_ros import graph
 from errand_ros.convert.belief_msgs import belief_array_msg
+from errand_ros.convert.marker_msgs import BeliefMarkers
 from errand_ros.convert.observation_msgs import tracker_observation
 from errand_ros.convert.office_msgs import tracking_models_from_msg
-from errand_ros.convert.stamps_frames import to_sec, to_time
+from errand_ros.convert.stamps_frames import to_ns, to_sec, to_time
 from errand_ros.health import node_reports
 from errand_ros.health.diagnostics import Stopwatch
 from errand_ros.params.descriptors import declare
 from errand_ros.params.tracker_params import PARAMS, config_from
+from errand_ros.quiet_input import QuietInput
 from errand_ros.runtime import drain_until_quiet, spin_node
 
 
@@ -24,10 +26,11 @@ class TrackerNode(Node):
     """One filter over every entity of /office, updated by each /observations message.
 
     ROS Parameters: see ``PARAMS`` (read-only), read once into ``config`` (TrackerNodeConfig).
-    Subscribers: /office (transient local), /observations, /robot/events (held and delivered
-    objects).
+    Subscribers: /office (transient local), /observations (rebuilt when it goes quiet while the
+    clock runs: QuietInput), /robot/events (held and delivered objects).
     Publishers: /beliefs (filtered, at the observation's stamp), /beliefs/smoothed (fixed-lag
-    smoothed, stamped with the time ``lag`` updates back), /diagnostics (node_reports).
+    smoothed, stamped with the time ``lag`` updates back), /beliefs/markers (the filtered
+    beliefs as a MarkerArray, every ``markers_period_s``), /diagnostics (node_reports).
     Services: /tracker/smoothed_at (errand_interfaces/SmoothedBeliefs): the smoothed belief at a
     past stamp given everything observed so far, within ``max(lag, lag_s / update_period_s)``
     updates (the policy's delayed backups).
@@ -42,8 +45,12 @@ class TrackerNode(Node):
         self.update_time = Stopwatch()  # wall time of the filter's updates
         self._pub = graph.publisher(self, "/beliefs")
         self._pub_smoothed = graph.publisher(self, "/beliefs/smoothed")
+        self._pub_markers = graph.publisher(self, "/beliefs/markers")
+        self.markers, self._markers_at = None, None  # BeliefMarkers, when last drawn (ns)
         graph.subscribe(self, "/office", self._on_office)
-        graph.subscribe(self, "/observations", self._on_observations, depth=50)
+        self.observations = QuietInput(
+            self, "/observations", self._on_observations, 50, c.resubscribe_after_s
+        )
         graph.subscribe(self, "/robot/events", self._on_event)
         self.create_service(SmoothedBeliefs, "/tracker/smoothed_at", self._on_smoothed_at)
         self.health = node_reports.tracker(self)
@@ -58,6 +65,7 @@ class TrackerNode(Node):
         self.tracker = Tracker(
             regions, priors, c.filter_type, c.kept_filter, rng=np.random.default_rng(c.seed)
         )
+        self.markers, self._markers_at = BeliefMarkers(msg), None
         self.get_logger().info(
             f"tracking {len(priors)} entities over {regions.size} regions of "
             f"'{msg.name}' ({self.tracker.filter.num_particles} particles each)"
@@ -99,14 +107,17 @@ class TrackerNode(Node):
             self.get_logger().warn(w)
         tr, n = self.tracker, self.config.particle_subsample
         sub = tr.filter.subsample(n) if n > 0 else None
-        self._pub.publish(
-            self._beliefs(msg.header.stamp, msg.header.stamp, 0, res.probabilities,
-                          subsample=sub, last_seen=tr.last_seen)
-        )  # fmt: skip
+        beliefs = self._beliefs(msg.header.stamp, msg.header.stamp, 0, res.probabilities,
+                                subsample=sub, last_seen=tr.last_seen)  # fmt: skip
+        self._pub.publish(beliefs)
         lag = self.config.filter.lag  # /beliefs/smoothed's; the history kept may be longer
         sm = tr.smoothed(lag)
         if sm is not None:
             self._pub_smoothed.publish(self._beliefs(to_time(sm[0]), msg.header.stamp, lag, sm[1]))
+        t, period = to_ns(msg.header.stamp), round(self.config.markers_period_s * 1e9)
+        if self._markers_at is None or not 0 <= t - self._markers_at < period:  # or time went back
+            self._markers_at = t
+            self._pub_markers.publish(self.markers(beliefs))
 
     def _on_smoothed_at(self, request, response):
         tr, t = self.tracker, to_sec(request.stamp)

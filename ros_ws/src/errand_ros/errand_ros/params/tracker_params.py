@@ -29,7 +29,20 @@ PARAMS = [
     ),
     Param("update_period_s", 0.5, "the observations' period (lag_s in updates)", (0.01, 10.0)),
     Param("particle_subsample", 100, "particles per entity published in /beliefs", (0, 100_000)),
+    Param(
+        "markers_period_s",
+        1.0,
+        "sim s between /beliefs/markers arrays (0 = one with every /beliefs)",
+        (0.0, 3600.0),
+    ),
     Param("seed", 0, "seed of the filter's random draws", (0, 2**31 - 1)),
+    Param(
+        "resubscribe_after_s",
+        3.0,
+        "wall s without /observations, the sim clock running, before the subscription is "
+        "rebuilt (0 = never)",
+        (0.0, 60.0),
+    ),
 ]
 
 
@@ -37,15 +50,18 @@ PARAMS = [
 class TrackerNodeConfig:
     """tracker_node's parameters (``PARAMS``), read once: the filter's type and FilterConfig
     (whose ``lag`` is /beliefs/smoothed's), how much region ancestry /tracker/smoothed_at needs
-    (``lag_s`` at one update per ``update_period_s``), the particles published per entity, and
-    the seed."""
+    (``lag_s`` at one update per ``update_period_s``), the particles published per entity and
+    how often they are drawn as markers, the seed, and how long /observations may go quiet
+    before its subscription is rebuilt."""
 
     filter_type: str
     filter: FilterConfig
     lag_s: float
     update_period_s: float
     particle_subsample: int
+    markers_period_s: float
     seed: int
+    resubscribe_after_s: float
 
     def __post_init__(self):
         check_fields(self, PARAMS)
