@@ -39,6 +39,8 @@
 #   --rerun-web       serve the Rerun web viewer on http://127.0.0.1:WEB_PORT (loopback only)
 #   --web-port N      the web viewer's port (default 9090)
 #   --grpc-port N     the port of the viewer's gRPC proxy the bridge sends to (default 9876)
+#   --server-memory M what the gRPC proxy of --rerun-web buffers for late viewers, at most, e.g.
+#                     512MiB (default 1GiB; the oldest is dropped first)
 #   --foxglove [PORT] serve every graph topic live to Foxglove on ws://127.0.0.1:PORT (default
 #                     8765; loopback only); a port in use stops the run naming it
 #   --run-dir DIR     where the node logs go (default: runs/<date-time>)
@@ -57,7 +59,7 @@ POUCT_TIME=0.5 POUCT_SIMS=-1 ROLLOUT_TIME=0.5 ROLLOUT_SAMPLES=32 GUIDED_TIME=0.2
 OFFICE=default SCENARIO="" POLICY=sarsa SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY="" RERUN=""
 AHEAD=false NODES="" ALL_NODES="sim observation tracker task_queue policy"
 RERUN_FILE="" WEB_PORT=9090 GRPC_PORT=9876 LEARN=false SMOOTHING=k SHAPED="" SHAPED_SCALE=10.0
-FOXGLOVE=""
+FOXGLOVE="" SERVER_MEMORY=1GiB
 usage() { sed -n '2,/^# Exit status/p' "$0" | sed 's/^# \{0,1\}//'; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -87,6 +89,7 @@ while [[ $# -gt 0 ]]; do
     --rerun-web) RERUN=connect; shift ;;
     --web-port) WEB_PORT="$2"; shift 2 ;;
     --grpc-port) GRPC_PORT="$2"; shift 2 ;;
+    --server-memory) SERVER_MEMORY="$2"; shift 2 ;;
     --foxglove) FOXGLOVE=8765; [[ "${2:-}" =~ ^[0-9]+$ ]] && { FOXGLOVE="$((10#$2))"; shift; }; shift ;;
     --nodes) NODES="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
@@ -100,6 +103,8 @@ num --pouct-time "$POUCT_TIME"; num --rollout-time "$ROLLOUT_TIME"; num --guided
   echo "run.sh: --rollout-samples must be a positive integer, got '$ROLLOUT_SAMPLES'" >&2; exit 2; }
 [[ "$POUCT_SIMS" =~ ^(-1|[1-9][0-9]*)$ ]] || {
   echo "run.sh: --pouct-sims must be a positive integer, got '$POUCT_SIMS'" >&2; exit 2; }
+[[ "$SERVER_MEMORY" =~ ^[1-9][0-9]*(KiB|MiB|GiB|KB|MB|GB|%)$ ]] || {
+  echo "run.sh: --server-memory must be a size such as 512MiB, 2GB or 25%, got '$SERVER_MEMORY'" >&2; exit 2; }
 [[ -z "$SHAPED" || -f "$SHAPED" ]] || {
   echo "run.sh: --shaped-reward $SHAPED: no such file (train one: ./errand train brs --task delivery)" >&2; exit 2; }
 [[ "$SMOOTHING" == k || "$SMOOTHING" == mu ]] || {
@@ -207,17 +212,17 @@ ignores_term() {  # PID: the process ignores SIGTERM (bit 15 of SigIgn in /proc/
 
 stop_all() {
   # SIGTERM (background children of a non-interactive script ignore SIGINT). In stages: the nodes,
-  # then the recorder a second later (so it drains what they sent), then the Rerun web server (so
-  # the bridge can flush to it).
+  # then the sinks a second later (the recorder and the Rerun bridge, so they drain what the nodes
+  # sent), then the Rerun web server (so the bridge can flush to it).
   local stage name deadline
   for stage in nodes recorder rerun_web; do
     local group=()
     for name in "${!PIDS[@]}"; do
       case "$stage:$name" in
-        nodes:recorder|nodes:rerun_web|recorder:*|rerun_web:*) ;;
+        nodes:recorder|nodes:rerun|nodes:rerun_web|recorder:*|rerun_web:*) ;;
         *) group+=("$name") ;;
       esac
-      [[ $stage == recorder && $name == recorder ]] && group+=("$name")
+      [[ $stage == recorder && ( $name == recorder || $name == rerun ) ]] && group+=("$name")
       [[ $stage == rerun_web && $name == rerun_web ]] && group+=("$name")
     done
     [[ ${#group[@]} -eq 0 ]] && continue
@@ -368,15 +373,22 @@ YAML
 params() { echo --params-file "config/params/$1.yaml" --params-file "$RUN_DIR/overrides.yaml"; }
 
 if [[ "$RERUN" == connect ]]; then
-  # The web viewer and its gRPC proxy, on loopback only (never 0.0.0.0).
-  start rerun_web "$ROOT/.venv/lib/python3.12/site-packages/rerun_cli/rerun" --serve-web --bind 127.0.0.1 --web-viewer-port "$WEB_PORT" --port "$GRPC_PORT"
+  # The web viewer and its gRPC proxy, on loopback only (never 0.0.0.0). The proxy keeps what the
+  # bridge sent for viewers that connect late, up to SERVER_MEMORY (oldest dropped first); the
+  # browser's viewer has its own limit (docs/bags_and_rerun.md).
+  start rerun_web "$ROOT/.venv/lib/python3.12/site-packages/rerun_cli/rerun" --serve-web --bind 127.0.0.1 --web-viewer-port "$WEB_PORT" --port "$GRPC_PORT" --server-memory-limit "$SERVER_MEMORY"
   sleep 2
   echo "run.sh: Rerun web viewer: http://127.0.0.1:$WEB_PORT/?url=rerun%2Bhttp%3A%2F%2F127.0.0.1%3A$GRPC_PORT%2Fproxy"
 fi
 
+# The sinks first (the recorder, the Rerun bridge), so that they hear the nodes from the start.
 if [[ -n "$RECORD" ]]; then
   start recorder "$LIB/recorder_node" --ros-args --params-file "$RUN_DIR/overrides.yaml"
   echo "run.sh: recording into $BAG"
+fi
+if [[ -n "$RERUN" ]]; then
+  start rerun "$LIB/rerun_node" --ros-args $(params rerun)
+  [[ "$RERUN" == save ]] && echo "run.sh: Rerun recording: $RERUN_FILE"
 fi
 if [[ -n "$REPLAY" ]]; then
   # The player's /clock (made from the bag's log times) drives sim time.
@@ -393,10 +405,6 @@ here tracker && start tracker "$LIB/tracker_node" --ros-args $(params tracker)
 if [[ -n "$FOXGLOVE" ]]; then
   start foxglove "$LIB/foxglove_node" --ros-args $(params foxglove)
   echo "run.sh: Foxglove: open a connection to ws://127.0.0.1:$FOXGLOVE (Foxglove WebSocket)"
-fi
-if [[ -n "$RERUN" ]]; then
-  start rerun "$LIB/rerun_node" --ros-args $(params rerun)
-  [[ "$RERUN" == save ]] && echo "run.sh: Rerun recording: $RERUN_FILE"
 fi
 
 # Wait until some node exits. The sim exiting 0 means the duration was reached: stop the rest.

@@ -184,6 +184,12 @@ def test_run_sh_says_which_rerun_port_is_busy(tmp_path):
         [str(ROOT / "run.sh"), "--web-port", "70000"], capture_output=True, text=True
     )
     assert bad.returncode == 2 and "--web-port must be a port number" in bad.stderr
+    bad = subprocess.run(
+        [str(ROOT / "run.sh"), "--rerun-web", "--server-memory", "lots"],
+        capture_output=True,
+        text=True,
+    )
+    assert bad.returncode == 2 and "--server-memory must be a size" in bad.stderr
 
 
 def test_the_task_queue_survives_kill_9_with_every_accepted_task(run_sh, tmp_path, domain_env):

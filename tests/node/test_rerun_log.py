@@ -1,11 +1,14 @@
 """The Rerun logging module: every registered topic logs, on the sim-time timeline, into a file the
 rerun CLI verifies; adding a topic is one registered function."""
 
+import math
 import subprocess
+import time
 from pathlib import Path
 
 import rerun as rr
 import numpy as np
+import pytest
 from errand_interfaces.msg import (
     ActionValue,
     Belief,
@@ -22,7 +25,9 @@ from errand_ros.convert.sim_stream_msgs import entity_states_msg, laser_scan_msg
 from errand_ros.convert.stamps_frames import to_time
 from errand_ros.graph import TOPICS
 from errand_ros.rerun_bridge.blueprint import blueprint, room_label_anchor
-from errand_ros.rerun_bridge.topic_logger import LOGGED, RerunLogger
+from errand_lab.bench.rrd_stats import rrd_entity_stats
+from errand_ros.rerun_bridge.topic_logger import BATCHING_TICK_S, LOGGED, PATH_POINTS, PATH_STEP_M
+from errand_ros.rerun_bridge.topic_logger import RerunLogger, recording
 from office_sim import make_world
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -96,7 +101,7 @@ class Capture:
         pass
 
 
-def test_each_belief_bar_is_an_entity_named_after_its_region_coloured_by_room():
+def test_each_entitys_beliefs_are_one_chart_in_its_colour_bar_i_region_i():
     w = make_world("default", seed=0)
     office = office_msg(w, to_time(0.0))
     cap = Capture()
@@ -107,19 +112,68 @@ def test_each_belief_bar_is_an_entity_named_after_its_region_coloured_by_room():
     log.log(
         "/beliefs", BeliefArray(beliefs=[Belief(entity_id="mug", region_probabilities=probs)]), 1
     )
-    bars = sorted(p for p in cap.logged if p.startswith("beliefs/mug/"))
-    names = [r.name for r in office.regions]
-    assert bars == [f"beliefs/mug/{i:02d}_{n}" for i, n in enumerate(names)]  # legend order
-    for i, path in enumerate(bars):
-        bar = cap.logged[path]
-        assert bar.values.as_arrow_array().to_pylist()[0]["buffer"] == [probs[i]]
-    colors = {n: tuple(c) for n, c in zip(names, log.region_colors)}
-    assert len(set(colors.values())) == len(names)  # every bar its own shade
-    room = {r.name: r.room for r in office.regions}
-    # The same room's regions share a hue: their colours are multiples of one another.
-    a, b = np.array(colors["kitchen_table"], float), np.array(colors["kitchen_counter"], float)
-    assert room["kitchen_table"] == room["kitchen_counter"]
-    np.testing.assert_allclose(a / a.max(), b / b.max(), atol=0.02)
+    assert [p for p in cap.logged if p.startswith("beliefs/mug")] == ["beliefs/mug"]
+    bar = cap.logged["beliefs/mug"]
+    np.testing.assert_allclose(
+        bar.values.as_arrow_array().to_pylist()[0]["buffer"], probs, rtol=1e-6
+    )
+    (rgba,) = bar.color.as_arrow_array().to_pylist()
+    assert rgba == int.from_bytes(bytes([*log.colors["mug"], 255]), "big")
+    index = cap.logged["beliefs/regions"].text.as_arrow_array().to_pylist()[0]
+    for i, r in enumerate(office.regions):  # the region index names bar i
+        assert f"{i}: {r.name}" in index
+
+
+def test_the_robots_path_is_its_recent_stretch_in_quarter_metre_steps():
+    """Each /odom that moved the robot a step further re-logs the strip, so the strip is bounded:
+    an hour's recording grows with the time driven, not with its square."""
+    cap = Capture()
+    log = RerunLogger(cap)
+    for k in range(4000):  # 200 m along x in 5 cm steps
+        x = 0.05 * k
+        log.log(
+            "/odom", odometry_msg(np.array([x, 1.0, 0.0]), (0.5, 0.0), to_time(0.1 * k)), 0.1 * k
+        )
+    (strip,) = cap.logged["world/robot_path"].strips.as_arrow_array().to_pylist()
+    xs = [pt[0] for pt in strip]
+    assert len(xs) == PATH_POINTS
+    assert xs[-1] == pytest.approx(199.95, abs=PATH_STEP_M + 0.051)  # within a step of the robot
+    assert all(b - a > PATH_STEP_M for a, b in zip(xs, xs[1:]))
+    assert xs[-1] - xs[0] == pytest.approx(PATH_STEP_M * PATH_POINTS, rel=0.25)
+
+
+def test_a_recording_holds_every_belief_update_in_few_chunks(tmp_path):
+    """Read back from the .rrd: one row per entity per /beliefs, batched into far fewer chunks."""
+    w = make_world("default", seed=0)
+    office = office_msg(w, to_time(0.0))
+    out = tmp_path / "b.rrd"
+    rec = recording("errand-test")
+    rec.save(out)
+    log = RerunLogger(rec)
+    log.log("/office", office, 0.0)
+    ids = [e.id for e in office.entities]
+    rng = np.random.default_rng(0)
+    n = 120
+    t0 = time.monotonic()
+    for k in range(n):
+        beliefs = []
+        for e in ids:
+            p = rng.random(len(office.regions))
+            xy = rng.random((2, 50))
+            beliefs.append(Belief(entity_id=e, region_probabilities=p / p.sum(),
+                                  particle_x=xy[0], particle_y=xy[1]))  # fmt: skip
+        log.log("/beliefs", BeliefArray(beliefs=beliefs), 0.5 * k)
+        time.sleep(0.02)  # the updates spread over seconds of wall time, as a live run's are
+    rec.flush()
+    wall = time.monotonic() - t0
+    rec.disconnect()
+    stats = rrd_entity_stats(out)
+    # A chunk per entity per batching tick at most (the default 200 ms tick: five times as many).
+    most = math.ceil(wall / BATCHING_TICK_S) + 1
+    for e in ids:
+        chunks, rows, _ = stats[f"/beliefs/{e}"]
+        assert rows == n and chunks <= most, (e, chunks, rows, wall)
+    assert stats["/world/particles"][1] == n
 
 
 def test_room_names_are_placed_away_from_every_region_name():

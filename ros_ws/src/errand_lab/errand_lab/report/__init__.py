@@ -44,7 +44,7 @@ from .policy_results import (
 )
 from .reward_results import EXPERTS, birl, brs
 from .smoothed_rl_results import CURVE_LABELS, smoothed_rl
-from .system_results import bags, scale, sim_speed, smoothing_lag, tracker
+from .system_results import bags, rerun_size, scale, sim_speed, smoothing_lag, tracker
 from .text import ci, met, num, pct, pm, table
 
 #: The repository: bench/results, docs/ and README.md (errand_lab.episode's rule).
@@ -86,6 +86,7 @@ RENDERERS = {
     "learning": learning,
     "pouct_particles": pouct_particles,
     "pouct_rollouts": pouct_rollouts,
+    "rerun_size": rerun_size,
     "scale": scale,
     "sim_speed": sim_speed,
     "smoothed_rl": smoothed_rl,
@@ -177,6 +178,10 @@ DESCRIPTIONS = {
     "pouct_rollouts": "POUCT's rollouts by the manual rule on the belief and the history's "
     "sightings (`pouct.rollout: belief`) against the same rule on the simulated state, which "
     "knows where everything is; beside the manual policy and the oracle.",
+    "rerun_size": "What the Rerun bridge sends a viewer: a recording of the running graph read "
+    "back from the .rrd (chunks, bytes, per sim second), with every belief update counted "
+    "against the bag's, for the logger now and an earlier commit's; and the web viewer kept open "
+    "on a long live run (its memory, its errors).",
     "scale": "How each cost grows: the tracker's update with entities, particles and regions; "
     "the manual, Smoothed Sarsa and POUCT decisions with open tasks and regions; the headless "
     "simulator; the nodes' peak memory; episodes a second on local processes and on Ray "
@@ -244,6 +249,7 @@ TITLES = {
     "learning": "Smoothed Sarsa against plain Sarsa and the belief as the state",
     "pouct_particles": "POUCT by particle count, thinking free",
     "pouct_rollouts": "POUCT's rollouts on the state or on the belief",
+    "rerun_size": "the Rerun recording's size and the web viewer over a long run",
     "scale": "how the tracker, decisions, simulator, memory and fan-out grow",
     "sim_speed": "the simulator's speed, headless and over DDS",
     "smoothed_rl": "Smoothed RL on the thesis' problems (ch. 5 and 6) and the delivery task",

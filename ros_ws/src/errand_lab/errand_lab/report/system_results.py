@@ -361,3 +361,66 @@ def bags(out: dict) -> str:
             + "."
         )
     return "\n\n".join(parts)
+
+
+# ---------------------------------------------------------------- rerun_size
+def rerun_size(out: dict) -> str:
+    """bench/rerun_size.py's result: each logger's recordings (chunks, bytes, every belief update
+    there), the labels against each other, and the web viewer kept open on a live run."""
+    parts = []
+    labels = out.get("labels", {})
+    rows = []
+    for label, lab in labels.items():
+        for r in lab["runs"]:
+            s = r["live"]
+            live = sorted(set(r["belief_rows_live"].values()))
+            off = sorted(set(r["belief_rows_offline"].values()))
+            rows.append([f"{label} ({lab['commit']})", num(r["rtf"], 0), num(r["sim_s"], 0),
+                         s["entity_paths"], s["chunks"], num(s["chunks_per_sim_s"], 1),
+                         num(r["file_bytes"] / 1e6, 1),
+                         num(r["file_bytes"] / r["sim_s"] * 3600 / 1e6, 0),
+                         num(s["chunk_bytes"] / 1e6, 1),
+                         r["beliefs_messages_in_bag"], "/".join(map(str, live)) or "-",
+                         "/".join(map(str, off)) or "-"])  # fmt: skip
+    head = ["logger (HEAD when run)", "rtf", "sim s", "entity paths", "chunks", "chunks / sim s",
+            "file, MB", "file, MB / sim hour", "chunks uncompressed, MB", "/beliefs in the bag",
+            "belief rows, live", "offline"]  # fmt: skip
+    if rows:
+        parts.append(
+            "Each recording of `./run.sh --seed 0 --rtf R --duration S --record BAG --rerun-save "
+            "FILE`, read back with `rerun rrd print`: its entity paths, chunks, the file's size "
+            "(compressed) and a sim hour's at that rate, the chunks' own size (what a viewer "
+            "decodes), and the rows of each `beliefs/<entity>` (the fewest of any entity, live / "
+            "from the bag offline) beside the bag's `/beliefs` messages (`+dirty`: the logger "
+            "differed from HEAD):\n\n" + table(head, rows)
+        )
+    names = list(labels)
+    if len(names) >= 2:
+        a, b = names[0], names[-1]
+        ratio = []
+        for ra, rb in zip(labels[a]["runs"], labels[b]["runs"]):
+            if (ra["rtf"], ra["sim_s"]) != (rb["rtf"], rb["sim_s"]):
+                continue
+            ratio.append([num(ra["rtf"], 0), num(ra["sim_s"], 0),
+                          num(ra["live"]["chunks"] / rb["live"]["chunks"], 1) + "×",
+                          num(ra["file_bytes"] / rb["file_bytes"], 1) + "×"])  # fmt: skip
+        if ratio:
+            head = ["rtf", "sim s", "chunks, fewer by", "bytes, fewer by"]
+            parts.append(f"`{a}` against `{b}`, the same runs:\n\n" + table(head, ratio))
+    v = out.get("viewer")
+    if v:
+        limit = "reached" if v["memory_limit_reached"] else "not reached"
+        parts.append(
+            f"**The web viewer kept open** (`python bench/rerun_size.py --viewer "
+            f"{num(v['sim_s'], 0)} --viewer-rtf {num(v['rtf'], 0)}`: `./run.sh --rerun-web`, "
+            "the viewer in headless Chromium, scripts/rerun_watch.mjs): "
+            f"{num(v['sim_s'], 0)} sim s in {num(v['wall_s'], 0)} s of wall time; the viewer's "
+            f"wasm memory at most {num(v['peak_wasm_mib'], 0)} MiB "
+            f"({num(v['last_wasm_mib'], 0)} MiB at the end; the web viewer's limit is 2.3 GiB), "
+            f"the page's renderer process at most {num(v['peak_renderer_mib'], 0)} MiB resident, "
+            f"the gRPC server at most {num(v['peak_server_mib'], 0)} MiB (its limit "
+            f"`--server-memory-limit {v['server_memory_limit']}`); the viewer's memory limit "
+            f"{limit}; panicked: {'yes' if v['panicked'] else 'no'}; page errors "
+            f"{len(v['errors'])}; the graph's exit status {v['graph_exit']}."
+        )
+    return "\n\n".join(parts)

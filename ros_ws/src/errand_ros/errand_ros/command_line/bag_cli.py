@@ -114,11 +114,10 @@ def cmd_play(a) -> int:
 
 def cmd_rerun(a) -> int:
     """Offline conversion: every loggable topic of the bag, at its recorded log time."""
-    import rerun as rr
 
     from errand.bags import iter_messages
     from errand_ros.rerun_bridge.blueprint import blueprint, office_bounds
-    from errand_ros.rerun_bridge.topic_logger import LOGGED, RerunLogger
+    from errand_ros.rerun_bridge.topic_logger import LOGGED, RerunLogger, recording
 
     info = _with_messages("rerun", a.bag)
     if info is None:
@@ -130,7 +129,7 @@ def cmd_rerun(a) -> int:
             office = decode(ty, data)
             ids, bounds = [e.id for e in office.entities], office_bounds(office)
             break
-        rec = rr.RecordingStream("errand")
+        rec = recording()
         rec.save(out, default_blueprint=blueprint(ids, bounds))
         logger = RerunLogger(rec)
         for topic, ty, data, log_ns, _ in iter_messages(a.bag, set(LOGGED)):

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import rerun as rr
 from rclpy.node import Node
 
 from errand_ros import graph
@@ -11,7 +10,7 @@ from errand_ros.health import node_reports
 from errand_ros.params.descriptors import ParameterError, declare
 from errand_ros.params.rerun_params import PARAMS, config_from
 from errand_ros.rerun_bridge.blueprint import blueprint
-from errand_ros.rerun_bridge.topic_logger import LOGGED, RerunLogger
+from errand_ros.rerun_bridge.topic_logger import LOGGED, RerunLogger, recording
 from errand_ros.runtime import now_s, spin_node
 
 
@@ -25,7 +24,7 @@ class RerunNode(Node):
     def __init__(self, **kwargs):
         super().__init__("rerun", **kwargs)
         self.config = c = config_from(declare(self, PARAMS))
-        self.rec = rr.RecordingStream("errand")
+        self.rec = recording()
         bp = blueprint()
         try:
             if c.mode == "save":

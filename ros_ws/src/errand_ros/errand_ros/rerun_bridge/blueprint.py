@@ -60,35 +60,13 @@ def region_ellipse(covariance: np.ndarray) -> tuple[list[float], list[float]]:
     return half, [0.0, 0.0, math.sin(ang / 2), math.cos(ang / 2)]
 
 
-def region_colors(rooms: list[str]) -> list[np.ndarray]:
-    """One RGB bar colour per region, from the room of each (in region order): the room's
-    palette colour, each region of a room a shade darker than the one before."""
-    order = list(dict.fromkeys(rooms))
-    room_cols = palette(len(order))
-    seen: dict[str, int] = {}
-    colors = []
-    for room in rooms:
-        j = seen[room] = seen.get(room, -1) + 1
-        col = room_cols[order.index(room)].astype(float) * (1.0 - 0.3 * min(j, 2))
-        colors.append(col.astype(np.uint8))
-    return colors
-
-
 def blueprint(entity_ids: list[str] | None = None, bounds=None) -> rrb.Blueprint:
     """The shipped layout: the office top-down, region bars per entity, events and tasks.
     ``bounds`` (xmin, ymin, xmax, ymax) of the office place the camera straight above it."""
-    # Every entity's P(region) at a glance (bars coloured by room; hovering a bar names its
-    # region), and one tab per entity with the legend naming every bar.
+    # Every entity's P(region) at a glance, one chart an entity in its colour; the region index
+    # tab names bar i.
     small = [
         rrb.BarChartView(origin=f"beliefs/{e}", name=e, plot_legend=rrb.PlotLegend(visible=False))
-        for e in (entity_ids or [])
-    ]
-    named = [
-        rrb.BarChartView(
-            origin=f"beliefs/{e}",
-            name=f"{e} (named)",
-            plot_legend=rrb.PlotLegend(corner=rrb.Corner2D.RightTop, visible=True),
-        )
         for e in (entity_ids or [])
     ]
     eye = rrb.EyeControls3D(kind=rrb.Eye3DKind.Orbital)
@@ -108,7 +86,7 @@ def blueprint(entity_ids: list[str] | None = None, bounds=None) -> rrb.Blueprint
                 origin="world", name="office (map frame, top-down)", eye_controls=eye
             ),
             rrb.Vertical(
-                rrb.Tabs(rrb.Grid(*small, name="P(region), every entity"), *named)
+                rrb.Grid(*small, name="P(region), every entity")
                 if small
                 else rrb.BarChartView(origin="beliefs", name="P(region)"),
                 rrb.Tabs(

@@ -5,8 +5,8 @@ both hand each message, with its sim time, to :meth:`RerunLogger.log`. Adding a 
 ``_log_<name>(self, msg)`` method and naming it (``<name>``) in ``errand_ros.graph.TOPICS``.
 
 World entities live under ``world/`` in the map frame (REP-103, z up, metres), viewed top-down in a
-3-D view; per-entity region probabilities under ``beliefs/<entity>`` as bar charts. The colours,
-the label places and the shipped layout are errand_ros.rerun_bridge.blueprint's.
+3-D view; per-entity region probabilities under ``beliefs/<entity>``, one bar chart an entity.
+The colours, the label places and the shipped layout are errand_ros.rerun_bridge.blueprint's.
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ from errand_interfaces.msg import RobotCommand, RobotEvent, Task
 
 from errand_ros.convert.stamps_frames import constant_names, quaternion_yaw
 from errand_ros.graph import TOPICS
-from errand_ros.rerun_bridge.blueprint import office_bounds, palette, region_colors, region_ellipse
+from errand_ros.rerun_bridge.blueprint import office_bounds, palette, region_ellipse
 from errand_ros.rerun_bridge.blueprint import room_label_anchor
 from errand_ros.rerun_bridge.decision_reasons import reasons
 
@@ -35,6 +35,27 @@ TASK_STATUS = {
 }
 
 
+#: How the recording stream batches rows into chunks: each entity's rows of two seconds of wall
+#: time (or 8 MiB) go out as one chunk. A chunk carries its own schema and index (about 5 kB),
+#: so at rerun-sdk's default of 200 ms a recording is mostly overhead and a viewer holds
+#: thousands of tiny chunks; the price is that a live viewer sees the graph up to this much late.
+BATCHING_TICK_S = 2.0
+BATCHING_BYTES = 8 << 20
+
+
+#: The robot's recent path: a point each PATH_STEP_M of travel, the last PATH_POINTS of them
+#: (100 m). Each row holds the whole strip, so a row costs what the strip holds: a path that grew
+#: without end would make an hour's recording grow with the square of the distance driven.
+PATH_STEP_M = 0.25
+PATH_POINTS = 400
+
+
+def recording(application_id: str = "errand") -> rr.RecordingStream:
+    """A recording stream with errand's batching (live bridge and offline conversion alike)."""
+    cfg = rr.ChunkBatcherConfig(flush_tick=BATCHING_TICK_S, flush_num_bytes=BATCHING_BYTES)
+    return rr.RecordingStream(application_id, batcher_config=cfg)
+
+
 class RerunLogger:
     """Logs messages to one Rerun recording stream on the ``sim_time`` timeline."""
 
@@ -45,7 +66,6 @@ class RerunLogger:
         self.entity_ids: list[str] = []
         self.colors: dict[str, np.ndarray] = {}
         self.region_names: list[str] = []
-        self.region_colors: list[np.ndarray] = []
         self.counts: dict[str, int] = {}
         self.bounds = None
         self.region_centres: dict[str, tuple[float, float]] = {}
@@ -86,8 +106,6 @@ class RerunLogger:
             quats.append(rr.Quaternion(xyzw=xyzw))
             labels.append(r.name)
         self.region_names = [r.name for r in msg.regions]
-        # Bars coloured by room, each region of a room a shade darker than the one before.
-        self.region_colors = region_colors([r.room for r in msg.regions])
         self.region_centres = {r.name: (r.mean_x, r.mean_y) for r in msg.regions}
         legend = "\n".join(f"{i}: {n}" for i, n in enumerate(self.region_names))
         self.rec.log(
@@ -152,9 +170,11 @@ class RerunLogger:
             )
         if (
             not self.path
-            or math.hypot(p.position.x - self.path[-1][0], p.position.y - self.path[-1][1]) > 0.05
+            or math.hypot(p.position.x - self.path[-1][0], p.position.y - self.path[-1][1])
+            > PATH_STEP_M
         ):
             self.path.append((p.position.x, p.position.y))
+            del self.path[:-PATH_POINTS]
             self.rec.log(
                 "world/robot_path",
                 rr.LineStrips3D(
@@ -189,34 +209,22 @@ class RerunLogger:
 
     # ---------------------------------------------------------------- beliefs and truth
     def _log_beliefs(self, msg):
+        # Every entity's particles as one cloud coloured per entity (one row an update, not one
+        # per entity), and one chart an entity, bar i region i (the region index names them),
+        # in the entity's colour.
+        pts, cols = [np.zeros((0, 3))], [np.zeros((0, 3), np.uint8)]
         for b in msg.beliefs:
             col = self.colors.get(b.entity_id, np.array([200, 200, 200]))
-            pts = (
-                np.stack(
-                    [
-                        np.asarray(b.particle_x),
-                        np.asarray(b.particle_y),
-                        np.zeros(len(b.particle_x)),
-                    ],
-                    1,
-                )
-                if len(b.particle_x)
-                else np.zeros((0, 3))
-            )
-            self.rec.log(
-                f"world/particles/{b.entity_id}", rr.Points3D(pts, radii=0.04, colors=col)
-            )
-            probs = np.asarray(b.region_probabilities)
-            if len(probs) != len(self.region_names):  # no /office yet: unnamed bars
-                self.rec.log(f"beliefs/{b.entity_id}", rr.BarChart(probs))
-                continue
-            # One bar per region, each its own entity ("03_lab_bench": the legend, sorted by
-            # name, lists the bars left to right) so that the legend and the hover name it.
-            for i, name in enumerate(self.region_names):
-                self.rec.log(
-                    f"beliefs/{b.entity_id}/{i:02d}_{name}",
-                    rr.BarChart([probs[i]], abscissa=[i], color=self.region_colors[i]),
-                )
+            n = len(b.particle_x)
+            pts.append(np.stack([np.asarray(b.particle_x, float),
+                                 np.asarray(b.particle_y, float), np.zeros(n)], 1))  # fmt: skip
+            cols.append(np.tile(np.asarray(col, np.uint8), (n, 1)))
+            probs = np.asarray(b.region_probabilities, dtype=np.float32)
+            self.rec.log(f"beliefs/{b.entity_id}", rr.BarChart(probs, color=col))
+        self.rec.log(
+            "world/particles",
+            rr.Points3D(np.concatenate(pts), radii=0.04, colors=np.concatenate(cols)),
+        )
 
     def _log_truth(self, msg):
         pts = [[e.pose.x, e.pose.y, 0.1] for e in msg.entities]
