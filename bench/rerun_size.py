@@ -9,15 +9,23 @@ the same rows. A run is filed under ``--label`` (default ``current``), so that a
 commit's logger is kept beside this one's.
 
     python bench/rerun_size.py [--quick] [--label NAME]
+    python bench/rerun_size.py --viewer SIM_S [--viewer-rtf X]   (the web viewer kept open)
 
 writes bench/results/rerun_size.json and .png (--quick: runs/bench/rerun_size-quick.json).
 """
 
 from __future__ import annotations
 
+import json
+import os
 import shutil
+import signal
+import socket
 import subprocess
+import sys
 import tempfile
+import threading
+import time
 from pathlib import Path
 
 from errand_lab.bench.results import ROOT, RUNS, header, parser, previous, results_path, ros_env
@@ -29,11 +37,14 @@ FULL = ((1.0, 60.0), (5.0, 60.0), (10.0, 600.0))
 QUICK = ((5.0, 20.0),)
 
 
+LOGGER = "ros_ws/src/errand_ros/errand_ros/rerun_bridge"
+
+
 def git_commit() -> str:
-    """HEAD, with ``+dirty`` where the working tree differs (the logger measured)."""
+    """HEAD, with ``+dirty`` where the logger measured (rerun_bridge/) differs from HEAD's."""
     head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, text=True,
                           capture_output=True).stdout.strip()  # fmt: skip
-    dirty = subprocess.run(["git", "diff", "--quiet", "HEAD", "--", "ros_ws/src"], cwd=ROOT)
+    dirty = subprocess.run(["git", "diff", "--quiet", "HEAD", "--", LOGGER], cwd=ROOT)
     return head + ("+dirty" if dirty.returncode else "")
 
 
@@ -132,18 +143,25 @@ def viewer_soak(rtf: float, sim_s: float, domain: int, tmp: Path, shot: Path) ->
     """``./run.sh --rerun-web`` for ``sim_s`` sim seconds with the web viewer open in headless
     Chromium (scripts/rerun_watch.mjs): the page's errors, its wasm memory, the renderer's and
     the server's resident memory every 10 s, and the screenshot."""
-    import json
-    import os
-    import socket
-    import sys
-    import threading
-    import time
-
     web, grpc = 9190, 9976
     args = ["--seed", 0, "--rtf", rtf, "--duration", sim_s, "--rerun-web", "--web-port", web,
             "--grpc-port", grpc, "--run-dir", tmp / "soak-logs"]  # fmt: skip
+    modules = ROOT / ".cache" / "puppeteer"
+    if not (modules / "node_modules" / "puppeteer-core").is_dir():
+        raise SystemExit("needs puppeteer-core: scripts/rerun_screenshot.sh installs it")
+    shutil.copy(ROOT / "scripts" / "rerun_watch.mjs", modules / "rerun_watch.mjs")
     t0 = time.monotonic()
     graph = start_graph(*args, env=ros_env(domain), start_new_session=True)
+    try:
+        return _watch(graph, args, web, grpc, modules, shot, rtf, sim_s, t0)
+    finally:
+        if graph.poll() is None:  # stopped early (an error, Ctrl-C): stop the graph too
+            os.killpg(graph.pid, signal.SIGINT)
+            graph.wait(timeout=60)
+
+
+def _watch(graph, args, web, grpc, modules, shot, rtf, sim_s, t0) -> dict:
+    """viewer_soak's watch of the running graph ``graph``."""
     while True:  # the web server is up
         with socket.socket() as s:
             if s.connect_ex(("127.0.0.1", web)) == 0:
@@ -151,10 +169,6 @@ def viewer_soak(rtf: float, sim_s: float, domain: int, tmp: Path, shot: Path) ->
         if graph.poll() is not None:
             raise SystemExit(f"run.sh {' '.join(map(str, args))} ended with {graph.returncode}")
         time.sleep(0.5)
-    modules = ROOT / ".cache" / "puppeteer"
-    if not (modules / "node_modules" / "puppeteer-core").is_dir():
-        raise SystemExit("needs puppeteer-core: scripts/rerun_screenshot.sh installs it")
-    shutil.copy(ROOT / "scripts" / "rerun_watch.mjs", modules / "rerun_watch.mjs")
     url = f"http://127.0.0.1:{web}/?url=rerun%2Bhttp%3A%2F%2F127.0.0.1%3A{grpc}%2Fproxy"
     watch = subprocess.Popen(["node", str(modules / "rerun_watch.mjs"), url, str(shot),
                               str(int(sim_s / rtf * 3 + 600))], stdin=subprocess.PIPE,
@@ -188,8 +202,8 @@ def viewer_soak(rtf: float, sim_s: float, domain: int, tmp: Path, shot: Path) ->
         "wall_s": wall,
         "graph_exit": graph.returncode,
         "server_memory_limit": "1GiB",
-        "peak_renderer_mib": max(s["renderer"] for s in samples) / 2**20,
-        "peak_server_mib": max(s["server"] for s in samples) / 2**20,
+        "peak_renderer_mib": max((s["renderer"] for s in samples), default=0) / 2**20,
+        "peak_server_mib": max((s["server"] for s in samples), default=0) / 2**20,
         "peak_wasm_mib": max((e["wasm_bytes"] for e in heap), default=0) / 2**20,
         "last_wasm_mib": heap[-1]["wasm_bytes"] / 2**20 if heap else 0,
         "memory_limit_reached": "memory limit" in text.lower(),
@@ -215,7 +229,6 @@ def main():
     path = results_path("rerun_size", a.out, ["quick"] if a.quick else [])
     out = {**header("rerun_size"), **{k: v for k, v in previous(path, False).items()
                                       if k not in ("benchmark", "date", "machine")}}  # fmt: skip
-    import sys
 
     out["command"] = " ".join(["python", "bench/rerun_size.py", *sys.argv[1:]])
     tmp = Path(tempfile.mkdtemp(prefix="errand-bench-rerun-"))
