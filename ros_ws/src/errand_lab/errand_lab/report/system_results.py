@@ -4,6 +4,7 @@ lag, the tracker, bags."""
 from __future__ import annotations
 
 import re
+from collections import Counter
 
 from .text import by_number, met, num, pm, table, yes
 
@@ -410,6 +411,8 @@ def rerun_size(out: dict) -> str:
     v = out.get("viewer")
     if v:
         limit = "reached" if v["memory_limit_reached"] else "not reached"
+        errors = Counter(e["text"] for e in v["errors"])
+        said = ", ".join(f"`{t}` ×{n}" for t, n in errors.items()) or "none"
         parts.append(
             f"**The web viewer kept open** (`python bench/rerun_size.py --viewer "
             f"{num(v['sim_s'], 0)} --viewer-rtf {num(v['rtf'], 0)}`: `./run.sh --rerun-web`, "
@@ -420,7 +423,7 @@ def rerun_size(out: dict) -> str:
             f"the page's renderer process at most {num(v['peak_renderer_mib'], 0)} MiB resident, "
             f"the gRPC server at most {num(v['peak_server_mib'], 0)} MiB (its limit "
             f"`--server-memory-limit {v['server_memory_limit']}`); the viewer's memory limit "
-            f"{limit}; panicked: {'yes' if v['panicked'] else 'no'}; page errors "
-            f"{len(v['errors'])}; the graph's exit status {v['graph_exit']}."
+            f"{limit}; panicked: {'yes' if v['panicked'] else 'no'}; the graph's exit status "
+            f"{v['graph_exit']}. The page's console errors, by text: {said}."
         )
     return "\n\n".join(parts)
