@@ -29,7 +29,6 @@ import numpy as np
 from errand_lab import fanout
 from errand_lab.bench import sweep
 from errand_lab.bench.results import (
-    ROOT,
     ROWS,
     header,
     one_thread,
@@ -43,9 +42,7 @@ from errand_lab.bench.results import (
 from errand_lab.bench.tables import against_references, manual_minus_bars, paired
 
 FULL = {"seeds": 30, "budget_s": 0.2}
-REUSE = ROWS / "delivery_references.checkpoint.jsonl.gz"
 PLANNERS = ROWS / "planners.checkpoint.jsonl.gz"
-SHIPPED_WEIGHTS = ROOT / "config" / "policy" / "learned.yaml"
 TARGETS = {"idle_p95_ms_max": 100.0}
 #: What a planner's arm without thinking ahead keeps here (its whole entry is planners.json's).
 BRIEF = ("pairs", "total_s", "manual_minus_s", "share_captured", "share_ci95", "failed_acts",
@@ -125,7 +122,9 @@ def main() -> None:
     ap.add_argument("--budget-s", type=float, default=FULL["budget_s"],
                     help="the planners' wall s a decision (charged)")  # fmt: skip
     ap.add_argument("--sizes", default="2,4,6,8,10", help="task counts")
-    ap.add_argument("--reuse", default=str(REUSE), help="manual, oracle and sarsa episodes")
+    ap.add_argument(
+        "--reuse", default=str(sweep.REFERENCES), help="manual, oracle and sarsa episodes"
+    )
     ap.add_argument("--planners", default=str(PLANNERS), help="the planners' own episodes")
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
     ap.add_argument("--markdown", action="store_true", help="print the results table of --out")
@@ -137,10 +136,10 @@ def main() -> None:
     out_path = results_path("ahead", a.out, short)
     if a.markdown:
         return print_section(out_path)
-    plain = [sweep.guided(a.budget_s, SHIPPED_WEIGHTS), sweep.pouct(a.budget_s)]
+    plain = [sweep.guided(a.budget_s, sweep.SHIPPED_WEIGHTS), sweep.pouct(a.budget_s)]
     arms = [sweep.ahead(arm) for arm in plain]
-    sha = sweep.file_sha256(SHIPPED_WEIGHTS)
-    by = sweep.references(Path(a.reuse), SHIPPED_WEIGHTS, sizes, a.seeds)
+    sha = sweep.file_sha256(sweep.SHIPPED_WEIGHTS)
+    by = sweep.references(Path(a.reuse), sweep.SHIPPED_WEIGHTS, sizes, a.seeds)
     theirs = {arm.name for arm in plain}
     by.update({sweep.key(r): r for r in sweep.read_rows(Path(a.planners), sweep.settings())
                if r["filter"] in theirs and r.get("weights_sha256", sha) == sha})  # fmt: skip

@@ -39,8 +39,6 @@ from errand_lab import episode as lab
 from errand_lab import fanout
 from errand_lab.bench import sweep
 from errand_lab.bench.results import (
-    ROOT,
-    ROWS,
     header,
     one_thread,
     parser,
@@ -67,8 +65,6 @@ FULL = {"seeds": 20, "seeds_5s": 10, "seeds_20s": 5, "select_seeds": 5, "tiers":
 CELLS_20S = (("default", 4), ("twin_corridor", 4))
 SIZES = (2, 4, 6, 8)
 SELECT_FROM = 300
-REUSE = ROWS / "delivery_references.checkpoint.jsonl.gz"
-SHIPPED_WEIGHTS = ROOT / "config" / "policy" / "learned.yaml"
 
 
 def arms_of(tier: str) -> list[sweep.Arm]:
@@ -223,7 +219,9 @@ def main() -> None:
     ap.add_argument("--select-seeds", type=int, default=FULL["select_seeds"],
                     help="seeds (from 300) the reference is chosen on")  # fmt: skip
     ap.add_argument("--tiers", default=FULL["tiers"], help="budget tiers to run (1s,5s,20s)")
-    ap.add_argument("--reuse", default=str(REUSE), help="manual, oracle and sarsa episodes")
+    ap.add_argument(
+        "--reuse", default=str(sweep.REFERENCES), help="manual, oracle and sarsa episodes"
+    )
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
     ap.add_argument("--measure", action="store_true", help="print 1 s's sample counts")
     ap.add_argument("--markdown", action="store_true", help="print the results table of --out")
@@ -241,7 +239,7 @@ def main() -> None:
     seeds_of = {"1s": a.seeds, "5s": a.seeds_5s, "20s": a.seeds_20s}
     tiers = {t: (arms_of(t), seeds_of[t]) for t in chosen_tiers}
     select = list(range(SELECT_FROM, SELECT_FROM + a.select_seeds))
-    by = sweep.references(Path(a.reuse), SHIPPED_WEIGHTS, SIZES, a.seeds)
+    by = sweep.references(Path(a.reuse), sweep.SHIPPED_WEIGHTS, SIZES, a.seeds)
     ckpt = rows_path(out_path, "checkpoint")
     names = {arm.name for arms, _ in tiers.values() for arm in arms} | {"region"}
     by.update({sweep.key(r): r for r in sweep.start(ckpt, sweep.settings(), a.resume)

@@ -34,8 +34,6 @@ import numpy as np
 from errand_lab import fanout
 from errand_lab.bench import sweep
 from errand_lab.bench.results import (
-    ROOT,
-    ROWS,
     header,
     one_thread,
     parser,
@@ -50,8 +48,6 @@ from errand_lab.stats import bootstrap_share, mean_ci95
 ARMS = ("oracle_priority", "belief_order")
 MANUAL, ORACLE, SARSA = sweep.MANUAL.name, "oracle", "sarsa"
 FULL = {"seeds": 30}
-REUSE = ROWS / "delivery_references.checkpoint.jsonl.gz"
-SHIPPED_WEIGHTS = ROOT / "config" / "policy" / "learned.yaml"
 
 
 def read(path: Path, want: set, sha: str) -> dict:
@@ -130,7 +126,7 @@ def main() -> None:
     one_thread()  # one BLAS thread here and in the workers forked from here
     ap = parser(__doc__)
     ap.add_argument("--seeds", type=int, default=FULL["seeds"], help="seeds per size")
-    ap.add_argument("--reuse", default=str(REUSE), help="the references checkpoint")
+    ap.add_argument("--reuse", default=str(sweep.REFERENCES), help="the references checkpoint")
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
     ap.add_argument("--markdown", action="store_true", help="print the results table of --out")
     fanout.add_arguments(ap)
@@ -142,7 +138,7 @@ def main() -> None:
     if a.markdown:
         return print_section(path)
     ckpt = rows_path(path, "checkpoint")
-    sha = sweep.file_sha256(SHIPPED_WEIGHTS)
+    sha = sweep.file_sha256(sweep.SHIPPED_WEIGHTS)
     by = read(Path(a.reuse), {MANUAL, ORACLE, SARSA}, sha)
     by.update({sweep.key(r): r for r in sweep.start(ckpt, sweep.settings(), a.resume)
                if r["filter"] in ARMS})  # fmt: skip

@@ -25,7 +25,6 @@ import numpy as np
 from errand_lab import fanout
 from errand_lab.bench import sweep
 from errand_lab.bench.results import (
-    ROOT,
     ROWS,
     header,
     one_thread,
@@ -43,7 +42,6 @@ FULL = {"seeds": 30, "budget_s": 0.2}
 OFFICES = tuple(f"{('generated', 'generated_two_sided')[i % 2]}-{2_000_000 + i}" for i in range(5))
 SIZES = (4, 8)
 REUSE = ROWS / "learned_policy.checkpoint.jsonl.gz"
-SHIPPED_WEIGHTS = ROOT / "config" / "policy" / "learned.yaml"
 
 
 def summarise(by: dict, arms: list[str], seeds: int) -> dict:
@@ -117,9 +115,9 @@ def main() -> None:
     out_path = results_path("guided_unseen", a.out, short)
     if a.markdown:
         return print_section(out_path)
-    guided = sweep.guided(a.budget_s, SHIPPED_WEIGHTS)
+    guided = sweep.guided(a.budget_s, sweep.SHIPPED_WEIGHTS)
     arms = [guided, sweep.ahead(guided)]
-    sha = sweep.file_sha256(SHIPPED_WEIGHTS)
+    sha = sweep.file_sha256(sweep.SHIPPED_WEIGHTS)
     by = {sweep.key(r): r for r in sweep.read_rows(Path(a.reuse), sweep.settings())
           if r["filter"] in ("region", "oracle")
           or (r["filter"] == "shipped" and r.get("weights_sha256") == sha)}  # fmt: skip

@@ -36,8 +36,6 @@ import numpy as np
 from errand_lab import fanout
 from errand_lab.bench import sweep
 from errand_lab.bench.results import (
-    ROOT,
-    ROWS,
     header,
     one_thread,
     parser,
@@ -50,8 +48,6 @@ from errand_lab.bench.results import (
 from errand_lab.bench.tables import against_references, manual_minus_bars, paired
 
 FULL = {"seeds": 30, "rollout_s": 0.5, "pouct_s": 1.0, "guided_s": 0.2}
-REUSE = ROWS / "delivery_references.checkpoint.jsonl.gz"
-SHIPPED_WEIGHTS = ROOT / "config" / "policy" / "learned.yaml"
 TARGETS = {"rollout_departs_min": 0.20, "rollout_faster_cells_from_n4_min": 0.5,
            "pouct_decisions_per_task_over_manual_max": 1.5}  # fmt: skip
 
@@ -158,7 +154,9 @@ def main() -> None:
         help="the guided planner's and the second POUCT's wall s (charged)",
     )
     ap.add_argument("--sizes", default="2,4,6,8,10", help="task counts")
-    ap.add_argument("--reuse", default=str(REUSE), help="manual, oracle and sarsa episodes")
+    ap.add_argument(
+        "--reuse", default=str(sweep.REFERENCES), help="manual, oracle and sarsa episodes"
+    )
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
     ap.add_argument("--markdown", action="store_true", help="print the results table of --out")
     fanout.add_arguments(ap)
@@ -172,11 +170,11 @@ def main() -> None:
     arms = [
         sweep.rollout(a.rollout_s),
         sweep.pouct(a.pouct_s),
-        sweep.guided(a.guided_s, SHIPPED_WEIGHTS),
+        sweep.guided(a.guided_s, sweep.SHIPPED_WEIGHTS),
         sweep.pouct(a.guided_s),
     ]
-    sha = sweep.file_sha256(SHIPPED_WEIGHTS)
-    by = sweep.references(Path(a.reuse), SHIPPED_WEIGHTS, sizes, a.seeds)
+    sha = sweep.file_sha256(sweep.SHIPPED_WEIGHTS)
+    by = sweep.references(Path(a.reuse), sweep.SHIPPED_WEIGHTS, sizes, a.seeds)
     ckpt = rows_path(out_path, "checkpoint")
     names = {arm.name for arm in arms}
     by.update({sweep.key(r): r for r in sweep.start(ckpt, sweep.settings(), a.resume)

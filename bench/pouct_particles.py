@@ -36,8 +36,6 @@ from errand.policy.spec import PolicySpec
 from errand_lab import fanout
 from errand_lab.bench import sweep
 from errand_lab.bench.results import (
-    ROOT,
-    ROWS,
     header,
     one_thread,
     parser,
@@ -51,8 +49,6 @@ from errand_lab.bench.tables import against_references, paired
 FULL = {"seeds": 8, "sims": 2000, "particles": [25, 200, 1000]}
 SHIPPED = PouctConfig().num_particles
 SIZES = (4, 8)
-REUSE = ROWS / "delivery_references.checkpoint.jsonl.gz"
-SHIPPED_WEIGHTS = ROOT / "config" / "policy" / "learned.yaml"
 
 
 def arm(sims: int, particles: int) -> sweep.Arm:
@@ -113,7 +109,9 @@ def main() -> None:
     ap.add_argument("--sims", type=int, default=FULL["sims"], help="simulations a decision")
     ap.add_argument("--particles", type=int, nargs="+", default=FULL["particles"],
                     help="particle counts, one arm each")  # fmt: skip
-    ap.add_argument("--reuse", default=str(REUSE), help="the manual and oracle episodes")
+    ap.add_argument(
+        "--reuse", default=str(sweep.REFERENCES), help="the manual and oracle episodes"
+    )
     ap.add_argument("--resume", action="store_true", help="go on from the checkpoint")
     fanout.add_arguments(ap)
     a = ap.parse_args()
@@ -123,7 +121,7 @@ def main() -> None:
              for k, v in ((k, getattr(a, k)) for k in FULL) if v != FULL[k]]  # fmt: skip
     out_path = results_path("pouct_particles", a.out, short)
     arms = {p: arm(a.sims, p) for p in a.particles}
-    by = sweep.references(Path(a.reuse), SHIPPED_WEIGHTS, SIZES, a.seeds)
+    by = sweep.references(Path(a.reuse), sweep.SHIPPED_WEIGHTS, SIZES, a.seeds)
     ckpt = rows_path(out_path, "checkpoint")
     names = {x.name for x in arms.values()}
     by.update({sweep.key(r): r for r in sweep.start(ckpt, sweep.settings(), a.resume)

@@ -30,7 +30,12 @@ from errand.policy.pouct import PouctConfig
 from errand.policy.spec import PolicySpec
 
 from .. import episode as lab
-from .results import one_thread, packed
+from ..train_policy import SHIPPED_WEIGHTS  # noqa: F401 - the planner benches' Sarsa and guide
+from .results import ROWS, one_thread, packed
+
+#: The delivery references' episodes (manual, the oracle, Smoothed Sarsa on the delivery sweep's
+#: scenarios), which the planner benches reuse rather than run again.
+REFERENCES = ROWS / "delivery_references.checkpoint.jsonl.gz"
 
 OFFICES = ("default", "twin_corridor")
 SIZES = (2, 4, 6, 8, 10)
