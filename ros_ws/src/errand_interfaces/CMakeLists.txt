@@ -7,12 +7,15 @@ find_package(builtin_interfaces REQUIRED)
 find_package(std_msgs REQUIRED)
 find_package(geometry_msgs REQUIRED)
 find_package(service_msgs REQUIRED)
+find_package(action_msgs REQUIRED)
+find_package(unique_identifier_msgs REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development NumPy)
 
 # The PyPI ROS wheels export <pkg>::<pkg>__rosidl_generator_py targets whose include directories
 # point at the machine that built the wheels (/opt/python/...). Point them at this interpreter.
 # See NOTES.md, "Custom interfaces with colcon".
-foreach(dep builtin_interfaces std_msgs geometry_msgs service_msgs)
+foreach(dep builtin_interfaces std_msgs geometry_msgs service_msgs action_msgs
+    unique_identifier_msgs)
   if(TARGET ${dep}::${dep}__rosidl_generator_py)
     set_target_properties(${dep}::${dep}__rosidl_generator_py PROPERTIES
       INTERFACE_INCLUDE_DIRECTORIES "${Python3_INCLUDE_DIRS};${Python3_NumPy_INCLUDE_DIRS}")
@@ -42,17 +45,24 @@ set(msg_files
   msg/RobotState.msg
   msg/ActionValue.msg
   msg/PolicyDecision.msg
+  msg/LabelledDetection.msg
+  msg/LabelledDetectionArray.msg
 )
 set(srv_files
   srv/AddTask.srv
   srv/CancelTask.srv
   srv/SmoothedBeliefs.srv
 )
+set(action_files
+  action/Command.action
+  action/Deliver.action
+)
 
 rosidl_generate_interfaces(${PROJECT_NAME}
   ${msg_files}
   ${srv_files}
-  DEPENDENCIES builtin_interfaces std_msgs geometry_msgs
+  ${action_files}
+  DEPENDENCIES builtin_interfaces std_msgs geometry_msgs action_msgs
 )
 
 ament_export_dependencies(rosidl_default_runtime)

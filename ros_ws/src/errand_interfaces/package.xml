@@ -3,7 +3,7 @@
 <package format="3">
   <name>errand_interfaces</name>
   <version>0.1.0</version>
-  <description>Messages and services of the errand task-level decision graph.</description>
+  <description>Messages, services and actions of the errand task-level decision graph.</description>
   <maintainer email="errand@example.com">errand developers</maintainer>
   <license>Apache-2.0</license>
 
@@ -13,6 +13,7 @@
   <depend>builtin_interfaces</depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
+  <depend>action_msgs</depend>
 
   <exec_depend>rosidl_default_runtime</exec_depend>
   <member_of_group>rosidl_interface_packages</member_of_group>
