@@ -14,7 +14,7 @@
 #                     manual (the thesis' manual policy), pouct (POUCT planning on the tracker's
 #                     beliefs), rollout (the rollout planner over the manual policy), guided
 #                     (POUCT with the learned Q of --weights as its root's prior) or none (you
-#                     publish /robot/command)
+#                     send /robot/command action goals)
 #   --pouct-time S    pouct: wall seconds of search a decision (default 0.5)
 #   --pouct-sims N    pouct: N simulations a decision instead (reproducible; --pouct-time unused)
 #   --rollout-time S  rollout: wall seconds of simulation a decision (default 0.5; 0: samples only)
@@ -343,7 +343,7 @@ recorder:
     use_sim_time: true
     bag: "${BAG:-}"
     # Start the sim only once every producer of the run is matched (nothing is missed at start).
-    ready_when_matched: "/scan,/depth/scan,/odom,/tf,/ground_truth/entities,/robot/events,/observations,/beliefs,/beliefs/smoothed,/tasks$([[ "$POLICY" != none ]] && echo ,/robot/command,/policy/decision)"
+    ready_when_matched: "/scan,/depth/scan,/odom,/tf,/ground_truth/entities,/robot/command/_action/feedback,/robot/events,/observations,/beliefs,/beliefs/smoothed,/tasks$([[ "$POLICY" != none ]] && echo ,/policy/decision)"
 player:
   ros__parameters:
     bag: "$REPLAY"

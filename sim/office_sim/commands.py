@@ -14,6 +14,9 @@
   ``approach_timeout_s``). The simulator judges only the physics of a hand-over; which deliveries
   a task asked for is the task queue's business (``errand.tasks``).
 - ``STOP``: abandon the current command (it ends FAILED "preempted") and stand still.
+- :meth:`CommandRunner.cancel`: its sender withdraws the running command (it ends FAILED
+  "cancelled by its sender") and the robot stands still; :meth:`CommandRunner.progress` says
+  the running command's phase and what is left of it (the command action's feedback).
 
 A new command preempts the running one. A command the robot cannot even try is refused: FAILED at
 once with the reason and ``refused`` set (unknown names, hands full, an object already held or
@@ -104,6 +107,21 @@ class Refusal:
     t: float
 
 
+@dataclass(frozen=True)
+class Progress:
+    """The running command now: its phase ("driving", "looking", "approaching", "handing"),
+    the metres of planned path ahead, the seconds to its time limit and since its start."""
+
+    command_id: int
+    phase: str
+    distance_left_m: float
+    time_left_s: float
+    elapsed_s: float
+
+
+#: The approach's phases as the command action names them.
+PHASES = {"goto": "driving", "look": "looking", "close": "approaching", "hold": "handing"}
+
 #: How many of its latest refusals the robot's state keeps.
 REFUSALS_KEPT = 16
 
@@ -191,6 +209,27 @@ class CommandRunner:
             e = self.office.entity(cmd.object_id if cmd.type == PICK_UP else cmd.person_id)
             self._approach = Approach(e.label, e.radius_m, goal, self._start)
         return events + [self._event(STARTED, cmd)]
+
+    def cancel(self, command_id: int) -> list[Event]:
+        """Withdraw command ``command_id`` if it runs: it ends FAILED "cancelled by its
+        sender" and the robot stands still. No events when another command (or none) runs."""
+        if self.current is None or self.current.command_id != command_id:
+            return []
+        return [self._finish(FAILED, "cancelled by its sender")]
+
+    def progress(self) -> Progress | None:
+        """The running command's :class:`Progress` (None when none runs)."""
+        cmd = self.current
+        if cmd is None:
+            return None
+        elapsed = self.clock() - self._start
+        limit = cmd.duration_s if cmd.type == MOVE_TO else (
+            cmd.duration_s or self.config.approach_timeout_s)  # fmt: skip
+        ap = self._approach
+        phase = PHASES[ap.phase] if ap is not None else "driving"
+        left = self.follower.remaining_m(self.robot.pose()) if phase != "handing" else 0.0
+        return Progress(cmd.command_id, phase, left if phase != "looking" else 0.0,
+                        max(0.0, limit - elapsed), elapsed)  # fmt: skip
 
     def validate(self, cmd: Command) -> str:
         """Why ``cmd`` names something that does not exist ("" when it does not)."""

@@ -80,6 +80,13 @@ class PathFollower:
     def follow(self, path: np.ndarray | None) -> None:
         self.path, self._idx = path, 0
 
+    def remaining_m(self, pose: np.ndarray) -> float:
+        """Metres of the path still ahead of ``pose`` (0 with no path)."""
+        if self.path is None or len(self.path) == 0:
+            return 0.0
+        rest = self.path[self._idx :]
+        return float(np.hypot(*(rest[0] - pose[:2])) + np.sum(np.hypot(*np.diff(rest, axis=0).T)))
+
     def control(self, pose: np.ndarray) -> tuple[float, float]:
         """(forward speed, yaw rate) towards the path from ``pose``."""
         c, path = self.config, self.path

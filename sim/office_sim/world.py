@@ -212,6 +212,10 @@ class World:
         """Start ``cmd`` (preempting the running one). Returns the events it causes at once."""
         return self.commands.command(cmd)
 
+    def cancel(self, command_id: int) -> list[Event]:
+        """Withdraw the running command ``command_id`` (see CommandRunner.cancel)."""
+        return self.commands.cancel(command_id)
+
     def step(self, dt: float | None = None) -> list[Event]:
         """Advance one physics step, or ``dt`` seconds (a whole number of physics steps).
         Returns the events that happened."""

@@ -11,6 +11,7 @@ import time
 
 import rclpy
 import rclpy.qos as qos
+from errand_interfaces.action import Command
 from errand_interfaces.msg import (
     BeliefArray,
     EntityObservations,
@@ -20,6 +21,7 @@ from errand_interfaces.msg import (
     RobotEvent,
 )
 from nav_msgs.msg import OccupancyGrid, Odometry
+from rclpy.action import ActionClient
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
@@ -75,22 +77,25 @@ class Probe(Node):
         self.sent = False
         for name, (typ, profile) in TOPICS.items():
             self.create_subscription(typ, name, lambda m, n=name: self._on(n, m), profile)
-        self.cmd = self.create_publisher(RobotCommand, "/robot/command", 10)
+        self.cmd = ActionClient(self, Command, "/robot/command")
+        self.status = None  # the goal's final status
+
+    def _sent(self, future):
+        future.result().get_result_async().add_done_callback(
+            lambda f: setattr(self, "status", f.result().status)
+        )
 
     def _on(self, name, msg):
         t = stamp_of(msg)
         self.stamps[name].append(t)
         if name == "/clock":
             self.clock = max(self.clock, t)
-            if not self.sent and t >= self.t0:
-                self.cmd.publish(
-                    RobotCommand(
-                        command_id=4242,
-                        type=RobotCommand.MOVE_TO,
-                        region="corridor_west",
-                        duration_s=5.0,
-                    )
-                )
+            if not self.sent and t >= self.t0 and self.cmd.server_is_ready():
+                goal = RobotCommand(
+                    command_id=4242, type=RobotCommand.MOVE_TO, region="corridor_west",
+                    duration_s=5.0,
+                )  # fmt: skip
+                self.cmd.send_goal_async(Command.Goal(command=goal)).add_done_callback(self._sent)
                 self.sent = True
         if name == "/robot/events":
             self.events.append(
@@ -120,6 +125,7 @@ def main():
         "t1": a.t1,
         "topics": {},
         "events": node.events,
+        "command_status": node.status,
         "graph_types": types,
     }
     for name, stamps in node.stamps.items():

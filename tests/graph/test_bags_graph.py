@@ -43,8 +43,8 @@ def test_a_five_minute_recording_at_rtf_10_holds_every_message_sent(run_sh, tmp_
     # /clock is not recorded (the player makes it from the log times): every other topic is.
     assert "/clock" not in info.topics
     del sent["/clock"]
-    # The decision layer is in the bag: the queue, the commands and the policy's decisions.
-    for topic in ("/tasks", "/robot/command", "/policy/decision"):
+    # The decision layer is in the bag: the queue, the commands' feedback and the decisions.
+    for topic in ("/tasks", "/robot/command/_action/feedback", "/policy/decision"):
         assert topic in info.topics and info.topics[topic].count > 0, topic
     for topic, n in sent.items():
         got = info.topics[topic].count if topic in info.topics else 0

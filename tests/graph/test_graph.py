@@ -30,7 +30,7 @@ EXPECTED = {  # topic: (type, rate in sim-time Hz; None = once / on event)
     "/office": ("errand_interfaces/msg/OfficeMap", None),
     "/tf_static": ("tf2_msgs/msg/TFMessage", None),
     "/robot/events": ("errand_interfaces/msg/RobotEvent", None),
-    "/robot/command": ("errand_interfaces/msg/RobotCommand", None),
+    "/robot/command/_action/feedback": ("errand_interfaces/action/Command_FeedbackMessage", None),
 }
 
 
@@ -73,7 +73,7 @@ def test_run_sh_duration_60_serves_every_topic_at_its_rate_to_an_outside_client(
         types = seen["graph_types"].get(topic, [])
         if types != [typ]:
             problems.append(f"{topic}: types {types}, expected {typ}")
-        if topic == "/robot/command":
+        if topic == "/robot/command/_action/feedback":
             continue
         t = seen["topics"][topic]
         if rate is not None and abs(t["rate_hz"] - rate) > 0.2 * rate:
@@ -83,9 +83,11 @@ def test_run_sh_duration_60_serves_every_topic_at_its_rate_to_an_outside_client(
         if t["stamp_max"] is not None and not (0 <= t["stamp_min"] and t["stamp_max"] <= 61.0):
             problems.append(f"{topic}: stamps {t['stamp_min']}..{t['stamp_max']} are not sim time")
     assert not problems, problems
-    # The probe's MOVE_TO was executed: started, then ended by reaching the region or by time.
+    # The probe's MOVE_TO goal was executed: started, then ended by reaching the region or by
+    # time (SUCCEEDED: 4).
     mine = [e["type"] for e in seen["events"] if e["command_id"] == 4242]
     assert mine[:1] == [5] and mine[1] in (0, 2), seen["events"]
+    assert seen["command_status"] == 4, seen
 
 
 NODES = ("sim", "observation", "tracker", "task_queue", "policy")
@@ -269,7 +271,7 @@ def test_the_default_run_delivers_its_tasks_and_one_added_with_the_cli(
     assert "sarsa: weights" in (tmp_path / "logs" / "policy.log").read_text()
     # Sim time started once the rest of the graph was up: the scenario's tasks accepted at t = 0.
     assert re.search(r"/tasks received, a publisher on /observations, a publisher on /beliefs, "
-                     r"a publisher on /robot/command: starting sim time",
+                     r"a client of /robot/command: starting sim time",
                      (tmp_path / "logs" / "sim.log").read_text())  # fmt: skip
     journal = [json.loads(line) for line in (tmp_path / "logs" / "tasks.jsonl").open()]
     added_at = {r["object"]: r["t"] for r in journal if r["op"] == "add"}

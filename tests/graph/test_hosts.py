@@ -18,8 +18,8 @@ from errand.bags import bag_info
 
 #: What a recording of the whole graph holds (beside /clock, which the recorder leaves out).
 GRAPH_TOPICS = ("/scan", "/depth/scan", "/odom", "/tf", "/ground_truth/entities", "/robot/events",
-                "/observations", "/beliefs", "/beliefs/smoothed", "/tasks", "/robot/command",
-                "/policy/decision")  # fmt: skip
+                "/observations", "/beliefs", "/beliefs/smoothed", "/tasks",
+                "/robot/command/_action/feedback", "/policy/decision")  # fmt: skip
 
 
 def _ip(*args, check=True):

@@ -41,6 +41,8 @@ class Harness:
         for n in self.nodes:
             self.executor.remove_node(n)
             n.destroy_node()
+            for w in list(n.waitables):  # action servers and clients destroy_node leaves
+                w.destroy()
         self.executor.shutdown()
 
 

@@ -13,8 +13,10 @@ from errand_interfaces.msg import (
     Task,
     TaskQueue,
 )
+from errand_interfaces.action import Command
 from nav_msgs.msg import Odometry
 from office_sim import CONFIG_DIR
+from rclpy.action import ActionServer
 from rclpy.parameter import Parameter
 
 import numpy as np
@@ -61,12 +63,30 @@ def test_bad_parameters_are_refused_at_start(context, name, value, reason):
     assert reason in str(err.value)
 
 
+def serve_commands(node, commands: list) -> ActionServer:
+    """A /robot/command action server on ``node`` that keeps every goal's command in
+    ``commands`` and ends it at once (the policy learns a command's end from /robot/events,
+    which each test publishes itself)."""
+
+    def accepted(handle):
+        commands.append(handle.request.command)
+        handle.execute()
+
+    def execute(handle):
+        handle.succeed()
+        return Command.Result()
+
+    return ActionServer(node, Command, "/robot/command", execute_callback=execute,
+                        handle_accepted_callback=accepted)  # fmt: skip
+
+
 def serve_one_task(harness, node, robot=None, hear=True):
     """Publish to ``node`` the default office, beliefs certain of the mug in kitchen_counter and
     everyone else in lab_desk, an odometry, the robot's state (``robot``, default: idle, empty
-    hands), then a queue of one task (mug -> alice); return the /robot/command and
-    /policy/decision lists that fill as it decides. The publishing node, "world", is the robot:
-    it subscribes to /robot/command (with ``hear`` false, not yet)."""
+    hands), then a queue of one task (mug -> alice); return the lists of commands (the
+    /robot/command goals) and /policy/decision messages that fill as it decides. The publishing
+    node, "world", is the robot: it serves the /robot/command action (with ``hear`` false, not
+    yet)."""
     w = make_world("default", seed=0)
     office = office_msg(w, to_time(0.0))
     src = harness.add(rclpy.create_node("world", context=harness.context))
@@ -74,7 +94,7 @@ def serve_one_task(harness, node, robot=None, hear=True):
             for t in ("/office", "/beliefs", "/tasks", "/odom", "/robot/state")}  # fmt: skip
     commands, decisions = [], []
     if hear:
-        src.create_subscription(RobotCommand, "/robot/command", commands.append, 10)
+        src.server = serve_commands(src, commands)
     src.create_subscription(PolicyDecision, "/policy/decision", decisions.append, 10)
     names = [r.name for r in office.regions]
     beliefs = BeliefArray()
@@ -262,16 +282,16 @@ def test_mu_smoothing_asks_the_tracker_for_every_decision_in_the_window(harness,
     assert len(node.agent.policy.learner.td_errors) == 2  # two one-step backups so far
 
 
-def test_a_policy_decides_only_once_the_robot_hears_its_commands(harness):
+def test_a_policy_decides_only_once_the_robot_serves_its_commands(harness):
     """DDS discovery is two-sided: a node that has just come up may hear the robot's latched
-    state before the robot's reader has matched its writer, and a command sent then would be
-    lost, its agent waiting on it for ever. The node neither decides nor sends until the robot
-    (the node that publishes /robot/state) subscribes to /robot/command; then command 1 comes."""
+    state before the robot's action server has matched its client, and a goal sent then would
+    be lost, its agent waiting on it for ever. The node neither decides nor sends until the
+    robot serves the /robot/command action; then command 1 comes."""
     node = harness.add(PolicyNode(context=harness.context))
     commands, decisions = serve_one_task(harness, node, hear=False)
     assert not harness.spin_until(lambda: decisions, timeout_s=2.0)
     world = next(n for n in harness.nodes if n.get_name() == "world")
-    world.create_subscription(RobotCommand, "/robot/command", commands.append, 10)
+    world.server = serve_commands(world, commands)
     assert harness.spin_until(lambda: commands and decisions)
     assert (commands[0].command_id, commands[0].type) == (1, RobotCommand.PICK_UP)
     assert len(decisions) == 1

@@ -106,40 +106,6 @@ def test_sim_node_publishes_every_sensor_topic_with_filled_fields(harness):
     assert len(truth.entities) == len(office.entities) == 14  # 4 people, 10 objects
 
 
-def test_commands_over_the_topic_give_events_and_bad_ones_fail_with_a_reason(harness):
-    sim = harness.add(SimNode(context=harness.context, parameter_overrides=FAST))
-    rec = harness.add(Recorder(harness.context, [("/robot/events", RobotEvent, 100)]))
-    pub = rec.create_publisher(RobotCommand, "/robot/command", 10)
-    harness.spin_until(lambda: pub.get_subscription_count() > 0, 10.0)
-
-    pub.publish(
-        RobotCommand(command_id=7, type=RobotCommand.MOVE_TO, region="attic", duration_s=5.0)
-    )
-    assert harness.spin_until(lambda: rec.msgs["/robot/events"], 10.0)
-    ev = rec.msgs["/robot/events"][0]
-    assert (
-        ev.type == RobotEvent.FAILED
-        and ev.command_id == 7
-        and "unknown region 'attic'" in ev.reason
-    )
-    t = sim.world.t
-    assert harness.spin_until(lambda: sim.world.t > t + 5.0, 10.0)  # the sim keeps running
-
-    pub.publish(
-        RobotCommand(
-            command_id=8, type=RobotCommand.MOVE_TO, region="corridor_east", duration_s=3.0
-        )
-    )
-    assert harness.spin_until(
-        lambda: any(
-            e.command_id == 8 and e.type == RobotEvent.TIMED_OUT for e in rec.msgs["/robot/events"]
-        ),
-        20.0,
-    )
-    types = [e.type for e in rec.msgs["/robot/events"] if e.command_id == 8]
-    assert types == [RobotEvent.STARTED, RobotEvent.TIMED_OUT]
-
-
 @pytest.mark.parametrize(
     "name,value,expected",
     [
@@ -183,10 +149,12 @@ def test_the_shared_command_and_event_codes_are_the_message_constants():
 
 
 def test_sim_time_waits_for_the_graph_it_is_told_to_wait_for(harness):
-    """wait_for_topics / wait_for_publishers: no step before a /tasks message and a publisher
-    on /robot/command (run.sh's whole graph), then sim time runs."""
+    """wait_for_topics / wait_for_publishers: no step before a /tasks message and a client of
+    the /robot/command action (run.sh's whole graph), then sim time runs."""
+    from errand_interfaces.action import Command
     from errand_interfaces.msg import TaskQueue
     from errand_ros import graph
+    from rclpy.action import ActionClient
 
     sim = harness.add(
         SimNode(
@@ -201,7 +169,7 @@ def test_sim_time_waits_for_the_graph_it_is_told_to_wait_for(harness):
     other = harness.add(Recorder(harness.context, []))
     harness.spin_until(lambda: False, 1.5)
     assert sim.world.t == 0.0 and sim._waiting
-    other.create_publisher(RobotCommand, "/robot/command", 10)
+    ActionClient(other, Command, "/robot/command")
     harness.spin_until(lambda: False, 1.0)
     assert sim.world.t == 0.0  # still no /tasks
     pub = other.create_publisher(TaskQueue, "/tasks", graph.subscription_qos("/tasks"))

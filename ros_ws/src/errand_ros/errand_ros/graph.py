@@ -73,6 +73,11 @@ class Topic:
         return message_class(self.type)
 
 
+#: The robot's command action (errand_interfaces/action/Command) and the task queue's delivery
+#: action (errand_interfaces/action/Deliver).
+COMMAND_ACTION = "/robot/command"
+DELIVER_ACTION = "/task_queue/deliver"
+
 TOPICS: dict[str, Topic] = {
     t.name: t
     for t in (
@@ -87,7 +92,18 @@ TOPICS: dict[str, Topic] = {
         Topic(
             "/ground_truth/entities", "errand_interfaces/msg/EntityStates", reliable(10), "truth"
         ),
-        Topic("/robot/command", "errand_interfaces/msg/RobotCommand", reliable(10)),
+        # A robot without a labelled depth scan: a detector's output in the camera frame
+        # (docs/robot.md); the observation node turns it into /observations.
+        Topic("/detections", "errand_interfaces/msg/LabelledDetectionArray", SENSOR),
+        # The robot's command action (errand_interfaces/action/Command, served by the robot,
+        # sent by the policy): its goals and results are service calls, which no bag holds; its
+        # feedback is a topic, recorded (rcl_action's feedback QoS: reliable, depth 10). The
+        # outcome of every goal is on /robot/events.
+        Topic(
+            f"{COMMAND_ACTION}/_action/feedback",
+            "errand_interfaces/action/Command_FeedbackMessage",
+            reliable(10),
+        ),
         Topic("/robot/events", "errand_interfaces/msg/RobotEvent", reliable(100), "event"),
         # What the robot holds and does (its one owner is the simulator): latched, depth 1, so
         # that a (re)starting node gets the robot as it is now, not a backlog of what it was.
@@ -125,9 +141,13 @@ IGNORED = frozenset({"/rosout", "/parameter_events"})
 
 
 def message_class(type_name: str):
-    """The Python class of ``pkg/msg/Type``."""
-    pkg, _, name = type_name.split("/")
-    return getattr(importlib.import_module(f"{pkg}.msg"), name)
+    """The Python class of ``pkg/msg/Type`` (or ``pkg/action/Type_FeedbackMessage``)."""
+    pkg, kind, name = type_name.split("/")
+    module = importlib.import_module(f"{pkg}.{kind}")
+    if kind == "action" and "_" in name:  # Command_FeedbackMessage: Command.Impl.FeedbackMessage
+        action, _, part = name.partition("_")
+        return getattr(getattr(module, action).Impl, part)
+    return getattr(module, name)
 
 
 #: A node's parameter (declared by :func:`publisher`); run.sh names the recorder when it records.

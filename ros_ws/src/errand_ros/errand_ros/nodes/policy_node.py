@@ -20,7 +20,7 @@ from errand_ros.convert.stamps_frames import to_time
 from errand_ros.convert.task_msgs import task_views
 from errand_ros.health import node_reports
 from errand_ros.nodes.standing import PlanAhead, Standing, how_made
-from errand_ros.nodes.robot_view import RobotHears, RobotView
+from errand_ros.nodes.robot_view import RobotCommander, RobotView
 from errand_ros.nodes.smoothed_client import SmoothedBeliefsClient
 from errand_ros.params.descriptors import declare
 from errand_ros.params.policy_params import PARAMS, config_from, shaped_reward_warning
@@ -30,12 +30,12 @@ from errand_ros.runtime import log_stats_ms, now_s, spin_node
 class PolicyNode(Node):
     """Decides the robot's next command whenever its previous one ends.
 
-    ROS Parameters: see ``PARAMS`` (read-only), read once into ``config`` (PolicyNodeConfig).
-    Subscribers: /office (regions), /beliefs, /tasks, /odom, /robot/events, /robot/state (what
-    the robot holds and runs: a restarted node takes over from it).
-    Publishers: /robot/command, /policy/decision (candidates with their scores, the choice, the
-    reward since the previous decision), /policy/markers (the choice and the runner-up). Idles
-    while the queue has no open task, and decides only when the robot hears /robot/command.
+    ROS Parameters: ``PARAMS`` (read-only), read once into ``config``. Subscribers: /office,
+    /beliefs, /tasks, /odom, /robot/events, /robot/state (a restarted node takes over from it).
+    Action client: /robot/command (errand_interfaces/action/Command: each decision a goal).
+    Publishers: /policy/decision (candidates with their scores, the choice, the reward since the
+    previous decision), /policy/markers (the choice and the runner-up). Idles while the queue
+    has no open task, and decides only once the robot's command action server is up.
     Service client (sarsa, learning, smoothing k > 0 or mu): /tracker/smoothed_at, the smoothed
     beliefs at the stamps the next backup needs (k: the decision k back; mu: every decision in
     the traces' window), asked for before each decision.
@@ -50,10 +50,9 @@ class PolicyNode(Node):
         self.robot = RobotView()
         self._smoothed = SmoothedBeliefsClient(self, self._maybe_decide)
         self._ahead, self.standing = PlanAhead(), Standing()
-        self.regions = self.beliefs = self.robot_xy = None  # from /office, /beliefs, /odom
-        self.tasks, self._odom_stamp, self._tasks_stamp = (), None, None
-        self._pub_cmd = graph.publisher(self, "/robot/command")
-        self._robot_hears = RobotHears(self, self._pub_cmd)
+        self.regions = self.beliefs = self.robot_xy = self._odom_stamp = None  # /office, ...
+        self.tasks, self._tasks_stamp = (), None
+        self.commander = RobotCommander(self)
         self._pub_decision = graph.publisher(self, "/policy/decision")
         self._pub_markers = graph.publisher(self, "/policy/markers")
         graph.subscribe(self, "/office", self._on_office)
@@ -98,6 +97,7 @@ class PolicyNode(Node):
 
     def destroy_node(self):
         self._ahead.wait()
+        self.commander.client.destroy()  # Node.destroy_node leaves action clients
         if self.standing.ms:
             log_stats_ms(self, "decision latency", self.standing.ms)
         policy, c = getattr(self.agent, "policy", None), self.config
@@ -166,7 +166,7 @@ class PolicyNode(Node):
             return
         if self.beliefs is None or self.robot_xy is None or not self.tasks:
             return
-        if not self.robot.ready or self._smoothed_due() or not self._robot_hears():
+        if not self.robot.ready or self._smoothed_due() or not self.commander.ready():
             return
         self._ahead.wait()  # the thinking ahead of the command that ended
         t = now_s(self)
@@ -183,7 +183,7 @@ class PolicyNode(Node):
         msg.tasks_stamp, msg.task_ids, msg.held = self._tasks_stamp, task_ids, held
         self._pub_decision.publish(msg)
         latency = self.standing.sent()
-        self._pub_cmd.publish(command)
+        self.commander.send(command)
         self._pub_markers.publish(decision_markers(msg, *self.regions, self.robot_xy))
         c = decision.chosen
         self.get_logger().info(f"decision at {t:.1f} s{latency}{how_made(decision)}: "

@@ -1,11 +1,14 @@
 """What policy_node knows of the robot from the robot itself: what it holds, what it has handed
-over, which command runs (/robot/state, latched: ``RobotView``), and whether the robot hears the
-node's commands yet (``RobotHears``). The simulator is the one owner of "held"; the policy reads
+over, which command runs (/robot/state, latched: ``RobotView``), and the command action's client
+(``RobotCommander``). The simulator is the one owner of "held"; the policy reads
 it here and keeps no copy of its own."""
 
 from __future__ import annotations
 
 import time
+
+from errand_interfaces.action import Command
+from rclpy.action import ActionClient
 
 from errand_ros import graph
 from errand_ros.convert.robot_msgs import handovers
@@ -42,21 +45,22 @@ class RobotView:
         return tuple(handovers(self.state)) if self.state is not None else ()
 
 
-class RobotHears:
-    """``RobotHears(node, pub)()``: whether a command ``pub`` sends now reaches the robot, i.e.
-    ``graph.heard_by`` the node that publishes /robot/state. DDS discovery is two-sided: a node
-    that has just come up may hear the robot's latched state before the robot's reader has
-    matched its writer, and a command sent then is lost, its sender waiting on it for ever (a
-    respawned policy in a loaded CI run). Warns once when that lasts over ``graph.AWAIT_S``
-    wall s."""
+class RobotCommander:
+    """The client of the robot's command action (``graph.COMMAND_ACTION``).
+    ``RobotCommander(node).ready()``: whether a goal sent now reaches the robot (its action
+    server is discovered: DDS discovery is two-sided, and a node that has just come up may hear
+    the robot's latched state before the robot's server has matched it; a goal sent then is
+    lost, its sender waiting on it for ever). Warns once when that lasts over
+    ``graph.AWAIT_S`` wall s. ``send(RobotCommand)`` sends a goal; how it ends is the robot's
+    /robot/events, which the node reads with every other node, so only a rejection is logged."""
 
-    def __init__(self, node, pub):
-        self.node, self.pub = node, pub
-        self._since = None  # wall time a command first waited on the robot's hearing
+    def __init__(self, node):
+        self.node = node
+        self.client = ActionClient(node, Command, graph.COMMAND_ACTION)
+        self._since = None  # wall time a command first waited on the robot's server
 
-    def __call__(self) -> bool:
-        robots = {p.node_name for p in self.node.get_publishers_info_by_topic("/robot/state")}
-        if graph.heard_by(self.node, self.pub, "/robot/command", robots):
+    def ready(self) -> bool:
+        if self.client.server_is_ready():
             self._since = None
             return True
         now = time.monotonic()
@@ -64,8 +68,19 @@ class RobotHears:
             self._since = now
         elif now - self._since > graph.AWAIT_S:
             self._since = float("inf")  # warned; waits on without warning again
+            robots = {p.node_name for p in self.node.get_publishers_info_by_topic("/robot/state")}
             self.node.get_logger().warning(
                 f"the robot ({', '.join(sorted(robots)) or 'no /robot/state publisher'}) does "
-                f"not hear /robot/command after {graph.AWAIT_S:g} s; the decision waits for it"
+                f"not serve {graph.COMMAND_ACTION} after {graph.AWAIT_S:g} s; the decision "
+                "waits for it"
             )
         return False
+
+    def send(self, command) -> None:
+        future = self.client.send_goal_async(Command.Goal(command=command))
+        future.add_done_callback(lambda f, cid=command.command_id: self._sent(f, cid))
+
+    def _sent(self, future, command_id: int) -> None:
+        handle = future.result()
+        if handle is None or not handle.accepted:
+            self.node.get_logger().error(f"the robot rejected command {command_id}")

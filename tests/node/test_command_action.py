@@ -1,0 +1,134 @@
+"""The robot's command action, served by sim_node: every command type gets feedback and a
+result, a cancel mid-drive ends CANCELED with the robot stopped, a newer goal preempts the
+running one (ABORTED, "preempted by ..."), and the events stay on /robot/events."""
+
+import numpy as np
+from action_msgs.msg import GoalStatus
+from errand_interfaces.action import Command
+from errand_interfaces.msg import RobotCommand, RobotEvent
+from errand_ros.nodes.sim_node import SimNode
+from nodeutil import Recorder
+from rclpy.action import ActionClient
+from rclpy.parameter import Parameter
+
+FAST = [Parameter("real_time_factor", value=0.0), Parameter("seed", value=4)]
+SLOW = [Parameter("real_time_factor", value=4.0), Parameter("seed", value=4)]
+
+
+class Client:
+    """An action client of /robot/command on a node of its own, with every feedback kept."""
+
+    def __init__(self, harness):
+        self.harness = harness
+        self.node = harness.add(Recorder(harness.context, [("/robot/events", RobotEvent, 100)]))
+        self.action = ActionClient(self.node, Command, "/robot/command")
+        self.feedback: dict[int, list] = {}
+        assert harness.spin_until(self.action.server_is_ready, 30.0)
+
+    def send(self, **fields):
+        cmd = RobotCommand(**fields)
+        self.feedback[cmd.command_id] = []
+        future = self.action.send_goal_async(
+            Command.Goal(command=cmd),
+            feedback_callback=lambda m: self.feedback[m.feedback.command_id].append(m.feedback),
+        )
+        assert self.harness.spin_until(future.done, 30.0)
+        handle = future.result()
+        assert handle.accepted
+        return handle
+
+    def result(self, handle, timeout_s=120.0):
+        future = handle.get_result_async()
+        assert self.harness.spin_until(future.done, timeout_s)
+        return future.result().status, future.result().result.event
+
+
+def true_region(sim, entity_id):
+    return next(e.region for e in sim.world.ground_truth() if e.id == entity_id)
+
+
+def test_each_command_type_gets_feedback_and_a_result(harness):
+    sim = harness.add(SimNode(context=harness.context, parameter_overrides=FAST))
+    client = Client(harness)
+    office = sim.world.office
+
+    far = max(office.regions, key=lambda r: np.hypot(*(r.mean - sim.world.robot_pose()[:2])))
+    status, event = client.result(
+        client.send(command_id=1, type=RobotCommand.MOVE_TO, region=far.name, duration_s=6.0)
+    )
+    assert status == GoalStatus.STATUS_SUCCEEDED
+    assert event.command_id == 1 and event.type in (RobotEvent.DONE, RobotEvent.TIMED_OUT)
+    fb = client.feedback[1]
+    assert fb and all(f.phase == Command.Feedback.PHASE_DRIVING for f in fb)
+    assert fb[0].distance_left_m > fb[-1].distance_left_m > 0  # it drove towards the region
+    assert all(np.diff([f.elapsed_s for f in fb]) > 0) and fb[-1].time_left_s < 6.0
+
+    obj = office.objects[0].id
+    status, event = client.result(
+        client.send(
+            command_id=2, type=RobotCommand.PICK_UP, object_id=obj, region=true_region(sim, obj)
+        )  # fmt: skip
+    )
+    phases = {f.phase for f in client.feedback[2]}
+    assert Command.Feedback.PHASE_DRIVING in phases or Command.Feedback.PHASE_LOOKING in phases
+    if event.type == RobotEvent.PICKED_UP:
+        assert status == GoalStatus.STATUS_SUCCEEDED and list(event.held) == [obj]
+        person = office.people[0].id
+        status, event = client.result(
+            client.send(
+                command_id=3,
+                type=RobotCommand.DELIVER,
+                object_id=obj,
+                person_id=person,
+                region=true_region(sim, person),
+            )  # fmt: skip
+        )
+        assert event.command_id == 3 and client.feedback[3]
+        ok = event.type == RobotEvent.DELIVERED
+        assert status == (GoalStatus.STATUS_SUCCEEDED if ok else GoalStatus.STATUS_ABORTED)
+    else:  # not seen or not reached in time: ABORTED with the robot's reason
+        assert status == GoalStatus.STATUS_ABORTED and event.reason
+
+    status, event = client.result(client.send(command_id=4, type=RobotCommand.STOP))
+    assert (status, event.type, event.command_id) == (
+        GoalStatus.STATUS_SUCCEEDED, RobotEvent.DONE, 4)  # fmt: skip
+
+    # A command the robot cannot try: ABORTED with the refusal, on the events too.
+    status, event = client.result(
+        client.send(command_id=5, type=RobotCommand.MOVE_TO, region="attic", duration_s=5.0)
+    )
+    assert status == GoalStatus.STATUS_ABORTED and event.refused
+    assert "unknown region 'attic'" in event.reason
+    events = client.node.msgs["/robot/events"]
+    assert harness.spin_until(lambda: any(e.command_id == 5 for e in events), 10.0)
+
+
+def test_a_cancel_stops_the_robot_and_a_newer_goal_preempts(harness):
+    sim = harness.add(SimNode(context=harness.context, parameter_overrides=SLOW))
+    client = Client(harness)
+    office = sim.world.office
+    far = max(office.regions, key=lambda r: np.hypot(*(r.mean - sim.world.robot_pose()[:2])))
+
+    handle = client.send(command_id=1, type=RobotCommand.MOVE_TO, region=far.name,
+                         duration_s=60.0)  # fmt: skip
+    assert harness.spin_until(lambda: len(client.feedback[1]) >= 2, 60.0)  # driving
+    cancel = handle.cancel_goal_async()
+    assert harness.spin_until(cancel.done, 30.0)
+    status, event = client.result(handle)
+    assert status == GoalStatus.STATUS_CANCELED
+    assert event.type == RobotEvent.FAILED and event.reason == "cancelled by its sender"
+    assert sim.world.robot_state().running_id == 0
+    t = sim.world.t
+    assert harness.spin_until(lambda: sim.world.t > t + 1.0, 30.0)
+    assert np.hypot(*sim.world.robot_twist()[:2]) < 0.05  # it stands still
+
+    first = client.send(command_id=2, type=RobotCommand.MOVE_TO, region=far.name,
+                        duration_s=60.0)  # fmt: skip
+    assert harness.spin_until(lambda: client.feedback[2], 60.0)
+    second = client.send(command_id=3, type=RobotCommand.MOVE_TO, region=far.name,
+                         duration_s=2.0)  # fmt: skip
+    status, event = client.result(first)
+    assert status == GoalStatus.STATUS_ABORTED
+    assert event.type == RobotEvent.FAILED and event.reason == "preempted by command 3"
+    status, event = client.result(second)
+    assert status == GoalStatus.STATUS_SUCCEEDED and event.command_id == 3
