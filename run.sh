@@ -44,6 +44,11 @@
 #   --foxglove [PORT] serve every graph topic live to Foxglove on ws://127.0.0.1:PORT (default
 #                     8765; loopback only); a port in use stops the run naming it
 #   --run-dir DIR     where the node logs go (default: runs/<date-time>)
+#   --input NAME      what observation_node reads: depth_scan (the simulator's labelled depth
+#                     scan, default) or detections (a detector's /detections, docs/robot.md); with
+#                     detections no scenario is loaded unless --scenario names one (a robot of
+#                     your own: ./run.sh --nodes observation,tracker,task_queue,policy --input
+#                     detections --office YOURS.yaml, tasks by ./errand task add)
 #   --nodes LIST      start only these nodes, comma-separated, of sim, observation, tracker,
 #                     task_queue, policy (default: all); the others run on other hosts of the same
 #                     ROS_DOMAIN_ID. A partial graph discovers over the subnet unless
@@ -57,7 +62,7 @@ cd "$ROOT"
 WEIGHTS="$ROOT/config/policy/learned.yaml"
 POUCT_TIME=0.5 POUCT_SIMS=-1 ROLLOUT_TIME=0.5 ROLLOUT_SAMPLES=32 GUIDED_TIME=0.2
 OFFICE=default SCENARIO="" POLICY=sarsa SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY="" RERUN=""
-AHEAD=false NODES="" ALL_NODES="sim observation tracker task_queue policy"
+AHEAD=false NODES="" INPUT=depth_scan ALL_NODES="sim observation tracker task_queue policy"
 RERUN_FILE="" WEB_PORT=9090 GRPC_PORT=9876 LEARN=false SMOOTHING=k SHAPED="" SHAPED_SCALE=10.0
 FOXGLOVE="" SERVER_MEMORY=1GiB
 usage() { sed -n '2,/^# Exit status/p' "$0" | sed 's/^# \{0,1\}//'; }
@@ -92,6 +97,7 @@ while [[ $# -gt 0 ]]; do
     --server-memory) SERVER_MEMORY="$2"; shift 2 ;;
     --foxglove) FOXGLOVE=8765; [[ "${2:-}" =~ ^[0-9]+$ ]] && { FOXGLOVE="$((10#$2))"; shift; }; shift ;;
     --nodes) NODES="$2"; shift 2 ;;
+    --input) INPUT="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run.sh: unknown option '$1'" >&2; usage >&2; exit 2 ;;
   esac
@@ -173,10 +179,16 @@ mkdir -p "$RUN_DIR"
 RUN_DIR_ABS="$(realpath "$RUN_DIR")"
 echo "run.sh: logs in $RUN_DIR (ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-0}, discovery $ROS_AUTOMATIC_DISCOVERY_RANGE${ROS_STATIC_PEERS:+, static peers $ROS_STATIC_PEERS})"
 [[ -n "$NODES" ]] && echo "run.sh: this host runs ${NODES//,/, }; the rest of the graph runs elsewhere"
-if [[ -z "$SCENARIO" && -z "$REPLAY" && "$OFFICE" == default ]]; then
+case "$INPUT" in
+  depth_scan|detections) ;;
+  *) echo "run.sh: --input: '$INPUT' is not one of depth_scan, detections" >&2; exit 2 ;;
+esac
+if [[ -z "$SCENARIO" && "$INPUT" == detections ]]; then
+  :  # a robot of your own: its tasks come from ./errand task add
+elif [[ -z "$SCENARIO" && -z "$REPLAY" && "$OFFICE" == default ]]; then
   SCENARIO="$ROOT/config/scenarios/default_three_tasks.yaml"
 fi
-if [[ -z "$SCENARIO" && -z "$REPLAY" ]]; then
+if [[ -z "$SCENARIO" && -z "$REPLAY" && "$INPUT" != detections ]]; then
   # One generated scenario for every node of the run (the sim's world, the task queue's tasks).
   SCENARIO="$RUN_DIR_ABS/scenario.yaml"
   python -m office_sim scenario --office "$OFFICE" --seed "$([[ $SEED -ge 0 ]] && echo "$SEED" || echo 0)" \
@@ -312,6 +324,7 @@ sim:
 observation:
   ros__parameters:
     seed: $NODE_SEED
+    input: "$INPUT"
 tracker:
   ros__parameters:
     seed: $NODE_SEED

@@ -76,7 +76,7 @@ class Topic:
 #: The robot's command action (errand_interfaces/action/Command) and the task queue's delivery
 #: action (errand_interfaces/action/Deliver).
 COMMAND_ACTION = "/robot/command"
-DELIVER_ACTION = "/task_queue/deliver"
+DELIVER_ACTION = "/tasks/deliver"
 
 TOPICS: dict[str, Topic] = {
     t.name: t

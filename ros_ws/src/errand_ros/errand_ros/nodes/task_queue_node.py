@@ -12,6 +12,7 @@ from errand_ros.convert.robot_msgs import handovers, refusals
 from errand_ros.convert.stamps_frames import to_sec, to_time
 from errand_ros.convert.task_msgs import task_queue_msg
 from errand_ros.health import node_reports
+from errand_ros.nodes.task_action import DeliverServer
 from errand_ros.params.descriptors import declare
 from errand_ros.params.task_queue_params import PARAMS, config_from
 from errand_ros.runtime import now_s, spin_node
@@ -24,6 +25,8 @@ class TaskQueueNode(Node):
     (TaskQueueNodeConfig).
     Services: /tasks/add (errand_interfaces/AddTask), /tasks/cancel (CancelTask); a refusal
     answers accepted=false with the reason and changes nothing.
+    Actions: /tasks/deliver (errand_interfaces/Deliver, ``task_action.DeliverServer``): a
+    task added or followed until it ends, served once the office is known.
     Subscribers: /office (transient local: the objects and people a task may name),
     /robot/events (PICKED_UP, DELIVERED; failed commands), /robot/state (transient
     local: what the robot holds and every hand-over, so that a restarted queue catches up).
@@ -41,6 +44,7 @@ class TaskQueueNode(Node):
         self._robot = None  # the latest /robot/state, applied once the office is known
         self.create_service(AddTask, "/tasks/add", self._on_add)
         self.create_service(CancelTask, "/tasks/cancel", self._on_cancel)
+        self.deliver = DeliverServer(self)  # the same add and cancel, as an action
         self.create_timer(c.publish_period_s, self._publish)
         self.health = node_reports.task_queue(self)
         where = c.journal or "memory only"
@@ -66,37 +70,53 @@ class TaskQueueNode(Node):
         self._publish()
         if self._robot is not None:
             self._on_robot_state(self._robot)
+        self.deliver.serve()
 
-    def _on_add(self, request, response):
+    def add_task(self, object_id: str, person_id: str, priority: float, via: str = "AddTask"):
+        """Accept a task (journalled) and publish /tasks; TaskError with the reason when refused.
+        The one path in, for the AddTask service and the Deliver action (``via``)."""
         try:
             if self.queue is None:
                 raise TaskError("no /office received yet: the task queue does not know the office")
-            task = self.queue.add(
-                request.object_id, request.person_id, request.priority, now_s(self)
-            )
+            task = self.queue.add(object_id, person_id, priority, now_s(self))
         except TaskError as exc:
-            response.accepted, response.reason = False, str(exc)
-            self.get_logger().warn(f"refused AddTask: {exc}")
-            return response
-        response.accepted, response.task_id = True, task.id
+            self.get_logger().warn(f"refused {via}: {exc}")
+            raise
         self.get_logger().info(
             f"task {task.id}: {task.object_id} -> {task.person_id}, priority {task.priority:g}"
         )
         self._publish()
+        return task
+
+    def cancel_task(self, task_id: int, via: str = "CancelTask"):
+        """Cancel an open task (journalled) and publish /tasks; TaskError when refused."""
+        try:
+            if self.queue is None:
+                raise TaskError("no /office received yet: there are no tasks")
+            task = self.queue.cancel(task_id, now_s(self))
+        except TaskError as exc:
+            self.get_logger().warn(f"refused {via}: {exc}")
+            raise
+        self.get_logger().info(f"task {task_id} cancelled")
+        self._publish()
+        return task
+
+    def _on_add(self, request, response):
+        try:
+            task = self.add_task(request.object_id, request.person_id, request.priority)
+        except TaskError as exc:
+            response.accepted, response.reason = False, str(exc)
+            return response
+        response.accepted, response.task_id = True, task.id
         return response
 
     def _on_cancel(self, request, response):
         try:
-            if self.queue is None:
-                raise TaskError("no /office received yet: there are no tasks")
-            self.queue.cancel(request.task_id, now_s(self))
+            self.cancel_task(request.task_id)
         except TaskError as exc:
             response.accepted, response.reason = False, str(exc)
-            self.get_logger().warn(f"refused CancelTask: {exc}")
             return response
         response.accepted = True
-        self.get_logger().info(f"task {request.task_id} cancelled")
-        self._publish()
         return response
 
     def _on_event(self, msg):
@@ -135,6 +155,7 @@ class TaskQueueNode(Node):
     def _publish(self):
         if self.queue is not None:
             self._pub.publish(task_queue_msg(self.queue.tasks, to_time(now_s(self))))
+            self.deliver.update()  # feedback to the goals, and the ends of their tasks
 
 
 def main(args=None):
