@@ -81,7 +81,8 @@ def observation(node) -> Health:
             "dropped_no_pose": node.dropped_no_pose,
         }
         if node.published == 0:
-            return Report(OK, "waiting for /office, /tf_static and the first depth scan", values)
+            first = "depth scan" if node.config.input == "depth_scan" else "/detections"
+            return Report(OK, f"waiting for /office, /tf_static and the first {first}", values)
         return _judged(values, lagging(lag, "observations"))
 
     return Health(node, report)
