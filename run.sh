@@ -183,6 +183,11 @@ case "$INPUT" in
   depth_scan|detections) ;;
   *) echo "run.sh: --input: '$INPUT' is not one of depth_scan, detections" >&2; exit 2 ;;
 esac
+if [[ "$INPUT" == detections && -z "$REPLAY" ]] && here sim; then
+  echo "run.sh: --input detections: the simulator publishes no /detections (its depth scan is" \
+       "labelled); run the decision layer against your robot with --nodes (docs/robot.md)" >&2
+  exit 2
+fi
 if [[ -z "$SCENARIO" && "$INPUT" == detections ]]; then
   :  # a robot of your own: its tasks come from ./errand task add
 elif [[ -z "$SCENARIO" && -z "$REPLAY" && "$OFFICE" == default ]]; then
@@ -299,7 +304,7 @@ if [[ -n "$REPLAY" ]]; then
     echo "run.sh: --replay $REPLAY: the bag has problems:" >&2; cat "$RUN_DIR/replay-bag-info.txt" >&2
     grep -q "^  /" "$RUN_DIR/replay-bag-info.txt" || exit 2; }
   # Play the recorded sensing the bag holds; the downstream nodes run live.
-  SENSING="/clock|/map|/office|/scan|/depth/scan|/odom|/tf|/tf_static|/ground_truth/entities|/robot/events|/observations"
+  SENSING="/clock|/map|/office|/scan|/depth/scan|/detections|/odom|/tf|/tf_static|/ground_truth/entities|/robot/events|/observations"
   PLAYER_TOPICS=$(grep -oE "^  /[^ ]+" "$RUN_DIR/replay-bag-info.txt" | tr -d ' ' | grep -xE "$SENSING" \
                   | sed "s/.*/'&'/" | paste -sd, -)
 fi

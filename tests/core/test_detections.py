@@ -168,7 +168,7 @@ def test_the_detections_give_what_the_depth_path_gives_for_the_same_scene():
 @pytest.mark.parametrize(
     "kwargs,match",
     [
-        ({"fov_rad": 0.0}, r"fov_rad=0.0 is out of range \(0, 6.28319\]"),
+        ({"fov_rad": 0.0}, r"fov_rad=0.0 is out of range \(0, 3.14159\]"),
         ({"range_max_m": -1.0}, "range_max_m=-1.0 is out of range"),
         ({"beams": 0}, r"beams=0 is out of range \[1, 4096\]"),
         ({"min_score": 1.5}, r"min_score=1.5 is out of range \[0, 1\]"),

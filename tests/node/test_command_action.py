@@ -132,3 +132,34 @@ def test_a_cancel_stops_the_robot_and_a_newer_goal_preempts(harness):
     assert event.type == RobotEvent.FAILED and event.reason == "preempted by command 3"
     status, event = client.result(second)
     assert status == GoalStatus.STATUS_SUCCEEDED and event.command_id == 3
+
+
+def test_a_goal_reusing_the_running_commands_id_preempts_it_and_each_gets_its_own_end(harness):
+    """A client that numbers its goals carelessly (two with command id 1): the first ends
+    ABORTED with the robot's "preempted by command 1", the second with its own command's end."""
+    sim = harness.add(SimNode(context=harness.context, parameter_overrides=SLOW))
+    client = Client(harness)
+    far = max(sim.world.office.regions,
+              key=lambda r: np.hypot(*(r.mean - sim.world.robot_pose()[:2])))  # fmt: skip
+    first = client.send(command_id=1, type=RobotCommand.MOVE_TO, region=far.name,
+                        duration_s=60.0)  # fmt: skip
+    assert harness.spin_until(lambda: client.feedback[1], 60.0)
+    second = client.send(command_id=1, type=RobotCommand.MOVE_TO, region=far.name,
+                         duration_s=2.0)  # fmt: skip
+    status, event = client.result(first)
+    assert (status, event.reason) == (GoalStatus.STATUS_ABORTED, "preempted by command 1")
+    status, event = client.result(second)
+    assert status == GoalStatus.STATUS_SUCCEEDED
+    assert event.type in (RobotEvent.DONE, RobotEvent.TIMED_OUT) and event.elapsed_s > 0
+    # A refused goal of the running command's id leaves that command and its goal running.
+    third = client.send(command_id=2, type=RobotCommand.MOVE_TO, region=far.name,
+                        duration_s=60.0)  # fmt: skip
+    assert harness.spin_until(lambda: client.feedback[2], 60.0)
+    status, event = client.result(
+        client.send(command_id=2, type=RobotCommand.MOVE_TO, region="attic", duration_s=1.0)
+    )
+    assert status == GoalStatus.STATUS_ABORTED and event.refused
+    assert sim.world.robot_state().running_id == 2
+    third.cancel_goal_async()
+    status, event = client.result(third)
+    assert status == GoalStatus.STATUS_CANCELED

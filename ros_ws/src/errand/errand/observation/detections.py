@@ -48,7 +48,8 @@ class CameraView:
     description in its ``spec``)."""
 
     fov_rad: float = spec(
-        math.radians(60.0), 0.0, 2 * math.pi, "the camera's horizontal field of view, rad",
+        math.radians(60.0), 0.0, math.pi,
+        "the camera's horizontal field of view, rad (at most pi: a view is one span of bearings)",
         lo_open=True,
     )  # fmt: skip
     range_max_m: float = spec(

@@ -2,8 +2,9 @@
 
 errand task add OBJECT PERSON [--priority P]   AddTask; a refusal prints the reason, exit 1
 errand task add OBJECT PERSON --wait           the Deliver action: progress until the task ends;
-                                               exit 0 when delivered, 1 otherwise (a restarted
-                                               queue is followed again by the task's id)
+                                               exit 0 delivered, 1 failed, cancelled or refused,
+                                               2 no queue, 130 Ctrl-C (a restarted queue is
+                                               followed again by the task's id)
 errand task cancel ID                          CancelTask; a refusal prints the reason, exit 1
 errand task list                               the queue (/tasks, latched) as a table
 errand task watch                              the table again on every change (Ctrl-C stops)

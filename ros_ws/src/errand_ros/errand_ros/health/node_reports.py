@@ -79,6 +79,7 @@ def observation(node) -> Health:
             "lag_s": now,
             "scans_waiting": len(node.pending),
             "dropped_no_pose": node.dropped_no_pose,
+            "dropped_no_frame": node.dropped_no_frame,
         }
         if node.published == 0:
             first = "depth scan" if node.config.input == "depth_scan" else "/detections"

@@ -51,6 +51,7 @@ class CommandServer:
         self._goals: dict[int, tuple[object, Future]] = {}  # command id -> (handle, its end)
         self._ends: dict[bytes, Future] = {}  # goal id -> its end
         self._cancels: list[int] = []
+        self._starting = None  # [command id, an older goal of that id, the new goal]: _accepted
         self.server = ActionServer(
             node,
             Command,
@@ -63,17 +64,36 @@ class CommandServer:
 
     def _accepted(self, handle) -> None:
         cmd = handle.request.command
-        if (old := self._goals.pop(cmd.command_id, None)) is not None:
-            old[1].set_result(None)  # a second goal with its id: the first can no longer end
         end = self._ends[bytes(handle.goal_id.uuid)] = Future()
-        self._goals[cmd.command_id] = (handle, end)
         handle.execute()
-        self._start(cmd)
+        # While the robot starts the command, an event with its id may still be the end of an
+        # older goal's command of the same id (preempted by this one): route it there.
+        self._starting = [cmd.command_id, self._goals.pop(cmd.command_id, None), (handle, end)]
+        try:
+            self._start(cmd)
+        finally:
+            cid, old, new = self._starting
+            self._starting = None
+        if old is not None:  # refused before it preempted anything: the older one runs on
+            self._goals[cid] = old
+            if new is not None:
+                new[1].set_result(None)
+        elif new is not None:
+            self._goals[cid] = new
 
     def ended(self, event: RobotEvent) -> None:
         """The robot's ``event`` (every one it publishes): ends its command's goal if it is an
         end."""
-        if event.type in ENDS and (goal := self._goals.pop(event.command_id, None)) is not None:
+        if event.type not in ENDS:
+            return
+        starting = self._starting
+        if starting is not None and event.command_id == starting[0]:
+            slot = 1 if starting[1] is not None and event.reason.startswith("preempted") else 2
+            if starting[slot] is not None:
+                starting[slot][1].set_result(event)
+                starting[slot] = None
+            return
+        if (goal := self._goals.pop(event.command_id, None)) is not None:
             goal[1].set_result(event)
 
     def _cancel(self, handle) -> CancelResponse:
@@ -90,8 +110,8 @@ class CommandServer:
         result = Command.Result()
         if event is None:
             cid = handle.request.command.command_id
-            event = RobotEvent(command_id=cid, type=RobotEvent.FAILED,
-                               reason="superseded by a goal with the same command id")  # fmt: skip
+            event = RobotEvent(command_id=cid, type=RobotEvent.FAILED, refused=True,
+                               reason=f"command {cid} is running: a goal of its id")  # fmt: skip
         result.event = event
         if handle.is_cancel_requested and event.reason == CANCELLED:
             handle.canceled()

@@ -45,7 +45,7 @@ class ObservationNode(Node):
         self._entities = self._walls = None
         self.frames = FrameTree(c.odom_buffer)
         self.pending = deque(maxlen=20)  # inputs waiting for the odometry at their stamp
-        self.dropped_no_pose = 0
+        self.dropped_no_pose = self.dropped_no_frame = 0
         self.detections_dropped: Counter = Counter()  # by reason (the detections input)
         self._warned_outside = False
         self._pub = graph.publisher(self, "/observations")
@@ -78,7 +78,15 @@ class ObservationNode(Node):
             self._process(self.pending.popleft())
 
     def _on_input(self, msg):
-        if self._entities is None or self.frames.offset(self._frame(msg)) is None:
+        if self._entities is None:
+            return
+        if self.frames.offset(frame := self._frame(msg)) is None:  # no /tf_static chain (yet)
+            self.dropped_no_frame += 1
+            if self.dropped_no_frame == 10:
+                self.get_logger().warning(
+                    f"no transform from base_link to '{frame}' on /tf_static after 10 inputs: "
+                    "they are dropped"
+                )
             return
         newest = self.frames.newest_odom_ns
         if newest is None or newest < to_ns(msg.header.stamp):

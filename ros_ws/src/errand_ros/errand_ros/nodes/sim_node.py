@@ -117,13 +117,13 @@ class SimNode(Node):
         return f"a client of {name}" if name == graph.COMMAND_ACTION else f"a publisher on {name}"
 
     def _tick(self):
+        for command_id in self.commands.take_cancels():
+            self._publish_events(self.world.cancel(command_id))
         if self._waiting:
             if not self._subscribers_ready():
                 return
             self._waiting = False
             self.pacer.start(self.world.step_count)
-        for command_id in self.commands.take_cancels():
-            self._publish_events(self.world.cancel(command_id))
         start = time.monotonic()
         budget = self.pacer.budget(self.world.step_count)
         n = 0

@@ -27,7 +27,8 @@ from errand_ros.convert.task_msgs import task_queue_msg
 
 COMMAND_NAMES = constant_names(RobotCommand)
 #: The events that end a command: it no longer serves its task.
-ENDS = frozenset({RobotEvent.DONE, RobotEvent.FAILED, RobotEvent.TIMED_OUT})
+ENDS = frozenset((RobotEvent.DONE, RobotEvent.FAILED, RobotEvent.TIMED_OUT,
+                  RobotEvent.PICKED_UP, RobotEvent.DELIVERED))  # fmt: skip
 
 
 def command_label(event) -> str:
@@ -100,6 +101,9 @@ class DeliverServer:
 
     async def _execute(self, handle):
         goal, log = handle.request, self.node.get_logger()
+        if goal.task_id == 0 and handle.is_cancel_requested:  # cancelled before it was added
+            handle.canceled()
+            return Deliver.Result(status=CANCELLED, reason="cancelled before it was added")
         try:
             if goal.task_id == 0:
                 task = self.node.add_task(goal.object_id, goal.person_id, goal.priority,
