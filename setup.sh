@@ -14,7 +14,8 @@ fingerprint() {
     echo "v3"
     cat requirements.txt
     find sim ros_ws/src -type f \( -name 'package.xml' -o -name 'setup.py' -o -name 'setup.cfg' \
-      -o -name 'pyproject.toml' -o -name 'CMakeLists.txt' -o -name '*.msg' -o -name '*.srv' \) \
+      -o -name 'pyproject.toml' -o -name 'CMakeLists.txt' -o -name '*.msg' -o -name '*.srv' \
+      -o -name '*.action' \) \
       -not -path '*/build/*' | LC_ALL=C sort | xargs cat
     # New or removed modules change console scripts and package lists.
     find ros_ws/src/errand_ros -name '*.py' -not -path '*/build/*' | LC_ALL=C sort
