@@ -6,7 +6,9 @@ import numpy as np
 from action_msgs.msg import GoalStatus
 from errand_interfaces.action import Command
 from errand_interfaces.msg import RobotCommand, RobotEvent
+from errand_ros import graph
 from errand_ros.nodes.sim_node import SimNode
+from nav_msgs.msg import Path
 from nodeutil import Recorder
 from rclpy.action import ActionClient
 from rclpy.parameter import Parameter
@@ -20,7 +22,8 @@ class Client:
 
     def __init__(self, harness):
         self.harness = harness
-        self.node = harness.add(Recorder(harness.context, [("/robot/events", RobotEvent, 100)]))
+        topics = [("/robot/events", RobotEvent, 100), ("/plan", Path, graph.TOPICS["/plan"].qos)]
+        self.node = harness.add(Recorder(harness.context, topics))
         self.action = ActionClient(self.node, Command, "/robot/command")
         self.feedback: dict[int, list] = {}
         assert harness.spin_until(self.action.server_is_ready, 30.0)
@@ -60,6 +63,12 @@ def test_each_command_type_gets_feedback_and_a_result(harness):
     assert event.command_id == 1 and event.type in (RobotEvent.DONE, RobotEvent.TIMED_OUT)
     fb = client.feedback[1]
     assert fb and all(f.phase == Command.Feedback.PHASE_DRIVING for f in fb)
+    # Its planned path was on /plan (latched), ending at the region, then an empty one.
+    plans = client.node.msgs["/plan"]
+    assert harness.spin_until(lambda: len(plans) >= 2 and not plans[-1].poses, 10.0)
+    route = next(p for p in plans if p.poses).poses
+    end = np.array([route[-1].pose.position.x, route[-1].pose.position.y])
+    assert np.hypot(*(end - far.mean)) < 0.5 and plans[0].header.frame_id == "map"
     assert fb[0].distance_left_m > fb[-1].distance_left_m > 0  # it drove towards the region
     assert all(np.diff([f.elapsed_s for f in fb]) > 0) and fb[-1].time_left_s < 6.0
 

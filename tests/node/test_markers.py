@@ -257,3 +257,26 @@ def test_a_markers_period_of_zero_draws_every_update(harness):
     for t in (1.0, 1.2, 1.4):
         tracker._on_observations(nothing_seen(t))
     assert len(sent) == 3
+
+
+def test_the_robots_planned_path_is_a_route_deleted_once_it_stands(office):
+    from geometry_msgs.msg import PoseStamped
+    from nav_msgs.msg import Path
+
+    draw = BeliefMarkers(office)
+    assert ("route", 0) not in by_key(draw(beliefs(office, 1.0)))  # no plan yet
+    plan = Path()
+    plan.header.frame_id = "map"
+    for x, y in ((1.0, 1.0), (2.0, 1.5), (3.0, 3.0)):
+        pose = PoseStamped()
+        pose.pose.position.x, pose.pose.position.y = x, y
+        plan.poses.append(pose)
+    draw.plan = plan
+    route = by_key(draw(beliefs(office, 2.0)))[("route", 0)]
+    assert (route.type, route.action, route.header.frame_id) == (Marker.LINE_STRIP, Marker.ADD,
+                                                                 "map")  # fmt: skip
+    assert [(p.x, p.y) for p in route.points] == [(1.0, 1.0), (2.0, 1.5), (3.0, 3.0)]
+    draw.plan = Path()  # the robot stands
+    gone = by_key(draw(beliefs(office, 3.0)))[("route", 0)]
+    assert gone.action == Marker.DELETE
+    assert ("route", 0) not in by_key(draw(beliefs(office, 4.0)))  # deleted once

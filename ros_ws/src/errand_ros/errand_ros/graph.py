@@ -105,6 +105,9 @@ TOPICS: dict[str, Topic] = {
             reliable(10),
         ),
         Topic("/robot/events", "errand_interfaces/msg/RobotEvent", reliable(100), "event"),
+        # The running command's planned path (Nav2's /plan), on every (re)plan; empty when the
+        # robot stands. Latched: a late viewer gets the path the robot follows now.
+        Topic("/plan", "nav_msgs/msg/Path", latched(10)),
         # What the robot holds and does (its one owner is the simulator): latched, depth 1, so
         # that a (re)starting node gets the robot as it is now, not a backlog of what it was.
         Topic("/robot/state", "errand_interfaces/msg/RobotState", LATCHED),

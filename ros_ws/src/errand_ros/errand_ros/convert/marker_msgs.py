@@ -7,6 +7,8 @@ tracker's first array begins with a DELETEALL, clearing what an earlier process 
 - ``regions`` (id 0): every region's 2-sigma ellipse, one LINE_LIST; ``region_names``: a TEXT at
   each region's mean, id its index in /office.
 - ``doors`` (id 0): every door as a line, one LINE_LIST.
+- ``route`` (id 0): the robot's planned path for its running command (the latest ``/plan``), a
+  LINE_STRIP; DELETEd once the robot stands (an empty plan).
 - per entity, id its index among /office's entities and colour its own: ``particles`` (POINTS,
   the published subsample), ``mean`` (a SPHERE at the particles' weighted mean), ``spread`` (its
   2-sigma ellipse, a LINE_STRIP) and ``label`` (a TEXT: the entity, its most likely region and
@@ -154,6 +156,8 @@ class BeliefMarkers:
         self.office = office_markers(office, office.header.stamp)  # drawn once, restamped
         self.drawn: set[int] = set()  # entity indices with markers on screen
         self.first = True  # the first array clears what an earlier process left on screen
+        self.plan = None  # the latest /plan (nav_msgs/Path)
+        self._route_drawn = False
 
     def __call__(self, beliefs) -> MarkerArray:
         stamp = beliefs.header.stamp
@@ -174,7 +178,19 @@ class BeliefMarkers:
         for i in sorted(self.drawn - drawn):
             out.markers += delete_entity(i, stamp)
         self.drawn = drawn
+        out.markers += self._route(stamp)
         return out
+
+    def _route(self, stamp) -> list[Marker]:
+        poses = self.plan.poses if self.plan is not None else []
+        if len(poses) < 2:
+            was, self._route_drawn = self._route_drawn, False
+            return [_delete(stamp, "route", 0)] if was else []
+        white = ColorRGBA(r=1.0, g=1.0, b=1.0, a=0.9)
+        route = _marker(stamp, "route", 0, Marker.LINE_STRIP, white, (0.05, 0.0, 0.0))
+        route.points = _points(((p.pose.position.x, p.pose.position.y) for p in poses), Z_BELIEF)
+        self._route_drawn = True
+        return [route]
 
 
 ACTIONS = {0: "STOP", 1: "MOVE_TO", 2: "PICK_UP", 3: "DELIVER"}

@@ -34,7 +34,8 @@ class SimNode(Node):
     ROS Parameters: see ``PARAMS`` (all read-only), read once into ``config`` (SimNodeConfig).
     Publishers: /clock, /map (transient local), /office (transient local), /scan, /depth/scan,
     /odom, /tf, /tf_static (transient local), /ground_truth/entities, /robot/events, /robot/state
-    (transient local: what the robot holds and does, on every change).
+    (transient local: what the robot holds and does, on every change), /plan (transient local:
+    the running command's planned path, on every (re)plan).
     Action server: /robot/command (errand_interfaces/action/Command, nodes.command_server):
     a goal starts its command, a newer one preempts it (ABORTED), a cancel stops the robot
     (CANCELED); feedback every ``FEEDBACK_PERIOD_S`` sim s.
@@ -136,7 +137,7 @@ class SimNode(Node):
         self._publish_events(w.step())
         if w.step_count % self._feedback_steps == 0:
             self.commands.feedback(w.commands.progress())
-        for topic, msg in self.outputs.after_step():
+        for topic, msg in self.outputs.plan() + self.outputs.after_step():
             self._pubs[topic].publish(msg)
         if w.step_count % self._log_steps == 0:
             rtf = self.pacer.achieved(w.step_count)
@@ -159,6 +160,8 @@ class SimNode(Node):
             self._pubs[topic].publish(out)
             if topic == "/robot/events":
                 self.commands.ended(out)
+        for topic, out in self.outputs.plan():
+            self._pubs[topic].publish(out)
 
 
 def main(args=None):

@@ -6,6 +6,9 @@ from __future__ import annotations
 
 import time
 
+from geometry_msgs.msg import PoseStamped
+from std_msgs.msg import Header
+from nav_msgs.msg import Path
 from rosgraph_msgs.msg import Clock as ClockMsg
 from tf2_msgs.msg import TFMessage
 
@@ -26,7 +29,7 @@ from errand_ros.params.sim_params import RATES, SimNodeConfig
 #: Every topic the simulator node publishes.
 PUBLISHED = (
     *("/clock", "/map", "/office", "/scan", "/depth/scan", "/odom", "/tf", "/tf_static"),
-    *("/ground_truth/entities", "/robot/events", "/robot/state"),
+    *("/ground_truth/entities", "/robot/events", "/robot/state", "/plan"),
 )
 
 
@@ -36,11 +39,13 @@ class SimOutputs:
 
     def __init__(self, world, config: SimNodeConfig):
         self.world = world
+        self._plan = None  # the path last published on /plan
         self.steps = {rate: config.period_steps(rate) for rate in RATES}
         self.period_s = {rate: 1.0 / getattr(config, rate) for rate in RATES}
 
     def latched(self) -> list[tuple[str, object]]:
-        """/robot/state, /map, /office and /tf_static (base_link -> laser_link, camera_link)."""
+        """/robot/state, /map, /office, /tf_static (base_link -> laser_link, camera_link) and an
+        empty /plan."""
         w = self.world
         stamp = to_time(w.t)
         sensors = [
@@ -52,6 +57,7 @@ class SimOutputs:
             ("/map", occupancy_grid_msg(w.map_grid, stamp)),
             ("/office", office_msg(w, stamp)),
             ("/tf_static", TFMessage(transforms=sensors)),
+            ("/plan", Path(header=Header(stamp=stamp, frame_id=MAP_FRAME))),
         ]
 
     def events(self, events) -> list[tuple[str, object]]:
@@ -59,6 +65,24 @@ class SimOutputs:
         /robot/state (nothing when there were none)."""
         out = [("/robot/events", event_msg(ev)) for ev in events]
         return out + [("/robot/state", robot_state_msg(self.world.robot_state()))] if out else []
+
+    def plan(self) -> list[tuple[str, object]]:
+        """/plan when the robot's planned path is not the one last published (a new command, a
+        re-aim, the end of a command: an empty path)."""
+        path = self.world.commands.follower.path
+        if path is self._plan:
+            return []
+        self._plan = path
+        stamp = to_time(self.world.t)
+        msg = Path()
+        msg.header.stamp, msg.header.frame_id = stamp, MAP_FRAME
+        for x, y in () if path is None else path:
+            pose = PoseStamped()
+            pose.header = msg.header
+            pose.pose.position.x, pose.pose.position.y = float(x), float(y)
+            pose.pose.orientation.w = 1.0
+            msg.poses.append(pose)
+        return [("/plan", msg)]
 
     def after_step(self) -> list[tuple[str, object]]:
         """/clock every step; /odom with /tf, /scan, /depth/scan and /ground_truth/entities when

@@ -27,7 +27,8 @@ class TrackerNode(Node):
 
     ROS Parameters: see ``PARAMS`` (read-only), read once into ``config`` (TrackerNodeConfig).
     Subscribers: /office (transient local), /observations (rebuilt when it goes quiet while the
-    clock runs: QuietInput), /robot/events (held and delivered objects).
+    clock runs: QuietInput), /robot/events (held and delivered objects), /plan (the robot's
+    route, drawn in /beliefs/markers).
     Publishers: /beliefs (filtered, at the observation's stamp), /beliefs/smoothed (fixed-lag
     smoothed, stamped with the time ``lag`` updates back), /beliefs/markers (the filtered
     beliefs as a MarkerArray, every ``markers_period_s``), /diagnostics (node_reports).
@@ -52,12 +53,19 @@ class TrackerNode(Node):
             self, "/observations", self._on_observations, 50, c.resubscribe_after_s
         )
         graph.subscribe(self, "/robot/events", self._on_event)
+        self._plan = None  # the latest /plan: the route the markers draw
+        graph.subscribe(self, "/plan", self._on_plan)
         self.create_service(SmoothedBeliefs, "/tracker/smoothed_at", self._on_smoothed_at)
         self.health = node_reports.tracker(self)
         self.get_logger().info(
             f"{c.filter_type} filter, {c.filter.particles_per_entity} particles per "
             f"entity, lag {c.filter.lag} ({c.kept_filter.lag} updates kept); waiting for /office"
         )
+
+    def _on_plan(self, msg):
+        self._plan = msg
+        if self.markers is not None:
+            self.markers.plan = msg
 
     def _on_office(self, msg: OfficeMap):
         regions, priors = tracking_models_from_msg(msg)
@@ -66,6 +74,7 @@ class TrackerNode(Node):
             regions, priors, c.filter_type, c.kept_filter, rng=np.random.default_rng(c.seed)
         )
         self.markers, self._markers_at = BeliefMarkers(msg), None
+        self.markers.plan = self._plan
         self.get_logger().info(
             f"tracking {len(priors)} entities over {regions.size} regions of "
             f"'{msg.name}' ({self.tracker.filter.num_particles} particles each)"
