@@ -188,3 +188,34 @@ def test_writer_refuses_a_non_empty_directory(tmp_path):
     with pytest.raises(FileExistsError, match="exists and is not empty"):
         BagWriter(tmp_path / "b")
     assert TFMessage  # the tf2_msgs package of ros_ws imports
+
+
+def test_an_action_feedback_topic_is_written_so_that_rosbags_decodes_it(tmp_path):
+    """/robot/command/_action/feedback: its schema from the .action file, its type hash from the
+    generated type description; a reader the project did not write decodes its fields."""
+    from errand_interfaces.action import Command
+
+    topic, type_name = (
+        "/robot/command/_action/feedback",
+        "errand_interfaces/action/Command_FeedbackMessage",
+    )
+    msg = Command.Impl.FeedbackMessage()
+    msg.goal_id.uuid = list(range(16))
+    msg.feedback = Command.Feedback(
+        command_id=7, phase=Command.Feedback.PHASE_LOOKING, distance_left_m=1.5, time_left_s=20.0
+    )
+    bag = tmp_path / "fb"
+    with BagWriter(bag) as w:
+        w.add_topic(topic, type_name)
+        w.write(topic, serialize_message(msg), 1_000_000_000)
+    assert type_hash(type_name).startswith("RIHS01_")
+    with AnyReader([bag]) as reader:
+        (conn,) = reader.connections
+        ((_, _, raw),) = reader.messages()
+        got = reader.deserialize(raw, conn.msgtype)
+    assert list(got.goal_id.uuid) == list(range(16))
+    assert (got.feedback.command_id, got.feedback.phase, got.feedback.distance_left_m) == (
+        7,
+        1,
+        1.5,
+    )

@@ -2,8 +2,9 @@
 (``share/<pkg>/msg/<Type>.msg`` and ``.json``), no rclpy.
 
 An action's feedback topic (``pkg/action/Name_FeedbackMessage``) is written as a message of its
-goal id and ``Name_Feedback``, whose text is the ``.action`` file's third part (``share/<pkg>/
-action/Name.action``): what any ``ros2msg`` reader needs to decode it.
+goal id and ``pkg/action/Name_Feedback``, whose text is the ``.action`` file's third part
+(``share/<pkg>/action/Name.action``): what a ``ros2msg`` reader needs to decode it (rosbags
+resolves ``pkg/action/...`` names as they are).
 
 rosbag2's schema data is the type's own .msg text, then for every type it depends on (depth first,
 each once) a line of exactly 80 ``=``, a line ``MSG: pkg/Type`` and that type's text.
@@ -82,7 +83,7 @@ def _action_part(pkg: str, name: str) -> str | None:
     except SchemaError:
         return None
     if part == "FeedbackMessage":
-        return f"unique_identifier_msgs/UUID goal_id\n{action}_Feedback feedback\n"
+        return f"unique_identifier_msgs/UUID goal_id\n{pkg}/action/{action}_Feedback feedback\n"
     sections = re.split(r"^---\s*$", text, flags=re.M)
     return sections[ACTION_PARTS[f"_{part}"]].strip("\n") + "\n"
 
