@@ -36,7 +36,7 @@ def test_no_module_of_errand_ros_shares_a_name_with_one_of_the_core_or_the_lab()
 
 def test_every_node_is_one_node_class_in_its_own_file_under_200_lines():
     nodes = sorted((ROS_LAYER / "nodes").glob("*_node.py"))
-    assert len(nodes) == 9
+    assert len(nodes) == 10
     for f in nodes:
         text = f.read_text()
         assert len(text.splitlines()) < 200, f.name

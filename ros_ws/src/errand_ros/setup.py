@@ -27,6 +27,7 @@ setup(
             "foxglove_node = errand_ros.entry:foxglove_node",
             "task_queue_node = errand_ros.entry:task_queue_node",
             "policy_node = errand_ros.entry:policy_node",
+            "nav2_adapter_node = errand_ros.entry:nav2_adapter_node",
             "errand = errand_ros.command_line.errand_command:main",
         ],
     },
