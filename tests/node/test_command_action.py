@@ -9,41 +9,21 @@ from errand_interfaces.msg import RobotCommand, RobotEvent
 from errand_ros import graph
 from errand_ros.nodes.sim_node import SimNode
 from nav_msgs.msg import Path
-from nodeutil import Recorder
-from rclpy.action import ActionClient
+from nodeutil import CommandClient, Recorder
 from rclpy.parameter import Parameter
 
 FAST = [Parameter("real_time_factor", value=0.0), Parameter("seed", value=4)]
 SLOW = [Parameter("real_time_factor", value=4.0), Parameter("seed", value=4)]
 
 
-class Client:
-    """An action client of /robot/command on a node of its own, with every feedback kept."""
+class Client(CommandClient):
+    """A command action client on a node of its own that records /robot/events and /plan."""
 
     def __init__(self, harness):
-        self.harness = harness
         topics = [("/robot/events", RobotEvent, 100), ("/plan", Path, graph.TOPICS["/plan"].qos)]
         self.node = harness.add(Recorder(harness.context, topics))
-        self.action = ActionClient(self.node, Command, "/robot/command")
-        self.feedback: dict[int, list] = {}
+        super().__init__(harness, self.node, result_timeout_s=120.0)
         assert harness.spin_until(self.action.server_is_ready, 30.0)
-
-    def send(self, **fields):
-        cmd = RobotCommand(**fields)
-        self.feedback[cmd.command_id] = []
-        future = self.action.send_goal_async(
-            Command.Goal(command=cmd),
-            feedback_callback=lambda m: self.feedback[m.feedback.command_id].append(m.feedback),
-        )
-        assert self.harness.spin_until(future.done, 30.0)
-        handle = future.result()
-        assert handle.accepted
-        return handle
-
-    def result(self, handle, timeout_s=120.0):
-        future = handle.get_result_async()
-        assert self.harness.spin_until(future.done, timeout_s)
-        return future.result().status, future.result().result.event
 
 
 def true_region(sim, entity_id):

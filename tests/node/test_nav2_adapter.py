@@ -21,10 +21,10 @@ from errand_ros.nodes.nav2_adapter_node import Nav2AdapterNode
 from geometry_msgs.msg import PoseStamped
 from nav2_msgs.action import NavigateToPose
 from nav_msgs.msg import Odometry
-from nodeutil import Recorder
+from nodeutil import CommandClient, Recorder
 from office_sim import make_world
 from rclpy import qos
-from rclpy.action import ActionClient, ActionServer, CancelResponse, GoalResponse
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.task import Future
@@ -113,8 +113,9 @@ class Rig:
         deep = qos.QoSProfile(depth=100, durability=qos.DurabilityPolicy.TRANSIENT_LOCAL)
         self.rec = harness.add(Recorder(ctx, [("/robot/events", RobotEvent, 100),
                                               ("/robot/state", RobotState, deep)]))  # fmt: skip
-        self.action = ActionClient(self.rec, Command, graph.COMMAND_ACTION)
-        self.feedback = {}
+        self.commands = CommandClient(harness, self.rec, result_timeout_s=60.0)
+        self.send, self.result = self.commands.send, self.commands.result
+        self.feedback = self.commands.feedback
         assert harness.spin_until(lambda: self.adapter.regions, 30.0)
         odom = Odometry()
         odom.header.frame_id, odom.child_frame_id = "odom", "base_link"
@@ -123,23 +124,7 @@ class Rig:
             lambda: pub["/odom"].publish(odom) or self.adapter.frames.newest_odom_ns is not None,
             30.0,
         )
-        assert harness.spin_until(self.action.server_is_ready, 30.0)
-
-    def send(self, **fields):
-        cmd = RobotCommand(**fields)
-        self.feedback[cmd.command_id] = []
-        future = self.action.send_goal_async(
-            Command.Goal(command=cmd),
-            feedback_callback=lambda m: self.feedback[m.feedback.command_id].append(m.feedback),
-        )
-        assert self.harness.spin_until(future.done, 30.0)
-        assert future.result().accepted
-        return future.result()
-
-    def result(self, handle, timeout_s=60.0):
-        future = handle.get_result_async()
-        assert self.harness.spin_until(future.done, timeout_s)
-        return future.result().status, future.result().result.event
+        assert harness.spin_until(self.commands.action.server_is_ready, 30.0)
 
     def events(self, command_id):
         return [e for e in self.rec.msgs["/robot/events"] if e.command_id == command_id]
