@@ -207,6 +207,28 @@ def heard_by(node, pub, topic: str, who) -> bool:
     return any(s.node_name in who for s in subs) and pub.get_subscription_count() >= len(subs)
 
 
+class ServerWait:
+    """``ServerWait(node, client, warning)()``: whether the action server of ``client`` (an
+    rclpy ActionClient) is there; when it has not been for ``AWAIT_S`` wall s, logs
+    ``warning()`` once (and waits on without warning again until it was there)."""
+
+    def __init__(self, node, client, warning):
+        self.node, self.client, self.warning = node, client, warning
+        self._since = None  # wall time the server was first missed
+
+    def __call__(self) -> bool:
+        if self.client.server_is_ready():
+            self._since = None
+            return True
+        now = time.monotonic()
+        if self._since is None:
+            self._since = now
+        elif now - self._since > AWAIT_S:
+            self._since = float("inf")  # warned
+            self.node.get_logger().warning(self.warning())
+        return False
+
+
 def subscribe(node, name: str, callback, depth: int | None = None, raw: bool = False):
     """A subscription to graph topic ``name`` that matches its publisher (``subscription_qos``)."""
     t = TOPICS[name]

@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import math
-import time
 from types import SimpleNamespace
 
 from action_msgs.msg import GoalStatus
 from errand_interfaces.msg import Refusal, RobotCommand as C, RobotEvent as E, RobotState
+from errand_spec.codes import COMMAND_NAMES
 from geometry_msgs.msg import Point, Pose, PoseStamped
 from nav2_msgs.action import NavigateToPose
 from rclpy.action import ActionClient
@@ -22,7 +22,7 @@ from errand_ros.params.descriptors import declare
 from errand_ros.params.nav2_adapter_params import PARAMS, config_from
 from errand_ros.runtime import now_s, spin_node
 
-KNOWN = "0 STOP, 1 MOVE_TO, 2 PICK_UP, 3 DELIVER"  #: the command types, as office_sim names them
+KNOWN = ", ".join(f"{k} {v}" for k, v in COMMAND_NAMES.items())  #: as office_sim names them
 NO_HANDS = ("a Nav2 robot has no manipulation through this adapter: it serves MOVE_TO and STOP "
             "only (a robot with an arm serves PICK_UP and DELIVER itself)")  # fmt: skip
 REFUSALS_KEPT = 16  #: how many of its latest refusals /robot/state keeps (as office_sim)
@@ -47,7 +47,10 @@ class Nav2AdapterNode(Node):
         for topic, callback in (("/office", self._on_office), ("/odom", self.frames.on_odom),
                                 ("/tf", self.frames.on_tf)):  # fmt: skip
             graph.subscribe(self, topic, callback)
-        self._waiting_since, self._fed_s = time.monotonic(), -math.inf
+        missing = (f"no Nav2 server of {c.action} after {graph.AWAIT_S:g} s; MOVE_TO goals wait "
+                   "for it")  # fmt: skip
+        self._nav_ready = graph.ServerWait(self, self.nav, lambda: missing)
+        self._fed_s = -math.inf
         self.create_timer(c.tick_period_s, self._tick)
         self._publish([])
         self.get_logger().info(f"serving {graph.COMMAND_ACTION} with Nav2's {c.action}")
@@ -57,7 +60,7 @@ class Nav2AdapterNode(Node):
 
     def _problem(self, cmd: C) -> str:
         """Why the robot cannot even try ``cmd`` ("" when it can), in office_sim's words."""
-        if cmd.type not in (C.STOP, C.MOVE_TO, C.PICK_UP, C.DELIVER):
+        if cmd.type not in COMMAND_NAMES:
             return f"unknown command type {cmd.type} (known: {KNOWN})"
         if cmd.type in (C.PICK_UP, C.DELIVER):
             return NO_HANDS
@@ -143,16 +146,6 @@ class Nav2AdapterNode(Node):
                 command_id=run.cmd.command_id, phase="driving", elapsed_s=elapsed,
                 distance_left_m=run.left_m, time_left_s=run.cmd.duration_s - elapsed,
             ))  # fmt: skip
-
-    def _nav_ready(self) -> bool:
-        """Whether Nav2's server is there; warns once when it has not been for graph.AWAIT_S."""
-        ready, now = self.nav.server_is_ready(), time.monotonic()
-        self._waiting_since = None if ready else (self._waiting_since or now)
-        if not ready and now - self._waiting_since > graph.AWAIT_S:
-            self._waiting_since = math.inf  # warned; waits on without warning again
-            what = f"Nav2 server of {self.config.action} after {graph.AWAIT_S:g} s"
-            self.get_logger().warning(f"no {what}; MOVE_TO goals wait for it")
-        return ready
 
     def _end(self, etype: int, reason: str = "") -> E:
         """The running command ends with ``etype``; its Nav2 goal, if it runs, is cancelled."""

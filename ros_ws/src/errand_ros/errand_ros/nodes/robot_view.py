@@ -5,8 +5,6 @@ it here and keeps no copy of its own."""
 
 from __future__ import annotations
 
-import time
-
 from errand_interfaces.action import Command
 from rclpy.action import ActionClient
 
@@ -57,24 +55,14 @@ class RobotCommander:
     def __init__(self, node):
         self.node = node
         self.client = ActionClient(node, Command, graph.COMMAND_ACTION)
-        self._since = None  # wall time a command first waited on the robot's server
+        self.ready = graph.ServerWait(node, self.client, self._unserved)
 
-    def ready(self) -> bool:
-        if self.client.server_is_ready():
-            self._since = None
-            return True
-        now = time.monotonic()
-        if self._since is None:
-            self._since = now
-        elif now - self._since > graph.AWAIT_S:
-            self._since = float("inf")  # warned; waits on without warning again
-            robots = {p.node_name for p in self.node.get_publishers_info_by_topic("/robot/state")}
-            self.node.get_logger().warning(
-                f"the robot ({', '.join(sorted(robots)) or 'no /robot/state publisher'}) does "
-                f"not serve {graph.COMMAND_ACTION} after {graph.AWAIT_S:g} s; the decision "
-                "waits for it"
-            )
-        return False
+    def _unserved(self) -> str:
+        robots = {p.node_name for p in self.node.get_publishers_info_by_topic("/robot/state")}
+        return (
+            f"the robot ({', '.join(sorted(robots)) or 'no /robot/state publisher'}) does not "
+            f"serve {graph.COMMAND_ACTION} after {graph.AWAIT_S:g} s; the decision waits for it"
+        )
 
     def send(self, command) -> None:
         future = self.client.send_goal_async(Command.Goal(command=command))

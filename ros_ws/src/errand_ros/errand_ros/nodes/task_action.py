@@ -16,19 +16,16 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from errand_interfaces.action import Deliver
-from errand_interfaces.msg import RobotCommand, RobotEvent
+from errand_interfaces.msg import RobotEvent
+from errand_spec.codes import COMMAND_NAMES
 from rclpy.action import ActionServer, CancelResponse
 from rclpy.task import Future
 
 from errand.tasks import CANCELLED, DELIVERED, PENDING, STATUS_NAMES, TaskError
 from errand_ros import graph
-from errand_ros.convert.stamps_frames import constant_names, to_time
+from errand_ros.convert.stamps_frames import to_time
 from errand_ros.convert.task_msgs import task_queue_msg
-
-COMMAND_NAMES = constant_names(RobotCommand)
-#: The events that end a command: it no longer serves its task.
-ENDS = frozenset((RobotEvent.DONE, RobotEvent.FAILED, RobotEvent.TIMED_OUT,
-                  RobotEvent.PICKED_UP, RobotEvent.DELIVERED))  # fmt: skip
+from errand_ros.nodes.command_server import ENDS  # a command that ended serves no task
 
 
 def command_label(event) -> str:
