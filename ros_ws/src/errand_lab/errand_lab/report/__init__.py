@@ -440,6 +440,16 @@ def _sim_speed(d):
     )
 
 
+def _transfer(d):
+    pct, t = d["graph_vs_headless_pct"], d.get("targets", {})
+    ok = abs(pct) <= t["graph_within_pct_of_headless"] if t else None
+    return (
+        f"graph − headless {ci(d['graph_minus_headless_s'], 1)} s ({pct:+.1f} %; within "
+        f"{num(t.get('graph_within_pct_of_headless'), 0)} %: {met(ok)}); decision latency p95 "
+        f"{num(d['latency_ms']['p95'])} ms ({d['graph_total_s']['n']} scenarios)"
+    )
+
+
 #: The headline rows: what (formatted with the selectors), the result file, the bench's part
 #: that writes it (where the file is assembled part by part), its figure, the selectors.
 HEADLINES = [
@@ -473,6 +483,8 @@ HEADLINES = [
      {"theta": "0.9", "method": "k2"}),
     ("Tables 6.1 / 6.2: AMDP − belief-space Q-learning, spread over the test models",
      "smoothed_rl", "tables", _tables61, {}),
+    ("The node graph against headless on the same scenarios (Smoothed Sarsa, rtf 10)",
+     "transfer", None, _transfer, {}),
     ("Headless simulator speed, one core", "sim_speed", None, _sim_speed, {}),
 ]  # fmt: skip
 
