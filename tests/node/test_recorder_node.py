@@ -118,3 +118,41 @@ def test_messages_a_lagging_recorder_drops_are_counted_and_reported(harness, con
     )
     assert out.returncode == 1
     assert "95 messages lost before reaching the recorder" in out.stdout
+
+
+def test_a_sensor_stream_is_offered_reliable_read_best_effort_and_recorded_reliable(
+    harness, context, tmp_path
+):
+    """REP-2003: the driver offers reliable, a consumer reads best effort (and still gets a
+    best-effort driver's scans), the recorder reads reliable so that DDS repairs a lost scan."""
+    from sensor_msgs.msg import LaserScan
+
+    rel, be = rclpy.qos.ReliabilityPolicy.RELIABLE, rclpy.qos.ReliabilityPolicy.BEST_EFFORT
+    rec = harness.add(
+        RecorderNode(
+            context=context,
+            parameter_overrides=[
+                Parameter("bag", value=str(tmp_path / "scans")),
+                Parameter("topics", value=["/scan"]),
+            ],
+        )
+    )
+    node = harness.add(rclpy.create_node("sensing", context=context))
+    got = []
+    graph.subscribe(node, "/scan", got.append)
+    pub = graph.publisher(node, "/scan")
+    assert harness.spin_until(lambda: pub.get_subscription_count() == 2)
+    offered = node.get_publishers_info_by_topic("/scan")
+    assert [p.qos_profile.reliability for p in offered] == [rel]
+    subs = node.get_subscriptions_info_by_topic("/scan")
+    asked = {s.node_name: s.qos_profile.reliability for s in subs}
+    assert asked == {"sensing": be, "recorder": rel}
+    pub.publish(LaserScan())
+    assert harness.spin_until(lambda: got and rec.received["/scan"] == 1)
+    # A driver that offers best effort: the consumer still reads it; the recorder does not match.
+    other = harness.add(rclpy.create_node("best_effort_driver", context=context))
+    foreign = other.create_publisher(LaserScan, "/scan", rclpy.qos.qos_profile_sensor_data)
+    assert harness.spin_until(lambda: foreign.get_subscription_count() == 1)
+    foreign.publish(LaserScan())
+    assert harness.spin_until(lambda: len(got) == 2)
+    assert rec.received["/scan"] == 1

@@ -6,9 +6,12 @@ recorder subscribes to the table and writes each topic's offered QoS into the ba
 re-creates a recorded topic's QoS from the bag; the Rerun bridge and ``errand rerun`` log the
 topics whose ``rerun`` names a :class:`~errand_ros.rerun_bridge.topic_logger.RerunLogger` method.
 
-QoS (REP-2003): the sensor streams are best effort (``qos_profile_sensor_data``), maps and the
-office description latched (reliable, transient local, depth 1: ``LATCHED``, defined here only,
-``/tasks`` the same with depth 10),
+QoS (REP-2003): a sensor stream's publisher offers reliable, volatile, keep last 10
+(``SENSOR_DRIVER``: the "SystemDefaultsQoS (reliable, volatile)" the REP names, stated in full
+because Fast DDS resolves the system default to transient local) and its consumers read it best
+effort (``qos_profile_sensor_data``); a recorder reads it reliable, so a bag holds every scan even
+across a lossy link (decision 102). Maps and the office description are latched (reliable,
+transient local, depth 1: ``LATCHED``, defined here only, ``/tasks`` the same with depth 10),
 ``/clock`` reliable depth 1 (a reliable writer serves rclpy's best-effort time source, rclcpp's
 ``ClockQoS``, and a default reliable subscription alike; a lagging reader gets the newest time, not
 a backlog), everything else reliable. ``/clock`` is not recorded: the player makes it anew from
@@ -43,22 +46,28 @@ def latched(depth: int = 1) -> qos.QoSProfile:
 
 LATCHED = latched(1)
 CLOCK = qos.QoSProfile(depth=1, reliability=qos.ReliabilityPolicy.RELIABLE)
-SENSOR = qos.qos_profile_sensor_data
 
 
 def reliable(depth: int) -> qos.QoSProfile:
     return qos.QoSProfile(depth=depth, reliability=qos.ReliabilityPolicy.RELIABLE)
 
 
+#: What a sensor stream's publisher offers (REP-2003) and what its consumers ask for.
+SENSOR_DRIVER = reliable(10)
+SENSOR_READER = qos.qos_profile_sensor_data
+
+
 @dataclass(frozen=True)
 class Topic:
     """A graph topic: ``type`` as ``pkg/msg/Type``, ``qos`` what its publisher offers, ``rerun``
-    the RerunLogger method that logs it ("" = not logged)."""
+    the RerunLogger method that logs it ("" = not logged), ``sensor`` whether it is raw sensor
+    data (REP-2003: its consumers read it best effort)."""
 
     name: str
     type: str
     qos: qos.QoSProfile
     rerun: str = ""
+    sensor: bool = False
 
     @property
     def latched(self) -> bool:
@@ -84,9 +93,9 @@ TOPICS: dict[str, Topic] = {
         Topic("/clock", "rosgraph_msgs/msg/Clock", CLOCK),
         Topic("/map", "nav_msgs/msg/OccupancyGrid", LATCHED, "map"),
         Topic("/office", "errand_interfaces/msg/OfficeMap", LATCHED, "office"),
-        Topic("/scan", "sensor_msgs/msg/LaserScan", SENSOR, "scan"),
-        Topic("/depth/scan", "sensor_msgs/msg/LaserScan", SENSOR),
-        Topic("/odom", "nav_msgs/msg/Odometry", SENSOR, "odom"),
+        Topic("/scan", "sensor_msgs/msg/LaserScan", SENSOR_DRIVER, "scan", sensor=True),
+        Topic("/depth/scan", "sensor_msgs/msg/LaserScan", SENSOR_DRIVER, sensor=True),
+        Topic("/odom", "nav_msgs/msg/Odometry", SENSOR_DRIVER, "odom", sensor=True),
         Topic("/tf", "tf2_msgs/msg/TFMessage", reliable(100)),
         Topic("/tf_static", "tf2_msgs/msg/TFMessage", LATCHED),
         Topic(
@@ -94,7 +103,12 @@ TOPICS: dict[str, Topic] = {
         ),
         # A robot without a labelled depth scan: a detector's output in the camera frame
         # (docs/robot.md); the observation node turns it into /observations.
-        Topic("/detections", "errand_interfaces/msg/LabelledDetectionArray", SENSOR),
+        Topic(
+            "/detections",
+            "errand_interfaces/msg/LabelledDetectionArray",
+            SENSOR_DRIVER,
+            sensor=True,
+        ),
         # The robot's command action (errand_interfaces/action/Command, served by the robot,
         # sent by the policy): its goals and results are service calls, which no bag holds; its
         # feedback is a topic, recorded (rcl_action's feedback QoS: reliable, depth 10). The
@@ -241,8 +255,15 @@ def subscription_qos(name: str, depth: int | None = None) -> qos.QoSProfile:
     """The QoS to subscribe to graph topic ``name`` with: its publisher's reliability and
     durability; ``depth`` messages (``None`` = the publisher's depth, 0 = keep all, for a recorder
     that must not drop what it falls behind on; a latched topic never deeper than its
-    publisher's, except keep all)."""
+    publisher's, except keep all). A sensor stream's consumer reads it best effort (REP-2003);
+    a recorder (keep all) reads it reliable."""
     t = TOPICS[name]
+    if t.sensor and depth != 0:
+        return qos.QoSProfile(
+            depth=SENSOR_READER.depth if depth is None else depth,
+            reliability=SENSOR_READER.reliability,
+            durability=SENSOR_READER.durability,
+        )
     if t.latched and depth != 0:
         return latched(t.qos.depth if depth is None else min(depth, t.qos.depth))
     if depth == 0:

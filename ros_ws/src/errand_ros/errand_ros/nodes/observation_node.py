@@ -52,7 +52,8 @@ class ObservationNode(Node):
         graph.subscribe(self, "/office", self._on_office)
         graph.subscribe(self, "/tf_static", self.frames.on_tf_static)
         graph.subscribe(self, "/tf", self.frames.on_tf)
-        graph.subscribe(self, "/odom", self._on_odom)
+        # As deep as the odometry kept: a stalled executor must not lose the poses a stamp needs.
+        graph.subscribe(self, "/odom", self._on_odom, depth=c.odom_buffer)
         graph.subscribe(self, INPUTS[c.input], self._on_input)
         self.published = 0
         self.last_stamp = None  # of the last input processed
