@@ -32,7 +32,8 @@ class PolicyNode(Node):
 
     ROS Parameters: ``PARAMS`` (read-only), read once into ``config``. Subscribers: /office,
     /beliefs, /tasks, /odom, /robot/events, /robot/state (a restarted node takes over from it).
-    Action client: /robot/command (errand_interfaces/action/Command: each decision a goal).
+    Action client: /robot/command (errand_interfaces/action/Command: each decision a goal), made
+    with the agent, so that the simulator, which starts sim time on seeing it, waits for the build.
     Publishers: /policy/decision (candidates with their scores, the choice, the reward since the
     previous decision), /policy/markers (the choice and the runner-up). Idles while the queue
     has no open task, and decides only once the robot's command action server is up.
@@ -47,12 +48,10 @@ class PolicyNode(Node):
         self.config = config_from(declare(self, PARAMS))
         self.reward = self.config.reward
         self.agent = None  # built at once, or on /office's geometry for a kind that needs it
-        self.robot = RobotView()
         self._smoothed = SmoothedBeliefsClient(self, self._maybe_decide)
-        self._ahead, self.standing = PlanAhead(), Standing()
-        self.regions = self.beliefs = self.robot_xy = self._odom_stamp = None  # /office, ...
+        self.robot, self._ahead, self.standing = RobotView(), PlanAhead(), Standing()
+        self.regions = self.beliefs = self.robot_xy = self._odom_stamp = self.commander = None
         self.tasks, self._tasks_stamp = (), None
-        self.commander = RobotCommander(self)
         self._pub_decision = graph.publisher(self, "/policy/decision")
         self._pub_markers = graph.publisher(self, "/policy/markers")
         graph.subscribe(self, "/office", self._on_office)
@@ -83,13 +82,13 @@ class PolicyNode(Node):
     def _start(self, context):
         spec = self.config.spec
         self.agent = Agent(make_policy(spec, context, smoothed=self._smoothed.pop), self.reward)
+        self.commander = RobotCommander(self)
         self._resume()
         self.get_logger().info(spec.describe())
 
     def _smoothed_due(self) -> bool:
         """Learning: ask the tracker for the smoothed beliefs the next backup needs; True while
-        an answer is awaited (then the filtered belief is used, or with mu the latest estimate
-        stands)."""
+        an answer is awaited (then the filtered belief is used, or with mu the latest estimate)."""
         policy = self.agent.policy
         if not getattr(policy, "learning", 0):
             return False
@@ -97,7 +96,8 @@ class PolicyNode(Node):
 
     def destroy_node(self):
         self._ahead.wait()
-        self.commander.client.destroy()  # Node.destroy_node leaves action clients
+        if self.commander:  # Node.destroy_node leaves action clients
+            self.commander.client.destroy()
         if self.standing.ms:
             log_stats_ms(self, "decision latency", self.standing.ms)
         policy, c = getattr(self.agent, "policy", None), self.config
