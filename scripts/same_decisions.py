@@ -2,18 +2,24 @@
 policy reproduce every recorded choice from the bag's own inputs?
 
     python scripts/same_decisions.py BAG_A BAG_B [--weights config/policy/learned.yaml]
+        [--within S]
 
 For each bag: every /policy/decision replayed through a fresh policy_node (the sarsa policy,
 ``--weights``, no learning) on the /beliefs, /odom and /tasks it names (``PolicyNode.replay``).
 Then the two bags' decisions side by side: the chosen command's label and sim time, the first
 place they part. Prints one JSON object; exit 0 when both bags replay exactly and their
-decision sequences agree (same labels, same sim times), 1 otherwise.
+decision sequences agree (the same labels in the same order; with ``--within S``, each pair's
+sim times within S seconds too), 1 otherwise. The graph is paced by the wall clock, so two runs
+of one checkout agree in sim time only to within how late each process saw the clock, and the
+world's answer to a command sent a little later compounds it (up to 2 s over 80 sim s between
+two runs at rtf 2, docs/decisions.md 103); the gaps are printed either way.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -79,13 +85,16 @@ def main(argv=None) -> int:
     ap.add_argument("bag_a", type=Path)
     ap.add_argument("bag_b", type=Path)
     ap.add_argument("--weights", type=Path, default=ROOT / "config" / "policy" / "learned.yaml")
+    ap.add_argument("--within", type=float, default=math.inf, help="sim seconds (default: any)")
     a = ap.parse_args(argv)
     (da, ra), (db, rb) = replayed(a.bag_a, a.weights), replayed(a.bag_b, a.weights)
     n = min(len(da), len(db))
-    parted = next((i for i in range(n) if da[i] != db[i]), None)
+    same = lambda x, y: x[1] == y[1] and abs(x[0] - y[0]) <= a.within  # noqa: E731
+    parted = next((i for i in range(n) if not same(da[i], db[i])), None)
     out = {
         "a": {"bag": str(a.bag_a), "decisions": len(da), "replayed_same": ra},
         "b": {"bag": str(a.bag_b), "decisions": len(db), "replayed_same": rb},
+        "within_s": None if math.isinf(a.within) else a.within,
         "common_prefix": n if parted is None else parted,
         "max_time_gap_s": max((abs(x[0] - y[0]) for x, y in zip(da, db)), default=0.0),
         "same_labels": all(x[1] == y[1] for x, y in zip(da, db)) and len(da) == len(db),

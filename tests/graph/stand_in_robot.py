@@ -419,13 +419,15 @@ class World:
 # ------------------------------------------------------------------------------ the node
 class StandInRobot(Node):
     """The stand-in robot on the graph (see the module). Owns sim time: a steady wall timer
-    runs ``rtf`` sim seconds per wall second in steps of ``STEP_S``."""
+    runs ``rtf`` sim seconds per wall second in steps of ``STEP_S``; while ``paused`` sim time
+    stands (goals, cancels and preemptions are still served, as office_sim serves them while it
+    waits), and it goes on from where it stood."""
 
     def __init__(self, world, *, rtf: float = 4.0, place=None, seed: int = 0, **kwargs):
         super().__init__("stand_in_robot", **kwargs)
         self.world = World(world, place or {})
         self.rng = np.random.default_rng(seed)
-        self.rtf, self.steps, self._wall0 = rtf, 0, None
+        self.rtf, self.steps, self._wall0, self.paused = rtf, 0, None, False
         self.pubs = {name: self.create_publisher(graph.TOPICS[name].msg_class, name,
                                                  graph.TOPICS[name].qos)
                      for name in ("/clock", "/office", "/odom", "/tf", "/tf_static",
@@ -493,6 +495,9 @@ class StandInRobot(Node):
         for cid in self._cancels:
             self.publish_events(self.world.cancel(cid))
         self._cancels = []
+        if self.paused:
+            self._wall0 = now - self.steps * STEP_S / self.rtf
+            return
         due = int((now - self._wall0) * self.rtf / STEP_S) - self.steps
         for _ in range(max(0, min(due, 20))):
             self._step()

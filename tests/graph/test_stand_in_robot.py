@@ -148,7 +148,10 @@ def test_the_stand_in_serves_the_command_action_as_the_simulator_does(spinner):
     status, ev = c.result(c.send(2, RobotCommand.DELIVER, "lab_desk", "book", "alice"))
     assert (status, ev.refused, ev.reason) == (aborted, True, "not holding 'book'")
 
-    # A new goal preempts the running one: FAILED "preempted by command 4", ABORTED.
+    # A new goal preempts the running one: FAILED "preempted by command 4", ABORTED. Sim time
+    # stands meanwhile, so that neither drive can end before the goal that ends it (on a loaded
+    # machine a few wall seconds between two goals are a whole drive at rtf 20).
+    robot.paused = True
     h3 = c.send(3, RobotCommand.MOVE_TO, "meeting_table", duration_s=300.0)
     assert spinner.until(lambda: (RobotEvent.STARTED, "") in c.of(3))
     h4 = c.send(4, RobotCommand.MOVE_TO, "lab_desk", duration_s=300.0)
@@ -161,6 +164,7 @@ def test_the_stand_in_serves_the_command_action_as_the_simulator_does(spinner):
     assert (status, ev.type, ev.reason) == (canceled, RobotEvent.FAILED, "cancelled by its sender")
     state = robot.world.state()
     assert (state.running_id, state.last_command_id, list(state.held)) == (0, 4, ["mug"])
+    robot.paused = False
 
     # A delivery to the person in her region: DELIVERED, a hand-over, nothing held.
     status, ev = c.result(c.send(5, RobotCommand.DELIVER, "lab_desk", "mug", "alice"))
@@ -272,7 +276,7 @@ def _add_tasks_and_wait(s, procs, logs, timeout_s=600.0):
             future = add.call_async(
                 AddTask.Request(object_id=obj, person_id=person, priority=priority)
             )
-        assert answer.accepted, answer.reason
+        assert answer.accepted, answer.reason + "\n" + _tail(logs, ["task_queue"])
 
     def done():
         if dead():
