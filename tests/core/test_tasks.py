@@ -3,6 +3,7 @@
 import re
 
 import pytest
+from full_disk import FullDisk
 from task_requests import BAD_REQUESTS
 
 from errand.tasks import CANCELLED, DELIVERED, FAILED, PENDING, PICKED_UP, TaskError, TaskQueue
@@ -109,3 +110,73 @@ def test_a_malformed_journal_line_is_reported_with_file_and_line_and_the_rest_re
     assert [t.id for t in again.tasks] == [1, 2]
     assert [p.split(": ")[0] for p in again.problems] == [f"{path}:2", f"{path}:3", f"{path}:4"]
     assert "missing key 'id'" in again.problems[1] and "unknown op 'fly'" in again.problems[2]
+
+
+def test_a_journal_cut_mid_write_loads_every_complete_record_and_goes_on_a_new_line(tmp_path):
+    path = tmp_path / "tasks.jsonl"
+    q = queue(path)
+    q.add("mug", "alice", 5.0, t=1.0)
+    q.add("book", "dave", 2.0, t=2.0)
+    whole = path.read_bytes()
+    path.write_bytes(whole[: len(whole) - 9])  # the second record cut mid-write
+    again = queue(path)
+    assert [t.object_id for t in again.tasks] == ["mug"]
+    assert again.problems and f"{path}:2: cut mid-write" in again.problems[0]
+    again.add("laptop", "dave", 1.0, t=3.0)  # appended after the cut tail, on a line of its own
+    third = queue(path)
+    assert [t.object_id for t in third.tasks] == ["mug", "laptop"]
+    assert len(third.problems) == 1 and "cut mid-write" not in third.problems[0]
+    third.add("book", "dave", 2.0, t=4.0)
+    assert [t.object_id for t in queue(path).tasks] == ["mug", "laptop", "book"]
+
+
+@pytest.mark.parametrize("room", [0, 30], ids=["nothing written", "cut part-way"])
+def test_a_full_disk_refuses_a_users_change_keeps_the_robots_and_leaves_no_torn_record(
+    tmp_path, monkeypatch, room
+):
+    from errand.tasks import queue as queue_module
+
+    path = tmp_path / "tasks.jsonl"
+    q = queue(path)
+    q.add("mug", "alice", 5.0, t=1.0)
+    before = path.read_bytes()
+    monkeypatch.setattr(queue_module, "os", FullDisk(room))
+    with pytest.raises(TaskError, match="cannot write the journal: No space left on device"):
+        q.add("book", "dave", 2.0, t=2.0)
+    with pytest.raises(TaskError, match="No space left on device"):
+        q.cancel(1, t=2.5)
+    assert [(t.id, t.status) for t in q.tasks] == [(1, PENDING)] and path.read_bytes() == before
+    # What the robot did happened: applied, and held until the journal can take it.
+    q.picked_up("mug", t=3.0)
+    assert q.tasks[0].status == PICKED_UP and [r["op"] for r in q.unwritten] == ["picked_up"]
+    assert q.write_error == "No space left on device" and path.read_bytes() == before
+    monkeypatch.undo()
+    q.add("book", "dave", 2.0, t=4.0)  # room again: the backlog goes first
+    assert q.unwritten == [] and q.write_error == ""
+    again = queue(path)
+    assert again.tasks == q.tasks and again.problems == []
+
+
+def test_a_journal_on_a_disk_that_is_really_full_refuses_the_task_until_there_is_room(tiny_disk):
+    mnt, fill = tiny_disk
+    path = mnt / "tasks.jsonl"
+    q = queue(path)
+    q.add("mug", "alice", 5.0, t=1.0)
+    filler = fill()
+    # The journal's last page still has room: records go in until it is full, then the refusal.
+    refusal, t = None, 2.0
+    while refusal is None and t < 500:
+        try:
+            if q.open_tasks():
+                q.cancel(q.open_tasks()[0].id, t=t)
+            else:
+                q.add("mug", "alice", 5.0, t=t)
+        except TaskError as exc:
+            refusal = str(exc)
+        t += 1.0
+    assert refusal and "cannot write the journal: No space left on device" in refusal
+    assert queue(path).tasks == q.tasks  # every accepted change, and no torn record
+    filler.unlink()
+    q.add("book", "dave", 2.0, t=t)
+    again = queue(path)
+    assert again.tasks == q.tasks and again.problems == []

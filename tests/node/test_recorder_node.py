@@ -5,6 +5,7 @@ import sys
 import threading
 import time
 
+import numpy as np
 import rclpy
 from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
@@ -156,3 +157,67 @@ def test_a_sensor_stream_is_offered_reliable_read_best_effort_and_recorded_relia
     foreign.publish(LaserScan())
     assert harness.spin_until(lambda: len(got) == 2)
     assert rec.received["/scan"] == 1
+
+
+def _scans_into(harness, context, bag):
+    """A recorder of /scan into ``bag`` and a publisher of scans matched to it."""
+    from sensor_msgs.msg import LaserScan
+
+    rec = harness.add(
+        RecorderNode(
+            context=context,
+            parameter_overrides=[
+                Parameter("bag", value=str(bag)),
+                Parameter("topics", value=["/scan"]),
+                Parameter("chunk_size_kib", value=1),
+            ],
+        )
+    )
+    node = harness.add(rclpy.create_node("scanner", context=context))
+    pub = graph.publisher(node, "/scan")
+    assert harness.spin_until(lambda: pub.get_subscription_count() == 1)
+    rng = np.random.default_rng(0)  # ranges that do not compress: every chunk is written
+    return rec, lambda: pub.publish(LaserScan(ranges=rng.random(360, dtype=np.float32).tolist()))
+
+
+def _stops_and_goes_on(harness, rec, send):
+    from errand_ros.health.diagnostics import ERROR
+
+    assert harness.spin_until(lambda: rec.stopped, timeout_s=30.0)
+    assert rec.stopped == "cannot write the bag: No space left on device"
+    report = rec.health.report()
+    assert report.level == ERROR and "recording stopped" in report.message
+    n = rec.received["/scan"]
+    send()  # the node lives on, and records no more
+    harness.spin_until(lambda: False, timeout_s=0.3)
+    assert rec.received["/scan"] == n
+    harness.nodes.remove(rec)
+    harness.executor.remove_node(rec)
+    rec.destroy_node()  # no footer to write: no exception either
+
+
+def test_a_bag_that_cannot_be_written_stops_the_recording_not_the_node(
+    harness, context, tmp_path, monkeypatch
+):
+    import errno
+    import os
+
+    rec, send = _scans_into(harness, context, tmp_path / "full")
+    send()
+    assert harness.spin_until(lambda: rec.received["/scan"] == 1)
+
+    def full(*_a, **_k):
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+    monkeypatch.setattr(rec.writer, "write", full)
+    send()
+    _stops_and_goes_on(harness, rec, send)
+
+
+def test_a_recorder_on_a_disk_that_fills_up_stops_with_the_reason(harness, context, tiny_disk):
+    mnt, fill = tiny_disk
+    rec, send = _scans_into(harness, context, mnt / "bag")
+    fill()
+    for _ in range(50):  # 1 KiB chunks of 1.4 kB scans: 72 kB, far more than fits
+        send()
+    _stops_and_goes_on(harness, rec, send)

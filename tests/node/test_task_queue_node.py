@@ -129,3 +129,32 @@ def test_a_restarted_queue_has_every_accepted_task_with_its_status(harness, tmp_
     again = start(harness, journal)
     assert harness.spin_until(lambda: again.queue is not None)  # /office is latched
     assert again.queue.tasks == before
+
+
+def test_a_full_disk_refuses_new_tasks_with_the_reason_and_the_robot_is_still_followed(
+    harness, tmp_path, office_msg, monkeypatch
+):
+    from full_disk import FullDisk
+
+    from errand.tasks import queue as queue_module
+    from errand_ros.health.diagnostics import ERROR
+
+    journal = tmp_path / "tasks.jsonl"
+    node = start(harness, journal)
+    client = Client(harness)
+    client.office.publish(office_msg)
+    assert harness.spin_until(lambda: node.queue is not None)
+    assert client.add("mug", "alice").accepted
+    monkeypatch.setattr(queue_module, "os", FullDisk())
+    refused = client.add("book", "bob")
+    assert not refused.accepted
+    assert refused.reason.startswith("cannot write the journal: No space left on device")
+    client.event(RobotEvent.PICKED_UP, "mug")  # what the robot did is followed all the same
+    assert harness.spin_until(lambda: client.statuses() == {1: Task.STATUS_PICKED_UP})
+    report = node.health.report()
+    assert report.level == ERROR and "No space left on device" in report.message
+    assert report.values["journal_unwritten"] == 1
+    monkeypatch.undo()
+    assert client.add("book", "bob").accepted  # room again: the pick-up is written first
+    again = tasks.TaskQueue(node.queue.objects, node.queue.people, journal)
+    assert again.tasks == node.queue.tasks and again.problems == []

@@ -129,6 +129,17 @@ class BagWriter:
         self.closed = True
         return self.dir
 
+    def abandon(self) -> None:
+        """Close the file as far as it was written, with no footer and no metadata.yaml (after
+        a write failed: a full disk); ``errand bag recover`` keeps every complete message."""
+        if self.closed:
+            return
+        self.closed = True
+        try:
+            self._f.close()
+        except OSError:
+            pass
+
     def __enter__(self):
         return self
 

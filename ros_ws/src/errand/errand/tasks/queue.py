@@ -31,7 +31,13 @@ Every accepted change is one JSON line ``{"op": "add" | "cancel" | "picked_up" |
 "failed" | "act_failed", "id": ..., "t": ..., ...}``, flushed and fsync'd before the change is
 acknowledged, so a process that dies loses no accepted task. At start the journal is replayed
 through the same transitions; a malformed line is reported with file and line number, and the rest
-is replayed.
+is replayed. A last line cut mid-write (no newline at its end) is reported so, and the next record
+starts on a line of its own.
+
+A journal that cannot be written (a full disk): a user's change (add, cancel) is refused with
+the reason and changes nothing; what the robot did (a pick-up, a hand-over, a failure) happened
+whatever the disk says, so it is applied and kept in ``unwritten``, written ahead of the next
+record that can be. A write that fails part-way is cut back, so no torn record is left behind.
 """
 
 from __future__ import annotations
@@ -68,6 +74,10 @@ def failed_command(event_type: int, command_type: int) -> bool:
 
 class TaskError(ValueError):
     """A request the queue refuses; the message is the reason."""
+
+
+#: Journal operations a user asks for: refused when the journal cannot hold them.
+USER_OPS = frozenset({"add", "cancel"})
 
 
 @dataclass(frozen=True)
@@ -109,6 +119,9 @@ class TaskQueue:
         self.handed_over: dict[str, tuple[str, float]] = {}  # object -> (person, sim time)
         self.journal = Path(journal) if journal is not None else None
         self.problems: list[str] = []  # journal lines that could not be replayed
+        self.unwritten: list[dict] = []  # the robot's changes a full journal could not take yet
+        self.write_error = ""  # the last journal write's error ("" once one succeeds)
+        self._torn = False  # the journal ends mid-line: the next record starts a new one
         if self.journal is not None:
             self._replay()
 
@@ -244,15 +257,42 @@ class TaskQueue:
         return max(self._tasks, default=0) + 1
 
     def _apply(self, record: dict, write: bool = True) -> Task:
-        """Apply one journal record; write it (flushed, fsync'd) first when it is new."""
+        """Apply one journal record; write it (flushed, fsync'd) first when it is new (the
+        module's Journal section says what a failed write does)."""
         task = self._transition(record)
         if write and self.journal is not None:
-            with open(self.journal, "a") as f:
-                f.write(json.dumps(record, sort_keys=True) + "\n")
-                f.flush()
-                os.fsync(f.fileno())
+            try:
+                self._write([*self.unwritten, record])
+                self.unwritten, self.write_error = [], ""
+            except OSError as exc:
+                self.write_error = exc.strerror or str(exc)
+                if record["op"] in USER_OPS:
+                    raise TaskError(
+                        f"cannot write the journal: {self.write_error} ({self.journal})"
+                    ) from None
+                self.unwritten.append(record)
         self._tasks[task.id] = task
         return task
+
+    def _write(self, records: list[dict]) -> None:
+        """Append ``records`` as whole lines, fsync'd; on an error, cut the file back to where
+        it was and raise."""
+        lines = "".join(json.dumps(r, sort_keys=True) + "\n" for r in records)
+        data = (("\n" if self._torn else "") + lines).encode()
+        fd = os.open(self.journal, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+        try:
+            start = os.lseek(fd, 0, os.SEEK_END)
+            try:
+                done = 0
+                while done < len(data):
+                    done += os.write(fd, data[done:])
+                os.fsync(fd)
+            except OSError:
+                os.ftruncate(fd, start)
+                raise
+        finally:
+            os.close(fd)
+        self._torn = False
 
     def _transition(self, r: dict) -> Task:
         op, t = r["op"], float(r["t"])
@@ -283,7 +323,10 @@ class TaskQueue:
         if not self.journal.exists():
             self.journal.parent.mkdir(parents=True, exist_ok=True)
             return
-        for n, line in enumerate(self.journal.read_text().splitlines(), start=1):
+        text = self.journal.read_text()
+        self._torn = bool(text) and not text.endswith("\n")
+        lines = text.splitlines()
+        for n, line in enumerate(lines, start=1):
             if not line.strip():
                 continue
             try:
@@ -295,6 +338,8 @@ class TaskQueue:
                 self._apply(record, write=False)
             except (ValueError, KeyError, TypeError) as exc:
                 what = f"missing key {exc}" if isinstance(exc, KeyError) else str(exc)
+                if self._torn and n == len(lines):
+                    what = f"cut mid-write ({len(line.encode())} bytes, no newline): {what}"
                 self.problems.append(f"{self.journal}:{n}: {what}; line skipped")
 
 

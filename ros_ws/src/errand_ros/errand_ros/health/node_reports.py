@@ -24,7 +24,7 @@ from __future__ import annotations
 import statistics
 
 from errand_ros import graph
-from errand_ros.health.diagnostics import OK, WARN, Health, Rate, Recent, Report, lag_s
+from errand_ros.health.diagnostics import ERROR, OK, WARN, Health, Rate, Recent, Report, lag_s
 
 WINDOW_S = 5.0
 LAG_WARN_S = 10.0
@@ -140,7 +140,8 @@ def policy(node) -> Health:
 
 
 def task_queue(node) -> Health:
-    """task_queue_node: tasks, open tasks, the journal's size and the lines it could not replay."""
+    """task_queue_node: tasks, open tasks, the journal's size, the lines it could not replay, and
+    whether it can be written (ERROR while not)."""
 
     def report() -> Report:
         q = node.queue
@@ -152,7 +153,11 @@ def task_queue(node) -> Health:
             "open_tasks": len(q.open_tasks()),
             "journal_bytes": journal.stat().st_size if journal and journal.exists() else None,
             "journal_problems": len(q.problems),
+            "journal_unwritten": len(q.unwritten),
         }
+        if q.write_error:
+            held = f"{len(q.unwritten)} robot changes held in memory"
+            return Report(ERROR, f"cannot write the journal: {q.write_error} ({held})", values)
         bad = f"{len(q.problems)} journal lines could not be replayed (see its log)"
         return _judged(values, bad if q.problems else "")
 
@@ -160,7 +165,8 @@ def task_queue(node) -> Health:
 
 
 def recorder(node) -> Health:
-    """recorder_node: messages per second, and the messages lost before reaching the bag."""
+    """recorder_node: messages per second, the messages lost before reaching the bag, and
+    whether it still records (ERROR once a write failed)."""
     rate = Rate(lambda: sum(node.received.values()), WINDOW_S)
 
     def report() -> Report:
@@ -176,6 +182,8 @@ def recorder(node) -> Health:
             "topics": len(node.received),
             "lost": sum(n for n in lost.values() if n),
         }
+        if node.stopped:
+            return Report(ERROR, f"{node.stopped}: recording stopped", values)
         bad = f"lost {sum(reliable.values())} messages of reliable topics: {reliable}"
         return _judged(values, bad if reliable else "")
 

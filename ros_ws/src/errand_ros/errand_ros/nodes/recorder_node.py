@@ -20,7 +20,9 @@ class RecorderNode(Node):
     """Subscribes raw (serialized) to the chosen topics and writes every message to the bag with
     log_time = receive time on the node clock (sim time) and publish_time = the source timestamp.
     Messages that never reached it (gaps in each publisher's sequence numbers) are counted per
-    topic, logged, and written into metadata.yaml, where ``errand bag info`` reports them.
+    topic, logged, and written into metadata.yaml, where ``errand bag info`` reports them. A bag
+    that cannot be written (a full disk) stops the recording, not the node: ``stopped`` says why,
+    its /diagnostics report is ERROR, and the graph goes on.
 
     ROS Parameters: see ``PARAMS``, read once into ``config`` (RecorderNodeConfig).
     Subscribers: the recorded topics, raw. The bag is finalised (footer, metadata.yaml) when the
@@ -35,6 +37,7 @@ class RecorderNode(Node):
         except (FileExistsError, OSError) as exc:
             raise ParameterError(f"parameter 'bag': {exc}") from None
         self.received = {}
+        self.stopped = ""  # why the recording stopped ("" while it records)
         self.loss = LossCounter()
         self._subs = {}
         topics = list(c.topics)
@@ -64,11 +67,11 @@ class RecorderNode(Node):
 
     def _check_ready(self):
         """Every producer the run will have is matched: nothing it sends from now on is missed."""
-        missing = [
-            t
-            for t in self._ready_topics
-            if t not in self._subs or self._subs[t].get_publisher_count() < 1
-        ]
+        missing = []  # none once the recording stopped: the graph goes on without it
+        if not self.stopped:
+            subs = self._subs
+            missing = [t for t in self._ready_topics
+                       if t not in subs or subs[t].get_publisher_count() < 1]  # fmt: skip
         waited = time.monotonic() - self._ready_since
         if missing and waited < 30.0:
             return
@@ -102,6 +105,8 @@ class RecorderNode(Node):
         self._subs[name] = sub
 
     def _look(self):
+        if self.stopped:
+            return
         for name, types in self.get_topic_names_and_types():
             if name in self._subs:
                 if self.count_publishers(name) > 1:
@@ -112,10 +117,28 @@ class RecorderNode(Node):
                 self._pending.discard(name)
 
     def _on_message(self, topic: str, data: bytes, info: dict):
+        if self.stopped:
+            return
         now = self.get_clock().now().nanoseconds
-        self.writer.write(topic, data, now, info.get("source_timestamp", now))
+        try:
+            self.writer.write(topic, data, now, info.get("source_timestamp", now))
+        except OSError as exc:
+            self._stop(exc)
+            return
         self.received[topic] += 1
         self.loss.received(topic, info.get("publication_sequence_number"))
+
+    def _stop(self, exc: OSError) -> None:
+        """The bag cannot be written: stop recording, keep the node (and the graph) running."""
+        n = sum(self.received.values())
+        self.stopped = f"cannot write the bag: {exc.strerror or exc}"
+        for sub in self._subs.values():
+            self.destroy_subscription(sub)
+        self.writer.abandon()
+        self.get_logger().error(
+            f"{self.stopped}; recording stopped after {n} messages, the graph goes on ('errand "
+            f"bag recover {self.writer.dir}' keeps every complete message)"
+        )
 
     def drain(self, executor, quiet_s: float = 0.3, limit_s: float = 8.0) -> None:
         """After the stop signal: record what is still queued (a recorder that fell behind has a
@@ -124,7 +147,15 @@ class RecorderNode(Node):
 
     def destroy_node(self):
         lost = self.loss.lost()
-        path = self.writer.close(lost)
+        if not self.stopped:
+            try:
+                self.writer.close(lost)
+            except OSError as exc:  # the footer or metadata.yaml did not fit
+                self._stop(exc)
+        if self.stopped:
+            self.get_logger().error(f"bag {self.writer.dir} not finished: {self.stopped}")
+            return super().destroy_node()
+        path = self.writer.dir
         counts = {t: n for t, n in self.received.items() if n}
         self.get_logger().info(f"bag {path} closed: {sum(counts.values())} messages {counts}")
         early = self.loss.before_first()
