@@ -37,6 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from errand_spec.codes import (
+    CANCELLED_REASON,
     COMMAND_NAMES,
     DELIVER,
     DELIVERED,
@@ -45,6 +46,7 @@ from errand_spec.codes import (
     MOVE_TO,
     PICK_UP,
     PICKED_UP,
+    PREEMPTED_REASON,
     STARTED,
     STOP,
     TIMED_OUT,
@@ -185,7 +187,7 @@ class CommandRunner:
         events = []
         if self.current is not None:
             events.append(
-                self._event(FAILED, self.current, f"preempted by command {cmd.command_id}")
+                self._event(FAILED, self.current, PREEMPTED_REASON.format(cmd.command_id))
             )
             self.current = None
         self.follower.follow(None)
@@ -215,7 +217,7 @@ class CommandRunner:
         sender" and the robot stands still. No events when another command (or none) runs."""
         if self.current is None or self.current.command_id != command_id:
             return []
-        return [self._finish(FAILED, "cancelled by its sender")]
+        return [self._finish(FAILED, CANCELLED_REASON)]
 
     def progress(self) -> Progress | None:
         """The running command's :class:`Progress` (None when none runs)."""

@@ -66,6 +66,10 @@ def test_what_counts_against_the_budget():
     assert failed_command(TIMED_OUT, PICK_UP_) and failed_command(TIMED_OUT, DELIVER)
     assert not failed_command(TIMED_OUT, MOVE_TO)  # "move towards r for t s": its normal end
     assert not failed_command(DONE, MOVE_TO)
+    # Withdrawn, not failed: a newer command preempted it, its sender cancelled it.
+    assert not failed_command(FAILED_, DELIVER, "preempted by command 12")
+    assert not failed_command(FAILED_, PICK_UP_, "cancelled by its sender")
+    assert failed_command(FAILED_, PICK_UP_, "'mug' was not seen in region 'lab'")
 
 
 def test_the_robots_report_catches_a_queue_up_with_events_it_missed():

@@ -70,3 +70,23 @@ def test_failed_commands_count_against_the_budget_and_end_the_task(harness, tmp_
     reason = client.queues[-1].tasks[0].reason
     assert reason == "gave up after 2 failed commands (the last: region 'b' is unreachable)"
     assert rclpy.ok(context=harness.context)
+
+
+def test_a_withdrawn_command_does_not_count_against_the_budget(harness, tmp_path):
+    """A user's STOP or a newer command preempts a task's command, a client cancels it: none of
+    it says the task cannot be done, so only the two real failures end it."""
+    client = Client(harness)
+    client.office.publish(office_msgs.office_msg(make_world("default", seed=0), to_time(0.0)))
+    node = start(harness, tmp_path / "tasks.jsonl", budget=2)
+    assert harness.spin_until(lambda: node.queue is not None)
+    assert client.add("mug", "alice").accepted
+    reasons = ["preempted by command 7", "cancelled by its sender"] * 3
+    reasons += ["'mug' was not seen in region 'a'", "region 'b' is unreachable"]
+    for i, why in enumerate(reasons):
+        ev = RobotEvent(type=RobotEvent.FAILED, command_type=RobotCommand.PICK_UP,
+                        task_id=1, object_id="mug", reason=why)  # fmt: skip
+        ev.header.stamp = to_time(5.0 + i)
+        client.events.publish(ev)
+    assert harness.spin_until(lambda: client.statuses().get(1) == tasks.FAILED)
+    reason = client.queues[-1].tasks[0].reason
+    assert reason == "gave up after 2 failed commands (the last: region 'b' is unreachable)"

@@ -21,5 +21,16 @@ EVENT_NAMES = {
     STARTED: "STARTED",
 }
 
+#: RobotEvent.reason of a FAILED that withdrew a command rather than failed it: a newer command
+#: preempted it, or its sender cancelled it. Every robot words them so (docs/robot.md).
+CANCELLED_REASON = "cancelled by its sender"
+PREEMPTED_REASON = "preempted by command {}"
+
+
+def withdrawn(reason: str) -> bool:
+    """Whether a FAILED event's ``reason`` says its command was withdrawn, not failed."""
+    return reason == CANCELLED_REASON or reason.startswith(PREEMPTED_REASON.format(""))
+
+
 #: EntityModel.kind
 PERSON, OBJECT = 1, 2

@@ -218,7 +218,7 @@ def _route(events, queue: TaskQueue, tracker: Tracker, agent: Agent, result) -> 
             for a in result.attempts[-1:]:
                 if a.command_id == ev.command_id and a.outcome < 0:
                     a.outcome, a.reason = ev.type, ev.reason
-        if failed_command(ev.type, ev.command_type):
+        if failed_command(ev.type, ev.command_type, ev.reason):
             queue.command_failed(ev.task_id, ev.object_id, ev.reason, ev.t, ev.refused, ev.held)
         if ev.type == EVENT_PICKED_UP:
             queue.picked_up(ev.object_id, ev.t)

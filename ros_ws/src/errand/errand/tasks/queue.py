@@ -48,6 +48,8 @@ import os
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+from errand_spec.codes import withdrawn
+
 from ..policy.core import DELIVER, EVENT_FAILED, EVENT_TIMED_OUT, PICK_UP
 
 #: Statuses, equal to errand_interfaces/Task's STATUS_* constants (a node test checks it).
@@ -63,10 +65,13 @@ STATUS_NAMES = {
 OPEN = frozenset({PENDING, ACTIVE, PICKED_UP})
 
 
-def failed_command(event_type: int, command_type: int) -> bool:
+def failed_command(event_type: int, command_type: int, reason: str = "") -> bool:
     """A robot event that counts against its task's failure budget: FAILED of any command, and
     TIMED_OUT of a pick-up or delivery (a move's TIMED_OUT is its normal end: "move towards r for
-    t seconds")."""
+    t seconds"); not a command withdrawn (preempted by a newer one, cancelled by its sender:
+    ``errand_spec.codes.withdrawn``), which says nothing of whether the task can be done."""
+    if event_type == EVENT_FAILED and withdrawn(reason):
+        return False
     return event_type == EVENT_FAILED or (
         event_type == EVENT_TIMED_OUT and command_type in (PICK_UP, DELIVER)
     )

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from errand_interfaces.action import Command
 from errand_interfaces.msg import RobotCommand, RobotEvent
+from errand_spec.codes import CANCELLED_REASON
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.task import Future
 
@@ -25,8 +26,8 @@ PHASES = {
     "approaching": Command.Feedback.PHASE_APPROACHING,
     "handing": Command.Feedback.PHASE_HANDING,
 }
-#: The reason a withdrawn command's FAILED event gives (office_sim.commands.CommandRunner.cancel).
-CANCELLED = "cancelled by its sender"
+#: The reason a cancelled command's FAILED event gives (errand_spec.codes).
+CANCELLED = CANCELLED_REASON
 
 
 def succeeded(event: RobotEvent) -> bool:

@@ -7,7 +7,7 @@ from types import SimpleNamespace
 
 from action_msgs.msg import GoalStatus
 from errand_interfaces.msg import Refusal, RobotCommand as C, RobotEvent as E, RobotState
-from errand_spec.codes import COMMAND_NAMES
+from errand_spec.codes import COMMAND_NAMES, PREEMPTED_REASON
 from geometry_msgs.msg import Point, Pose, PoseStamped
 from nav2_msgs.action import NavigateToPose
 from rclpy.action import ActionClient
@@ -76,7 +76,7 @@ class Nav2AdapterNode(Node):
         self.last_command_id = max(self.last_command_id, cmd.command_id)
         if why := self._problem(cmd):
             return self._publish([self._event(E.FAILED, cmd, why, refused=True)])
-        preempted = f"preempted by command {cmd.command_id}"
+        preempted = PREEMPTED_REASON.format(cmd.command_id)
         events = [self._end(E.FAILED, preempted)] if self.running is not None else []
         if cmd.type == C.STOP:
             return self._publish([*events, self._event(E.DONE, cmd)])

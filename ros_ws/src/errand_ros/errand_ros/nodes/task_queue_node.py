@@ -127,7 +127,7 @@ class TaskQueueNode(Node):
             changed = self.queue.picked_up(msg.object_id, t)
         elif msg.type == RobotEvent.DELIVERED:
             changed = self.queue.delivered(msg.object_id, msg.person_id, t)
-        elif failed_command(msg.type, msg.command_type):
+        elif failed_command(msg.type, msg.command_type, msg.reason):
             changed = self.queue.command_failed(
                 msg.task_id, msg.object_id, msg.reason, t, msg.refused, msg.held
             )
