@@ -204,8 +204,9 @@ LIB="$ROOT/ros_ws/install/errand_ros/lib/errand_ros"
 declare -A PIDS=()
 declare -A CMDS=() RESPAWNS=()
 # Nodes restarted when they die, like launch's respawn=True: they keep their state in files
-# (the task queue its journal), so a restart loses nothing that was accepted.
-RESPAWN="task_queue policy"
+# (the task queue its journal) or rebuild it from the latched topics (the tracker what the robot
+# holds, from /robot/state), so a restart loses nothing that was accepted.
+RESPAWN="observation tracker task_queue policy"
 start() {  # start NAME EXECUTABLE ARGS...
   local name="$1"; shift
   CMDS[$name]="$(printf '%q ' "$@")"

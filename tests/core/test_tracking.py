@@ -362,6 +362,20 @@ def test_a_held_object_is_not_pushed_anywhere_by_negative_information(kind):
     assert tr.delivered_to("cup") and tr.delivered[0] and not tr.held[0]
 
 
+def test_a_tracker_started_late_learns_what_the_robot_holds_and_handed_over_from_its_report():
+    fixed = np.eye(3)
+    entities = [entity((0.0, 0.9, 0.1), fixed, e) for e in ("cup", "pen", "key")]
+    tr = Tracker(REGIONS, entities, "region", FilterConfig(300), rng=np.random.default_rng(4))
+    assert tr.robot_reported(["cup"], ["pen", "nobody"]) == ["cup", "pen"]
+    assert list(tr.held) == [True, False, False] and list(tr.delivered) == [False, True, False]
+    assert tr.robot_reported(["cup"], ["pen"]) == []  # known already: nothing changes
+    tr.process(TrackerObservation(1.0, blind_fov(), MODEL))
+    tr.delivered_to("cup", t=2.0)  # an event still to apply is not overridden by a report
+    assert tr.robot_reported(["cup"], []) == [] and tr.pending_events == 1
+    tr.process(TrackerObservation(2.5, blind_fov(), MODEL))
+    assert tr.delivered[0] and not tr.held[0]
+
+
 @pytest.mark.parametrize("kind", KINDS)
 def test_smoothed_at_a_past_stamp_is_the_fixed_lag_marginal_of_the_update_then(kind, rng):
     tr = Tracker(REGIONS, [entity()], kind, FilterConfig(300, lag=4), rng=rng)

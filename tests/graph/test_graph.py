@@ -115,16 +115,27 @@ def test_a_signal_stops_every_node_cleanly(run_sh, tmp_path, sig, when):
     assert not any(alive(p) for p in pids.values())
 
 
-def test_a_node_that_dies_is_named_and_the_rest_are_stopped(run_sh, tmp_path):
-    run = run_sh("--run-dir", str(tmp_path / "logs"))
-    run.wait_for(r"started tracker")
-    time.sleep(3.0)
+def test_the_simulators_death_is_named_with_its_log_and_stops_the_rest_keeping_every_task(
+    run_sh, tmp_path
+):
+    logs = tmp_path / "logs"
+    run = run_sh("--run-dir", str(logs))
+    run.wait_for(r"started policy")
+    journal, policy = logs / "tasks.jsonl", logs / "policy.log"
+    deadline = time.monotonic() + 120.0  # mid-delivery: the tasks journalled, a decision made
+    while not (journal.exists() and journal.read_text().count('"op": "add"') == 3
+               and "decision at" in policy.read_text()):  # fmt: skip
+        assert time.monotonic() < deadline and run.proc.poll() is None, run.output()
+        time.sleep(0.2)
     pids = run.pids()
-    subprocess.run(["kill", "-KILL", str(pids["observation"])], check=True)
-    rc = run.proc.wait(timeout=20)
-    assert rc != 0
-    assert "node 'observation' died" in run.output()
-    assert not alive(pids["sim"])
+    subprocess.run(["kill", "-KILL", str(pids["sim"])], check=True)
+    assert run.proc.wait(timeout=60) == 1, run.output()
+    out = run.output()
+    assert "node 'sim' died with status" in out
+    last = (logs / "sim.log").read_text().splitlines()[-1]
+    assert last in out  # its log's end, shown
+    assert not any(alive(p) for p in pids.values())
+    assert journal.read_text().count('"op": "add"') == 3  # every accepted task kept
 
 
 def test_a_malformed_scenario_stops_the_run_with_the_reason(run_sh, tmp_path):

@@ -1,7 +1,9 @@
 """Every accepted task ends, through the real graph: a task for an object already delivered is
 refused with the reason, a policy killed while the robot carries an object is respawned and takes
-over, a task queue killed at several moments of a delivery (one while the robot delivers) loses no
-outcome, and a task whose object the robot cannot reach fails by the failure budget."""
+over, each of observation, tracker, queue and policy killed mid-delivery is respawned and every
+task delivered, a task queue killed at several moments of a delivery (one while the robot
+delivers) loses no outcome, and a task whose object the robot cannot reach fails by the failure
+budget."""
 
 import re
 import signal
@@ -68,8 +70,8 @@ class Graph:
         assert self.run.proc.wait(timeout=60) == 0, self.run.output()[-3000:]
 
 
-def start(run_sh, domain_env, tmp_path, *args) -> Graph:
-    run = run_sh("--rtf", "10", "--run-dir", str(tmp_path / "logs"), *args)
+def start(run_sh, domain_env, tmp_path, *args, rtf: str = "10") -> Graph:
+    run = run_sh("--rtf", rtf, "--run-dir", str(tmp_path / "logs"), *args)
     run.wait_for(r"started task_queue")
     g = Graph(run, domain_env)
     g.until(lambda t: len(t) > 0, what="the queue's tasks")
@@ -157,6 +159,41 @@ def test_a_policy_killed_while_the_robot_carries_is_respawned_and_every_task_del
     sim = (tmp_path / "logs" / "sim.log").read_text()
     refusals = ("hands full", "already holding", "already delivered", "not holding")
     assert not [r for r in refusals if r in log or r in sim]
+    assert alive(g.run.pids()["sim"])
+    g.stop()
+
+
+@pytest.mark.timeout(900)
+def test_each_node_but_the_simulator_killed_mid_delivery_is_respawned_and_every_task_delivered(
+    run_sh, domain_env, tmp_path
+):
+    g = start(run_sh, domain_env, tmp_path, rtf="2")
+    probe = RobotState(domain_env)
+
+    def kill(name):
+        old = g.kill(name)
+        g.run.wait_for(rf"node '{name}' died with status -?\d+; respawning it")
+        g.respawned(name, old)
+
+    try:
+        # The first object in the robot's hands: the tracker and the observation node go.
+        probe.until(lambda m: len(m.held) >= 1)
+        kill("tracker")
+        kill("observation")
+        # Its hand-over: the queue goes, then the policy, with tasks still to serve.
+        probe.until(lambda m: len(m.handovers) >= 1)
+        kill("task_queue")
+        assert len(probe.last.handovers) < len(DEFAULT_TASKS), "nothing left to serve"
+        kill("policy")
+    finally:
+        probe.close()
+    g.all_delivered()
+    logs = {n: (tmp_path / "logs" / f"{n}.log").read_text() for n in
+            ("sim", "observation", "tracker", "task_queue", "policy")}  # fmt: skip
+    # The respawned tracker took what the robot holds or handed over from its report.
+    assert "from the robot's report:" in logs["tracker"].split("run.sh: respawn 1")[1]
+    refusals = ("hands full", "already holding", "already delivered", "not holding")
+    assert not [r for r in refusals for text in logs.values() if r in text]
     assert alive(g.run.pids()["sim"])
     g.stop()
 

@@ -113,6 +113,21 @@ class Tracker:
         """``entity_id`` was handed over at ``t``: with its person, out of the search, frozen."""
         return self._event(entity_id, t, held=False)
 
+    def robot_reported(self, held, delivered) -> list[str]:
+        """The robot's own report: the objects it holds and those it has handed over. An entity
+        the tracker did not know so (it started after the events: a respawn) is set at once,
+        unless an event of its own is still to apply. Returns the ids it changed."""
+        changed = []
+        for ids, as_held in ((held, True), (delivered, False)):
+            for e in ids:
+                i = self._index.get(e)
+                if i is None or any(p[1] == i for p in self._pending):
+                    continue
+                if (self.held[i], self.delivered[i]) != (as_held, not as_held):
+                    self.held[i], self.delivered[i] = as_held, not as_held
+                    changed.append(e)
+        return changed
+
     @property
     def pending_events(self) -> int:
         """Pick-ups and deliveries received but not yet applied (stamped after the last

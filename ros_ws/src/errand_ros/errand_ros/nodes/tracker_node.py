@@ -27,8 +27,9 @@ class TrackerNode(Node):
 
     ROS Parameters: see ``PARAMS`` (read-only), read once into ``config`` (TrackerNodeConfig).
     Subscribers: /office (transient local), /observations (rebuilt when it goes quiet while the
-    clock runs: QuietInput), /robot/events (held and delivered objects), /plan (the robot's
-    route, drawn in /beliefs/markers).
+    clock runs: QuietInput), /robot/events (held and delivered objects), /robot/state (the same
+    from the robot's own report, latched: a respawned tracker learns them at once), /plan (the
+    robot's route, drawn in /beliefs/markers).
     Publishers: /beliefs (filtered, at the observation's stamp), /beliefs/smoothed (fixed-lag
     smoothed, stamped with the time ``lag`` updates back), /beliefs/markers (the filtered
     beliefs as a MarkerArray, every ``markers_period_s``), /diagnostics (node_reports).
@@ -53,6 +54,8 @@ class TrackerNode(Node):
             self, "/observations", self._on_observations, 50, c.resubscribe_after_s
         )
         graph.subscribe(self, "/robot/events", self._on_event)
+        self._robot = None  # the latest /robot/state
+        graph.subscribe(self, "/robot/state", self._on_robot_state)
         self._plan = None  # the latest /plan: the route the markers draw
         graph.subscribe(self, "/plan", self._on_plan)
         self.create_service(SmoothedBeliefs, "/tracker/smoothed_at", self._on_smoothed_at)
@@ -79,6 +82,18 @@ class TrackerNode(Node):
             f"tracking {len(priors)} entities over {regions.size} regions of "
             f"'{msg.name}' ({self.tracker.filter.num_particles} particles each)"
         )
+        if self._robot is not None:
+            self._on_robot_state(self._robot)
+
+    def _on_robot_state(self, msg):
+        """What the robot holds and has handed over, from its own report."""
+        self._robot = msg
+        if self.tracker is None:
+            return
+        delivered = [h.object_id for h in msg.handovers]
+        if changed := self.tracker.robot_reported(list(msg.held), delivered):
+            self.get_logger().info(f"from the robot's report: {', '.join(changed)} with the "
+                                   "robot or its person")  # fmt: skip
 
     def _on_event(self, msg):
         """PICKED_UP: the object is with the robot; DELIVERED: with its person (thesis 7.5)."""
