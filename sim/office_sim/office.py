@@ -35,6 +35,11 @@ from errand_spec.codes import OBJECT, PERSON
 
 #: Distance within which a door endpoint counts as touching a wall, metres.
 DOOR_TOLERANCE_M = 0.02
+#: The largest coordinate, metres, and the largest variance of a region, square metres, an office
+#: may have: 10 km and a 100 m standard deviation hold every building, and keep the geometry's
+#: arithmetic (squares, determinants) far from overflow.
+MAX_COORD_M = 1.0e4
+MAX_VARIANCE_M2 = 1.0e4
 
 
 class OfficeError(ValueError):
@@ -147,18 +152,33 @@ def point_segment_distance(p: np.ndarray, seg: np.ndarray) -> np.ndarray:
     return np.linalg.norm(a + s[:, None] * ab - p, axis=1)
 
 
-def _seq(source, key, value, length=None):
+def numbers(source, key, value, length=None, limit=MAX_COORD_M):
+    """``value`` as a float array: a list of numbers (or of lists of numbers), each finite and
+    within +-``limit``."""
     if not isinstance(value, (list, tuple)):
         raise OfficeError(source, key, f"expected a list, got {type(value).__name__}")
     if length is not None and len(value) != length:
         raise OfficeError(source, key, f"expected {length} numbers, got {len(value)}")
+    if any(isinstance(v, bool) for v in np.ravel(np.asarray(value, dtype=object))):
+        raise OfficeError(source, key, "expected numbers, got true/false")
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError) as exc:
         raise OfficeError(source, key, f"expected numbers ({exc})") from None
     if not np.all(np.isfinite(arr)):
         raise OfficeError(source, key, "values must be finite")
+    if arr.size and np.abs(arr).max() > limit:
+        raise OfficeError(source, key, f"{np.abs(arr).max():g} is beyond +-{limit:g}")
     return arr
+
+
+def _list(source, key, value) -> list:
+    """A section's list (absent: empty)."""
+    if value is None:
+        return []
+    if not isinstance(value, list):
+        raise OfficeError(source, key, f"expected a list, got {type(value).__name__}")
+    return value
 
 
 def _name(source, key, value):
@@ -260,7 +280,7 @@ def parse_office(data: dict, source: str = "<office>") -> Office:
 def _parse_walls(source, walls_raw) -> np.ndarray:
     if not isinstance(walls_raw, list) or not walls_raw:
         raise OfficeError(source, "walls", "expected a non-empty list of [x0, y0, x1, y1]")
-    walls = np.stack([_seq(source, f"walls[{i}]", w, 4) for i, w in enumerate(walls_raw)])
+    walls = np.stack([numbers(source, f"walls[{i}]", w, 4) for i, w in enumerate(walls_raw)])
     lengths = np.hypot(walls[:, 2] - walls[:, 0], walls[:, 3] - walls[:, 1])
     if np.any(lengths <= 1e-9):
         raise OfficeError(source, f"walls[{int(np.argmin(lengths))}]", "zero-length wall")
@@ -269,12 +289,12 @@ def _parse_walls(source, walls_raw) -> np.ndarray:
 
 def _parse_rooms(source, rooms_raw) -> tuple[Room, ...]:
     rooms = []
-    for i, r in enumerate(rooms_raw or []):
+    for i, r in enumerate(_list(source, "rooms", rooms_raw)):
         key = f"rooms[{i}]"
         if not isinstance(r, dict):
             raise OfficeError(source, key, "expected a mapping with name and polygon")
         rname = _name(source, f"{key}.name", r.get("name"))
-        poly = _seq(source, f"rooms.{rname}.polygon", r.get("polygon"))
+        poly = numbers(source, f"rooms.{rname}.polygon", r.get("polygon"))
         if poly.ndim != 2 or poly.shape[1] != 2 or len(poly) < 3:
             raise OfficeError(
                 source, f"rooms.{rname}.polygon", "expected at least 3 [x, y] vertices"
@@ -296,7 +316,7 @@ def _known_room(source, key, name, rooms) -> str:
 
 def _parse_doors(source, doors_raw, rooms, walls) -> tuple[Door, ...]:
     doors = []
-    for i, d in enumerate(doors_raw or []):
+    for i, d in enumerate(_list(source, "doors", doors_raw)):
         key = f"doors[{i}]"
         if not isinstance(d, dict):
             raise OfficeError(source, key, "expected a mapping with name, rooms and segment")
@@ -306,7 +326,7 @@ def _parse_doors(source, doors_raw, rooms, walls) -> tuple[Door, ...]:
             raise OfficeError(source, f"{key}.rooms", "expected two room names")
         for rn in pair:
             _known_room(source, f"{key}.rooms", rn, rooms)
-        seg = _seq(source, f"{key}.segment", d.get("segment"), 4)
+        seg = numbers(source, f"{key}.segment", d.get("segment"), 4)
         # A door is a gap in a wall line: each end touches a wall, and the gap itself is open.
         for end, p in (("start", seg[:2]), ("end", seg[2:])):
             dist = point_segment_distance(p, walls).min()
@@ -328,7 +348,7 @@ def _parse_doors(source, doors_raw, rooms, walls) -> tuple[Door, ...]:
 
 def _parse_regions(source, regions_raw, rooms) -> tuple[Region, ...]:
     regions = []
-    for i, r in enumerate(regions_raw or []):
+    for i, r in enumerate(_list(source, "regions", regions_raw)):
         key = f"regions[{i}]"
         if not isinstance(r, dict):
             raise OfficeError(
@@ -339,8 +359,8 @@ def _parse_regions(source, regions_raw, rooms) -> tuple[Region, ...]:
         if any(x.name == rname for x in regions):
             raise OfficeError(source, key, "duplicate region name")
         room = _known_room(source, f"{key}.room", r.get("room"), rooms)
-        mean = _seq(source, f"{key}.mean", r.get("mean"), 2)
-        cov = _seq(source, f"{key}.covariance", r.get("covariance"))
+        mean = numbers(source, f"{key}.mean", r.get("mean"), 2)
+        cov = numbers(source, f"{key}.covariance", r.get("covariance"), limit=MAX_VARIANCE_M2)
         if cov.shape != (2, 2):
             raise OfficeError(source, f"{key}.covariance", "expected [[xx, xy], [yx, yy]]")
         if not np.allclose(cov, cov.T):
@@ -361,7 +381,7 @@ def _parse_entities(source, data, region_index) -> tuple[EntitySpec, ...]:
     """People, then objects; depth-camera labels 1, 2, ... in that order."""
     entities = []
     for kind, section in ((PERSON, "people"), (OBJECT, "objects")):
-        for i, e in enumerate(data.get(section) or []):
+        for i, e in enumerate(_list(source, section, data.get(section))):
             key = f"{section}[{i}]"
             if not isinstance(e, dict):
                 raise OfficeError(source, key, "expected a mapping with id and prior")
@@ -387,7 +407,9 @@ def _parse_entities(source, data, region_index) -> tuple[EntitySpec, ...]:
 
 def _parse_robot(source, robot, regions, rooms) -> np.ndarray:
     robot = robot or {}
-    start = _seq(source, "robot.start", robot.get("start", [*regions[0].mean, 0.0]), 3)
+    if not isinstance(robot, dict):
+        raise OfficeError(source, "robot", "expected a mapping {start: [x, y, theta]}")
+    start = numbers(source, "robot.start", robot.get("start", [*regions[0].mean, 0.0]), 3)
     if not any(r.contains(start[:2]) for r in rooms):
         raise OfficeError(source, "robot.start", "outside every room")
     return start

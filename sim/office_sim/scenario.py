@@ -15,12 +15,13 @@ A scenario file (``config/scenarios/*.yaml``)::
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
 
-from .office import PERSON, Office, OfficeError, read_yaml
+from .office import PERSON, Office, OfficeError, numbers, read_yaml
 
 
 @dataclass(frozen=True)
@@ -63,41 +64,70 @@ def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
     for k in data:
         if k not in known:
             raise OfficeError(source, k, f"unknown key (known: {', '.join(sorted(known))})")
+    office = data.get("office", "default")
+    if not isinstance(office, str) or not office:
+        raise OfficeError(source, "office", f"expected an office name or path, got {office!r}")
     seed = data.get("seed", 0)
-    if not isinstance(seed, int) or seed < 0:
-        raise OfficeError(source, "seed", f"must be an integer >= 0, got {seed!r}")
+    if not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed < 2**63:
+        raise OfficeError(source, "seed", f"must be an integer >= 0 (below 2^63), got {seed!r}")
     lively = data.get("liveliness", 1)
     if not isinstance(lively, int) or isinstance(lively, bool) or not 1 <= lively <= 100:
         raise OfficeError(source, "liveliness", f"must be an integer in [1, 100], got {lively!r}")
     tasks = []
-    for i, t in enumerate(data.get("tasks") or []):
+    raw_tasks = data.get("tasks") or []
+    if not isinstance(raw_tasks, list):
+        raise OfficeError(source, "tasks", "expected a list of {object, person, priority}")
+    for i, t in enumerate(raw_tasks):
         if not isinstance(t, dict) or "object" not in t or "person" not in t:
             raise OfficeError(source, f"tasks[{i}]", "expected {object, person, priority}")
+        for k in ("object", "person"):
+            _name_of(source, f"tasks[{i}].{k}", t[k])
         prio = t.get("priority", 1.0)
-        if not isinstance(prio, (int, float)) or not prio > 0:
-            raise OfficeError(source, f"tasks[{i}].priority", f"must be > 0, got {prio!r}")
-        tasks.append(TaskSpec(str(t["object"]), str(t["person"]), float(prio)))
+        if (
+            isinstance(prio, bool)
+            or not isinstance(prio, (int, float))
+            or not (math.isfinite(prio) and prio > 0)
+        ):
+            raise OfficeError(
+                source, f"tasks[{i}].priority", f"must be > 0 and finite, got {prio!r}"
+            )
+        tasks.append(TaskSpec(t["object"], t["person"], float(prio)))
     start = data.get("robot_start")
     if start is not None:
-        if not isinstance(start, list) or len(start) != 3:
-            raise OfficeError(source, "robot_start", "expected [x, y, theta]")
-        start = tuple(float(v) for v in start)
-    ppl = data.get("people")
-    objs = data.get("objects")
+        start = tuple(float(v) for v in numbers(source, "robot_start", start, 3))
+    ppl, objs = (_names(source, k, data.get(k)) for k in ("people", "objects"))
     init = data.get("initial_regions") or {}
     if not isinstance(init, dict):
         raise OfficeError(source, "initial_regions", "expected a mapping {entity: region}")
+    for eid, region in init.items():
+        _name_of(source, "initial_regions", eid)
+        _name_of(source, f"initial_regions.{eid}", region)
     return Scenario(
-        office=str(data.get("office", "default")),
+        office=office,
         seed=seed,
-        people=tuple(ppl) if ppl is not None else None,
-        objects=tuple(objs) if objs is not None else None,
+        people=ppl,
+        objects=objs,
         initial_regions=dict(init),
         robot_start=start,
         tasks=tuple(tasks),
         source=source,
         liveliness=lively,
     )
+
+
+def _name_of(source, key, value) -> str:
+    if not isinstance(value, str) or not value:
+        raise OfficeError(source, key, f"expected a non-empty name, got {value!r}")
+    return value
+
+
+def _names(source, key, value) -> tuple[str, ...] | None:
+    """None (absent: every one), or a list of names."""
+    if value is None:
+        return None
+    if not isinstance(value, list):
+        raise OfficeError(source, key, f"expected a list of names, got {value!r}")
+    return tuple(_name_of(source, f"{key}[{i}]", v) for i, v in enumerate(value))
 
 
 def load_scenario(path: str | Path) -> Scenario:

@@ -145,8 +145,8 @@ def read_yaml(path: Path):
     """A YAML file's contents; an unreadable file or bad YAML is an MDPError naming the file."""
     import yaml
 
-    try:
-        return yaml.safe_load(path.read_text())
+    try:  # libyaml's safe loader where the wheel has it: the 200 kB MDPs in 0.1 s, not 0.7 s
+        return yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     except OSError as exc:
         raise MDPError(f"{path}: cannot read: {exc.strerror}") from None
     except yaml.YAMLError as exc:

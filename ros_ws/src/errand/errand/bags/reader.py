@@ -241,7 +241,8 @@ def recover(path: str | Path, out_dir: str | Path | None = None) -> tuple[Path, 
 
 def iter_messages(path: str | Path, topics: set[str] | None = None, start_ns: int | None = None):
     """(topic, type, cdr bytes, log_time_ns, publish_time_ns) in log-time order; BagError when the
-    path is not a readable bag."""
+    path is not a readable bag, or when a damaged part is reached (after the messages before
+    it)."""
     bag_dir, mcap_path = find_mcap(path)
     try:
         f = open(mcap_path, "rb")
@@ -254,10 +255,22 @@ def iter_messages(path: str | Path, topics: set[str] | None = None, start_ns: in
             f"'{mcap_path}' cannot be read as a finished bag ({exc}); "
             f"run 'errand bag recover {bag_dir}' first"
         ) from None
+    n = 0
     with f:
-        for schema, channel, msg in reader.iter_messages(
+        records = reader.iter_messages(
             topics=list(topics) if topics else None, start_time=start_ns, log_time_order=True
-        ):
+        )
+        while True:
+            try:
+                schema, channel, msg = next(records)
+            except StopIteration:
+                return
+            except Exception as exc:  # noqa: BLE001 - a damaged chunk, index or record
+                raise BagError(
+                    f"'{mcap_path}' is damaged after {n} messages ({type(exc).__name__}: {exc}); "
+                    f"'errand bag recover {bag_dir}' keeps every complete message"
+                ) from None
+            n += 1
             yield (
                 channel.topic,
                 schema.name if schema else "?",

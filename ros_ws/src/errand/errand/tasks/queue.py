@@ -245,7 +245,8 @@ class TaskQueue:
             raise TaskError(f"unknown object '{object_id}' (known: {', '.join(self.objects)})")
         if person_id not in self.people:
             raise TaskError(f"unknown person '{person_id}' (known: {', '.join(self.people)})")
-        if not isinstance(priority, (int, float)) or not math.isfinite(priority) or priority <= 0:
+        number = isinstance(priority, (int, float)) and not isinstance(priority, bool)
+        if not number or not math.isfinite(priority) or priority <= 0:
             raise TaskError(f"priority must be a finite number > 0, got {priority}")
         other = self._open_for(object_id)
         if other is not None:

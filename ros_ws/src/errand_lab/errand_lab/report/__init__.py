@@ -44,7 +44,7 @@ from .policy_results import (
 )
 from .reward_results import EXPERTS, birl, brs
 from .smoothed_rl_results import CURVE_LABELS, smoothed_rl
-from .system_results import bags, rerun_size, scale, sim_speed, smoothing_lag, tracker
+from .system_results import bags, fuzz, rerun_size, scale, sim_speed, smoothing_lag, tracker
 from .text import ci, met, num, pct, pm, table
 
 #: The repository: bench/results, docs/ and README.md (errand_lab.episode's rule).
@@ -80,6 +80,7 @@ RENDERERS = {
     "birl": birl,
     "brs": brs,
     "delivery": delivery,
+    "fuzz": fuzz,
     "gap": gap,
     "guided_unseen": guided_unseen,
     "learned_policy": learned_policy,
@@ -98,6 +99,12 @@ RENDERERS = {
 
 #: What each result measures and against what (static; no figures).
 DESCRIPTIONS = {
+    "fuzz": "Every loader fed hostile inputs (errand_lab.fuzz, hypothesis, the same inputs each "
+    "run): mutated office, scenario and MDP files, damaged bags, sequences of task requests. An "
+    "input must load within range or be refused by the loader's own error naming the file and "
+    "the key path (a damaged bag: its problems reported; a sequence of requests: refused when "
+    "one of them was, each refusal checked against the queue's rules); any other exception is "
+    "a failure.",
     "ahead": "Thinking while the robot acts: the guided planner and POUCT at the same charged "
     "budget, each with and without planning its next decision while the command runs (for the "
     "command's likeliest outcomes, re-checked when it ends), on the delivery sweep's scenarios; "
@@ -238,6 +245,7 @@ TITLES = {
     "brs": "Bayesian Reward Shaping: random MDPs, the knowledge prior, the delivery task (ch. 4)",
     "delivery": "region against bootstrap filter (Fig. 7.5), learned against manual (Table 7.2)",
     "delivery_references": "manual, Smoothed Sarsa, POUCT and the oracle on the same scenarios",
+    "fuzz": "every loader fed thousands of hostile inputs",
     "gap": "the oracle's gap in two halves: knowing where, and the order",
     "learned_policy": "the shipped weights against manual and the oracle, shipped and unseen "
     "offices",

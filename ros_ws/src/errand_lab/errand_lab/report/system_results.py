@@ -427,3 +427,11 @@ def rerun_size(out: dict) -> str:
             f"{v['graph_exit']}. The page's console errors, by text: {said}."
         )
     return "\n\n".join(parts)
+
+
+def fuzz(out: dict) -> str:
+    """bench/fuzz.py's result: per loader, the fuzzed inputs tried, loaded and refused."""
+    rows = [[r["target"], r["tried"], r["loaded"], r["refused"], num(r["wall_s"], 1),
+             (r["failure"][:120] or "none")] for r in out["targets"]]  # fmt: skip
+    return table(["loader", "inputs", "loaded", "refused (file and key named)", "wall s",
+                  "unhandled exception"], rows)  # fmt: skip
