@@ -438,7 +438,9 @@ while true; do
         echo "run.sh: done (status $STATUS)"
         exit $STATUS
       fi
-      if [[ " $RESPAWN " == *" $name "* ]]; then
+      # Exit 2 is a refused configuration (a parameter out of range): a restart would be refused
+      # again, so it stops the run like any other node's death.
+      if [[ " $RESPAWN " == *" $name "* && $rc -ne 2 ]]; then
         RESPAWNS[$name]=$(( ${RESPAWNS[$name]:-0} + 1 ))
         echo "run.sh: node '$name' died with status $rc; respawning it (respawn ${RESPAWNS[$name]}, log: $RUN_DIR/$name.log)" >&2
         echo "run.sh: respawn ${RESPAWNS[$name]} after status $rc" >> "$RUN_DIR/$name.log"

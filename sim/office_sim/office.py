@@ -163,13 +163,24 @@ def numbers(source, key, value, length=None, limit=MAX_COORD_M):
         raise OfficeError(source, key, "expected numbers, got true/false")
     try:
         arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError) as exc:
+    except (TypeError, ValueError, OverflowError) as exc:
         raise OfficeError(source, key, f"expected numbers ({exc})") from None
     if not np.all(np.isfinite(arr)):
         raise OfficeError(source, key, "values must be finite")
     if arr.size and np.abs(arr).max() > limit:
         raise OfficeError(source, key, f"{np.abs(arr).max():g} is beyond +-{limit:g}")
     return arr
+
+
+def finite(x) -> bool:
+    """``x`` is a real number (not a bool) that a float holds finite (a 400-digit integer does
+    not: float() overflows)."""
+    if isinstance(x, bool) or not isinstance(x, (int, float)):
+        return False
+    try:
+        return np.isfinite(float(x))
+    except OverflowError:
+        return False
 
 
 def _list(source, key, value) -> list:
@@ -198,7 +209,7 @@ def _distribution(source, key, value, region_index):
                 f"{key}.{region}",
                 f"unknown region '{region}' (known: {', '.join(region_index)})",
             )
-        if not isinstance(prob, (int, float)) or not 0.0 <= prob <= 1.0:
+        if not finite(prob) or not 0.0 <= prob <= 1.0:
             raise OfficeError(
                 source, f"{key}.{region}", f"probability must be in [0, 1], got {prob}"
             )
@@ -215,7 +226,7 @@ def _transitions(source, key, value, region_index):
     if not isinstance(value, dict):
         raise OfficeError(source, key, "expected a mapping with period_s and from")
     period = value.get("period_s", 1.0)
-    if not isinstance(period, (int, float)) or not period > 0:
+    if not finite(period) or not period > 0:
         raise OfficeError(source, f"{key}.period_s", f"must be > 0, got {period}")
     matrix = np.zeros((n, n))
     rows = value.get("from", {}) or {}
@@ -245,7 +256,7 @@ def _transitions(source, key, value, region_index):
                 raise OfficeError(
                     source, k, "list only moves to other regions; staying is the rest"
                 )
-            if not isinstance(prob, (int, float)) or not 0.0 <= prob <= 1.0:
+            if not finite(prob) or not 0.0 <= prob <= 1.0:
                 raise OfficeError(source, k, f"probability must be in [0, 1], got {prob}")
             matrix[i, region_index[dst]] = prob
         if matrix[i].sum() > 1.0 + 1e-9:
@@ -391,7 +402,7 @@ def _parse_entities(source, data, region_index) -> tuple[EntitySpec, ...]:
                 raise OfficeError(source, key, "duplicate entity id")
             prior = _distribution(source, f"{key}.prior", e.get("prior"), region_index)
             radius = e.get("radius_m", 0.25 if kind == PERSON else 0.1)
-            if not isinstance(radius, (int, float)) or not 0.01 <= radius <= 1.0:
+            if not finite(radius) or not 0.01 <= radius <= 1.0:
                 raise OfficeError(
                     source, f"{key}.radius_m", f"must be in [0.01, 1.0], got {radius}"
                 )
@@ -422,6 +433,8 @@ def read_yaml(path: str | Path):
         return yaml.safe_load(path.read_text())
     except FileNotFoundError:
         raise OfficeError(str(path), "<file>", "no such file") from None
+    except (OSError, UnicodeDecodeError) as exc:  # a directory, no permission, not text
+        raise OfficeError(str(path), "<file>", f"cannot be read: {exc}") from None
     except yaml.YAMLError as exc:
         raise OfficeError(str(path), "<yaml>", f"not valid YAML: {exc}") from None
 

@@ -15,13 +15,12 @@ A scenario file (``config/scenarios/*.yaml``)::
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
 
-from .office import PERSON, Office, OfficeError, numbers, read_yaml
+from .office import PERSON, Office, OfficeError, finite, numbers, read_yaml
 
 
 @dataclass(frozen=True)
@@ -83,11 +82,7 @@ def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
         for k in ("object", "person"):
             _name_of(source, f"tasks[{i}].{k}", t[k])
         prio = t.get("priority", 1.0)
-        if (
-            isinstance(prio, bool)
-            or not isinstance(prio, (int, float))
-            or not (math.isfinite(prio) and prio > 0)
-        ):
+        if not finite(prio) or not prio > 0:
             raise OfficeError(
                 source, f"tasks[{i}].priority", f"must be > 0 and finite, got {prio!r}"
             )

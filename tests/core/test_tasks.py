@@ -151,8 +151,8 @@ def test_a_full_disk_refuses_a_users_change_keeps_the_robots_and_leaves_no_torn_
     assert q.tasks[0].status == PICKED_UP and [r["op"] for r in q.unwritten] == ["picked_up"]
     assert q.write_error == "No space left on device" and path.read_bytes() == before
     monkeypatch.undo()
-    q.add("book", "dave", 2.0, t=4.0)  # room again: the backlog goes first
-    assert q.unwritten == [] and q.write_error == ""
+    assert q.flush() and q.unwritten == [] and q.write_error == ""  # room again: written
+    q.add("book", "dave", 2.0, t=4.0)
     again = queue(path)
     assert again.tasks == q.tasks and again.problems == []
 

@@ -34,3 +34,16 @@ def test_every_input_loads_or_is_refused_naming_the_file_and_key(name):
 @pytest.mark.parametrize("office", OFFICES, ids=lambda p: p.stem)
 def test_the_shipped_offices_are_within_the_bounds(office):
     assert finite_and_bounded(load_office(office)) == []
+
+
+def test_a_file_that_cannot_be_read_as_text_is_refused_naming_it(tmp_path):
+    from errand.mdp import MDPError, load_mdp
+    from office_sim.office import OfficeError
+
+    binary = tmp_path / "binary.yaml"
+    binary.write_bytes(b"name: \xff\xfe\x00 bad")
+    for path in (tmp_path, binary):  # a directory, bytes that are not UTF-8
+        with pytest.raises(OfficeError, match=f"{path}: <file>: cannot be read"):
+            load_office(path)
+        with pytest.raises(MDPError, match=str(path)):
+            load_mdp(path)

@@ -149,6 +149,8 @@ def read_yaml(path: Path):
         return yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     except OSError as exc:
         raise MDPError(f"{path}: cannot read: {exc.strerror}") from None
+    except UnicodeDecodeError as exc:
+        raise MDPError(f"{path}: not text: {exc}") from None
     except yaml.YAMLError as exc:
         raise MDPError(f"{path}: not YAML: {exc}") from None
 
@@ -172,7 +174,7 @@ def load_mdp(path: str | Path) -> MDP:
     si, ai = {s: i for i, s in enumerate(states)}, {a: i for i, a in enumerate(actions)}
     try:
         gamma = float(data["gamma"])
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise _err(path, "gamma", f"not a number: {data['gamma']!r}") from None
     if not 0.0 <= gamma < 1.0:
         raise _err(path, "gamma", f"{gamma} is out of range [0, 1)")
@@ -199,7 +201,7 @@ def load_mdp(path: str | Path) -> MDP:
                     raise _err(path, f"{key}.{t}", "unknown state")
                 try:
                     q = float(q)
-                except (TypeError, ValueError):
+                except (TypeError, ValueError, OverflowError):
                     raise _err(path, f"{key}.{t}", f"not a number: {q!r}") from None
                 if not np.isfinite(q) or q < 0:
                     raise _err(path, f"{key}.{t}", f"probability {q} is negative or not finite")
@@ -222,11 +224,20 @@ def load_mdp(path: str | Path) -> MDP:
         for s, v in rw.items():
             if str(s) not in si:
                 raise _err(path, f"reward.{s}", "unknown state")
-            reward[si[str(s)]] = float(v)
+            try:
+                reward[si[str(s)]] = float(v)
+            except (TypeError, ValueError, OverflowError):
+                raise _err(path, f"reward.{s}", f"not a number: {v!r}") from None
+            if not np.isfinite(reward[si[str(s)]]):
+                raise _err(path, f"reward.{s}", f"{v!r} is not finite")
     lattice = data.get("lattice")
     if lattice is not None:
-        if (not isinstance(lattice, list) or len(lattice) != 2
-                or int(lattice[0]) * int(lattice[1]) != S):  # fmt: skip
+        whole = (
+            isinstance(lattice, list)
+            and len(lattice) == 2
+            and all(isinstance(n, int) and not isinstance(n, bool) and n > 0 for n in lattice)
+        )
+        if not whole or lattice[0] * lattice[1] != S:
             raise _err(path, "lattice", f"expected [rows, cols] with rows * cols = {S}")
         lattice = (int(lattice[0]), int(lattice[1]))
     concepts = data.get("concepts") or {}

@@ -40,6 +40,7 @@ HOSTILE = st.one_of(
     st.none(),
     st.booleans(),
     st.integers(min_value=-(10**12), max_value=10**12),
+    st.sampled_from([10**400, -(10**400), 2**64]),  # no float holds the first two
     st.floats(allow_nan=True, allow_infinity=True),
     st.sampled_from([1e308, -1e308, 1e-308, 0.0, -1.0, 1e6, float("nan")]),
     st.text(max_size=6),
@@ -184,6 +185,7 @@ def check_mdp(case) -> str:
     except MDPError as exc:
         return _refused(exc, f)
     assert np.all(np.isfinite(mdp.P)) and math.isfinite(mdp.gamma)
+    assert mdp.reward is None or np.all(np.isfinite(mdp.reward))
     return "loaded"
 
 

@@ -243,22 +243,23 @@ class ServerWait:
         return False
 
 
-def subscribe(node, name: str, callback, depth: int | None = None, raw: bool = False):
+def subscribe(node, name: str, callback, depth: int | None = None, raw: bool = False,
+              record: bool = False):  # fmt: skip
     """A subscription to graph topic ``name`` that matches its publisher (``subscription_qos``)."""
     t = TOPICS[name]
     return node.create_subscription(
-        t.msg_class, name, callback, subscription_qos(name, depth), raw=raw
+        t.msg_class, name, callback, subscription_qos(name, depth, record), raw=raw
     )
 
 
-def subscription_qos(name: str, depth: int | None = None) -> qos.QoSProfile:
+def subscription_qos(name: str, depth: int | None = None, record: bool = False) -> qos.QoSProfile:
     """The QoS to subscribe to graph topic ``name`` with: its publisher's reliability and
     durability; ``depth`` messages (``None`` = the publisher's depth, 0 = keep all, for a recorder
     that must not drop what it falls behind on; a latched topic never deeper than its
     publisher's, except keep all). A sensor stream's consumer reads it best effort (REP-2003);
-    a recorder (keep all) reads it reliable."""
+    a recorder (``record``) reads it reliable, whatever its depth."""
     t = TOPICS[name]
-    if t.sensor and depth != 0:
+    if t.sensor and not record:
         return qos.QoSProfile(
             depth=SENSOR_READER.depth if depth is None else depth,
             reliability=SENSOR_READER.reliability,

@@ -251,6 +251,8 @@ def iter_messages(path: str | Path, topics: set[str] | None = None, start_ns: in
         if summary is None:
             raise ValueError("no summary")
     except Exception as exc:  # noqa: BLE001
+        if "f" in locals():
+            f.close()
         raise BagError(
             f"'{mcap_path}' cannot be read as a finished bag ({exc}); "
             f"run 'errand bag recover {bag_dir}' first"

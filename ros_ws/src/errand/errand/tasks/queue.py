@@ -246,7 +246,11 @@ class TaskQueue:
         if person_id not in self.people:
             raise TaskError(f"unknown person '{person_id}' (known: {', '.join(self.people)})")
         number = isinstance(priority, (int, float)) and not isinstance(priority, bool)
-        if not number or not math.isfinite(priority) or priority <= 0:
+        try:
+            number = number and math.isfinite(priority)
+        except OverflowError:  # an integer no float holds
+            number = False
+        if not number or priority <= 0:
             raise TaskError(f"priority must be a finite number > 0, got {priority}")
         other = self._open_for(object_id)
         if other is not None:
@@ -280,6 +284,19 @@ class TaskQueue:
         self._tasks[task.id] = task
         return task
 
+    def flush(self) -> bool:
+        """Write the robot's changes a full journal could not take (``unwritten``); True when
+        the journal holds everything (called periodically by the node, and at its end)."""
+        if not self.unwritten or self.journal is None:
+            return True
+        try:
+            self._write(self.unwritten)
+        except OSError as exc:
+            self.write_error = exc.strerror or str(exc)
+            return False
+        self.unwritten, self.write_error = [], ""
+        return True
+
     def _write(self, records: list[dict]) -> None:
         """Append ``records`` as whole lines, fsync'd; on an error, cut the file back to where
         it was and raise."""
@@ -294,7 +311,10 @@ class TaskQueue:
                     done += os.write(fd, data[done:])
                 os.fsync(fd)
             except OSError:
-                os.ftruncate(fd, start)
+                try:
+                    os.ftruncate(fd, start)
+                except OSError:  # the fragment stays: the next record starts a line of its own
+                    self._torn = True
                 raise
         finally:
             os.close(fd)

@@ -65,7 +65,7 @@ class FoxgloveNode(Node):
                 name, schema=schema, message_encoding="cdr", context=self.fox
             )
             self.create_subscription(topic.msg_class, name, lambda data, n=name: self._on(n, data),
-                                     topic.qos, raw=True)  # fmt: skip
+                                     graph.subscription_qos(name), raw=True)  # fmt: skip
         self.health = node_reports.foxglove(self)
         self.get_logger().info(
             f"serving {len(self.channels)} topics to Foxglove on ws://{c.host}:{self.server.port}"

@@ -84,7 +84,7 @@ class RecorderNode(Node):
         )
 
     def _subscribe(self, name: str, type_name: str):
-        if name in self._subs or name in graph.IGNORED:
+        if name in self._subs or name in graph.IGNORED or self.stopped:
             return
         try:
             cls = graph.message_class(type_name)
@@ -96,11 +96,16 @@ class RecorderNode(Node):
         callback = lambda data, info, n=name: self._on_message(n, data, info)  # noqa: E731
         if name in graph.TOPICS:
             offered = graph.offered_qos_yaml(name)
-            sub = graph.subscribe(self, name, callback, self.config.queue_depth, raw=True)
+            sub = graph.subscribe(self, name, callback, self.config.queue_depth, raw=True,
+                                  record=True)  # fmt: skip
         else:  # discovered: reliable, volatile
             offered = qos_yaml()
             sub = self.create_subscription(cls, name, callback, 1000, raw=True)
-        self.writer.add_topic(name, type_name, offered)
+        try:
+            self.writer.add_topic(name, type_name, offered)  # may write a chunk
+        except OSError as exc:
+            self._stop(exc)
+            return
         self.received[name] = 0
         self._subs[name] = sub
 

@@ -154,6 +154,7 @@ class TaskQueueNode(Node):
 
     def _publish(self):
         if self.queue is not None:
+            self.queue.flush()  # what a full journal could not take, once it can
             self._pub.publish(task_queue_msg(self.queue.tasks, to_time(now_s(self))))
             self.deliver.update()  # feedback to the goals, and the ends of their tasks
 

@@ -54,7 +54,7 @@ class TrackerNode(Node):
             self, "/observations", self._on_observations, 50, c.resubscribe_after_s
         )
         graph.subscribe(self, "/robot/events", self._on_event)
-        self._robot = None  # the latest /robot/state
+        self._robot, self._reported = None, False  # the latest /robot/state; taken in yet?
         graph.subscribe(self, "/robot/state", self._on_robot_state)
         self._plan = None  # the latest /plan: the route the markers draw
         graph.subscribe(self, "/plan", self._on_plan)
@@ -86,10 +86,12 @@ class TrackerNode(Node):
             self._on_robot_state(self._robot)
 
     def _on_robot_state(self, msg):
-        """What the robot holds and has handed over, from its own report."""
+        """What the robot holds and has handed over when this tracker starts, from its own report
+        (once: afterwards the events say it, at their stamps)."""
         self._robot = msg
-        if self.tracker is None:
+        if self.tracker is None or self._reported:
             return
+        self._reported = True
         delivered = [h.object_id for h in msg.handovers]
         if changed := self.tracker.robot_reported(list(msg.held), delivered):
             self.get_logger().info(f"from the robot's report: {', '.join(changed)} with the "
