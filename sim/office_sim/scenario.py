@@ -62,7 +62,9 @@ def parse_scenario(data: dict, source: str = "<scenario>") -> Scenario:
     }
     for k in data:
         if k not in known:
-            raise OfficeError(source, k, f"unknown key (known: {', '.join(sorted(known))})")
+            raise OfficeError(
+                source, str(k) or repr(k), f"unknown key (known: {', '.join(sorted(known))})"
+            )
     office = data.get("office", "default")
     if not isinstance(office, str) or not office:
         raise OfficeError(source, "office", f"expected an office name or path, got {office!r}")
