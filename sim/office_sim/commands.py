@@ -13,6 +13,11 @@
   hands are full or the object is not held, and TIMED_OUT after ``duration_s`` (default
   ``approach_timeout_s``). The simulator judges only the physics of a hand-over; which deliveries
   a task asked for is the task queue's business (``errand.tasks``).
+- ``PUT_DOWN object region``: drive to the region mean (no region: where the robot stands), stop,
+  and after ``manipulation_time_s`` put the held object down just in front of the robot (where
+  that is free ground; else where it stands). It ends PLACED with the region the object now lies
+  in (the commanded one; with none, the region whose Gaussian is densest there among its room's),
+  and the object stays there, seen by the sensors, until it is picked up again.
 - ``STOP``: abandon the current command (it ends FAILED "preempted") and stand still.
 - :meth:`CommandRunner.cancel`: its sender withdraws the running command (it ends FAILED
   "cancelled by its sender") and the robot stands still; :meth:`CommandRunner.progress` says
@@ -32,7 +37,7 @@ The codes equal errand_interfaces/RobotCommand and RobotEvent's constants (a tes
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -46,7 +51,9 @@ from errand_spec.codes import (
     MOVE_TO,
     PICK_UP,
     PICKED_UP,
+    PLACED,
     PREEMPTED_REASON,
+    PUT_DOWN,
     STARTED,
     STOP,
     TIMED_OUT,
@@ -165,6 +172,7 @@ class CommandRunner:
         self.current: Command | None = None
         self._start = 0.0
         self._approach: Approach | None = None
+        self._placing = None  # PUT_DOWN: the sim time it began to put the object down
         self.held: list[str] = []
         self.handovers: list[Handover] = []
         self.refusals: list[Refusal] = []
@@ -191,7 +199,7 @@ class CommandRunner:
             )
             self.current = None
         self.follower.follow(None)
-        self._approach = None
+        self._approach = self._placing = None
         if cmd.type == STOP:
             return events + [self._event(DONE, cmd)]
         refusal = self._refusal(cmd)
@@ -210,6 +218,8 @@ class CommandRunner:
         if cmd.type in (PICK_UP, DELIVER):
             e = self.office.entity(cmd.object_id if cmd.type == PICK_UP else cmd.person_id)
             self._approach = Approach(e.label, e.radius_m, goal, self._start)
+        if cmd.type == PUT_DOWN and goal is None:
+            self._placing = self._start
         return events + [self._event(STARTED, cmd)]
 
     def cancel(self, command_id: int) -> list[Event]:
@@ -229,6 +239,8 @@ class CommandRunner:
             cmd.duration_s or self.config.approach_timeout_s)  # fmt: skip
         ap = self._approach
         phase = PHASES[ap.phase] if ap is not None else "driving"
+        if self._placing is not None:
+            phase = "handing"
         left = self.follower.remaining_m(self.robot.pose()) if phase != "handing" else 0.0
         return Progress(cmd.command_id, phase, left if phase != "looking" else 0.0,
                         max(0.0, limit - elapsed), elapsed)  # fmt: skip
@@ -236,11 +248,10 @@ class CommandRunner:
     def validate(self, cmd: Command) -> str:
         """Why ``cmd`` names something that does not exist ("" when it does not)."""
         if cmd.type not in COMMAND_NAMES:
-            return (
-                f"unknown command type {cmd.type} (known: 0 STOP, 1 MOVE_TO, 2 PICK_UP, 3 DELIVER)"
-            )
+            known = ", ".join(f"{k} {v}" for k, v in COMMAND_NAMES.items())
+            return f"unknown command type {cmd.type} (known: {known})"
         people, objects = self.entities.person_ids, self.entities.object_ids
-        if cmd.type in (MOVE_TO, PICK_UP, DELIVER) and (cmd.region or cmd.type == MOVE_TO):
+        if cmd.type != STOP and (cmd.region or cmd.type == MOVE_TO):
             if cmd.region not in self.office.region_index:
                 return (
                     f"unknown region '{cmd.region}' in office '{self.office.name}' "
@@ -248,11 +259,11 @@ class CommandRunner:
                 )
         if cmd.type == MOVE_TO and not (np.isfinite(cmd.duration_s) and cmd.duration_s > 0):
             return f"MOVE_TO needs duration_s > 0, got {cmd.duration_s}"
-        if cmd.type in (PICK_UP, DELIVER) and not (
+        if cmd.type in (PICK_UP, DELIVER, PUT_DOWN) and not (
             np.isfinite(cmd.duration_s) and cmd.duration_s >= 0
         ):
             return f"duration_s must be >= 0 (0 = the default timeout), got {cmd.duration_s}"
-        if cmd.type in (PICK_UP, DELIVER) and cmd.object_id not in objects:
+        if cmd.type in (PICK_UP, DELIVER, PUT_DOWN) and cmd.object_id not in objects:
             return f"unknown object '{cmd.object_id}' (known: {', '.join(objects)})"
         if cmd.type == DELIVER and cmd.person_id not in people:
             return f"unknown person '{cmd.person_id}' (known: {', '.join(people)})"
@@ -269,7 +280,7 @@ class CommandRunner:
                 return f"already holding '{cmd.object_id}'"
             if len(self.held) >= self.config.carry_capacity:
                 return f"hands full (holding {', '.join(self.held)})"
-        if cmd.type == DELIVER and cmd.object_id not in self.held:
+        if cmd.type in (DELIVER, PUT_DOWN) and cmd.object_id not in self.held:
             return f"not holding '{cmd.object_id}'"
         return ""
 
@@ -301,10 +312,60 @@ class CommandRunner:
         limit = cmd.duration_s or c.approach_timeout_s
         if elapsed >= limit - 1e-9:
             return [self._finish(TIMED_OUT, f"{limit:g} s elapsed before the {self._what()}")]
+        if cmd.type == PUT_DOWN:
+            return self._put_down_step(cmd, t)
         return self._approach_step(cmd, t)
 
     def _what(self) -> str:
-        return "pick-up" if self.current.type == PICK_UP else "hand-over"
+        return {PICK_UP: "pick-up", DELIVER: "hand-over", PUT_DOWN: "put-down"}[self.current.type]
+
+    def _put_down_step(self, cmd: Command, t: float) -> list[Event]:
+        """Drive to the region, stop, put the object down after ``manipulation_time_s``."""
+        c = self.config
+        if self._placing is None:
+            xy, path = self.robot.pose()[:2], self.follower.path
+            goal = self._means[self.office.region_index[cmd.region]]
+            if (
+                path is None
+                or np.hypot(*(goal - xy)) <= c.goal_tolerance_m
+                or np.hypot(*(path[-1] - xy)) <= c.goal_tolerance_m
+            ):
+                self._placing = t
+                self.follower.follow(None)
+            return []
+        if t - self._placing < c.manipulation_time_s - 1e-9:
+            return []
+        ents = self.entities
+        i = ents.object_ids.index(cmd.object_id)
+        xy = self._put_down_point(ents.objects[i].radius_m)
+        region = cmd.region or self.region_at(xy)
+        self.held.remove(cmd.object_id)
+        ents.put_down(i, xy, self.office.region_index[region])
+        ev = self._finish(PLACED)
+        return [replace(ev, region=region)]
+
+    def _put_down_point(self, radius: float) -> np.ndarray:
+        """Just in front of the robot where that is free ground in its room, else where it is."""
+        pose = self.robot.pose()
+        ahead = pose[:2] + (self.config.robot_radius_m + radius + 0.05) * np.array(
+            [np.cos(pose[2]), np.sin(pose[2])]
+        )
+        rooms = [r for r in self.office.rooms if r.contains(pose[:2][None])[0]]
+        in_room = not rooms or rooms[0].contains(ahead[None])[0]
+        return ahead if in_room and self.entities.free(ahead[None])[0] else pose[:2].copy()
+
+    def region_at(self, xy: np.ndarray) -> str:
+        """The region whose Gaussian is densest at ``xy`` among those of the room ``xy`` is in
+        (among all regions when it is in none)."""
+        regions = self.office.regions
+        rooms = {r.name for r in self.office.rooms if r.contains(xy[None])[0]}
+        pool = [r for r in regions if r.room in rooms] or list(regions)
+
+        def log_density(r) -> float:
+            d, cov = xy - r.mean, r.covariance
+            return -0.5 * (d @ np.linalg.solve(cov, d) + np.log(np.linalg.det(cov)))
+
+        return max(pool, key=log_density).name
 
     def _approach_step(self, cmd: Command, t: float) -> list[Event]:
         c, ap = self.config, self._approach
@@ -403,7 +464,7 @@ class CommandRunner:
     def _finish(self, etype: int, reason: str = "") -> Event:
         ev = self._event(etype, self.current, reason)
         self.current = None
-        self._approach = None
+        self._approach = self._placing = None
         self.follower.follow(None)
         return ev
 

@@ -161,6 +161,13 @@ class Entities:
     def pick_up(self, i: int) -> None:
         self.object_held[i] = True
 
+    def put_down(self, i: int, xy: np.ndarray, region: int) -> None:
+        """Object i leaves the robot's hands: at rest at ``xy``, in region index ``region``."""
+        self.object_held[i] = False
+        self.object_pos[i] = xy
+        self.object_region[i] = region
+        self.sync_bodies()
+
     def hand_over(self, i: int, person: int) -> None:
         self.object_held[i] = False
         self.object_delivered[i] = True

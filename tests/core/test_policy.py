@@ -8,8 +8,11 @@ from simworld import CONFIG
 from errand.headless import run_delivery
 from errand.policy import (
     DELIVER,
+    EVENT_DELIVERED,
+    EVENT_PICKED_UP,
     MOVE_TO,
     PICK_UP,
+    PUT_DOWN,
     ManualPolicy,
     PolicyState,
     Reward,
@@ -101,3 +104,29 @@ def test_a_headless_episode_of_the_default_scenario_finishes_every_task():
     )
     pickups_before = sum(1 for e in r.outcomes if e.type == 3 and e.t <= last)
     assert total == pytest.approx(delivered_before - last + 3.0 * pickups_before)
+
+
+def test_a_headless_task_cancelled_while_carried_is_put_back_and_the_rest_delivered():
+    s = load_scenario(CONFIG / "scenarios" / "default_three_tasks.yaml")
+    tasks = [(t.object_id, t.person_id, t.priority) for t in s.tasks]
+
+    def episode(cancels=()):
+        w = make_world("default", s, config_dir=CONFIG)
+        r = run_delivery(w, tasks, ManualPolicy(), rng=np.random.default_rng(0),
+                         config=FilterConfig(300), time_limit_s=1200.0,
+                         cancels=cancels)  # fmt: skip
+        return w, r
+
+    _, plain = episode()
+    first = next(e for e in plain.outcomes if e.type == EVENT_PICKED_UP)
+    w, r = episode([(first.object_id, first.t + 2.0)])
+    assert r.finished, r.outcomes
+    handed = {e.object_id for e in r.outcomes if e.type == EVENT_DELIVERED}
+    assert first.object_id not in handed and handed == {o for o, _, _ in tasks} - {first.object_id}
+    assert first.object_id not in {h.object_id for h in w.robot_state().handovers}
+    assert w.robot_state().held == ()
+    truth = {e.id: e for e in w.ground_truth()}[first.object_id]
+    assert not truth.held and not truth.delivered and truth.region == first.region
+    # The put-down went back to the region the object was picked from.
+    puts = [d.chosen for d in r.decisions if d.chosen.type == PUT_DOWN]
+    assert [(a.object_id, a.region) for a in puts] == [(first.object_id, first.region)]

@@ -5,8 +5,9 @@ agent never repeats a command the robot refused in the same state."""
 import numpy as np
 import pytest
 from errand.policy import Agent, ManualPolicy, PolicyState, TaskView
-from errand.policy.core import PICK_UP
-from errand.tasks import DELIVERED, FAILED, PENDING, PICKED_UP, TaskError, TaskQueue
+from errand.policy.core import DELIVER, EVENT_FAILED as FAILED_EVENT, EVENT_PLACED as PLACED
+from errand.policy.core import PICK_UP, PUT_DOWN
+from errand.tasks import CANCELLED, DELIVERED, FAILED, PENDING, PICKED_UP, TaskError, TaskQueue
 
 OBJECTS, PEOPLE = ("mug", "stapler", "book"), ("alice", "carol")
 
@@ -148,3 +149,62 @@ def test_a_failure_of_a_closed_task_is_charged_to_no_other():
     new = q.add("mug", "carol", 1.0, t=2.0)
     assert q.command_failed(old.id, "mug", "a late time-out of the old task", t=3.0) is None
     assert q.get(new.id).status == PENDING and q.failed_acts.get(new.id, 0) == 0
+
+
+def test_a_task_cancelled_while_carried_says_where_its_object_was_put_down(tmp_path):
+    q = TaskQueue(["mug", "book"], ["alice"], tmp_path / "j.jsonl")
+    task = q.add("mug", "alice", 1.0, 0.0)
+    q.picked_up("mug", 5.0)
+    cancelled = q.cancel(task.id, 6.0)
+    assert cancelled.status == CANCELLED and "carried" in cancelled.reason
+    placed = q.placed("mug", "kitchen", 9.0)
+    assert placed.id == task.id and placed.status == CANCELLED
+    assert "'mug' put down in region 'kitchen' at sim 9.0 s" in placed.reason
+    assert q.placed("book", "kitchen", 9.0) is None  # no task of it: nothing to say
+    again = q.add("mug", "alice", 2.0, 10.0)  # the object is in the office again: served anew
+    assert again.status == PENDING
+    restarted = TaskQueue(["mug", "book"], ["alice"], tmp_path / "j.jsonl")
+    assert restarted.problems == []
+    assert restarted.get(task.id).reason == placed.reason and restarted.get(again.id).open
+
+
+def test_an_open_task_whose_object_is_put_down_waits_for_a_pick_up_again():
+    q = TaskQueue(["mug"], ["alice"])
+    task = q.add("mug", "alice", 1.0, 0.0)
+    q.picked_up("mug", 5.0)
+    assert q.placed("mug", "hall", 7.0).status == PENDING
+    assert q.placed("mug", "hall", 8.0) is None  # pending already
+    q.picked_up("mug", 9.0)
+    # A queue that missed the PLACED learns it from the robot's report (held no more).
+    assert [t.status for t in q.robot_reported((), {}, 9.0)] == []  # the report is not newer
+    assert [t.status for t in q.robot_reported((), {}, 12.0)] == [PENDING]
+    assert q.get(task.id).open
+
+
+def _held_state(held, tasks=()):
+    beliefs = {"mug": np.array([0.1, 0.9]), "alice": np.array([0.0, 1.0])}
+    return PolicyState(0.0, np.zeros(2), ("a", "b"), np.zeros((2, 2)), beliefs, tuple(held),
+                       tuple(tasks))  # fmt: skip
+
+
+def test_the_agent_puts_down_an_object_no_open_task_wants_back_where_it_was_picked_from():
+    agent = Agent(ManualPolicy())
+    d = agent.decide(_held_state(["mug"]))
+    assert (d.chosen.type, d.chosen.region, d.chosen.object_id) == (PUT_DOWN, "b", "mug")
+    assert d.chosen.task_id == 0 and agent.stale([]) == 0  # serves no task: never withdrawn
+    assert agent.on_event(FAILED_EVENT, d.chosen.command_id, "mug", "", ())  # b unreachable
+    d2 = agent.decide(_held_state(["mug"]))
+    assert (d2.chosen.type, d2.chosen.region) == (PUT_DOWN, "")  # then where it stands
+    assert agent.on_event(PLACED, d2.chosen.command_id, "mug", "", ())
+    # Wanted by an open task: no put-down, the policy serves it.
+    d3 = agent.decide(_held_state(["mug"], [TaskView(4, "mug", "alice", 1.0, True)]))
+    assert d3.chosen.type == DELIVER and d3.chosen.task_id == 4
+
+
+def test_the_agent_names_its_command_stale_once_the_task_it_serves_is_no_longer_open():
+    agent = Agent(ManualPolicy())
+    d = agent.decide(_state())
+    assert d.chosen.task_id == 1
+    assert agent.stale([1]) == 0 and agent.stale([]) == d.chosen.command_id
+    agent.on_event(FAILED_EVENT, d.chosen.command_id, "mug", "", ())
+    assert agent.stale([]) == 0

@@ -391,3 +391,41 @@ def test_smoothed_at_a_past_stamp_is_the_fixed_lag_marginal_of_the_update_then(k
     np.testing.assert_array_equal(tr.smoothed_at(1.5)["p"], tr.filter.smoothed(3)[0])
     assert tr.smoothed_at(1.0)["p"] is not None  # 4 updates back: the lag's edge
     assert tr.smoothed_at(0.9) is None  # older than the lag covers
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_an_object_put_down_is_believed_where_it_was_put_and_is_searched_for_again(kind):
+    fixed = np.eye(3)
+    cup = entity((0.0, 0.9, 0.1), fixed, "cup")
+    tr = Tracker(REGIONS, [cup], kind, FilterConfig(600), rng=np.random.default_rng(4))
+    tr.process(TrackerObservation(0.0, blind_fov(), MODEL))
+    tr.picked_up("cup", 0.5)
+    tr.process(TrackerObservation(1.0, blind_fov(), MODEL))
+    assert tr.held[0]
+    assert tr.placed("cup", "c", 1.5) and not tr.placed("cup", "nowhere", 1.5)
+    assert not tr.placed("nobody", "c", 1.5)
+    assert tr.held[0] and tr.pending_events == 1  # applied at the next observation
+    res = tr.process(TrackerObservation(2.0, blind_fov(), MODEL))
+    assert not tr.held[0] and not tr.delivered[0]
+    assert res.probabilities[0, 2] == pytest.approx(1.0, abs=1e-9)
+    # Not held any more: a detection of it counts again (a held object's is a false one).
+    fov = looking_at([3.0, 3.0], np.pi / 2)
+    tr.process(TrackerObservation(2.5, fov, MODEL, (det("cup", 3.0, 5.0, np.pi / 2),)))
+    assert tr.last_seen[0] == 2.5
+
+
+def test_an_object_put_down_where_its_prior_cannot_reach_is_reseeded_with_a_warning():
+    cup = entity((0.0, 0.9, 0.1), np.eye(3), "cup")
+    tr = Tracker(REGIONS, [cup], "region", FilterConfig(300), rng=np.random.default_rng(4))
+    tr.process(TrackerObservation(0.0, blind_fov(), MODEL))
+    tr.placed("cup", "a", 0.5)
+    res = tr.process(TrackerObservation(1.0, blind_fov(), MODEL))
+    assert any("'cup' was put down in region 'a'" in w for w in res.warnings)
+    np.testing.assert_allclose(res.probabilities[0], [0.0, 0.9, 0.1], atol=1e-9)
+
+
+def test_a_tracker_started_late_frees_what_it_held_once_the_robot_no_longer_does():
+    tr = Tracker(REGIONS, [entity((0.0, 0.9, 0.1), np.eye(3), "cup")], "region",
+                 FilterConfig(300), rng=np.random.default_rng(4))  # fmt: skip
+    assert tr.robot_reported(["cup"], []) == ["cup"] and tr.held[0]
+    assert tr.robot_reported([], []) == ["cup"] and not tr.held[0] and not tr.delivered[0]

@@ -12,7 +12,8 @@ with its id as the label), and serves the command action /robot/command with /ro
 entity standing at the centre of one region (``--place``, else its prior's most likely one),
 and a robot that drives in straight lines through the doors' centres to a point short of a
 region's centre, facing it. A PICK_UP or DELIVER succeeds when its entity is in the command's
-region (no region: within reach of the robot). It imports neither office_sim nor any errand
+region (no region: within reach of the robot); a PUT_DOWN leaves the object where the robot
+stops. It imports neither office_sim nor any errand
 node: the office file is read here (the few lines the decision layer needs of it), and only
 errand_ros.convert's message builders are borrowed.
 """
@@ -61,7 +62,8 @@ START_DELAY_S, HANDLING_S, TIMEOUT_S = 0.5, 1.0, 120.0
 CAMERA = SimpleNamespace(offset_m=0.1, fov_rad=math.radians(60.0), range_m=4.0, sigma_m=0.03)
 CAPACITY, REFUSALS_KEPT = 1, 16
 ENDS = {RobotEvent.DONE, RobotEvent.FAILED, RobotEvent.TIMED_OUT, RobotEvent.PICKED_UP,
-        RobotEvent.DELIVERED}  # fmt: skip
+        RobotEvent.DELIVERED, RobotEvent.PLACED}  # fmt: skip
+HANDLED = (RobotCommand.PICK_UP, RobotCommand.DELIVER, RobotCommand.PUT_DOWN)
 
 
 # ------------------------------------------------------------------------------ the office file
@@ -231,9 +233,10 @@ class World:
         """Why ``cmd`` names what does not exist (office_sim's CommandRunner.validate)."""
         people = [e.id for e in self.office.entities if e.kind == PERSON]
         objects = [e.id for e in self.office.entities if e.kind == OBJECT]
-        if cmd.type not in (0, 1, 2, 3):
+        if cmd.type not in (0, 1, 2, 3, 4):
             return (
-                f"unknown command type {cmd.type} (known: 0 STOP, 1 MOVE_TO, 2 PICK_UP, 3 DELIVER)"
+                f"unknown command type {cmd.type} (known: 0 STOP, 1 MOVE_TO, 2 PICK_UP, "
+                "3 DELIVER, 4 PUT_DOWN)"
             )
         if cmd.type != RobotCommand.STOP and (cmd.region or cmd.type == RobotCommand.MOVE_TO):
             if cmd.region not in self.office.region_index:
@@ -244,7 +247,7 @@ class World:
                 )
         if cmd.type == RobotCommand.MOVE_TO and not cmd.duration_s > 0:
             return f"MOVE_TO needs duration_s > 0, got {cmd.duration_s}"
-        if cmd.type in (RobotCommand.PICK_UP, RobotCommand.DELIVER):
+        if cmd.type in HANDLED:
             if not cmd.duration_s >= 0:
                 return f"duration_s must be >= 0 (0 = the default timeout), got {cmd.duration_s}"
             if cmd.object_id not in objects:
@@ -262,8 +265,9 @@ class World:
                 return f"already holding '{cmd.object_id}'"
             if len(self.held) >= CAPACITY:
                 return f"hands full (holding {', '.join(self.held)})"
-        if cmd.type == RobotCommand.DELIVER and cmd.object_id not in self.held:
-            return f"not holding '{cmd.object_id}'"
+        if cmd.type in (RobotCommand.DELIVER, RobotCommand.PUT_DOWN):
+            if cmd.object_id not in self.held:
+                return f"not holding '{cmd.object_id}'"
         return ""
 
     def command(self, cmd: RobotCommand) -> list[RobotEvent]:
@@ -331,7 +335,7 @@ class World:
                         RobotEvent.TIMED_OUT, "duration elapsed before reaching the region"
                     )
                 ]
-            what = "pick-up" if c.type == RobotCommand.PICK_UP else "hand-over"
+            what = {2: "pick-up", 3: "hand-over", 4: "put-down"}[c.type]
             return [self.finish(RobotEvent.TIMED_OUT, f"{limit:g} s elapsed before the {what}")]
         if elapsed < START_DELAY_S:
             return []
@@ -366,7 +370,14 @@ class World:
             self.pos[o] = self.pose[:2].copy()
 
     def hand(self, c: RobotCommand) -> RobotEvent:
-        """Grasp or hand over: the entity must be in the command's region (or within reach)."""
+        """Grasp or hand over: the entity must be in the command's region (or within reach).
+        Put down: where the robot is."""
+        if c.type == RobotCommand.PUT_DOWN:
+            self.held.remove(c.object_id)
+            self.pos[c.object_id] = self.pose[:2].copy()
+            ev = self.finish(RobotEvent.PLACED)
+            ev.region = self.region_of(c.object_id)
+            return ev
         name = c.object_id if c.type == RobotCommand.PICK_UP else c.person_id
         if c.region and self.region_of(name) != c.region:
             return self.finish(RobotEvent.FAILED, f"'{name}' was not seen in region '{c.region}'")

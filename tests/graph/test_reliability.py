@@ -1,10 +1,12 @@
 """Every accepted task ends, through the real graph: a task for an object already delivered is
 refused with the reason, a policy killed while the robot carries an object is respawned and takes
 over, each of observation, tracker, queue and policy killed mid-delivery is respawned and every
-task delivered, a task queue killed at several moments of a delivery (one while the robot
-delivers) loses no outcome, and a task whose object the robot cannot reach fails by the failure
-budget."""
+task delivered, a task cancelled while its object is carried (at three moments) is not handed
+over and its object is put back and served again, a task queue killed at several moments of a
+delivery (one while the robot delivers) loses no outcome, and a task whose object the robot
+cannot reach fails by the failure budget."""
 
+import json
 import re
 import signal
 import subprocess
@@ -246,3 +248,106 @@ def test_a_task_whose_object_cannot_be_reached_fails_by_the_failure_budget(
         in (tasks["key"][1])
     )
     g.stop()
+
+
+class Canceller:
+    """An outside client that cancels the first task the robot picks up, at one moment of its
+    carry (``when``): on its PICKED_UP event ("picked_up", before the DELIVER is decided: which
+    of the cancel and the decision lands first is the graph's race, and either must end the
+    same), on its DELIVER's STARTED event ("deliver_started"), or once that DELIVER has run
+    ``CARRIED_S`` sim seconds by its feedback ("carried"). Spun in a thread of its own, as
+    ``RobotState`` is, and calling /tasks/cancel from the event's callback."""
+
+    CARRIED_S = 3.0
+
+    def __init__(self, env, when: str):
+        import threading
+
+        from errand_interfaces.msg import RobotCommand, RobotEvent
+        from errand_interfaces.srv import CancelTask
+        from rclpy.executors import SingleThreadedExecutor
+
+        from errand_ros import graph
+
+        self.when, self.C, self.E = when, RobotCommand, RobotEvent
+        self.ctx = rclpy.Context()
+        rclpy.init(context=self.ctx, domain_id=int(env["ROS_DOMAIN_ID"]))
+        self.node = rclpy.create_node("cancel_probe", context=self.ctx)
+        self.client = self.node.create_client(CancelTask, "/tasks/cancel")
+        self.Request = CancelTask.Request
+        self.task = self.object = None  # the task picked up first, and its object
+        self.deliver_id, self.answer = 0, None
+        self.done = threading.Event()
+        graph.subscribe(self.node, "/robot/events", self._on_event, depth=0)
+        graph.subscribe(self.node, f"{graph.COMMAND_ACTION}/_action/feedback", self._on_feedback)
+        self.ex = SingleThreadedExecutor(context=self.ctx)
+        self.ex.add_node(self.node)
+        self.thread = threading.Thread(target=self.ex.spin, daemon=True)
+        self.thread.start()
+
+    def _on_event(self, msg):
+        if self.answer is not None:
+            return
+        if self.task is None and msg.type == self.E.PICKED_UP and msg.task_id:
+            self.task, self.object = msg.task_id, msg.object_id
+            if self.when == "picked_up":
+                self._cancel()
+        elif (self.task and msg.type == self.E.STARTED and msg.task_id == self.task
+              and msg.command_type == self.C.DELIVER):  # fmt: skip
+            self.deliver_id = msg.command_id
+            if self.when == "deliver_started":
+                self._cancel()
+
+    def _on_feedback(self, msg):
+        fb = msg.feedback
+        due = self.when == "carried" and self.answer is None and self.deliver_id
+        if due and fb.command_id == self.deliver_id and fb.elapsed_s >= self.CARRIED_S:
+            self._cancel()
+
+    def _cancel(self):
+        self.answer = self.client.call_async(self.Request(task_id=self.task))
+        self.answer.add_done_callback(lambda _: self.done.set())
+
+    def close(self):
+        self.ex.shutdown()
+        self.thread.join(timeout=10)
+        self.node.destroy_node()
+        rclpy.try_shutdown(context=self.ctx)
+
+
+@pytest.mark.timeout(900)
+@pytest.mark.parametrize("when", ["picked_up", "deliver_started", "carried"])
+def test_a_task_cancelled_while_carried_is_not_handed_over_and_its_object_is_put_back(
+    run_sh, domain_env, tmp_path, when
+):
+    probe = Canceller(domain_env, when)
+    try:
+        g = start(run_sh, domain_env, tmp_path, rtf="5")
+        assert probe.done.wait(timeout=400), f"no cancel sent\n{g.run.output()[-3000:]}"
+        answer = probe.answer.result()
+        assert answer.accepted, answer.reason
+    finally:
+        probe.close()
+    obj = probe.object
+    # The task ends CANCELLED, saying where its object now lies; the others are delivered.
+    others = [o for o in DEFAULT_TASKS if o != obj]
+    g.until(lambda t: t[obj][0] == "cancelled" and "put down in region" in t[obj][1],
+            what=f"the {obj} put down")  # fmt: skip
+    g.all_delivered(others)
+    policy = (tmp_path / "logs" / "policy.log").read_text()
+    if when != "picked_up":  # the DELIVER ran: it is withdrawn at once
+        assert f"cancelling command {probe.deliver_id}: its task is no longer open" in policy
+    # The object is asked for again: served from where it was put down. (Had it been handed
+    # over, the queue would refuse the task: "the robot cannot take an object back".)
+    person = {"mug": "alice", "stapler": "carol", "book": "bob"}[obj]
+    again = g.errand("add", obj, person, "--priority", "2")
+    assert again.returncode == 0, again
+    new_id = int(re.search(r"task (\d+)", again.stdout)[1])
+    g.until(lambda t: t[obj][0] == "delivered", what=f"the {obj} delivered from its new place")
+    g.stop()
+    journal = [json.loads(line) for line in (tmp_path / "logs" / "tasks.jsonl").open()]
+    ops = [(r["op"], r["id"]) for r in journal if r["id"] in (probe.task, new_id)]
+    assert ("delivered", new_id) in ops and ("delivered", probe.task) not in ops, ops
+    assert ops.index(("cancel", probe.task)) < ops.index(("placed", probe.task)), ops
+    tracker = (tmp_path / "logs" / "tracker.log").read_text()
+    assert f"'{obj}' was put down in '" in tracker

@@ -13,6 +13,8 @@ from office_sim.commands import (
     MOVE_TO,
     PICK_UP,
     PICKED_UP,
+    PLACED,
+    PUT_DOWN,
     STARTED,
     STOP,
     TIMED_OUT,
@@ -287,3 +289,45 @@ def test_the_robot_reports_what_it_holds_runs_and_handed_over():
     assert again[0].refused and "already delivered" in again[0].reason
     [refusal] = w.robot_state().refusals  # kept in the state, for a queue that was down
     assert (refusal.command_id, refusal.task_id, refusal.object_id) == (13, 4, "cup")
+
+
+def test_put_down_in_a_region_drives_there_and_leaves_the_object_seen_where_it_lies():
+    w = world_with()
+    pick_cup(w)
+    evs = w.command(Command(PUT_DOWN, 11, object_id="cup", region="east", task_id=3))
+    assert [e.type for e in evs] == [STARTED]
+    ev = run_until_event(w, {PLACED, FAILED, TIMED_OUT})
+    assert ev.type == PLACED and ev.region == "east" and ev.held == () and ev.task_id == 3
+    truth = {e.id: e for e in w.ground_truth()}["cup"]
+    assert not truth.held and not truth.delivered and truth.region == "east"
+    assert np.hypot(truth.x - 4.5, truth.y - 3.0) < 1.0
+    assert w.held == [] and w.robot_state().held == ()
+    centres, _, labels = w.entities.visible_bodies()
+    cup = w.office.entity("cup")
+    assert cup.label in labels  # the sensors see it again
+    # A later pick-up finds it where it lies.
+    w.command(Command(PICK_UP, 12, object_id="cup", region="east"))
+    assert run_until_event(w, {PICKED_UP, FAILED, TIMED_OUT}).type == PICKED_UP
+
+
+def test_put_down_with_no_region_puts_it_down_in_front_of_the_robot_in_its_region():
+    w = world_with()
+    pick_cup(w)
+    w.set_robot_pose([4.3, 3.0, 0.0])
+    w.command(Command(PUT_DOWN, 13, object_id="cup"))
+    ev = run_until_event(w, {PLACED, FAILED, TIMED_OUT}, max_s=5.0)
+    assert ev.type == PLACED and ev.region == "east"
+    assert ev.elapsed_s == pytest.approx(w.config.manipulation_time_s, abs=0.011)
+    truth = {e.id: e for e in w.ground_truth()}["cup"]
+    assert truth.x > 4.3 + w.config.robot_radius_m  # just in front, not under the robot
+
+
+def test_put_down_of_an_object_not_held_is_refused_and_a_preempted_one_keeps_it_held():
+    w = world_with()
+    evs = w.command(Command(PUT_DOWN, 14, object_id="cup", region="east"))
+    assert evs[0].type == FAILED and evs[0].refused and "not holding 'cup'" in evs[0].reason
+    pick_cup(w)
+    w.command(Command(PUT_DOWN, 15, object_id="cup", region="east"))
+    w.run(0.5)
+    evs = w.command(Command(STOP, 16))
+    assert evs[0].type == FAILED and evs[0].command_id == 15 and w.held == ["cup"]

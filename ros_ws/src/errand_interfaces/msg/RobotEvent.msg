@@ -5,6 +5,8 @@ uint8 TIMED_OUT=2
 uint8 PICKED_UP=3
 uint8 DELIVERED=4
 uint8 STARTED=5
+# A PUT_DOWN's end: `object_id` lies in `region` (the robot no longer holds it).
+uint8 PLACED=6
 std_msgs/Header header
 uint32 command_id
 uint8 command_type

@@ -15,5 +15,6 @@ uint8 status
 builtin_interfaces/Time created
 builtin_interfaces/Time picked_up
 builtin_interfaces/Time finished
-# Why it failed (FAILED only; empty otherwise).
+# Why it failed (FAILED), or how a task that ended while its object was carried left it (where
+# the object was put down); empty otherwise.
 string reason

@@ -7,11 +7,17 @@ message's value as it is.
 """
 
 #: RobotCommand.type
-STOP, MOVE_TO, PICK_UP, DELIVER = 0, 1, 2, 3
-COMMAND_NAMES = {STOP: "STOP", MOVE_TO: "MOVE_TO", PICK_UP: "PICK_UP", DELIVER: "DELIVER"}
+STOP, MOVE_TO, PICK_UP, DELIVER, PUT_DOWN = 0, 1, 2, 3, 4
+COMMAND_NAMES = {
+    STOP: "STOP",
+    MOVE_TO: "MOVE_TO",
+    PICK_UP: "PICK_UP",
+    DELIVER: "DELIVER",
+    PUT_DOWN: "PUT_DOWN",
+}
 
 #: RobotEvent.type
-DONE, FAILED, TIMED_OUT, PICKED_UP, DELIVERED, STARTED = 0, 1, 2, 3, 4, 5
+DONE, FAILED, TIMED_OUT, PICKED_UP, DELIVERED, STARTED, PLACED = 0, 1, 2, 3, 4, 5, 6
 EVENT_NAMES = {
     DONE: "DONE",
     FAILED: "FAILED",
@@ -19,6 +25,7 @@ EVENT_NAMES = {
     PICKED_UP: "PICKED_UP",
     DELIVERED: "DELIVERED",
     STARTED: "STARTED",
+    PLACED: "PLACED",
 }
 
 #: RobotEvent.reason of a FAILED that withdrew a command rather than failed it: a newer command

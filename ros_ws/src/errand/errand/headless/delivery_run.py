@@ -23,6 +23,7 @@ from ..policy import (
     EVENT_DELIVERED,
     EVENT_FAILED,
     EVENT_PICKED_UP,
+    EVENT_PLACED,
     EVENT_TIMED_OUT,
     PICK_UP,
     Policy,
@@ -123,6 +124,7 @@ def run_delivery(
     time_limit_s: float = 1800.0,
     observe_period_s: float = 0.5,
     charge_thinking: bool | float = True,
+    cancels=(),
 ) -> EpisodeResult:
     """Run ``policy`` on ``world`` until every task of ``tasks`` [(object, person, priority)] is
     finished or ``time_limit_s`` sim seconds pass. A decision that took thinking
@@ -130,7 +132,10 @@ def run_delivery(
     standing still meanwhile, as it does in the graph (``charge_thinking``; a number X charges X
     sim seconds a wall second, as the graph does at real-time factor X). A policy that plans
     ahead (errand.policy.ahead) plans when each command goes out, and only the part of that
-    thinking that outlasts the command is charged, on top of the decision's own."""
+    thinking that outlasts the command is charged, on top of the decision's own. ``cancels``
+    [(object, sim s)]: the open task of that object is cancelled then, as a user would; a
+    command serving a task no longer open is withdrawn, as policy_node withdraws it, and the
+    episode is finished once no task is open and the robot holds nothing."""
     regions, priors, infos = office_models(world.office)
     seeds = rng.spawn(2)
     tracker = Tracker(regions, priors, filter_type, config, rng=seeds[0])
@@ -147,9 +152,14 @@ def run_delivery(
     result = EpisodeResult({t.id: float("nan") for t in added})
     thinking = None  # (decision, sim time its command goes out)
     ahead = None  # (sim s the thinking ahead takes, sim time it began)
+    cancels = sorted(cancels, key=lambda c: c[1])
     while world.t < time_limit_s - 1e-9:
+        while cancels and cancels[0][1] <= world.t + 1e-9:
+            _cancel(queue, cancels.pop(0)[0], world.t)
+        if thinking is None and (stale := agent.stale(t.id for t in queue.open_tasks())):
+            _route(world.cancel(stale), queue, tracker, agent, result)  # once it has been sent
         if agent.idle:
-            if not queue.open_tasks():
+            if not queue.open_tasks() and not world.robot_state().held:
                 result.finished = True
                 break
             t0 = time.perf_counter()
@@ -186,6 +196,13 @@ def run_delivery(
     result.path_m = float(getattr(world, "trajectory_length_m", 0.0))
     result.final_reward = agent.finish(world.t)
     return result
+
+
+def _cancel(queue: TaskQueue, object_id: str, t: float) -> None:
+    """Cancel the open task of ``object_id`` (none open: nothing to cancel)."""
+    task = next((t_ for t_ in queue.open_tasks() if t_.object_id == object_id), None)
+    if task is not None:
+        queue.cancel(task.id, t)
 
 
 def _attempt(world, action, result: EpisodeResult) -> None:
@@ -228,6 +245,9 @@ def _route(events, queue: TaskQueue, tracker: Tracker, agent: Agent, result) -> 
             tracker.delivered_to(ev.object_id, ev.t)
             if task is not None and task.status == task_status.DELIVERED:
                 result.completion_s[task.id] = ev.t
+        elif ev.type == EVENT_PLACED:
+            queue.placed(ev.object_id, ev.region, ev.t)
+            tracker.placed(ev.object_id, ev.region, ev.t)
 
 
 def _views(queue: TaskQueue) -> tuple[TaskView, ...]:

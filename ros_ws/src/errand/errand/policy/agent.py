@@ -1,16 +1,26 @@
 """The decision loop around a policy, shared by policy_node and the headless runner: decision
 epochs when the agent's own command ends, the reward since the last decision, and the commands
 the robot refused. What the robot holds is the robot's to say (``PolicyState.held``, from
-/robot/state or the World): the agent keeps no copy."""
+/robot/state or the World): the agent keeps no copy.
+
+Tasks end under the robot (a user cancels one; one fails): the agent withdraws a command that
+serves a task no longer open (:meth:`Agent.stale`, its sender cancels it), and an object held
+with no open task is put back before anything else is decided (:func:`put_down`).
+"""
 
 from __future__ import annotations
+
+import numpy as np
 
 from .core import (
     EVENT_DELIVERED,
     EVENT_DONE,
     EVENT_FAILED,
     EVENT_PICKED_UP,
+    EVENT_PLACED,
     EVENT_TIMED_OUT,
+    PUT_DOWN,
+    Action,
     Decision,
     Policy,
     PolicyState,
@@ -24,7 +34,25 @@ ENDINGS = {
     EVENT_TIMED_OUT: "timed_out",
     EVENT_PICKED_UP: "picked_up",
     EVENT_DELIVERED: "delivered",
+    EVENT_PLACED: "",
 }
+
+
+def put_down(state: PolicyState, where_failed=frozenset()) -> Action | None:
+    """PUT_DOWN of the first object the robot holds that no open task of ``state`` asks for
+    (None when there is none): back in the region it was picked from (its belief, frozen while
+    it is held, is the tracker's at the pick-up), or where the robot stands when it has no
+    belief or a put-down there failed (``where_failed``: objects whose put-down in a region
+    failed)."""
+    wanted = {t.object_id for t in state.tasks}
+    for obj in state.held:
+        if obj in wanted:
+            continue
+        region = ""
+        if obj in state.beliefs and obj not in where_failed:
+            region = state.region_names[int(np.argmax(np.asarray(state.beliefs[obj])))]
+        return Action(PUT_DOWN, region, obj)
+    return None
 
 
 class Agent:
@@ -33,7 +61,9 @@ class Agent:
     ``on_event`` takes every robot event; ``decide`` is due when ``idle`` (no command of the
     agent's running). A DELIVERED of a task's object to its person earns the task's priority. A
     command the robot refused is not proposed again while the robot's state (what it holds, what
-    it has handed over) is the one it was refused in.
+    it has handed over) is the one it was refused in. A held object no open task wants is put
+    down first (:func:`put_down`): that decision is the agent's, not the policy's, whose next
+    decision then takes the reward of both intervals.
     """
 
     def __init__(self, policy: Policy, reward: Reward = Reward()):
@@ -47,12 +77,15 @@ class Agent:
         self.refused: dict[tuple, tuple] = {}  # action key -> the robot state it was refused in
         self.last_state: PolicyState | None = None  # the state of the last decision, as decided
         self.last_decision: Decision | None = None
+        self.pending_task = 0  # the task the pending command serves (0: none, or not known)
+        self.put_down_failed: set[str] = set()  # objects whose last put-down in a region failed
+        self._reflex = False  # the pending command is the agent's own put-down
 
     def resume(self, running_id: int, last_command_id: int) -> None:
         """Take over from an earlier agent (a restarted node): wait for the robot's running
         command ``running_id`` (0: none) to end, and number new commands after
         ``last_command_id``. Called again with a newer report, the newer one holds."""
-        self.pending_id = int(running_id)
+        self.pending_id, self.pending_task = int(running_id), 0
         self.next_id = max(self.next_id, int(last_command_id) + 1)
 
     @property
@@ -74,9 +107,21 @@ class Agent:
         if etype in ENDINGS and ENDINGS[etype]:
             self._events.append(ENDINGS[etype])
         if etype in ENDINGS and command_id == self.pending_id and command_id:
-            self.pending_id = 0
+            action = self._pending[0]
+            if self._reflex and action[2]:
+                failed = etype != EVENT_PLACED and not refused and action[1]
+                self.put_down_failed = (self.put_down_failed | {action[2]} if failed else
+                                        self.put_down_failed - {action[2]})  # fmt: skip
+            self.pending_id, self.pending_task, self._reflex = 0, 0, False
             return True
         return False
+
+    def stale(self, open_task_ids) -> int:
+        """The pending command when the task it serves is not among ``open_task_ids`` (cancelled
+        or failed while it runs): its sender should cancel it. 0 otherwise."""
+        if self.pending_id and self.pending_task and self.pending_task not in set(open_task_ids):
+            return self.pending_id
+        return 0
 
     def decide(self, state: PolicyState) -> Decision | None:
         """A decision at ``state.t`` (tasks whose object was already handed over are left out,
@@ -88,6 +133,9 @@ class Agent:
         self.refused = {a: k for a, k in self.refused.items() if k == key}
         tasks = tuple(t for t in state.tasks if t.object_id not in state.handed_over)
         state = replace(state, tasks=tasks, excluded=frozenset(self.refused))
+        reflex = put_down(state, frozenset(self.put_down_failed))
+        if reflex is not None and reflex.key() not in state.excluded:
+            return self._send(Decision(state.t, [reflex], np.zeros(1), 0), key, reflex=True)
         elapsed = 0.0 if self.last_t is None else state.t - self.last_t
         reward = self.reward(elapsed, self._priorities, self._events, state)
         d = self.policy.decide(state, reward, elapsed)
@@ -96,10 +144,17 @@ class Agent:
         d.reward, d.elapsed_s = reward, elapsed
         self._priorities, self._events = [], []
         self.last_t = state.t
+        self.last_decision, self.last_state = d, state
+        return self._send(d, key)
+
+    def _send(self, d: Decision, key: tuple, reflex: bool = False) -> Decision:
+        """Number ``d``'s chosen command and wait on it."""
+        from dataclasses import replace
+
         d.candidates[d.chosen_index] = replace(d.chosen, command_id=self.next_id)
         self.pending_id, self.next_id = self.next_id, self.next_id + 1
+        self.pending_task, self._reflex = d.chosen.task_id, reflex
         self._pending = (d.chosen.key(), key)
-        self.last_decision, self.last_state = d, state
         return d
 
     @property
@@ -110,7 +165,7 @@ class Agent:
     def plan_ahead(self) -> float:
         """Plan the next decision while the last decision's command runs (a policy that plans
         ahead; else nothing). Returns the wall seconds it took."""
-        if not self.plans_ahead or self.last_state is None or self.pending_id == 0:
+        if not self.plans_ahead or self.last_state is None or self.pending_id == 0 or self._reflex:
             return 0.0
         return self.policy.plan_ahead(self.last_state, self.last_decision.chosen)
 

@@ -7,9 +7,12 @@ the :class:`Decision` record carries the candidates, their scores, the choice, t
 previous decision and the sim time elapsed.
 
 Actions (thesis 7.5): *move towards region r for t s* (MOVE_TO), *pick up object x in r* (PICK_UP),
-*deliver the held object to person y in r* (DELIVER). Their codes are errand_spec.codes', equal
-to errand_interfaces' RobotCommand constants (a node test checks it), so an :class:`Action` is a
-command the simulator (or the sim node, through the message) executes as it is.
+*deliver the held object to person y in r* (DELIVER); and the agent's own *put the held object
+down in r* (PUT_DOWN) for an object whose task ended while it was carried
+(:func:`errand.policy.agent.put_down`), which no policy proposes. Their codes are
+errand_spec.codes', equal to errand_interfaces' RobotCommand constants (a node test checks
+it), so an :class:`Action` is a command the simulator (or the sim node, through the message)
+executes as it is.
 
 Reward: each task's priority when it is delivered, minus ``cost_per_s`` per second, plus an
 optional shaped reward (:class:`ShapedReward` on events; a trained reward over the task's abstract
@@ -25,15 +28,17 @@ import numpy as np
 
 # The codes are errand_spec's; errand.policy hands them on.
 from errand_spec.codes import COMMAND_NAMES, DELIVER, PICK_UP, STOP
+from errand_spec.codes import PUT_DOWN as PUT_DOWN
 from errand_spec.codes import DELIVERED as EVENT_DELIVERED  # noqa: F401
 from errand_spec.codes import DONE as EVENT_DONE  # noqa: F401
 from errand_spec.codes import FAILED as EVENT_FAILED  # noqa: F401
 from errand_spec.codes import MOVE_TO as MOVE_TO
 from errand_spec.codes import PICKED_UP as EVENT_PICKED_UP  # noqa: F401
+from errand_spec.codes import PLACED as EVENT_PLACED  # noqa: F401
 from errand_spec.codes import STARTED as EVENT_STARTED  # noqa: F401
 from errand_spec.codes import TIMED_OUT as EVENT_TIMED_OUT  # noqa: F401
 
-#: The task-level actions' names (a policy never sends STOP).
+#: The task-level actions' names (a policy never sends STOP; PUT_DOWN is the agent's).
 ACTION_NAMES = {k: v for k, v in COMMAND_NAMES.items() if k != STOP}
 
 

@@ -6,12 +6,15 @@ A task is {id, object, person, priority, status, created / picked-up / finished 
 status moves only forward::
 
     PENDING --picked up--> PICKED_UP --delivered to its person--> DELIVERED
-       |                      |
-       +--cancel--> CANCELLED +--handed to someone else / cancelled--> FAILED / CANCELLED
+       |  ^                   |   |
+       |  +----put down-------+   +--handed to someone else / cancelled--> FAILED / CANCELLED
+       +--cancel--> CANCELLED
 
 (ACTIVE, "the policy is working on it", is the policy's business and is not stored here.) The queue
 follows the robot's events: PICKED_UP of a task's object, DELIVERED of that object to the task's
-person (done) or to anyone else (failed, with the reason). Every accepted task ends:
+person (done) or to anyone else (failed, with the reason), PLACED of it (the robot put it down:
+an open task waits for a pick-up again; a task that ended while its object was carried says in
+its reason where the object now lies). Every accepted task ends:
 
 - a command for a task that the robot *refused* (it could not even try: hands full, not holding
   the object, already delivered) fails the task at once with the robot's reason;
@@ -28,11 +31,11 @@ queue that missed PICKED_UP or DELIVERED events).
 Journal
 -------
 Every accepted change is one JSON line ``{"op": "add" | "cancel" | "picked_up" | "delivered" |
-"failed" | "act_failed", "id": ..., "t": ..., ...}``, flushed and fsync'd before the change is
-acknowledged, so a process that dies loses no accepted task. At start the journal is replayed
-through the same transitions; a malformed line is reported with file and line number, and the rest
-is replayed. A last line cut mid-write (no newline at its end) is reported so, and the next record
-starts on a line of its own.
+"failed" | "act_failed" | "placed", "id": ..., "t": ..., ...}``, flushed and fsync'd before the
+change is acknowledged, so a process that dies loses no accepted task. At start the journal is
+replayed through the same transitions; a malformed line is reported with file and line number,
+and the rest is replayed. A last line cut mid-write (no newline at its end) is reported so, and
+the next record starts on a line of its own.
 
 A journal that cannot be written (a full disk): a user's change (add, cancel) is refused with
 the reason and changes nothing; what the robot did (a pick-up, a hand-over, a failure) happened
@@ -159,7 +162,10 @@ class TaskQueue:
         task = self.get(task_id)
         if not task.open:
             raise TaskError(f"task {task_id} is already {STATUS_NAMES[task.status]}")
-        return self._apply({"op": "cancel", "id": task_id, "t": float(t)})
+        record = {"op": "cancel", "id": task_id, "t": float(t)}
+        if task.status == PICKED_UP:
+            record["reason"] = "cancelled while its object was carried"
+        return self._apply(record)
 
     def load(self, specs, t: float = 0.0) -> tuple[list[Task], list[str]]:
         """Add the scenario's tasks [(object, person, priority)], only into an empty queue (a
@@ -196,6 +202,20 @@ class TaskQueue:
         return self._apply({"op": "failed", "id": task.id, "t": float(t), "reason": reason,
                             "handed_to": person_id})  # fmt: skip
 
+    def placed(self, object_id: str, region: str, t: float) -> Task | None:
+        """The robot put ``object_id`` down in ``region`` ("": unknown): its open task, if
+        picked up, is PENDING again; else the last task of it that ended while it was carried
+        (cancelled or failed after its pick-up) says where it now lies. Returns that task."""
+        task = self._open_for(object_id)
+        if task is None:
+            ended = [t_ for t_ in self._tasks.values() if t_.object_id == object_id]
+            task = ended[-1] if ended else None
+            if task is None or task.status == DELIVERED or not task.picked_up_s:
+                return None
+        elif task.status != PICKED_UP:
+            return None
+        return self._apply({"op": "placed", "id": task.id, "t": float(t), "region": region})
+
     def command_failed(self, task_id: int, object_id: str, reason: str, t: float,
                        refused: bool = False, held=()) -> Task | None:  # fmt: skip
         """A command for task ``task_id`` failed (0: a command of no task, for the open task of
@@ -230,6 +250,10 @@ class TaskQueue:
             task = self.picked_up(obj, t)
             if task is not None:
                 changed.append(task)
+        for task in self.open_tasks():  # picked up, and neither held nor handed over: put down
+            if task.status == PICKED_UP and task.object_id not in held and t > task.picked_up_s:
+                if task.object_id not in self.handed_over:
+                    changed.append(self.placed(task.object_id, "", t))
         for task_id, obj, reason, t_refused in refusals:
             if task_id:  # a refusal of no task fails none
                 task = self.command_failed(task_id, obj, reason, t_refused, True, held)
@@ -327,6 +351,8 @@ class TaskQueue:
                 raise TaskError(f"task {r['id']} added twice")
             return Task(r["id"], r["object"], r["person"], float(r["priority"]), PENDING, t)
         task = self.get(r["id"])
+        if op == "placed":
+            return self._placed(task, str(r.get("region", "")), t)
         if not task.open:
             raise TaskError(f"task {task.id} is already {STATUS_NAMES[task.status]}")
         if op == "picked_up":
@@ -335,7 +361,8 @@ class TaskQueue:
             self.handed_over.setdefault(task.object_id, (task.person_id, t))
             return replace(task, status=DELIVERED, finished_s=t)
         if op == "cancel":
-            return replace(task, status=CANCELLED, finished_s=t)
+            reason = str(r.get("reason", ""))
+            return replace(task, status=CANCELLED, finished_s=t, reason=reason)
         if op == "failed":
             if r.get("handed_to"):
                 self.handed_over.setdefault(task.object_id, (str(r["handed_to"]), t))
@@ -344,6 +371,14 @@ class TaskQueue:
             self.failed_acts[task.id] = self.failed_acts.get(task.id, 0) + 1
             return task
         raise TaskError(f"unknown op '{op}'")
+
+    @staticmethod
+    def _placed(task: Task, region: str, t: float) -> Task:
+        if task.open:
+            return replace(task, status=PENDING, picked_up_s=0.0)
+        where = f"region '{region}'" if region else "an unknown region"
+        lies = f"'{task.object_id}' put down in {where} at sim {t:.1f} s"
+        return replace(task, reason=f"{task.reason}; {lies}" if task.reason else lies)
 
     def _replay(self) -> None:
         if not self.journal.exists():

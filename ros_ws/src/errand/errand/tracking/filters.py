@@ -264,6 +264,12 @@ class BeliefFilter(ABC):
     def reseed(self, e: int) -> None:
         """Reset entity e to its prior."""
 
+    @abstractmethod
+    def place(self, e: int, r: int) -> bool:
+        """Entity e is known to be in region r now (an object the robot put down there): every
+        particle in r, drawn from its Gaussian. False, and nothing changed, when r is not a
+        region e can reach (``reachable``): the filter holds no particle of e there."""
+
     def region_probabilities(self) -> np.ndarray:
         """Filtered P(region) of every entity, (E, R)."""
         return region_sums(self.region, np.exp(self.logw), self.regions.size)
@@ -368,6 +374,16 @@ class RegionFilter(BeliefFilter):
         with np.errstate(divide="ignore"):
             self.logw[e] = np.log(self.entities[e].prior[self.region[e]]) - np.log(size)
         self.hist[:, e] = self.region[e]
+
+    def place(self, e: int, r: int) -> bool:
+        size = self.seg.size[e][r]
+        if size == 0:
+            return False
+        inside = self.region[e] == r
+        self.xy[e][inside] = self._draw(self.region[e][inside])
+        self.logw[e] = np.where(inside, -np.log(size), -np.inf)
+        self.hist[:, e] = self.region[e]
+        return True
 
     def predict(self, dt: float) -> None:
         """Transition, then birth (Table 7.1, steps 1-2)."""
@@ -482,6 +498,15 @@ class BootstrapFilter(BeliefFilter):
         self.logw[e] = -np.log(self.m)
         self.region[e] = self.regions_of(self.xy[e][None])[0]
         self.hist[:, e] = self.region[e]
+
+    def place(self, e: int, r: int) -> bool:
+        if not self._support[e, r]:
+            return False
+        self.xy[e] = self._draw(np.full(self.m, r))
+        self.logw[e] = -np.log(self.m)
+        self.region[e] = self.regions_of(self.xy[e][None])[0]
+        self.hist[:, e] = self.region[e]
+        return True
 
     def predict(self, dt: float) -> None:
         """Transition: each particle's region follows the chain; a move draws a position in the

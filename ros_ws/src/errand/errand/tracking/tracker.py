@@ -58,7 +58,8 @@ class Tracker:
         self.last_seen = np.full(len(self.ids), np.nan)
         self.held = np.zeros(len(self.ids), dtype=bool)  # with the robot
         self.delivered = np.zeros(len(self.ids), dtype=bool)  # with its person
-        self._pending: list[tuple[float, int, bool]] = []  # (t, entity, held) not yet applied
+        self._pending: list[tuple[float, int, str, int]] = []  # (t, entity, what, region)
+        self._notes: list[str] = []  # warnings of events applied, for the next result
         self.stale_dropped = 0
         self.rejected = 0
         self._warned_unknown: set[str] = set()
@@ -75,7 +76,7 @@ class Tracker:
             self.stale_dropped += 1
             return None
         self._apply_events(obs.t)
-        warnings = []
+        warnings, self._notes = self._notes, []
         dets: dict[int, list[Detection]] = {}
         for d in obs.detections:
             i = self._index.get(d.entity_id)
@@ -107,17 +108,33 @@ class Tracker:
         (no evidence weighs on it: the camera cannot see what the robot holds). An event that
         arrives after an observation stamped later than it was processed applies at the next
         one. False for an unknown id."""
-        return self._event(entity_id, t, held=True)
+        return self._event(entity_id, t, "held")
 
     def delivered_to(self, entity_id: str, t: float | None = None) -> bool:
         """``entity_id`` was handed over at ``t``: with its person, out of the search, frozen."""
-        return self._event(entity_id, t, held=False)
+        return self._event(entity_id, t, "delivered")
+
+    def placed(self, entity_id: str, region: str, t: float | None = None) -> bool:
+        """The robot put ``entity_id`` down in ``region`` at ``t``: no longer held, its belief
+        all in that region (applied as :meth:`picked_up` is). A region it cannot reach under its
+        prior and transitions re-seeds it from its prior, with a warning. False for an unknown
+        id or region."""
+        if region not in self.regions.names:
+            return False
+        return self._event(entity_id, t, "placed", list(self.regions.names).index(region))
 
     def robot_reported(self, held, delivered) -> list[str]:
         """The robot's own report: the objects it holds and those it has handed over. An entity
         the tracker did not know so (it started after the events: a respawn) is set at once,
-        unless an event of its own is still to apply. Returns the ids it changed."""
+        unless an event of its own is still to apply; one it holds as with the robot that the
+        robot neither holds nor handed over was put down (its belief stays as it was). Returns
+        the ids it changed."""
         changed = []
+        reported = set(held) | set(delivered)
+        for i in np.flatnonzero(self.held):
+            if self.ids[i] not in reported and not any(p[1] == i for p in self._pending):
+                self.held[i] = False
+                changed.append(self.ids[i])
         for ids, as_held in ((held, True), (delivered, False)):
             for e in ids:
                 i = self._index.get(e)
@@ -130,15 +147,15 @@ class Tracker:
 
     @property
     def pending_events(self) -> int:
-        """Pick-ups and deliveries received but not yet applied (stamped after the last
-        observation)."""
+        """Pick-ups, deliveries and put-downs received but not yet applied (stamped after the
+        last observation)."""
         return len(self._pending)
 
-    def _event(self, entity_id: str, t: float | None, held: bool) -> bool:
+    def _event(self, entity_id: str, t: float | None, what: str, region: int = -1) -> bool:
         i = self._index.get(entity_id)
         if i is None:
             return False
-        self._pending.append((-np.inf if t is None else float(t), i, held))
+        self._pending.append((-np.inf if t is None else float(t), i, what, region))
         if t is None:
             self._apply_events(np.inf)
         return True
@@ -146,8 +163,13 @@ class Tracker:
     def _apply_events(self, until: float) -> None:
         due = sorted(e for e in self._pending if e[0] <= until)
         self._pending = [e for e in self._pending if e[0] > until]
-        for _, i, held in due:
-            self.held[i], self.delivered[i] = held, not held
+        for _, i, what, r in due:
+            self.held[i], self.delivered[i] = what == "held", what == "delivered"
+            if what == "placed" and not self.filter.place(i, r):
+                self.filter.reseed(i)
+                self._notes.append(f"'{self.ids[i]}' was put down in region "
+                                   f"'{self.regions.names[r]}', which its prior cannot reach; "
+                                   "re-seeded from its prior")  # fmt: skip
 
     @property
     def update_times(self) -> tuple[float, ...]:

@@ -193,7 +193,7 @@ class BeliefMarkers:
         return [route]
 
 
-ACTIONS = {0: "STOP", 1: "MOVE_TO", 2: "PICK_UP", 3: "DELIVER"}
+ACTIONS = {0: "STOP", 1: "MOVE_TO", 2: "PICK_UP", 3: "DELIVER", 4: "PUT_DOWN"}
 
 
 def command_label(cmd) -> str:

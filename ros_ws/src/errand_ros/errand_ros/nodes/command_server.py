@@ -17,7 +17,7 @@ from errand_ros import graph
 #: The events a command ends with (STARTED is the one it does not).
 ENDS = frozenset(
     (RobotEvent.DONE, RobotEvent.FAILED, RobotEvent.TIMED_OUT, RobotEvent.PICKED_UP,
-     RobotEvent.DELIVERED)
+     RobotEvent.DELIVERED, RobotEvent.PLACED)
 )  # fmt: skip
 #: The action's feedback phases by the robot's name for them.
 PHASES = {
@@ -31,11 +31,13 @@ CANCELLED = CANCELLED_REASON
 
 
 def succeeded(event: RobotEvent) -> bool:
-    """Whether ``event`` ends its goal SUCCEEDED: DONE, PICKED_UP, DELIVERED, and a MOVE_TO's
+    """Whether ``event`` ends its goal SUCCEEDED: DONE, PICKED_UP, DELIVERED, PLACED, a MOVE_TO's
     TIMED_OUT (a normal end: "move towards r for t seconds")."""
     if event.type == RobotEvent.TIMED_OUT:
         return event.command_type == RobotCommand.MOVE_TO
-    return event.type in (RobotEvent.DONE, RobotEvent.PICKED_UP, RobotEvent.DELIVERED)
+    return event.type in (
+        RobotEvent.DONE, RobotEvent.PICKED_UP, RobotEvent.DELIVERED, RobotEvent.PLACED
+    )  # fmt: skip
 
 
 class CommandServer:

@@ -24,15 +24,16 @@ from errand_ros.runtime import now_s, spin_node
 
 KNOWN = ", ".join(f"{k} {v}" for k, v in COMMAND_NAMES.items())  #: as office_sim names them
 NO_HANDS = ("a Nav2 robot has no manipulation through this adapter: it serves MOVE_TO and STOP "
-            "only (a robot with an arm serves PICK_UP and DELIVER itself)")  # fmt: skip
+            "only (a robot with an arm serves PICK_UP, DELIVER and PUT_DOWN itself)")  # fmt: skip
 REFUSALS_KEPT = 16  #: how many of its latest refusals /robot/state keeps (as office_sim)
 
 
 class Nav2AdapterNode(Node):
     """errand's robot for a Nav2 robot: a MOVE_TO is a NavigateToPose goal to the region's mean,
-    with office_sim's semantics; PICK_UP and DELIVER are refused. ROS Parameters: ``PARAMS``.
-    Subscribers: /office, /odom and /tf. Publishers: /robot/events, /robot/state (latched).
-    Action server: /robot/command. Action client: ``action`` (nav2_msgs/action/NavigateToPose)."""
+    with office_sim's semantics; PICK_UP, DELIVER and PUT_DOWN are refused. ROS Parameters:
+    ``PARAMS``. Subscribers: /office, /odom and /tf. Publishers: /robot/events, /robot/state
+    (latched). Action server: /robot/command. Action client: ``action``
+    (nav2_msgs/action/NavigateToPose)."""
 
     def __init__(self, **kwargs):
         super().__init__("nav2_adapter", **kwargs)
@@ -62,7 +63,7 @@ class Nav2AdapterNode(Node):
         """Why the robot cannot even try ``cmd`` ("" when it can), in office_sim's words."""
         if cmd.type not in COMMAND_NAMES:
             return f"unknown command type {cmd.type} (known: {KNOWN})"
-        if cmd.type in (C.PICK_UP, C.DELIVER):
+        if cmd.type in (C.PICK_UP, C.DELIVER, C.PUT_DOWN):
             return NO_HANDS
         if cmd.type == C.MOVE_TO and cmd.region not in self.regions:
             known = ", ".join(self.regions) if self.regions else "none: no /office received yet"

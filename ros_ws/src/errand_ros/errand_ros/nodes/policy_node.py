@@ -6,7 +6,8 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
-from errand.policy import Agent, PolicyState
+from errand.policy import Agent, Decision, PolicyState
+from errand.policy.agent import put_down
 from errand.policy.spec import PolicyContext, kind_of, make_policy
 from errand.policy.weights import save_weights
 from rclpy.node import Node
@@ -35,8 +36,9 @@ class PolicyNode(Node):
     Action client: /robot/command (errand_interfaces/action/Command: each decision a goal), made
     with the agent, so that the simulator, which starts sim time on seeing it, waits for the build.
     Publishers: /policy/decision (candidates with their scores, the choice, the reward since the
-    previous decision), /policy/markers (the choice and the runner-up). Idles while the queue
-    has no open task, and decides only once the robot's command action server is up.
+    previous decision), /policy/markers (the choice and the runner-up). Idles with no open task
+    and nothing held; decides once the robot's action server is up. A task that ends while its
+    command runs has the goal cancelled (``Agent.stale``); a held object no task wants is put down.
     Service client (sarsa, learning, smoothing k > 0 or mu): /tracker/smoothed_at, the smoothed
     beliefs at the stamps the next backup needs (k: the decision k back; mu: every decision in
     the traces' window), asked for before each decision.
@@ -111,8 +113,9 @@ class PolicyNode(Node):
         return super().destroy_node()
 
     def _on_tasks(self, msg):
-        self.tasks = task_views(msg)
-        self._tasks_stamp = msg.header.stamp
+        self.tasks, self._tasks_stamp = task_views(msg), msg.header.stamp
+        if self.agent is not None:  # a command whose task ended is withdrawn at once
+            self.commander.withdraw_stale(self.agent, [t.id for t in self.tasks])
         self._maybe_decide()
 
     def _on_odom(self, msg):
@@ -134,9 +137,8 @@ class PolicyNode(Node):
         self._maybe_decide()
 
     def _resume(self):
-        """A (re)started node takes over the robot as it is now (/robot/state): it waits for the
-        command running (sent by the node it replaces) and numbers its commands after the
-        robot's last one."""
+        """A (re)started node takes over the robot as it is (/robot/state): it waits for the
+        command running and numbers its commands after the robot's last one."""
         s = self.robot.state
         if self.agent is None or s is None:
             return
@@ -153,31 +155,29 @@ class PolicyNode(Node):
                            tuple(tasks), self.robot.handed_over)  # fmt: skip
 
     def replay(self, beliefs_msg, odom_msg, tasks_msg, task_ids, held, t: float):
-        """The decision this node's policy makes on recorded inputs (the messages a recorded
-        /policy/decision names, its task ids and held objects), with no learning and no command
-        sent: for checking that recorded choices are reproduced."""
-        pos = odom_msg.pose.pose.position
-        tasks = [v for v in task_views(tasks_msg) if v.id in set(task_ids)]
-        state = self.state(beliefs_msg, np.array([pos.x, pos.y]), tasks, t)
-        return self.agent.policy.decide(replace(state, held=tuple(held)))
+        """The decision made on a recorded /policy/decision's inputs (its messages, task ids, held
+        objects), with no learning and no command sent: are recorded choices reproduced?"""
+        p, ids = odom_msg.pose.pose.position, set(task_ids)
+        tasks = [v for v in task_views(tasks_msg) if v.id in ids]
+        state = replace(self.state(beliefs_msg, np.array([p.x, p.y]), tasks, t), held=tuple(held))
+        reflex = put_down(state)
+        return self.agent.policy.decide(state) if reflex is None else Decision(t, [reflex], [0], 0)
 
     def _maybe_decide(self):
-        if self.agent is None or not self.agent.idle or self.regions is None:
+        if not (self.agent and self.agent.idle and self.robot.ready) or self.regions is None:
             return
-        if self.beliefs is None or self.robot_xy is None or not self.tasks:
+        if self.beliefs is None or self.robot_xy is None or not (self.tasks or self.robot.held):
             return
-        if not self.robot.ready or self._smoothed_due() or not self.commander.ready():
+        if self._smoothed_due() or not self.commander.ready():
             return
         self._ahead.wait()  # the thinking ahead of the command that ended
         t = now_s(self)
-        handed = set(self.robot.handed_over)
-        task_ids = [t_.id for t_ in self.tasks if t_.object_id not in handed]
+        task_ids = [t_.id for t_ in self.tasks if t_.object_id not in self.robot.handed_over]
         held = list(self.robot.held)
         decision = self.agent.decide(self.state(self.beliefs, self.robot_xy, self.tasks, t))
         if decision is None:
             return
-        stamp = to_time(t)
-        command = command_msg(decision.chosen, stamp)
+        command = command_msg(decision.chosen, stamp := to_time(t))
         msg = decision_msg(decision, stamp)
         msg.beliefs_stamp, msg.odom_stamp = self.beliefs.header.stamp, self._odom_stamp
         msg.tasks_stamp, msg.task_ids, msg.held = self._tasks_stamp, task_ids, held

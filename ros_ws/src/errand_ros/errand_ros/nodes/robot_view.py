@@ -50,12 +50,15 @@ class RobotCommander:
     the robot's latched state before the robot's server has matched it; a goal sent then is
     lost, its sender waiting on it for ever). Warns once when that lasts over
     ``graph.AWAIT_S`` wall s. ``send(RobotCommand)`` sends a goal; how it ends is the robot's
-    /robot/events, which the node reads with every other node, so only a rejection is logged."""
+    /robot/events, which the node reads with every other node, so only a rejection is logged.
+    ``cancel(command_id)`` cancels a goal sent (once it is accepted, if it is not yet)."""
 
     def __init__(self, node):
         self.node = node
         self.client = ActionClient(node, Command, graph.COMMAND_ACTION)
         self.ready = graph.ServerWait(node, self.client, self._unserved)
+        self._handles: dict[int, object] = {}  # command id -> the goal's handle, while it runs
+        self._cancel: set[int] = set()  # commands to cancel once their goal is accepted
 
     def _unserved(self) -> str:
         robots = {p.node_name for p in self.node.get_publishers_info_by_topic("/robot/state")}
@@ -65,10 +68,30 @@ class RobotCommander:
         )
 
     def send(self, command) -> None:
+        self._handles.clear()  # a new goal preempts the older ones: they end by themselves
         future = self.client.send_goal_async(Command.Goal(command=command))
         future.add_done_callback(lambda f, cid=command.command_id: self._sent(f, cid))
+
+    def withdraw_stale(self, agent, open_task_ids) -> None:
+        """Cancel ``agent``'s pending command, once, when its task is no longer open."""
+        stale = agent.stale(open_task_ids)
+        if stale and stale != getattr(self, "_withdrawn", 0):
+            self._withdrawn = stale
+            self.node.get_logger().info(f"cancelling command {stale}: its task is no longer open")
+            self.cancel(stale)
+
+    def cancel(self, command_id: int) -> None:
+        if command_id in self._handles:
+            self._handles.pop(command_id).cancel_goal_async()
+        else:
+            self._cancel.add(command_id)
 
     def _sent(self, future, command_id: int) -> None:
         handle = future.result()
         if handle is None or not handle.accepted:
             self.node.get_logger().error(f"the robot rejected command {command_id}")
+            return
+        self._handles[command_id] = handle
+        if command_id in self._cancel:
+            self._cancel.discard(command_id)
+            self.cancel(command_id)

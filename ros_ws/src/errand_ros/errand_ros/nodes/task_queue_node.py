@@ -28,7 +28,7 @@ class TaskQueueNode(Node):
     Actions: /tasks/deliver (errand_interfaces/Deliver, ``task_action.DeliverServer``): a
     task added or followed until it ends, served once the office is known.
     Subscribers: /office (transient local: the objects and people a task may name),
-    /robot/events (PICKED_UP, DELIVERED; failed commands), /robot/state (transient
+    /robot/events (PICKED_UP, DELIVERED, PLACED; failed commands), /robot/state (transient
     local: what the robot holds and every hand-over, so that a restarted queue catches up).
     Publishers: /tasks (reliable, transient local), on every change and every publish_period_s.
     """
@@ -127,6 +127,8 @@ class TaskQueueNode(Node):
             changed = self.queue.picked_up(msg.object_id, t)
         elif msg.type == RobotEvent.DELIVERED:
             changed = self.queue.delivered(msg.object_id, msg.person_id, t)
+        elif msg.type == RobotEvent.PLACED:
+            changed = self.queue.placed(msg.object_id, msg.region, t)
         elif failed_command(msg.type, msg.command_type, msg.reason):
             changed = self.queue.command_failed(
                 msg.task_id, msg.object_id, msg.reason, t, msg.refused, msg.held

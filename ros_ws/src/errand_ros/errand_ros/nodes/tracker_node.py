@@ -98,7 +98,8 @@ class TrackerNode(Node):
                                    "robot or its person")  # fmt: skip
 
     def _on_event(self, msg):
-        """PICKED_UP: the object is with the robot; DELIVERED: with its person (thesis 7.5)."""
+        """PICKED_UP: the object is with the robot; DELIVERED: with its person (thesis 7.5);
+        PLACED: in the event's region."""
         if self.tracker is None:
             return
         t = to_sec(msg.header.stamp)
@@ -106,6 +107,8 @@ class TrackerNode(Node):
             self.get_logger().info(f"'{msg.object_id}' is with the robot")
         elif msg.type == RobotEvent.DELIVERED and self.tracker.delivered_to(msg.object_id, t):
             self.get_logger().info(f"'{msg.object_id}' is with '{msg.person_id}'")
+        elif msg.type == RobotEvent.PLACED and self.tracker.placed(msg.object_id, msg.region, t):
+            self.get_logger().info(f"'{msg.object_id}' was put down in '{msg.region}'")
 
     def drain(self, executor) -> None:
         """After the stop signal: process the observations still queued (a replay that ended
