@@ -15,9 +15,10 @@
   a task asked for is the task queue's business (``errand.tasks``).
 - ``PUT_DOWN object region``: drive to the region mean (no region: where the robot stands), stop,
   and after ``manipulation_time_s`` put the held object down just in front of the robot (where
-  that is free ground; else where it stands). It ends PLACED with the region the object now lies
-  in (the commanded one; with none, the region whose Gaussian is densest there among its room's),
-  and the object stays there, seen by the sensors, until it is picked up again.
+  that is free ground; else beside it; FAILED when nowhere beside it is). It ends PLACED with
+  the region the object now lies in (the commanded one; with none, the region whose Gaussian
+  is densest there among its room's), and the object stays there, seen by the sensors, until
+  it is picked up again.
 - ``STOP``: abandon the current command (it ends FAILED "preempted") and stand still.
 - :meth:`CommandRunner.cancel`: its sender withdraws the running command (it ends FAILED
   "cancelled by its sender") and the robot stands still; :meth:`CommandRunner.progress` says
@@ -338,21 +339,27 @@ class CommandRunner:
         ents = self.entities
         i = ents.object_ids.index(cmd.object_id)
         xy = self._put_down_point(ents.objects[i].radius_m)
+        if xy is None:
+            return [self._finish(FAILED, f"no free ground beside the robot to put "
+                                         f"'{cmd.object_id}' down")]  # fmt: skip
         region = cmd.region or self.region_at(xy)
         self.held.remove(cmd.object_id)
         ents.put_down(i, xy, self.office.region_index[region])
         ev = self._finish(PLACED)
         return [replace(ev, region=region)]
 
-    def _put_down_point(self, radius: float) -> np.ndarray:
-        """Just in front of the robot where that is free ground in its room, else where it is."""
+    def _put_down_point(self, radius: float) -> np.ndarray | None:
+        """Just beside the robot on free ground of its room: in front of it, else the nearest
+        direction to that (45 degree steps) that is free; None when none is."""
         pose = self.robot.pose()
-        ahead = pose[:2] + (self.config.robot_radius_m + radius + 0.05) * np.array(
-            [np.cos(pose[2]), np.sin(pose[2])]
-        )
         rooms = [r for r in self.office.rooms if r.contains(pose[:2][None])[0]]
-        in_room = not rooms or rooms[0].contains(ahead[None])[0]
-        return ahead if in_room and self.entities.free(ahead[None])[0] else pose[:2].copy()
+        gap = self.config.robot_radius_m + radius + 0.05
+        for k in (0, 1, -1, 2, -2, 3, -3, 4):
+            th = pose[2] + k * np.pi / 4
+            p = pose[:2] + gap * np.array([np.cos(th), np.sin(th)])
+            if (not rooms or rooms[0].contains(p[None])[0]) and self.entities.free(p[None])[0]:
+                return p
+        return None
 
     def region_at(self, xy: np.ndarray) -> str:
         """The region whose Gaussian is densest at ``xy`` among those of the room ``xy`` is in

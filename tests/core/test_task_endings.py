@@ -2,9 +2,12 @@
 that was handed over, the robot's own report reconciles a queue that missed events; and the
 agent never repeats a command the robot refused in the same state."""
 
+import re
+
 import numpy as np
 import pytest
-from errand.policy import Agent, ManualPolicy, PolicyState, TaskView
+from errand.policy import Agent, ManualPolicy, PolicyState, Reward, ShapedReward, TaskView
+from errand_spec.codes import CANCELLED_REASON, PREEMPTED_REASON
 from errand.policy.core import DELIVER, EVENT_FAILED as FAILED_EVENT, EVENT_PLACED as PLACED
 from errand.policy.core import PICK_UP, PUT_DOWN
 from errand.tasks import CANCELLED, DELIVERED, FAILED, PENDING, PICKED_UP, TaskError, TaskQueue
@@ -181,6 +184,24 @@ def test_an_open_task_whose_object_is_put_down_waits_for_a_pick_up_again():
     assert q.get(task.id).open
 
 
+def test_a_report_older_than_a_put_down_does_not_pick_the_object_up_again():
+    q = TaskQueue(["mug"], ["alice"])
+    q.add("mug", "alice", 1.0, 0.0)
+    q.picked_up("mug", 5.0)
+    q.placed("mug", "hall", 7.0)
+    assert q.robot_reported(("mug",), {}, 6.0) == []  # sent before the put-down
+    assert [t.status for t in q.robot_reported(("mug",), {}, 8.0)] == [PICKED_UP]
+
+
+def test_a_cancel_that_beats_the_pick_up_still_says_where_the_object_was_put_down():
+    q = TaskQueue(["mug"], ["alice"])
+    task = q.add("mug", "alice", 1.0, 0.0)
+    q.cancel(task.id, 4.0)  # the robot was grasping it: its PICKED_UP comes after
+    assert q.picked_up("mug", 5.0) is None
+    assert "'mug' put down in region 'hall'" in q.placed("mug", "hall", 7.0).reason
+    assert q.placed("mug", "lab", 9.0) is None  # said once
+
+
 def _held_state(held, tasks=()):
     beliefs = {"mug": np.array([0.1, 0.9]), "alice": np.array([0.0, 1.0])}
     return PolicyState(0.0, np.zeros(2), ("a", "b"), np.zeros((2, 2)), beliefs, tuple(held),
@@ -201,10 +222,51 @@ def test_the_agent_puts_down_an_object_no_open_task_wants_back_where_it_was_pick
     assert d3.chosen.type == DELIVER and d3.chosen.task_id == 4
 
 
-def test_the_agent_names_its_command_stale_once_the_task_it_serves_is_no_longer_open():
+def test_the_agent_names_its_command_stale_once_the_open_tasks_no_longer_call_for_it():
     agent = Agent(ManualPolicy())
     d = agent.decide(_state())
+    mug = TaskView(1, "mug", "alice", 1.0)
     assert d.chosen.task_id == 1
-    assert agent.stale([1]) == 0 and agent.stale([]) == d.chosen.command_id
-    agent.on_event(FAILED_EVENT, d.chosen.command_id, "mug", "", ())
+    assert agent.stale([mug]) == 0 and agent.stale([]) == d.chosen.command_id
+    agent.on_event(FAILED_EVENT, d.chosen.command_id, "mug", "", (), reason=CANCELLED_REASON)
     assert agent.stale([]) == 0
+    # A put-down whose object is wanted again is stale too; one taken over never is.
+    put = agent.decide(_held_state(["mug"]))
+    assert put.chosen.type == PUT_DOWN and agent.stale([]) == 0
+    assert agent.stale([TaskView(5, "mug", "bob", 1.0)]) == put.chosen.command_id
+    agent.resume(running_id=40, last_command_id=40)
+    assert agent.stale([]) == 0
+
+
+def test_a_put_down_withdrawn_is_no_failure_and_after_three_failures_the_agent_gives_up():
+    agent = Agent(ManualPolicy(), Reward(1.0, ShapedReward(failed=-5.0)))
+    regions = []
+    for reason, refused in ((PREEMPTED_REASON.format(9), False), ("unreachable", False),
+                            ("timed out", False), ("unreachable", False)):  # fmt: skip
+        d = agent.decide(_held_state(["mug"]))
+        regions.append(d.chosen.region)
+        assert agent.on_event(FAILED_EVENT, d.chosen.command_id, "mug", "", (), reason=reason)
+    assert regions == ["b", "b", "", ""]  # withdrawn: the same again; failed: where it stands
+    assert agent.decide(_held_state(["mug"])) is None  # three failures: left in the hands
+    assert agent._events == []  # the agent's own put-downs earn no shaped "failed"
+
+
+def test_a_request_id_sent_again_gets_the_first_answer_and_adds_nothing_even_after_a_restart(
+    tmp_path,
+):
+    q = TaskQueue(["mug", "book"], ["alice"], tmp_path / "j.jsonl")
+    first = q.add("mug", "alice", 1.0, 0.0, request_id="c1-1")
+    assert q.add("mug", "alice", 1.0, 2.0, request_id="c1-1") == first  # not "already open"
+    with pytest.raises(TaskError, match="unknown object 'teapot'") as refused:
+        q.add("teapot", "alice", 1.0, 3.0, request_id="c1-2")
+    q.objects = ("mug", "book", "teapot")  # the office changed: still the first answer
+    with pytest.raises(TaskError, match=re.escape(str(refused.value))):
+        q.add("teapot", "alice", 1.0, 4.0, request_id="c1-2")
+    assert q.cancel(first.id, 5.0, request_id="c1-3").status == CANCELLED
+    assert q.cancel(first.id, 6.0, request_id="c1-3").status == CANCELLED  # not "already"
+    with pytest.raises(TaskError, match="already cancelled"):
+        q.cancel(first.id, 6.0, request_id="c1-4")
+    assert len(q.tasks) == 1
+    restarted = TaskQueue(["mug", "book"], ["alice"], tmp_path / "j.jsonl")
+    assert restarted.add("mug", "alice", 1.0, 9.0, request_id="c1-1").id == first.id
+    assert restarted.add("mug", "alice", 1.0, 9.0, request_id="c1-5").id == first.id + 1

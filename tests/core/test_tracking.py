@@ -402,7 +402,7 @@ def test_an_object_put_down_is_believed_where_it_was_put_and_is_searched_for_aga
     tr.picked_up("cup", 0.5)
     tr.process(TrackerObservation(1.0, blind_fov(), MODEL))
     assert tr.held[0]
-    assert tr.placed("cup", "c", 1.5) and not tr.placed("cup", "nowhere", 1.5)
+    assert tr.placed("cup", "c", 1.5)
     assert not tr.placed("nobody", "c", 1.5)
     assert tr.held[0] and tr.pending_events == 1  # applied at the next observation
     res = tr.process(TrackerObservation(2.0, blind_fov(), MODEL))

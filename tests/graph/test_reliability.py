@@ -336,7 +336,7 @@ def test_a_task_cancelled_while_carried_is_not_handed_over_and_its_object_is_put
     g.all_delivered(others)
     policy = (tmp_path / "logs" / "policy.log").read_text()
     if when != "picked_up":  # the DELIVER ran: it is withdrawn at once
-        assert f"cancelling command {probe.deliver_id}: its task is no longer open" in policy
+        assert f"cancelling command {probe.deliver_id}: no open task calls for it" in policy
     # The object is asked for again: served from where it was put down. (Had it been handed
     # over, the queue would refuse the task: "the robot cannot take an object back".)
     person = {"mug": "alice", "stapler": "carol", "book": "bob"}[obj]

@@ -331,3 +331,15 @@ def test_put_down_of_an_object_not_held_is_refused_and_a_preempted_one_keeps_it_
     w.run(0.5)
     evs = w.command(Command(STOP, 16))
     assert evs[0].type == FAILED and evs[0].command_id == 15 and w.held == ["cup"]
+
+
+def test_put_down_facing_a_wall_puts_the_object_beside_the_robot_where_it_is_seen():
+    w = world_with()
+    pick_cup(w)
+    w.set_robot_pose([5.6, 3.0, 0.0])  # the east wall 0.4 m ahead
+    w.command(Command(PUT_DOWN, 17, object_id="cup"))
+    assert run_until_event(w, {PLACED, FAILED, TIMED_OUT}, max_s=5.0).type == PLACED
+    truth = {e.id: e for e in w.ground_truth()}["cup"]
+    assert np.hypot(truth.x - 5.6, truth.y - 3.0) > w.config.robot_radius_m  # not under it
+    w.command(Command(PICK_UP, 18, object_id="cup"))
+    assert run_until_event(w, {PICKED_UP, FAILED, TIMED_OUT}).type == PICKED_UP

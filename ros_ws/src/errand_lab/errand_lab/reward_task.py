@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 from errand.mdp import MDPError, load_demos
+from errand.policy import PUT_DOWN
 from errand.policy.spec import PolicySpec, make_policy
 from errand.rewards.task_mdp import DONE, abstract_action, abstract_state, delivery_mdp
 
@@ -77,7 +78,7 @@ def bag_pairs(path, decode) -> list[tuple[str, str]]:
     pairs = []
     for d in decisions:
         xy = odom.get((d.odom_stamp.sec, d.odom_stamp.nanosec))
-        if xy is None:
+        if xy is None or d.chosen.type == PUT_DOWN:  # a put-down is the agent's, no policy's
             continue
         state = SimpleNamespace(robot_xy=xy, region_names=names, region_means=means,
                                 held=tuple(d.held), tasks=())  # fmt: skip

@@ -156,7 +156,7 @@ def run_delivery(
     while world.t < time_limit_s - 1e-9:
         while cancels and cancels[0][1] <= world.t + 1e-9:
             _cancel(queue, cancels.pop(0)[0], world.t)
-        if thinking is None and (stale := agent.stale(t.id for t in queue.open_tasks())):
+        if thinking is None and (stale := agent.stale(_views(queue))):
             _route(world.cancel(stale), queue, tracker, agent, result)  # once it has been sent
         if agent.idle:
             if not queue.open_tasks() and not world.robot_state().held:
@@ -229,7 +229,7 @@ def _route(events, queue: TaskQueue, tracker: Tracker, agent: Agent, result) -> 
     for ev in events:
         views = _views(queue)
         agent.on_event(ev.type, ev.command_id, ev.object_id, ev.person_id, views,
-                       refused=ev.refused)  # fmt: skip
+                       refused=ev.refused, reason=ev.reason)  # fmt: skip
         if ev.type in OUTCOMES:
             result.outcomes.append(ev)
             for a in result.attempts[-1:]:

@@ -11,6 +11,7 @@ with no open task is put back before anything else is decided (:func:`put_down`)
 from __future__ import annotations
 
 import numpy as np
+from errand_spec.codes import withdrawn
 
 from .core import (
     EVENT_DELIVERED,
@@ -38,18 +39,23 @@ ENDINGS = {
 }
 
 
-def put_down(state: PolicyState, where_failed=frozenset()) -> Action | None:
+#: Failed put-downs of one object after which the agent leaves it in the robot's hands.
+PUT_DOWN_TRIES = 3
+
+
+def put_down(state: PolicyState, failures=None) -> Action | None:
     """PUT_DOWN of the first object the robot holds that no open task of ``state`` asks for
     (None when there is none): back in the region it was picked from (its belief, frozen while
     it is held, is the tracker's at the pick-up), or where the robot stands when it has no
-    belief or a put-down there failed (``where_failed``: objects whose put-down in a region
-    failed)."""
-    wanted = {t.object_id for t in state.tasks}
+    belief or a put-down failed before (``failures``: object -> its failed put-downs; none
+    after ``PUT_DOWN_TRIES``)."""
+    wanted, failures = {t.object_id for t in state.tasks}, failures or {}
     for obj in state.held:
-        if obj in wanted:
+        n = failures.get(obj, 0)
+        if obj in wanted or n >= PUT_DOWN_TRIES:
             continue
         region = ""
-        if obj in state.beliefs and obj not in where_failed:
+        if obj in state.beliefs and n == 0:
             region = state.region_names[int(np.argmax(np.asarray(state.beliefs[obj])))]
         return Action(PUT_DOWN, region, obj)
     return None
@@ -78,14 +84,16 @@ class Agent:
         self.last_state: PolicyState | None = None  # the state of the last decision, as decided
         self.last_decision: Decision | None = None
         self.pending_task = 0  # the task the pending command serves (0: none, or not known)
-        self.put_down_failed: set[str] = set()  # objects whose last put-down in a region failed
+        self.put_down_failures: dict[str, int] = {}  # object -> its failed put-downs
+        self.sent = False  # a command of this agent's own has been sent
         self._reflex = False  # the pending command is the agent's own put-down
+        self._mine = False  # the pending command is this agent's (not one taken over)
 
     def resume(self, running_id: int, last_command_id: int) -> None:
         """Take over from an earlier agent (a restarted node): wait for the robot's running
         command ``running_id`` (0: none) to end, and number new commands after
         ``last_command_id``. Called again with a newer report, the newer one holds."""
-        self.pending_id, self.pending_task = int(running_id), 0
+        self.pending_id, self.pending_task, self._mine = int(running_id), 0, False
         self.next_id = max(self.next_id, int(last_command_id) + 1)
 
     @property
@@ -93,35 +101,49 @@ class Agent:
         return self.pending_id == 0
 
     def on_event(self, etype: int, command_id: int, object_id: str, person_id: str, tasks, *,
-                 refused: bool = False) -> bool:  # fmt: skip
-        """Note one robot event (``refused``: the robot refused the command at once); ``tasks``
-        the open tasks (TaskView) it may complete. True when it ended the agent's pending command
-        (a decision is due)."""
-        if refused and command_id and command_id == self.pending_id:
+                 refused: bool = False, reason: str = "") -> bool:  # fmt: skip
+        """Note one robot event (``refused``: the robot refused the command at once; ``reason``
+        a FAILED's); ``tasks`` the open tasks (TaskView) it may complete. True when it ended the
+        agent's pending command (a decision is due). A command withdrawn (preempted, cancelled
+        by its sender) and the agent's own put-down earn no shaped reward."""
+        ours = bool(command_id) and command_id == self.pending_id
+        if refused and ours:
             action, state = self._pending
             self.refused[action] = state
         if etype == EVENT_DELIVERED:
             self._priorities += [
                 t.priority for t in tasks if t.object_id == object_id and t.person_id == person_id
             ]
-        if etype in ENDINGS and ENDINGS[etype]:
+        gone = etype == EVENT_FAILED and withdrawn(reason)
+        if etype in ENDINGS and ENDINGS[etype] and not gone and not (ours and self._reflex):
             self._events.append(ENDINGS[etype])
-        if etype in ENDINGS and command_id == self.pending_id and command_id:
-            action = self._pending[0]
-            if self._reflex and action[2]:
-                failed = etype != EVENT_PLACED and not refused and action[1]
-                self.put_down_failed = (self.put_down_failed | {action[2]} if failed else
-                                        self.put_down_failed - {action[2]})  # fmt: skip
+        if etype in ENDINGS and ours:
+            obj = self._pending[0][2] if self._reflex else ""
+            if self._reflex and etype == EVENT_PLACED:
+                self.put_down_failures.pop(obj, None)
+            elif self._reflex and not (refused or gone):
+                self.put_down_failures[obj] = self.put_down_failures.get(obj, 0) + 1
             self.pending_id, self.pending_task, self._reflex = 0, 0, False
             return True
         return False
 
-    def stale(self, open_task_ids) -> int:
-        """The pending command when the task it serves is not among ``open_task_ids`` (cancelled
-        or failed while it runs): its sender should cancel it. 0 otherwise."""
-        if self.pending_id and self.pending_task and self.pending_task not in set(open_task_ids):
-            return self.pending_id
-        return 0
+    def stale(self, open_tasks) -> int:
+        """The pending command, when ``open_tasks`` (TaskView) no longer call for it: the task
+        it serves is not among them (cancelled or failed while it runs), no task is open at all
+        (a move of no task), or the object it puts down is wanted again. Its sender should
+        cancel it; plans made ahead for it are dropped. 0 otherwise."""
+        if not self.pending_id or not self._mine:
+            return 0
+        open_tasks = list(open_tasks)
+        if self._reflex:
+            due = any(t.object_id == self._pending[0][2] for t in open_tasks)
+        elif self.pending_task:
+            due = self.pending_task not in {t.id for t in open_tasks}
+        else:
+            due = not open_tasks
+        if due and hasattr(self.policy, "forget"):
+            self.policy.forget()
+        return self.pending_id if due else 0
 
     def decide(self, state: PolicyState) -> Decision | None:
         """A decision at ``state.t`` (tasks whose object was already handed over are left out,
@@ -133,7 +155,7 @@ class Agent:
         self.refused = {a: k for a, k in self.refused.items() if k == key}
         tasks = tuple(t for t in state.tasks if t.object_id not in state.handed_over)
         state = replace(state, tasks=tasks, excluded=frozenset(self.refused))
-        reflex = put_down(state, frozenset(self.put_down_failed))
+        reflex = put_down(state, self.put_down_failures)
         if reflex is not None and reflex.key() not in state.excluded:
             return self._send(Decision(state.t, [reflex], np.zeros(1), 0), key, reflex=True)
         elapsed = 0.0 if self.last_t is None else state.t - self.last_t
@@ -154,8 +176,19 @@ class Agent:
         d.candidates[d.chosen_index] = replace(d.chosen, command_id=self.next_id)
         self.pending_id, self.next_id = self.next_id, self.next_id + 1
         self.pending_task, self._reflex = d.chosen.task_id, reflex
+        self._mine = self.sent = True
+        if reflex and hasattr(self.policy, "forget"):  # no plan made ahead follows a put-down
+            self.policy.forget()
         self._pending = (d.chosen.key(), key)
         return d
+
+    def replay(self, state: PolicyState) -> Decision | None:
+        """The decision on ``state`` as it was made: the put-down (:func:`put_down`, no failure
+        before it), else the policy's; nothing learned, nothing sent, no command id."""
+        reflex = put_down(state)
+        if reflex is not None:
+            return Decision(state.t, [reflex], np.zeros(1), 0)
+        return self.policy.decide(state)
 
     @property
     def plans_ahead(self) -> bool:

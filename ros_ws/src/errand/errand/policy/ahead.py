@@ -202,6 +202,11 @@ class ThinkAhead(Policy):
         self.ahead_s = time.perf_counter() - t0
         return self.ahead_s
 
+    def forget(self) -> None:
+        """Drop the plans made ahead: the command they follow was withdrawn, or is not the
+        next thing the robot does (the agent puts an object down first)."""
+        self.plans = []
+
     def standing(self, state: PolicyState) -> Decision | None:
         """The plan made ahead that stands in ``state`` (None: none does)."""
         key = _key(state)

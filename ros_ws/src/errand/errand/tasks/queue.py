@@ -37,6 +37,11 @@ replayed through the same transitions; a malformed line is reported with file an
 and the rest is replayed. A last line cut mid-write (no newline at its end) is reported so, and
 the next record starts on a line of its own.
 
+A request may carry a client's request id: the same id sent again gets the first answer again (the
+task it added, or the same refusal) and changes nothing, so a client that heard no answer retries
+safely. The ids of accepted requests are journalled with them (a restarted queue still knows
+them); the last ``ANSWERS_KEPT`` answers are kept.
+
 A journal that cannot be written (a full disk): a user's change (add, cancel) is refused with
 the reason and changes nothing; what the robot did (a pick-up, a hand-over, a failure) happened
 whatever the disk says, so it is applied and kept in ``unwritten``, written ahead of the next
@@ -48,12 +53,13 @@ from __future__ import annotations
 import json
 import math
 import os
+from collections import OrderedDict
 from dataclasses import dataclass, replace
 from pathlib import Path
 
 from errand_spec.codes import withdrawn
 
-from ..policy.core import DELIVER, EVENT_FAILED, EVENT_TIMED_OUT, PICK_UP
+from ..policy.core import DELIVER, EVENT_FAILED, EVENT_TIMED_OUT, PICK_UP, PUT_DOWN
 
 #: Statuses, equal to errand_interfaces/Task's STATUS_* constants (a node test checks it).
 PENDING, ACTIVE, PICKED_UP, DELIVERED, CANCELLED, FAILED = 0, 1, 2, 3, 4, 5
@@ -72,8 +78,9 @@ def failed_command(event_type: int, command_type: int, reason: str = "") -> bool
     """A robot event that counts against its task's failure budget: FAILED of any command, and
     TIMED_OUT of a pick-up or delivery (a move's TIMED_OUT is its normal end: "move towards r for
     t seconds"); not a command withdrawn (preempted by a newer one, cancelled by its sender:
-    ``errand_spec.codes.withdrawn``), which says nothing of whether the task can be done."""
-    if event_type == EVENT_FAILED and withdrawn(reason):
+    ``errand_spec.codes.withdrawn``), which says nothing of whether the task can be done, nor a
+    put-down (it serves no task)."""
+    if (event_type == EVENT_FAILED and withdrawn(reason)) or command_type == PUT_DOWN:
         return False
     return event_type == EVENT_FAILED or (
         event_type == EVENT_TIMED_OUT and command_type in (PICK_UP, DELIVER)
@@ -86,6 +93,8 @@ class TaskError(ValueError):
 
 #: Journal operations a user asks for: refused when the journal cannot hold them.
 USER_OPS = frozenset({"add", "cancel"})
+#: How many answers to requests that carried a request id the queue keeps.
+ANSWERS_KEPT = 10_000
 
 
 @dataclass(frozen=True)
@@ -130,6 +139,9 @@ class TaskQueue:
         self.unwritten: list[dict] = []  # the robot's changes a full journal could not take yet
         self.write_error = ""  # the last journal write's error ("" once one succeeds)
         self._torn = False  # the journal ends mid-line: the next record starts a new one
+        self._answers: OrderedDict = OrderedDict()  # (op, request id) -> (task id, refusal)
+        self.put_down_s: dict[str, float] = {}  # object -> the sim time it was last put down
+        self._noted: set[int] = set()  # ended tasks whose reason says where the object lies
         if self.journal is not None:
             self._replay()
 
@@ -150,22 +162,53 @@ class TaskQueue:
         return self._tasks[task_id]
 
     # ------------------------------------------------------------------ requests
-    def add(self, object_id: str, person_id: str, priority: float, t: float) -> Task:
-        """Accept a task at sim time ``t``; TaskError with the reason when refused."""
-        self._check_new(object_id, person_id, priority)
+    def add(self, object_id: str, person_id: str, priority: float, t: float,
+            request_id: str = "") -> Task:  # fmt: skip
+        """Accept a task at sim time ``t``; TaskError with the reason when refused. A
+        ``request_id`` answered before gets that answer again."""
+        if (seen := self._answered("add", request_id)) is not None:
+            return seen
+        try:
+            self._check_new(object_id, person_id, priority)
+        except TaskError as exc:
+            self._remember("add", request_id, 0, str(exc))
+            raise
         task = Task(self._next_id(), object_id, person_id, float(priority), PENDING, float(t))
-        self._apply({"op": "add", **_task_record(task)})
+        self._apply({"op": "add", **_task_record(task), **_request(request_id)})
         return task
 
-    def cancel(self, task_id: int, t: float) -> Task:
-        """Cancel an open task; TaskError when it is unknown or already finished."""
-        task = self.get(task_id)
-        if not task.open:
-            raise TaskError(f"task {task_id} is already {STATUS_NAMES[task.status]}")
-        record = {"op": "cancel", "id": task_id, "t": float(t)}
+    def cancel(self, task_id: int, t: float, request_id: str = "") -> Task:
+        """Cancel an open task; TaskError when it is unknown or already finished. A
+        ``request_id`` answered before gets that answer again."""
+        if (seen := self._answered("cancel", request_id)) is not None:
+            return seen
+        try:
+            task = self.get(task_id)
+            if not task.open:
+                raise TaskError(f"task {task_id} is already {STATUS_NAMES[task.status]}")
+        except TaskError as exc:
+            self._remember("cancel", request_id, 0, str(exc))
+            raise
+        record = {"op": "cancel", "id": task_id, "t": float(t), **_request(request_id)}
         if task.status == PICKED_UP:
             record["reason"] = "cancelled while its object was carried"
         return self._apply(record)
+
+    def _answered(self, op: str, request_id: str) -> Task | None:
+        """The task a request id was answered with (TaskError: the refusal it got); None when
+        it is new (or empty)."""
+        if not request_id or (op, request_id) not in self._answers:
+            return None
+        task_id, refusal = self._answers[(op, request_id)]
+        if refusal:
+            raise TaskError(refusal)
+        return self._tasks[task_id]
+
+    def _remember(self, op: str, request_id: str, task_id: int, refusal: str = "") -> None:
+        if request_id:
+            self._answers[(op, request_id)] = (task_id, refusal)
+            while len(self._answers) > ANSWERS_KEPT:
+                self._answers.popitem(last=False)
 
     def load(self, specs, t: float = 0.0) -> tuple[list[Task], list[str]]:
         """Add the scenario's tasks [(object, person, priority)], only into an empty queue (a
@@ -204,13 +247,14 @@ class TaskQueue:
 
     def placed(self, object_id: str, region: str, t: float) -> Task | None:
         """The robot put ``object_id`` down in ``region`` ("": unknown): its open task, if
-        picked up, is PENDING again; else the last task of it that ended while it was carried
-        (cancelled or failed after its pick-up) says where it now lies. Returns that task."""
+        picked up, is PENDING again; else its last task, ended (cancelled or failed) while the
+        robot carried it, says where it now lies. Returns that task."""
+        self.put_down_s[object_id] = max(self.put_down_s.get(object_id, -math.inf), float(t))
         task = self._open_for(object_id)
         if task is None:
             ended = [t_ for t_ in self._tasks.values() if t_.object_id == object_id]
             task = ended[-1] if ended else None
-            if task is None or task.status == DELIVERED or not task.picked_up_s:
+            if task is None or task.status == DELIVERED or task.id in self._noted:
                 return None
         elif task.status != PICKED_UP:
             return None
@@ -247,6 +291,8 @@ class TaskQueue:
             if task is not None:
                 changed.append(task)
         for obj in held:
+            if t <= self.put_down_s.get(obj, -math.inf):  # a report from before a put-down
+                continue
             task = self.picked_up(obj, t)
             if task is not None:
                 changed.append(task)
@@ -306,6 +352,8 @@ class TaskQueue:
                     ) from None
                 self.unwritten.append(record)
         self._tasks[task.id] = task
+        if record.get("request"):  # accepted (a refused write is not an answer to repeat)
+            self._remember(record["op"], record["request"], task.id)
         return task
 
     def flush(self) -> bool:
@@ -372,10 +420,11 @@ class TaskQueue:
             return task
         raise TaskError(f"unknown op '{op}'")
 
-    @staticmethod
-    def _placed(task: Task, region: str, t: float) -> Task:
+    def _placed(self, task: Task, region: str, t: float) -> Task:
+        self.put_down_s[task.object_id] = max(self.put_down_s.get(task.object_id, -math.inf), t)
         if task.open:
             return replace(task, status=PENDING, picked_up_s=0.0)
+        self._noted.add(task.id)
         where = f"region '{region}'" if region else "an unknown region"
         lies = f"'{task.object_id}' put down in {where} at sim {t:.1f} s"
         return replace(task, reason=f"{task.reason}; {lies}" if task.reason else lies)
@@ -402,6 +451,10 @@ class TaskQueue:
                 if self._torn and n == len(lines):
                     what = f"cut mid-write ({len(line.encode())} bytes, no newline): {what}"
                 self.problems.append(f"{self.journal}:{n}: {what}; line skipped")
+
+
+def _request(request_id: str) -> dict:
+    return {"request": str(request_id)} if request_id else {}
 
 
 def _task_record(task: Task) -> dict:

@@ -117,11 +117,11 @@ class Tracker:
     def placed(self, entity_id: str, region: str, t: float | None = None) -> bool:
         """The robot put ``entity_id`` down in ``region`` at ``t``: no longer held, its belief
         all in that region (applied as :meth:`picked_up` is). A region it cannot reach under its
-        prior and transitions re-seeds it from its prior, with a warning. False for an unknown
-        id or region."""
-        if region not in self.regions.names:
-            return False
-        return self._event(entity_id, t, "placed", list(self.regions.names).index(region))
+        prior and transitions re-seeds it from its prior, with a warning; an unknown region
+        leaves its belief as it was (it is no longer held, that is all). False for an unknown
+        id."""
+        names = list(self.regions.names)
+        return self._event(entity_id, t, "placed", names.index(region) if region in names else -1)
 
     def robot_reported(self, held, delivered) -> list[str]:
         """The robot's own report: the objects it holds and those it has handed over. An entity
@@ -165,7 +165,7 @@ class Tracker:
         self._pending = [e for e in self._pending if e[0] > until]
         for _, i, what, r in due:
             self.held[i], self.delivered[i] = what == "held", what == "delivered"
-            if what == "placed" and not self.filter.place(i, r):
+            if what == "placed" and r >= 0 and not self.filter.place(i, r):
                 self.filter.reseed(i)
                 self._notes.append(f"'{self.ids[i]}' was put down in region "
                                    f"'{self.regions.names[r]}', which its prior cannot reach; "

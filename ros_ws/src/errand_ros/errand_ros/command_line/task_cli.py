@@ -1,6 +1,8 @@
 """``./errand task``: add, cancel, list and watch the task queue of a running graph.
 
 errand task add OBJECT PERSON [--priority P]   AddTask; a refusal prints the reason, exit 1
+                                               (no answer: asked again with the same request
+                                               id, which the queue answers once)
 errand task add OBJECT PERSON --wait           the Deliver action: progress until the task ends;
                                                exit 0 delivered, 1 failed, cancelled or refused,
                                                2 no queue, 130 Ctrl-C (a restarted queue is
@@ -21,6 +23,8 @@ from errand.tasks import STATUS_NAMES
 WAIT_S = 30.0
 #: --wait: how long it waits for a queue that went away to serve the action again, wall s.
 RETURN_S = 120.0
+#: How many times add and cancel send a request that has no answer (the same request id each time).
+TRIES = 3
 #: --wait: how long a re-attaching goal waits for its answer before it is sent again, wall s (a
 #: respawned queue's goal service may not have matched this client yet when it is first seen).
 RESEND_S = 5.0
@@ -56,19 +60,28 @@ def _node():
 
 
 def _call(node, srv_type, name, request):
+    """The answer to ``request`` (None when none came): sent up to ``TRIES`` times with one
+    request id of its own, which the queue answers once (a retry adds nothing twice)."""
+    import uuid
+
     import rclpy
 
-    client = node.create_client(srv_type, name)
+    from errand_ros import graph
+
+    client = node.create_client(srv_type, name, qos_profile=graph.SERVICE)
     if not client.wait_for_service(timeout_sec=WAIT_S):
         print(f"errand task: no {name} service after {WAIT_S:g} s (is ./run.sh running?)",
               file=sys.stderr)  # fmt: skip
         return None
-    future = client.call_async(request)
-    rclpy.spin_until_future_complete(node, future, timeout_sec=WAIT_S)
-    if not future.done():
-        print(f"errand task: {name} did not answer within {WAIT_S:g} s", file=sys.stderr)
-        return None
-    return future.result()
+    request.request_id = f"{node.get_name()}-{uuid.uuid4().hex[:12]}"
+    for attempt in range(1, TRIES + 1):
+        future = client.call_async(request)
+        rclpy.spin_until_future_complete(node, future, timeout_sec=WAIT_S)
+        if future.done():
+            return future.result()
+        again = f"; asking again with request id {request.request_id}" if attempt < TRIES else ""
+        print(f"errand task: {name} did not answer within {WAIT_S:g} s{again}", file=sys.stderr)
+    return None
 
 
 def _request(verb: str, srv_type, name: str, request, done) -> int:

@@ -6,8 +6,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
-from errand.policy import Agent, Decision, PolicyState
-from errand.policy.agent import put_down
+from errand.policy import Agent, PolicyState
 from errand.policy.spec import PolicyContext, kind_of, make_policy
 from errand.policy.weights import save_weights
 from rclpy.node import Node
@@ -56,12 +55,12 @@ class PolicyNode(Node):
         self.tasks, self._tasks_stamp = (), None
         self._pub_decision = graph.publisher(self, "/policy/decision")
         self._pub_markers = graph.publisher(self, "/policy/markers")
-        graph.subscribe(self, "/office", self._on_office)
-        graph.subscribe(self, "/beliefs", lambda m: setattr(self, "beliefs", m))
-        graph.subscribe(self, "/tasks", self._on_tasks)
-        graph.subscribe(self, "/odom", self._on_odom)
-        graph.subscribe(self, "/robot/events", self._on_event)
-        graph.subscribe(self, "/robot/state", self._on_robot_state)
+        beliefs = lambda m: setattr(self, "beliefs", m)  # noqa: E731
+        for topic, callback in (("/office", self._on_office), ("/beliefs", beliefs),
+                                ("/tasks", self._on_tasks), ("/odom", self._on_odom),
+                                ("/robot/events", self._on_event),
+                                ("/robot/state", self._on_robot_state)):  # fmt: skip
+            graph.subscribe(self, topic, callback)
         self.create_timer(self.config.decide_period_s, self._maybe_decide)
         self.health = node_reports.policy(self)
         if (sr := self.reward.state_reward) is not None:
@@ -115,7 +114,7 @@ class PolicyNode(Node):
     def _on_tasks(self, msg):
         self.tasks, self._tasks_stamp = task_views(msg), msg.header.stamp
         if self.agent is not None:  # a command whose task ended is withdrawn at once
-            self.commander.withdraw_stale(self.agent, [t.id for t in self.tasks])
+            self.commander.withdraw_stale(self.agent, self.tasks)
         self._maybe_decide()
 
     def _on_odom(self, msg):
@@ -124,7 +123,8 @@ class PolicyNode(Node):
 
     def _on_event(self, msg):
         if self.agent is not None and self.agent.on_event(
-            msg.type, msg.command_id, msg.object_id, msg.person_id, self.tasks, refused=msg.refused
+            msg.type, msg.command_id, msg.object_id, msg.person_id, self.tasks,
+            refused=msg.refused, reason=msg.reason,
         ):  # fmt: skip
             self.standing.ended()
             self.robot.wait_for(msg)
@@ -132,7 +132,7 @@ class PolicyNode(Node):
 
     def _on_robot_state(self, msg):
         self.robot.update(msg)
-        if self.agent is not None and self.agent.last_t is None:  # no decision of its own yet
+        if self.agent is not None and not self.agent.sent:  # no command of its own yet
             self._resume()
         self._maybe_decide()
 
@@ -160,13 +160,13 @@ class PolicyNode(Node):
         p, ids = odom_msg.pose.pose.position, set(task_ids)
         tasks = [v for v in task_views(tasks_msg) if v.id in ids]
         state = replace(self.state(beliefs_msg, np.array([p.x, p.y]), tasks, t), held=tuple(held))
-        reflex = put_down(state)
-        return self.agent.policy.decide(state) if reflex is None else Decision(t, [reflex], [0], 0)
+        return self.agent.replay(state)
 
     def _maybe_decide(self):
-        if not (self.agent and self.agent.idle and self.robot.ready) or self.regions is None:
-            return
-        if self.beliefs is None or self.robot_xy is None or not (self.tasks or self.robot.held):
+        ready = self.agent and self.agent.idle and self.robot.ready and self._tasks_stamp
+        if not ready or self.regions is None or self.beliefs is None or self.robot_xy is None:
+            return  # (a first /tasks too: an object held is put down only if no task wants it)
+        if not (self.tasks or self.robot.held):
             return
         if self._smoothed_due() or not self.commander.ready():
             return

@@ -72,12 +72,13 @@ class RobotCommander:
         future = self.client.send_goal_async(Command.Goal(command=command))
         future.add_done_callback(lambda f, cid=command.command_id: self._sent(f, cid))
 
-    def withdraw_stale(self, agent, open_task_ids) -> None:
-        """Cancel ``agent``'s pending command, once, when its task is no longer open."""
-        stale = agent.stale(open_task_ids)
+    def withdraw_stale(self, agent, open_tasks) -> None:
+        """Cancel ``agent``'s pending command, once, when the open tasks no longer call for it
+        (``Agent.stale``)."""
+        stale = agent.stale(open_tasks)
         if stale and stale != getattr(self, "_withdrawn", 0):
             self._withdrawn = stale
-            self.node.get_logger().info(f"cancelling command {stale}: its task is no longer open")
+            self.node.get_logger().info(f"cancelling command {stale}: no open task calls for it")
             self.cancel(stale)
 
     def cancel(self, command_id: int) -> None:

@@ -42,8 +42,9 @@ class TaskQueueNode(Node):
         graph.subscribe(self, "/robot/events", self._on_event)
         graph.subscribe(self, "/robot/state", self._on_robot_state)
         self._robot = None  # the latest /robot/state, applied once the office is known
-        self.create_service(AddTask, "/tasks/add", self._on_add)
-        self.create_service(CancelTask, "/tasks/cancel", self._on_cancel)
+        for srv, name, callback in ((AddTask, "/tasks/add", self._on_add),
+                                    (CancelTask, "/tasks/cancel", self._on_cancel)):  # fmt: skip
+            self.create_service(srv, name, callback, qos_profile=graph.SERVICE)
         self.deliver = DeliverServer(self)  # the same add and cancel, as an action
         self.create_timer(c.publish_period_s, self._publish)
         self.health = node_reports.task_queue(self)
@@ -72,13 +73,14 @@ class TaskQueueNode(Node):
             self._on_robot_state(self._robot)
         self.deliver.serve()
 
-    def add_task(self, object_id: str, person_id: str, priority: float, via: str = "AddTask"):
+    def add_task(self, object_id: str, person_id: str, priority: float, via: str = "AddTask",
+                 request_id: str = ""):  # fmt: skip
         """Accept a task (journalled) and publish /tasks; TaskError with the reason when refused.
         The one path in, for the AddTask service and the Deliver action (``via``)."""
         try:
             if self.queue is None:
                 raise TaskError("no /office received yet: the task queue does not know the office")
-            task = self.queue.add(object_id, person_id, priority, now_s(self))
+            task = self.queue.add(object_id, person_id, priority, now_s(self), request_id)
         except TaskError as exc:
             self.get_logger().warn(f"refused {via}: {exc}")
             raise
@@ -88,12 +90,12 @@ class TaskQueueNode(Node):
         self._publish()
         return task
 
-    def cancel_task(self, task_id: int, via: str = "CancelTask"):
+    def cancel_task(self, task_id: int, via: str = "CancelTask", request_id: str = ""):
         """Cancel an open task (journalled) and publish /tasks; TaskError when refused."""
         try:
             if self.queue is None:
                 raise TaskError("no /office received yet: there are no tasks")
-            task = self.queue.cancel(task_id, now_s(self))
+            task = self.queue.cancel(task_id, now_s(self), request_id)
         except TaskError as exc:
             self.get_logger().warn(f"refused {via}: {exc}")
             raise
@@ -103,7 +105,8 @@ class TaskQueueNode(Node):
 
     def _on_add(self, request, response):
         try:
-            task = self.add_task(request.object_id, request.person_id, request.priority)
+            task = self.add_task(request.object_id, request.person_id, request.priority,
+                                 request_id=request.request_id)  # fmt: skip
         except TaskError as exc:
             response.accepted, response.reason = False, str(exc)
             return response
@@ -112,7 +115,7 @@ class TaskQueueNode(Node):
 
     def _on_cancel(self, request, response):
         try:
-            self.cancel_task(request.task_id)
+            self.cancel_task(request.task_id, request_id=request.request_id)
         except TaskError as exc:
             response.accepted, response.reason = False, str(exc)
             return response

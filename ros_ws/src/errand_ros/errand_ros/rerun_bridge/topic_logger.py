@@ -243,9 +243,9 @@ class RerunLogger:
     def _log_event(self, msg):
         if msg.type == RobotEvent.PICKED_UP and msg.object_id not in self.held:
             self.held.append(msg.object_id)
-        elif msg.type == RobotEvent.DELIVERED and msg.object_id in self.held:
+        elif msg.type in (RobotEvent.DELIVERED, RobotEvent.PLACED) and msg.object_id in self.held:
             self.held.remove(msg.object_id)
-        if msg.type in (RobotEvent.PICKED_UP, RobotEvent.DELIVERED):
+        if msg.type in (RobotEvent.PICKED_UP, RobotEvent.DELIVERED, RobotEvent.PLACED):
             self.rec.log(
                 "world/robot/holding",
                 rr.Points3D([[0.0, 0.0, 0.3]], radii=0.12, labels=[", ".join(self.held) or "-"],
