@@ -161,8 +161,11 @@ def main(argv=None) -> int:
     ap.add_argument("--repeat", type=float, default=0.0, help="share of requests sent twice")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--prefix", default="c", help="of the request ids (one per run)")
-    ap.add_argument("--default-qos", action="store_true",
-                    help="rclpy's default service QoS (depth 10), not graph.SERVICE's depth")
+    ap.add_argument(
+        "--default-qos",
+        action="store_true",
+        help="rclpy's default service QoS (depth 10), not graph.SERVICE's depth",
+    )
     ap.add_argument("--threads", action="store_true", help="clients as threads, not processes")
     args = ap.parse_args(argv)
     args.start_at = time.time() + 5.0 + 0.25 * args.clients  # every client up and discovered
