@@ -200,8 +200,7 @@ def run_delivery(
 
 def _cancel(queue: TaskQueue, object_id: str, t: float) -> None:
     """Cancel the open task of ``object_id`` (none open: nothing to cancel)."""
-    task = next((t_ for t_ in queue.open_tasks() if t_.object_id == object_id), None)
-    if task is not None:
+    if (task := queue.open_for(object_id)) is not None:
         queue.cancel(task.id, t)
 
 

@@ -227,7 +227,7 @@ class TaskQueue:
     # ------------------------------------------------------------------ robot events
     def picked_up(self, object_id: str, t: float) -> Task | None:
         """The robot picked up ``object_id``: its pending task (if any) is PICKED_UP."""
-        task = self._open_for(object_id)
+        task = self.open_for(object_id)
         if task is None or task.status == PICKED_UP:
             return None
         return self._apply({"op": "picked_up", "id": task.id, "t": float(t)})
@@ -236,7 +236,7 @@ class TaskQueue:
         """The robot handed ``object_id`` to ``person_id``: its task is DELIVERED when that is the
         task's person, FAILED (with the reason) otherwise."""
         self.handed_over.setdefault(object_id, (person_id, float(t)))
-        task = self._open_for(object_id)
+        task = self.open_for(object_id)
         if task is None:
             return None
         if person_id == task.person_id:
@@ -250,7 +250,7 @@ class TaskQueue:
         picked up, is PENDING again; else its last task, ended (cancelled or failed) while the
         robot carried it, says where it now lies. Returns that task."""
         self.put_down_s[object_id] = max(self.put_down_s.get(object_id, -math.inf), float(t))
-        task = self._open_for(object_id)
+        task = self.open_for(object_id)
         if task is None:
             ended = [t_ for t_ in self._tasks.values() if t_.object_id == object_id]
             task = ended[-1] if ended else None
@@ -265,7 +265,7 @@ class TaskQueue:
         """A command for task ``task_id`` failed (0: a command of no task, for the open task of
         ``object_id``); ``refused``: the robot could not even try it, ``held`` what the robot
         holds. Returns the task when it failed with it, else None."""
-        task = self._tasks.get(task_id) if task_id else self._open_for(object_id)
+        task = self._tasks.get(task_id) if task_id else self.open_for(object_id)
         if task is None or not task.open:
             return None
         if refused:
@@ -322,7 +322,7 @@ class TaskQueue:
             number = False
         if not number or priority <= 0:
             raise TaskError(f"priority must be a finite number > 0, got {priority}")
-        other = self._open_for(object_id)
+        other = self.open_for(object_id)
         if other is not None:
             raise TaskError(f"'{object_id}' already has an open task ({other.id})")
         if object_id in self.handed_over and not replaying:  # what was accepted, replays
@@ -330,7 +330,8 @@ class TaskQueue:
             raise TaskError(f"'{object_id}' was handed to '{person}' at sim {t:.1f} s: it is with "
                             "its person, and the robot cannot take an object back")  # fmt: skip
 
-    def _open_for(self, object_id: str) -> Task | None:
+    def open_for(self, object_id: str) -> Task | None:
+        """The open task of ``object_id`` (None when it has none)."""
         return next((t for t in self._tasks.values() if t.open and t.object_id == object_id), None)
 
     def _next_id(self) -> int:

@@ -59,6 +59,7 @@ class RobotCommander:
         self.ready = graph.ServerWait(node, self.client, self._unserved)
         self._handles: dict[int, object] = {}  # command id -> the goal's handle, while it runs
         self._cancel: set[int] = set()  # commands to cancel once their goal is accepted
+        self._withdrawn = 0  # the last command withdrawn (each is cancelled once)
 
     def _unserved(self) -> str:
         robots = {p.node_name for p in self.node.get_publishers_info_by_topic("/robot/state")}
@@ -76,7 +77,7 @@ class RobotCommander:
         """Cancel ``agent``'s pending command, once, when the open tasks no longer call for it
         (``Agent.stale``)."""
         stale = agent.stale(open_tasks)
-        if stale and stale != getattr(self, "_withdrawn", 0):
+        if stale and stale != self._withdrawn:
             self._withdrawn = stale
             self.node.get_logger().info(f"cancelling command {stale}: no open task calls for it")
             self.cancel(stale)
