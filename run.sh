@@ -271,10 +271,23 @@ stop_all() {
   done
 }
 
+# A node whose DDS teardown hangs after a clean stop is ended by its own watchdog with SIGALRM
+# (status 142, errand_ros.runtime.TEARDOWN_CUT): what it keeps was written before, so it counts
+# as a clean stop.
+counted_rc() {  # NAME RC: the status that counts (on stdout), a note when it was cut
+  if [[ $2 -eq 142 && $1 != rerun_web ]]; then
+    echo "run.sh: $1 stopped cleanly; its DDS teardown hung and its watchdog ended it" >&2
+    echo 0
+  else
+    echo "$2"
+  fi
+}
+
 STATUS=0
 finish() {  # collect every exit status; a non-zero one names its node
   for name in "${!PIDS[@]}"; do
     wait "${PIDS[$name]}" 2>/dev/null; local rc=$?
+    rc=$(counted_rc "$name" "$rc")
     # The Rerun web server (not a ROS node) ends on SIGTERM with 143: that is its clean stop.
     [[ $name == rerun_web && ( $rc -eq 143 || $rc -eq 130 ) ]] && rc=0
     if [[ $rc -ne 0 ]]; then
@@ -431,6 +444,7 @@ while true; do
   for name in "${!PIDS[@]}"; do
     if ! kill -0 "${PIDS[$name]}" 2>/dev/null; then
       wait "${PIDS[$name]}"; rc=$?
+      rc=$(counted_rc "$name" "$rc")
       unset "PIDS[$name]"
       if [[ $name == "$CLOCK_NODE" && $rc -eq 0 ]]; then
         echo "run.sh: $name finished (duration or end of bag); stopping the other nodes"

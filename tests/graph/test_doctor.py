@@ -26,14 +26,15 @@ def rows(out: str) -> dict[str, tuple[str, str]]:
     return {r[0]: (r[1], r[2] if len(r) > 2 else "") for r in (x.split(None, 2) for x in table)}
 
 
-def doctor_until(env, ok, tries: int = 5):
-    """The doctor until ``ok(result)``, at most ``tries`` times (on a loaded machine a report can
-    be late, or a node not yet discovered); the last result."""
-    for _ in range(tries):
-        result = doctor(env)
-        if ok(result):
-            break
-    return result
+def doctor_until(env, ok, tries: int = 5, within_s: float = 0.0):
+    """The doctor until ``ok(result)``, at most ``tries`` times or, if longer, for ``within_s``
+    seconds (on a loaded machine a report can be late, or a node not yet discovered); the last
+    result."""
+    deadline, tried = time.monotonic() + within_s, 0
+    while True:
+        result, tried = doctor(env), tried + 1
+        if ok(result) or (tried >= tries and time.monotonic() > deadline):
+            return result
 
 
 def all_ok(result) -> bool:
@@ -72,7 +73,9 @@ def test_the_doctor_finds_every_node_ok_a_stopped_tracker_an_error_and_its_recov
     level, why = rows(stopped.stdout)["tracker"]
     assert level == "ERROR" and "stopped, hung or crashed?" in why, stopped.stdout
 
-    back = doctor_until(domain_env, all_ok)
+    # Resumed, the tracker catches up: through a rebuilt /observations reader or, when rebuilds
+    # bring nothing, by ending and being respawned with a DDS participant of its own (QuietInput).
+    back = doctor_until(domain_env, all_ok, within_s=180.0)
     tracker_log = (logs / "tracker.log").read_text()
     assert all_ok(back), back.stdout + back.stderr + "\ntracker.log:\n" + tracker_log[-3000:]
     run.proc.send_signal(signal.SIGINT)

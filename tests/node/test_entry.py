@@ -1,6 +1,7 @@
 """A node process signalled while it is still starting (importing rclpy and its modules: seconds
 on a loaded machine) stops at once with status 0; signalled once it spins, it stops cleanly, 0."""
 
+import re
 import signal
 import subprocess
 import sys
@@ -9,7 +10,8 @@ from pathlib import Path
 
 import pytest
 
-LIB = Path(__file__).resolve().parents[2] / "ros_ws" / "install" / "errand_ros" / "lib"
+ROOT = Path(__file__).resolve().parents[2]
+LIB = ROOT / "ros_ws" / "install" / "errand_ros" / "lib"
 SIGTERM_BIT = 1 << (signal.SIGTERM - 1)
 
 
@@ -78,8 +80,9 @@ def test_a_teardown_that_hangs_ends_the_process_with_its_status(tmp_path):
 
 
 def test_a_teardown_that_hangs_holding_the_gil_still_ends_the_process(tmp_path):
-    """A hang that never lets go of the GIL starves the Python timer; faulthandler's C watchdog
-    ends the process (status 1) with every thread's traceback, before run.sh's 10 s."""
+    """A hang that never lets go of the GIL starves the Python timer; faulthandler prints every
+    thread's traceback and the kernel's SIGALRM ends the process with TEARDOWN_CUT (142), which
+    run.sh counts as the clean stop it was, before run.sh's 10 s."""
     script = tmp_path / "hang_gil.py"
     script.write_text(
         "import os, signal, sys, threading\n"
@@ -100,7 +103,27 @@ def test_a_teardown_that_hangs_holding_the_gil_still_ends_the_process(tmp_path):
     t0 = time.monotonic()
     out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
                          timeout=120)  # fmt: skip
-    assert out.returncode == 1, out.stderr[-2000:]
-    assert "Timeout (0:00:07)!" in out.stderr and "in hold" in out.stderr, out.stderr[-2000:]
+    assert out.returncode == -signal.SIGALRM, out.stderr[-2000:]
+    assert "Timeout (0:00:06)!" in out.stderr and "in hold" in out.stderr, out.stderr[-2000:]
     assert "teardown took over" not in out.stderr
     assert time.monotonic() - t0 < 60
+
+
+def test_run_sh_counts_a_cut_teardown_as_a_clean_stop_and_any_other_status_as_it_is():
+    from errand_ros.runtime import TEARDOWN_CUT
+
+    helper = re.search(r"^counted_rc\(\) \{.*?^\}$", (ROOT / "run.sh").read_text(), re.M | re.S)
+    assert helper, "run.sh has no counted_rc"
+
+    def counted(name, rc):
+        out = subprocess.run(["bash", "-c", helper[0] + f"\ncounted_rc {name} {rc}"],
+                             capture_output=True, text=True, check=True)  # fmt: skip
+        return int(out.stdout), out.stderr
+
+    assert counted("observation", TEARDOWN_CUT) == (
+        0,
+        "run.sh: observation stopped cleanly; its DDS teardown hung and its watchdog ended it\n",
+    )
+    assert counted("observation", 1) == (1, "")
+    assert counted("sim", 0) == (0, "")
+    assert counted("rerun_web", TEARDOWN_CUT) == (TEARDOWN_CUT, "")

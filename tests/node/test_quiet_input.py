@@ -96,6 +96,31 @@ def test_a_quiet_input_is_rebuilt_while_the_clock_runs_and_the_wait_doubles(watc
     assert q.rebuilt == 3 and got == ["m", "n"]
 
 
+def test_an_input_that_rebuilds_do_not_bring_back_is_lost_and_a_message_resets_the_count(
+    monkeypatch,
+):
+    wall = {"t": 100.0}
+    monkeypatch.setattr(quiet_input.time, "monotonic", lambda: wall["t"])
+    monkeypatch.setattr(quiet_input.graph, "subscribe", lambda *a: object())
+    node, lost = FakeNode(), []
+    q = quiet_input.QuietInput(node, "/observations", print, 50, after_s=3.0, on_lost=lost.append)
+
+    def run(wall_s):
+        for _ in range(round(wall_s / 0.5)):
+            wall["t"] += 0.5
+            node.sim_ns += round(0.5e9)
+            q._tick()
+
+    q._on_message("m")
+    run(3.0 + 6.0)  # rebuilt after 3 s, then after 6 s more
+    assert q.rebuilt == quiet_input.LOST_AFTER == 2 and lost == []
+    q._on_message("n")  # a message: rebuilds in a row start again from none
+    run(3.0 + 6.0 + 11.5)
+    assert q.rebuilt == 4 and lost == []
+    run(0.5)  # the wait after the second rebuild in a row has passed: lost, not rebuilt
+    assert q.rebuilt == 4 and lost == [12.0]
+
+
 def test_a_standing_clock_rebuilds_nothing(watched):
     q, _, run, _, _ = watched
     q._on_message("m")

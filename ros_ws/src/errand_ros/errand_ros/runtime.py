@@ -107,13 +107,22 @@ def drain_until_quiet(executor, count, quiet_s: float = 0.3, limit_s: float = 8.
 #: 10 s.
 TEARDOWN_S = 5.0
 
+#: The exit status of a node whose DDS teardown hung after a clean stop (128 + SIGALRM).
+TEARDOWN_CUT = 128 + signal.SIGALRM
+
 
 def _bound_teardown(code: int) -> None:
-    """End the process with ``code`` if the DDS teardown hangs. Everything a node must not lose
-    is done by then (the queue's journal is fsync'd per change; a bag is closed, a recording
-    flushed, learned weights saved in ``destroy_node``); what hung is after it (twice in 30
-    graph stops under load, measured: the node had logged its published counts, its last line,
-    and had not exited 10 s later, when run.sh killed it)."""
+    """End the process if the DDS teardown hangs. Everything a node must not lose is done by then
+    (the queue's journal is fsync'd per change; a bag is closed, a recording flushed, learned
+    weights saved in ``destroy_node``); what hung is after it (twice in 30 graph stops under
+    load, measured: the node had logged its published counts, its last line, and had not exited
+    10 s later, when run.sh killed it; once in CI after 20 task clients had come and gone).
+
+    A timer thread ends the process with ``code``. A hang inside a call that holds the GIL
+    starves that thread (the observation node's ``destroy_node``, seen in CI), so two watchdogs
+    that need no Python run as well: faulthandler prints where every thread is, and for a clean
+    stop the kernel's SIGALRM ends the process with status 142 (``TEARDOWN_CUT``), which run.sh
+    counts as a clean stop; after a failure faulthandler ends it with status 1."""
     import faulthandler
     import threading
 
@@ -125,10 +134,10 @@ def _bound_teardown(code: int) -> None:
     t = threading.Timer(TEARDOWN_S, give_up)
     t.daemon = True
     t.start()
-    # A hang inside a call that holds the GIL starves that timer (seen: an observation node that
-    # logged its counts and was killed by run.sh 10 s later): faulthandler's watchdog is a C
-    # thread; it prints where every thread is, and ends the process with status 1.
-    faulthandler.dump_traceback_later(TEARDOWN_S + 2.0, exit=True)
+    faulthandler.dump_traceback_later(TEARDOWN_S + 1.0, exit=code != 0)
+    if code == 0:
+        signal.signal(signal.SIGALRM, signal.SIG_DFL)
+        signal.setitimer(signal.ITIMER_REAL, TEARDOWN_S + 1.5)
 
 
 def spin_node(node_factory, args=None) -> int:

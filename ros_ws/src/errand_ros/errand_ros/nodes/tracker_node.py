@@ -18,7 +18,7 @@ from errand_ros.health import node_reports
 from errand_ros.health.diagnostics import Stopwatch
 from errand_ros.params.descriptors import declare
 from errand_ros.params.tracker_params import PARAMS, config_from
-from errand_ros.quiet_input import QuietInput
+from errand_ros.quiet_input import INPUT_LOST, QuietInput
 from errand_ros.runtime import drain_until_quiet, spin_node
 
 
@@ -27,9 +27,10 @@ class TrackerNode(Node):
 
     ROS Parameters: see ``PARAMS`` (read-only), read once into ``config`` (TrackerNodeConfig).
     Subscribers: /office (transient local), /observations (rebuilt when it goes quiet while the
-    clock runs: QuietInput), /robot/events (held and delivered objects), /robot/state (the same
-    from the robot's own report, latched: a respawned tracker learns them at once), /plan (the
-    robot's route, drawn in /beliefs/markers).
+    clock runs, and the node ends with INPUT_LOST if that brings nothing: QuietInput),
+    /robot/events (held and delivered objects), /robot/state (the same from the robot's own
+    report, latched: a respawned tracker learns them at once), /plan (the robot's route, drawn
+    in /beliefs/markers).
     Publishers: /beliefs (filtered, at the observation's stamp), /beliefs/smoothed (fixed-lag
     smoothed, stamped with the time ``lag`` updates back), /beliefs/markers (the filtered
     beliefs as a MarkerArray, every ``markers_period_s``), /diagnostics (node_reports).
@@ -51,8 +52,9 @@ class TrackerNode(Node):
         self.markers, self._markers_at = None, None  # BeliefMarkers, when last drawn (ns)
         graph.subscribe(self, "/office", self._on_office)
         self.observations = QuietInput(
-            self, "/observations", self._on_observations, 50, c.resubscribe_after_s
-        )
+            self, "/observations", self._on_observations, 50, c.resubscribe_after_s,
+            on_lost=self._lost,
+        )  # fmt: skip
         graph.subscribe(self, "/robot/events", self._on_event)
         self._robot, self._reported = None, False  # the latest /robot/state; taken in yet?
         graph.subscribe(self, "/robot/state", self._on_robot_state)
@@ -109,6 +111,14 @@ class TrackerNode(Node):
             self.get_logger().info(f"'{msg.object_id}' is with '{msg.person_id}'")
         elif msg.type == RobotEvent.PLACED and self.tracker.placed(msg.object_id, msg.region, t):
             self.get_logger().info(f"'{msg.object_id}' was put down in '{msg.region}'")
+
+    def _lost(self, quiet_s: float):
+        """No /observations through rebuilt readers: end, for a fresh DDS participant."""
+        self.get_logger().error(
+            f"no /observations for {quiet_s:.1f} s after {self.observations.rebuilt} rebuilt "
+            f"subscriptions: ending with status {INPUT_LOST} to be started afresh"
+        )
+        raise SystemExit(INPUT_LOST)
 
     def drain(self, executor) -> None:
         """After the stop signal: process the observations still queued (a replay that ended
