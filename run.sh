@@ -9,6 +9,9 @@
 #   --seed N          seed of the simulator and the nodes (default: the scenario's, 0 if generated)
 #   --rtf X           real-time factor; 0 = as fast as possible (default 1)
 #   --duration S      stop cleanly after S sim seconds (default: run until Ctrl-C)
+#   --return-after S  a person leaves an object handed to them back in the office S sim seconds
+#                     later, where such objects are kept, so it can be asked for again (default 0:
+#                     never; sim parameter return_after_s)
 #   --filter TYPE     tracker filter: region (default) or bootstrap
 #   --policy NAME     who decides: sarsa (Smoothed Sarsa with the weights of --weights, default),
 #                     manual (the thesis' manual policy), pouct (POUCT planning on the tracker's
@@ -61,7 +64,7 @@ cd "$ROOT"
 
 WEIGHTS="$ROOT/config/policy/learned.yaml"
 POUCT_TIME=0.5 POUCT_SIMS=-1 ROLLOUT_TIME=0.5 ROLLOUT_SAMPLES=32 GUIDED_TIME=0.2
-OFFICE=default SCENARIO="" POLICY=sarsa SEED=-1 RTF=1.0 DURATION=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY="" RERUN=""
+OFFICE=default SCENARIO="" POLICY=sarsa SEED=-1 RTF=1.0 DURATION=0.0 RETURN_AFTER=0.0 RUN_DIR="" FILTER=region RECORD="" REPLAY="" RERUN=""
 AHEAD=false NODES="" INPUT=depth_scan ALL_NODES="sim observation tracker task_queue policy"
 RERUN_FILE="" WEB_PORT=9090 GRPC_PORT=9876 LEARN=false SMOOTHING=k SHAPED="" SHAPED_SCALE=10.0
 FOXGLOVE="" SERVER_MEMORY=1GiB
@@ -73,6 +76,7 @@ while [[ $# -gt 0 ]]; do
     --seed) SEED="$2"; shift 2 ;;
     --rtf) RTF="$2"; shift 2 ;;
     --duration) DURATION="$2"; shift 2 ;;
+    --return-after) RETURN_AFTER="$2"; shift 2 ;;
     --run-dir) RUN_DIR="$2"; shift 2 ;;
     --filter) FILTER="$2"; shift 2 ;;
     --policy) POLICY="$2"; shift 2 ;;
@@ -337,6 +341,7 @@ sim:
     seed: $SEED
     real_time_factor: $(float "$RTF")
     duration_s: $(float "$DURATION")
+    return_after_s: $(float "$RETURN_AFTER")
     wait_for_subscribers: $([[ -n "$RECORD" ]] && echo 1 || echo 0)
     wait_for_topics: [$(quoted_list ${RECORD:+/recorder/ready} $(here task_queue && echo /tasks))]
     wait_for_publishers: [$(quoted_list $(here observation && echo /observations) $(here tracker && echo /beliefs) $([[ "$POLICY" != none ]] && here policy && echo /robot/command))]

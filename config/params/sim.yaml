@@ -21,4 +21,5 @@ sim:
     max_speed_mps: 0.8
     reach_m: 1.0
     manipulation_time_s: 1.0
+    return_after_s: 0.0
     carry_capacity: 1

@@ -19,6 +19,10 @@
   the region the object now lies in (the commanded one; with none, the region whose Gaussian
   is densest there among its room's), and the object stays there, seen by the sensors, until
   it is picked up again.
+- With ``return_after_s`` set, a person leaves an object handed to them back in the office that
+  long after: at a point of a region drawn from the object's prior (where such objects are
+  kept), seen by the sensors again; a RETURNED event (of no command) says so, without the place,
+  and the robot's state keeps the hand-over with its ``returned_t``.
 - ``STOP``: abandon the current command (it ends FAILED "preempted") and stand still.
 - :meth:`CommandRunner.cancel`: its sender withdraws the running command (it ends FAILED
   "cancelled by its sender") and the robot stands still; :meth:`CommandRunner.progress` says
@@ -55,6 +59,7 @@ from errand_spec.codes import (
     PLACED,
     PREEMPTED_REASON,
     PUT_DOWN,
+    RETURNED,
     STARTED,
     STOP,
     TIMED_OUT,
@@ -99,11 +104,13 @@ class Event:
 
 @dataclass(frozen=True)
 class Handover:
-    """An object handed to a person, at sim time ``t``."""
+    """An object handed to a person, at sim time ``t``; ``returned_t`` when the person left it
+    back in the office (``SimConfig.return_after_s``), 0 while they have it."""
 
     object_id: str
     person_id: str
     t: float
+    returned_t: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -297,7 +304,26 @@ class CommandRunner:
         return self.follower.control(self.robot.pose())
 
     def tick(self) -> list[Event]:
-        """The running command's progress before a physics step: the events it ends with."""
+        """Before a physics step: objects given back (RETURNED), then the running command's
+        progress (the events it ends with)."""
+        return self._give_backs() + self._progress()
+
+    def _give_backs(self) -> list[Event]:
+        """Hand-overs older than ``return_after_s``: their objects are back in the office."""
+        after = self.config.return_after_s
+        if after <= 0 or not self.handovers:
+            return []
+        t, ents, events = self.clock(), self.entities, []
+        for k, h in enumerate(self.handovers):
+            if h.returned_t or t - h.t < after - 1e-9:
+                continue
+            ents.give_back(ents.object_ids.index(h.object_id))
+            self.handovers[k] = replace(h, returned_t=t)
+            events.append(Event(RETURNED, t, object_id=h.object_id, person_id=h.person_id,
+                                held=tuple(self.held)))  # fmt: skip
+        return events
+
+    def _progress(self) -> list[Event]:
         cmd, c = self.current, self.config
         if cmd is None:
             return []

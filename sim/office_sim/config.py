@@ -27,6 +27,9 @@ class SimConfig:
         120.0, 1.0, 3600.0, "PICK_UP and DELIVER with duration_s 0 time out after this, s"
     )
     carry_capacity: int = spec(1, 1, 10, "objects the robot can hold at once")
+    return_after_s: float = spec(
+        0.0, 0.0, 1e6, "a handed-over object is back in the office this long after, s (0: never)"
+    )
     person_step_std_m: float = spec(0.05, 0.0, 1.0, "people's Brownian step per 0.1 s, m")
     walk_speed_mps: float = spec(1.0, 0.0, 5.0, "people's walking speed, m/s", lo_open=True)
     camera_offset_m: float = spec(0.1, 0.0, 1.0, "depth camera ahead of base_link, m")

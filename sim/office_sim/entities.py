@@ -173,6 +173,17 @@ class Entities:
         self.object_delivered[i] = True
         self.object_owner[i] = person
 
+    def give_back(self, i: int) -> int:
+        """Object i, handed over, is left back in the office by its person: at rest in a region
+        drawn from its prior (where such objects are kept), at a point drawn from that region's
+        Gaussian. Returns the region's index."""
+        ri = int(self.rng.choice(len(self.regions), p=self.objects[i].prior))
+        r = self.regions[ri]
+        xy = motion.sample_region_gaussian(r.mean, r.covariance, self.free, self.rng)
+        self.object_delivered[i], self.object_owner[i] = False, -1
+        self.put_down(i, xy, ri)
+        return ri
+
     def place(self, entity_id: str, xy, region: str | None = None) -> None:
         """Move a person or an object to ``xy`` (and into ``region``, if given), at rest."""
         xy = np.asarray(xy, dtype=float)

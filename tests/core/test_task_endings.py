@@ -31,6 +31,43 @@ def test_a_task_for_an_object_already_handed_over_is_refused_with_the_reason():
     assert q2.add("mug", "carol", 1.0, t=5.0).status == PENDING
 
 
+def test_an_object_given_back_may_be_asked_for_again_and_a_restart_remembers(tmp_path):
+    journal = tmp_path / "tasks.jsonl"
+    q = TaskQueue(OBJECTS, PEOPLE, journal)
+    q.add("stapler", "carol", 2.0, t=0.0)
+    q.picked_up("stapler", t=10.0)
+    q.delivered("stapler", "carol", t=24.2)
+    assert not q.returned("stapler", t=20.0)  # before the hand-over: not of it
+    assert not q.returned("mug", t=30.0)  # never handed over
+    assert q.returned("stapler", t=84.2) and not q.returned("stapler", t=85.0)
+    # A report from before the return (the latched state) does not take it back again.
+    q.robot_reported((), {"stapler": ("carol", 24.2)}, t=50.0)
+    again = q.add("stapler", "alice", 1.0, t=90.0)
+    assert again.status == PENDING
+    restarted = TaskQueue(OBJECTS, PEOPLE, journal)
+    assert restarted.problems == [] and "stapler" not in restarted.handed_over
+    assert restarted.open_for("stapler").id == again.id
+    last = journal.read_text().splitlines()[-2]
+    assert '"op": "returned"' in last and '"object": "stapler"' in last and '"id": 0' in last
+    # Delivered again and given back again: refused, then accepted.
+    restarted.picked_up("stapler", t=100.0)
+    restarted.delivered("stapler", "alice", t=120.0)
+    with pytest.raises(TaskError, match="'stapler' was handed to 'alice' at sim 120.0 s"):
+        restarted.add("stapler", "carol", 1.0, t=121.0)
+    assert restarted.returned("stapler", t=180.0)
+    assert restarted.add("stapler", "carol", 1.0, t=181.0).status == PENDING
+
+
+def test_a_queue_that_missed_a_hand_over_and_its_return_catches_up_from_the_report():
+    q = TaskQueue(OBJECTS, PEOPLE)
+    task = q.add("book", "alice", 1.0, t=0.0)
+    q.picked_up("book", t=5.0)
+    changed = q.robot_reported((), {"book": ("alice", 9.0)}, t=80.0, returns={"book": 69.0})
+    assert [t.id for t in changed] == [task.id] and q.get(task.id).status == DELIVERED
+    assert "book" not in q.handed_over
+    assert q.add("book", "carol", 1.0, t=81.0).status == PENDING
+
+
 def test_a_refused_act_fails_its_task_at_once_with_the_robots_reason():
     q = TaskQueue(OBJECTS, PEOPLE)
     task = q.add("mug", "alice", 1.0, t=0.0)

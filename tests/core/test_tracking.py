@@ -414,6 +414,23 @@ def test_an_object_put_down_is_believed_where_it_was_put_and_is_searched_for_aga
     assert tr.last_seen[0] == 2.5
 
 
+@pytest.mark.parametrize("kind", KINDS)
+def test_an_object_given_back_is_believed_where_its_prior_says_and_is_searched_for_again(kind):
+    cup = entity((0.0, 0.9, 0.1), np.eye(3), "cup")
+    tr = Tracker(REGIONS, [cup], kind, FilterConfig(3000), rng=np.random.default_rng(4))
+    tr.process(TrackerObservation(0.0, blind_fov(), MODEL))
+    tr.picked_up("cup", 0.2)
+    tr.placed("cup", "c", 0.4)  # all its belief in c
+    tr.delivered_to("cup", 0.6)
+    tr.process(TrackerObservation(1.0, blind_fov(), MODEL))
+    assert tr.delivered[0]
+    assert tr.returned("cup", 1.5) and not tr.returned("nobody", 1.5)
+    assert tr.delivered[0] and tr.pending_events == 1  # applied at the next observation
+    res = tr.process(TrackerObservation(2.0, blind_fov(), MODEL))
+    assert not tr.held[0] and not tr.delivered[0]
+    np.testing.assert_allclose(res.probabilities[0], [0.0, 0.9, 0.1], atol=0.03)
+
+
 def test_an_object_put_down_where_its_prior_cannot_reach_is_reseeded_with_a_warning():
     cup = entity((0.0, 0.9, 0.1), np.eye(3), "cup")
     tr = Tracker(REGIONS, [cup], "region", FilterConfig(300), rng=np.random.default_rng(4))

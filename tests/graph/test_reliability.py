@@ -1,10 +1,11 @@
 """Every accepted task ends, through the real graph: a task for an object already delivered is
-refused with the reason, a policy killed while the robot carries an object is respawned and takes
-over, each of observation, tracker, queue and policy killed mid-delivery is respawned and every
-task delivered, a task cancelled while its object is carried (at three moments) is not handed
-over and its object is put back and served again, a task queue killed at several moments of a
-delivery (one while the robot delivers) loses no outcome, and a task whose object the robot
-cannot reach fails by the failure budget."""
+refused with the reason until its person gives it back (then it is delivered again), a policy
+killed while the robot carries an object is respawned and takes over, each of observation,
+tracker, queue and policy killed mid-delivery is respawned and every task delivered, a task
+cancelled while its object is carried (at three moments) is not handed over and its object is
+put back and served again, a task queue killed at several moments of a delivery (one while the
+robot delivers) loses no outcome, and a task whose object the robot cannot reach fails by the
+failure budget."""
 
 import json
 import re
@@ -123,10 +124,10 @@ class RobotState:
         rclpy.try_shutdown(context=self.ctx)
 
 
-def test_a_task_for_an_object_already_delivered_is_refused_with_the_reason(
+def test_a_task_for_an_object_already_delivered_is_refused_until_its_person_gives_it_back(
     run_sh, domain_env, tmp_path
 ):
-    g = start(run_sh, domain_env, tmp_path)
+    g = start(run_sh, domain_env, tmp_path, "--return-after", "60")
     g.until(lambda t: t["stapler"][0] == "delivered", what="the stapler delivered")
     again = g.errand("add", "stapler", "carol", "--priority", "5")
     assert again.returncode == 1, again
@@ -134,6 +135,16 @@ def test_a_task_for_an_object_already_delivered_is_refused_with_the_reason(
     assert "cannot take an object back" in again.stderr
     g.all_delivered()
     assert set(g.tasks()) == set(DEFAULT_TASKS)  # nothing accepted that no one would serve
+    queue_log = tmp_path / "logs" / "task_queue.log"
+    deadline = time.monotonic() + 200.0
+    while "'stapler' is back in the office" not in queue_log.read_text():
+        assert time.monotonic() < deadline and g.run.proc.poll() is None, g.run.output()[-3000:]
+        time.sleep(0.5)
+    # Back where staplers are kept, found again by the robot and handed over once more.
+    added = g.errand("add", "stapler", "alice", "--priority", "5")
+    assert added.returncode == 0, added.stdout + added.stderr
+    g.until(lambda t: t["stapler"][0] == "delivered" and "alice" in t["stapler"][1],
+            timeout_s=400.0, what="the stapler delivered again")  # fmt: skip
     g.stop()
 
 

@@ -476,3 +476,23 @@ def test_thinking_ahead_is_refused_for_a_policy_that_does_not_plan(context):
     with pytest.raises(ParameterError) as err:
         PolicyNode(context=context, parameter_overrides=[Parameter("ahead.enabled", value=True)])
     assert "parameter 'ahead.enabled' = true: policy manual does not plan" in str(err.value)
+
+
+def test_decision_latency_counts_from_the_event_or_from_when_work_came_after_a_wait(monkeypatch):
+    from errand_ros.nodes import standing
+
+    wall = {"t": 100.0}
+    monkeypatch.setattr(standing.time, "perf_counter", lambda: wall["t"])
+    s = standing.Standing()
+    s.ended()
+    wall["t"] += 0.02
+    assert s.work_at_hand(True) and s.sent() == " (20.00 ms after the event)"
+    s.ended()  # the robot's last task done: nothing to decide on for a minute
+    assert not s.work_at_hand(False)
+    wall["t"] += 60.0
+    assert not s.work_at_hand(False)
+    wall["t"] += 1.0  # a task comes
+    assert s.work_at_hand(True)
+    wall["t"] += 0.015
+    assert s.work_at_hand(True) and s.sent() == " (15.00 ms after the event)"
+    assert s.ms == [pytest.approx(20.0), pytest.approx(15.0)]

@@ -21,10 +21,37 @@ def start(harness, journal, budget=8):
 
 
 def robot_state(held=(), handed=(), t=10.0):
+    """``handed``: (object, person, sim time[, sim time given back])."""
     msg = RobotState(held=list(held), carry_capacity=1)
     msg.header.stamp = to_time(t)
-    msg.handovers = [Handover(object_id=o, person_id=p, stamp=to_time(s)) for o, p, s in handed]
+    msg.handovers = [
+        Handover(object_id=h[0], person_id=h[1], stamp=to_time(h[2]),
+                 returned=to_time(h[3] if len(h) > 3 else 0.0))
+        for h in handed
+    ]  # fmt: skip
     return msg
+
+
+def test_an_object_given_back_is_asked_for_again_from_the_event_or_the_report(harness, tmp_path):
+    journal = tmp_path / "tasks.jsonl"
+    client = Client(harness)
+    client.office.publish(office_msgs.office_msg(make_world("default", seed=0), to_time(0.0)))
+    robot = client.node.create_publisher(
+        RobotState, "/robot/state", graph.TOPICS["/robot/state"].qos
+    )
+    node = start(harness, journal)
+    assert harness.spin_until(lambda: node.queue is not None)
+    robot.publish(robot_state(handed=[("mug", "alice", 7.5), ("book", "bob", 8.0)], t=9.0))
+    assert harness.spin_until(lambda: set(node.queue.handed_over) == {"mug", "book"})
+    assert "'mug' was handed to 'alice'" in client.add("mug", "carol").reason
+    client.event(RobotEvent.RETURNED, "mug", "alice", t=67.5)
+    assert harness.spin_until(lambda: set(node.queue.handed_over) == {"book"})
+    assert client.add("mug", "carol").accepted
+    # The book's return only in the robot's report (a queue that missed the event).
+    robot.publish(robot_state(handed=[("mug", "alice", 7.5, 67.5), ("book", "bob", 8.0, 68.0)],
+                              t=70.0))  # fmt: skip
+    assert harness.spin_until(lambda: node.queue.handed_over == {})
+    assert client.add("book", "carol").accepted
 
 
 def test_a_queue_restarted_after_a_delivery_it_missed_catches_up_from_the_robot(harness, tmp_path):

@@ -15,6 +15,7 @@ from office_sim.commands import (
     PICKED_UP,
     PLACED,
     PUT_DOWN,
+    RETURNED,
     STARTED,
     STOP,
     TIMED_OUT,
@@ -289,6 +290,49 @@ def test_the_robot_reports_what_it_holds_runs_and_handed_over():
     assert again[0].refused and "already delivered" in again[0].reason
     [refusal] = w.robot_state().refusals  # kept in the state, for a queue that was down
     assert (refusal.command_id, refusal.task_id, refusal.object_id) == (13, 4, "cup")
+
+
+def test_a_handed_over_object_comes_back_where_its_prior_says_after_return_after_s():
+    """With ``return_after_s`` the person leaves the object back in the office: a RETURNED event
+    of no command (no place in it), the hand-over kept with its time, the object seen again in
+    a region of its prior (cup: west), and a pick-up of it is no longer refused."""
+    w = world_with(tasks=(), return_after_s=20.0)
+    w.set_robot_pose([2.0, 3.0, 3.14])
+    w.command(Command(PICK_UP, 10, object_id="cup"))
+    assert run_until_event(w, {PICKED_UP, FAILED}).type == PICKED_UP
+    w.set_robot_pose([3.8, 3.0, 0.0])
+    w.command(Command(DELIVER, 11, object_id="cup", person_id="alice", region="east"))
+    handed = run_until_event(w, {DELIVERED, FAILED})
+    assert handed.type == DELIVERED
+    back = run_until_event(w, {RETURNED}, max_s=25.0)
+    assert back.t - handed.t == pytest.approx(20.0, abs=w.config.physics_dt * 1.5)
+    assert (back.command_id, back.object_id, back.person_id, back.region) == (
+        0,
+        "cup",
+        "alice",
+        "",
+    )
+    [h] = w.robot_state().handovers
+    assert (h.object_id, h.t, h.returned_t) == ("cup", pytest.approx(handed.t), back.t)
+    truth = {e.id: e for e in w.ground_truth()}["cup"]
+    assert not truth.held and not truth.delivered and truth.region == "west"
+    assert w.office.entity("cup").label in w.entities.visible_bodies()[2]
+    w.run(5.0)
+    assert [e for e in w.run(30.0) if e.type == RETURNED] == []  # once per hand-over
+    again = w.command(Command(PICK_UP, 12, object_id="cup"))
+    assert not again[0].refused
+
+
+def test_return_after_s_zero_never_gives_an_object_back():
+    w = world_with(tasks=())
+    w.set_robot_pose([2.0, 3.0, 3.14])
+    w.command(Command(PICK_UP, 10, object_id="cup"))
+    run_until_event(w, {PICKED_UP})
+    w.set_robot_pose([3.8, 3.0, 0.0])
+    w.command(Command(DELIVER, 11, object_id="cup", person_id="alice", region="east"))
+    run_until_event(w, {DELIVERED})
+    assert [e for e in w.run(200.0) if e.type == RETURNED] == []
+    assert {e.id: e for e in w.ground_truth()}["cup"].delivered
 
 
 def test_put_down_in_a_region_drives_there_and_leaves_the_object_seen_where_it_lies():

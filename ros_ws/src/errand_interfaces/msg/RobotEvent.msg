@@ -7,6 +7,9 @@ uint8 DELIVERED=4
 uint8 STARTED=5
 # A PUT_DOWN's end: `object_id` lies in `region` (the robot no longer holds it).
 uint8 PLACED=6
+# A handed-over `object_id` is back in the office: `person_id` left it where such objects are
+# kept (a simulator option); where exactly is for the robot to find. Of no command (id 0).
+uint8 RETURNED=7
 std_msgs/Header header
 uint32 command_id
 uint8 command_type

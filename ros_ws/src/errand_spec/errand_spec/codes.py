@@ -17,7 +17,7 @@ COMMAND_NAMES = {
 }
 
 #: RobotEvent.type
-DONE, FAILED, TIMED_OUT, PICKED_UP, DELIVERED, STARTED, PLACED = 0, 1, 2, 3, 4, 5, 6
+DONE, FAILED, TIMED_OUT, PICKED_UP, DELIVERED, STARTED, PLACED, RETURNED = 0, 1, 2, 3, 4, 5, 6, 7
 EVENT_NAMES = {
     DONE: "DONE",
     FAILED: "FAILED",
@@ -26,6 +26,7 @@ EVENT_NAMES = {
     DELIVERED: "DELIVERED",
     STARTED: "STARTED",
     PLACED: "PLACED",
+    RETURNED: "RETURNED",
 }
 
 #: RobotEvent.reason of a FAILED that withdrew a command rather than failed it: a newer command

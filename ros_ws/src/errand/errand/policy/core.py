@@ -35,6 +35,7 @@ from errand_spec.codes import FAILED as EVENT_FAILED  # noqa: F401
 from errand_spec.codes import MOVE_TO as MOVE_TO
 from errand_spec.codes import PICKED_UP as EVENT_PICKED_UP  # noqa: F401
 from errand_spec.codes import PLACED as EVENT_PLACED  # noqa: F401
+from errand_spec.codes import RETURNED as EVENT_RETURNED  # noqa: F401
 from errand_spec.codes import STARTED as EVENT_STARTED  # noqa: F401
 from errand_spec.codes import TIMED_OUT as EVENT_TIMED_OUT  # noqa: F401
 

@@ -14,7 +14,8 @@ status moves only forward::
 follows the robot's events: PICKED_UP of a task's object, DELIVERED of that object to the task's
 person (done) or to anyone else (failed, with the reason), PLACED of it (the robot put it down:
 an open task waits for a pick-up again; a task that ended while its object was carried says in
-its reason where the object now lies). Every accepted task ends:
+its reason where the object now lies), RETURNED of it (its person left it back in the office: a
+task for it may be added again). Every accepted task ends:
 
 - a command for a task that the robot *refused* (it could not even try: hands full, not holding
   the object, already delivered) fails the task at once with the robot's reason;
@@ -22,7 +23,7 @@ its reason where the object now lies). Every accepted task ends:
   failed (a pick-up or delivery that failed or timed out, a move that failed: a region the robot
   cannot reach), with the last reason;
 - an object the robot has already handed to someone cannot be taken back: a task for it is refused
-  at ``add`` with the reason.
+  at ``add`` with the reason, until its person gives it back (``returned``).
 
 The robot's own report (``robot_reported``: what it holds and every hand-over, the simulator's
 /robot/state) reconciles the queue with what happened while it was not listening (a restarted
@@ -31,7 +32,8 @@ queue that missed PICKED_UP or DELIVERED events).
 Journal
 -------
 Every accepted change is one JSON line ``{"op": "add" | "cancel" | "picked_up" | "delivered" |
-"failed" | "act_failed" | "placed", "id": ..., "t": ..., ...}``, flushed and fsync'd before the
+"failed" | "act_failed" | "placed", "id": ..., "t": ..., ...}`` (``"returned"`` names its
+``"object"``, and its id is 0: no task), flushed and fsync'd before the
 change is acknowledged, so a process that dies loses no accepted task. At start the journal is
 replayed through the same transitions; a malformed line is reported with file and line number,
 and the rest is replayed. A last line cut mid-write (no newline at its end) is reported so, and
@@ -142,6 +144,7 @@ class TaskQueue:
         self._answers: OrderedDict = OrderedDict()  # (op, request id) -> (task id, refusal)
         self.put_down_s: dict[str, float] = {}  # object -> the sim time it was last put down
         self._noted: set[int] = set()  # ended tasks whose reason says where the object lies
+        self.returned_s: dict[str, float] = {}  # object -> when its person last gave it back
         if self.journal is not None:
             self._replay()
 
@@ -234,7 +237,10 @@ class TaskQueue:
 
     def delivered(self, object_id: str, person_id: str, t: float) -> Task | None:
         """The robot handed ``object_id`` to ``person_id``: its task is DELIVERED when that is the
-        task's person, FAILED (with the reason) otherwise."""
+        task's person, FAILED (with the reason) otherwise. A hand-over its person has given back
+        since changes nothing."""
+        if t <= self.returned_s.get(object_id, -math.inf):
+            return None
         self.handed_over.setdefault(object_id, (person_id, float(t)))
         task = self.open_for(object_id)
         if task is None:
@@ -260,6 +266,15 @@ class TaskQueue:
             return None
         return self._apply({"op": "placed", "id": task.id, "t": float(t), "region": region})
 
+    def returned(self, object_id: str, t: float) -> bool:
+        """The person ``object_id`` was handed to left it back in the office at sim ``t``: a task
+        for it may be added again. False when it was not handed over before ``t``."""
+        given = self.handed_over.get(object_id)
+        if given is None or given[1] >= t:
+            return False
+        self._apply({"op": "returned", "id": 0, "object": object_id, "t": float(t)})
+        return True
+
     def command_failed(self, task_id: int, object_id: str, reason: str, t: float,
                        refused: bool = False, held=()) -> Task | None:  # fmt: skip
         """A command for task ``task_id`` failed (0: a command of no task, for the open task of
@@ -280,16 +295,21 @@ class TaskQueue:
             return self._apply({"op": "failed", "id": task.id, "t": float(t), "reason": why})
         return None
 
-    def robot_reported(self, held, handovers: dict, t: float, refusals=()) -> list[Task]:
-        """The robot's own report: the objects it holds now, every hand-over {object: (person,
-        sim time)} and its latest refusals [(task id, object, reason, sim time)]. Open tasks
-        catch up with what happened (a hand-over ends its task, a held object's pending task is
-        PICKED_UP, a refusal fails its task). Returns the tasks that changed."""
+    def robot_reported(self, held, handovers: dict, t: float, refusals=(),
+                       returns: dict | None = None) -> list[Task]:  # fmt: skip
+        """The robot's own report: the objects it holds now, each object's latest hand-over
+        {object: (person, sim time)}, its latest refusals [(task id, object, reason, sim time)]
+        and the hand-overs given back since {object: sim time}. Open tasks catch up with what
+        happened (a hand-over ends its task, a held object's pending task is PICKED_UP, a
+        refusal fails its task), and an object given back may be asked for again. Returns the
+        tasks that changed."""
         changed = []
         for obj, (person, t_handed) in handovers.items():
             task = self.delivered(obj, person, t_handed)
             if task is not None:
                 changed.append(task)
+        for obj, t_returned in (returns or {}).items():
+            self.returned(obj, t_returned)
         for obj in held:
             if t <= self.put_down_s.get(obj, -math.inf):  # a report from before a put-down
                 continue
@@ -337,7 +357,7 @@ class TaskQueue:
     def _next_id(self) -> int:
         return max(self._tasks, default=0) + 1
 
-    def _apply(self, record: dict, write: bool = True) -> Task:
+    def _apply(self, record: dict, write: bool = True) -> Task | None:
         """Apply one journal record; write it (flushed, fsync'd) first when it is new (the
         module's Journal section says what a failed write does)."""
         task = self._transition(record)
@@ -352,6 +372,8 @@ class TaskQueue:
                         f"cannot write the journal: {self.write_error} ({self.journal})"
                     ) from None
                 self.unwritten.append(record)
+        if task is None:  # a record of an object, not of a task
+            return None
         self._tasks[task.id] = task
         if record.get("request"):  # accepted (a refused write is not an answer to repeat)
             self._remember(record["op"], record["request"], task.id)
@@ -393,8 +415,13 @@ class TaskQueue:
             os.close(fd)
         self._torn = False
 
-    def _transition(self, r: dict) -> Task:
+    def _transition(self, r: dict) -> Task | None:
         op, t = r["op"], float(r["t"])
+        if op == "returned":
+            obj = str(r["object"])
+            self.handed_over.pop(obj, None)
+            self.returned_s[obj] = max(self.returned_s.get(obj, -math.inf), t)
+            return None
         if op == "add":
             if r["id"] in self._tasks:
                 raise TaskError(f"task {r['id']} added twice")

@@ -123,6 +123,12 @@ class Tracker:
         names = list(self.regions.names)
         return self._event(entity_id, t, "placed", names.index(region) if region in names else -1)
 
+    def returned(self, entity_id: str, t: float | None = None) -> bool:
+        """``entity_id``, handed over, was given back at ``t``: in the office again, where its
+        prior says (its belief re-seeded from it; applied as :meth:`picked_up` is). False for an
+        unknown id."""
+        return self._event(entity_id, t, "returned")
+
     def robot_reported(self, held, delivered) -> list[str]:
         """The robot's own report: the objects it holds and those it has handed over. An entity
         the tracker did not know so (it started after the events: a respawn) is set at once,
@@ -165,6 +171,8 @@ class Tracker:
         self._pending = [e for e in self._pending if e[0] > until]
         for _, i, what, r in due:
             self.held[i], self.delivered[i] = what == "held", what == "delivered"
+            if what == "returned":
+                self.filter.reseed(i)
             if what == "placed" and r >= 0 and not self.filter.place(i, r):
                 self.filter.reseed(i)
                 self._notes.append(f"'{self.ids[i]}' was put down in region "

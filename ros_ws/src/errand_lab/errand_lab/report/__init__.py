@@ -44,7 +44,16 @@ from .policy_results import (
 )
 from .reward_results import EXPERTS, birl, brs
 from .smoothed_rl_results import CURVE_LABELS, smoothed_rl
-from .system_results import bags, fuzz, rerun_size, scale, sim_speed, smoothing_lag, tracker
+from .system_results import (
+    bags,
+    fuzz,
+    rerun_size,
+    scale,
+    sim_speed,
+    smoothing_lag,
+    soak,
+    tracker,
+)
 from .text import ci, met, num, pct, pm, table
 
 #: The repository: bench/results, docs/ and README.md (errand_lab.episode's rule).
@@ -92,6 +101,7 @@ RENDERERS = {
     "sim_speed": sim_speed,
     "smoothed_rl": smoothed_rl,
     "smoothing_lag": smoothing_lag,
+    "soak": soak,
     "tracker": tracker,
     "train_learned_curve": train_learned_curve,
     "transfer": transfer,
@@ -203,6 +213,13 @@ DESCRIPTIONS = {
     "under biased sensors (Tables 6.1 / 6.2); the AMDP value bound (Theorem 5.2); Delayed "
     "Mountain Car (Fig. 6.7) on our tiles, with an eligibility trace, and as section 6.4 ran "
     "it; and k- against μ-smoothing on the delivery task.",
+    "soak": "The whole node graph for an hour of wall time at real-time factor 5, recording "
+    "every topic, under work that does not run out: a client adds a task every 60 sim s and "
+    "cancels one in five (half while pending, half while carried), and handed-over objects come "
+    "back into the office (`--return-after`). Every node's RSS and CPU over time, every task's "
+    "end, each recorded topic's loss and the decision latency, against the targets: every task "
+    "ends, no node's RSS grows more than 10 MB after its first five minutes, no recorded topic "
+    "loses a message, every five minutes' decision p95 within 2x the first five minutes'.",
     "smoothing_lag": "The tracker's cost of keeping region ancestry for fixed-lag smoothing: "
     "memory and time per update at each lag and particle count, and the cost of a smoothed "
     "query, on one core with the default office's entities.",

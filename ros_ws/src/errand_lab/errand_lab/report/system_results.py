@@ -435,3 +435,70 @@ def fuzz(out: dict) -> str:
              (r["failure"][:120] or "none")] for r in out["targets"]]  # fmt: skip
     return table(["loader", "inputs", "loaded", "refused (file and key named)", "wall s",
                   "unhandled exception"], rows)  # fmt: skip
+
+
+# ---------------------------------------------------------------- soak
+def soak(out: dict) -> str:
+    """bench/soak.py's result: an hour of the graph under load, per segment."""
+    t, parts = out.get("targets", {}), []
+    for k, s in enumerate(out.get("segments", []), start=1):
+        tk, lat, loss = s["tasks"], s["latency"], s["loss"]
+        c = tk["cancels"]
+        ok = s["met"]
+        parts.append(
+            f"**Segment {k}**: {num(s['wall_s'] / 60, 1)} wall minutes, "
+            f"{num(s['sim_s'], 0)} sim s (real-time factor {num(s['rtf_achieved'], 2)}); "
+            f"ended: {s['ended_because']}, run.sh status {s['exit_status']}."
+        )
+        statuses = ", ".join(f"{n} {v}" for v, n in sorted(tk["by_status"].items()))
+        parts.append(
+            f"Tasks: {tk['client_accepted']} of the client's {tk['adds']} adds accepted "
+            f"({tk['total']} tasks with the scenario's); {statuses}; still open at the end: "
+            f"{len(tk['unended'])}, accepted but not listed: {len(tk['accepted_not_listed'])} "
+            f"(every task ends: **{met(ok['every_task_ends'])}**). Cancels: {c['while_pending']} "
+            f"while pending, {c['while_carried']} while carried ({c['accepted']} accepted), "
+            f"{c['ended_first']} whose task ended first. Adds refused: {tk['adds_refused']}; "
+            f"ticks with no free object: {tk['no_free_object']}; requests retried: "
+            f"{tk['retried']}."
+        )
+        if tk["failed_reasons"]:
+            parts.append(table(["failed tasks' reason (numbers as N)", "tasks"],
+                               sorted(([r, n] for r, n in tk["failed_reasons"].items()),
+                                      key=lambda x: -x[1])))  # fmt: skip
+        rows = [
+            [n, num(r["first_5_10_min_mb"]), num(r["last_5_min_mb"]), num(r["growth_mb"]),
+             num(r["max_mb"]), num(s["cpu_pct"].get(n))]
+            for n, r in sorted(s["rss_mb"].items())
+        ]  # fmt: skip
+        parts.append(
+            table(
+                [
+                    "node",
+                    "RSS minutes 5-10, MB",
+                    "RSS last 5 min, MB",
+                    "growth, MB",
+                    "max, MB",
+                    "CPU, % of a core",
+                ],
+                rows,
+            )  # fmt: skip
+            + f"\n\nRSS growth at most {num(t.get('rss_growth_mb'), 0)} MB: "
+            f"**{met(ok['rss_growth'])}**."
+        )
+        windows = ", ".join(f"{w['from_min']}': {num(w['p95_ms'])}" for w in lat["windows"])
+        parts.append(
+            f"Decision latency (event to command, wall): {lat['n']} decisions, p95 "
+            f"{num(lat['p95_ms'])} ms; the first five minutes' p95 "
+            f"{num(lat['first_5_min_p95_ms'])} ms, the largest later window "
+            f"{num(lat['max_ratio'], 2)}x it (at most {num(t.get('latency_p95_ratio'), 0)}x: "
+            f"**{met(ok['latency_p95'])}**). p95 per five minutes, ms: {windows}."
+        )
+        lost = {k2: v for k2, v in loss["recorder_lost"].items() if v}
+        short = loss["published_minus_recorded"]
+        parts.append(
+            f"Recorded: {loss['recorded_messages']} messages; lost before the recorder (gaps in "
+            f"each publisher's sequence numbers): {lost or 'none'} (none lost: "
+            f"**{met(ok['no_recorded_loss'])}**); published minus recorded, per topic: "
+            f"{short or 'none'}."
+        )
+    return "\n\n".join(parts)

@@ -59,7 +59,12 @@ def robot_state_msg(state) -> RobotState:
     msg.running_type = int(state.running_type)
     msg.last_command_id = int(state.last_command_id)
     msg.handovers = [
-        Handover(object_id=h.object_id, person_id=h.person_id, stamp=to_time(h.t))
+        Handover(
+            object_id=h.object_id,
+            person_id=h.person_id,
+            stamp=to_time(h.t),
+            returned=to_time(h.returned_t),
+        )
         for h in state.handovers
     ]
     msg.carry_capacity = int(state.carry_capacity)
@@ -76,9 +81,21 @@ def refusals(msg: RobotState) -> list[tuple[int, str, str, float]]:
     return [(r.task_id, r.object_id, r.reason, to_sec(r.stamp)) for r in msg.refusals]
 
 
-def handovers(msg: RobotState) -> dict[str, tuple[str, float]]:
-    """A RobotState's hand-overs as {object: (person, sim time)}."""
-    return {h.object_id: (h.person_id, to_sec(h.stamp)) for h in msg.handovers}
+def handovers(msg: RobotState, every: bool = False) -> dict[str, tuple[str, float]]:
+    """A RobotState's hand-overs as {object: (person, sim time)}, each object's latest: those
+    whose person still has the object, or with ``every`` those given back too (``returns``)."""
+    latest = {h.object_id: h for h in msg.handovers}
+    return {
+        o: (h.person_id, to_sec(h.stamp))
+        for o, h in latest.items()
+        if every or not to_sec(h.returned)
+    }
+
+
+def returns(msg: RobotState) -> dict[str, float]:
+    """{object: sim time} of the objects whose latest hand-over their person gave back."""
+    latest = {h.object_id: h for h in msg.handovers}
+    return {o: to_sec(h.returned) for o, h in latest.items() if to_sec(h.returned)}
 
 
 def command_msg(action, stamp: Time) -> RobotCommand:

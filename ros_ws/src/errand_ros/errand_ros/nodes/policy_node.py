@@ -166,7 +166,7 @@ class PolicyNode(Node):
         ready = self.agent and self.agent.idle and self.robot.ready and self._tasks_stamp
         if not ready or self.regions is None or self.beliefs is None or self.robot_xy is None:
             return  # (a first /tasks too: an object held is put down only if no task wants it)
-        if not (self.tasks or self.robot.held):
+        if not self.standing.work_at_hand(bool(self.tasks or self.robot.held)):
             return
         if self._smoothed_due() or not self.commander.ready():
             return

@@ -38,15 +38,27 @@ def how_made(decision) -> str:
 
 
 class Standing:
-    """The wall ms from each event that ended a command to the next command (``ms``)."""
+    """The wall ms from each event that ended a command to the next command (``ms``): the
+    decision's latency. When no work was at hand then (no open task, nothing held), the robot
+    stood waiting for work, not for the decision: the clock starts again when work comes."""
 
     def __init__(self):
         self.ms: list[float] = []
         self._ended: float | None = None
+        self._idle = False
 
     def ended(self) -> None:
         """A command ended now."""
-        self._ended = time.perf_counter()
+        self._ended, self._idle = time.perf_counter(), False
+
+    def work_at_hand(self, at_hand: bool) -> bool:
+        """Whether there is work to decide on (``at_hand``); the first time there is after a
+        wait for work, the decision is due from now."""
+        if not at_hand:
+            self._idle = self._ended is not None
+        elif self._idle:
+            self._ended, self._idle = time.perf_counter(), False
+        return at_hand
 
     def sent(self) -> str:
         """A command went out now: '' or `` (X ms after the event)`` for the log."""

@@ -8,7 +8,7 @@ from rclpy.node import Node
 
 from errand.tasks import STATUS_NAMES, TaskError, TaskQueue, failed_command
 from errand_ros import graph
-from errand_ros.convert.robot_msgs import handovers, refusals
+from errand_ros.convert.robot_msgs import handovers, refusals, returns
 from errand_ros.convert.stamps_frames import to_sec, to_time
 from errand_ros.convert.task_msgs import task_queue_msg
 from errand_ros.health import node_reports
@@ -28,8 +28,9 @@ class TaskQueueNode(Node):
     Actions: /tasks/deliver (errand_interfaces/Deliver, ``task_action.DeliverServer``): a
     task added or followed until it ends, served once the office is known.
     Subscribers: /office (transient local: the objects and people a task may name),
-    /robot/events (PICKED_UP, DELIVERED, PLACED; failed commands), /robot/state (transient
-    local: what the robot holds and every hand-over, so that a restarted queue catches up).
+    /robot/events (PICKED_UP, DELIVERED, PLACED, RETURNED; failed commands), /robot/state
+    (transient local: what the robot holds and every hand-over, so that a restarted queue catches
+    up).
     Publishers: /tasks (reliable, transient local), on every change and every publish_period_s.
     """
 
@@ -132,6 +133,10 @@ class TaskQueueNode(Node):
             changed = self.queue.delivered(msg.object_id, msg.person_id, t)
         elif msg.type == RobotEvent.PLACED:
             changed = self.queue.placed(msg.object_id, msg.region, t)
+        elif msg.type == RobotEvent.RETURNED:
+            if self.queue.returned(msg.object_id, t):
+                self.get_logger().info(f"'{msg.object_id}' is back in the office at sim {t:.2f} s")
+            return
         elif failed_command(msg.type, msg.command_type, msg.reason):
             changed = self.queue.command_failed(
                 msg.task_id, msg.object_id, msg.reason, t, msg.refused, msg.held
@@ -145,7 +150,8 @@ class TaskQueueNode(Node):
         self._robot = msg
         if self.queue is not None:
             t = to_sec(msg.header.stamp)
-            report = self.queue.robot_reported(msg.held, handovers(msg), t, refusals(msg))
+            report = self.queue.robot_reported(msg.held, handovers(msg, every=True), t,
+                                               refusals(msg), returns(msg))  # fmt: skip
             self._changed(report, t)
 
     def _changed(self, tasks, t: float):

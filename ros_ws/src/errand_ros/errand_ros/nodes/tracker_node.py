@@ -13,6 +13,7 @@ from errand_ros.convert.belief_msgs import belief_array_msg
 from errand_ros.convert.marker_msgs import BeliefMarkers
 from errand_ros.convert.observation_msgs import tracker_observation
 from errand_ros.convert.office_msgs import tracking_models_from_msg
+from errand_ros.convert.robot_msgs import handovers
 from errand_ros.convert.stamps_frames import to_ns, to_sec, to_time
 from errand_ros.health import node_reports
 from errand_ros.health.diagnostics import Stopwatch
@@ -94,14 +95,14 @@ class TrackerNode(Node):
         if self.tracker is None or self._reported:
             return
         self._reported = True
-        delivered = [h.object_id for h in msg.handovers]
+        delivered = list(handovers(msg))  # those given back are in the office again
         if changed := self.tracker.robot_reported(list(msg.held), delivered):
             self.get_logger().info(f"from the robot's report: {', '.join(changed)} with the "
                                    "robot or its person")  # fmt: skip
 
     def _on_event(self, msg):
         """PICKED_UP: the object is with the robot; DELIVERED: with its person (thesis 7.5);
-        PLACED: in the event's region."""
+        PLACED: in the event's region; RETURNED: back in the office, where its prior says."""
         if self.tracker is None:
             return
         t = to_sec(msg.header.stamp)
@@ -111,6 +112,8 @@ class TrackerNode(Node):
             self.get_logger().info(f"'{msg.object_id}' is with '{msg.person_id}'")
         elif msg.type == RobotEvent.PLACED and self.tracker.placed(msg.object_id, msg.region, t):
             self.get_logger().info(f"'{msg.object_id}' was put down in '{msg.region}'")
+        elif msg.type == RobotEvent.RETURNED and self.tracker.returned(msg.object_id, t):
+            self.get_logger().info(f"'{msg.object_id}' is back in the office")
 
     def _lost(self, quiet_s: float):
         """No /observations through rebuilt readers: end, for a fresh DDS participant."""

@@ -17,7 +17,9 @@ SCAN_PARAMS = {
     "range_noise_std_m": "noise_std_m",
 }
 #: SimConfig fields that are parameters of the same name.
-SIM_CONFIG_PARAMS = ("camera_offset_m", "max_speed_mps", "reach_m", "manipulation_time_s")
+SIM_CONFIG_PARAMS = (
+    "camera_offset_m", "max_speed_mps", "reach_m", "manipulation_time_s", "return_after_s",
+)  # fmt: skip
 #: Rate parameter -> the topics published at that rate.
 RATES = {
     "odom_rate_hz": ("/odom", "/tf"),
