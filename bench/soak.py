@@ -6,7 +6,7 @@ seconds later (decision 109) so that it can be asked for again. A client (an rcl
 process, over ``/tasks/add`` and ``/tasks/cancel``, each request with an id of its own, retried
 with it when no answer comes) adds a task every ``--every-s`` sim seconds for an object that has
 no open task and that no person holds, drawn at random among the scenario's five, to one of its
-four people at random, priority 1-10 (R is 120 s, so that five objects go round); it
+four people at random, priority 1-10 (R is 60 s, so that five objects go round); it
 cancels one in five of the tasks it added, alternately 10 sim s after the add (pending) and as
 soon as ``/tasks`` shows it PICKED_UP (carried). Every 10 wall seconds it samples each node
 process's RSS and CPU time (``/proc``). After ``--wall-s`` (and at least ``--min-accepted``
@@ -55,7 +55,8 @@ from errand_lab.bench.results import (
 from office_sim import load_scenario, make_world
 
 FULL = {"wall_s": 3600.0, "rtf": 5.0, "every_s": 60.0}
-TARGETS = {"rss_growth_mb": 10.0, "latency_p95_ratio": 2.0, "lost": 0, "unended": 0}
+TARGETS = {"accepted": 300, "rss_growth_mb": 10.0, "latency_p95_ratio": 2.0, "lost": 0,
+           "unended": 0}  # fmt: skip
 FIRST_S = 300.0  # "the first five minutes"
 SAMPLE_S = 10.0
 STARTED = re.compile(r"started (\w+) \(pid (\d+)\)")
@@ -410,7 +411,8 @@ def segment_figures(samples, requests, end) -> dict:
         "loss": {"recorder_lost": lost, "published_minus_recorded": shortfall,
                  "recorded_messages": int(sum(rec.values()))},
         "series": series,
-        "met": {"every_task_ends": not unended and not missing,
+        "met": {"accepted": len(end["accepted"]) >= TARGETS["accepted"],
+                "every_task_ends": not unended and not missing,
                 "rss_growth": bool(growths) and max(growths) <= TARGETS["rss_growth_mb"],
                 "no_recorded_loss": lost_total == 0 and bool(rec),
                 "latency_p95": bool(ratios) and max(ratios) <= TARGETS["latency_p95_ratio"]},
@@ -448,7 +450,7 @@ def main() -> None:
     ap.add_argument(
         "--return-after",
         type=float,
-        default=300.0,
+        default=60.0,
         help="sim s until a handed-over object is back (run.sh --return-after)",
     )
     ap.add_argument(

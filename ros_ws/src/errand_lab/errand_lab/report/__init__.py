@@ -475,6 +475,21 @@ def _transfer(d):
     )
 
 
+def _soak(d):
+    s, t = d["segments"][0], d.get("targets", {})
+    ok, tk = s["met"], s["tasks"]
+    node, grew = max(((n, r["growth_mb"]) for n, r in s["rss_mb"].items()
+                      if r["growth_mb"] is not None), key=lambda x: x[1])  # fmt: skip
+    lost = sum(v for v in s["loss"]["recorder_lost"].values() if v)
+    return (
+        f"{tk['client_accepted']} tasks accepted, {len(tk['unended'])} left open (every task "
+        f"ends: {met(ok['every_task_ends'])}); RSS growth at most {num(grew)} MB ({node}; "
+        f"within {num(t.get('rss_growth_mb'), 0)} MB: {met(ok['rss_growth'])}); {lost} recorded "
+        f"messages lost ({met(ok['no_recorded_loss'])}); decision p95 at most "
+        f"{num(s['latency']['max_ratio'], 2)}x the first five minutes' ({met(ok['latency_p95'])})"
+    )
+
+
 #: The headline rows: what (formatted with the selectors), the result file, the bench's part
 #: that writes it (where the file is assembled part by part), its figure, the selectors.
 HEADLINES = [
@@ -511,6 +526,8 @@ HEADLINES = [
     ("The node graph against headless on the same scenarios (Smoothed Sarsa, rtf 10)",
      "transfer", None, _transfer, {}),
     ("Headless simulator speed, one core", "sim_speed", None, _sim_speed, {}),
+    ("An hour of the node graph at rtf 5, recording, a task every 60 sim s, one in five "
+     "cancelled", "soak", None, _soak, {}),
 ]  # fmt: skip
 
 

@@ -453,7 +453,8 @@ def soak(out: dict) -> str:
         statuses = ", ".join(f"{n} {v}" for v, n in sorted(tk["by_status"].items()))
         parts.append(
             f"Tasks: {tk['client_accepted']} of the client's {tk['adds']} adds accepted "
-            f"({tk['total']} tasks with the scenario's); {statuses}; still open at the end: "
+            f"(at least {t.get('accepted', '-')}: **{met(ok.get('accepted'))}**; {tk['total']} "
+            f"tasks with the scenario's); {statuses}; still open at the end: "
             f"{len(tk['unended'])}, accepted but not listed: {len(tk['accepted_not_listed'])} "
             f"(every task ends: **{met(ok['every_task_ends'])}**). Cancels: {c['while_pending']} "
             f"while pending, {c['while_carried']} while carried ({c['accepted']} accepted), "
