@@ -32,13 +32,19 @@ def robot_state(held=(), handed=(), t=10.0):
     return msg
 
 
-def test_an_object_given_back_is_asked_for_again_from_the_event_or_the_report(harness, tmp_path):
-    journal = tmp_path / "tasks.jsonl"
+def client_and_robot(harness):
+    """A task client that has published the default office, and a /robot/state publisher."""
     client = Client(harness)
     client.office.publish(office_msgs.office_msg(make_world("default", seed=0), to_time(0.0)))
     robot = client.node.create_publisher(
         RobotState, "/robot/state", graph.TOPICS["/robot/state"].qos
     )
+    return client, robot
+
+
+def test_an_object_given_back_is_asked_for_again_from_the_event_or_the_report(harness, tmp_path):
+    journal = tmp_path / "tasks.jsonl"
+    client, robot = client_and_robot(harness)
     node = start(harness, journal)
     assert harness.spin_until(lambda: node.queue is not None)
     robot.publish(robot_state(handed=[("mug", "alice", 7.5), ("book", "bob", 8.0)], t=9.0))
@@ -56,11 +62,7 @@ def test_an_object_given_back_is_asked_for_again_from_the_event_or_the_report(ha
 
 def test_a_queue_restarted_after_a_delivery_it_missed_catches_up_from_the_robot(harness, tmp_path):
     journal = tmp_path / "tasks.jsonl"
-    client = Client(harness)
-    client.office.publish(office_msgs.office_msg(make_world("default", seed=0), to_time(0.0)))
-    robot = client.node.create_publisher(
-        RobotState, "/robot/state", graph.TOPICS["/robot/state"].qos
-    )
+    client, robot = client_and_robot(harness)
     node = start(harness, journal)
     assert harness.spin_until(lambda: node.queue is not None)
     assert client.add("mug", "alice").accepted and client.add("book", "bob").accepted

@@ -84,18 +84,21 @@ def refusals(msg: RobotState) -> list[tuple[int, str, str, float]]:
 def handovers(msg: RobotState, every: bool = False) -> dict[str, tuple[str, float]]:
     """A RobotState's hand-overs as {object: (person, sim time)}, each object's latest: those
     whose person still has the object, or with ``every`` those given back too (``returns``)."""
-    latest = {h.object_id: h for h in msg.handovers}
     return {
         o: (h.person_id, to_sec(h.stamp))
-        for o, h in latest.items()
+        for o, h in _latest(msg).items()
         if every or not to_sec(h.returned)
     }
 
 
 def returns(msg: RobotState) -> dict[str, float]:
     """{object: sim time} of the objects whose latest hand-over their person gave back."""
-    latest = {h.object_id: h for h in msg.handovers}
-    return {o: to_sec(h.returned) for o, h in latest.items() if to_sec(h.returned)}
+    return {o: to_sec(h.returned) for o, h in _latest(msg).items() if to_sec(h.returned)}
+
+
+def _latest(msg: RobotState) -> dict:
+    """{object: its latest Handover} of a RobotState."""
+    return {h.object_id: h for h in msg.handovers}
 
 
 def command_msg(action, stamp: Time) -> RobotCommand:
